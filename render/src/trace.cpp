@@ -623,6 +623,56 @@ template <class T> class Tracer {
     int ci = 0, cj = 0;   // height field: the cell hit
   };
 
+  // The hit point o + t d in the primitive's own frame (moving objects: the ray moved back by the
+  // object's displacement at `time`), and that displacement.
+  vec3<T> shift_of(const PrimRef& pr, T time) const {
+    return g_.moving[pr.object] ? g_.velocity[pr.object] * time : vec3<T>(T(0));
+  }
+  static Patch<T> hf_cell(const HField<T>& f, const PrimHit<T>& h) { return f.cell(h.ci, h.cj); }
+  static vec3<T> patch_normal(const Patch<T>& p, T u, T v) {
+    const vec3<T> du = (T(1) - v) * (p.p10 - p.p00) + v * (p.p11 - p.p01);
+    const vec3<T> dv = (T(1) - u) * (p.p01 - p.p00) + u * (p.p11 - p.p10);
+    vec3<T> n = glm::cross(du, dv);
+    if (!(glm::dot(n, n) > T(0))) n = glm::cross(p.p11 - p.p00, p.p01 - p.p10);
+    return n;
+  }
+  // The geometric normal at lo (the hit point in the primitive's frame) before its final
+  // normalisation (a sphere's is normalised once already: rtg6 re-projects with it). One
+  // definition for surface() and the primary-only colour, so both see the same bits.
+  vec3<T> raw_normal(const PrimRef& pr, const PrimHit<T>& h, const vec3<T>& lo) const {
+    switch (pr.kind) {
+      case kSphere: return glm::normalize(lo - g_.spheres[pr.index].c);
+      case kTriangle: {
+        const Triangle<T>& t = g_.triangles[pr.index];
+        return glm::cross(t.b - t.a, t.c - t.a);
+      }
+      case kBoxPrim: {
+        const Box<T>& b = g_.boxes[pr.index];
+        T best = std::numeric_limits<T>::infinity();
+        int axis = 0; bool hi = false;
+        for (int a = 0; a < 3; ++a) {
+          const T dl = std::fabs(lo[a] - b.lo[a]), dh = std::fabs(lo[a] - b.hi[a]);
+          if (dl < best) { best = dl; axis = a; hi = false; }
+          if (dh < best) { best = dh; axis = a; hi = true; }
+        }
+        vec3<T> n(T(0));
+        n[axis] = hi ? T(1) : T(-1);
+        return n;
+      }
+      case kPatch: return patch_normal(g_.patches[pr.index], h.u, h.v);
+      case kCone: return TV(ConeFrame(g_.cones[pr.index]).normal(D(lo)));
+      case kHeightField: {
+        const vec3<T> n = patch_normal(hf_cell(g_.hfields[pr.index], h), h.u, h.v);
+        return n.z < T(0) ? -n : n;
+      }
+    }
+    return vec3<T>(0, 0, 1);
+  }
+  static vec3<T> unit_normal(const vec3<T>& n) {
+    const T len = glm::length(n);
+    return len > T(0) ? n / len : vec3<T>(0, 0, 1);
+  }
+
   Surface surface(const Ray<T>& r, const PrimHit<T>& h, T time) const {
     const PrimRef& pr = g_.prims[h.prim];
     const Object& ob = sc_.objects[pr.object];
@@ -633,30 +683,22 @@ template <class T> class Tracer {
     s.convex = pr.kind == kSphere || pr.kind == kBoxPrim || pr.kind == kCone;
     s.prim = h.prim; s.object = pr.object; s.index = pr.index;
     s.ci = h.ci; s.cj = h.cj;
-    const vec3<T> shift = g_.moving[pr.object] ? g_.velocity[pr.object] * time : vec3<T>(T(0));
+    const vec3<T> shift = shift_of(pr, time);
     const vec3<T> lo = (r.o - shift) + h.t * r.d;  // o + t d in the object's frame
     const bool interp = opt_.offset == Offset::rtg6;  // rtg6 wants the interpolated point
     auto bilerp = [](const Patch<T>& p, T u, T v) {
       return (T(1) - u) * (T(1) - v) * p.p00 + u * (T(1) - v) * p.p10 + (T(1) - u) * v * p.p01 + u * v * p.p11;
     };
-    auto patch_normal = [](const Patch<T>& p, T u, T v) {
-      const vec3<T> du = (T(1) - v) * (p.p10 - p.p00) + v * (p.p11 - p.p01);
-      const vec3<T> dv = (T(1) - u) * (p.p01 - p.p00) + u * (p.p11 - p.p10);
-      vec3<T> n = glm::cross(du, dv);
-      if (!(glm::dot(n, n) > T(0))) n = glm::cross(p.p11 - p.p00, p.p01 - p.p10);
-      return n;
-    };
-    vec3<T> p = lo, n(0, 0, 1);
+    const vec3<T> n = raw_normal(pr, h, lo);
+    vec3<T> p = lo;
     switch (pr.kind) {
       case kSphere: {
         const Sphere<T>& sp = g_.spheres[pr.index];
-        n = glm::normalize(lo - sp.c);
         if (interp) p = sp.c + sp.r * n;  // the point re-projected onto the sphere
         break;
       }
       case kTriangle: {
         const Triangle<T>& t = g_.triangles[pr.index];
-        n = glm::cross(t.b - t.a, t.c - t.a);
         if (interp) p = (T(1) - h.u - h.v) * t.a + h.u * t.b + h.v * t.c;
         if (const std::int64_t vn = tri_normal_[pr.index]; vn >= 0) {
           // Phong shading normal: the vertex normals interpolated with the hit's barycentrics.
@@ -670,40 +712,21 @@ template <class T> class Tracer {
       }
       case kBoxPrim: {
         const Box<T>& b = g_.boxes[pr.index];
-        T best = std::numeric_limits<T>::infinity();
-        int axis = 0; bool hi = false;
-        for (int a = 0; a < 3; ++a) {
-          const T dl = std::fabs(lo[a] - b.lo[a]), dh = std::fabs(lo[a] - b.hi[a]);
-          if (dl < best) { best = dl; axis = a; hi = false; }
-          if (dh < best) { best = dh; axis = a; hi = true; }
-        }
-        n = vec3<T>(T(0));
-        n[axis] = hi ? T(1) : T(-1);
-        if (interp) p[axis] = hi ? b.hi[axis] : b.lo[axis];  // snapped onto the face plane
+        const int axis = n.x != T(0) ? 0 : n.y != T(0) ? 1 : 2;  // raw_normal's face: +-1 on one axis
+        if (interp) p[axis] = n[axis] > T(0) ? b.hi[axis] : b.lo[axis];  // snapped onto the face plane
         break;
       }
-      case kPatch: {
-        const Patch<T>& q = g_.patches[pr.index];
-        n = patch_normal(q, h.u, h.v);
-        if (interp) p = bilerp(q, h.u, h.v);
+      case kPatch:
+        if (interp) p = bilerp(g_.patches[pr.index], h.u, h.v);
         break;
-      }
-      case kCone: {
-        const ConeFrame f(g_.cones[pr.index]);
-        n = TV(f.normal(D(lo)));
-        if (interp) p = TV(f.project(D(lo)));  // re-projected onto the side, as for spheres
+      case kCone:
+        if (interp) p = TV(ConeFrame(g_.cones[pr.index]).project(D(lo)));  // re-projected onto the side
         break;
-      }
-      case kHeightField: {
-        const Patch<T> q = g_.hfields[pr.index].cell(h.ci, h.cj);
-        n = patch_normal(q, h.u, h.v);
-        if (n.z < T(0)) n = -n;
-        if (interp) p = bilerp(q, h.u, h.v);
+      case kHeightField:
+        if (interp) p = bilerp(hf_cell(g_.hfields[pr.index], h), h.u, h.v);
         break;
-      }
     }
-    const T len = glm::length(n);
-    s.n = len > T(0) ? n / len : vec3<T>(0, 0, 1);
+    s.n = unit_normal(n);
     s.p = p + shift;
     // The vertex normals may disagree with the winding: keep the shading normal on n's side.
     if (s.smooth && glm::dot(s.shading, D(s.n)) < 0) s.shading = -s.shading;
@@ -913,12 +936,19 @@ template <class T> class Tracer {
     }
     if (!h.hit) return sc_.background;
     if (primary) ++st.primary_hits;
-    const Surface s = surface(r, h, cx.time);
     const dvec3 dn = glm::normalize(D(r.d));
+    if (opt_.primary_only) {
+      // The colour is the geometric normal facing the ray, nothing else of the surface: the normal
+      // alone, by surface()'s arithmetic (raw_normal, unit_normal), so the image is the same bits.
+      const PrimRef& pr = g_.prims[h.prim];
+      const vec3<T> lo = (r.o - shift_of(pr, cx.time)) + h.t * r.d;
+      const dvec3 ng = D(unit_normal(raw_normal(pr, h, lo)));
+      return 0.5 * ((glm::dot(ng, dn) < 0 ? ng : -ng) + dvec3(1.0));
+    }
+    const Surface s = surface(r, h, cx.time);
     const dvec3 ng = D(s.n);
     const bool front = glm::dot(ng, dn) < 0;
     const dvec3 geo = front ? ng : -ng;  // facing the incoming ray
-    if (opt_.primary_only) return 0.5 * (geo + dvec3(1.0));
     // Shading normal: interpolated for smooth meshes (turned with the geometric one), unless it
     // faces away from the incoming ray (then reflection about it would point into the surface).
     dvec3 ns = geo;
