@@ -75,18 +75,89 @@ __attribute__((noinline)) static double fma_loop(std::uint64_t iters) {
   return double(out[0]);
 }
 
-double measure_peak_vfma(double* spread) {
-  const std::uint64_t iters = 1u << 20;  // 12.6 M vector FMAs per repetition
-  fma_loop(iters / 8);                  // warm-up (and clock ramp-up)
+// The other port classes of the limit model (simd8.hpp, counting): 12 independent chains per
+// iteration again, of additions, of FMAs and additions interleaved (do they issue side by side?),
+// and of FMAs, additions and ands (the total vector rate when logic ops fill the gaps).
+__attribute__((noinline)) static double add_loop(std::uint64_t iters) {
+  const __m256 c = _mm256_set1_ps(1e-7f);
+  __m256 a[12];
+  for (int i = 0; i < 12; ++i) a[i] = _mm256_set1_ps(1.0f + 0.01f * float(i));
+  for (std::uint64_t k = 0; k < iters; ++k) {
+    a[0] = _mm256_add_ps(a[0], c); a[1] = _mm256_add_ps(a[1], c); a[2] = _mm256_add_ps(a[2], c);
+    a[3] = _mm256_add_ps(a[3], c); a[4] = _mm256_add_ps(a[4], c); a[5] = _mm256_add_ps(a[5], c);
+    a[6] = _mm256_add_ps(a[6], c); a[7] = _mm256_add_ps(a[7], c); a[8] = _mm256_add_ps(a[8], c);
+    a[9] = _mm256_add_ps(a[9], c); a[10] = _mm256_add_ps(a[10], c); a[11] = _mm256_add_ps(a[11], c);
+  }
+  __m256 s = a[0];
+  for (int i = 1; i < 12; ++i) s = _mm256_add_ps(s, a[i]);
+  alignas(32) float out[8];
+  _mm256_store_ps(out, s);
+  return double(out[0]);
+}
+template <bool WithLogic> __attribute__((noinline)) static double mix_loop(std::uint64_t iters) {
+  const __m256 m = _mm256_set1_ps(0.999999f), c = _mm256_set1_ps(1e-7f);
+  const __m256 keep = _mm256_castsi256_ps(_mm256_set1_epi32(-1));
+  __m256 a[12];
+  for (int i = 0; i < 12; ++i) a[i] = _mm256_set1_ps(1.0f + 0.01f * float(i));
+  for (std::uint64_t k = 0; k < iters; ++k) {
+    if constexpr (WithLogic) {  // 4 FMA, 4 add, 4 and chains
+      a[0] = _mm256_fmadd_ps(a[0], m, c); a[1] = _mm256_add_ps(a[1], c); a[2] = _mm256_and_ps(a[2], keep);
+      a[3] = _mm256_fmadd_ps(a[3], m, c); a[4] = _mm256_add_ps(a[4], c); a[5] = _mm256_and_ps(a[5], keep);
+      a[6] = _mm256_fmadd_ps(a[6], m, c); a[7] = _mm256_add_ps(a[7], c); a[8] = _mm256_and_ps(a[8], keep);
+      a[9] = _mm256_fmadd_ps(a[9], m, c); a[10] = _mm256_add_ps(a[10], c); a[11] = _mm256_and_ps(a[11], keep);
+    } else {  // 6 FMA, 6 add chains
+      a[0] = _mm256_fmadd_ps(a[0], m, c); a[1] = _mm256_add_ps(a[1], c); a[2] = _mm256_fmadd_ps(a[2], m, c);
+      a[3] = _mm256_add_ps(a[3], c); a[4] = _mm256_fmadd_ps(a[4], m, c); a[5] = _mm256_add_ps(a[5], c);
+      a[6] = _mm256_fmadd_ps(a[6], m, c); a[7] = _mm256_add_ps(a[7], c); a[8] = _mm256_fmadd_ps(a[8], m, c);
+      a[9] = _mm256_add_ps(a[9], c); a[10] = _mm256_fmadd_ps(a[10], m, c); a[11] = _mm256_add_ps(a[11], c);
+    }
+  }
+  __m256 s = a[0];
+  for (int i = 1; i < 12; ++i) s = _mm256_add_ps(s, a[i]);
+  alignas(32) float out[8];
+  _mm256_store_ps(out, s);
+  return double(out[0]);
+}
+
+// Best of 15 repetitions of loop(iters) (12 vector operations per iteration), in 8-wide ops per ns:
+// a peak, and other processes on a shared machine only ever slow it down.
+static double best_rate(double (*loop)(std::uint64_t), double* spread) {
+  const std::uint64_t iters = 1u << 20;  // 12.6 M vector operations per repetition
+  loop(iters / 8);                      // warm-up (and clock ramp-up)
   std::vector<double> rate;
   for (int r = 0; r < 15; ++r) {
     const auto t0 = Clock::now();
-    g_sink = std::uint64_t(fma_loop(iters));
+    g_sink = std::uint64_t(loop(iters));
     rate.push_back(double(iters) * 12.0 / (seconds_since(t0) * 1e9));
   }
   if (spread) *spread = quantile(rate, 0.75) - quantile(rate, 0.25);
-  // A peak: the best repetition (other processes on a shared machine only ever slow it down).
   return *std::max_element(rate.begin(), rate.end());
+}
+
+double measure_peak_vfma(double* spread) { return best_rate(&fma_loop, spread); }
+
+PeakRates measure_peaks() {
+  PeakRates p;
+  p.fma = best_rate(&fma_loop, &p.fma_spread);
+  p.add = best_rate(&add_loop, nullptr);
+  p.fma_add = best_rate(&mix_loop<false>, nullptr);
+  p.all = best_rate(&mix_loop<true>, nullptr);
+  return p;
+}
+
+void kernel_limit(KernelNote& k, const PeakRates& p) {
+  struct Term { double ns; const char* name; };
+  const Term terms[] = {{p.fma > 0 ? k.mul_ops_per_case / p.fma : 0, "mul-class"},
+                        {p.add > 0 ? k.add_ops_per_case / p.add : 0, "add-class"},
+                        {p.fma_add > 0 ? (k.mul_ops_per_case + k.add_ops_per_case) / p.fma_add : 0, "mul+add"},
+                        {p.all > 0 ? k.ops_per_case / p.all : 0, "all ops"}};
+  k.limit_ns = 0;
+  k.bound = "";
+  for (const Term& t : terms)
+    if (t.ns > k.limit_ns) {
+      k.limit_ns = t.ns;
+      k.bound = t.name;
+    }
 }
 
 Machine describe_machine() {
@@ -126,16 +197,20 @@ void write_csv(std::ostream& os, const BenchResult& r) {
      << "; cgal: " << m.cgal << "\n"
      << std::setprecision(4) << "# peak vector FMA rate: " << m.peak_vfma_per_ns << " G 8-wide FMA/s on one core"
      << " (best of 15 repetitions; IQR " << m.peak_spread << ")\n"
+     << "# peak rates (G 8-wide ops/s, one core): add " << m.peaks.add << ", fma+add " << m.peaks.fma_add
+     << ", fma+add+and " << m.peaks.all << "\n"
      << "# ns_per_case: median over repetitions; ns_spread: interquartile range; per (ray, shape) pair\n";
   os << "primitive,method,precision,mode,family,cases,ns_per_case,ns_spread\n";
   os << std::setprecision(5);
   for (const BenchRow& b : r.rows)
     os << b.primitive << ',' << b.method << ',' << b.precision << ',' << b.mode << ',' << b.family << ',' << b.cases
        << ',' << b.ns_per_case << ',' << b.ns_spread << '\n';
-  os << "# kernel,family,vector_ops_per_case,limit_ns,achieved_over_limit,identical_to_scalar\n";
+  os << "# kernel,family,vector_ops_per_case,mul_class_ops,add_class_ops,limit_ns,bound,achieved_over_limit,"
+        "identical_to_scalar\n";
   for (const KernelNote& k : r.kernels)
-    os << "# " << k.primitive << '/' << k.method << ',' << k.family << ',' << k.ops_per_case << ',' << k.limit_ns
-       << ',' << k.achieved << ',' << (k.checked - k.mismatches) << '/' << k.checked << '\n';
+    os << "# " << k.primitive << '/' << k.method << ',' << k.family << ',' << k.ops_per_case << ','
+       << k.mul_ops_per_case << ',' << k.add_ops_per_case << ',' << k.limit_ns << ',' << k.bound << ','
+       << k.achieved << ',' << (k.checked - k.mismatches) << '/' << k.checked << '\n';
   for (const std::string& n : r.notes) os << "# " << n << '\n';
 }
 
@@ -145,7 +220,9 @@ void write_markdown(std::ostream& os, const BenchResult& r) {
      << m.compiler << "\n- Build: " << m.build_type << ", flags:" << m.flags << "\n- batch8 backend: "
      << m.simd_backend << "; Embree: " << (m.embree.empty() ? "not built" : m.embree) << "; CGAL: " << m.cgal
      << "\n" << std::setprecision(4) << "- Peak vector FMA rate (measured): " << m.peak_vfma_per_ns
-     << " G 8-wide FMA/s on one core\n\nns per (ray, shape) pair: median over repetitions (± IQR).\n";
+     << " G 8-wide FMA/s on one core; additions " << m.peaks.add << ", FMAs and additions interleaved "
+     << m.peaks.fma_add << ", FMAs, additions and ands " << m.peaks.all
+     << " G 8-wide ops/s\n\nns per (ray, shape) pair: median over repetitions (± IQR).\n";
   std::map<std::string, std::vector<const BenchRow*>> by_prim;
   std::vector<std::string> order;
   for (const BenchRow& b : r.rows) {
@@ -180,12 +257,16 @@ void write_markdown(std::ostream& os, const BenchResult& r) {
       os << '\n';
     }
   }
-  os << "\n## Batched kernels against the FMA-rate limit\n\nlimit = vector operations per pair / measured peak"
-        " FMA rate (every operation counted as one FMA slot).\n\n| kernel | family | vector ops/pair | limit ns |"
-        " achieved/limit | identical to scalar |\n|---|---|---:|---:|---:|---:|\n";
+  os << "\n## Batched kernels against the machine's limit\n\nlimit = the largest of: multiply-class operations"
+        " (mul, FMA, div, sqrt, compare, min/max, blend) / peak FMA rate; add-class operations (add, sub) / peak"
+        " add rate; both / their interleaved rate; all operations (with logic) / the rate of an FMA, add and and"
+        " mix. Per pair; the rates are measured in this run.\n\n| kernel | family | vector ops/pair |"
+        " mul-class | add-class | limit ns | bound by | achieved/limit | identical to scalar |\n"
+        "|---|---|---:|---:|---:|---:|---|---:|---:|\n";
   for (const KernelNote& k : r.kernels)
     os << "| " << k.primitive << '/' << k.method << " | " << k.family << " | " << std::setprecision(3)
-       << k.ops_per_case << " | " << k.limit_ns << " | " << std::setprecision(2) << 100 * k.achieved << "% | "
+       << k.ops_per_case << " | " << k.mul_ops_per_case << " | " << k.add_ops_per_case << " | " << k.limit_ns
+       << " | " << k.bound << " | " << std::setprecision(2) << 100 * k.achieved << "% | "
        << (k.checked - k.mismatches) << '/' << k.checked << " |\n";
   if (!r.notes.empty()) {
     os << '\n';

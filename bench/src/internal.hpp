@@ -51,11 +51,6 @@ struct Timing {
 // warm-up, calibration to >= min_rep_ms per repetition, then `reps` repetitions; median and IQR.
 Timing time_sweeps(const std::function<std::uint64_t()>& sweep, std::size_t pairs, int reps, double min_rep_ms);
 
-// The independent hand-written AVX2 Moller-Trumbore (peer_mt_avx2.cpp): 8 pairs per call, FMA,
-// hit mask only and t; vector-operation count per call.
-unsigned mt_avx2_handwritten(const batch8::Rays8& r, const batch8::Triangles8& s, float* t_out);
-constexpr int kMtAvx2Ops = 53;
-
 // Peers in their own translation units. Each returns false when it cannot run (not built).
 struct PeerTiming {
   std::string method, precision;

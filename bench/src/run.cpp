@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "internal.hpp"
+#include "peer_mt_avx2.hpp"
 #include "isect/oracle.hpp"
 #include "isect/registry.hpp"
 
@@ -45,7 +46,7 @@ bool same_hit(const SphereHit<float>& a, const SphereHit<float>& b) { return a.h
 struct Ctx {
   const BenchOptions& o;
   BenchResult& res;
-  double peak;
+  PeakRates peak;
   void row(Primitive p, const std::string& method, const std::string& prec, const std::string& mode,
            const std::string& family, std::size_t cases, Timing t) {
     res.rows.push_back({primitive_name(p), method, prec, mode, family, cases, t.ns_per_case, t.ns_spread});
@@ -108,12 +109,14 @@ void batch_row(Ctx& c, Primitive p, const char* method, const Set& s, Native nat
   k.primitive = primitive_name(p);
   k.method = method;
   k.family = s.family;
-  simd8::counting::ops() = 0;
+  simd8::counting::reset();
   Hits tmp;
   for (std::size_t g = 0; g < groups; ++g) counted(s.rays8[g], s.packs[g], tmp);
+  // Per pair: the peaks are 8-wide operations per ns, and each operation serves 8 pairs.
   k.ops_per_case = double(simd8::counting::ops()) / double(n);
-  // peak is in 8-wide FMAs per ns; ops_per_case already divides each op among its 8 pairs.
-  k.limit_ns = c.peak > 0 ? (k.ops_per_case) / c.peak : 0;
+  k.mul_ops_per_case = double(simd8::counting::mul_ops()) / double(n);
+  k.add_ops_per_case = double(simd8::counting::add_ops()) / double(n);
+  kernel_limit(k, c.peak);
   k.achieved = t.ns_per_case > 0 ? k.limit_ns / t.ns_per_case : 0;
   for (std::size_t g = 0; g < groups; ++g)
     for (int i = 0; i < 8; ++i) {
@@ -178,27 +181,45 @@ void bench_triangle(Ctx& c) {
         [](auto& r, auto& t, auto& h) { return batch8::detail::moller_trumbore<simd8::counting::Backend>(r, t, h); },
         [](auto& r, auto& t) { return triangle::moller_trumbore<float>(r, t); });
     batch_row<TriangleSet, batch8::TriangleHits8>(
+        c, p, "moller_trumbore_fma", s,
+        [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::moller_trumbore_fma<simd8::Native>(r, t, h); },
+        [](auto& r, auto& t, auto& h) { return batch8::detail::moller_trumbore_fma<simd8::counting::Backend>(r, t, h); },
+        [](auto& r, auto& t) { return triangle::moller_trumbore_fma<float>(r, t); });
+    batch_row<TriangleSet, batch8::TriangleHits8>(
         c, p, "watertight", s,
         [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::watertight<simd8::Native>(r, t, h); },
         [](auto& r, auto& t, auto& h) { return batch8::detail::watertight<simd8::counting::Backend>(r, t, h); },
         [](auto& r, auto& t) { return triangle::watertight<float>(r, t); });
     if (!c.o.peers) continue;
-    {
+    // The hand-written AVX2 peers, timed as the batched kernels are (inlined in the same loop).
+    auto peer = [&](const char* name, auto kernel, int ops, int mul, int add) {
       const std::size_t groups = s.packs.size();
-      std::vector<float> tout(groups * 8);
+      std::vector<batch8::TriangleHits8> out(groups);
       Timing t = time_sweeps(
           [&] {
             std::uint64_t h = 0;
-            for (std::size_t g = 0; g < groups; ++g) h += mt_avx2_handwritten(s.rays8[g], s.packs[g], &tout[g * 8]);
+            for (std::size_t g = 0; g < groups; ++g) h += kernel(s.rays8[g], s.packs[g], out[g]);
             return h;
           },
           groups * 8, c.o.repetitions, c.o.min_rep_ms);
-      c.row(p, "moller_trumbore_avx2_handwritten", "f32", "peer", fam, groups * 8, t);
-      KernelNote k{"triangle", "moller_trumbore_avx2_handwritten (peer)", fam, kMtAvx2Ops / 8.0,
-                   c.peak > 0 ? kMtAvx2Ops / 8.0 / c.peak : 0, 0, 0, 0};
+      c.row(p, name, "f32", "peer", fam, groups * 8, t);
+      KernelNote k;
+      k.primitive = "triangle";
+      k.method = std::string(name) + " (peer)";
+      k.family = fam;
+      k.ops_per_case = ops / 8.0;
+      k.mul_ops_per_case = mul / 8.0;
+      k.add_ops_per_case = add / 8.0;
+      kernel_limit(k, c.peak);
       k.achieved = t.ns_per_case > 0 ? k.limit_ns / t.ns_per_case : 0;
       c.res.kernels.push_back(k);
-    }
+    };
+    peer("moller_trumbore_avx2_handwritten",
+         [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return mt_avx2_handwritten_unfused(r, t, h); },
+         kMtAvx2UnfusedOps, kMtAvx2UnfusedMulOps, kMtAvx2UnfusedAddOps);
+    peer("moller_trumbore_fma_avx2_handwritten",
+         [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return mt_avx2_handwritten_fma(r, t, h); }, kMtAvx2Ops,
+         kMtAvx2MulOps, kMtAvx2AddOps);
     oracle_rows(
         c, p, s, [](auto& r, auto& t) { return oracle::triangle(r, t, oracle::kT32); },
         [](auto& r, auto& t) { return oracle::triangle_exact(r, t); });
@@ -285,6 +306,8 @@ void target_notes(BenchResult& r) {
   const BenchRow* ws = find_row(r, "triangle", "watertight", "f32", "scalar", "random");
   const BenchRow* wb = find_row(r, "triangle", "watertight", "f32", "batch8", "random");
   const BenchRow* hw = find_row(r, "triangle", "moller_trumbore_avx2_handwritten", "f32", "peer", "random");
+  const BenchRow* fb = find_row(r, "triangle", "moller_trumbore_fma", "f32", "batch8", "random");
+  const BenchRow* hf = find_row(r, "triangle", "moller_trumbore_fma_avx2_handwritten", "f32", "peer", "random");
   auto check = [&](const char* what, double v, const char* op, double target, bool ok) {
     r.notes.push_back(std::string("target: ") + what + " = " + fmt2(v) + " (want " + op + " " + fmt2(target) +
                       "): " + (ok ? "met" : "NOT met"));
@@ -295,8 +318,16 @@ void target_notes(BenchResult& r) {
                       1.5, wb->ns_per_case / mb->ns_per_case <= 1.5);
   if (ms && ws) check("scalar watertight / scalar moller_trumbore f32 (random)", ws->ns_per_case / ms->ns_per_case,
                       "<=", 1.15, ws->ns_per_case / ms->ns_per_case <= 1.15);
-  if (mb && hw) check("batch8 moller_trumbore / hand-written AVX2 (random)", mb->ns_per_case / hw->ns_per_case, "<=",
-                      1.0, mb->ns_per_case <= hw->ns_per_case);
+  // Each batched kernel against the hand-written kernel of the same arithmetic (unfused against
+  // unfused, FMA against FMA); the cross pair is printed as information, not as a target.
+  if (mb && hw) check("batch8 moller_trumbore / hand-written AVX2 unfused (random)", mb->ns_per_case / hw->ns_per_case,
+                      "<=", 1.0, mb->ns_per_case <= hw->ns_per_case);
+  if (fb && hf) check("batch8 moller_trumbore_fma / hand-written AVX2 FMA (random)", fb->ns_per_case / hf->ns_per_case,
+                      "<=", 1.0, fb->ns_per_case <= hf->ns_per_case);
+  if (mb && hf)
+    r.notes.push_back("information: batch8 moller_trumbore (unfused) / hand-written AVX2 FMA (random) = " +
+                      fmt2(mb->ns_per_case / hf->ns_per_case) + " (different arithmetic: the FMA kernel computes "
+                      "moller_trumbore_fma's answers, not moller_trumbore's)");
   for (const KernelNote& k : r.kernels)
     if (k.family == "random")
       r.notes.push_back("achieved/limit " + k.primitive + "/" + k.method + " (random): " + fmt2(100 * k.achieved) +
@@ -315,8 +346,10 @@ void target_notes(BenchResult& r) {
 BenchResult run_bench(const BenchOptions& o) {
   BenchResult res;
   res.machine = describe_machine();
-  res.machine.peak_vfma_per_ns = measure_peak_vfma(&res.machine.peak_spread);
-  Ctx c{o, res, res.machine.peak_vfma_per_ns};
+  res.machine.peaks = measure_peaks();
+  res.machine.peak_vfma_per_ns = res.machine.peaks.fma;
+  res.machine.peak_spread = res.machine.peaks.fma_spread;
+  Ctx c{o, res, res.machine.peaks};
   std::vector<Primitive> prims = o.primitives;
   if (prims.empty()) prims = {Primitive::triangle, Primitive::box, Primitive::sphere, Primitive::patch};
   for (const std::string& f : o.families) {  // a family no chosen primitive has is a usage error

@@ -2,6 +2,7 @@
 #include "isect/registry.hpp"
 #include "isect/triangle_badouel.hpp"
 #include "isect/triangle_moller_trumbore.hpp"
+#include "isect/triangle_moller_trumbore_fma.hpp"
 #include "isect/triangle_segura_feito.hpp"
 #include "isect/triangle_watertight.hpp"
 
@@ -9,12 +10,30 @@ namespace isect {
 namespace {
 using namespace triangle;
 constexpr unsigned kBase = kExactShape | kNoNaN;
+
+// moller_trumbore_fma calls std::fma 14 times: compiled twice, for FMA hardware and for any
+// x86-64 (a libm call per fma there), and picked when the library is loaded (GNU ifunc). The
+// answers are the same on both (std::fma is correctly rounded); only the speed differs.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+#define ISECT_FMA_CLONES __attribute__((target_clones("fma", "default"), flatten))
+#else
+#define ISECT_FMA_CLONES
+#endif
+ISECT_FMA_CLONES TriangleHit<float> mt_fma_f32(const Ray<float>& r, const Triangle<float>& t) {
+  return moller_trumbore_fma<float>(r, t);
+}
+ISECT_FMA_CLONES TriangleHit<double> mt_fma_f64(const Ray<double>& r, const Triangle<double>& t) {
+  return moller_trumbore_fma<double>(r, t);
+}
 const TriangleMethod kTriangle[] = {
     {{Primitive::triangle, "badouel",
       "plane hit, then 2D barycentrics on the normal's dominant coordinate plane (Badouel 1990)", kBase},
      &badouel<float>, &badouel<double>},
     {{Primitive::triangle, "moller_trumbore", "Cramer's rule on the edge vectors (Moller & Trumbore 1997)", kBase},
      &moller_trumbore<float>, &moller_trumbore<double>},
+    {{Primitive::triangle, "moller_trumbore_fma",
+      "moller_trumbore with fused multiply-adds in every cross and dot product (std::fma)", kBase},
+     &mt_fma_f32, &mt_fma_f64},
     {{Primitive::triangle, "segura_feito",
       "signs of the signed volumes of ray and edges, t only after a hit (Segura & Feito 2001)", kBase},
      &segura_feito<float>, &segura_feito<double>},

@@ -336,18 +336,9 @@ void patch_case(Gen& g, Ray<float>& r, isect::Patch<float>& p) {
 
 }  // namespace
 
-TEST_CASE("batch8::triangle::moller_trumbore: bit-identical to triangle::moller_trumbore<float>") {
-  INFO("simd8 backend: " << isect::simd8::backend_name());
-  int hits = 0;
-  const int bad = compare_triangles(
-      0x5eed0001, 40000, [](auto& r, auto& t) { return isect::batch8::triangle::moller_trumbore(r, t); },
-      [](auto& r, auto& t) { return isect::triangle::moller_trumbore<float>(r, t); }, hits);
-  CHECK(bad == 0);
-  CHECK(hits > 20000);  // the mix must exercise the hit path, not only misses
-}
-
-TEST_CASE("batch8::triangle::moller_trumbore: NaN/Inf in any input is a miss with zeros") {
-  Gen g(7);
+namespace {
+// A NaN or Inf planted in each of the 17 inputs of one lane of a batch that hits everywhere else.
+template <class Batch, class Twin> void nan_inf_planted(Batch batch, Twin twin) {
   for (int k = 0; k < 17 * 8; ++k) {
     isect::batch8::Rays8 rays;
     isect::batch8::Triangles8 tris;
@@ -360,9 +351,9 @@ TEST_CASE("batch8::triangle::moller_trumbore: NaN/Inf in any input is a miss wit
     const float bad = (k / 17) % 2 ? std::numeric_limits<float>::quiet_NaN() : ((k / 34) % 2 ? INFINITY : -INFINITY);
     if (field < 8) (&rays.ox[0])[field * 8 + lane] = bad;
     else (&tris.ax[0])[(field - 8) * 8 + lane] = bad;
-    const auto h = isect::batch8::triangle::moller_trumbore(rays, tris);
+    const auto h = batch(rays, tris);
     const auto ray = isect::batch8::get_lane(rays, lane);
-    const auto want = isect::triangle::moller_trumbore<float>(ray, isect::batch8::get_lane(tris, lane));
+    const auto want = twin(ray, isect::batch8::get_lane(tris, lane));
     const auto got = isect::batch8::get_lane(h, lane);
     INFO("field " << field << " value " << bad);
     CHECK(same_hit(want, got));
@@ -374,6 +365,37 @@ TEST_CASE("batch8::triangle::moller_trumbore: NaN/Inf in any input is a miss wit
     // The other lanes still hit.
     CHECK(__builtin_popcount(h.mask | (1u << lane)) == 8);
   }
+}
+}  // namespace
+
+TEST_CASE("batch8::triangle::moller_trumbore: bit-identical to triangle::moller_trumbore<float>") {
+  INFO("simd8 backend: " << isect::simd8::backend_name());
+  int hits = 0;
+  const int bad = compare_triangles(
+      0x5eed0001, 40000, [](auto& r, auto& t) { return isect::batch8::triangle::moller_trumbore(r, t); },
+      [](auto& r, auto& t) { return isect::triangle::moller_trumbore<float>(r, t); }, hits);
+  CHECK(bad == 0);
+  CHECK(hits > 20000);  // the mix must exercise the hit path, not only misses
+}
+
+TEST_CASE("batch8::triangle::moller_trumbore: NaN/Inf in any input is a miss with zeros") {
+  nan_inf_planted([](auto& r, auto& t) { return isect::batch8::triangle::moller_trumbore(r, t); },
+                  [](const auto& r, const auto& t) { return isect::triangle::moller_trumbore<float>(r, t); });
+}
+
+TEST_CASE("batch8::triangle::moller_trumbore_fma: bit-identical to triangle::moller_trumbore_fma<float>") {
+  INFO("simd8 backend: " << isect::simd8::backend_name());
+  int hits = 0;
+  const int bad = compare_triangles(
+      0x5eed00f1, 40000, [](auto& r, auto& t) { return isect::batch8::triangle::moller_trumbore_fma(r, t); },
+      [](auto& r, auto& t) { return isect::triangle::moller_trumbore_fma<float>(r, t); }, hits);
+  CHECK(bad == 0);
+  CHECK(hits > 20000);
+}
+
+TEST_CASE("batch8::triangle::moller_trumbore_fma: NaN/Inf in any input is a miss with zeros") {
+  nan_inf_planted([](auto& r, auto& t) { return isect::batch8::triangle::moller_trumbore_fma(r, t); },
+                  [](const auto& r, const auto& t) { return isect::triangle::moller_trumbore_fma<float>(r, t); });
 }
 
 TEST_CASE("batch8::triangle::watertight: bit-identical to triangle::watertight<float>") {

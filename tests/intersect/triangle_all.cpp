@@ -11,11 +11,11 @@
 
 using namespace tri_test;
 
-TEST_CASE("triangle_methods: exactly badouel, moller_trumbore, segura_feito, watertight", "[triangle][registry]") {
+TEST_CASE("triangle_methods: exactly badouel, moller_trumbore, moller_trumbore_fma, segura_feito, watertight", "[triangle][registry]") {
   const auto methods = isect::triangle_methods();
-  REQUIRE(methods.size() == 4);
-  const char* names[] = {"badouel", "moller_trumbore", "segura_feito", "watertight"};
-  for (std::size_t i = 0; i < 4; ++i) {
+  REQUIRE(methods.size() == 5);
+  const char* names[] = {"badouel", "moller_trumbore", "moller_trumbore_fma", "segura_feito", "watertight"};
+  for (std::size_t i = 0; i < 5; ++i) {
     const auto& m = methods[i];
     INFO("row " << i);
     CHECK(std::string(m.info.name) == names[i]);
@@ -31,7 +31,7 @@ TEST_CASE("triangle_methods: exactly badouel, moller_trumbore, segura_feito, wat
     CHECK(methods.find(names[i]) == &m);
   }
   CHECK(methods.find("plucker") == nullptr);
-  CHECK(isect::method_count(isect::Primitive::triangle) == 4);
+  CHECK(isect::method_count(isect::Primitive::triangle) == 5);
 }
 
 TEST_CASE("triangle_methods: every method passes the textbook cases in float and double", "[triangle][registry]") {

@@ -42,11 +42,22 @@ struct BenchRow {
 // operations, and whether every lane matched the scalar twin bit for bit.
 struct KernelNote {
   std::string primitive, method, family;
-  double ops_per_case = 0;     // vector operations per (ray, shape) pair (8 pairs share one op)
-  double limit_ns = 0;         // ops_per_case / peak vector FMA rate
-  double achieved = 0;         // limit_ns / measured ns_per_case (1 = at the FMA-rate limit)
-  std::size_t mismatches = 0;  // lanes differing from the scalar twin
+  double ops_per_case = 0;      // vector operations per (ray, shape) pair (8 pairs share one op)
+  double mul_ops_per_case = 0;  // of which multiply-class (simd8.hpp, counting)
+  double add_ops_per_case = 0;  // of which add-class
+  double limit_ns = 0;          // the port-class bound (kernel_limit)
+  std::string bound;            // the class that sets it
+  double achieved = 0;          // limit_ns / measured ns_per_case (1 = at the limit)
+  std::size_t mismatches = 0;   // lanes differing from the scalar twin
   std::size_t checked = 0;
+};
+
+// Peak vector rates of one core, 8-wide operations per ns, each the best of 15 repetitions.
+struct PeakRates {
+  double fma = 0, fma_spread = 0;
+  double add = 0;      // additions alone
+  double fma_add = 0;  // FMAs and additions interleaved 1:1
+  double all = 0;      // FMAs, additions and ands 1:1:1
 };
 
 struct Machine {
@@ -54,6 +65,7 @@ struct Machine {
   int cores = 0;
   double peak_vfma_per_ns = 0;  // 8-wide float FMAs per ns, one core, independent chains
   double peak_spread = 0;
+  PeakRates peaks;
 };
 
 struct BenchResult {
@@ -65,6 +77,9 @@ struct BenchResult {
 
 // Measures the machine's peak vector-FMA rate (a loop of independent _mm256_fmadd_ps chains).
 double measure_peak_vfma(double* spread = nullptr);
+PeakRates measure_peaks();
+// The kernel's lower bound on ns per pair from its operation counts and the peak rates.
+void kernel_limit(KernelNote& k, const PeakRates& p);
 Machine describe_machine();
 
 BenchResult run_bench(const BenchOptions& options);

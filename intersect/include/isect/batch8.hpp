@@ -27,6 +27,7 @@
 #include "isect/simd8.hpp"
 #include "isect/sphere_stable.hpp"
 #include "isect/triangle_moller_trumbore.hpp"
+#include "isect/triangle_moller_trumbore_fma.hpp"
 #include "isect/triangle_watertight.hpp"
 #include "isect/types.hpp"
 
@@ -199,6 +200,44 @@ ISECT_BATCH8_KERNEL unsigned moller_trumbore(const Rays8& r, const Triangles8& s
   // det and tmin finite, as NaN probes added to the t that is compared (x - x is +0 for a finite
   // x, NaN otherwise; t + 0 compares as t): additions, which leave the compare ports to the
   // compares.
+  const F tc = t + ((det - det) + (tmin - tmin));
+  M alive = (min(u, v) >= zero) & ((u + v) <= B::splat(1.0f));
+  alive = alive & (tc >= tmin) & (tc <= min(B::splat(std::numeric_limits<float>::max()), B::load(r.tmax)));
+  B::store(out.t, keep(alive, t));
+  B::store(out.u, keep(alive, u));
+  B::store(out.v, keep(alive, v));
+  return out.mask = bits(alive);
+}
+
+// Twin: triangle::moller_trumbore_fma<float> (triangle_moller_trumbore_fma.hpp): the kernel
+// above with the twin's fused operations, fms(a, b, c) = fma(a, b, -c) for the cross products and
+// fma chains for the dot products (vfmsub/vfmadd where the build targets FMA, std::fma per lane
+// otherwise: the same correctly rounded results). The hit test is the one above; its arguments
+// hold for fused operations too (an inf or NaN operand makes the fused result inf or NaN just as
+// it does the product; an overflow of the product alone may now stay finite, and then it is a
+// finite value in both kernel and twin), and the tests check it the same way.
+template <class B>
+ISECT_BATCH8_KERNEL unsigned moller_trumbore_fma(const Rays8& r, const Triangles8& s, TriangleHits8& out) {
+  using F = typename B::F;
+  using M = typename B::M;
+  const F ax = B::load(s.ax), ay = B::load(s.ay), az = B::load(s.az);
+  const F sx = B::load(r.ox) - ax, sy = B::load(r.oy) - ay, sz = B::load(r.oz) - az;
+  const F e1x = B::load(s.bx) - ax, e1y = B::load(s.by) - ay, e1z = B::load(s.bz) - az;
+  const F e2x = B::load(s.cx) - ax, e2y = B::load(s.cy) - ay, e2z = B::load(s.cz) - az;
+  const F dx = B::load(r.dx), dy = B::load(r.dy), dz = B::load(r.dz);
+  const F px = fms(dy, e2z, e2y * dz);
+  const F py = fms(dz, e2x, e2z * dx);
+  const F pz = fms(dx, e2y, e2x * dy);
+  const F det = fma(e1x, px, fma(e1y, py, e1z * pz));
+  const F zero = B::splat(0.0f);
+  const F inv = B::splat(1.0f) / det;
+  const F u = fma(sx, px, fma(sy, py, sz * pz)) * inv;
+  const F qx = fms(sy, e1z, e1y * sz);
+  const F qy = fms(sz, e1x, e1z * sx);
+  const F qz = fms(sx, e1y, e1x * sy);
+  const F v = fma(dx, qx, fma(dy, qy, dz * qz)) * inv;
+  const F t = fma(e2x, qx, fma(e2y, qy, e2z * qz)) * inv;
+  const F tmin = B::load(r.tmin);
   const F tc = t + ((det - det) + (tmin - tmin));
   M alive = (min(u, v) >= zero) & ((u + v) <= B::splat(1.0f));
   alive = alive & (tc >= tmin) & (tc <= min(B::splat(std::numeric_limits<float>::max()), B::load(r.tmax)));
@@ -452,6 +491,12 @@ namespace triangle {
 inline TriangleHits8 moller_trumbore(const Rays8& r, const Triangles8& s) {
   TriangleHits8 h;
   detail::moller_trumbore<simd8::Native>(r, s, h);
+  return h;
+}
+// Eight rays against eight triangles; lane i is triangle::moller_trumbore_fma<float>.
+inline TriangleHits8 moller_trumbore_fma(const Rays8& r, const Triangles8& s) {
+  TriangleHits8 h;
+  detail::moller_trumbore_fma<simd8::Native>(r, s, h);
   return h;
 }
 // Eight rays against eight triangles; lane i is triangle::watertight<float>.

@@ -68,6 +68,15 @@ inline f8 fma(f8 a, f8 b, f8 c) {
 #endif
 }
 
+// a*b - c with one rounding (fma(a, b, -c): the negation is exact).
+inline f8 fms(f8 a, f8 b, f8 c) {
+#if defined(__FMA__)
+  return {_mm256_fmsub_ps(a.v, b.v, c.v)};
+#else
+  return fma(a, b, -c);
+#endif
+}
+
 inline m8 operator<(f8 a, f8 b) { return {_mm256_cmp_ps(a.v, b.v, _CMP_LT_OQ)}; }
 inline m8 operator<=(f8 a, f8 b) { return {_mm256_cmp_ps(a.v, b.v, _CMP_LE_OQ)}; }
 inline m8 operator>(f8 a, f8 b) { return {_mm256_cmp_ps(a.v, b.v, _CMP_GT_OQ)}; }
@@ -166,6 +175,7 @@ inline f8 abs(f8 a) { for (float& e : a.v) e = std::fabs(e); return a; }
 inline f8 min(f8 a, f8 b) { for (int i = 0; i < 8; ++i) a.v[i] = a.v[i] < b.v[i] ? a.v[i] : b.v[i]; return a; }
 inline f8 max(f8 a, f8 b) { for (int i = 0; i < 8; ++i) a.v[i] = a.v[i] > b.v[i] ? a.v[i] : b.v[i]; return a; }
 inline f8 fma(f8 a, f8 b, f8 c) { for (int i = 0; i < 8; ++i) a.v[i] = std::fma(a.v[i], b.v[i], c.v[i]); return a; }
+inline f8 fms(f8 a, f8 b, f8 c) { for (int i = 0; i < 8; ++i) a.v[i] = std::fma(a.v[i], b.v[i], -c.v[i]); return a; }
 
 #define ISECT_SIMD8_CMP(op)                                              \
   inline m8 operator op(f8 a, f8 b) {                                    \
@@ -247,25 +257,39 @@ struct Native {
 
 // A backend that counts the vector operations a kernel executes (arithmetic, compare, logic,
 // blend, movemask; not loads, stores or constants), per thread. The benchmark runs each batched
-// kernel once through it to state the kernel's vector-operation count per case.
+// kernel once through it to state the kernel's vector-operation count per case, and its lower
+// bound on time per port class: x86 cores issue additions and subtractions on other pipes than
+// multiplications, FMAs, divisions, compares, min/max and blends (AMD Zen: FP2/3 vs FP0/1), while
+// logic ops go anywhere. ops() counts all; mul_ops() and add_ops() the two arithmetic classes.
 namespace counting {
 inline std::uint64_t& ops() {
   static thread_local std::uint64_t n = 0;
   return n;
 }
+inline std::uint64_t& mul_ops() {
+  static thread_local std::uint64_t n = 0;
+  return n;
+}
+inline std::uint64_t& add_ops() {
+  static thread_local std::uint64_t n = 0;
+  return n;
+}
+inline void reset() { ops() = mul_ops() = add_ops() = 0; }
+inline void count_mul(unsigned k = 1) { ops() += k; mul_ops() += k; }
+inline void count_add(unsigned k = 1) { ops() += k; add_ops() += k; }
 struct F { f8 x; };
 struct M { m8 x; };
 inline F load(const float* p) { return {simd8::load(p)}; }
 inline void store(float* p, F a) { simd8::store(p, a.x); }
 inline F splat(float x) { return {simd8::splat(x)}; }
 inline F zero() { return {simd8::zero()}; }
-#define ISECT_COUNT_F2(op) inline F operator op(F a, F b) { ++ops(); return {a.x op b.x}; }
-ISECT_COUNT_F2(+)
-ISECT_COUNT_F2(-)
-ISECT_COUNT_F2(*)
-ISECT_COUNT_F2(/)
+#define ISECT_COUNT_F2(op, cls) inline F operator op(F a, F b) { cls(); return {a.x op b.x}; }
+ISECT_COUNT_F2(+, count_add)
+ISECT_COUNT_F2(-, count_add)
+ISECT_COUNT_F2(*, count_mul)
+ISECT_COUNT_F2(/, count_mul)
 #undef ISECT_COUNT_F2
-#define ISECT_COUNT_M2(op) inline M operator op(F a, F b) { ++ops(); return {a.x op b.x}; }
+#define ISECT_COUNT_M2(op) inline M operator op(F a, F b) { count_mul(); return {a.x op b.x}; }
 ISECT_COUNT_M2(<)
 ISECT_COUNT_M2(<=)
 ISECT_COUNT_M2(>)
@@ -274,22 +298,23 @@ ISECT_COUNT_M2(==)
 ISECT_COUNT_M2(!=)
 #undef ISECT_COUNT_M2
 inline F operator-(F a) { ++ops(); return {-a.x}; }
-inline F sqrt(F a) { ++ops(); return {simd8::sqrt(a.x)}; }
+inline F sqrt(F a) { count_mul(); return {simd8::sqrt(a.x)}; }
 inline F abs(F a) { ++ops(); return {simd8::abs(a.x)}; }
-inline F min(F a, F b) { ++ops(); return {simd8::min(a.x, b.x)}; }
-inline F max(F a, F b) { ++ops(); return {simd8::max(a.x, b.x)}; }
-inline F fma(F a, F b, F c) { ++ops(); return {simd8::fma(a.x, b.x, c.x)}; }
+inline F min(F a, F b) { count_mul(); return {simd8::min(a.x, b.x)}; }
+inline F max(F a, F b) { count_mul(); return {simd8::max(a.x, b.x)}; }
+inline F fma(F a, F b, F c) { count_mul(); return {simd8::fma(a.x, b.x, c.x)}; }
+inline F fms(F a, F b, F c) { count_mul(); return {simd8::fms(a.x, b.x, c.x)}; }
 inline M operator&(M a, M b) { ++ops(); return {a.x & b.x}; }
 inline M operator|(M a, M b) { ++ops(); return {a.x | b.x}; }
 inline M operator^(M a, M b) { ++ops(); return {a.x ^ b.x}; }
 inline M andnot(M a, M b) { ++ops(); return {simd8::andnot(a.x, b.x)}; }
 inline M mask_none() { return {simd8::mask_none()}; }
 inline M mask_all() { return {simd8::mask_all()}; }
-inline F select(M m, F a, F b) { ++ops(); return {simd8::select(m.x, a.x, b.x)}; }
+inline F select(M m, F a, F b) { count_mul(); return {simd8::select(m.x, a.x, b.x)}; }
 inline F keep(M m, F a) { ++ops(); return {simd8::keep(m.x, a.x)}; }
 inline unsigned bits(M m) { ++ops(); return simd8::bits(m.x); }
 inline bool any(M m) { ++ops(); return simd8::any(m.x); }
-inline M finite(F a) { ops() += 2; return {simd8::finite(a.x)}; }
+inline M finite(F a) { ++ops(); count_mul(); return {simd8::finite(a.x)}; }  // abs + compare
 inline F copysign(F a, F b) { ops() += 3; return {simd8::copysign(a.x, b.x)}; }
 // Double lanes: each operation is two 4-lane instructions and counts 2.
 struct D { d8 x; };
@@ -297,24 +322,24 @@ struct MD { md8 x; };
 inline D to_double(F a) { ops() += 2; return {simd8::to_double(a.x)}; }
 inline F to_float(D a) { ops() += 3; return {simd8::to_float(a.x)}; }
 inline MD to_double(M m) { ops() += 4; return {simd8::to_double(m.x)}; }
-#define ISECT_COUNT_D2(op) inline D operator op(D a, D b) { ops() += 2; return {a.x op b.x}; }
-ISECT_COUNT_D2(+)
-ISECT_COUNT_D2(-)
-ISECT_COUNT_D2(*)
-ISECT_COUNT_D2(/)
+#define ISECT_COUNT_D2(op, cls) inline D operator op(D a, D b) { cls(2); return {a.x op b.x}; }
+ISECT_COUNT_D2(+, count_add)
+ISECT_COUNT_D2(-, count_add)
+ISECT_COUNT_D2(*, count_mul)
+ISECT_COUNT_D2(/, count_mul)
 #undef ISECT_COUNT_D2
-#define ISECT_COUNT_DM(op) inline MD operator op(D a, D b) { ops() += 2; return {a.x op b.x}; }
+#define ISECT_COUNT_DM(op) inline MD operator op(D a, D b) { count_mul(2); return {a.x op b.x}; }
 ISECT_COUNT_DM(<)
 ISECT_COUNT_DM(<=)
 ISECT_COUNT_DM(>)
 ISECT_COUNT_DM(>=)
 #undef ISECT_COUNT_DM
 inline D abs(D a) { ops() += 2; return {simd8::abs(a.x)}; }
-inline D min(D a, D b) { ops() += 2; return {simd8::min(a.x, b.x)}; }
-inline D max(D a, D b) { ops() += 2; return {simd8::max(a.x, b.x)}; }
+inline D min(D a, D b) { count_mul(2); return {simd8::min(a.x, b.x)}; }
+inline D max(D a, D b) { count_mul(2); return {simd8::max(a.x, b.x)}; }
 inline MD operator&(MD a, MD b) { ops() += 2; return {a.x & b.x}; }
 inline MD operator|(MD a, MD b) { ops() += 2; return {a.x | b.x}; }
-inline D select(MD m, D a, D b) { ops() += 2; return {simd8::select(m.x, a.x, b.x)}; }
+inline D select(MD m, D a, D b) { count_mul(2); return {simd8::select(m.x, a.x, b.x)}; }
 inline unsigned bits(MD m) { ops() += 3; return simd8::bits(m.x); }
 struct Backend {
   using F = counting::F;
