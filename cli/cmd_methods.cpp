@@ -1,4 +1,5 @@
 // isect methods [PRIMITIVE]: the registry, as a table.
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -27,14 +28,19 @@ void add(CLI::App& root) {
   cmd->callback([] {
     std::vector<Primitive> prims{Primitive::triangle, Primitive::box, Primitive::sphere, Primitive::patch};
     if (!prim.empty()) prims = {primitive_arg(prim)};
-    std::printf("%-9s %-16s %-12s %-34s %s\n", "primitive", "method", "precisions", "contract", "description");
+    // The method column as wide as the longest name listed (aligned columns for any registry).
+    int w = 16;
+    for (Primitive p : prims)
+      for (std::size_t i = 0; i < method_count(p); ++i)
+        w = std::max(w, int(std::string(method_info(p, i).name).size()));
+    std::printf("%-9s %-*s %-12s %-34s %s\n", "primitive", w, "method", "precisions", "contract", "description");
     for (Primitive p : prims) {
       for (std::size_t i = 0; i < method_count(p); ++i) {
         const MethodInfo& m = method_info(p, i);
-        std::printf("%-9s %-16s %-12s %-34s %s\n", primitive_name(p), m.name, "f32,f64", flags(m.contract).c_str(),
-                    m.description);
+        std::printf("%-9s %-*s %-12s %-34s %s\n", primitive_name(p), w, m.name, "f32,f64",
+                    flags(m.contract).c_str(), m.description);
       }
-      std::printf("%-9s %-16s %-12s %-34s %s\n", primitive_name(p), "exact", "exact", "oracle",
+      std::printf("%-9s %-*s %-12s %-34s %s\n", primitive_name(p), w, "exact", "exact", "oracle",
                   "exact class and correctly rounded t (CGAL/GMP/MPFR, filtered)");
     }
   });

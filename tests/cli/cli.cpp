@@ -66,6 +66,21 @@ TEST_CASE("isect methods: every registered method with its precisions", "[cli]")
                            "slab_robust", "geometric", "algebraic", "stable", "bilinear", "reshetov",
                            "two_triangles", "nearest"})
     CHECK_THAT(r.out, Catch::Contains(name));
+  // Aligned columns: the precisions column starts at the header's position on every line, also
+  // after the longest method name (moller_trumbore_fma overflowed a fixed width once).
+  std::istringstream lines(r.out);
+  std::string header, line;
+  std::getline(lines, header);
+  const std::size_t col = header.find("precisions");
+  REQUIRE(col != std::string::npos);
+  int rows = 0;
+  while (std::getline(lines, line)) {
+    INFO(line);
+    CHECK((line.compare(col, 7, "f32,f64") == 0 || line.compare(col, 5, "exact") == 0));
+    CHECK(line[col - 1] == ' ');
+    ++rows;
+  }
+  CHECK(rows > 15);
   const Run box = run("methods box");
   CHECK(box.code == 0);
   CHECK_THAT(box.out, Catch::Contains("slab_robust") && !Catch::Contains("watertight"));
