@@ -80,6 +80,7 @@ template <class T> struct Geometry {
   std::vector<Node4<T>> nodes4;      // the same tree collapsed to 4-wide nodes
   Methods<T> m;
   bool rcp_nodes = false;  // "slab_robust_rcp" node test (float only)
+  bool any_moving = true;  // some object moves (set by build())
 
   // ------------------------------------------------------------------ per-primitive test
   PrimHit<T> test(std::uint32_t pi, Ray<T> r, T time, Counters& c) const {
@@ -119,6 +120,25 @@ template <class T> struct Geometry {
         h.hit = s.hit; h.t = T(s.t);
         break;
       }
+    }
+    h.prim = pi;
+    if (h.hit && !(h.t >= r.tmin && h.t <= r.tmax)) h.hit = false;  // the contract, enforced
+    return h;
+  }
+
+  // test() for a scene where nothing moves, with spheres and triangles inline (the common leaf
+  // content: no call, no jump table): the same registry routine, the same result.
+  [[gnu::always_inline]] PrimHit<T> test_static(std::uint32_t pi, const Ray<T>& r, T time, Counters& c) const {
+    const PrimRef& p = prims[pi];
+    if (any_moving || p.kind > kTriangle) return test(pi, r, time, c);
+    PrimHit<T> h;
+    ++c.tests[p.kind];
+    if (p.kind == kSphere) {
+      const auto s = m.sphere(r, spheres[p.index]);
+      h.hit = s.hit; h.t = s.t;
+    } else {
+      const auto s = m.triangle(r, triangles[p.index]);
+      h.hit = s.hit; h.t = s.t; h.u = s.u; h.v = s.v;
     }
     h.prim = pi;
     if (h.hit && !(h.t >= r.tmin && h.t <= r.tmax)) h.hit = false;  // the contract, enforced
@@ -195,8 +215,8 @@ template <class T> struct Geometry {
     for (;;) {
       ++c.nodes;
       if (cur.count) {
-        for (std::uint32_t i = 0; i < cur.count; ++i) {
-          const PrimHit<T> h = test(cur.ref + i, r, time, c);
+        for (std::uint32_t i = cur.ref; i < cur.ref + cur.count; ++i) {
+          const PrimHit<T> h = test_static(i, r, time, c);
           if (h.hit && (!best.hit || h.t < best.t)) { best = h; r.tmax = h.t; }
         }
       } else {
@@ -255,7 +275,7 @@ template <class T> struct Geometry {
       ++c.nodes;
       if (it.count) {
         for (std::uint32_t i = 0; i < it.count; ++i)
-          if (test(it.ref + i, r, time, c).hit) return true;
+          if (test_static(it.ref + i, r, time, c).hit) return true;
         continue;
       }
       const Node4<T>& n = nodes4[it.ref];
@@ -288,6 +308,7 @@ template <class T> struct Geometry {
     for (std::size_t i = 0; i < idx.size(); ++i) ordered[i] = prims[idx[i]];
     prims.swap(ordered);
     nodes4 = collapse4<T>(nodes);
+    any_moving = std::find(moving.begin(), moving.end(), true) != moving.end();
   }
 
  private:

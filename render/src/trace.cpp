@@ -504,6 +504,7 @@ template <class T> class Tracer {
     ++st.pixel_samples;
     ++st.primary;
     Ctx cx{pixel, sample, T(tau), pm};
+    if (opt_.primary_only && !plan_.area_lights) return primary_radiance(camera_ray(px, py, lx, ly), cx, st);
     return radiance(camera_ray(px, py, lx, ly), 1, 1, cx, st, nullptr, false, true);
   }
 
@@ -921,6 +922,24 @@ template <class T> class Tracer {
     return best;
   }
 
+  // primary_only: the colour is the geometric normal facing the ray, nothing else of the surface:
+  // the normal alone, by surface()'s arithmetic (raw_normal, unit_normal), so the image is the
+  // same bits as through surface(). dn: the unit ray direction in double, as radiance() has it.
+  dvec3 normal_colour(const Ray<T>& r, const PrimHit<T>& h, const dvec3& dn, T time) const {
+    const PrimRef& pr = g_.prims[h.prim];
+    const vec3<T> lo = (r.o - shift_of(pr, time)) + h.t * r.d;
+    const dvec3 ng = D(unit_normal(raw_normal(pr, h, lo)));
+    return 0.5 * ((glm::dot(ng, dn) < 0 ? ng : -ng) + dvec3(1.0));
+  }
+  // An eye ray with primary_only: radiance() without what cannot apply (no area lights are
+  // visible, plan_effects; no self-hit check): the closest hit's normal colour or the background.
+  dvec3 primary_radiance(const Ray<T>& r, Ctx& cx, ThreadStats& st) {
+    const PrimHit<T> h = g_.closest(r, cx.time, st.c);
+    if (!h.hit) return sc_.background;
+    ++st.primary_hits;
+    return normal_colour(r, h, glm::normalize(D(r.d)), cx.time);
+  }
+
   dvec3 radiance(const Ray<T>& r, int depth, std::uint64_t path, Ctx& cx, ThreadStats& st, const Surface* from,
                  bool check, bool primary) {
     const PrimHit<T> h = g_.closest(r, cx.time, st.c);
@@ -937,14 +956,7 @@ template <class T> class Tracer {
     if (!h.hit) return sc_.background;
     if (primary) ++st.primary_hits;
     const dvec3 dn = glm::normalize(D(r.d));
-    if (opt_.primary_only) {
-      // The colour is the geometric normal facing the ray, nothing else of the surface: the normal
-      // alone, by surface()'s arithmetic (raw_normal, unit_normal), so the image is the same bits.
-      const PrimRef& pr = g_.prims[h.prim];
-      const vec3<T> lo = (r.o - shift_of(pr, cx.time)) + h.t * r.d;
-      const dvec3 ng = D(unit_normal(raw_normal(pr, h, lo)));
-      return 0.5 * ((glm::dot(ng, dn) < 0 ? ng : -ng) + dvec3(1.0));
-    }
+    if (opt_.primary_only) return normal_colour(r, h, dn, cx.time);
     const Surface s = surface(r, h, cx.time);
     const dvec3 ng = D(s.n);
     const bool front = glm::dot(ng, dn) < 0;
