@@ -43,9 +43,25 @@ template <class T> struct alignas(64) Node4 {
 // test keeps, so the widened interval still contains the exact one: as conservative as slab_robust,
 // but not bit-identical to it (so it has its own name). A d_i of either zero is slab_robust's exact
 // parallel case.
+//
+// Folded form (rays with tmin >= 0: every ray the renderer traces): the widening is folded into
+// the reciprocals, inv_n = inv * (1 - w) for the near planes and inv_f = inv * (1 + w) for the far
+// planes (w = 2 gamma_f(3)), so a slab t is one subtraction and one product, with no widening
+// after the max/min. Each near t is then t* (1 - w)(1 + th), |th| <= gamma_d(4) (the extra
+// rounding of inv_n; every value normal as above), the same sign as the exact t* (or 0 exactly
+// when t* = 0): for t* >= 0 it is <= t*, and for t* < 0 it is < 0 <= tmin, so max(tmin, near t)
+// never exceeds max(tmin, t*) and the entry is a lower bound of the exact entry. Each far t is
+// t* (1 + w)(1 + th): >= t* for t* >= 0; for t* < 0 the exact segment misses the box anyway (its
+// exit lies before tmin >= 0). So the clipped interval contains the exact one and no box the
+// segment meets is rejected. For tmin < 0 the near argument fails (a negative t* moves up), so
+// such rays take the widening form.
+inline constexpr double kRcpWiden = double(2.f * gamma<float>(3));
+inline constexpr double kFoldNear = 1.0 - kRcpWiden, kFoldFar = 1.0 + kRcpWiden;
 struct RcpRay {
   double o[3], inv[3];
+  double inv_n[3], inv_f[3];  // the folded form's near and far reciprocals
   bool par[3], any_par;
+  bool fold;                  // tmin >= 0: the folded form
   double tmin;
   // Node4: byte offsets of the near and far plane arrays of each axis (by the sign of inv).
   std::uint32_t near_off[3], far_off[3];
@@ -56,11 +72,14 @@ inline RcpRay make_rcp(const Ray<float>& r) {
     q.o[a] = r.o[a];
     q.par[a] = r.d[a] == 0.f;
     q.inv[a] = q.par[a] ? 0.0 : 1.0 / double(r.d[a]);
+    q.inv_n[a] = q.inv[a] * kFoldNear;
+    q.inv_f[a] = q.inv[a] * kFoldFar;
     const std::uint32_t lo = std::uint32_t(a * 4 * sizeof(double)), hi = lo + std::uint32_t(12 * sizeof(double));
     q.near_off[a] = q.inv[a] < 0 ? hi : lo;
     q.far_off[a] = q.inv[a] < 0 ? lo : hi;
   }
   q.any_par = q.par[0] || q.par[1] || q.par[2];
+  q.fold = r.tmin >= 0.f;
   q.tmin = r.tmin;
   return q;
 }
@@ -72,13 +91,13 @@ inline RcpRay make_rcp(const Ray<float>& r) {
       if (r.o[a] < b.lo[a] || r.o[a] > b.hi[a]) return false;
       continue;
     }
-    double t0 = (double(b.lo[a]) - r.o[a]) * r.inv[a], t1 = (double(b.hi[a]) - r.o[a]) * r.inv[a];
-    if (r.inv[a] < 0) std::swap(t0, t1);
+    const double nearp = r.inv[a] < 0 ? b.hi[a] : b.lo[a], farp = r.inv[a] < 0 ? b.lo[a] : b.hi[a];
+    const double t0 = (nearp - r.o[a]) * (r.fold ? r.inv_n[a] : r.inv[a]);
+    const double t1 = (farp - r.o[a]) * (r.fold ? r.inv_f[a] : r.inv[a]);
     tn = t0 > tn ? t0 : tn;
     tf = t1 < tf ? t1 : tf;
   }
-  const double widen = double(2.f * gamma<float>(3));
-  const double lo = tn - std::fabs(tn) * widen, hi = tf + std::fabs(tf) * widen;
+  const double lo = r.fold ? tn : tn - std::fabs(tn) * kRcpWiden, hi = r.fold ? tf : tf + std::fabs(tf) * kRcpWiden;
   const double enter = lo > r.tmin ? lo : r.tmin, exit = hi < tmax ? hi : tmax;
   entry = enter;
   return enter <= exit;
@@ -86,13 +105,13 @@ inline RcpRay make_rcp(const Ray<float>& r) {
 
 // The same test on the four children of a node: bit i of the result is node_rcp on child i, and
 // entry[i] its entry (the same value; a zero may differ in sign). Each lane does node_rcp's
-// operations (the near plane chosen by the sign of inv instead of a swap gives the same value;
-// SSE2's maxpd(a, b) is a > b ? a : b and minpd(a, b) a < b ? a : b, node_rcp's selections), but
-// the maximum and minimum over the three axes are taken as a tree, two steps instead of three (the
-// traversal waits on this test's latency; max and min are exact, so only the sign of a zero can
-// change). No NaN can arise for a finite box, a non-zero direction and tmax > -inf. Empty child
-// slots are not masked here.
-template <bool Par>
+// operations (the near plane chosen by the sign of inv as in node_rcp; SSE2's maxpd(a, b) is
+// a > b ? a : b and minpd(a, b) a < b ? a : b, node_rcp's selections), but the maximum and
+// minimum over the three axes (and tmin / tmax in the folded form) are taken as a tree instead of
+// in sequence (the traversal waits on this test's latency; max and min are exact, so only the
+// sign of a zero can change). No NaN can arise for a finite box, a non-zero direction and
+// tmax > -inf. Empty child slots are not masked here.
+template <bool Par, bool Fold>
 [[gnu::always_inline]] inline unsigned node4_rcp_t(const RcpRay& r, const Node4<float>& n, double tmax,
                                                    double entry[4]) {
 #if defined(__SSE2__)
@@ -114,26 +133,37 @@ template <bool Par>
     }
     const double* np = reinterpret_cast<const double*>(base + r.near_off[a]);
     const double* fp = reinterpret_cast<const double*>(base + r.far_off[a]);
-    const __m128d o = _mm_set1_pd(r.o[a]), inv = _mm_set1_pd(r.inv[a]);
-    n0 = _mm_mul_pd(_mm_sub_pd(_mm_load_pd(np), o), inv);
-    n1 = _mm_mul_pd(_mm_sub_pd(_mm_load_pd(np + 2), o), inv);
-    f0 = _mm_mul_pd(_mm_sub_pd(_mm_load_pd(fp), o), inv);
-    f1 = _mm_mul_pd(_mm_sub_pd(_mm_load_pd(fp + 2), o), inv);
+    const __m128d o = _mm_set1_pd(r.o[a]);
+    const __m128d in = _mm_set1_pd(Fold ? r.inv_n[a] : r.inv[a]), inf = _mm_set1_pd(Fold ? r.inv_f[a] : r.inv[a]);
+    n0 = _mm_mul_pd(_mm_sub_pd(_mm_load_pd(np), o), in);
+    n1 = _mm_mul_pd(_mm_sub_pd(_mm_load_pd(np + 2), o), in);
+    f0 = _mm_mul_pd(_mm_sub_pd(_mm_load_pd(fp), o), inf);
+    f1 = _mm_mul_pd(_mm_sub_pd(_mm_load_pd(fp + 2), o), inf);
   };
   __m128d xn0, xn1, xf0, xf1, yn0, yn1, yf0, yf1, zn0, zn1, zf0, zf1;
   axis(0, xn0, xn1, xf0, xf1);
   axis(1, yn0, yn1, yf0, yf1);
   axis(2, zn0, zn1, zf0, zf1);
-  const __m128d tn0 = _mm_max_pd(_mm_max_pd(xn0, yn0), zn0), tn1 = _mm_max_pd(_mm_max_pd(xn1, yn1), zn1);
-  const __m128d tf0 = _mm_min_pd(_mm_min_pd(xf0, yf0), zf0), tf1 = _mm_min_pd(_mm_min_pd(xf1, yf1), zf1);
-  const __m128d w = _mm_set1_pd(double(2.f * gamma<float>(3))), sign = _mm_set1_pd(-0.0);
-  const __m128d lo0 = _mm_sub_pd(tn0, _mm_mul_pd(_mm_andnot_pd(sign, tn0), w));
-  const __m128d lo1 = _mm_sub_pd(tn1, _mm_mul_pd(_mm_andnot_pd(sign, tn1), w));
-  const __m128d hi0 = _mm_add_pd(tf0, _mm_mul_pd(_mm_andnot_pd(sign, tf0), w));
-  const __m128d hi1 = _mm_add_pd(tf1, _mm_mul_pd(_mm_andnot_pd(sign, tf1), w));
   const __m128d tmn = _mm_set1_pd(r.tmin), tmx = _mm_set1_pd(tmax);
-  const __m128d e0 = _mm_max_pd(lo0, tmn), e1 = _mm_max_pd(lo1, tmn);
-  const __m128d x0 = _mm_min_pd(hi0, tmx), x1 = _mm_min_pd(hi1, tmx);
+  __m128d e0, e1, x0, x1;
+  if constexpr (Fold) {  // enter = max(tmin, near t), exit = min(tmax, far t): two levels each
+    e0 = _mm_max_pd(_mm_max_pd(xn0, yn0), _mm_max_pd(zn0, tmn));
+    e1 = _mm_max_pd(_mm_max_pd(xn1, yn1), _mm_max_pd(zn1, tmn));
+    x0 = _mm_min_pd(_mm_min_pd(xf0, yf0), _mm_min_pd(zf0, tmx));
+    x1 = _mm_min_pd(_mm_min_pd(xf1, yf1), _mm_min_pd(zf1, tmx));
+  } else {
+    const __m128d tn0 = _mm_max_pd(_mm_max_pd(xn0, yn0), zn0), tn1 = _mm_max_pd(_mm_max_pd(xn1, yn1), zn1);
+    const __m128d tf0 = _mm_min_pd(_mm_min_pd(xf0, yf0), zf0), tf1 = _mm_min_pd(_mm_min_pd(xf1, yf1), zf1);
+    const __m128d w = _mm_set1_pd(kRcpWiden), sign = _mm_set1_pd(-0.0);
+    const __m128d lo0 = _mm_sub_pd(tn0, _mm_mul_pd(_mm_andnot_pd(sign, tn0), w));
+    const __m128d lo1 = _mm_sub_pd(tn1, _mm_mul_pd(_mm_andnot_pd(sign, tn1), w));
+    const __m128d hi0 = _mm_add_pd(tf0, _mm_mul_pd(_mm_andnot_pd(sign, tf0), w));
+    const __m128d hi1 = _mm_add_pd(tf1, _mm_mul_pd(_mm_andnot_pd(sign, tf1), w));
+    e0 = _mm_max_pd(lo0, tmn);
+    e1 = _mm_max_pd(lo1, tmn);
+    x0 = _mm_min_pd(hi0, tmx);
+    x1 = _mm_min_pd(hi1, tmx);
+  }
   _mm_storeu_pd(entry, e0);
   _mm_storeu_pd(entry + 2, e1);
   const unsigned m = unsigned(_mm_movemask_pd(_mm_cmple_pd(e0, x0))) |
@@ -145,10 +175,11 @@ template <bool Par>
   return m;
 #endif
 }
-// For any ray (the traversal picks node4_rcp_t<false> once per ray when no axis is parallel).
+// For any ray (the form and the parallel handling are per ray: the branches predict).
 [[gnu::always_inline]] inline unsigned node4_rcp(const RcpRay& r, const Node4<float>& n, double tmax,
                                                  double entry[4]) {
-  return r.any_par ? node4_rcp_t<true>(r, n, tmax, entry) : node4_rcp_t<false>(r, n, tmax, entry);
+  if (r.fold) return r.any_par ? node4_rcp_t<true, true>(r, n, tmax, entry) : node4_rcp_t<false, true>(r, n, tmax, entry);
+  return r.any_par ? node4_rcp_t<true, false>(r, n, tmax, entry) : node4_rcp_t<false, false>(r, n, tmax, entry);
 }
 
 // Collapse a binary tree (nodes with `first` = left child, right = first + 1, `count` = 0 for an

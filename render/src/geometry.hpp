@@ -184,10 +184,12 @@ template <class T> struct Geometry {
   static constexpr unsigned char kPop4[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
   // The children of n the ray enters within [tmin, tmax] (bit i), their entries in e: the
   // render-internal SIMD twin (rcp, float) or the registry's box method per child.
+  // `boxes` counts the box tests (a local of the walk, kept in a register, added to the Counters
+  // once per ray).
   [[gnu::always_inline]] unsigned children(const RcpRay& q, const Ray<T>& r, const Node4<T>& n, double e[4],
-                                           Counters& c) const {
+                                           std::uint64_t& boxes) const {
     const unsigned v = valid_children(n);
-    c.box_tests += kPop4[v];
+    boxes += kPop4[v];
     if constexpr (std::is_same_v<T, float>)
       if (rcp_nodes) return node4_rcp(q, n, double(r.tmax), e) & v;
     unsigned hits = 0;
@@ -212,17 +214,21 @@ template <class T> struct Geometry {
     Item stack[kStack];
     int sp = 0;
     Item cur{0, 0, -std::numeric_limits<double>::infinity()};
+    std::uint64_t visited = 0, boxes = 0;
     for (;;) {
-      ++c.nodes;
+      ++visited;
       if (cur.count) {
         for (std::uint32_t i = cur.ref; i < cur.ref + cur.count; ++i) {
           const PrimHit<T> h = test_static(i, r, time, c);
-          if (h.hit && (!best.hit || h.t < best.t)) { best = h; r.tmax = h.t; }
+          if (h.hit && (!best.hit || h.t < best.t)) {
+            best = h;
+            r.tmax = h.t;
+          }
         }
       } else {
         const Node4<T>& n = nodes4[cur.ref];
         double e[4];
-        unsigned msk = children(q, r, n, e, c);
+        unsigned msk = children(q, r, n, e, boxes);
         if (msk) {
           // The nearest hit child is visited next without a round trip through the stack; the
           // others are pushed farthest first. Ties go to the lower slot (deterministic).
@@ -256,7 +262,11 @@ template <class T> struct Geometry {
         }
       }
       do {
-        if (!sp) return best;
+        if (!sp) {
+          c.nodes += visited;
+          c.box_tests += boxes;
+          return best;
+        }
         cur = stack[--sp];
       } while (cull && cur.entry > double(r.tmax));
     }
@@ -270,22 +280,25 @@ template <class T> struct Geometry {
     Item stack[kStack];
     int sp = 0;
     stack[sp++] = {0, 0, 0.0};
-    while (sp) {
+    std::uint64_t visited = 0, boxes = 0;
+    bool hit = false;
+    while (sp && !hit) {
       const Item it = stack[--sp];
-      ++c.nodes;
+      ++visited;
       if (it.count) {
-        for (std::uint32_t i = 0; i < it.count; ++i)
-          if (test_static(it.ref + i, r, time, c).hit) return true;
+        for (std::uint32_t i = 0; i < it.count && !hit; ++i) hit = test_static(it.ref + i, r, time, c).hit;
         continue;
       }
       const Node4<T>& n = nodes4[it.ref];
       double e[4];
-      for (unsigned msk = children(q, r, n, e, c); msk; msk &= msk - 1) {
+      for (unsigned msk = children(q, r, n, e, boxes); msk; msk &= msk - 1) {
         const int i = __builtin_ctz(msk);
         stack[sp++] = {n.child[i], n.count[i], e[i]};
       }
     }
-    return false;
+    c.nodes += visited;
+    c.box_tests += boxes;
+    return hit;
   }
 
   // ------------------------------------------------------------------ build

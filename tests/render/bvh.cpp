@@ -116,7 +116,9 @@ template <class T> Ray<T> random_ray(SplitMix& rng) {
     default: break;
   }
   if (r.d == vec3<T>(T(0))) r.d.x = T(1);
-  r.tmin = rng.coin() ? T(0) : T(rng.f(0, 0.5));
+  // tmin 0, positive, or (an eighth) negative: the rcp node test's folded and widening forms.
+  const int tm = int(rng.below(8));
+  r.tmin = tm < 4 ? T(0) : tm < 7 ? T(rng.f(0, 0.5)) : T(-rng.f(0, 20));
   r.tmax = rng.below(3) ? std::numeric_limits<T>::infinity() : T(rng.f(0.2, 1.5));
   return r;
 }
@@ -170,9 +172,9 @@ template <class T> void brute_force_suite(bool rcp) {
 
 }  // namespace
 
-TEST_CASE("node4_rcp: every lane is node_rcp (the same hit and the same entry value)") {
+TEST_CASE("node4_rcp: every lane is node_rcp (the same hit and the same entry value), both forms") {
   SplitMix rng{5};
-  int hits = 0, total = 0;
+  int hits = 0, total = 0, folded = 0, widened = 0;
   for (const std::string fam : oracle::bench_families("box")) {
     const auto cases = oracle::make_box_cases(fam, 4000, 11);
     for (std::size_t k = 0; k + 3 < cases.size(); k += 4) {
@@ -183,56 +185,75 @@ TEST_CASE("node4_rcp: every lane is node_rcp (the same hit and the same entry va
         if (!valid_ray(r)) continue;
         if (rng.below(4) == 0) r.d[rng.below(3)] = rng.coin() ? 0.f : -0.f;  // parallel axes too
         if (r.d == vec3<float>(0.f)) continue;
-        const RcpRay q = make_rcp(r);
-        const double tmax = rng.coin() ? double(r.tmax) : double(rng.f(0, 4));
-        double e4[4];
-        const unsigned m = node4_rcp(q, n, tmax, e4);
-        for (int i = 0; i < 4; ++i) {
-          double e1 = 0;
-          const bool h = node_rcp(q, boxes[i], tmax, e1);
-          ++total;
-          hits += h;
-          CHECK(bool(m >> i & 1) == h);
-          if (h) CHECK(e4[i] == e1);  // the sign of a zero entry may differ (max over axes as a tree)
+        if (rng.below(4) == 0) r.tmin = -float(rng.f(0, 4));  // a negative tmin: the widening form
+        // Each ray in its own form (folded when tmin >= 0) and forced to the widening form.
+        for (int force_widen = 0; force_widen < 2; ++force_widen) {
+          RcpRay q = make_rcp(r);
+          CHECK(q.fold == (r.tmin >= 0.f));
+          if (force_widen) q.fold = false;
+          (q.fold ? folded : widened) += 1;
+          const double tmax = rng.coin() ? double(r.tmax) : double(rng.f(0, 4));
+          double e4[4];
+          const unsigned m = node4_rcp(q, n, tmax, e4);
+          for (int i = 0; i < 4; ++i) {
+            double e1 = 0;
+            const bool h = node_rcp(q, boxes[i], tmax, e1);
+            ++total;
+            hits += h;
+            CHECK(bool(m >> i & 1) == h);
+            if (h) CHECK(e4[i] == e1);  // the sign of a zero entry may differ (max over axes as a tree)
+          }
         }
       }
     }
   }
   CHECK(hits > total / 10);
   CHECK(hits < total);
+  CHECK(folded > 1000);
+  CHECK(widened > folded);
 }
 
-TEST_CASE("node4_rcp: never misses a box the exact oracle says the ray segment meets") {
+TEST_CASE("node4_rcp: never misses a box the exact oracle says the ray segment meets, both forms") {
   // Every lane of a node holds the case's box in turn, the others random boxes of other cases.
-  int exact_hits = 0, cases_run = 0, misses = 0;
+  // Three variants per case: the case's ray in its own form (folded: tmin >= 0), the same ray
+  // forced to the widening form, and the ray with a negative tmin (the widening form).
+  int exact_hits = 0, cases_run = 0, misses = 0, folded = 0;
   double entry_excess = 0;  // how far the entry lies beyond the exact one (must be <= 0)
+  SplitMix rng{41};
   for (const std::string fam : oracle::bench_families("box")) {
     const auto cases = oracle::make_box_cases(fam, 3000, 23);
     for (std::size_t k = 0; k < cases.size(); ++k) {
-      const Ray<float>& r = cases[k].ray;
-      if (!valid_ray(r)) continue;
-      const oracle::Answer a = oracle::box(r, cases[k].box, oracle::kT32);
-      ++cases_run;
-      if (!a.hit()) continue;
-      ++exact_hits;
-      const int lane = int(k % 4);
-      Box<float> boxes[4];
-      for (int i = 0; i < 4; ++i) boxes[i] = cases[(k + std::size_t(i) + 1) % cases.size()].box;
-      boxes[lane] = cases[k].box;
-      double e[4];
-      const unsigned m = node4_rcp(make_rcp(r), node_of(boxes), double(r.tmax), e);
-      if (!(m >> lane & 1)) {
-        ++misses;
-        UNSCOPED_INFO(fam << " case " << k);
-        continue;
+      for (int variant = 0; variant < 3; ++variant) {
+        Ray<float> r = cases[k].ray;
+        if (variant == 2) r.tmin = -float(rng.f(0, 8));
+        if (!valid_ray(r)) continue;
+        const oracle::Answer a = oracle::box(r, cases[k].box, oracle::kT32);
+        ++cases_run;
+        if (!a.hit()) continue;
+        ++exact_hits;
+        const int lane = int(k % 4);
+        Box<float> boxes[4];
+        for (int i = 0; i < 4; ++i) boxes[i] = cases[(k + std::size_t(i) + 1) % cases.size()].box;
+        boxes[lane] = cases[k].box;
+        RcpRay q = make_rcp(r);
+        if (variant == 1) q.fold = false;
+        folded += q.fold;
+        double e[4];
+        const unsigned m = node4_rcp(q, node_of(boxes), double(r.tmax), e);
+        if (!(m >> lane & 1)) {
+          ++misses;
+          UNSCOPED_INFO(fam << " case " << k << " variant " << variant);
+          continue;
+        }
+        // The entry is conservative: not beyond the exact entry (t32 is it, correctly rounded).
+        if (a.t32 != 0.f)
+          entry_excess = std::max(entry_excess, (e[lane] - double(a.t32)) / std::fabs(double(a.t32)));
       }
-      // The entry is conservative: not beyond the exact entry (t32 is it, correctly rounded).
-      if (a.t32 != 0.f)
-        entry_excess = std::max(entry_excess, (e[lane] - double(a.t32)) / std::fabs(double(a.t32)));
     }
   }
   CHECK(misses == 0);
   CHECK(exact_hits > cases_run / 10);
+  CHECK(folded > exact_hits / 4);  // the folded form ran on many of the hits
   // t32 is the exact entry rounded to float: the widened entry may lie at most half a float ulp
   // above it (2^-24 relative), never more.
   CHECK(entry_excess <= 0x1p-24);
