@@ -34,6 +34,33 @@ template <class T> struct alignas(64) Node4 {
   }
 };
 
+// The same node with float bounds (exact copies of a Node4<float>'s, which are float values), for
+// the float form of the node test (node4f_rcp): 128 bytes, two cache lines, four children per
+// SSE instruction.
+struct alignas(64) Node4F {
+  float lo[3][4], hi[3][4];
+  std::uint32_t child[4], count[4];
+  Box<float> box(int i) const { return {{lo[0][i], lo[1][i], lo[2][i]}, {hi[0][i], hi[1][i], hi[2][i]}}; }
+};
+static_assert(sizeof(Node4F) == 128, "Node4F: two cache lines");
+inline Node4F to_float_node(const Node4<float>& n) {
+  Node4F f;
+  for (int a = 0; a < 3; ++a)
+    for (int i = 0; i < 4; ++i) { f.lo[a][i] = float(n.lo[a][i]); f.hi[a][i] = float(n.hi[a][i]); }
+  for (int i = 0; i < 4; ++i) { f.child[i] = n.child[i]; f.count[i] = n.count[i]; }
+  return f;
+}
+// The float form's range: every box coordinate and origin component 0 or of magnitude in
+// [2^-60, 2^40], every non-zero direction component of magnitude in [2^-40, 2^40].
+inline bool f_tame_coord(float x) { const float a = std::fabs(x); return a == 0.f || (a >= 0x1p-60f && a <= 0x1p40f); }
+inline bool f_tame_dir(float x) { const float a = std::fabs(x); return a == 0.f || (a >= 0x1p-40f && a <= 0x1p40f); }
+inline bool f_tame_node(const Node4F& n) {
+  for (int a = 0; a < 3; ++a)
+    for (int i = 0; i < 4; ++i)
+      if (n.child[i] != Node4<float>::kEmpty && !(f_tame_coord(n.lo[a][i]) && f_tame_coord(n.hi[a][i]))) return false;
+  return true;
+}
+
 // BVH node test "slab_robust_rcp" (render-internal, float runs only): slab_robust's algorithm with
 // the per-ray reciprocals precomputed in double and products instead of quotients. For a finite
 // float box and a valid float ray, (double(lo) - o) is one double rounding, the double reciprocal
@@ -55,6 +82,18 @@ template <class T> struct alignas(64) Node4 {
 // exit lies before tmin >= 0). So the clipped interval contains the exact one and no box the
 // segment meets is rejected. For tmin < 0 the near argument fails (a negative t* moves up), so
 // such rays take the widening form.
+//
+// Float form (node4f_rcp, on Node4F): the folded form computed in float, fl(fl(lo - o) * fin)
+// with fin = float(inv_n) (fif = float(inv_f)), for folded rays whose origin and direction lie in
+// the f_tame range, on a tree whose boxes do (f_tame_node; else the double forms run). In that
+// range nothing overflows or underflows: lo - o is 0 or of magnitude >= 2^-83 (both 0 or >= 2^-60:
+// a non-zero difference is a multiple of the smaller ulp, >= 2^-83) and <= 2^41, fin and fif are
+// normal (|1/d| in [2^-40, 2^40], times 1 -+ w), so a non-zero t has magnitude in [2^-124, 2^82]:
+// every rounding is relative. t = t* (1 -+ w)(1 + th) with |th| <= (1+u)^3 (1+u_d)^2 - 1 <=
+// gamma_f(3) (the subtraction, the float rounding of fin, the product; two double roundings in
+// inv_n), and (1 - 2 gamma)(1 + gamma) < 1 < (1 + 2 gamma)(1 - gamma): the folded form's
+// argument holds as it stands. tmin and tmax are floats (exact), max, min and compare exact, the
+// parallel case the same exact compare; entries are widened to double exactly.
 inline constexpr double kRcpWiden = double(2.f * gamma<float>(3));
 inline constexpr double kFoldNear = 1.0 - kRcpWiden, kFoldFar = 1.0 + kRcpWiden;
 struct RcpRay {
@@ -65,6 +104,11 @@ struct RcpRay {
   double tmin;
   // Node4: byte offsets of the near and far plane arrays of each axis (by the sign of inv).
   std::uint32_t near_off[3], far_off[3];
+  // The float form: origin, near and far reciprocals, plane offsets in a Node4F, and whether this
+  // ray may take it (folded, origin and direction in the f_tame range).
+  float fo[3], fin[3], fif[3];
+  std::uint32_t fnear_off[3], ffar_off[3];
+  bool ftame;
 };
 inline RcpRay make_rcp(const Ray<float>& r) {
   RcpRay q;
@@ -77,10 +121,18 @@ inline RcpRay make_rcp(const Ray<float>& r) {
     const std::uint32_t lo = std::uint32_t(a * 4 * sizeof(double)), hi = lo + std::uint32_t(12 * sizeof(double));
     q.near_off[a] = q.inv[a] < 0 ? hi : lo;
     q.far_off[a] = q.inv[a] < 0 ? lo : hi;
+    q.fo[a] = r.o[a];
+    q.fin[a] = float(q.inv_n[a]);
+    q.fif[a] = float(q.inv_f[a]);
+    const std::uint32_t flo = std::uint32_t(a * 4 * sizeof(float)), fhi = flo + std::uint32_t(12 * sizeof(float));
+    q.fnear_off[a] = q.inv[a] < 0 ? fhi : flo;
+    q.ffar_off[a] = q.inv[a] < 0 ? flo : fhi;
   }
   q.any_par = q.par[0] || q.par[1] || q.par[2];
   q.fold = r.tmin >= 0.f;
   q.tmin = r.tmin;
+  q.ftame = q.fold;
+  for (int a = 0; a < 3; ++a) q.ftame = q.ftame && f_tame_coord(r.o[a]) && f_tame_dir(r.d[a]);
   return q;
 }
 // One box. entry = the widened (conservative) entry: safe to cull against a later, shorter tmax.
@@ -180,6 +232,65 @@ template <bool Par, bool Fold>
                                                  double entry[4]) {
   if (r.fold) return r.any_par ? node4_rcp_t<true, true>(r, n, tmax, entry) : node4_rcp_t<false, true>(r, n, tmax, entry);
   return r.any_par ? node4_rcp_t<true, false>(r, n, tmax, entry) : node4_rcp_t<false, false>(r, n, tmax, entry);
+}
+
+// The float form on one box (ray: ftame; box: in the f_tame range). entry: the conservative entry.
+inline bool node_rcp_f(const RcpRay& r, const Box<float>& b, float tmax, double& entry) {
+  float tn = r.tmin, tf = tmax;
+  for (int a = 0; a < 3; ++a) {
+    if (r.par[a]) {
+      if (r.fo[a] < b.lo[a] || r.fo[a] > b.hi[a]) return false;
+      continue;
+    }
+    const float nearp = r.inv[a] < 0 ? b.hi[a] : b.lo[a], farp = r.inv[a] < 0 ? b.lo[a] : b.hi[a];
+    const float t0 = (nearp - r.fo[a]) * r.fin[a], t1 = (farp - r.fo[a]) * r.fif[a];
+    tn = t0 > tn ? t0 : tn;
+    tf = t1 < tf ? t1 : tf;
+  }
+  entry = double(tn);
+  return tn <= tf;
+}
+
+// node_rcp_f on the four children of a Node4F (bit i: child i; entry[i] its entry, widened to
+// double; a zero may differ in sign: the max/min as a tree). Empty slots are not masked here.
+template <bool Par>
+[[gnu::always_inline]] inline unsigned node4f_rcp_t(const RcpRay& r, const Node4F& n, float tmax, double entry[4]) {
+#if defined(__SSE2__)
+  const char* base = reinterpret_cast<const char*>(&n);
+  unsigned inside = 0xf;
+  auto axis = [&](int a, __m128& nr, __m128& fr) __attribute__((always_inline)) {
+    if (Par && r.par[a]) {  // exact: lo <= o <= hi
+      const __m128 o = _mm_set1_ps(r.fo[a]);
+      inside &= unsigned(_mm_movemask_ps(_mm_and_ps(_mm_cmple_ps(_mm_load_ps(n.lo[a]), o),
+                                                    _mm_cmple_ps(o, _mm_load_ps(n.hi[a])))));
+      nr = _mm_set1_ps(-std::numeric_limits<float>::infinity());
+      fr = _mm_set1_ps(std::numeric_limits<float>::infinity());
+      return;
+    }
+    const __m128 o = _mm_set1_ps(r.fo[a]);
+    nr = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(reinterpret_cast<const float*>(base + r.fnear_off[a])), o),
+                    _mm_set1_ps(r.fin[a]));
+    fr = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(reinterpret_cast<const float*>(base + r.ffar_off[a])), o),
+                    _mm_set1_ps(r.fif[a]));
+  };
+  __m128 xn, xf, yn, yf, zn, zf;
+  axis(0, xn, xf);
+  axis(1, yn, yf);
+  axis(2, zn, zf);
+  const __m128 e = _mm_max_ps(_mm_max_ps(xn, yn), _mm_max_ps(zn, _mm_set1_ps(float(r.tmin))));
+  const __m128 x = _mm_min_ps(_mm_min_ps(xf, yf), _mm_min_ps(zf, _mm_set1_ps(tmax)));
+  _mm_storeu_pd(entry, _mm_cvtps_pd(e));
+  _mm_storeu_pd(entry + 2, _mm_cvtps_pd(_mm_movehl_ps(e, e)));
+  const unsigned m = unsigned(_mm_movemask_ps(_mm_cmple_ps(e, x)));
+  return Par ? m & inside : m;
+#else
+  unsigned m = 0;
+  for (int i = 0; i < 4; ++i) m |= unsigned(node_rcp_f(r, n.box(i), tmax, entry[i])) << i;
+  return m;
+#endif
+}
+[[gnu::always_inline]] inline unsigned node4f_rcp(const RcpRay& r, const Node4F& n, float tmax, double entry[4]) {
+  return r.any_par ? node4f_rcp_t<true>(r, n, tmax, entry) : node4f_rcp_t<false>(r, n, tmax, entry);
 }
 
 // Collapse a binary tree (nodes with `first` = left child, right = first + 1, `count` = 0 for an

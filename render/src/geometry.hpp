@@ -78,6 +78,9 @@ template <class T> struct Geometry {
   std::vector<bool> moving;          // per object
   std::vector<Node<T>> nodes;        // the binary tree (build order; the traversal uses nodes4)
   std::vector<Node4<T>> nodes4;      // the same tree collapsed to 4-wide nodes
+  // float runs: nodes4 with float bounds (the same values) for the rcp test's float form; empty
+  // unless every box lies in its range (bvh4.hpp, f_tame_node)
+  std::vector<Node4F> nodes4f;
   Methods<T> m;
   bool rcp_nodes = false;  // "slab_robust_rcp" node test (float only)
   bool any_moving = true;  // some object moves (set by build())
@@ -171,13 +174,14 @@ template <class T> struct Geometry {
   struct Item { std::uint32_t ref, count; double entry; };
   static constexpr int kStack = 256;
 
-  static unsigned valid_children(const Node4<T>& n) {
+  static unsigned valid_children(const Node4<T>& n) { return valid_children(n.child); }
+  static unsigned valid_children(const std::uint32_t* child) {
 #if defined(__SSE2__)
-    const __m128i c = _mm_load_si128(reinterpret_cast<const __m128i*>(n.child));
+    const __m128i c = _mm_load_si128(reinterpret_cast<const __m128i*>(child));
     return ~unsigned(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(c, _mm_set1_epi32(-1))))) & 0xfu;
 #else
     unsigned v = 0;
-    for (int i = 0; i < 4; ++i) v |= unsigned(n.child[i] != Node4<T>::kEmpty) << i;
+    for (int i = 0; i < 4; ++i) v |= unsigned(child[i] != Node4<T>::kEmpty) << i;
     return v;
 #endif
   }
@@ -211,6 +215,8 @@ template <class T> struct Geometry {
     RcpRay q{};
     if constexpr (std::is_same_v<T, float>) q = make_rcp(r);
     const bool cull = rcp_nodes;
+    // The float form of the rcp test when the ray and the tree lie in its range (bvh4.hpp).
+    const bool use_f = rcp_nodes && !nodes4f.empty() && q.ftame;
     Item stack[kStack];
     int sp = 0;
     Item cur{0, 0, -std::numeric_limits<double>::infinity()};
@@ -226,16 +232,30 @@ template <class T> struct Geometry {
           }
         }
       } else {
-        const Node4<T>& n = nodes4[cur.ref];
         double e[4];
-        unsigned msk = children(q, r, n, e, boxes);
+        unsigned msk;
+        const std::uint32_t *child, *count;
+        if (use_f) {  // float runs only (use_f is false otherwise)
+          const Node4F& n = nodes4f[cur.ref];
+          const unsigned v = valid_children(n.child);
+          boxes += kPop4[v];
+          if constexpr (std::is_same_v<T, float>) msk = node4f_rcp(q, n, r.tmax, e) & v;
+          else msk = 0;
+          child = n.child;
+          count = n.count;
+        } else {
+          const Node4<T>& n = nodes4[cur.ref];
+          msk = children(q, r, n, e, boxes);
+          child = n.child;
+          count = n.count;
+        }
         if (msk) {
           // The nearest hit child is visited next without a round trip through the stack; the
           // others are pushed farthest first. Ties go to the lower slot (deterministic).
           const int i0 = __builtin_ctz(msk);
           msk &= msk - 1;
           if (!msk) {
-            cur = {n.child[i0], n.count[i0], e[i0]};
+            cur = {child[i0], count[i0], e[i0]};
             continue;
           }
           const int i1 = __builtin_ctz(msk);
@@ -243,18 +263,18 @@ template <class T> struct Geometry {
           if (!msk) {
             const bool swap = e[i1] < e[i0];
             const int nr = swap ? i1 : i0, fr = swap ? i0 : i1;
-            stack[sp++] = {n.child[fr], n.count[fr], e[fr]};
-            cur = {n.child[nr], n.count[nr], e[nr]};
+            stack[sp++] = {child[fr], count[fr], e[fr]};
+            cur = {child[nr], count[nr], e[nr]};
             continue;
           }
           Item h[4];
-          h[0] = {n.child[i0], n.count[i0], e[i0]};
+          h[0] = {child[i0], count[i0], e[i0]};
           int k = 1;
           for (msk |= 1u << i1; msk; msk &= msk - 1) {
             const int i = __builtin_ctz(msk);
             int j = k++;
             for (; j > 0 && h[j - 1].entry > e[i]; --j) h[j] = h[j - 1];  // ascending by entry
-            h[j] = {n.child[i], n.count[i], e[i]};
+            h[j] = {child[i], count[i], e[i]};
           }
           for (int j = k - 1; j > 0; --j) stack[sp++] = h[j];
           cur = h[0];
@@ -307,6 +327,7 @@ template <class T> struct Geometry {
   void build(const std::vector<BuildPrim>& bp) {
     nodes.clear();
     nodes4.clear();
+    nodes4f.clear();
     if (prims.empty()) return;
     for (const BuildPrim& p : bp)
       for (int a = 0; a < 3; ++a)
@@ -321,6 +342,13 @@ template <class T> struct Geometry {
     for (std::size_t i = 0; i < idx.size(); ++i) ordered[i] = prims[idx[i]];
     prims.swap(ordered);
     nodes4 = collapse4<T>(nodes);
+    nodes4f.clear();
+    if constexpr (std::is_same_v<T, float>) {
+      nodes4f.reserve(nodes4.size());
+      for (const Node4<T>& n : nodes4) nodes4f.push_back(to_float_node(n));
+      for (const Node4F& n : nodes4f)
+        if (!f_tame_node(n)) { nodes4f.clear(); break; }
+    }
     any_moving = std::find(moving.begin(), moving.end(), true) != moving.end();
   }
 

@@ -159,6 +159,7 @@ template <class T> void brute_force_suite(bool rcp) {
   TestScene<T> s = random_scene<T>(7 + (rcp ? 1 : 0) + sizeof(T), 600, 300);
   s.methods(rcp);
   s.g.build(s.bp);
+  if (sizeof(T) == 4 && rcp) CHECK(s.g.nodes4f.size() == s.g.nodes4.size());  // the float form in use
   SplitMix rng{99};
   Brute b;
   const int n = 20000;
@@ -259,6 +260,100 @@ TEST_CASE("node4_rcp: never misses a box the exact oracle says the ray segment m
   CHECK(entry_excess <= 0x1p-24);
 }
 
+// A Node4F of four boxes (all four lanes valid).
+Node4F node_f_of(const Box<float> (&boxes)[4]) { return to_float_node(node_of(boxes)); }
+
+TEST_CASE("node4f_rcp: every lane is node_rcp_f (the same hit and the same entry value)") {
+  SplitMix rng{6};
+  int hits = 0, total = 0;
+  for (const std::string fam : oracle::bench_families("box")) {
+    const auto cases = oracle::make_box_cases(fam, 4000, 13);
+    for (std::size_t k = 0; k + 3 < cases.size(); k += 4) {
+      const Box<float> boxes[4] = {cases[k].box, cases[k + 1].box, cases[k + 2].box, cases[k + 3].box};
+      const Node4F n = node_f_of(boxes);
+      if (!f_tame_node(n)) continue;
+      for (int j = 0; j < 4; ++j) {
+        Ray<float> r = cases[k + j].ray;
+        if (!valid_ray(r)) continue;
+        if (rng.below(4) == 0) r.d[rng.below(3)] = rng.coin() ? 0.f : -0.f;  // parallel axes too
+        if (r.d == vec3<float>(0.f)) continue;
+        const RcpRay q = make_rcp(r);
+        if (!q.ftame) continue;
+        const float tmax = rng.coin() ? r.tmax : float(rng.f(0, 4));
+        double e4[4];
+        const unsigned m = node4f_rcp(q, n, tmax, e4);
+        for (int i = 0; i < 4; ++i) {
+          double e1 = 0;
+          const bool h = node_rcp_f(q, boxes[i], tmax, e1);
+          ++total;
+          hits += h;
+          CHECK(bool(m >> i & 1) == h);
+          if (h) CHECK(e4[i] == e1);  // the sign of a zero entry may differ (max over axes as a tree)
+        }
+      }
+    }
+  }
+  CHECK(total > 20000);  // most oracle cases lie in the float form's range
+  CHECK(hits > total / 10);
+  CHECK(hits < total);
+}
+
+TEST_CASE("node4f_rcp: never misses a box the exact oracle says the ray segment meets") {
+  int exact_hits = 0, cases_run = 0, misses = 0, out_of_range = 0;
+  double entry_excess = 0;
+  for (const std::string fam : oracle::bench_families("box")) {
+    const auto cases = oracle::make_box_cases(fam, 3000, 29);
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+      const Ray<float>& r = cases[k].ray;
+      if (!valid_ray(r)) continue;
+      const int lane = int(k % 4);
+      Box<float> boxes[4];
+      for (int i = 0; i < 4; ++i) boxes[i] = cases[(k + std::size_t(i) + 1) % cases.size()].box;
+      boxes[lane] = cases[k].box;
+      const Node4F n = node_f_of(boxes);
+      const RcpRay q = make_rcp(r);
+      if (!q.ftame || !f_tame_node(n)) { ++out_of_range; continue; }
+      ++cases_run;
+      const oracle::Answer a = oracle::box(r, cases[k].box, oracle::kT32);
+      if (!a.hit()) continue;
+      ++exact_hits;
+      double e[4];
+      const unsigned m = node4f_rcp(q, n, r.tmax, e);
+      if (!(m >> lane & 1)) {
+        ++misses;
+        UNSCOPED_INFO(fam << " case " << k);
+        continue;
+      }
+      if (a.t32 != 0.f)
+        entry_excess = std::max(entry_excess, (e[lane] - double(a.t32)) / std::fabs(double(a.t32)));
+    }
+  }
+  CHECK(misses == 0);
+  CHECK(cases_run > 4 * out_of_range);  // not vacuous: most cases are in range
+  CHECK(exact_hits > cases_run / 10);
+  CHECK(entry_excess <= 0x1p-24);
+}
+
+TEST_CASE("Geometry::build: float nodes only when every box lies in the float form's range") {
+  TestScene<float> s = random_scene<float>(5, 60, 20);
+  s.methods(true);
+  s.g.build(s.bp);
+  CHECK(s.g.nodes4f.size() == s.g.nodes4.size());
+  TestScene<float> t = random_scene<float>(5, 60, 20);
+  t.triangle({1e-30f, 0.5f, 0.5f}, {1, 0.5f, 0.5f}, {1, 1, 0.5f});  // a coordinate below 2^-60
+  t.methods(true);
+  t.g.build(t.bp);
+  CHECK(t.g.nodes4f.empty());
+  // Rays beyond the range (a tiny direction component) take the double forms: the brute-force
+  // suites below give them (random_ray's 1e-30 components) and check their closest hits.
+  Ray<float> r{{0, 0, 0}, {1, 1e-30f, 0.5f}, 0, 1};
+  CHECK_FALSE(make_rcp(r).ftame);
+  r.d.y = 0.25f;
+  CHECK(make_rcp(r).ftame);
+  r.tmin = -1;
+  CHECK_FALSE(make_rcp(r).ftame);
+}
+
 TEST_CASE("collapse4: every primitive in exactly one leaf, child boxes contain their primitives") {
   auto check = [](auto tag) {
     using T = decltype(tag);
@@ -350,6 +445,7 @@ TEST_CASE("Geometry::closest: SPD balls eye rays find brute force's closest hit 
   REQUIRE(s.g.spheres.size() == 820);
   s.methods(true);
   s.g.build(s.bp);
+  CHECK(s.g.nodes4f.size() == s.g.nodes4.size());  // eye rays take the float form
   const render::CameraModel cam(sc.camera, 48, 48);
   Brute b;
   for (int y = 0; y < 48; ++y)
