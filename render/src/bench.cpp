@@ -145,6 +145,15 @@ int run_render_bench(const RenderBenchOptions& bo, std::ostream& out) {
                                    std::fabs(double(reg.stats.primary_hits) - double(eb.hits))) /
                           double(eb.rays);
   const char* bvh = "4-wide BVH (binned SAH, binary tree collapsed), nearest child first";
+  // Which node test the default row ran: the eye rays per form of slab_robust_rcp (float: four
+  // children per SSE float instruction; double-folded / double-widening: two per SSE double one).
+  auto forms = [](const RenderResult& r) {
+    std::string f;
+    for (const auto& [k, v] : r.stats.node_test_rays) f += (f.empty() ? "" : ", ") + k + " " + std::to_string(v);
+    return f.empty() ? std::string("none (a registry routine at every node)") : f;
+  };
+  const std::string def_forms = forms(def);
+  const std::string def_methods = def.methods + " node_test_rays: " + def_forms;
   char buf[4096];
   if (bo.format == "csv") {
     std::snprintf(buf, sizeof buf,
@@ -152,7 +161,7 @@ int run_render_bench(const RenderBenchOptions& bo, std::ostream& out) {
                   "isect,\"%s\",%zu,%d,%d,%d,%llu,%llu,%.6f,%.6f,%.0f\n"
                   "embree3,\"bvh+sphere_point\",%zu,%d,%d,%d,%llu,%llu,%.6f,%.6f,%.0f\n"
                   "isect,\"%s\",%zu,%d,%d,%d,%llu,%llu,%.6f,%.6f,%.0f\n",
-                  def.methods.c_str(), nsph, bo.width, bo.height, bo.threads,
+                  def_methods.c_str(), nsph, bo.width, bo.height, bo.threads,
                   (unsigned long long)def.stats.primary, (unsigned long long)def.stats.primary_hits,
                   def.stats.t_build, def.stats.t_trace, ours, nsph, bo.width, bo.height, bo.threads,
                   (unsigned long long)eb.rays, (unsigned long long)eb.hits, eb.build_s, eb.trace_s, theirs,
@@ -161,13 +170,13 @@ int run_render_bench(const RenderBenchOptions& bo, std::ostream& out) {
   } else if (bo.format == "json") {
     std::snprintf(buf, sizeof buf,
                   "{\"scene\": \"balls:%d\", \"spheres\": %zu, \"width\": %d, \"height\": %d, \"threads\": %d,\n"
-                  " \"bvh\": \"%s\",\n"
+                  " \"bvh\": \"%s\", \"node_test_rays\": \"%s\",\n"
                   " \"isect\": {\"methods\": \"%s\", \"rays\": %llu, \"hits\": %llu, \"build_s\": %.6f, "
                   "\"trace_s\": %.6f, \"rays_per_s\": %.0f},\n"
                   " \"embree3\": {\"rays\": %llu, \"hits\": %llu, \"build_s\": %.6f, \"trace_s\": %.6f, "
                   "\"rays_per_s\": %.0f},\n \"isect_slab_robust\": {\"methods\": \"%s\", \"hits\": %llu, "
                   "\"trace_s\": %.6f, \"rays_per_s\": %.0f},\n \"ratio\": %.4f, \"ratio_slab_robust\": %.4f}\n",
-                  bo.size_factor, nsph, bo.width, bo.height, bo.threads, bvh, def.methods.c_str(),
+                  bo.size_factor, nsph, bo.width, bo.height, bo.threads, bvh, def_forms.c_str(), def.methods.c_str(),
                   (unsigned long long)def.stats.primary, (unsigned long long)def.stats.primary_hits,
                   def.stats.t_build, def.stats.t_trace, ours, (unsigned long long)eb.rays,
                   (unsigned long long)eb.hits, eb.build_s, eb.trace_s, theirs, reg.methods.c_str(),
@@ -175,15 +184,15 @@ int run_render_bench(const RenderBenchOptions& bo, std::ostream& out) {
   } else {
     std::snprintf(buf, sizeof buf,
                   "SPD balls size factor %d (%zu spheres), %dx%d eye rays, %d threads, best of %d (interleaved)\n"
-                  "isect: %s\n\n"
+                  "isect: %s; default row's eye rays by node test form: %s\n\n"
                   "| tracer | methods | hits | build s | trace s | rays/s |\n"
                   "|---|---|---|---|---|---|\n"
                   "| isect (default) | %s | %llu | %.3f | %.3f | %.3g |\n"
                   "| embree3 | own BVH + sphere_point | %llu | %.3f | %.3f | %.3g |\n"
                   "| isect | %s | %llu | %.3f | %.3f | %.3g |\n\n"
-                  "isect / embree = %.2f with the default node test (goal >= 0.5); %.2f with the registry's "
+                  "isect / embree = %.2f with the default node test (goal >= 0.5; wanted >= 0.6); %.2f with the registry's "
                   "slab_robust at every node\n",
-                  bo.size_factor, nsph, bo.width, bo.height, bo.threads, kReps, bvh, def.methods.c_str(),
+                  bo.size_factor, nsph, bo.width, bo.height, bo.threads, kReps, bvh, def_forms.c_str(), def.methods.c_str(),
                   (unsigned long long)def.stats.primary_hits, def.stats.t_build, def.stats.t_trace, ours,
                   (unsigned long long)eb.hits, eb.build_s, eb.trace_s, theirs, reg.methods.c_str(),
                   (unsigned long long)reg.stats.primary_hits, reg.stats.t_build, reg.stats.t_trace, ours_reg, ratio,

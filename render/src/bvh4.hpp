@@ -110,7 +110,7 @@ struct RcpRay {
   std::uint32_t fnear_off[3], ffar_off[3];
   bool ftame;
 };
-inline RcpRay make_rcp(const Ray<float>& r) {
+[[gnu::always_inline]] inline RcpRay make_rcp(const Ray<float>& r) {
   RcpRay q;
   for (int a = 0; a < 3; ++a) {
     q.o[a] = r.o[a];

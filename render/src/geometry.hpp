@@ -32,6 +32,9 @@ struct Counters {
   std::uint64_t tests[kKinds] = {};  // primitive tests (height field: one per visited cell)
   std::uint64_t box_tests = 0;       // BVH node box tests
   std::uint64_t nodes = 0;           // BVH nodes visited (popped)
+  // Rays (closest and any hit) per form of the rcp node test: float, double folded, double
+  // widening (bvh4.hpp); none with a registry routine at the nodes.
+  std::uint64_t rcp_form[3] = {};
 };
 
 template <class T> struct HField {  // a height field in the run's precision
@@ -217,6 +220,7 @@ template <class T> struct Geometry {
     const bool cull = rcp_nodes;
     // The float form of the rcp test when the ray and the tree lie in its range (bvh4.hpp).
     const bool use_f = rcp_nodes && !nodes4f.empty() && q.ftame;
+    if (rcp_nodes) ++c.rcp_form[use_f ? 0 : q.fold ? 1 : 2];
     Item stack[kStack];
     int sp = 0;
     Item cur{0, 0, -std::numeric_limits<double>::infinity()};
@@ -297,6 +301,7 @@ template <class T> struct Geometry {
     if (nodes4.empty() || !valid_ray(r)) return false;
     RcpRay q{};
     if constexpr (std::is_same_v<T, float>) q = make_rcp(r);
+    if (rcp_nodes) ++c.rcp_form[q.fold ? 1 : 2];  // any hit: the double forms
     Item stack[kStack];
     int sp = 0;
     stack[sp++] = {0, 0, 0.0};

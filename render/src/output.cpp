@@ -149,6 +149,11 @@ std::string stats_text(const RenderResult& r) {
   o << "tests       ";
   for (const auto& [k, v] : s.tests) o << " " << k << " " << v << ";";
   o << "\nbvh nodes    " << s.bvh_nodes << "\n";
+  if (!s.node_test_rays.empty()) {
+    o << "node test    slab_robust_rcp rays:";
+    for (const auto& [k, v] : s.node_test_rays) o << " " << k << " " << v << ";";
+    o << "\n";
+  }
   if (s.secondary_checked || s.shadow_checked)
     o << "self-hits    " << s.self_hits << " of " << s.secondary_checked << " checked secondary rays; acne "
       << s.acne << " of " << s.shadow_checked << " checked shadow rays\n";
@@ -186,6 +191,7 @@ std::string stats_json(const RenderResult& r, const std::string& scene_spec, con
                   {"area_light", s.light_samples}, {"glossy", s.glossy_samples}};
   j["tests"] = s.tests;
   j["bvh_nodes_visited"] = s.bvh_nodes;
+  j["node_test_rays"] = s.node_test_rays;
   j["self_hits"] = {{"secondary_checked", s.secondary_checked}, {"self_hits", s.self_hits},
                     {"shadow_checked", s.shadow_checked}, {"acne", s.acne}};
   j["times"] = {{"load", s.t_load}, {"build", s.t_build}, {"trace", s.t_trace}};

@@ -169,6 +169,9 @@ struct RenderStats {
                 glossy_samples = 0;
   std::map<std::string, std::uint64_t> tests;  // "sphere/stable" -> intersection tests
   std::uint64_t bvh_nodes = 0;
+  // Rays traced per form of the BVH node test slab_robust_rcp ("float", "double-folded",
+  // "double-widening"; docs/render-bvh.md); empty with a registry routine at the nodes.
+  std::map<std::string, std::uint64_t> node_test_rays;
   std::uint64_t secondary_checked = 0, self_hits = 0;  // outgoing secondary rays / first hit = own primitive
   std::uint64_t shadow_checked = 0, acne = 0;          // shadow rays / blocked by own primitive
   double t_load = 0, t_build = 0, t_trace = 0;
