@@ -931,7 +931,9 @@ template <class T> class Tracer {
   dvec3 normal_colour(const Ray<T>& r, const PrimHit<T>& h, const dvec3& dn, T time) const {
     const PrimRef& pr = g_.prims[h.prim];
     const vec3<T> lo = (r.o - shift_of(pr, time)) + h.t * r.d;
-    const dvec3 ng = D(unit_normal(raw_normal(pr, h, lo)));
+    // A sphere (the common case) inline: raw_normal's sphere expression, without the call.
+    const vec3<T> n = pr.kind == kSphere ? glm::normalize(lo - g_.spheres[pr.index].c) : raw_normal(pr, h, lo);
+    const dvec3 ng = D(unit_normal(n));
     return 0.5 * ((glm::dot(ng, dn) < 0 ? ng : -ng) + dvec3(1.0));
   }
   // An eye ray with primary_only: radiance() without what cannot apply (no area lights are
