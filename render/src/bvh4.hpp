@@ -1,6 +1,7 @@
 // The renderer's 4-wide BVH: the binary binned-SAH tree (geometry.hpp) collapsed into nodes of up
 // to four children with SoA bounds, and the "slab_robust_rcp" node test run on the four children
-// at once (SSE2 doubles, two lanes per instruction). Details and the argument: docs/render-bvh.md.
+// at once (SSE2 doubles, two lanes per instruction; or SSE floats, four, on float copies of the
+// nodes). Details and the argument: docs/render-bvh.md.
 #pragma once
 
 #include <algorithm>
