@@ -476,3 +476,28 @@ TEST_CASE("Geometry::closest: NaN and Inf rays are a miss, never a crash") {
     CHECK_FALSE(s.g.occluded(r, 0.f, c));
   }
 }
+
+TEST_CASE("render: node_test_rays counts the rays per form of the rcp node test") {
+  const render::Scene sc = render::builtin_scene("balls", 1);
+  render::RenderOptions o;
+  o.width = 40;
+  o.height = 30;
+  o.threads = 2;
+  o.primary_only = true;
+  const render::RenderResult a = render::render(sc, o);
+  // Eye rays (tmin 0, in range) all take the float form.
+  CHECK(a.stats.node_test_rays == std::map<std::string, std::uint64_t>{{"float", 40 * 30}});
+  o.box = "slab_robust";  // the registry's routine at the nodes: no rcp form
+  CHECK(render::render(sc, o).stats.node_test_rays.empty());
+  o.box = "";
+  o.f64 = true;
+  CHECK(render::render(sc, o).stats.node_test_rays.empty());
+  o.f64 = false;
+  o.primary_only = false;  // shadow and reflection rays too: any-hit rays take a double form
+  const render::RenderResult b = render::render(sc, o);
+  std::uint64_t sum = 0;
+  for (const auto& [k, v] : b.stats.node_test_rays) sum += v;
+  CHECK(b.stats.node_test_rays.count("float") == 1);
+  CHECK(b.stats.node_test_rays.count("double-folded") + b.stats.node_test_rays.count("double-widening") >= 1);
+  CHECK(sum == b.stats.total_rays());
+}
