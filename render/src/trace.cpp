@@ -395,10 +395,18 @@ template <class T> class Tracer {
           corner_grid_[std::size_t(j) * (W + 1) + i] = lattice_sample(i * G_, j * G_, st);
       progress();
     };
+    // Eye rays through pixel centres, primary_only, no lens or time samples: the tile's hits first,
+    // then their colours (see primary_tile).
+    const bool flat_tiles = opt_.primary_only && opt_.aa == PixelSampling::none && !plan_.lens && !plan_.time;
     auto tile_body = [&](int tile) {
       if (cancelled()) return;
       ThreadStats& st = tls.local();
       const int x0 = (tile % tx) * ts, y0 = (tile / tx) * ts;
+      if (flat_tiles) {
+        primary_tile(x0, y0, std::min(W, x0 + ts), std::min(H, y0 + ts), res, st);
+        progress();
+        return;
+      }
       for (int y = y0; y < std::min(H, y0 + ts); ++y)
         for (int x = x0; x < std::min(W, x0 + ts); ++x) {
           const std::size_t pi = std::size_t(y) * W + x;
@@ -935,6 +943,36 @@ template <class T> class Tracer {
     const vec3<T> n = pr.kind == kSphere ? glm::normalize(lo - g_.spheres[pr.index].c) : raw_normal(pr, h, lo);
     const dvec3 ng = D(unit_normal(n));
     return 0.5 * ((glm::dot(ng, dn) < 0 ? ng : -ng) + dvec3(1.0));
+  }
+  // A tile of eye_sample(x + 0.5, y + 0.5, ...) with primary_only and no lens or time samples (the
+  // same rays, counts and colours), in two passes: all closest hits of a row of the tile, then
+  // their normal colours. The colour's chain of square roots and divisions then overlaps between
+  // pixels instead of stalling each eye ray; the image is the same bits.
+  void primary_tile(int x0, int y0, int x1, int y1, RenderResult& res, ThreadStats& st) {
+    constexpr int kRow = 64;
+    Ray<T> rays[kRow];
+    PrimHit<T> hits[kRow];
+    const T tau = T(sc_.shutter_open);
+    for (int y = y0; y < y1; ++y)
+      for (int xs = x0; xs < x1; xs += kRow) {
+        const int n = std::min(kRow, x1 - xs);
+        for (int k = 0; k < n; ++k) {
+          ++st.pixel_samples;
+          ++st.primary;
+          rays[k] = camera_ray(xs + k + 0.5, y + 0.5, 0, 0);
+          hits[k] = g_.closest(rays[k], tau, st.c);
+        }
+        for (int k = 0; k < n; ++k) {
+          dvec3 c = sc_.background;
+          if (hits[k].hit) {
+            ++st.primary_hits;
+            c = normal_colour(rays[k], hits[k], glm::normalize(D(rays[k].d)), tau);
+          }
+          const std::size_t pi = std::size_t(y) * W_ + std::size_t(xs + k);
+          res.rgb[3 * pi] = float(c.x); res.rgb[3 * pi + 1] = float(c.y); res.rgb[3 * pi + 2] = float(c.z);
+          res.spp[pi] = 1.f;
+        }
+      }
   }
   // An eye ray with primary_only: radiance() without what cannot apply (no area lights are
   // visible, plan_effects; no self-hit check): the closest hit's normal colour or the background.
