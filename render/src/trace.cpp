@@ -956,10 +956,12 @@ template <class T> class Tracer {
     for (int y = y0; y < y1; ++y)
       for (int xs = x0; xs < x1; xs += kRow) {
         const int n = std::min(kRow, x1 - xs);
+        // The rays first: written well before closest() copies them, so the copy's wide loads
+        // find them in the cache rather than waiting on the narrow stores.
+        for (int k = 0; k < n; ++k) rays[k] = camera_ray(xs + k + 0.5, y + 0.5, 0, 0);
         for (int k = 0; k < n; ++k) {
           ++st.pixel_samples;
           ++st.primary;
-          rays[k] = camera_ray(xs + k + 0.5, y + 0.5, 0, 0);
           hits[k] = g_.closest(rays[k], tau, st.c);
         }
         for (int k = 0; k < n; ++k) {
