@@ -635,8 +635,8 @@ template <class T> class Tracer {
     int ci = 0, cj = 0;   // height field: the cell hit
   };
 
-  // The hit point o + t d in the primitive's own frame (moving objects: the ray moved back by the
-  // object's displacement at `time`), and that displacement.
+  // The displacement of pr's object at `time` (zero unless it moves): the hit point in the
+  // object's own frame is (o - shift) + t d.
   vec3<T> shift_of(const PrimRef& pr, T time) const {
     return g_.moving[pr.object] ? g_.velocity[pr.object] * time : vec3<T>(T(0));
   }
