@@ -207,3 +207,30 @@ TEST_CASE("render: regenerate the soft-shadow reference", "[.generate]") {
   write_png(r, std::string(ISECT_TEST_DATA) + "/render/softshadow_32.png");
   SUCCEED();
 }
+
+TEST_CASE("render: primary-only tiles (hits first, colours after) give the per-pixel path's image") {
+  // aa none takes the tile passes; aa regular with one sample traces the same centre ray per pixel
+  // through eye_sample. The same image bits and counts, for f32 and f64, one and two threads, and
+  // an image size that leaves partial tiles and rows.
+  const Scene s = builtin_scene("balls", 1);
+  for (const bool f64 : {false, true})
+    for (const int threads : {1, 2}) {
+      RenderOptions o;
+      o.width = 83;
+      o.height = 37;
+      o.threads = threads;
+      o.f64 = f64;
+      o.primary_only = true;
+      o.aa = PixelSampling::none;
+      const RenderResult a = render(s, o);
+      o.aa = PixelSampling::regular;
+      o.spp = 1;
+      const RenderResult b = render(s, o);
+      CHECK(same_bits(a.rgb, b.rgb));
+      CHECK(same_bits(a.spp, b.spp));
+      CHECK(a.stats.primary == b.stats.primary);
+      CHECK(a.stats.primary_hits == b.stats.primary_hits);
+      CHECK(a.stats.primary_hits > a.stats.primary / 2);  // not vacuous: most pixels hit
+      CHECK(a.stats.bvh_nodes == b.stats.bvh_nodes);
+    }
+}
