@@ -378,21 +378,27 @@ template <class T> class Tracer {
         std::fprintf(stderr, "render: %3d%% (%d/%d) elapsed %.1fs ETA %.1fs\n", pct, d, ntiles, el, eta);
       }
     };
+    std::atomic<int> started{0};
     auto cancelled = [&] {
-      if (stopped.load(std::memory_order_relaxed) || (opt_.cancel && opt_.cancel->load())) {
+      const bool limit = opt_.stop_after_tasks >= 0 && started.fetch_add(1) >= opt_.stop_after_tasks;
+      if (limit || stopped.load(std::memory_order_relaxed) || (opt_.cancel && opt_.cancel->load())) {
         stopped = true;
         return true;
       }
       return false;
     };
 
+    std::vector<char> corner_row_done(lattice ? std::size_t(H) + 1 : 0, 0);
+    std::vector<char> tile_done(std::size_t(tile_tasks), 0);
     auto corner_row = [&](int row) {
       if (cancelled()) return;
       ThreadStats& st = tls.local();
       // Rows H-1 and H go to one task: both are credited to pixel row H-1 in the maps.
-      for (int j = row; j <= (row == H - 1 ? H : row); ++j)
+      for (int j = row; j <= (row == H - 1 ? H : row); ++j) {
         for (int i = 0; i <= W; ++i)
           corner_grid_[std::size_t(j) * (W + 1) + i] = lattice_sample(i * G_, j * G_, st);
+        corner_row_done[std::size_t(j)] = 1;  // one task per row: no two tasks write one element
+      }
       progress();
     };
     // Eye rays through pixel centres, primary_only, no lens or time samples: the tile's hits first,
@@ -402,6 +408,7 @@ template <class T> class Tracer {
       if (cancelled()) return;
       ThreadStats& st = tls.local();
       const int x0 = (tile % tx) * ts, y0 = (tile / tx) * ts;
+      tile_done[std::size_t(tile)] = 1;  // set before the work: only read after an uncancelled task ran
       if (flat_tiles) {
         primary_tile(x0, y0, std::min(W, x0 + ts), std::min(H, y0 + ts), res, st);
         progress();
@@ -425,18 +432,25 @@ template <class T> class Tracer {
     tbb::task_arena arena(threads);
     arena.execute([&] {
       if (corner_tasks) tbb::parallel_for(0, corner_tasks, [&](int t) { corner_row(t); });
-      // Refinement needs every corner: a cancelled corner pass leaves the image black.
+      // Refinement needs every corner; after a cancelled corner pass the loop below fills in what it can.
       if (tile_tasks && !stopped) tbb::parallel_for(0, tile_tasks, [&](int t) { tile_body(t); });
     });
-    if (corners && !stopped) {
-      for (int y = 0; y < H; ++y)
+    if (lattice) {
+      // corners: every pixel is the mean of its four corners. adaptive, interrupted: a pixel its
+      // tile did not reach, whose four corners were traced, gets that mean too (the unrefined
+      // estimate), so a Ctrl-C in the corner pass still writes the rows it finished. spp 1: the
+      // pixel's share of the (W+1)(H+1) corner rays.
+      for (int y = 0; y < H; ++y) {
+        if (!corner_row_done[std::size_t(y)] || !corner_row_done[std::size_t(y) + 1]) continue;
         for (int x = 0; x < W; ++x) {
+          if (adaptive && tile_done[std::size_t((y / ts) * tx + x / ts)]) continue;
           auto at = [&](int i, int j) { return corner_grid_[std::size_t(j) * (W + 1) + i]; };
           const dvec3 c = 0.25 * (at(x, y) + at(x + 1, y) + at(x, y + 1) + at(x + 1, y + 1));
           const std::size_t pi = std::size_t(y) * W + x;
           res.rgb[3 * pi] = float(c.x); res.rgb[3 * pi + 1] = float(c.y); res.rgb[3 * pi + 2] = float(c.z);
-          res.spp[pi] = 1.f;  // (W+1)(H+1) corner rays shared between pixels
+          res.spp[pi] = 1.f;
         }
+      }
     }
     corner_grid_.clear();
     shared_.clear();

@@ -89,6 +89,41 @@ TEST_CASE("render: a cancel flag set before the run gives a partial (here: empty
   CHECK(r.rgb.size() == 16 * 16 * 3);
 }
 
+TEST_CASE("render: interrupted in the corner pass, corners and adaptive keep the rows whose corners were traced") {
+  // Was: a stop during the corner pass left the whole image black.
+  const Scene sc = builtin_scene("cornell");
+  RenderOptions o = tiny(16, 16);
+  o.threads = 1;
+  o.aa = PixelSampling::corners;
+  const RenderResult full = render(sc, o);
+  REQUIRE_FALSE(full.stats.interrupted);
+  for (PixelSampling aa : {PixelSampling::corners, PixelSampling::adaptive}) {
+    INFO("aa " << int(aa));
+    o.aa = aa;
+    o.stop_after_tasks = 8;  // of 16 corner rows
+    const RenderResult part = render(sc, o);
+    CHECK(part.stats.interrupted);
+    int filled = 0, empty = 0, same = 0;
+    for (std::size_t pi = 0; pi < part.spp.size(); ++pi) {
+      const bool lit = part.spp[pi] > 0;
+      filled += lit;
+      empty += !lit;
+      if (lit) {
+        CHECK(part.spp[pi] == 1.f);
+        // the corners' mean: the same lattice samples as the full corners render
+        same += part.rgb[3 * pi] == full.rgb[3 * pi] && part.rgb[3 * pi + 1] == full.rgb[3 * pi + 1] &&
+                part.rgb[3 * pi + 2] == full.rgb[3 * pi + 2];
+      } else {
+        CHECK(part.rgb[3 * pi] == 0.f);
+      }
+    }
+    CHECK(filled > 0);  // some rows kept
+    CHECK(empty > 0);   // and the rest not invented
+    CHECK(filled % 16 == 0);  // whole rows: a row needs its two corner rows
+    if (aa == PixelSampling::corners) CHECK(same == filled);
+  }
+}
+
 TEST_CASE("render: slab_robust_rcp BVH nodes find the same closest hits as the registry's slab_robust") {
   const Scene s = builtin_scene("cornell");
   RenderOptions o = tiny(20, 20);

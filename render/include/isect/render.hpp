@@ -157,6 +157,7 @@ struct RenderOptions {
   bool progress = false;      // progress on stderr
   int tile = 16;
   const std::atomic<bool>* cancel = nullptr;  // set => stop after the current tiles
+  int stop_after_tasks = -1;  // >= 0: behave as cancelled once this many tasks (corner rows, tiles) have started (tests)
   double load_seconds = 0;    // reported as the load time (the caller loaded the scene)
 };
 
