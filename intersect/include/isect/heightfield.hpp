@@ -204,8 +204,11 @@ struct GridRay {
 
   // sign(X_i - ox) (axis 0) or sign(Y_i - oy) (axis 1), exactly.
   int side(int axis, int i) const {
-    double mag;
-    const double f = filtered_sign(offset(axis, i, mag), mag);
+    // Two statements: in one call, `mag` could be read before offset() sets it (the order in which
+    // function arguments are evaluated is unspecified; GCC warned, and read it uninitialized).
+    double mag = 0;
+    const double off = offset(axis, i, mag);
+    const double f = filtered_sign(off, mag);
     if (f != 2) return int(f);
     ExactSum s;
     if (axis == 0) s.add_line_times(x0, sx, i, ox, 1.0);
