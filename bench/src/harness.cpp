@@ -52,6 +52,33 @@ Timing time_sweeps(const std::function<std::uint64_t()>& sweep, std::size_t pair
   return {quantile(ns, 0.5), quantile(ns, 0.75) - quantile(ns, 0.25)};
 }
 
+std::vector<Timing> time_interleaved(const std::vector<std::function<std::uint64_t()>>& sweeps, std::size_t pairs,
+                                     int reps, double min_rep_ms) {
+  std::uint64_t sink = 0;
+  std::vector<std::size_t> n(sweeps.size(), 1);
+  for (std::size_t i = 0; i < sweeps.size(); ++i) {
+    sink += sweeps[i]();  // warm-up
+    for (;;) {
+      const auto t0 = Clock::now();
+      for (std::size_t k = 0; k < n[i]; ++k) sink += sweeps[i]();
+      const double s = seconds_since(t0);
+      if (s * 1e3 >= min_rep_ms || n[i] >= (std::size_t(1) << 30)) break;
+      n[i] = s <= 0 ? n[i] * 16 : std::max(n[i] + 1, std::size_t(double(n[i]) * 1.2 * min_rep_ms / (s * 1e3)));
+    }
+  }
+  std::vector<std::vector<double>> ns(sweeps.size());
+  for (int r = 0; r < std::max(reps, 1); ++r)
+    for (std::size_t i = 0; i < sweeps.size(); ++i) {
+      const auto t0 = Clock::now();
+      for (std::size_t k = 0; k < n[i]; ++k) sink += sweeps[i]();
+      ns[i].push_back(seconds_since(t0) * 1e9 / double(n[i] * std::max<std::size_t>(pairs, 1)));
+    }
+  g_sink = sink;
+  std::vector<Timing> out;
+  for (const auto& v : ns) out.push_back({quantile(v, 0.5), quantile(v, 0.75) - quantile(v, 0.25)});
+  return out;
+}
+
 // 12 independent chains of 8-wide FMAs in named registers: enough to cover the FMA latency on any
 // current x86 core (latency 4-5 cycles x up to 2 pipes). The multiplier is slightly below 1 and the
 // chains converge to 0.1, so nothing overflows or goes subnormal.

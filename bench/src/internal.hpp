@@ -50,6 +50,10 @@ struct Timing {
 // Times sweep() (one pass over `pairs` pairs, returning something to keep the work alive):
 // warm-up, calibration to >= min_rep_ms per repetition, then `reps` repetitions; median and IQR.
 Timing time_sweeps(const std::function<std::uint64_t()>& sweep, std::size_t pairs, int reps, double min_rep_ms);
+// Several sweeps over the same `pairs` pairs, each calibrated on its own, then timed in turn within
+// every repetition (sweep 0, 1, ..., then again): one Timing per sweep, all under the same drift.
+std::vector<Timing> time_interleaved(const std::vector<std::function<std::uint64_t()>>& sweeps, std::size_t pairs,
+                                     int reps, double min_rep_ms);
 
 // Peers in their own translation units. Each returns false when it cannot run (not built).
 struct PeerTiming {

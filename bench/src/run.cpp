@@ -91,19 +91,12 @@ template <class Set, class Methods> void scalar_rows(Ctx& c, Primitive p, const 
   }
 }
 
-// A batched kernel: timing, the op count through simd8's counting backend, and the lane-by-lane
-// comparison with the scalar twin on the same cases.
-template <class Set, class Hits, class Native, class Counted, class Twin>
-void batch_row(Ctx& c, Primitive p, const char* method, const Set& s, Native native, Counted counted, Twin twin) {
+// A batched kernel's row and note from its timing: the op count through simd8's counting backend,
+// and the lane-by-lane comparison of `out` (the timed sweeps' answers) with the scalar twin.
+template <class Set, class Hits, class Counted, class Twin>
+void batch_note(Ctx& c, Primitive p, const char* method, const Set& s, const Timing& t, Counted counted, Twin twin,
+                const std::vector<Hits>& out) {
   const std::size_t groups = s.packs.size(), n = groups * 8;
-  std::vector<Hits> out(groups);
-  Timing t = time_sweeps(
-      [&] {
-        std::uint64_t h = 0;
-        for (std::size_t g = 0; g < groups; ++g) h += native(s.rays8[g], s.packs[g], out[g]);
-        return h;
-      },
-      n, c.o.repetitions, c.o.min_rep_ms);
   c.row(p, method, "f32", "batch8", s.family, n, t);
   KernelNote k;
   k.primitive = primitive_name(p);
@@ -125,6 +118,25 @@ void batch_row(Ctx& c, Primitive p, const char* method, const Set& s, Native nat
       if (!same_hit(twin(s.rays[j], s.shapes[j]), batch8::get_lane(out[g], i))) ++k.mismatches;
     }
   c.res.kernels.push_back(k);
+}
+
+// One sweep of a batched kernel (or peer) over a case set, writing its answers to out.
+template <class Set, class Hits, class Native>
+std::function<std::uint64_t()> batch_sweep(const Set& s, Native native, std::vector<Hits>& out) {
+  out.resize(s.packs.size());
+  return [&s, native, &out] {
+    std::uint64_t h = 0;
+    for (std::size_t g = 0; g < s.packs.size(); ++g) h += native(s.rays8[g], s.packs[g], out[g]);
+    return h;
+  };
+}
+
+// A batched kernel timed alone: the primitives with one kernel.
+template <class Set, class Hits, class Native, class Counted, class Twin>
+void batch_row(Ctx& c, Primitive p, const char* method, const Set& s, Native native, Counted counted, Twin twin) {
+  std::vector<Hits> out;
+  const Timing t = time_sweeps(batch_sweep(s, native, out), s.packs.size() * 8, c.o.repetitions, c.o.min_rep_ms);
+  batch_note(c, p, method, s, t, counted, twin, out);
 }
 
 void peer_rows(Ctx& c, Primitive p, const std::string& family, const std::vector<PeerTiming>& v) {
@@ -175,34 +187,32 @@ void bench_triangle(Ctx& c) {
     progress(c, p, fam);
     const TriangleSet s = triangle_set(fam, c.o.cases, c.o.seed);
     scalar_rows(c, p, s, triangle_methods());
-    batch_row<TriangleSet, batch8::TriangleHits8>(
-        c, p, "moller_trumbore", s,
-        [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::moller_trumbore<simd8::Native>(r, t, h); },
-        [](auto& r, auto& t, auto& h) { return batch8::detail::moller_trumbore<simd8::counting::Backend>(r, t, h); },
-        [](auto& r, auto& t) { return triangle::moller_trumbore<float>(r, t); });
-    batch_row<TriangleSet, batch8::TriangleHits8>(
-        c, p, "moller_trumbore_fma", s,
-        [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::moller_trumbore_fma<simd8::Native>(r, t, h); },
-        [](auto& r, auto& t, auto& h) { return batch8::detail::moller_trumbore_fma<simd8::counting::Backend>(r, t, h); },
-        [](auto& r, auto& t) { return triangle::moller_trumbore_fma<float>(r, t); });
-    batch_row<TriangleSet, batch8::TriangleHits8>(
-        c, p, "watertight", s,
-        [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::watertight<simd8::Native>(r, t, h); },
-        [](auto& r, auto& t, auto& h) { return batch8::detail::watertight<simd8::counting::Backend>(r, t, h); },
-        [](auto& r, auto& t) { return triangle::watertight<float>(r, t); });
+    // The batched kernels and the hand-written peers, timed interleaved (repetition by repetition,
+    // in turn), so that the ratios the targets compare see the same machine state: on a shared VM
+    // rows timed a few seconds apart drift by 5-10%.
+    using H8 = batch8::TriangleHits8;
+    std::vector<H8> o_mt, o_mtf, o_wt, o_pu, o_pf;
+    std::vector<std::function<std::uint64_t()>> sweeps = {
+        batch_sweep(s, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::moller_trumbore<simd8::Native>(r, t, h); }, o_mt),
+        batch_sweep(s, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::moller_trumbore_fma<simd8::Native>(r, t, h); }, o_mtf),
+        batch_sweep(s, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::watertight<simd8::Native>(r, t, h); }, o_wt)};
+    if (c.o.peers) {
+      sweeps.push_back(batch_sweep(s, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return mt_avx2_handwritten_unfused(r, t, h); }, o_pu));
+      sweeps.push_back(batch_sweep(s, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return mt_avx2_handwritten_fma(r, t, h); }, o_pf));
+    }
+    const std::vector<Timing> tk = time_interleaved(sweeps, s.packs.size() * 8, c.o.repetitions, c.o.min_rep_ms);
+    batch_note(c, p, "moller_trumbore", s, tk[0],
+               [](auto& r, auto& t, auto& h) { return batch8::detail::moller_trumbore<simd8::counting::Backend>(r, t, h); },
+               [](auto& r, auto& t) { return triangle::moller_trumbore<float>(r, t); }, o_mt);
+    batch_note(c, p, "moller_trumbore_fma", s, tk[1],
+               [](auto& r, auto& t, auto& h) { return batch8::detail::moller_trumbore_fma<simd8::counting::Backend>(r, t, h); },
+               [](auto& r, auto& t) { return triangle::moller_trumbore_fma<float>(r, t); }, o_mtf);
+    batch_note(c, p, "watertight", s, tk[2],
+               [](auto& r, auto& t, auto& h) { return batch8::detail::watertight<simd8::counting::Backend>(r, t, h); },
+               [](auto& r, auto& t) { return triangle::watertight<float>(r, t); }, o_wt);
     if (!c.o.peers) continue;
-    // The hand-written AVX2 peers, timed as the batched kernels are (inlined in the same loop).
-    auto peer = [&](const char* name, auto kernel, int ops, int mul, int add) {
-      const std::size_t groups = s.packs.size();
-      std::vector<batch8::TriangleHits8> out(groups);
-      Timing t = time_sweeps(
-          [&] {
-            std::uint64_t h = 0;
-            for (std::size_t g = 0; g < groups; ++g) h += kernel(s.rays8[g], s.packs[g], out[g]);
-            return h;
-          },
-          groups * 8, c.o.repetitions, c.o.min_rep_ms);
-      c.row(p, name, "f32", "peer", fam, groups * 8, t);
+    auto peer = [&](const char* name, const Timing& t, int ops, int mul, int add) {
+      c.row(p, name, "f32", "peer", fam, s.packs.size() * 8, t);
       KernelNote k;
       k.primitive = "triangle";
       k.method = std::string(name) + " (peer)";
@@ -214,12 +224,8 @@ void bench_triangle(Ctx& c) {
       k.achieved = t.ns_per_case > 0 ? k.limit_ns / t.ns_per_case : 0;
       c.res.kernels.push_back(k);
     };
-    peer("moller_trumbore_avx2_handwritten",
-         [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return mt_avx2_handwritten_unfused(r, t, h); },
-         kMtAvx2UnfusedOps, kMtAvx2UnfusedMulOps, kMtAvx2UnfusedAddOps);
-    peer("moller_trumbore_fma_avx2_handwritten",
-         [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return mt_avx2_handwritten_fma(r, t, h); }, kMtAvx2Ops,
-         kMtAvx2MulOps, kMtAvx2AddOps);
+    peer("moller_trumbore_avx2_handwritten", tk[3], kMtAvx2UnfusedOps, kMtAvx2UnfusedMulOps, kMtAvx2UnfusedAddOps);
+    peer("moller_trumbore_fma_avx2_handwritten", tk[4], kMtAvx2Ops, kMtAvx2MulOps, kMtAvx2AddOps);
     oracle_rows(
         c, p, s, [](auto& r, auto& t) { return oracle::triangle(r, t, oracle::kT32); },
         [](auto& r, auto& t) { return oracle::triangle_exact(r, t); });

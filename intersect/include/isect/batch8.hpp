@@ -156,7 +156,7 @@ template <class B> inline typename B::M valid_rays(const Rays8& r) {
 // glm::cross(x, y) = (x.y*y.z - y.y*x.z, x.z*y.x - y.z*x.x, x.x*y.y - y.x*x.y) and
 // glm::dot(x, y) = (x.x*y.x + x.y*y.y) + x.z*y.z. The twin's 52 unfused operations are all
 // needed (u, v and t are outputs); what is trimmed is everything else, so the kernel is
-// branch-free and does 4 compares, 2 min, 4 additions and 3 ands for the whole hit test:
+// branch-free and does 6 compares, 2 min, 1 addition and 5 ands for the whole hit test:
 // - The twin's explicit finiteness checks of the 17 inputs are replaced by the NaN/Inf
 //   propagation they imply: a non-finite vertex makes e1 or e2 non-finite, and then det is
 //   non-finite (an infinite e2 component makes two components of d x e2 non-finite; every product
@@ -168,7 +168,7 @@ template <class B> inline typename B::M valid_rays(const Rays8& r) {
 //   which fail min(u, v) >= 0 && u + v <= 1 (NaN fails a compare; +inf + x is not <= 1; -inf is
 //   not >= 0). The twin misses there too (its tests on u and v fail the same way once det is
 //   finite and only tiny, 1/det = inf). det = +-inf (an overflow) gives inv = +-0 and would pass
-//   with t = u = v = 0, so it is tested, with tmin, as a NaN probe in the compared t.
+//   with t = u = v = 0, so it is tested: inv != 0.
 // - min(u, v) >= 0 is u >= 0 && v >= 0 (vminps returns v when either is NaN; a NaN u makes u + v
 //   NaN, which fails), and u <= 1 is implied by v >= 0 && RN(u + v) <= 1 (rounding is monotone).
 // - t <= tmax && isfinite(t) is t <= min(FLT_MAX, tmax) (vminps returns its second operand,
@@ -197,12 +197,11 @@ ISECT_BATCH8_KERNEL unsigned moller_trumbore(const Rays8& r, const Triangles8& s
   const F v = ((dx * qx + dy * qy) + dz * qz) * inv;
   const F t = ((e2x * qx + e2y * qy) + e2z * qz) * inv;
   const F tmin = B::load(r.tmin);
-  // det and tmin finite, as NaN probes added to the t that is compared (x - x is +0 for a finite
-  // x, NaN otherwise; t + 0 compares as t): additions, which leave the compare ports to the
-  // compares.
-  const F tc = t + ((det - det) + (tmin - tmin));
-  M alive = (min(u, v) >= zero) & ((u + v) <= B::splat(1.0f));
-  alive = alive & (tc >= tmin) & (tc <= min(B::splat(std::numeric_limits<float>::max()), B::load(r.tmax)));
+  // det = +-inf is inv == 0 (1/det is never 0 for a finite det: 1/FLT_MAX is a subnormal), and
+  // the only non-finite tmin that could pass t >= tmin is -inf (a NaN fails it): two compares,
+  // where NaN probes added to t took four additions.
+  M alive = (min(u, v) >= zero) & ((u + v) <= B::splat(1.0f)) & (inv != zero) & (tmin > B::splat(-INFINITY));
+  alive = alive & (t >= tmin) & (t <= min(B::splat(std::numeric_limits<float>::max()), B::load(r.tmax)));
   B::store(out.t, keep(alive, t));
   B::store(out.u, keep(alive, u));
   B::store(out.v, keep(alive, v));
@@ -238,9 +237,8 @@ ISECT_BATCH8_KERNEL unsigned moller_trumbore_fma(const Rays8& r, const Triangles
   const F v = fma(dx, qx, fma(dy, qy, dz * qz)) * inv;
   const F t = fma(e2x, qx, fma(e2y, qy, e2z * qz)) * inv;
   const F tmin = B::load(r.tmin);
-  const F tc = t + ((det - det) + (tmin - tmin));
-  M alive = (min(u, v) >= zero) & ((u + v) <= B::splat(1.0f));
-  alive = alive & (tc >= tmin) & (tc <= min(B::splat(std::numeric_limits<float>::max()), B::load(r.tmax)));
+  M alive = (min(u, v) >= zero) & ((u + v) <= B::splat(1.0f)) & (inv != zero) & (tmin > B::splat(-INFINITY));
+  alive = alive & (t >= tmin) & (t <= min(B::splat(std::numeric_limits<float>::max()), B::load(r.tmax)));
   B::store(out.t, keep(alive, t));
   B::store(out.u, keep(alive, u));
   B::store(out.v, keep(alive, v));
