@@ -4,7 +4,7 @@ set grid
 set key top right
 set format y '%.0e'
 set xlabel 'ns per (ray, shape) pair (log)'
-set ylabel 'mean bits of error (log; 0 drawn at 0.00035)'
+set ylabel 'mean bits of error (log; 0 drawn at 0.00028)'
 set title 'triangle: what accuracy costs in time (filled: Pareto frontier)'
 set offsets graph 0.05, graph 0.3, graph 0.1, graph 0.1
 set terminal pngcairo noenhanced size 1200,800 font ',10'
