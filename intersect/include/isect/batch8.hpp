@@ -174,28 +174,44 @@ template <class B> inline typename B::M valid_rays(const Rays8& r) {
 // - t <= tmax && isfinite(t) is t <= min(FLT_MAX, tmax) (vminps returns its second operand,
 //   tmax, when tmax is NaN, which then fails); t >= tmin with a finite tmin excludes -inf.
 // The test suite checks these arguments with NaN/Inf planted in every input and on raw bits.
-template <class B>
-ISECT_BATCH8_KERNEL unsigned moller_trumbore(const Rays8& r, const Triangles8& s, TriangleHits8& out) {
+// Fused = true: the twin is triangle::moller_trumbore_fma<float> (triangle_moller_trumbore_fma.hpp),
+// with its fused operations: fms(a, b, c) = fma(a, b, -c) for the cross products and fma chains
+// for the dot products (vfmsub/vfmadd where the build targets FMA, std::fma per lane otherwise:
+// the same correctly rounded results). The hit test is the same; its arguments hold for fused
+// operations too (an inf or NaN operand makes the fused result inf or NaN just as it does the
+// product; an overflow of the product alone may now stay finite, and then it is a finite value in
+// both kernel and twin), and the tests check it the same way.
+template <class B, bool Fused>
+ISECT_BATCH8_KERNEL unsigned moller_trumbore_kernel(const Rays8& r, const Triangles8& s, TriangleHits8& out) {
   using F = typename B::F;
   using M = typename B::M;
+  // a*b - c*d and the dot product x1*y1 + x2*y2 + x3*y3, as the twin evaluates them.
+  auto dop = [](F a, F b, F c, F d) {
+    if constexpr (Fused) return fms(a, b, c * d);
+    else return a * b - c * d;
+  };
+  auto dot = [](F x1, F y1, F x2, F y2, F x3, F y3) {
+    if constexpr (Fused) return fma(x1, y1, fma(x2, y2, x3 * y3));
+    else return (x1 * y1 + x2 * y2) + x3 * y3;
+  };
   const F ax = B::load(s.ax), ay = B::load(s.ay), az = B::load(s.az);
   // s first: the vertex a is dead after the three differences (fewer live registers, no spills).
   const F sx = B::load(r.ox) - ax, sy = B::load(r.oy) - ay, sz = B::load(r.oz) - az;
   const F e1x = B::load(s.bx) - ax, e1y = B::load(s.by) - ay, e1z = B::load(s.bz) - az;
   const F e2x = B::load(s.cx) - ax, e2y = B::load(s.cy) - ay, e2z = B::load(s.cz) - az;
   const F dx = B::load(r.dx), dy = B::load(r.dy), dz = B::load(r.dz);
-  const F px = dy * e2z - e2y * dz;
-  const F py = dz * e2x - e2z * dx;
-  const F pz = dx * e2y - e2x * dy;
-  const F det = (e1x * px + e1y * py) + e1z * pz;
+  const F px = dop(dy, e2z, e2y, dz);
+  const F py = dop(dz, e2x, e2z, dx);
+  const F pz = dop(dx, e2y, e2x, dy);
+  const F det = dot(e1x, px, e1y, py, e1z, pz);
   const F zero = B::splat(0.0f);
   const F inv = B::splat(1.0f) / det;
-  const F u = ((sx * px + sy * py) + sz * pz) * inv;
-  const F qx = sy * e1z - e1y * sz;
-  const F qy = sz * e1x - e1z * sx;
-  const F qz = sx * e1y - e1x * sy;
-  const F v = ((dx * qx + dy * qy) + dz * qz) * inv;
-  const F t = ((e2x * qx + e2y * qy) + e2z * qz) * inv;
+  const F u = dot(sx, px, sy, py, sz, pz) * inv;
+  const F qx = dop(sy, e1z, e1y, sz);
+  const F qy = dop(sz, e1x, e1z, sx);
+  const F qz = dop(sx, e1y, e1x, sy);
+  const F v = dot(dx, qx, dy, qy, dz, qz) * inv;
+  const F t = dot(e2x, qx, e2y, qy, e2z, qz) * inv;
   const F tmin = B::load(r.tmin);
   // det = +-inf is inv == 0 (1/det is never 0 for a finite det: 1/FLT_MAX is a subnormal), and
   // the only non-finite tmin that could pass t >= tmin is -inf (a NaN fails it): two compares,
@@ -207,42 +223,13 @@ ISECT_BATCH8_KERNEL unsigned moller_trumbore(const Rays8& r, const Triangles8& s
   B::store(out.v, keep(alive, v));
   return out.mask = bits(alive);
 }
-
-// Twin: triangle::moller_trumbore_fma<float> (triangle_moller_trumbore_fma.hpp): the kernel
-// above with the twin's fused operations, fms(a, b, c) = fma(a, b, -c) for the cross products and
-// fma chains for the dot products (vfmsub/vfmadd where the build targets FMA, std::fma per lane
-// otherwise: the same correctly rounded results). The hit test is the one above; its arguments
-// hold for fused operations too (an inf or NaN operand makes the fused result inf or NaN just as
-// it does the product; an overflow of the product alone may now stay finite, and then it is a
-// finite value in both kernel and twin), and the tests check it the same way.
+template <class B>
+ISECT_BATCH8_KERNEL unsigned moller_trumbore(const Rays8& r, const Triangles8& s, TriangleHits8& out) {
+  return moller_trumbore_kernel<B, false>(r, s, out);
+}
 template <class B>
 ISECT_BATCH8_KERNEL unsigned moller_trumbore_fma(const Rays8& r, const Triangles8& s, TriangleHits8& out) {
-  using F = typename B::F;
-  using M = typename B::M;
-  const F ax = B::load(s.ax), ay = B::load(s.ay), az = B::load(s.az);
-  const F sx = B::load(r.ox) - ax, sy = B::load(r.oy) - ay, sz = B::load(r.oz) - az;
-  const F e1x = B::load(s.bx) - ax, e1y = B::load(s.by) - ay, e1z = B::load(s.bz) - az;
-  const F e2x = B::load(s.cx) - ax, e2y = B::load(s.cy) - ay, e2z = B::load(s.cz) - az;
-  const F dx = B::load(r.dx), dy = B::load(r.dy), dz = B::load(r.dz);
-  const F px = fms(dy, e2z, e2y * dz);
-  const F py = fms(dz, e2x, e2z * dx);
-  const F pz = fms(dx, e2y, e2x * dy);
-  const F det = fma(e1x, px, fma(e1y, py, e1z * pz));
-  const F zero = B::splat(0.0f);
-  const F inv = B::splat(1.0f) / det;
-  const F u = fma(sx, px, fma(sy, py, sz * pz)) * inv;
-  const F qx = fms(sy, e1z, e1y * sz);
-  const F qy = fms(sz, e1x, e1z * sx);
-  const F qz = fms(sx, e1y, e1x * sy);
-  const F v = fma(dx, qx, fma(dy, qy, dz * qz)) * inv;
-  const F t = fma(e2x, qx, fma(e2y, qy, e2z * qz)) * inv;
-  const F tmin = B::load(r.tmin);
-  M alive = (min(u, v) >= zero) & ((u + v) <= B::splat(1.0f)) & (inv != zero) & (tmin > B::splat(-INFINITY));
-  alive = alive & (t >= tmin) & (t <= min(B::splat(std::numeric_limits<float>::max()), B::load(r.tmax)));
-  B::store(out.t, keep(alive, t));
-  B::store(out.u, keep(alive, u));
-  B::store(out.v, keep(alive, v));
-  return out.mask = bits(alive);
+  return moller_trumbore_kernel<B, true>(r, s, out);
 }
 
 // Twin: triangle::watertight<float> (triangle_watertight.hpp), operation for operation on the

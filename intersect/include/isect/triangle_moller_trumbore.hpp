@@ -32,24 +32,34 @@
 
 namespace isect::triangle {
 
-template <class T> TriangleHit<T> moller_trumbore(const Ray<T>& ray, const Triangle<T>& tri) {
+namespace detail {
+// The method on given cross and dot products: glm's here, fused ones in moller_trumbore_fma.
+template <class T, class Cross, class Dot>
+inline TriangleHit<T> moller_trumbore_with(const Ray<T>& ray, const Triangle<T>& tri, Cross cross, Dot dot) {
   TriangleHit<T> miss;
   if (!valid_ray(ray) || !all_finite(tri.a) || !all_finite(tri.b) || !all_finite(tri.c)) return miss;
   const vec3<T> e1 = tri.b - tri.a;
   const vec3<T> e2 = tri.c - tri.a;
-  const vec3<T> p = glm::cross(ray.d, e2);
-  const T det = glm::dot(e1, p);
+  const vec3<T> p = cross(ray.d, e2);
+  const T det = dot(e1, p);
   if (det == T(0) || !std::isfinite(det)) return miss;
   const T inv = T(1) / det;
   const vec3<T> s = ray.o - tri.a;
-  const T u = glm::dot(s, p) * inv;
+  const T u = dot(s, p) * inv;
   if (!(u >= T(0) && u <= T(1))) return miss;  // written so a NaN u is a miss
-  const vec3<T> q = glm::cross(s, e1);
-  const T v = glm::dot(ray.d, q) * inv;
+  const vec3<T> q = cross(s, e1);
+  const T v = dot(ray.d, q) * inv;
   if (!(v >= T(0) && u + v <= T(1))) return miss;
-  const T t = glm::dot(e2, q) * inv;
+  const T t = dot(e2, q) * inv;
   if (!(t >= ray.tmin && t <= ray.tmax) || !std::isfinite(t)) return miss;
   return {true, t, u, v};
+}
+}  // namespace detail
+
+template <class T> TriangleHit<T> moller_trumbore(const Ray<T>& ray, const Triangle<T>& tri) {
+  return detail::moller_trumbore_with(
+      ray, tri, [](const vec3<T>& x, const vec3<T>& y) { return glm::cross(x, y); },
+      [](const vec3<T>& x, const vec3<T>& y) { return glm::dot(x, y); });
 }
 
 }  // namespace isect::triangle

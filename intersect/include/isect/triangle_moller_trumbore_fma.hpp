@@ -24,6 +24,7 @@
 #include <cmath>
 
 #include "isect/fp.hpp"
+#include "isect/triangle_moller_trumbore.hpp"
 #include "isect/types.hpp"
 
 namespace isect::triangle {
@@ -38,23 +39,9 @@ template <class T> inline T dot_fma(const vec3<T>& x, const vec3<T>& y) {
 }  // namespace detail
 
 template <class T> TriangleHit<T> moller_trumbore_fma(const Ray<T>& ray, const Triangle<T>& tri) {
-  TriangleHit<T> miss;
-  if (!valid_ray(ray) || !all_finite(tri.a) || !all_finite(tri.b) || !all_finite(tri.c)) return miss;
-  const vec3<T> e1 = tri.b - tri.a;
-  const vec3<T> e2 = tri.c - tri.a;
-  const vec3<T> p = detail::cross_fma(ray.d, e2);
-  const T det = detail::dot_fma(e1, p);
-  if (det == T(0) || !std::isfinite(det)) return miss;
-  const T inv = T(1) / det;
-  const vec3<T> s = ray.o - tri.a;
-  const T u = detail::dot_fma(s, p) * inv;
-  if (!(u >= T(0) && u <= T(1))) return miss;  // written so a NaN u is a miss
-  const vec3<T> q = detail::cross_fma(s, e1);
-  const T v = detail::dot_fma(ray.d, q) * inv;
-  if (!(v >= T(0) && u + v <= T(1))) return miss;
-  const T t = detail::dot_fma(e2, q) * inv;
-  if (!(t >= ray.tmin && t <= ray.tmax) || !std::isfinite(t)) return miss;
-  return {true, t, u, v};
+  return detail::moller_trumbore_with(
+      ray, tri, [](const vec3<T>& x, const vec3<T>& y) { return detail::cross_fma(x, y); },
+      [](const vec3<T>& x, const vec3<T>& y) { return detail::dot_fma(x, y); });
 }
 
 }  // namespace isect::triangle
