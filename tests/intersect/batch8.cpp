@@ -459,3 +459,28 @@ TEST_CASE("batch8: the counting backend gives the native backend's answers") {
     for (int i = 0; i < 8; ++i) CHECK(same_hit(isect::batch8::get_lane(a, i), isect::batch8::get_lane(c, i)));
   }
 }
+
+TEST_CASE("batch8: the counting backend sorts moller_trumbore's operations into the port classes docs/cost.md quotes") {
+  // One batch of clear hits: the kernel is branch-free, so the counts are those of any batch.
+  isect::batch8::Rays8 rays;
+  isect::batch8::Triangles8 tris;
+  for (int i = 0; i < 8; ++i) {
+    isect::batch8::set_lane(rays, i, {{0.25f, 0.25f, 1.0f}, {0.0f, 0.0f, -1.0f}, 0.0f, INFINITY});
+    isect::batch8::set_lane(tris, i, {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+  }
+  namespace c = isect::simd8::counting;
+  isect::batch8::TriangleHits8 h;
+  c::reset();
+  isect::batch8::detail::moller_trumbore<c::Backend>(rays, tris, h);
+  // 27 mul, 1 div, 6 compares, 2 min | 9 + 6 + 8 sub/add and u + v | 5 ands, 3 keeps, 1 movemask
+  CHECK(c::mul_ops() == 36);
+  CHECK(c::add_ops() == 24);
+  CHECK(c::ops() == 69);
+  c::reset();
+  isect::batch8::detail::moller_trumbore_fma<c::Backend>(rays, tris, h);
+  // the 14 fused operations leave the add class: 6 cross-product fms and 8 dot-product fma
+  CHECK(c::mul_ops() == 36);
+  CHECK(c::add_ops() == 10);
+  CHECK(c::ops() == 55);
+  CHECK(h.mask == 0xffu);
+}
