@@ -171,6 +171,18 @@ template <class T> void brute_force_suite(bool rcp) {
   CHECK(b.misses_both > n / 50);
 }
 
+// Lane i of a 4-wide node test (hit bit in m, entry e4[i]) against the one-box test one(i, entry).
+template <class One> void same_lanes(unsigned m, const double (&e4)[4], One one, int& hits, int& total) {
+  for (int i = 0; i < 4; ++i) {
+    double e1 = 0;
+    const bool h = one(i, e1);
+    ++total;
+    hits += h;
+    CHECK(bool(m >> i & 1) == h);
+    if (h) CHECK(e4[i] == e1);  // the sign of a zero entry may differ (max over axes as a tree)
+  }
+}
+
 }  // namespace
 
 TEST_CASE("node4_rcp: every lane is node_rcp (the same hit and the same entry value), both forms") {
@@ -196,14 +208,7 @@ TEST_CASE("node4_rcp: every lane is node_rcp (the same hit and the same entry va
           const double tmax = rng.coin() ? double(r.tmax) : double(rng.f(0, 4));
           double e4[4];
           const unsigned m = node4_rcp(q, n, tmax, e4);
-          for (int i = 0; i < 4; ++i) {
-            double e1 = 0;
-            const bool h = node_rcp(q, boxes[i], tmax, e1);
-            ++total;
-            hits += h;
-            CHECK(bool(m >> i & 1) == h);
-            if (h) CHECK(e4[i] == e1);  // the sign of a zero entry may differ (max over axes as a tree)
-          }
+          same_lanes(m, e4, [&](int i, double& e1) { return node_rcp(q, boxes[i], tmax, e1); }, hits, total);
         }
       }
     }
@@ -282,14 +287,7 @@ TEST_CASE("node4f_rcp: every lane is node_rcp_f (the same hit and the same entry
         const float tmax = rng.coin() ? r.tmax : float(rng.f(0, 4));
         double e4[4];
         const unsigned m = node4f_rcp(q, n, tmax, e4);
-        for (int i = 0; i < 4; ++i) {
-          double e1 = 0;
-          const bool h = node_rcp_f(q, boxes[i], tmax, e1);
-          ++total;
-          hits += h;
-          CHECK(bool(m >> i & 1) == h);
-          if (h) CHECK(e4[i] == e1);  // the sign of a zero entry may differ (max over axes as a tree)
-        }
+        same_lanes(m, e4, [&](int i, double& e1) { return node_rcp_f(q, boxes[i], tmax, e1); }, hits, total);
       }
     }
   }
