@@ -156,7 +156,7 @@ template <class B> inline typename B::M valid_rays(const Rays8& r) {
 // glm::cross(x, y) = (x.y*y.z - y.y*x.z, x.z*y.x - y.z*x.x, x.x*y.y - y.x*x.y) and
 // glm::dot(x, y) = (x.x*y.x + x.y*y.y) + x.z*y.z. The twin's 52 unfused operations are all
 // needed (u, v and t are outputs); what is trimmed is everything else, so the kernel is
-// branch-free and does 6 compares, 2 min, 1 addition and 5 ands for the whole hit test:
+// branch-free and does 6 compares, 1 min, 2 additions and 5 ands for the whole hit test:
 // - The twin's explicit finiteness checks of the 17 inputs are replaced by the NaN/Inf
 //   propagation they imply: a non-finite vertex makes e1 or e2 non-finite, and then det is
 //   non-finite (an infinite e2 component makes two components of d x e2 non-finite; every product
@@ -171,8 +171,10 @@ template <class B> inline typename B::M valid_rays(const Rays8& r) {
 //   with t = u = v = 0, so it is tested: inv != 0.
 // - min(u, v) >= 0 is u >= 0 && v >= 0 (vminps returns v when either is NaN; a NaN u makes u + v
 //   NaN, which fails), and u <= 1 is implied by v >= 0 && RN(u + v) <= 1 (rounding is monotone).
-// - t <= tmax && isfinite(t) is t <= min(FLT_MAX, tmax) (vminps returns its second operand,
-//   tmax, when tmax is NaN, which then fails); t >= tmin with a finite tmin excludes -inf.
+// - t <= tmax && t != +inf is RN(t - tmax) <= 0: a float difference has the sign of the exact
+//   one and is 0 only for t == tmax (an overflow keeps the sign: +-inf), inf - inf and a NaN tmax
+//   give NaN, which fails; t >= tmin with a finite tmin excludes -inf (and -inf - tmax passes
+//   here, -inf <= 0, but not t >= tmin).
 // The test suite checks these arguments with NaN/Inf planted in every input and on raw bits.
 // Fused = true: the twin is triangle::moller_trumbore_fma<float> (triangle_moller_trumbore_fma.hpp),
 // with its fused operations: fms(a, b, c) = fma(a, b, -c) for the cross products and fma chains
@@ -195,8 +197,8 @@ ISECT_BATCH8_KERNEL unsigned moller_trumbore_kernel(const Rays8& r, const Triang
     else return (x1 * y1 + x2 * y2) + x3 * y3;
   };
   const F ax = B::load(s.ax), ay = B::load(s.ay), az = B::load(s.az);
-  // s first: the vertex a is dead after the three differences (fewer live registers, no spills).
-  const F sx = B::load(r.ox) - ax, sy = B::load(r.oy) - ay, sz = B::load(r.oz) - az;
+  // det and its division first: the division is the longest latency, and the work that does not
+  // need it (s, u's dot product, q) then overlaps it (measured ~2% faster than s first).
   const F e1x = B::load(s.bx) - ax, e1y = B::load(s.by) - ay, e1z = B::load(s.bz) - az;
   const F e2x = B::load(s.cx) - ax, e2y = B::load(s.cy) - ay, e2z = B::load(s.cz) - az;
   const F dx = B::load(r.dx), dy = B::load(r.dy), dz = B::load(r.dz);
@@ -206,6 +208,7 @@ ISECT_BATCH8_KERNEL unsigned moller_trumbore_kernel(const Rays8& r, const Triang
   const F det = dot(e1x, px, e1y, py, e1z, pz);
   const F zero = B::splat(0.0f);
   const F inv = B::splat(1.0f) / det;
+  const F sx = B::load(r.ox) - ax, sy = B::load(r.oy) - ay, sz = B::load(r.oz) - az;
   const F u = dot(sx, px, sy, py, sz, pz) * inv;
   const F qx = dop(sy, e1z, e1y, sz);
   const F qy = dop(sz, e1x, e1z, sx);
@@ -217,7 +220,7 @@ ISECT_BATCH8_KERNEL unsigned moller_trumbore_kernel(const Rays8& r, const Triang
   // the only non-finite tmin that could pass t >= tmin is -inf (a NaN fails it): two compares,
   // where NaN probes added to t took four additions.
   M alive = (min(u, v) >= zero) & ((u + v) <= B::splat(1.0f)) & (inv != zero) & (tmin > B::splat(-INFINITY));
-  alive = alive & (t >= tmin) & (t <= min(B::splat(std::numeric_limits<float>::max()), B::load(r.tmax)));
+  alive = alive & (t >= tmin) & ((t - B::load(r.tmax)) <= zero);
   B::store(out.t, keep(alive, t));
   B::store(out.u, keep(alive, u));
   B::store(out.v, keep(alive, v));
@@ -284,8 +287,9 @@ ISECT_BATCH8_KERNEL unsigned watertight(const Rays8& r, const Triangles8& s, Tri
   const F t = tn * (sz * inv);
   // g > 0 (not mixed, no 0), det, t and also d[kz] and tmin finite (an infinite direction has
   // d[kz] = +-inf, then Sz = 0 and t = 0; tmin = -inf would pass t >= tmin). A finite sum is the
-  // four finite values; an overflowing sum of finite ones only sends the lane to the twin.
-  const M fast = (g > zero) & finite(((det + t) + dkz) + tmin);
+  // four finite values; an overflowing sum of finite ones only sends the lane to the twin. The
+  // ray's two are summed apart, off the critical path (one addition after t instead of three).
+  const M fast = (g > zero) & finite((det + t) + (dkz + tmin));
   const M hit = fast & (t >= tmin) & (t <= tmax);
   B::store(out.t, keep(hit, t));
   B::store(out.u, keep(hit, V * inv));

@@ -90,8 +90,19 @@ inline m8 operator^(m8 a, m8 b) { return {_mm256_xor_ps(a.v, b.v)}; }
 inline m8 andnot(m8 a, m8 b) { return {_mm256_andnot_ps(a.v, b.v)}; }  // ~a & b
 inline m8 mask_none() { return {_mm256_setzero_ps()}; }
 inline m8 mask_all() { return {_mm256_castsi256_ps(_mm256_set1_epi32(-1))}; }
-// Lane i of the result is b where m is true, else a.
+// Lane i of the result is b where m is true, else a. GCC 12 folds _mm256_blendv_ps into a
+// conditional on m < 0 and then re-derives that condition with a vpcmpgtd per mask, not knowing
+// that a compare's mask already is all-ones or all-zeros: three wasted instructions at the head of
+// batched watertight's critical path. The asm keeps the one vblendvps (the same operation).
+#if defined(__GNUC__) && !defined(__clang__)
+inline f8 select(m8 m, f8 a, f8 b) {
+  __m256 r;
+  __asm__("vblendvps %3, %2, %1, %0" : "=x"(r) : "x"(a.v), "x"(b.v), "x"(m.v));
+  return {r};
+}
+#else
 inline f8 select(m8 m, f8 a, f8 b) { return {_mm256_blendv_ps(a.v, b.v, m.v)}; }
+#endif
 inline f8 keep(m8 m, f8 a) { return {_mm256_and_ps(m.v, a.v)}; }  // a where m, +0 elsewhere
 inline unsigned bits(m8 m) { return unsigned(_mm256_movemask_ps(m.v)); }
 inline bool any(m8 m) { return _mm256_movemask_ps(m.v) != 0; }
@@ -127,7 +138,16 @@ ISECT_D8_CMP(>=, _CMP_GE_OQ)
 #undef ISECT_D8_CMP
 inline md8 operator&(md8 a, md8 b) { return {_mm256_and_pd(a.lo, b.lo), _mm256_and_pd(a.hi, b.hi)}; }
 inline md8 operator|(md8 a, md8 b) { return {_mm256_or_pd(a.lo, b.lo), _mm256_or_pd(a.hi, b.hi)}; }
-inline d8 select(md8 m, d8 a, d8 b) { return {_mm256_blendv_pd(a.lo, b.lo, m.lo), _mm256_blendv_pd(a.hi, b.hi, m.hi)}; }
+#if defined(__GNUC__) && !defined(__clang__)
+inline __m256d blendv_pd(__m256d a, __m256d b, __m256d m) {  // see select(m8, ...)
+  __m256d r;
+  __asm__("vblendvpd %3, %2, %1, %0" : "=x"(r) : "x"(a), "x"(b), "x"(m));
+  return r;
+}
+#else
+inline __m256d blendv_pd(__m256d a, __m256d b, __m256d m) { return _mm256_blendv_pd(a, b, m); }
+#endif
+inline d8 select(md8 m, d8 a, d8 b) { return {blendv_pd(a.lo, b.lo, m.lo), blendv_pd(a.hi, b.hi, m.hi)}; }
 inline unsigned bits(md8 m) {
   return unsigned(_mm256_movemask_pd(m.lo)) | (unsigned(_mm256_movemask_pd(m.hi)) << 4);
 }
