@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <thread>
+#include <tuple>
 
 #include "internal.hpp"
 
@@ -79,68 +80,42 @@ std::vector<Timing> time_interleaved(const std::vector<std::function<std::uint64
   return out;
 }
 
-// 12 independent chains of 8-wide FMAs in named registers: enough to cover the FMA latency on any
-// current x86 core (latency 4-5 cycles x up to 2 pipes). The multiplier is slightly below 1 and the
-// chains converge to 0.1, so nothing overflows or goes subnormal.
-__attribute__((noinline)) static double fma_loop(std::uint64_t iters) {
-  const __m256 m = _mm256_set1_ps(0.999999f), c = _mm256_set1_ps(1e-7f);
-  __m256 a0 = _mm256_set1_ps(1.00f), a1 = _mm256_set1_ps(1.01f), a2 = _mm256_set1_ps(1.02f);
-  __m256 a3 = _mm256_set1_ps(1.03f), a4 = _mm256_set1_ps(1.04f), a5 = _mm256_set1_ps(1.05f);
-  __m256 a6 = _mm256_set1_ps(1.06f), a7 = _mm256_set1_ps(1.07f), a8 = _mm256_set1_ps(1.08f);
-  __m256 a9 = _mm256_set1_ps(1.09f), a10 = _mm256_set1_ps(1.10f), a11 = _mm256_set1_ps(1.11f);
+// The peak loops: 12 independent chains of 8-wide operations in named registers, chain i doing
+// Ops[i % N] — enough chains to cover any current x86 core's FMA latency (4-5 cycles x up to 2
+// pipes). The FMA multiplier is slightly below 1 and the chains converge to 0.1, so nothing
+// overflows or goes subnormal; compare chains alternate between a mask and 0, min chains settle on
+// m, blend chains keep their value (the mask c is positive): the values do not matter, only that
+// each operation waits for its chain's previous one.
+namespace op {
+struct Fma { static __m256 f(__m256 a, __m256 m, __m256 c) { return _mm256_fmadd_ps(a, m, c); } };
+struct Add { static __m256 f(__m256 a, __m256, __m256 c) { return _mm256_add_ps(a, c); } };
+struct And {
+  static __m256 f(__m256 a, __m256, __m256) { return _mm256_and_ps(a, _mm256_castsi256_ps(_mm256_set1_epi32(-1))); }
+};
+struct Cmp { static __m256 f(__m256 a, __m256 m, __m256) { return _mm256_cmp_ps(a, m, _CMP_LT_OQ); } };
+struct Min { static __m256 f(__m256 a, __m256 m, __m256) { return _mm256_min_ps(a, m); } };
+struct Blend { static __m256 f(__m256 a, __m256 m, __m256 c) { return _mm256_blendv_ps(a, m, c); } };
+}  // namespace op
+template <class... Ops> __attribute__((noinline)) static double chains_loop(std::uint64_t iters) {
+  constexpr std::size_t n = sizeof...(Ops);
+  static_assert(12 % n == 0, "12 chains, an equal number per operation");
+  using All = std::tuple<Ops...>;
+  __m256 m = _mm256_set1_ps(0.999999f), c = _mm256_set1_ps(1e-7f);
+#define ISECT_CHAIN_INIT(i) __m256 a##i = _mm256_set1_ps(1.0f + 0.01f * float(i));
+#define ISECT_CHAIN_STEP(i) a##i = std::tuple_element_t<(i) % n, All>::f(a##i, m, c);
+#define ISECT_CHAINS(X) X(0) X(1) X(2) X(3) X(4) X(5) X(6) X(7) X(8) X(9) X(10) X(11)
+  ISECT_CHAINS(ISECT_CHAIN_INIT)
   for (std::uint64_t k = 0; k < iters; ++k) {
-    a0 = _mm256_fmadd_ps(a0, m, c); a1 = _mm256_fmadd_ps(a1, m, c); a2 = _mm256_fmadd_ps(a2, m, c);
-    a3 = _mm256_fmadd_ps(a3, m, c); a4 = _mm256_fmadd_ps(a4, m, c); a5 = _mm256_fmadd_ps(a5, m, c);
-    a6 = _mm256_fmadd_ps(a6, m, c); a7 = _mm256_fmadd_ps(a7, m, c); a8 = _mm256_fmadd_ps(a8, m, c);
-    a9 = _mm256_fmadd_ps(a9, m, c); a10 = _mm256_fmadd_ps(a10, m, c); a11 = _mm256_fmadd_ps(a11, m, c);
+    // m and c opaque (no instruction): else a blend on a constant mask is folded away.
+    __asm__ volatile("" : "+x"(m), "+x"(c));
+    ISECT_CHAINS(ISECT_CHAIN_STEP)
   }
   __m256 s = _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(a0, a1), _mm256_add_ps(a2, a3)),
                            _mm256_add_ps(_mm256_add_ps(a4, a5), _mm256_add_ps(a6, a7)));
   s = _mm256_add_ps(s, _mm256_add_ps(_mm256_add_ps(a8, a9), _mm256_add_ps(a10, a11)));
-  alignas(32) float out[8];
-  _mm256_store_ps(out, s);
-  return double(out[0]);
-}
-
-// The other port classes of the limit model (simd8.hpp, counting): 12 independent chains per
-// iteration again, of additions, of FMAs and additions interleaved (do they issue side by side?),
-// and of FMAs, additions and ands (the total vector rate when logic ops fill the gaps).
-__attribute__((noinline)) static double add_loop(std::uint64_t iters) {
-  const __m256 c = _mm256_set1_ps(1e-7f);
-  __m256 a[12];
-  for (int i = 0; i < 12; ++i) a[i] = _mm256_set1_ps(1.0f + 0.01f * float(i));
-  for (std::uint64_t k = 0; k < iters; ++k) {
-    a[0] = _mm256_add_ps(a[0], c); a[1] = _mm256_add_ps(a[1], c); a[2] = _mm256_add_ps(a[2], c);
-    a[3] = _mm256_add_ps(a[3], c); a[4] = _mm256_add_ps(a[4], c); a[5] = _mm256_add_ps(a[5], c);
-    a[6] = _mm256_add_ps(a[6], c); a[7] = _mm256_add_ps(a[7], c); a[8] = _mm256_add_ps(a[8], c);
-    a[9] = _mm256_add_ps(a[9], c); a[10] = _mm256_add_ps(a[10], c); a[11] = _mm256_add_ps(a[11], c);
-  }
-  __m256 s = a[0];
-  for (int i = 1; i < 12; ++i) s = _mm256_add_ps(s, a[i]);
-  alignas(32) float out[8];
-  _mm256_store_ps(out, s);
-  return double(out[0]);
-}
-template <bool WithLogic> __attribute__((noinline)) static double mix_loop(std::uint64_t iters) {
-  const __m256 m = _mm256_set1_ps(0.999999f), c = _mm256_set1_ps(1e-7f);
-  const __m256 keep = _mm256_castsi256_ps(_mm256_set1_epi32(-1));
-  __m256 a[12];
-  for (int i = 0; i < 12; ++i) a[i] = _mm256_set1_ps(1.0f + 0.01f * float(i));
-  for (std::uint64_t k = 0; k < iters; ++k) {
-    if constexpr (WithLogic) {  // 4 FMA, 4 add, 4 and chains
-      a[0] = _mm256_fmadd_ps(a[0], m, c); a[1] = _mm256_add_ps(a[1], c); a[2] = _mm256_and_ps(a[2], keep);
-      a[3] = _mm256_fmadd_ps(a[3], m, c); a[4] = _mm256_add_ps(a[4], c); a[5] = _mm256_and_ps(a[5], keep);
-      a[6] = _mm256_fmadd_ps(a[6], m, c); a[7] = _mm256_add_ps(a[7], c); a[8] = _mm256_and_ps(a[8], keep);
-      a[9] = _mm256_fmadd_ps(a[9], m, c); a[10] = _mm256_add_ps(a[10], c); a[11] = _mm256_and_ps(a[11], keep);
-    } else {  // 6 FMA, 6 add chains
-      a[0] = _mm256_fmadd_ps(a[0], m, c); a[1] = _mm256_add_ps(a[1], c); a[2] = _mm256_fmadd_ps(a[2], m, c);
-      a[3] = _mm256_add_ps(a[3], c); a[4] = _mm256_fmadd_ps(a[4], m, c); a[5] = _mm256_add_ps(a[5], c);
-      a[6] = _mm256_fmadd_ps(a[6], m, c); a[7] = _mm256_add_ps(a[7], c); a[8] = _mm256_fmadd_ps(a[8], m, c);
-      a[9] = _mm256_add_ps(a[9], c); a[10] = _mm256_fmadd_ps(a[10], m, c); a[11] = _mm256_add_ps(a[11], c);
-    }
-  }
-  __m256 s = a[0];
-  for (int i = 1; i < 12; ++i) s = _mm256_add_ps(s, a[i]);
+#undef ISECT_CHAINS
+#undef ISECT_CHAIN_STEP
+#undef ISECT_CHAIN_INIT
   alignas(32) float out[8];
   _mm256_store_ps(out, s);
   return double(out[0]);
@@ -161,15 +136,36 @@ static double best_rate(double (*loop)(std::uint64_t), double* spread) {
   return *std::max_element(rate.begin(), rate.end());
 }
 
-double measure_peak_vfma(double* spread) { return best_rate(&fma_loop, spread); }
+double measure_peak_vfma(double* spread) { return best_rate(&chains_loop<op::Fma>, spread); }
 
 PeakRates measure_peaks() {
   PeakRates p;
-  p.fma = best_rate(&fma_loop, &p.fma_spread);
-  p.add = best_rate(&add_loop, nullptr);
-  p.fma_add = best_rate(&mix_loop<false>, nullptr);
-  p.all = best_rate(&mix_loop<true>, nullptr);
+  p.fma = best_rate(&chains_loop<op::Fma>, &p.fma_spread);
+  p.add = best_rate(&chains_loop<op::Add>, nullptr);
+  p.fma_add = best_rate(&chains_loop<op::Fma, op::Add>, nullptr);
+  p.all = best_rate(&chains_loop<op::Fma, op::Add, op::And>, nullptr);
+  // The pipe probe: an operation interleaved 1:1 with FMAs and with additions. Where the pair runs
+  // no faster than the FMAs (additions) alone, the operation shares their pipes.
+  p.probe = {{"compare", best_rate(&chains_loop<op::Fma, op::Cmp>, nullptr), best_rate(&chains_loop<op::Add, op::Cmp>, nullptr), "add"},
+             {"min/max", best_rate(&chains_loop<op::Fma, op::Min>, nullptr), best_rate(&chains_loop<op::Add, op::Min>, nullptr), "add"},
+             {"blend", best_rate(&chains_loop<op::Fma, op::Blend>, nullptr), best_rate(&chains_loop<op::Add, op::Blend>, nullptr), "mul"}};
   return p;
+}
+
+std::string pipe_probe_text(const PeakRates& p) {
+  std::ostringstream os;
+  os << std::setprecision(3);
+  bool first = true;
+  for (const PipeProbe& q : p.probe) {
+    // Sharing: the interleaved pair gains less than a quarter over the single class's rate.
+    const bool with_fma = q.with_fma < 1.25 * p.fma, with_add = q.with_add < 1.25 * p.add;
+    const char* measured = with_fma && !with_add ? "mul" : with_add && !with_fma ? "add" : "unclear";
+    os << (first ? "" : "; ") << q.op << " " << q.with_fma << " with FMAs, " << q.with_add << " with additions: "
+       << (std::string(measured) == "mul" ? "FMA pipes" : std::string(measured) == "add" ? "add pipes" : "unclear")
+       << (std::string(measured) == q.model ? "" : std::string(" (the model counts it ") + q.model + "-class)");
+    first = false;
+  }
+  return os.str();
 }
 
 void kernel_limit(KernelNote& k, const PeakRates& p) {
@@ -226,6 +222,7 @@ void write_csv(std::ostream& os, const BenchResult& r) {
      << " (best of 15 repetitions; IQR " << m.peak_spread << ")\n"
      << "# peak rates (G 8-wide ops/s, one core): add " << m.peaks.add << ", fma+add " << m.peaks.fma_add
      << ", fma+add+and " << m.peaks.all << "\n"
+     << "# pipe probe (G 8-wide ops/s, 1:1 interleaved): " << pipe_probe_text(m.peaks) << "\n"
      << "# ns_per_case: median over repetitions; ns_spread: interquartile range; per (ray, shape) pair\n";
   os << "primitive,method,precision,mode,family,cases,ns_per_case,ns_spread\n";
   os << std::setprecision(5);
@@ -249,7 +246,8 @@ void write_markdown(std::ostream& os, const BenchResult& r) {
      << "\n" << std::setprecision(4) << "- Peak vector FMA rate (measured): " << m.peak_vfma_per_ns
      << " G 8-wide FMA/s on one core; additions " << m.peaks.add << ", FMAs and additions interleaved "
      << m.peaks.fma_add << ", FMAs, additions and ands " << m.peaks.all
-     << " G 8-wide ops/s\n\nns per (ray, shape) pair: median over repetitions (± IQR).\n";
+     << " G 8-wide ops/s\n- Pipe probe (G 8-wide ops/s, 1:1 interleaved): " << pipe_probe_text(m.peaks)
+     << "\n\nns per (ray, shape) pair: median over repetitions (± IQR).\n";
   std::map<std::string, std::vector<const BenchRow*>> by_prim;
   std::vector<std::string> order;
   for (const BenchRow& b : r.rows) {
@@ -285,7 +283,7 @@ void write_markdown(std::ostream& os, const BenchResult& r) {
     }
   }
   os << "\n## Batched kernels against the machine's limit\n\nlimit = the largest of: multiply-class operations"
-        " (mul, FMA, div, sqrt, compare, min/max, blend) / peak FMA rate; add-class operations (add, sub) / peak"
+        " (mul, FMA, div, sqrt, blend) / peak FMA rate; add-class operations (add, sub, compare, min/max) / peak"
         " add rate; both / their interleaved rate; all operations (with logic) / the rate of an FMA, add and and"
         " mix. Per pair; the rates are measured in this run.\n\n| kernel | family | vector ops/pair |"
         " mul-class | add-class | limit ns | bound by | achieved/limit | identical to scalar |\n"

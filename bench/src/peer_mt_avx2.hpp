@@ -78,12 +78,12 @@ inline __attribute__((always_inline)) unsigned mt_avx2(const batch8::Rays8& r, c
 
 constexpr int kMtAvx2Ops = 55;         // fused, counted above
 constexpr int kMtAvx2UnfusedOps = 69;  // unfused
-// The same counts by port class (see simd8.hpp, counting): multiply-class (mul, fma, div, compare)
-// and add-class (add, sub) operations per call.
-constexpr int kMtAvx2MulOps = 6 + 6 + 4 * 3 + 1 + 3 + 7;          // 35
-constexpr int kMtAvx2AddOps = 9 + 1;                               // 10
-constexpr int kMtAvx2UnfusedMulOps = 6 + 6 + 4 * 3 + 1 + 3 + 7;   // 35
-constexpr int kMtAvx2UnfusedAddOps = 9 + 1 + 14;                   // 24
+// The same counts by port class (see simd8.hpp, counting): multiply-class (mul, fma, div) and
+// add-class (add, sub, compare) operations per call.
+constexpr int kMtAvx2MulOps = 6 + 6 + 4 * 3 + 1 + 3;               // 28
+constexpr int kMtAvx2AddOps = 9 + 1 + 7;                           // 17
+constexpr int kMtAvx2UnfusedMulOps = 6 + 6 + 4 * 3 + 1 + 3;        // 28
+constexpr int kMtAvx2UnfusedAddOps = 9 + 1 + 7 + 14;               // 31
 
 inline __attribute__((always_inline)) unsigned mt_avx2_handwritten_fma(const batch8::Rays8& r,
                                                                        const batch8::Triangles8& s,

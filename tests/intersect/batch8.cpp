@@ -472,16 +472,16 @@ TEST_CASE("batch8: the counting backend sorts moller_trumbore's operations into 
   isect::batch8::TriangleHits8 h;
   c::reset();
   isect::batch8::detail::moller_trumbore<c::Backend>(rays, tris, h);
-  // 27 mul, 1 div, 6 compares, 1 min | 9 + 6 + 8 sub/add, u + v and t - tmax | 5 ands, 3 keeps,
+  // 27 mul, 1 div | 9 + 6 + 8 sub/add, u + v, t - tmax, 6 compares, 1 min | 5 ands, 3 keeps,
   // 1 movemask
-  CHECK(c::mul_ops() == 35);
-  CHECK(c::add_ops() == 25);
+  CHECK(c::mul_ops() == 28);
+  CHECK(c::add_ops() == 32);
   CHECK(c::ops() == 69);
   c::reset();
   isect::batch8::detail::moller_trumbore_fma<c::Backend>(rays, tris, h);
   // the 14 fused operations leave the add class: 6 cross-product fms and 8 dot-product fma
-  CHECK(c::mul_ops() == 35);
-  CHECK(c::add_ops() == 11);
+  CHECK(c::mul_ops() == 28);
+  CHECK(c::add_ops() == 18);
   CHECK(c::ops() == 55);
   CHECK(h.mask == 0xffu);
 }

@@ -53,12 +53,22 @@ struct KernelNote {
 };
 
 // Peak vector rates of one core, 8-wide operations per ns, each the best of 15 repetitions.
+// An operation timed interleaved 1:1 with FMAs and with additions (8-wide ops per ns), and the
+// class the limit model gives it (simd8.hpp, counting).
+struct PipeProbe {
+  const char* op = "";
+  double with_fma = 0, with_add = 0;
+  const char* model = "";
+};
 struct PeakRates {
   double fma = 0, fma_spread = 0;
   double add = 0;      // additions alone
   double fma_add = 0;  // FMAs and additions interleaved 1:1
   double all = 0;      // FMAs, additions and ands 1:1:1
+  std::vector<PipeProbe> probe;
 };
+// The pipe probe as one line: per operation its two rates and the pipes it was measured to share.
+std::string pipe_probe_text(const PeakRates& p);
 
 struct Machine {
   std::string cpu, compiler, flags, build_type, simd_backend, embree, cgal;

@@ -278,9 +278,11 @@ struct Native {
 // A backend that counts the vector operations a kernel executes (arithmetic, compare, logic,
 // blend, movemask; not loads, stores or constants), per thread. The benchmark runs each batched
 // kernel once through it to state the kernel's vector-operation count per case, and its lower
-// bound on time per port class: x86 cores issue additions and subtractions on other pipes than
-// multiplications, FMAs, divisions, compares, min/max and blends (AMD Zen: FP2/3 vs FP0/1), while
-// logic ops go anywhere. ops() counts all; mul_ops() and add_ops() the two arithmetic classes.
+// bound on time per port class, after AMD Zen's FP unit: multiplications, FMAs, divisions, square
+// roots and blends issue on FP0/1, additions, subtractions, compares and min/max on FP2/3, logic
+// ops anywhere. (`isect bench` measures this on the machine it runs on: its "pipe probe" header
+// line times a compare, a min and a blend interleaved with FMAs and with additions.) ops() counts
+// all; mul_ops() and add_ops() the two arithmetic classes.
 namespace counting {
 inline std::uint64_t& ops() {
   static thread_local std::uint64_t n = 0;
@@ -309,7 +311,7 @@ ISECT_COUNT_F2(-, count_add)
 ISECT_COUNT_F2(*, count_mul)
 ISECT_COUNT_F2(/, count_mul)
 #undef ISECT_COUNT_F2
-#define ISECT_COUNT_M2(op) inline M operator op(F a, F b) { count_mul(); return {a.x op b.x}; }
+#define ISECT_COUNT_M2(op) inline M operator op(F a, F b) { count_add(); return {a.x op b.x}; }
 ISECT_COUNT_M2(<)
 ISECT_COUNT_M2(<=)
 ISECT_COUNT_M2(>)
@@ -320,8 +322,8 @@ ISECT_COUNT_M2(!=)
 inline F operator-(F a) { ++ops(); return {-a.x}; }
 inline F sqrt(F a) { count_mul(); return {simd8::sqrt(a.x)}; }
 inline F abs(F a) { ++ops(); return {simd8::abs(a.x)}; }
-inline F min(F a, F b) { count_mul(); return {simd8::min(a.x, b.x)}; }
-inline F max(F a, F b) { count_mul(); return {simd8::max(a.x, b.x)}; }
+inline F min(F a, F b) { count_add(); return {simd8::min(a.x, b.x)}; }
+inline F max(F a, F b) { count_add(); return {simd8::max(a.x, b.x)}; }
 inline F fma(F a, F b, F c) { count_mul(); return {simd8::fma(a.x, b.x, c.x)}; }
 inline F fms(F a, F b, F c) { count_mul(); return {simd8::fms(a.x, b.x, c.x)}; }
 inline M operator&(M a, M b) { ++ops(); return {a.x & b.x}; }
@@ -334,7 +336,7 @@ inline F select(M m, F a, F b) { count_mul(); return {simd8::select(m.x, a.x, b.
 inline F keep(M m, F a) { ++ops(); return {simd8::keep(m.x, a.x)}; }
 inline unsigned bits(M m) { ++ops(); return simd8::bits(m.x); }
 inline bool any(M m) { ++ops(); return simd8::any(m.x); }
-inline M finite(F a) { ++ops(); count_mul(); return {simd8::finite(a.x)}; }  // abs + compare
+inline M finite(F a) { ++ops(); count_add(); return {simd8::finite(a.x)}; }  // abs + compare
 inline F copysign(F a, F b) { ops() += 3; return {simd8::copysign(a.x, b.x)}; }
 // Double lanes: each operation is two 4-lane instructions and counts 2.
 struct D { d8 x; };
@@ -348,15 +350,15 @@ ISECT_COUNT_D2(-, count_add)
 ISECT_COUNT_D2(*, count_mul)
 ISECT_COUNT_D2(/, count_mul)
 #undef ISECT_COUNT_D2
-#define ISECT_COUNT_DM(op) inline MD operator op(D a, D b) { count_mul(2); return {a.x op b.x}; }
+#define ISECT_COUNT_DM(op) inline MD operator op(D a, D b) { count_add(2); return {a.x op b.x}; }
 ISECT_COUNT_DM(<)
 ISECT_COUNT_DM(<=)
 ISECT_COUNT_DM(>)
 ISECT_COUNT_DM(>=)
 #undef ISECT_COUNT_DM
 inline D abs(D a) { ops() += 2; return {simd8::abs(a.x)}; }
-inline D min(D a, D b) { count_mul(2); return {simd8::min(a.x, b.x)}; }
-inline D max(D a, D b) { count_mul(2); return {simd8::max(a.x, b.x)}; }
+inline D min(D a, D b) { count_add(2); return {simd8::min(a.x, b.x)}; }
+inline D max(D a, D b) { count_add(2); return {simd8::max(a.x, b.x)}; }
 inline MD operator&(MD a, MD b) { ops() += 2; return {a.x & b.x}; }
 inline MD operator|(MD a, MD b) { ops() += 2; return {a.x | b.x}; }
 inline D select(MD m, D a, D b) { count_mul(2); return {simd8::select(m.x, a.x, b.x)}; }
