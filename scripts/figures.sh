@@ -22,6 +22,10 @@ for p in triangle box sphere patch; do
   $B fuzz "$p" --out "$tmp/camp-$p" --seed 1 -q || true
   cp "$tmp/camp-$p/campaign.json" "$out/campaign-$p.json"
   cp "$tmp/camp-$p/summary.md" "$out/accuracy-$p.md"
+  # The findings (~0.6 GB per campaign) are not quoted. Removed now, so that the next campaign's
+  # rate is its own: on the development VM, page cache grown by earlier campaigns' kept outputs
+  # (~3 GB) made later campaigns up to 2x slower (see README, "Fuzz campaigns").
+  rm -rf "$tmp/camp-$p/findings"
 done
 $B bench render > "$out/render-bench.md"
 $B bench --format csv -o "$out/bench.csv" -q

@@ -185,3 +185,61 @@ TEST_CASE("isect bench: --format is checked, and `bench render` takes md, csv an
   REQUIRE(c.code == 0);
   CHECK(c.out.rfind("tracer,methods,spheres,width,height,threads,rays,hits,build_s,trace_s,rays_per_s\n", 0) == 0);
 }
+
+TEST_CASE("isect bench: the CSV holds every triangle method in both precisions, the batched kernels and the peers",
+          "[cli]") {
+  if (run("--help").out.find("\n  bench ") == std::string::npos) {
+    WARN("isect was built without the bench subcommand (ISECT_BUILD_BENCH=OFF): nothing to check");
+    return;
+  }
+  // A short run: the shape of the output is checked, not its times (benchmarks are not tests).
+  const Run r = run("bench triangle --family random --cases 64 --reps 3 --min-rep-ms 0.05 --no-slow-peers -q");
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const std::vector<std::string> ls = lines(r.out);
+  std::vector<std::vector<std::string>> rows;
+  bool header = false, probe = false, identical = false, embree = true;
+  for (const std::string& l : ls) {
+    if (l == "primitive,method,precision,mode,family,cases,ns_per_case,ns_spread") header = true;
+    if (l.rfind("# pipe probe", 0) == 0) probe = l.find("compare") != std::string::npos && l.find("blend") != std::string::npos;
+    if (l.find("embree: not built") != std::string::npos) embree = false;
+    const std::string same = "# batch8 answers identical to the scalar twins: ";
+    if (l.rfind(same, 0) == 0) {
+      // "K/N lanes": every lane of every batched kernel matched its scalar twin when K == N > 0.
+      const std::string f = l.substr(same.size(), l.find(" lanes") - same.size());
+      const std::size_t slash = f.find('/');
+      identical = slash != std::string::npos && f.substr(0, slash) == f.substr(slash + 1) && f[0] != '0';
+    }
+    if (l.empty() || l[0] == '#' || l.rfind("primitive,", 0) == 0) continue;
+    std::vector<std::string> cells;
+    std::stringstream ss(l);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    REQUIRE(cells.size() == 8);
+    const double ns = std::stod(cells[6]);
+    CHECK(ns > 0);
+    CHECK(ns < 1e9);
+    rows.push_back(cells);
+  }
+  CHECK(header);
+  CHECK(probe);
+  CHECK(identical);
+  auto has = [&](const std::string& method, const char* precision, const char* mode) {
+    for (const auto& c : rows)
+      if (c[0] == "triangle" && c[1] == method && c[2] == precision && c[3] == mode && c[4] == "random") return true;
+    return false;
+  };
+  for (const isect::TriangleMethod& m : isect::triangle_methods()) {
+    INFO(m.info.name);
+    CHECK(has(m.info.name, "f32", "scalar"));
+    CHECK(has(m.info.name, "f64", "scalar"));
+  }
+  for (const char* k : {"moller_trumbore", "moller_trumbore_fma", "watertight"}) CHECK(has(k, "f32", "batch8"));
+  for (const char* p : {"moller_trumbore_avx2_handwritten", "moller_trumbore_fma_avx2_handwritten"})
+    CHECK(has(p, "f32", "peer"));
+  CHECK(has("exact_filtered", "exact", "peer"));
+  CHECK(has("cgal_epick_do_intersect", "exact", "peer"));
+  if (embree)
+    for (const char* p : {"embree_rtcIntersect1_one", "embree_rtcIntersect8_group8", "embree_rtcIntersect1_mesh",
+                          "embree_rtcIntersect8_mesh", "embree_rtcIntersect1_one_robust"})
+      CHECK(has(p, "f32", "peer"));
+}
