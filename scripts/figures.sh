@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates every figure the README quotes, into docs/figures/, with the machine it ran on.
-# Needs a release build (cmake --preset release && cmake --build --preset release). ~10 minutes.
+# Needs a release build (cmake --preset release && cmake --build --preset release). ~2 minutes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 B=build/release/bin/isect
@@ -29,6 +29,8 @@ for p in triangle box sphere patch; do
 done
 $B bench render > "$out/render-bench.md"
 $B bench --format csv -o "$out/bench.csv" -q
+# The same ratios over 20 more runs of the triangle benchmark: how much one run's ratios move.
+scripts/bench-ratios.sh 20 > "$out/bench-ratios.txt" 2>/dev/null
 $B table cost --from "$tmp" --bench "$out/bench.csv" -o "$out/cost" > "$out/cost.md"
 rm -rf "$tmp"
 echo "figures written to $out"
