@@ -54,7 +54,10 @@ struct Ctx {
 };
 
 // Scalar rows: every registry method in f32 and f64, through the registry's function pointers
-// (as eval, campaigns and the tracer call them).
+// (as eval, campaigns and the tracer call them). All of a case set's scalar sweeps are timed
+// interleaved, repetition by repetition, so that their ratios (scalar watertight / scalar
+// moller_trumbore is a target) see one machine state: timed one after the other, a neighbour
+// that starts in between moved that ratio from 1.1 to 2.5 once.
 template <class Set, class Methods> void scalar_rows(Ctx& c, Primitive p, const Set& s, const Methods& methods) {
   using Shape = typename std::decay_t<decltype(s.shapes)>::value_type;
   using Shape64 = decltype(to64(std::declval<Shape>()));
@@ -65,30 +68,28 @@ template <class Set, class Methods> void scalar_rows(Ctx& c, Primitive p, const 
     s64.push_back(to64(s.shapes[i]));
   }
   const std::size_t n = s.size();
+  std::vector<std::function<std::uint64_t()>> sweeps;
+  std::vector<std::pair<const char*, const char*>> names;  // method, precision
   for (const auto& m : methods) {
-    auto f32 = m.f32;
-    auto f64 = m.f64;
-    if (f32) {
-      Timing t = time_sweeps(
-          [&] {
-            std::uint64_t h = 0;
-            for (std::size_t i = 0; i < n; ++i) h += f32(s.rays[i], s.shapes[i]).hit;
-            return h;
-          },
-          n, c.o.repetitions, c.o.min_rep_ms);
-      c.row(p, m.info.name, "f32", "scalar", s.family, n, t);
+    if (auto f32 = m.f32) {
+      sweeps.push_back([&s, n, f32] {
+        std::uint64_t h = 0;
+        for (std::size_t i = 0; i < n; ++i) h += f32(s.rays[i], s.shapes[i]).hit;
+        return h;
+      });
+      names.push_back({m.info.name, "f32"});
     }
-    if (f64) {
-      Timing t = time_sweeps(
-          [&] {
-            std::uint64_t h = 0;
-            for (std::size_t i = 0; i < n; ++i) h += f64(r64[i], s64[i]).hit;
-            return h;
-          },
-          n, c.o.repetitions, c.o.min_rep_ms);
-      c.row(p, m.info.name, "f64", "scalar", s.family, n, t);
+    if (auto f64 = m.f64) {
+      sweeps.push_back([&r64, &s64, n, f64] {
+        std::uint64_t h = 0;
+        for (std::size_t i = 0; i < n; ++i) h += f64(r64[i], s64[i]).hit;
+        return h;
+      });
+      names.push_back({m.info.name, "f64"});
     }
   }
+  const std::vector<Timing> t = time_interleaved(sweeps, n, c.o.repetitions, c.o.min_rep_ms);
+  for (std::size_t i = 0; i < t.size(); ++i) c.row(p, names[i].first, names[i].second, "scalar", s.family, n, t[i]);
 }
 
 // A batched kernel's row and note from its timing: the op count through simd8's counting backend,
