@@ -12,11 +12,14 @@ shift || true
 [[ "$n" =~ ^[0-9]+$ && "$n" -ge 1 ]] || { echo "usage: $0 [N >= 1] [isect bench options...]" >&2; exit 2; }
 [ -x "$B" ] || { echo "$B not found: build the release preset first" >&2; exit 2; }
 tmp=$(mktemp)
-trap 'rm -f "$tmp"' EXIT
+one=$(mktemp)
+trap 'rm -f "$tmp" "$one"' EXIT
 for i in $(seq 1 "$n"); do
-  # The "# target: WHAT = VALUE (want ...)" lines of the CSV, as "WHAT<TAB>VALUE".
-  "$B" bench triangle --family random --no-slow-peers -q "$@" |
-    sed -n 's/^# \(target\|information\): \(.*\) = \([0-9.]*\) .*/\2\t\3/p' | sed "s/^/$i\t/" >> "$tmp"
+  "$B" bench triangle --family random --no-slow-peers -q "$@" > "$one"
+  # The "# target: WHAT = VALUE (want ...)" lines of the CSV, as "WHAT<TAB>VALUE", and the CPU the
+  # run was pinned to (the VM's two vCPUs can differ a lot: see README).
+  sed -n 's/^# \(target\|information\): \(.*\) = \([0-9.]*\) .*/\2\t\3/p' "$one" | sed "s/^/$i\t/" >> "$tmp"
+  printf '%s\tcpu the run was pinned to\t%s\n' "$i" "$(sed -n 's/.*pinned to cpu \([0-9]*\).*/\1/p' "$one" | head -1)" >> "$tmp"
   echo "run $i/$n done" >&2
 done
 awk -F'\t' '
@@ -27,6 +30,7 @@ awk -F'\t' '
       m = split(substr(v[order[j]], 2), a, " ")
       for (x = 1; x <= m; ++x) for (y = x + 1; y <= m; ++y) if (a[y] + 0 < a[x] + 0) { t = a[x]; a[x] = a[y]; a[y] = t }
       med = (m % 2) ? a[(m + 1) / 2] : (a[m / 2] + a[m / 2 + 1]) / 2
-      printf "%-70s %6.2f %6.2f %6.2f  %s\n", order[j], a[1], med, a[m], v[order[j]]
+      if (order[j] ~ /^cpu/) printf "%-70s %6s %6s %6s  %s\n", order[j], "", "", "", v[order[j]]
+      else printf "%-70s %6.2f %6.2f %6.2f  %s\n", order[j], a[1], med, a[m], v[order[j]]
     }
   }' "$tmp"

@@ -212,9 +212,13 @@ Machine describe_machine() {
   return m;
 }
 
+static std::string pinned(const Machine& m) {
+  return m.pinned_cpu >= 0 ? ", pinned to cpu " + std::to_string(m.pinned_cpu) : std::string(", not pinned");
+}
+
 void write_csv(std::ostream& os, const BenchResult& r) {
   const Machine& m = r.machine;
-  os << "# isect bench\n# cpu: " << m.cpu << " (" << m.cores << " hardware threads; timed on one)\n"
+  os << "# isect bench\n# cpu: " << m.cpu << " (" << m.cores << " hardware threads; timed on one" << pinned(m) << ")\n"
      << "# compiler: " << m.compiler << "\n# build: " << m.build_type << "; flags:" << m.flags << "\n"
      << "# batch8 backend: " << m.simd_backend << "; embree: " << (m.embree.empty() ? "not built" : m.embree)
      << "; cgal: " << m.cgal << "\n"
@@ -240,7 +244,8 @@ void write_csv(std::ostream& os, const BenchResult& r) {
 
 void write_markdown(std::ostream& os, const BenchResult& r) {
   const Machine& m = r.machine;
-  os << "# isect bench\n\n- CPU: " << m.cpu << " (" << m.cores << " hardware threads; timed on one)\n- Compiler: "
+  os << "# isect bench\n\n- CPU: " << m.cpu << " (" << m.cores << " hardware threads; timed on one" << pinned(m)
+     << ")\n- Compiler: "
      << m.compiler << "\n- Build: " << m.build_type << ", flags:" << m.flags << "\n- batch8 backend: "
      << m.simd_backend << "; Embree: " << (m.embree.empty() ? "not built" : m.embree) << "; CGAL: " << m.cgal
      << "\n" << std::setprecision(4) << "- Peak vector FMA rate (measured): " << m.peak_vfma_per_ns

@@ -1,5 +1,7 @@
 // `isect bench`: every registry method (scalar, f32 and f64), every batched kernel, and the peers,
 // on the same case sets in one run.
+#include <sched.h>
+
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -353,6 +355,15 @@ void target_notes(BenchResult& r) {
 BenchResult run_bench(const BenchOptions& o) {
   BenchResult res;
   res.machine = describe_machine();
+  // Pinned to the CPU it starts on: a migration mid-run would mix two CPUs' states into one
+  // ratio, and on the development VM the two vCPUs differ (one often shares its core with a
+  // neighbour: everything there is ~1.5x slower). `taskset -c K isect bench` chooses the CPU.
+  if (const int cpu = sched_getcpu(); cpu >= 0) {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    CPU_SET(cpu, &set);
+    if (sched_setaffinity(0, sizeof set, &set) == 0) res.machine.pinned_cpu = cpu;
+  }
   res.machine.peaks = measure_peaks();
   res.machine.peak_vfma_per_ns = res.machine.peaks.fma;
   res.machine.peak_spread = res.machine.peaks.fma_spread;

@@ -73,6 +73,7 @@ std::string pipe_probe_text(const PeakRates& p);
 struct Machine {
   std::string cpu, compiler, flags, build_type, simd_backend, embree, cgal;
   int cores = 0;
+  int pinned_cpu = -1;  // the CPU the timing thread was pinned to (-1: not pinned)
   double peak_vfma_per_ns = 0;  // 8-wide float FMAs per ns, one core, independent chains
   double peak_spread = 0;
   PeakRates peaks;
