@@ -159,10 +159,10 @@ std::string pipe_probe_text(const PeakRates& p) {
   for (const PipeProbe& q : p.probe) {
     // Sharing: the interleaved pair gains less than a quarter over the single class's rate.
     const bool with_fma = q.with_fma < 1.25 * p.fma, with_add = q.with_add < 1.25 * p.add;
-    const char* measured = with_fma && !with_add ? "mul" : with_add && !with_fma ? "add" : "unclear";
+    const std::string measured = with_fma && !with_add ? "mul" : with_add && !with_fma ? "add" : "unclear";
+    const char* pipes = measured == "mul" ? "FMA pipes" : measured == "add" ? "add pipes" : "unclear";
     os << (first ? "" : "; ") << q.op << " " << q.with_fma << " with FMAs, " << q.with_add << " with additions: "
-       << (std::string(measured) == "mul" ? "FMA pipes" : std::string(measured) == "add" ? "add pipes" : "unclear")
-       << (std::string(measured) == q.model ? "" : std::string(" (the model counts it ") + q.model + "-class)");
+       << pipes << (measured == q.model ? "" : std::string(" (the model counts it ") + q.model + "-class)");
     first = false;
   }
   return os.str();

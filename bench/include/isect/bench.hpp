@@ -52,7 +52,6 @@ struct KernelNote {
   std::size_t checked = 0;
 };
 
-// Peak vector rates of one core, 8-wide operations per ns, each the best of 15 repetitions.
 // An operation timed interleaved 1:1 with FMAs and with additions (8-wide ops per ns), and the
 // class the limit model gives it (simd8.hpp, counting).
 struct PipeProbe {
@@ -60,6 +59,7 @@ struct PipeProbe {
   double with_fma = 0, with_add = 0;
   const char* model = "";
 };
+// Peak vector rates of one core, 8-wide operations per ns, each the best of 15 repetitions.
 struct PeakRates {
   double fma = 0, fma_spread = 0;
   double add = 0;      // additions alone
