@@ -31,6 +31,9 @@ $B bench render > "$out/render-bench.md"
 $B bench --format csv -o "$out/bench.csv" -q
 # The same ratios over 20 more runs of the triangle benchmark: how much one run's ratios move.
 scripts/bench-ratios.sh 20 > "$out/bench-ratios.txt" 2>/dev/null
+# The same benchmark pinned to each vCPU in turn, and back-to-back campaigns with kept/deleted outputs.
+scripts/vcpu-ratios.sh 3 > "$out/vcpu-ratios.txt"
+scripts/campaign-cache.sh 6 > "$out/campaign-cache.txt"
 $B table cost --from "$tmp" --bench "$out/bench.csv" -o "$out/cost" > "$out/cost.md"
 rm -rf "$tmp"
 echo "figures written to $out"
