@@ -6,7 +6,11 @@
 
 namespace isect::bench {
 
-std::vector<std::string> families_of(Primitive p) { return fuzz::family_names(p); }
+std::vector<std::string> families_of(Primitive p) {
+  std::vector<std::string> f = fuzz::family_names(p);
+  if (p == Primitive::triangle) f.insert(f.begin() + 1, kOneRayFamily);  // after random, its source
+  return f;
+}
 
 namespace {
 int family_or_throw(Primitive p, const std::string& family) {
@@ -30,6 +34,15 @@ TriangleSet triangle_set(const std::string& family, std::size_t n, std::uint64_t
       s.shapes.push_back(c.tri[k]);
     }
   }
+  s.pack();
+  return s;
+}
+
+TriangleSet triangle_one_ray_set(std::size_t n, std::uint64_t seed) {
+  n = std::max<std::size_t>(kOneRayGroup, n / kOneRayGroup * kOneRayGroup);
+  TriangleSet s = triangle_set("random", n, seed);
+  s.family = kOneRayFamily;
+  for (std::size_t i = 0; i < s.size(); ++i) s.rays[i] = s.rays[i / kOneRayGroup * kOneRayGroup];
   s.pack();
   return s;
 }

@@ -257,19 +257,28 @@ std::string run_cost_table(const CostOptions& o, std::ostream& log) {
   std::map<std::tuple<std::string, std::string, std::string, std::string>, std::pair<double, int>> all;
   std::set<std::string> prim_filter;
   for (Primitive p : o.primitives) prim_filter.insert(primitive_name(p));
+  const std::string one_ray_suffix = "_1ray";
+  auto is_one_ray = [&](const std::string& m) {
+    return m.size() > one_ray_suffix.size() && m.compare(m.size() - one_ray_suffix.size(), std::string::npos, one_ray_suffix) == 0;
+  };
   for (const BenchRow& b : bench_rows) {
     if (!prim_filter.empty() && !prim_filter.count(b.primitive)) continue;
+    // The one-ray set (random_1x64) gives the one-ray kernels their rows; the other methods timed
+    // there for comparison keep their rows from the generators' families.
+    if ((b.family == kOneRayFamily) != is_one_ray(b.method)) continue;
     auto key = std::make_tuple(b.primitive, b.method, b.precision, b.mode);
     CostRow& r = rows[key];
     r.primitive = b.primitive;
     r.method = b.method;
     r.precision = b.precision;
     r.mode = b.mode;
-    if (b.family == "random") r.ns = b.ns_per_case;
+    if (b.family == "random" || b.family == kOneRayFamily) r.ns = b.ns_per_case;
     all[key].first += b.ns_per_case;
     all[key].second += 1;
-    // Batched kernels answer bit for bit as their f32 twin: the twin's accuracy is theirs.
-    auto it = acc.find({b.primitive, b.method, b.mode == "peer" ? std::string("-") : b.precision});
+    // Batched kernels answer bit for bit as their f32 twin: the twin's accuracy is theirs (a
+    // one-ray kernel's twin is the method without the suffix).
+    const std::string twin = is_one_ray(b.method) ? b.method.substr(0, b.method.size() - one_ray_suffix.size()) : b.method;
+    auto it = acc.find({b.primitive, twin, b.mode == "peer" ? std::string("-") : b.precision});
     if (it != acc.end()) r.acc = it->second;
     r.exact = b.mode == "peer" && b.precision == "exact" && b.method.rfind("exact", 0) == 0;
   }
@@ -283,8 +292,9 @@ std::string run_cost_table(const CostOptions& o, std::ostream& log) {
   std::ostringstream md, csv;
   csv << "primitive,method,precision,mode,ns_per_case,ns_all_families,checks,false_miss_rate,false_hit_rate,"
          "leaks,groups,bits_mean,bits_max,pareto_error,pareto_bits\n";
-  md << "# What accuracy costs in time\n\nns: median ns per (ray, shape) pair on the `random` family; ns (all): mean "
-        "over every family timed. Accuracy: the campaign's counts merged over its families (batch8 rows: their f32 "
+  md << "# What accuracy costs in time\n\nns: median ns per (ray, shape) pair on the `random` family (`_1ray` rows: "
+        "one ray against 8 triangles, on `" << kOneRayFamily << "`, the random family's triangles 64 to a ray); ns "
+        "(all): mean over every family timed. Accuracy: the campaign's counts merged over its families (batch8 rows: their f32 "
         "twin's, being bit-identical). Exact peers have error 0 by construction; other peers were not in the "
         "campaign (empty). P: on the Pareto frontier of (ns, error rate) / (ns, mean bits).\n";
   const std::vector<std::string> order = {"triangle", "box", "sphere", "patch"};

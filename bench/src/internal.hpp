@@ -42,7 +42,13 @@ TriangleSet triangle_set(const std::string& family, std::size_t n, std::uint64_t
 BoxSet box_set(const std::string& family, std::size_t n, std::uint64_t seed);
 SphereSet sphere_set(const std::string& family, std::size_t n, std::uint64_t seed);
 PatchSet patch_set(const std::string& family, std::size_t n, std::uint64_t seed);
+// The fuzz generators' families, and for triangles also kOneRayFamily (after random).
 std::vector<std::string> families_of(Primitive p);
+// One ray against many triangles, the layout of the OneRay kernels (batch8.hpp): the random
+// family's triangles, each run of kOneRayGroup (8 packs) against the ray of its first pair.
+inline constexpr const char* kOneRayFamily = "random_1x64";
+inline constexpr std::size_t kOneRayGroup = 64;
+TriangleSet triangle_one_ray_set(std::size_t n, std::uint64_t seed);
 
 struct Timing {
   double ns_per_case = 0, ns_spread = 0;

@@ -184,10 +184,67 @@ std::vector<std::string> chosen_families(const BenchOptions& o, Primitive p) {
   return f;
 }
 
+// The one-ray layout (random_1x64): the OneRay kernels, each ray prepared once per 64 pairs (its
+// 8 packs) inside the timed sweep, against the 8-ray kernels and the scalar twins on the same
+// pairs, all interleaved.
+template <class Prepare, class Kernel>
+std::function<std::uint64_t()> one_ray_sweep(const TriangleSet& s, Prepare prepare, Kernel kernel,
+                                             std::vector<batch8::TriangleHits8>& out) {
+  out.resize(s.packs.size());
+  return [&s, prepare, kernel, &out] {
+    constexpr std::size_t per = kOneRayGroup / 8;
+    std::uint64_t h = 0;
+    for (std::size_t q = 0; q < s.packs.size(); q += per) {
+      const auto r = prepare(s.rays[q * 8]);
+      for (std::size_t g = q; g < q + per; ++g) h += kernel(r, s.packs[g], out[g]);
+    }
+    return h;
+  };
+}
+
+void bench_triangle_one_ray(Ctx& c) {
+  const Primitive p = Primitive::triangle;
+  const TriangleSet s = triangle_one_ray_set(c.o.cases, c.o.seed);
+  std::vector<TriangleMethod> twins;
+  for (const auto& m : triangle_methods())
+    if (std::string(m.info.name) == "moller_trumbore" || std::string(m.info.name) == "moller_trumbore_fma" ||
+        std::string(m.info.name) == "watertight")
+      twins.push_back(m);
+  scalar_rows(c, p, s, twins);
+  using H8 = batch8::TriangleHits8;
+  std::vector<H8> o_mt, o_mtf, o_wt, o_mt1, o_mtf1, o_wt1;
+  auto one = [](const Ray<float>& r) { return batch8::one_ray(r); };
+  auto wone = [](const Ray<float>& r) { return batch8::watertight_one_ray(r); };
+  const std::vector<std::function<std::uint64_t()>> sweeps = {
+      batch_sweep(s, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::moller_trumbore<simd8::Native>(r, t, h); }, o_mt),
+      batch_sweep(s, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::moller_trumbore_fma<simd8::Native>(r, t, h); }, o_mtf),
+      batch_sweep(s, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::watertight<simd8::Native>(r, t, h); }, o_wt),
+      one_ray_sweep(s, one, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::moller_trumbore_1ray<simd8::Native>(r, t, h); }, o_mt1),
+      one_ray_sweep(s, one, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::moller_trumbore_fma_1ray<simd8::Native>(r, t, h); }, o_mtf1),
+      one_ray_sweep(s, wone, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::watertight_1ray<simd8::Native>(r, t, h); }, o_wt1)};
+  const std::vector<Timing> tk = time_interleaved(sweeps, s.packs.size() * 8, c.o.repetitions, c.o.min_rep_ms);
+  auto mt = [](auto& r, auto& t) { return triangle::moller_trumbore<float>(r, t); };
+  auto mtf = [](auto& r, auto& t) { return triangle::moller_trumbore_fma<float>(r, t); };
+  auto wt = [](auto& r, auto& t) { return triangle::watertight<float>(r, t); };
+  using CB = simd8::counting::Backend;
+  batch_note(c, p, "moller_trumbore", s, tk[0], [](auto& r, auto& t, auto& h) { return batch8::detail::moller_trumbore<CB>(r, t, h); }, mt, o_mt);
+  batch_note(c, p, "moller_trumbore_fma", s, tk[1], [](auto& r, auto& t, auto& h) { return batch8::detail::moller_trumbore_fma<CB>(r, t, h); }, mtf, o_mtf);
+  batch_note(c, p, "watertight", s, tk[2], [](auto& r, auto& t, auto& h) { return batch8::detail::watertight<CB>(r, t, h); }, wt, o_wt);
+  // Counted per pack with its ray's lane 0 (every lane of a pack holds the pack's ray); the
+  // per-ray preparation is scalar and not counted.
+  batch_note(c, p, "moller_trumbore_1ray", s, tk[3], [](auto& r, auto& t, auto& h) { return batch8::detail::moller_trumbore_1ray<CB>(batch8::one_ray(batch8::get_lane(r, 0)), t, h); }, mt, o_mt1);
+  batch_note(c, p, "moller_trumbore_fma_1ray", s, tk[4], [](auto& r, auto& t, auto& h) { return batch8::detail::moller_trumbore_fma_1ray<CB>(batch8::one_ray(batch8::get_lane(r, 0)), t, h); }, mtf, o_mtf1);
+  batch_note(c, p, "watertight_1ray", s, tk[5], [](auto& r, auto& t, auto& h) { return batch8::detail::watertight_1ray<CB>(batch8::watertight_one_ray(batch8::get_lane(r, 0)), t, h); }, wt, o_wt1);
+}
+
 void bench_triangle(Ctx& c) {
   const Primitive p = Primitive::triangle;
   for (const std::string& fam : chosen_families(c.o, p)) {
     progress(c, p, fam);
+    if (fam == kOneRayFamily) {
+      bench_triangle_one_ray(c);
+      continue;
+    }
     const TriangleSet s = triangle_set(fam, c.o.cases, c.o.seed);
     scalar_rows(c, p, s, triangle_methods());
     // The batched kernels and the hand-written peers, timed interleaved (repetition by repetition,
@@ -325,6 +382,16 @@ void target_notes(BenchResult& r) {
                       ms->ns_per_case / mb->ns_per_case >= 2.5);
   if (mb && wb) check("batch8 watertight / batch8 moller_trumbore (random)", wb->ns_per_case / mb->ns_per_case, "<=",
                       1.5, wb->ns_per_case / mb->ns_per_case <= 1.5);
+  // The one-ray layout (random_1x64): watertight's per-ray work done once per ray, as Woop et al.
+  // designed it, against both batched moller_trumbore kernels on the same pairs.
+  const std::string one = kOneRayFamily;
+  const BenchRow* m8 = find_row(r, "triangle", "moller_trumbore", "f32", "batch8", one);
+  const BenchRow* m1 = find_row(r, "triangle", "moller_trumbore_1ray", "f32", "batch8", one);
+  const BenchRow* w1 = find_row(r, "triangle", "watertight_1ray", "f32", "batch8", one);
+  if (m8 && w1) check(("batch8 watertight_1ray / batch8 moller_trumbore (" + one + ")").c_str(),
+                      w1->ns_per_case / m8->ns_per_case, "<=", 1.5, w1->ns_per_case / m8->ns_per_case <= 1.5);
+  if (m1 && w1) check(("batch8 watertight_1ray / batch8 moller_trumbore_1ray (" + one + ")").c_str(),
+                      w1->ns_per_case / m1->ns_per_case, "<=", 1.5, w1->ns_per_case / m1->ns_per_case <= 1.5);
   if (ms && ws) check("scalar watertight / scalar moller_trumbore f32 (random)", ws->ns_per_case / ms->ns_per_case,
                       "<=", 1.15, ws->ns_per_case / ms->ns_per_case <= 1.15);
   // Each batched kernel against the hand-written kernel of the same arithmetic (unfused against
@@ -338,8 +405,8 @@ void target_notes(BenchResult& r) {
                       fmt2(mb->ns_per_case / hf->ns_per_case) + " (different arithmetic: the FMA kernel computes "
                       "moller_trumbore_fma's answers, not moller_trumbore's)");
   for (const KernelNote& k : r.kernels)
-    if (k.family == "random")
-      r.notes.push_back("achieved/limit " + k.primitive + "/" + k.method + " (random): " + fmt2(100 * k.achieved) +
+    if (k.family == "random" || (k.family == one && k.method.find("_1ray") != std::string::npos))
+      r.notes.push_back("achieved/limit " + k.primitive + "/" + k.method + " (" + k.family + "): " + fmt2(100 * k.achieved) +
                         "% (want >= 75%)");
   std::size_t bad = 0, all = 0;
   for (const KernelNote& k : r.kernels) {

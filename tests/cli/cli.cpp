@@ -193,7 +193,7 @@ TEST_CASE("isect bench: the CSV holds every triangle method in both precisions, 
     return;
   }
   // A short run: the shape of the output is checked, not its times (benchmarks are not tests).
-  const Run r = run("bench triangle --family random --cases 64 --reps 3 --min-rep-ms 0.05 --no-slow-peers -q");
+  const Run r = run("bench triangle --family random,random_1x64 --cases 128 --reps 3 --min-rep-ms 0.05 --no-slow-peers -q");
   INFO(r.err);
   REQUIRE(r.code == 0);
   const std::vector<std::string> ls = lines(r.out);
@@ -223,11 +223,21 @@ TEST_CASE("isect bench: the CSV holds every triangle method in both precisions, 
   CHECK(header);
   CHECK(probe);
   CHECK(identical);
-  auto has = [&](const std::string& method, const char* precision, const char* mode) {
+  auto has = [&](const std::string& method, const char* precision, const char* mode, const char* family = "random") {
     for (const auto& c : rows)
-      if (c[0] == "triangle" && c[1] == method && c[2] == precision && c[3] == mode && c[4] == "random") return true;
+      if (c[0] == "triangle" && c[1] == method && c[2] == precision && c[3] == mode && c[4] == family) return true;
     return false;
   };
+  // The one-ray set: the one-ray kernels, with the 8-ray kernels and the scalar twins on the same
+  // pairs, and the two one-ray targets.
+  for (const char* k : {"moller_trumbore_1ray", "moller_trumbore_fma_1ray", "watertight_1ray", "moller_trumbore",
+                        "moller_trumbore_fma", "watertight"})
+    CHECK(has(k, "f32", "batch8", "random_1x64"));
+  for (const char* k : {"moller_trumbore", "moller_trumbore_fma", "watertight"}) CHECK(has(k, "f32", "scalar", "random_1x64"));
+  CHECK_FALSE(has("watertight_1ray", "f32", "batch8"));  // one-ray rows only on the one-ray set
+  CHECK(r.out.find("# target: batch8 watertight_1ray / batch8 moller_trumbore (random_1x64) = ") != std::string::npos);
+  CHECK(r.out.find("# target: batch8 watertight_1ray / batch8 moller_trumbore_1ray (random_1x64) = ") !=
+        std::string::npos);
   for (const isect::TriangleMethod& m : isect::triangle_methods()) {
     INFO(m.info.name);
     CHECK(has(m.info.name, "f32", "scalar"));

@@ -14,6 +14,7 @@
 
 #include "isect/batch8.hpp"
 #include "isect/fp.hpp"
+#include "triangle_common.hpp"
 
 
 namespace {
@@ -408,6 +409,146 @@ TEST_CASE("batch8::triangle::watertight: bit-identical to triangle::watertight<f
   CHECK(hits > 20000);
 }
 
+// One ray against eight triangles: the ray and triangle of one adversarial pair (at an edge, a
+// vertex, grazing, specials, raw bits, ...), the three triangles that share an edge with it (the
+// opposite winding, as in a mesh: a ray at an edge meets two of them), the triangle itself with
+// the other winding, and three unrelated triangles; the lanes rotated at random.
+Triangle<float> across(const vec3<float>& a, const vec3<float>& b, const vec3<float>& c) {
+  const vec3<double> p = dv(a) + dv(b) - dv(c);  // c reflected through the edge's midpoint
+  return {b, a, {float(p.x), float(p.y), float(p.z)}};
+}
+template <class Batched, class Scalar>
+int compare_one_ray(std::uint64_t seed, int batches, Batched batched, Scalar scalar, int& hits) {
+  Gen g(seed);
+  int bad = 0;
+  hits = 0;
+  for (int b = 0; b < batches; ++b) {
+    Ray<float> r, unused;
+    Triangle<float> t0, t[8];
+    triangle_case(g, r, t0);
+    const Triangle<float> mine[5] = {t0, across(t0.a, t0.b, t0.c), across(t0.b, t0.c, t0.a),
+                                     across(t0.c, t0.a, t0.b), {t0.a, t0.c, t0.b}};
+    const int rot = g.pick(8);
+    for (int i = 0; i < 8; ++i) {
+      Triangle<float>& x = t[(i + rot) % 8];
+      if (i < 5) x = mine[i];
+      else triangle_case(g, unused, x);
+    }
+    isect::batch8::Triangles8 tris;
+    for (int i = 0; i < 8; ++i) isect::batch8::set_lane(tris, i, t[i]);
+    const isect::batch8::TriangleHits8 h = batched(r, tris);
+    for (int i = 0; i < 8; ++i) {
+      const isect::TriangleHit<float> want = scalar(r, t[i]);
+      const isect::TriangleHit<float> got = isect::batch8::get_lane(h, i);
+      hits += want.hit;
+      if (!same_hit(want, got)) {
+        if (bad == 0)
+          FAIL_CHECK("lane " << i << " differs: " << describe(r, t[i]) << std::hexfloat << " scalar {" << want.hit
+                             << "," << want.t << "," << want.u << "," << want.v << "} batch8 {" << got.hit << ","
+                             << got.t << "," << got.u << "," << got.v << "}");
+        ++bad;
+      }
+    }
+    if (h.mask != [&] { unsigned m = 0; for (int i = 0; i < 8; ++i) m |= unsigned(scalar(r, t[i]).hit) << i; return m; }())
+      FAIL_CHECK("mask differs from the lanes' hits");
+  }
+  return bad;
+}
+
+// A NaN or Inf planted in each of the 8 ray inputs (then every lane is a miss with zeros, except
+// for tmax = +inf: an unbounded ray) and in each of the 9 inputs of one triangle lane (that lane
+// misses, the other seven hit).
+template <class Batch, class Twin> void nan_inf_planted_one_ray(Batch batch, Twin twin) {
+  for (int k = 0; k < 17 * 8; ++k) {
+    Ray<float> ray{{0.25f, 0.25f, 1.0f}, {0.0f, 0.0f, -1.0f}, 0.0f, INFINITY};
+    isect::batch8::Triangles8 tris;
+    for (int i = 0; i < 8; ++i) isect::batch8::set_lane(tris, i, {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+    const int field = k % 17, lane = (k / 17) % 8;
+    const float bad = (k / 17) % 2 ? std::numeric_limits<float>::quiet_NaN() : ((k / 34) % 2 ? INFINITY : -INFINITY);
+    if (field < 8) (&ray.o.x)[field] = bad;
+    else (&tris.ax[0])[(field - 8) * 8 + lane] = bad;
+    const auto h = batch(ray, tris);
+    INFO("field " << field << " value " << bad);
+    for (int i = 0; i < 8; ++i) CHECK(same_hit(twin(ray, isect::batch8::get_lane(tris, i)), isect::batch8::get_lane(h, i)));
+    if (field == 7 && bad == INFINITY) CHECK(h.mask == 0xffu);
+    else if (field < 8) CHECK(h.mask == 0u);
+    else CHECK(h.mask == (0xffu & ~(1u << lane)));
+  }
+}
+
+TEST_CASE("batch8::triangle::moller_trumbore(OneRay): bit-identical to triangle::moller_trumbore<float>") {
+  INFO("simd8 backend: " << isect::simd8::backend_name());
+  int hits = 0;
+  const int bad = compare_one_ray(
+      0x5eed0011, 40000,
+      [](auto& r, auto& t) { return isect::batch8::triangle::moller_trumbore(isect::batch8::one_ray(r), t); },
+      [](auto& r, auto& t) { return isect::triangle::moller_trumbore<float>(r, t); }, hits);
+  CHECK(bad == 0);
+  INFO("hits: " << hits);
+  CHECK(hits > 12000);  // 17000-21000 of 320000 lanes: the pair's own triangle and its neighbours
+}
+
+TEST_CASE("batch8::triangle::moller_trumbore_fma(OneRay): bit-identical to triangle::moller_trumbore_fma<float>") {
+  INFO("simd8 backend: " << isect::simd8::backend_name());
+  int hits = 0;
+  const int bad = compare_one_ray(
+      0x5eed0012, 40000,
+      [](auto& r, auto& t) { return isect::batch8::triangle::moller_trumbore_fma(isect::batch8::one_ray(r), t); },
+      [](auto& r, auto& t) { return isect::triangle::moller_trumbore_fma<float>(r, t); }, hits);
+  CHECK(bad == 0);
+  INFO("hits: " << hits);
+  CHECK(hits > 12000);  // 17000-21000 of 320000 lanes: the pair's own triangle and its neighbours
+}
+
+TEST_CASE("batch8::triangle::watertight(WatertightOneRay): bit-identical to triangle::watertight<float>") {
+  INFO("simd8 backend: " << isect::simd8::backend_name());
+  int hits = 0;
+  const int bad = compare_one_ray(
+      0x5eed0013, 40000,
+      [](auto& r, auto& t) { return isect::batch8::triangle::watertight(isect::batch8::watertight_one_ray(r), t); },
+      [](auto& r, auto& t) { return isect::triangle::watertight<float>(r, t); }, hits);
+  CHECK(bad == 0);
+  INFO("hits: " << hits);
+  CHECK(hits > 12000);  // 17000-21000 of 320000 lanes: the pair's own triangle and its neighbours
+}
+
+TEST_CASE("batch8::triangle::watertight(WatertightOneRay): a ray through a shared edge or vertex hits at least one triangle") {
+  // The twin's watertightness test (tests/intersect/triangle_watertight.cpp) with each group in one
+  // pack: 20000 edge pairs and 8000 closed vertex fans (3 to 8 triangles), rays aimed exactly at
+  // the shared feature, the exact union hit by construction. Unused lanes hold a triangle far away.
+  const std::vector<tri_test::Group> groups = tri_test::seeded_groups(0x57A7E5u, 20000, 8000);
+  int holes = 0, packs = 0;
+  for (const tri_test::Group& grp : groups) {
+    REQUIRE(grp.tris.size() <= 8);
+    isect::batch8::Triangles8 tris;
+    for (int i = 0; i < 8; ++i)
+      isect::batch8::set_lane(tris, i, std::size_t(i) < grp.tris.size() ? grp.tris[std::size_t(i)]
+                                                                           : Triangle<float>{{1e30f, 0, 0}, {1e30f, 1, 0}, {1e30f, 0, 1}});
+    const auto h = isect::batch8::triangle::watertight(isect::batch8::watertight_one_ray(grp.ray), tris);
+    const unsigned used = (1u << grp.tris.size()) - 1u;
+    ++packs;
+    if ((h.mask & used) == 0) ++holes;
+    CHECK((h.mask & ~used) == 0u);
+  }
+  CHECK(packs == 28000);
+  CHECK(holes == 0);
+}
+
+TEST_CASE("batch8::triangle::moller_trumbore(OneRay): NaN/Inf in any input is a miss with zeros") {
+  nan_inf_planted_one_ray(
+      [](auto& r, auto& t) { return isect::batch8::triangle::moller_trumbore(isect::batch8::one_ray(r), t); },
+      [](const auto& r, const auto& t) { return isect::triangle::moller_trumbore<float>(r, t); });
+  nan_inf_planted_one_ray(
+      [](auto& r, auto& t) { return isect::batch8::triangle::moller_trumbore_fma(isect::batch8::one_ray(r), t); },
+      [](const auto& r, const auto& t) { return isect::triangle::moller_trumbore_fma<float>(r, t); });
+}
+
+TEST_CASE("batch8::triangle::watertight(WatertightOneRay): NaN/Inf in any input is a miss with zeros") {
+  nan_inf_planted_one_ray(
+      [](auto& r, auto& t) { return isect::batch8::triangle::watertight(isect::batch8::watertight_one_ray(r), t); },
+      [](const auto& r, const auto& t) { return isect::triangle::watertight<float>(r, t); });
+}
+
 TEST_CASE("batch8::box::slab_robust: bit-identical to box::slab_robust<float>") {
   INFO("simd8 backend: " << isect::simd8::backend_name());
   int hits = 0;
@@ -483,5 +624,34 @@ TEST_CASE("batch8: the counting backend sorts moller_trumbore's operations into 
   CHECK(c::mul_ops() == 28);
   CHECK(c::add_ops() == 18);
   CHECK(c::ops() == 55);
+  CHECK(h.mask == 0xffu);
+}
+
+TEST_CASE("batch8: the counting backend's counts of the one-ray kernels, which docs/cost.md quotes") {
+  const Ray<float> ray{{0.25f, 0.25f, 1.0f}, {0.0f, 0.0f, -1.0f}, 0.0f, INFINITY};
+  isect::batch8::Triangles8 tris;
+  for (int i = 0; i < 8; ++i) isect::batch8::set_lane(tris, i, {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+  namespace c = isect::simd8::counting;
+  isect::batch8::TriangleHits8 h;
+  c::reset();
+  isect::batch8::detail::moller_trumbore_1ray<c::Backend>(isect::batch8::one_ray(ray), tris, h);
+  // the 8-ray kernel less its tmin compare and one and (tmin is finite in a valid ray)
+  CHECK(c::mul_ops() == 28);
+  CHECK(c::add_ops() == 31);
+  CHECK(c::ops() == 67);
+  CHECK(h.mask == 0xffu);
+  c::reset();
+  isect::batch8::detail::moller_trumbore_fma_1ray<c::Backend>(isect::batch8::one_ray(ray), tris, h);
+  CHECK(c::mul_ops() == 28);
+  CHECK(c::add_ops() == 17);
+  CHECK(c::ops() == 53);
+  CHECK(h.mask == 0xffu);
+  c::reset();
+  isect::batch8::detail::watertight_1ray<c::Backend>(isect::batch8::watertight_one_ray(ray), tris, h);
+  // no blends and no per-lane ray setup: 17 mul, 2 mul for u and v, 1 div | 15 + 3 + 2 + 2 + 1
+  // sub/add, 5 min/max, 5 compares | 1 negation, 3 ands, 3 keeps, 1 or, 1 abs, 2 movemasks
+  CHECK(c::mul_ops() == 20);
+  CHECK(c::add_ops() == 33);
+  CHECK(c::ops() == 64);
   CHECK(h.mask == 0xffu);
 }

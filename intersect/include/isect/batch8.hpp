@@ -10,14 +10,18 @@
 //   rare slow path of the twin (a double-precision retry, say), that lane is answered by calling
 //   the twin itself, so the answer cannot differ.
 // - The twin's contract (error bounds, degenerate, NaN/Inf handling) therefore holds unchanged.
-// - Lanes are independent: 8 different rays against 8 different shapes. For one ray against 8
-//   shapes fill the ray lanes with the same ray.
+// - Two layouts. Rays8 kernels: 8 different rays against 8 different shapes, lane by lane.
+//   OneRay kernels (triangles): one ray against 8 triangles, the layout of Woop et al. 2013 and of
+//   Embree's Triangle8 intersectors, where the per-ray work (validity; watertight's axes and shear
+//   constants) is done once per ray by one_ray()/watertight_one_ray() and reused for every pack
+//   of triangles the ray meets (a BVH leaf, say). Same twins, same bit-identity.
 //
 // Each kernel is a template on the backend (simd8::Native, or simd8::counting::Backend, which
 // counts the vector operations executed; the benchmark prints ops per case with it).
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 
@@ -92,6 +96,41 @@ inline Triangle<float> get_lane(const Triangles8& s, int i) {
 }
 inline TriangleHit<float> get_lane(const TriangleHits8& h, int i) {
   return {((h.mask >> i) & 1u) != 0, h.t[i], h.u[i], h.v[i]};
+}
+
+// One ray for all eight lanes, checked once (fp.hpp's valid_ray: the twins' first test).
+struct OneRay {
+  Ray<float> ray;
+  bool valid = false;
+};
+inline OneRay one_ray(const Ray<float>& r) { return {r, valid_ray(r)}; }
+// The same with watertight's per-ray precomputation (Woop et al. 2013, section 3: the axes kx, ky,
+// kz and the shear constants Sx, Sy, Sz), computed by the twin's own code, so that every lane
+// sees exactly the twin's values. Computed for an invalid ray too (then unused).
+// bx, by, bz: the axes as byte offsets from a vertex's x array to its kx, ky, kz arrays.
+struct WatertightOneRay {
+  Ray<float> ray;
+  bool valid = false;
+  isect::triangle::detail::WtRay<float> w{};
+  std::ptrdiff_t bx = 0, by = 0, bz = 0;
+};
+inline WatertightOneRay watertight_one_ray(const Ray<float>& r) {
+  const isect::triangle::detail::WtRay<float> w = isect::triangle::detail::wt_ray(r);
+  constexpr std::ptrdiff_t a = sizeof(float) * kWidth;  // one component array
+  return {r, valid_ray(r), w, a * w.k.x, a * w.k.y, a * w.k.z};
+}
+// Component array `bytes` past a vertex's x array: a vertex's arrays are consecutive members
+// (ax, ay, az), so this picks the ray's kx, ky or kz array without a table in memory (an array of
+// three pointers went through the stack on every pack: ~40% of the kernel's time).
+static_assert(offsetof(Triangles8, ay) == offsetof(Triangles8, ax) + sizeof(float) * kWidth &&
+                  offsetof(Triangles8, az) == offsetof(Triangles8, ax) + 2 * sizeof(float) * kWidth &&
+                  offsetof(Triangles8, by) == offsetof(Triangles8, bx) + sizeof(float) * kWidth &&
+                  offsetof(Triangles8, bz) == offsetof(Triangles8, bx) + 2 * sizeof(float) * kWidth &&
+                  offsetof(Triangles8, cy) == offsetof(Triangles8, cx) + sizeof(float) * kWidth &&
+                  offsetof(Triangles8, cz) == offsetof(Triangles8, cx) + 2 * sizeof(float) * kWidth,
+              "a vertex's component arrays are consecutive");
+inline const float* component_array(const float* x, std::ptrdiff_t bytes) {
+  return reinterpret_cast<const float*>(reinterpret_cast<const char*>(x) + bytes);
 }
 
 inline void set_lane(Boxes8& s, int i, const Box<float>& x) {
@@ -235,6 +274,30 @@ ISECT_BATCH8_KERNEL unsigned moller_trumbore_fma(const Rays8& r, const Triangles
   return moller_trumbore_kernel<B, true>(r, s, out);
 }
 
+// The lanes `sl` of a watertight pack answered by the twin itself (its exact fallback), out of
+// line: inlined, this code shares registers with the kernel's loop and cost it spills (~10%).
+// Lanes with invalid input (NaN/Inf, a zero direction, an empty range: the twin's first test) are
+// a miss already; they are dropped here in vector form first, so that such lanes (most of the
+// `bits` family) do not each cost a scalar call. rays: the one ray of a OneRay pack, or null for
+// the rays of r8.
+template <class B>
+#if defined(__GNUC__)
+__attribute__((noinline, cold))
+#endif
+unsigned watertight_twin_lanes(const Ray<float>* rays, const Rays8* r8, const Triangles8& s, unsigned sl,
+                               unsigned mask, TriangleHits8& out) {
+  const auto tri_ok = all_finite<B>(B::load(s.ax), B::load(s.ay), B::load(s.az), B::load(s.bx), B::load(s.by),
+                                    B::load(s.bz), B::load(s.cx), B::load(s.cy), B::load(s.cz));
+  sl &= bits(r8 ? valid_rays<B>(*r8) & tri_ok : tri_ok);  // a OneRay is valid here
+  for (; sl; sl &= sl - 1) {
+    const int i = __builtin_ctz(sl);
+    const TriangleHit<float> h = isect::triangle::watertight<float>(rays ? *rays : get_lane(*r8, i), get_lane(s, i));
+    out.t[i] = h.t; out.u[i] = h.u; out.v[i] = h.v;
+    mask = (mask & ~(1u << i)) | (unsigned(h.hit) << i);
+  }
+  return mask;
+}
+
 // Twin: triangle::watertight<float> (triangle_watertight.hpp), operation for operation on the
 // twin's float path: the axis choice is per lane (kz from two compares; kx, ky and kz select
 // with 1, 1 and 2 blends), the shear, the edge functions, the min/max sign test, det, T', the
@@ -295,21 +358,106 @@ ISECT_BATCH8_KERNEL unsigned watertight(const Rays8& r, const Triangles8& s, Tri
   B::store(out.u, keep(hit, V * inv));
   B::store(out.v, keep(hit, W * inv));
   unsigned mask = bits(hit);
-  // The twin for the rest: its exact fallback. Invalid input (NaN/Inf, zero direction, an empty
-  // range: the twin's first test) is a miss already (never fast); the twin's input checks are
-  // done here, in vector form, only when some lane is left, so that such lanes (most of the
-  // `bits` family) do not each cost a scalar call.
-  unsigned sl = ~bits(mixed | fast) & 0xffu;
-  if (sl)
-    sl &= bits(valid_rays<B>(r) & all_finite<B>(B::load(s.ax), B::load(s.ay), B::load(s.az), B::load(s.bx),
-                                                 B::load(s.by), B::load(s.bz), B::load(s.cx), B::load(s.cy),
-                                                 B::load(s.cz)));
-  for (; sl; sl &= sl - 1) {
-    const int i = __builtin_ctz(sl);
-    const TriangleHit<float> h = isect::triangle::watertight<float>(get_lane(r, i), get_lane(s, i));
-    out.t[i] = h.t; out.u[i] = h.u; out.v[i] = h.v;
-    mask = (mask & ~(1u << i)) | (unsigned(h.hit) << i);
+  // The twin for the rest: its exact fallback (invalid input is a miss already, never fast).
+  const unsigned sl = ~bits(mixed | fast) & 0xffu;
+  if (sl) mask = watertight_twin_lanes<B>(nullptr, &r, s, sl, mask, out);
+  return out.mask = mask;
+}
+
+// One ray against eight triangles (OneRay): moller_trumbore's and moller_trumbore_fma's kernel
+// with the ray broadcast. An invalid ray is a miss with zeros in every lane (the twins' first
+// test); a valid one has a finite tmin, so the hit test drops the 8-ray kernel's tmin compare.
+// The 8-ray kernel's arguments on non-finite vertices hold unchanged.
+template <class B, bool Fused>
+ISECT_BATCH8_KERNEL unsigned moller_trumbore_1ray_kernel(const OneRay& r, const Triangles8& s, TriangleHits8& out) {
+  using F = typename B::F;
+  using M = typename B::M;
+  const F zero = B::splat(0.0f);
+  if (!r.valid) {
+    B::store(out.t, zero); B::store(out.u, zero); B::store(out.v, zero);
+    return out.mask = 0;
   }
+  auto dop = [](F a, F b, F c, F d) {
+    if constexpr (Fused) return fms(a, b, c * d);
+    else return a * b - c * d;
+  };
+  auto dot = [](F x1, F y1, F x2, F y2, F x3, F y3) {
+    if constexpr (Fused) return fma(x1, y1, fma(x2, y2, x3 * y3));
+    else return (x1 * y1 + x2 * y2) + x3 * y3;
+  };
+  const F ax = B::load(s.ax), ay = B::load(s.ay), az = B::load(s.az);
+  const F e1x = B::load(s.bx) - ax, e1y = B::load(s.by) - ay, e1z = B::load(s.bz) - az;
+  const F e2x = B::load(s.cx) - ax, e2y = B::load(s.cy) - ay, e2z = B::load(s.cz) - az;
+  const F dx = B::splat(r.ray.d.x), dy = B::splat(r.ray.d.y), dz = B::splat(r.ray.d.z);
+  const F px = dop(dy, e2z, e2y, dz);
+  const F py = dop(dz, e2x, e2z, dx);
+  const F pz = dop(dx, e2y, e2x, dy);
+  const F det = dot(e1x, px, e1y, py, e1z, pz);
+  const F inv = B::splat(1.0f) / det;
+  const F sx = B::splat(r.ray.o.x) - ax, sy = B::splat(r.ray.o.y) - ay, sz = B::splat(r.ray.o.z) - az;
+  const F u = dot(sx, px, sy, py, sz, pz) * inv;
+  const F qx = dop(sy, e1z, e1y, sz);
+  const F qy = dop(sz, e1x, e1z, sx);
+  const F qz = dop(sx, e1y, e1x, sy);
+  const F v = dot(dx, qx, dy, qy, dz, qz) * inv;
+  const F t = dot(e2x, qx, e2y, qy, e2z, qz) * inv;
+  M alive = (min(u, v) >= zero) & ((u + v) <= B::splat(1.0f)) & (inv != zero);
+  alive = alive & (t >= B::splat(r.ray.tmin)) & ((t - B::splat(r.ray.tmax)) <= zero);
+  B::store(out.t, keep(alive, t));
+  B::store(out.u, keep(alive, u));
+  B::store(out.v, keep(alive, v));
+  return out.mask = bits(alive);
+}
+template <class B>
+ISECT_BATCH8_KERNEL unsigned moller_trumbore_1ray(const OneRay& r, const Triangles8& s, TriangleHits8& out) {
+  return moller_trumbore_1ray_kernel<B, false>(r, s, out);
+}
+template <class B>
+ISECT_BATCH8_KERNEL unsigned moller_trumbore_fma_1ray(const OneRay& r, const Triangles8& s, TriangleHits8& out) {
+  return moller_trumbore_1ray_kernel<B, true>(r, s, out);
+}
+
+// One ray against eight triangles (WatertightOneRay): the 8-ray watertight kernel without its
+// per-lane axis choice. The axes are the ray's, so the permutation is a choice of component
+// arrays (no blends), and Sx, Sy, Sz and the permuted origin are the twin's values, broadcast.
+// A valid ray has finite d[kz] and tmin, so only det and t are tested for the exact fallback.
+template <class B>
+ISECT_BATCH8_KERNEL unsigned watertight_1ray(const WatertightOneRay& r, const Triangles8& s, TriangleHits8& out) {
+  using F = typename B::F;
+  using M = typename B::M;
+  const F zero = B::splat(0.0f);
+  if (!r.valid) {
+    B::store(out.t, zero); B::store(out.u, zero); B::store(out.v, zero);
+    return out.mask = 0;
+  }
+  const isect::triangle::detail::WtRay<float>& w = r.w;
+  const F sx = B::splat(w.sx), sy = B::splat(w.sy);
+  const F ox = B::splat(w.ox), oy = B::splat(w.oy), oz = B::splat(w.oz);
+  struct Sh { F x, y, z; };
+  auto shear = [&](const float* px) {  // the twin's wt_shear
+    const F qz = B::load(component_array(px, r.bz)) - oz;
+    return Sh{(B::load(component_array(px, r.bx)) - ox) - sx * qz, (B::load(component_array(px, r.by)) - oy) - sy * qz,
+              qz};
+  };
+  const Sh A = shear(s.ax), Bv = shear(s.bx), C = shear(s.cx);
+  const F U = C.x * Bv.y - C.y * Bv.x;
+  const F V = A.x * C.y - A.y * C.x;
+  const F W = Bv.x * A.y - Bv.y * A.x;
+  const F g = max(min(min(U, V), W), -max(max(U, V), W));  // the twin's sign test value
+  const M mixed = g < zero;
+  const F det = (U + V) + W;
+  const F tn = (U * A.z + V * Bv.z) + W * C.z;
+  const F inv = B::splat(1.0f) / det;
+  const F t = tn * (B::splat(w.sz) * inv);
+  const M fast = (g > zero) & finite(det + t);  // det and t finite (or the lane goes to the twin)
+  const M hit = fast & (t >= B::splat(r.ray.tmin)) & (t <= B::splat(r.ray.tmax));
+  B::store(out.t, keep(hit, t));
+  B::store(out.u, keep(hit, V * inv));
+  B::store(out.v, keep(hit, W * inv));
+  unsigned mask = bits(hit);
+  // The twin for the rest: its exact fallback.
+  const unsigned sl = ~bits(mixed | fast) & 0xffu;
+  if (sl) mask = watertight_twin_lanes<B>(&r.ray, nullptr, s, sl, mask, out);
   return out.mask = mask;
 }
 
@@ -492,6 +640,24 @@ inline TriangleHits8 moller_trumbore_fma(const Rays8& r, const Triangles8& s) {
 inline TriangleHits8 watertight(const Rays8& r, const Triangles8& s) {
   TriangleHits8 h;
   detail::watertight<simd8::Native>(r, s, h);
+  return h;
+}
+// One ray against eight triangles; lane i is triangle::moller_trumbore<float>(r.ray, triangle i).
+inline TriangleHits8 moller_trumbore(const OneRay& r, const Triangles8& s) {
+  TriangleHits8 h;
+  detail::moller_trumbore_1ray<simd8::Native>(r, s, h);
+  return h;
+}
+// One ray against eight triangles; lane i is triangle::moller_trumbore_fma<float>.
+inline TriangleHits8 moller_trumbore_fma(const OneRay& r, const Triangles8& s) {
+  TriangleHits8 h;
+  detail::moller_trumbore_fma_1ray<simd8::Native>(r, s, h);
+  return h;
+}
+// One ray against eight triangles; lane i is triangle::watertight<float>(r.ray, triangle i).
+inline TriangleHits8 watertight(const WatertightOneRay& r, const Triangles8& s) {
+  TriangleHits8 h;
+  detail::watertight_1ray<simd8::Native>(r, s, h);
   return h;
 }
 }  // namespace triangle
