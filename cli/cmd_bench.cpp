@@ -109,8 +109,8 @@ void add(CLI::App& root) {
   cmd->add_option("--format", a.format, "csv (default) or md; `bench render`: md (default), csv or json")
       ->check(CLI::IsMember({"csv", "md", "json"}));
   cmd->add_option("--family", a.families,
-                  "comma-separated families (default: all of the fuzz generators', and for triangles random_1x64:\n"
-                  "the random triangles 64 to a ray, for the one-ray kernels)");
+                  "comma-separated families (default: all of the fuzz generators', and for triangles\n"
+                  "random_1x64 and random_1x8: the random triangles 64 or 8 to a ray, for the one-ray kernels)");
   cmd->add_option("--cases", a.cases, "pairs per case set (default 2048, in cache)");
   cmd->add_option("--reps", a.reps, "timed repetitions per measurement (default 31)");
   cmd->add_option("--min-rep-ms", a.min_rep_ms, "minimum length of one repetition in ms (default 0.5: short repetitions, so the median skips the ones another process shared)");

@@ -8,8 +8,14 @@ namespace isect::bench {
 
 std::vector<std::string> families_of(Primitive p) {
   std::vector<std::string> f = fuzz::family_names(p);
-  if (p == Primitive::triangle) f.insert(f.begin() + 1, kOneRayFamily);  // after random, its source
+  if (p == Primitive::triangle) f.insert(f.begin() + 1, {kOneRayFamily, kOneRayFamily8});  // after random, their source
   return f;
+}
+
+std::size_t one_ray_group(const std::string& family) {
+  if (family == kOneRayFamily) return kOneRayGroup;
+  if (family == kOneRayFamily8) return 8;
+  return 0;
 }
 
 namespace {
@@ -38,11 +44,11 @@ TriangleSet triangle_set(const std::string& family, std::size_t n, std::uint64_t
   return s;
 }
 
-TriangleSet triangle_one_ray_set(std::size_t n, std::uint64_t seed) {
-  n = std::max<std::size_t>(kOneRayGroup, n / kOneRayGroup * kOneRayGroup);
+TriangleSet triangle_one_ray_set(std::size_t group, std::size_t n, std::uint64_t seed) {
+  n = std::max<std::size_t>(group, n / group * group);
   TriangleSet s = triangle_set("random", n, seed);
-  s.family = kOneRayFamily;
-  for (std::size_t i = 0; i < s.size(); ++i) s.rays[i] = s.rays[i / kOneRayGroup * kOneRayGroup];
+  s.family = "random_1x" + std::to_string(group);
+  for (std::size_t i = 0; i < s.size(); ++i) s.rays[i] = s.rays[i / group * group];
   s.pack();
   return s;
 }

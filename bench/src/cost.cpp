@@ -265,6 +265,7 @@ std::string run_cost_table(const CostOptions& o, std::ostream& log) {
     if (!prim_filter.empty() && !prim_filter.count(b.primitive)) continue;
     // The one-ray set (random_1x64) gives the one-ray kernels their rows; the other methods timed
     // there for comparison keep their rows from the generators' families.
+    if (one_ray_group(b.family) && b.family != kOneRayFamily) continue;  // random_1x8: information only
     if ((b.family == kOneRayFamily) != is_one_ray(b.method)) continue;
     auto key = std::make_tuple(b.primitive, b.method, b.precision, b.mode);
     CostRow& r = rows[key];

@@ -42,13 +42,18 @@ TriangleSet triangle_set(const std::string& family, std::size_t n, std::uint64_t
 BoxSet box_set(const std::string& family, std::size_t n, std::uint64_t seed);
 SphereSet sphere_set(const std::string& family, std::size_t n, std::uint64_t seed);
 PatchSet patch_set(const std::string& family, std::size_t n, std::uint64_t seed);
-// The fuzz generators' families, and for triangles also kOneRayFamily (after random).
+// The fuzz generators' families, and for triangles also the one-ray sets (after random).
 std::vector<std::string> families_of(Primitive p);
 // One ray against many triangles, the layout of the OneRay kernels (batch8.hpp): the random
-// family's triangles, each run of kOneRayGroup (8 packs) against the ray of its first pair.
+// family's triangles, each run of `group` pairs against the ray of its first pair. random_1x64
+// (8 packs per ray, the ray's preparation amortised as over a BVH traversal) is the set the
+// targets read; random_1x8 (a pack per ray) shows what the preparation costs when it is not.
 inline constexpr const char* kOneRayFamily = "random_1x64";
 inline constexpr std::size_t kOneRayGroup = 64;
-TriangleSet triangle_one_ray_set(std::size_t n, std::uint64_t seed);
+inline constexpr const char* kOneRayFamily8 = "random_1x8";
+// The group of a one-ray family (64 or 8), or 0 for any other family.
+std::size_t one_ray_group(const std::string& family);
+TriangleSet triangle_one_ray_set(std::size_t group, std::size_t n, std::uint64_t seed);
 
 struct Timing {
   double ns_per_case = 0, ns_spread = 0;

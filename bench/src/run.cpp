@@ -184,15 +184,15 @@ std::vector<std::string> chosen_families(const BenchOptions& o, Primitive p) {
   return f;
 }
 
-// The one-ray layout (random_1x64): the OneRay kernels, each ray prepared once per 64 pairs (its
-// 8 packs) inside the timed sweep, against the 8-ray kernels and the scalar twins on the same
-// pairs, all interleaved.
+// The one-ray layout (random_1x64, random_1x8): the OneRay kernels, each ray prepared once per
+// group (8 packs, or 1) inside the timed sweep, against the 8-ray kernels and the scalar twins on
+// the same pairs, all interleaved.
 template <class Prepare, class Kernel>
-std::function<std::uint64_t()> one_ray_sweep(const TriangleSet& s, Prepare prepare, Kernel kernel,
+std::function<std::uint64_t()> one_ray_sweep(const TriangleSet& s, std::size_t group, Prepare prepare, Kernel kernel,
                                              std::vector<batch8::TriangleHits8>& out) {
   out.resize(s.packs.size());
-  return [&s, prepare, kernel, &out] {
-    constexpr std::size_t per = kOneRayGroup / 8;
+  return [&s, group, prepare, kernel, &out] {
+    const std::size_t per = group / 8;
     std::uint64_t h = 0;
     for (std::size_t q = 0; q < s.packs.size(); q += per) {
       const auto r = prepare(s.rays[q * 8]);
@@ -202,9 +202,9 @@ std::function<std::uint64_t()> one_ray_sweep(const TriangleSet& s, Prepare prepa
   };
 }
 
-void bench_triangle_one_ray(Ctx& c) {
+void bench_triangle_one_ray(Ctx& c, std::size_t group) {
   const Primitive p = Primitive::triangle;
-  const TriangleSet s = triangle_one_ray_set(c.o.cases, c.o.seed);
+  const TriangleSet s = triangle_one_ray_set(group, c.o.cases, c.o.seed);
   std::vector<TriangleMethod> twins;
   for (const auto& m : triangle_methods())
     if (std::string(m.info.name) == "moller_trumbore" || std::string(m.info.name) == "moller_trumbore_fma" ||
@@ -219,9 +219,9 @@ void bench_triangle_one_ray(Ctx& c) {
       batch_sweep(s, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::moller_trumbore<simd8::Native>(r, t, h); }, o_mt),
       batch_sweep(s, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::moller_trumbore_fma<simd8::Native>(r, t, h); }, o_mtf),
       batch_sweep(s, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::watertight<simd8::Native>(r, t, h); }, o_wt),
-      one_ray_sweep(s, one, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::moller_trumbore_1ray<simd8::Native>(r, t, h); }, o_mt1),
-      one_ray_sweep(s, one, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::moller_trumbore_fma_1ray<simd8::Native>(r, t, h); }, o_mtf1),
-      one_ray_sweep(s, wone, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::watertight_1ray<simd8::Native>(r, t, h); }, o_wt1)};
+      one_ray_sweep(s, group, one, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::moller_trumbore_1ray<simd8::Native>(r, t, h); }, o_mt1),
+      one_ray_sweep(s, group, one, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::moller_trumbore_fma_1ray<simd8::Native>(r, t, h); }, o_mtf1),
+      one_ray_sweep(s, group, wone, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::watertight_1ray<simd8::Native>(r, t, h); }, o_wt1)};
   const std::vector<Timing> tk = time_interleaved(sweeps, s.packs.size() * 8, c.o.repetitions, c.o.min_rep_ms);
   auto mt = [](auto& r, auto& t) { return triangle::moller_trumbore<float>(r, t); };
   auto mtf = [](auto& r, auto& t) { return triangle::moller_trumbore_fma<float>(r, t); };
@@ -241,8 +241,8 @@ void bench_triangle(Ctx& c) {
   const Primitive p = Primitive::triangle;
   for (const std::string& fam : chosen_families(c.o, p)) {
     progress(c, p, fam);
-    if (fam == kOneRayFamily) {
-      bench_triangle_one_ray(c);
+    if (const std::size_t group = one_ray_group(fam)) {
+      bench_triangle_one_ray(c, group);
       continue;
     }
     const TriangleSet s = triangle_set(fam, c.o.cases, c.o.seed);
@@ -392,6 +392,17 @@ void target_notes(BenchResult& r) {
                       w1->ns_per_case / m8->ns_per_case, "<=", 1.5, w1->ns_per_case / m8->ns_per_case <= 1.5);
   if (m1 && w1) check(("batch8 watertight_1ray / batch8 moller_trumbore_1ray (" + one + ")").c_str(),
                       w1->ns_per_case / m1->ns_per_case, "<=", 1.5, w1->ns_per_case / m1->ns_per_case <= 1.5);
+  // The same with a ray per pack: the preparation (validity; watertight's axes, 1/d[kz] and shear
+  // constants, in scalar code) paid per 8 pairs. Information: not the layout the kernels are for.
+  const std::string one8 = kOneRayFamily8;
+  const BenchRow* m8b = find_row(r, "triangle", "moller_trumbore", "f32", "batch8", one8);
+  const BenchRow* w1b = find_row(r, "triangle", "watertight_1ray", "f32", "batch8", one8);
+  const BenchRow* m1b = find_row(r, "triangle", "moller_trumbore_1ray", "f32", "batch8", one8);
+  if (m8b && w1b && m1b)
+    r.notes.push_back("information: with a ray per pack (" + one8 + "), batch8 watertight_1ray / batch8 "
+                      "moller_trumbore = " + fmt2(w1b->ns_per_case / m8b->ns_per_case) + ", / batch8 "
+                      "moller_trumbore_1ray = " + fmt2(w1b->ns_per_case / m1b->ns_per_case) +
+                      " (each ray's preparation paid per 8 pairs)");
   if (ms && ws) check("scalar watertight / scalar moller_trumbore f32 (random)", ws->ns_per_case / ms->ns_per_case,
                       "<=", 1.15, ws->ns_per_case / ms->ns_per_case <= 1.15);
   // Each batched kernel against the hand-written kernel of the same arithmetic (unfused against

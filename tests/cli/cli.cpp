@@ -2,7 +2,9 @@
 #include <catch2/catch.hpp>
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
@@ -193,7 +195,7 @@ TEST_CASE("isect bench: the CSV holds every triangle method in both precisions, 
     return;
   }
   // A short run: the shape of the output is checked, not its times (benchmarks are not tests).
-  const Run r = run("bench triangle --family random,random_1x64 --cases 128 --reps 3 --min-rep-ms 0.05 --no-slow-peers -q");
+  const Run r = run("bench triangle --family random,random_1x64,random_1x8 --cases 128 --reps 3 --min-rep-ms 0.05 --no-slow-peers -q");
   INFO(r.err);
   REQUIRE(r.code == 0);
   const std::vector<std::string> ls = lines(r.out);
@@ -234,7 +236,11 @@ TEST_CASE("isect bench: the CSV holds every triangle method in both precisions, 
                         "moller_trumbore_fma", "watertight"})
     CHECK(has(k, "f32", "batch8", "random_1x64"));
   for (const char* k : {"moller_trumbore", "moller_trumbore_fma", "watertight"}) CHECK(has(k, "f32", "scalar", "random_1x64"));
-  CHECK_FALSE(has("watertight_1ray", "f32", "batch8"));  // one-ray rows only on the one-ray set
+  CHECK_FALSE(has("watertight_1ray", "f32", "batch8"));  // one-ray rows only on the one-ray sets
+  for (const char* k : {"moller_trumbore_1ray", "watertight_1ray", "moller_trumbore"})
+    CHECK(has(k, "f32", "batch8", "random_1x8"));
+  CHECK(r.out.find("# information: with a ray per pack (random_1x8), batch8 watertight_1ray / batch8 moller_trumbore = ") !=
+        std::string::npos);
   CHECK(r.out.find("# target: batch8 watertight_1ray / batch8 moller_trumbore (random_1x64) = ") != std::string::npos);
   CHECK(r.out.find("# target: batch8 watertight_1ray / batch8 moller_trumbore_1ray (random_1x64) = ") !=
         std::string::npos);
@@ -252,4 +258,55 @@ TEST_CASE("isect bench: the CSV holds every triangle method in both precisions, 
     for (const char* p : {"embree_rtcIntersect1_one", "embree_rtcIntersect8_group8", "embree_rtcIntersect1_mesh",
                           "embree_rtcIntersect8_mesh", "embree_rtcIntersect1_one_robust"})
       CHECK(has(p, "f32", "peer"));
+}
+
+TEST_CASE("isect table cost: a campaign and a bench CSV give cost.md, cost.csv and the PNG and SVG plots", "[cli]") {
+  if (run("--help").out.find("\n  bench ") == std::string::npos) {
+    WARN("isect was built without the bench subcommand (ISECT_BUILD_BENCH=OFF): nothing to check");
+    return;
+  }
+  const std::string dir = scratch("cost");
+  REQUIRE(std::system(("rm -rf '" + dir + "' && mkdir -p '" + dir + "'").c_str()) == 0);
+  REQUIRE(run("fuzz triangle -n 4000 -q -o " + dir + "/camp").code == 0);
+  REQUIRE(run("bench triangle --family random,random_1x64 --cases 128 --reps 3 --min-rep-ms 0.05 --no-peers -q -o " +
+              dir + "/bench.csv")
+              .code == 0);
+  const Run r = run("table cost triangle --from " + dir + "/camp --bench " + dir + "/bench.csv -o " + dir + "/cost");
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  auto slurp = [](const std::string& path) {
+    std::ifstream f(path, std::ios::binary);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return ss.str();
+  };
+  for (const char* what : {"error", "bits"}) {
+    const std::string png = slurp(dir + "/cost/cost-triangle-" + what + ".png");
+    const std::string svg = slurp(dir + "/cost/cost-triangle-" + what + ".svg");
+    CHECK(png.size() > 1000);
+    CHECK(png.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0);
+    CHECK(svg.find("<svg") != std::string::npos);
+    CHECK(svg.find("watertight_1ray") != std::string::npos);  // a point label
+  }
+  CHECK(slurp(dir + "/cost/cost.md").find("| watertight_1ray | f32 | batch8 |") != std::string::npos);
+  // A one-ray kernel answers bit for bit as its twin: its accuracy columns are the twin's, only its
+  // time differs. Columns 6.. of cost.csv: checks, false miss/hit rates, leaks, groups, bits.
+  std::map<std::string, std::string> acc;
+  for (const std::string& l : lines(slurp(dir + "/cost/cost.csv"))) {
+    std::vector<std::string> c;
+    std::stringstream ss(l);
+    for (std::string x; std::getline(ss, x, ',');) c.push_back(x);
+    if (c.size() < 13 || c[0] != "triangle" || c[2] != "f32" || c[3] != "batch8") continue;
+    std::string tail;
+    for (std::size_t i = 6; i < 13; ++i) tail += c[i] + ",";
+    acc[c[1]] = tail;
+  }
+  REQUIRE(acc.count("watertight_1ray"));
+  REQUIRE(acc.count("watertight"));
+  CHECK(acc["watertight_1ray"] == acc["watertight"]);
+  CHECK(acc["moller_trumbore_1ray"] == acc["moller_trumbore"]);
+  const std::string checks = acc["watertight"].substr(0, acc["watertight"].find(','));
+  CHECK(!checks.empty());  // the campaign's counts are there (not an empty join)
+  CHECK(std::atoll(checks.c_str()) > 0);
+  std::system(("rm -rf '" + dir + "'").c_str());
 }
