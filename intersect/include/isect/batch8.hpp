@@ -103,25 +103,42 @@ struct OneRay {
   Ray<float> ray;
   bool valid = false;
 };
-inline OneRay one_ray(const Ray<float>& r) { return {r, valid_ray(r)}; }
+// fp.hpp's valid_ray, its tests combined by bitwise and instead of 13 branches: with a ray per
+// pack, moller_trumbore_1ray took ~13% less time with it (a scratch A/B, not in the repo).
+inline bool valid_ray_bitwise(const Ray<float>& r) {
+  auto fin = [](float x) { return (float_bits(x) & 0x7f800000u) != 0x7f800000u; };
+  const bool f = fin(r.o.x) & fin(r.o.y) & fin(r.o.z) & fin(r.d.x) & fin(r.d.y) & fin(r.d.z) & fin(r.tmin);
+  const bool nonzero = ((float_bits(r.d.x) | float_bits(r.d.y) | float_bits(r.d.z)) & 0x7fffffffu) != 0;
+  return f & nonzero & (r.tmin <= r.tmax);  // tmin <= tmax is false for a NaN tmax
+}
+inline OneRay one_ray(const Ray<float>& r) { return {r, valid_ray_bitwise(r)}; }
 // The same with watertight's per-ray precomputation (Woop et al. 2013, section 3: the axes kx, ky,
-// kz and the shear constants Sx, Sy, Sz), computed by the twin's own code, so that every lane
-// sees exactly the twin's values. Computed for an invalid ray too (then unused).
-// bx, by, bz: the axes as byte offsets from a vertex's x array to its kx, ky, kz arrays.
+// kz and the shear constants Sx, Sy, Sz), computed by the twin's own code (wt_ray), so that every
+// lane sees exactly the twin's values; computed for an invalid ray too (then unused). The axes
+// are kept as byte offsets from a vertex's x array to its kx, ky, kz arrays. Built field by
+// field in place: returned as an aggregate holding the twin's WtRay, GCC 12 assembled it on the
+// stack with narrow stores and copied it with 16-byte loads, which cannot be forwarded from
+// them: ~15 ns per ray (a scratch A/B with a ray per pack: 3.9 -> 2.0 ns per pair).
 struct WatertightOneRay {
   Ray<float> ray;
-  bool valid = false;
-  isect::triangle::detail::WtRay<float> w{};
+  float sx = 0, sy = 0, sz = 0;  // the twin's shear constants
+  float ox = 0, oy = 0, oz = 0;  // the origin's kx, ky and kz components
   std::ptrdiff_t bx = 0, by = 0, bz = 0;
+  bool valid = false;
+  WatertightOneRay() = default;
+  explicit WatertightOneRay(const Ray<float>& r) : ray(r) {
+    const isect::triangle::detail::WtRay<float> w = isect::triangle::detail::wt_ray(r);
+    constexpr std::ptrdiff_t a = sizeof(float) * kWidth;  // one component array
+    sx = w.sx; sy = w.sy; sz = w.sz;
+    ox = w.ox; oy = w.oy; oz = w.oz;
+    bx = a * w.k.x; by = a * w.k.y; bz = a * w.k.z;
+    valid = valid_ray_bitwise(r);
+  }
 };
-inline WatertightOneRay watertight_one_ray(const Ray<float>& r) {
-  const isect::triangle::detail::WtRay<float> w = isect::triangle::detail::wt_ray(r);
-  constexpr std::ptrdiff_t a = sizeof(float) * kWidth;  // one component array
-  return {r, valid_ray(r), w, a * w.k.x, a * w.k.y, a * w.k.z};
-}
+inline WatertightOneRay watertight_one_ray(const Ray<float>& r) { return WatertightOneRay(r); }
 // Component array `bytes` past a vertex's x array: a vertex's arrays are consecutive members
-// (ax, ay, az), so this picks the ray's kx, ky or kz array without a table in memory (an array of
-// three pointers went through the stack on every pack: ~40% of the kernel's time).
+// (ax, ay, az), so this picks the ray's kx, ky or kz array by an address offset (an array of three
+// pointers indexed by the axis went through the stack on every pack).
 static_assert(offsetof(Triangles8, ay) == offsetof(Triangles8, ax) + sizeof(float) * kWidth &&
                   offsetof(Triangles8, az) == offsetof(Triangles8, ax) + 2 * sizeof(float) * kWidth &&
                   offsetof(Triangles8, by) == offsetof(Triangles8, bx) + sizeof(float) * kWidth &&
@@ -430,9 +447,8 @@ ISECT_BATCH8_KERNEL unsigned watertight_1ray(const WatertightOneRay& r, const Tr
     B::store(out.t, zero); B::store(out.u, zero); B::store(out.v, zero);
     return out.mask = 0;
   }
-  const isect::triangle::detail::WtRay<float>& w = r.w;
-  const F sx = B::splat(w.sx), sy = B::splat(w.sy);
-  const F ox = B::splat(w.ox), oy = B::splat(w.oy), oz = B::splat(w.oz);
+  const F sx = B::splat(r.sx), sy = B::splat(r.sy);
+  const F ox = B::splat(r.ox), oy = B::splat(r.oy), oz = B::splat(r.oz);
   struct Sh { F x, y, z; };
   auto shear = [&](const float* px) {  // the twin's wt_shear
     const F qz = B::load(component_array(px, r.bz)) - oz;
@@ -448,7 +464,7 @@ ISECT_BATCH8_KERNEL unsigned watertight_1ray(const WatertightOneRay& r, const Tr
   const F det = (U + V) + W;
   const F tn = (U * A.z + V * Bv.z) + W * C.z;
   const F inv = B::splat(1.0f) / det;
-  const F t = tn * (B::splat(w.sz) * inv);
+  const F t = tn * (B::splat(r.sz) * inv);
   const M fast = (g > zero) & finite(det + t);  // det and t finite (or the lane goes to the twin)
   const M hit = fast & (t >= B::splat(r.ray.tmin)) & (t <= B::splat(r.ray.tmax));
   B::store(out.t, keep(hit, t));
