@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates every figure the README quotes, into docs/figures/, with the machine it ran on.
-# Needs a release build (cmake --preset release && cmake --build --preset release). ~2 minutes.
+# Needs a release build (cmake --preset release && cmake --build --preset release) and taskset.
+# ~2-3 minutes.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 B=build/release/bin/isect
@@ -28,7 +29,19 @@ for p in triangle box sphere patch; do
   rm -rf "$tmp/camp-$p/findings"
 done
 $B bench render > "$out/render-bench.md"
-$B bench --format csv -o "$out/bench.csv" -q
+# The full benchmark pinned to the vCPU that is quiet now: on the development VM one vCPU at times
+# shares its core with a neighbour, which slows everything ~1.5x and moves the ratios (README,
+# "the two vCPUs"). A short probe per vCPU (scalar moller_trumbore, random) picks the faster one;
+# vcpu-ratios.sh below records both.
+best=0 best_ns=
+for c in $(seq 0 $(($(nproc) - 1))); do
+  ns=$(taskset -c "$c" "$B" bench triangle --family random --no-peers -q |
+    awk -F, '$1 == "triangle" && $2 == "moller_trumbore" && $3 == "f32" && $4 == "scalar" && $5 == "random" { print $7 }')
+  echo "cpu $c: scalar moller_trumbore $ns ns" >> "$out/machine.txt"
+  if [ -z "$best_ns" ] || awk -v a="$ns" -v b="$best_ns" 'BEGIN { exit !(a < b) }'; then best=$c best_ns=$ns; fi
+done
+echo "full benchmark pinned to cpu $best" >> "$out/machine.txt"
+taskset -c "$best" $B bench --format csv -o "$out/bench.csv" -q
 # The same ratios over 20 more runs of the triangle benchmark: how much one run's ratios move.
 scripts/bench-ratios.sh 20 > "$out/bench-ratios.txt" 2>/dev/null
 # The same benchmark pinned to each vCPU in turn, and back-to-back campaigns with kept/deleted outputs.

@@ -1,4 +1,5 @@
-// isect/batch8.hpp — batched float kernels: eight (ray, shape) pairs at a time, structure of arrays.
+// isect/batch8.hpp — batched float kernels, structure of arrays: eight (ray, shape) pairs at a time,
+// or (triangles) one ray against eight triangles.
 //
 // Precision contract (every kernel here)
 // - Bit-identical to its scalar twin in float: the same IEEE operations in the same order (no FMA
