@@ -240,8 +240,35 @@ template <class B> inline typename B::M valid_rays(const Rays8& r) {
 // operations too (an inf or NaN operand makes the fused result inf or NaN just as it does the
 // product; an overflow of the product alone may now stay finite, and then it is a finite value in
 // both kernel and twin), and the tests check it the same way.
-template <class B, bool Fused>
-ISECT_BATCH8_KERNEL unsigned moller_trumbore_kernel(const Rays8& r, const Triangles8& s, TriangleHits8& out) {
+// Where a kernel's ray comes from: eight rays (one per lane, loaded) or one ray (broadcast, valid:
+// the caller has tested it).
+template <class B> struct EightRays {
+  const Rays8& r;
+  static constexpr bool kOne = false;
+  typename B::F ox() const { return B::load(r.ox); }
+  typename B::F oy() const { return B::load(r.oy); }
+  typename B::F oz() const { return B::load(r.oz); }
+  typename B::F dx() const { return B::load(r.dx); }
+  typename B::F dy() const { return B::load(r.dy); }
+  typename B::F dz() const { return B::load(r.dz); }
+  typename B::F tmin() const { return B::load(r.tmin); }
+  typename B::F tmax() const { return B::load(r.tmax); }
+};
+template <class B> struct OneValidRay {
+  const Ray<float>& r;
+  static constexpr bool kOne = true;
+  typename B::F ox() const { return B::splat(r.o.x); }
+  typename B::F oy() const { return B::splat(r.o.y); }
+  typename B::F oz() const { return B::splat(r.o.z); }
+  typename B::F dx() const { return B::splat(r.d.x); }
+  typename B::F dy() const { return B::splat(r.d.y); }
+  typename B::F dz() const { return B::splat(r.d.z); }
+  typename B::F tmin() const { return B::splat(r.tmin); }
+  typename B::F tmax() const { return B::splat(r.tmax); }
+};
+
+template <class B, bool Fused, class Src>
+ISECT_BATCH8_KERNEL unsigned moller_trumbore_kernel(const Src& r, const Triangles8& s, TriangleHits8& out) {
   using F = typename B::F;
   using M = typename B::M;
   // a*b - c*d and the dot product x1*y1 + x2*y2 + x3*y3, as the twin evaluates them.
@@ -258,26 +285,27 @@ ISECT_BATCH8_KERNEL unsigned moller_trumbore_kernel(const Rays8& r, const Triang
   // need it (s, u's dot product, q) then overlaps it (measured ~2% faster than s first).
   const F e1x = B::load(s.bx) - ax, e1y = B::load(s.by) - ay, e1z = B::load(s.bz) - az;
   const F e2x = B::load(s.cx) - ax, e2y = B::load(s.cy) - ay, e2z = B::load(s.cz) - az;
-  const F dx = B::load(r.dx), dy = B::load(r.dy), dz = B::load(r.dz);
+  const F dx = r.dx(), dy = r.dy(), dz = r.dz();
   const F px = dop(dy, e2z, e2y, dz);
   const F py = dop(dz, e2x, e2z, dx);
   const F pz = dop(dx, e2y, e2x, dy);
   const F det = dot(e1x, px, e1y, py, e1z, pz);
   const F zero = B::splat(0.0f);
   const F inv = B::splat(1.0f) / det;
-  const F sx = B::load(r.ox) - ax, sy = B::load(r.oy) - ay, sz = B::load(r.oz) - az;
+  const F sx = r.ox() - ax, sy = r.oy() - ay, sz = r.oz() - az;
   const F u = dot(sx, px, sy, py, sz, pz) * inv;
   const F qx = dop(sy, e1z, e1y, sz);
   const F qy = dop(sz, e1x, e1z, sx);
   const F qz = dop(sx, e1y, e1x, sy);
   const F v = dot(dx, qx, dy, qy, dz, qz) * inv;
   const F t = dot(e2x, qx, e2y, qy, e2z, qz) * inv;
-  const F tmin = B::load(r.tmin);
+  const F tmin = r.tmin();
   // det = +-inf is inv == 0 (1/det is never 0 for a finite det: 1/FLT_MAX is a subnormal), and
   // the only non-finite tmin that could pass t >= tmin is -inf (a NaN fails it): two compares,
-  // where NaN probes added to t took four additions.
-  M alive = (min(u, v) >= zero) & ((u + v) <= B::splat(1.0f)) & (inv != zero) & (tmin > B::splat(-INFINITY));
-  alive = alive & (t >= tmin) & ((t - B::load(r.tmax)) <= zero);
+  // where NaN probes added to t took four additions. One valid ray has a finite tmin.
+  M alive = (min(u, v) >= zero) & ((u + v) <= B::splat(1.0f)) & (inv != zero);
+  if constexpr (!Src::kOne) alive = alive & (tmin > B::splat(-INFINITY));
+  alive = alive & (t >= tmin) & ((t - r.tmax()) <= zero);
   B::store(out.t, keep(alive, t));
   B::store(out.u, keep(alive, u));
   B::store(out.v, keep(alive, v));
@@ -285,15 +313,16 @@ ISECT_BATCH8_KERNEL unsigned moller_trumbore_kernel(const Rays8& r, const Triang
 }
 template <class B>
 ISECT_BATCH8_KERNEL unsigned moller_trumbore(const Rays8& r, const Triangles8& s, TriangleHits8& out) {
-  return moller_trumbore_kernel<B, false>(r, s, out);
+  return moller_trumbore_kernel<B, false>(EightRays<B>{r}, s, out);
 }
 template <class B>
 ISECT_BATCH8_KERNEL unsigned moller_trumbore_fma(const Rays8& r, const Triangles8& s, TriangleHits8& out) {
-  return moller_trumbore_kernel<B, true>(r, s, out);
+  return moller_trumbore_kernel<B, true>(EightRays<B>{r}, s, out);
 }
 
 // The lanes `sl` of a watertight pack answered by the twin itself (its exact fallback), out of
-// line: inlined, this code shares registers with the kernel's loop and cost it spills (~10%).
+// line: inlined, this code shared registers with the one-ray kernel's loop, which took ~2.0 ns per
+// pair with it inline and ~1.5 without (a scratch A/B); the 8-ray kernel timed the same.
 // Lanes with invalid input (NaN/Inf, a zero direction, an empty range: the twin's first test) are
 // a miss already; they are dropped here in vector form first, so that such lanes (most of the
 // `bits` family) do not each cost a scalar call. rays: the one ray of a OneRay pack, or null for
@@ -316,6 +345,39 @@ unsigned watertight_twin_lanes(const Ray<float>* rays, const Rays8* r8, const Tr
   return mask;
 }
 
+// Sheared vertex coordinates of a pack (the twin's wt_shear: x, y sheared, z = p[kz] - o[kz]).
+template <class F> struct WtSheared8 { F x, y, z; };
+
+// Both watertight kernels from the sheared vertices on: the twin's edge functions, sign test,
+// det, T', reciprocal, t, u, v and range test. `probe(det, t)` is the value whose finiteness
+// decides, with g > 0, that the float path's answer is the twin's; the other lanes that are not
+// mixed go to the twin (their `sl` bits). Returns the hit mask.
+template <class B, class Probe>
+ISECT_BATCH8_KERNEL unsigned watertight_tail(const WtSheared8<typename B::F>& A, const WtSheared8<typename B::F>& Bv,
+                                             const WtSheared8<typename B::F>& C, typename B::F sz,
+                                             typename B::F tmin, typename B::F tmax, Probe probe,
+                                             TriangleHits8& out, unsigned& sl) {
+  using F = typename B::F;
+  using M = typename B::M;
+  const F zero = B::splat(0.0f);
+  const F U = C.x * Bv.y - C.y * Bv.x;
+  const F V = A.x * C.y - A.y * C.x;
+  const F W = Bv.x * A.y - Bv.y * A.x;
+  const F g = max(min(min(U, V), W), -max(max(U, V), W));  // the twin's sign test value
+  const M mixed = g < zero;
+  const F det = (U + V) + W;
+  const F tn = (U * A.z + V * Bv.z) + W * C.z;
+  const F inv = B::splat(1.0f) / det;
+  const F t = tn * (sz * inv);
+  const M fast = (g > zero) & finite(probe(det, t));
+  const M hit = fast & (t >= tmin) & (t <= tmax);
+  B::store(out.t, keep(hit, t));
+  B::store(out.u, keep(hit, V * inv));
+  B::store(out.v, keep(hit, W * inv));
+  sl = ~bits(mixed | fast) & 0xffu;  // the twin for these: its exact fallback
+  return bits(hit);
+}
+
 // Twin: triangle::watertight<float> (triangle_watertight.hpp), operation for operation on the
 // twin's float path: the axis choice is per lane (kz from two compares; kx, ky and kz select
 // with 1, 1 and 2 blends), the shear, the edge functions, the min/max sign test, det, T', the
@@ -332,7 +394,6 @@ template <class B>
 ISECT_BATCH8_KERNEL unsigned watertight(const Rays8& r, const Triangles8& s, TriangleHits8& out) {
   using F = typename B::F;
   using M = typename B::M;
-  const F zero = B::splat(0.0f);
   const F dx = B::load(r.dx), dy = B::load(r.dy), dz = B::load(r.dz);
   const F tmin = B::load(r.tmin), tmax = B::load(r.tmax);
   const F adx = abs(dx), ady = abs(dy), adz = abs(dz);
@@ -350,34 +411,21 @@ ISECT_BATCH8_KERNEL unsigned watertight(const Rays8& r, const Triangles8& s, Tri
   const F sz = B::splat(1.0f) / dkz;
   const F sx = cx(dx, dy) * sz, sy = cy(dy, dz) * sz;
   const F ox = B::load(r.ox), oy = B::load(r.oy), oz = B::load(r.oz);
-  struct Sh { F x, y, z; };
   auto shear = [&](const float* px, const float* py, const float* pz) {
     const F X = B::load(px) - ox, Y = B::load(py) - oy, Z = B::load(pz) - oz;
     const F qz = cz(X, Y, Z);
-    return Sh{cx(X, Y) - sx * qz, cy(Y, Z) - sy * qz, qz};
+    return WtSheared8<F>{cx(X, Y) - sx * qz, cy(Y, Z) - sy * qz, qz};
   };
-  const Sh A = shear(s.ax, s.ay, s.az), Bv = shear(s.bx, s.by, s.bz), C = shear(s.cx, s.cy, s.cz);
-  const F U = C.x * Bv.y - C.y * Bv.x;
-  const F V = A.x * C.y - A.y * C.x;
-  const F W = Bv.x * A.y - Bv.y * A.x;
-  const F g = max(min(min(U, V), W), -max(max(U, V), W));  // the twin's sign test value
-  const M mixed = g < zero;
-  const F det = (U + V) + W;
-  const F tn = (U * A.z + V * Bv.z) + W * C.z;
-  const F inv = B::splat(1.0f) / det;
-  const F t = tn * (sz * inv);
   // g > 0 (not mixed, no 0), det, t and also d[kz] and tmin finite (an infinite direction has
   // d[kz] = +-inf, then Sz = 0 and t = 0; tmin = -inf would pass t >= tmin). A finite sum is the
   // four finite values; an overflowing sum of finite ones only sends the lane to the twin. The
   // ray's two are summed apart, off the critical path (one addition after t instead of three).
-  const M fast = (g > zero) & finite((det + t) + (dkz + tmin));
-  const M hit = fast & (t >= tmin) & (t <= tmax);
-  B::store(out.t, keep(hit, t));
-  B::store(out.u, keep(hit, V * inv));
-  B::store(out.v, keep(hit, W * inv));
-  unsigned mask = bits(hit);
-  // The twin for the rest: its exact fallback (invalid input is a miss already, never fast).
-  const unsigned sl = ~bits(mixed | fast) & 0xffu;
+  const F ray_terms = dkz + tmin;
+  unsigned sl = 0;
+  unsigned mask = watertight_tail<B>(
+      shear(s.ax, s.ay, s.az), shear(s.bx, s.by, s.bz), shear(s.cx, s.cy, s.cz), sz, tmin, tmax,
+      [ray_terms](F det, F t) { return (det + t) + ray_terms; }, out, sl);
+  // Invalid input is a miss already (never fast); the twin for the rest.
   if (sl) mask = watertight_twin_lanes<B>(nullptr, &r, s, sl, mask, out);
   return out.mask = mask;
 }
@@ -388,43 +436,12 @@ ISECT_BATCH8_KERNEL unsigned watertight(const Rays8& r, const Triangles8& s, Tri
 // The 8-ray kernel's arguments on non-finite vertices hold unchanged.
 template <class B, bool Fused>
 ISECT_BATCH8_KERNEL unsigned moller_trumbore_1ray_kernel(const OneRay& r, const Triangles8& s, TriangleHits8& out) {
-  using F = typename B::F;
-  using M = typename B::M;
-  const F zero = B::splat(0.0f);
   if (!r.valid) {
+    const typename B::F zero = B::splat(0.0f);
     B::store(out.t, zero); B::store(out.u, zero); B::store(out.v, zero);
     return out.mask = 0;
   }
-  auto dop = [](F a, F b, F c, F d) {
-    if constexpr (Fused) return fms(a, b, c * d);
-    else return a * b - c * d;
-  };
-  auto dot = [](F x1, F y1, F x2, F y2, F x3, F y3) {
-    if constexpr (Fused) return fma(x1, y1, fma(x2, y2, x3 * y3));
-    else return (x1 * y1 + x2 * y2) + x3 * y3;
-  };
-  const F ax = B::load(s.ax), ay = B::load(s.ay), az = B::load(s.az);
-  const F e1x = B::load(s.bx) - ax, e1y = B::load(s.by) - ay, e1z = B::load(s.bz) - az;
-  const F e2x = B::load(s.cx) - ax, e2y = B::load(s.cy) - ay, e2z = B::load(s.cz) - az;
-  const F dx = B::splat(r.ray.d.x), dy = B::splat(r.ray.d.y), dz = B::splat(r.ray.d.z);
-  const F px = dop(dy, e2z, e2y, dz);
-  const F py = dop(dz, e2x, e2z, dx);
-  const F pz = dop(dx, e2y, e2x, dy);
-  const F det = dot(e1x, px, e1y, py, e1z, pz);
-  const F inv = B::splat(1.0f) / det;
-  const F sx = B::splat(r.ray.o.x) - ax, sy = B::splat(r.ray.o.y) - ay, sz = B::splat(r.ray.o.z) - az;
-  const F u = dot(sx, px, sy, py, sz, pz) * inv;
-  const F qx = dop(sy, e1z, e1y, sz);
-  const F qy = dop(sz, e1x, e1z, sx);
-  const F qz = dop(sx, e1y, e1x, sy);
-  const F v = dot(dx, qx, dy, qy, dz, qz) * inv;
-  const F t = dot(e2x, qx, e2y, qy, e2z, qz) * inv;
-  M alive = (min(u, v) >= zero) & ((u + v) <= B::splat(1.0f)) & (inv != zero);
-  alive = alive & (t >= B::splat(r.ray.tmin)) & ((t - B::splat(r.ray.tmax)) <= zero);
-  B::store(out.t, keep(alive, t));
-  B::store(out.u, keep(alive, u));
-  B::store(out.v, keep(alive, v));
-  return out.mask = bits(alive);
+  return moller_trumbore_kernel<B, Fused>(OneValidRay<B>{r.ray}, s, out);
 }
 template <class B>
 ISECT_BATCH8_KERNEL unsigned moller_trumbore_1ray(const OneRay& r, const Triangles8& s, TriangleHits8& out) {
@@ -442,7 +459,6 @@ ISECT_BATCH8_KERNEL unsigned moller_trumbore_fma_1ray(const OneRay& r, const Tri
 template <class B>
 ISECT_BATCH8_KERNEL unsigned watertight_1ray(const WatertightOneRay& r, const Triangles8& s, TriangleHits8& out) {
   using F = typename B::F;
-  using M = typename B::M;
   const F zero = B::splat(0.0f);
   if (!r.valid) {
     B::store(out.t, zero); B::store(out.u, zero); B::store(out.v, zero);
@@ -450,30 +466,14 @@ ISECT_BATCH8_KERNEL unsigned watertight_1ray(const WatertightOneRay& r, const Tr
   }
   const F sx = B::splat(r.sx), sy = B::splat(r.sy);
   const F ox = B::splat(r.ox), oy = B::splat(r.oy), oz = B::splat(r.oz);
-  struct Sh { F x, y, z; };
   auto shear = [&](const float* px) {  // the twin's wt_shear
     const F qz = B::load(component_array(px, r.bz)) - oz;
-    return Sh{(B::load(component_array(px, r.bx)) - ox) - sx * qz, (B::load(component_array(px, r.by)) - oy) - sy * qz,
-              qz};
+    return WtSheared8<F>{(B::load(component_array(px, r.bx)) - ox) - sx * qz,
+                         (B::load(component_array(px, r.by)) - oy) - sy * qz, qz};
   };
-  const Sh A = shear(s.ax), Bv = shear(s.bx), C = shear(s.cx);
-  const F U = C.x * Bv.y - C.y * Bv.x;
-  const F V = A.x * C.y - A.y * C.x;
-  const F W = Bv.x * A.y - Bv.y * A.x;
-  const F g = max(min(min(U, V), W), -max(max(U, V), W));  // the twin's sign test value
-  const M mixed = g < zero;
-  const F det = (U + V) + W;
-  const F tn = (U * A.z + V * Bv.z) + W * C.z;
-  const F inv = B::splat(1.0f) / det;
-  const F t = tn * (B::splat(r.sz) * inv);
-  const M fast = (g > zero) & finite(det + t);  // det and t finite (or the lane goes to the twin)
-  const M hit = fast & (t >= B::splat(r.ray.tmin)) & (t <= B::splat(r.ray.tmax));
-  B::store(out.t, keep(hit, t));
-  B::store(out.u, keep(hit, V * inv));
-  B::store(out.v, keep(hit, W * inv));
-  unsigned mask = bits(hit);
-  // The twin for the rest: its exact fallback.
-  const unsigned sl = ~bits(mixed | fast) & 0xffu;
+  unsigned sl = 0;
+  unsigned mask = watertight_tail<B>(shear(s.ax), shear(s.bx), shear(s.cx), B::splat(r.sz), B::splat(r.ray.tmin),
+                                     B::splat(r.ray.tmax), [](F det, F t) { return det + t; }, out, sl);
   if (sl) mask = watertight_twin_lanes<B>(&r.ray, nullptr, s, sl, mask, out);
   return out.mask = mask;
 }
