@@ -170,8 +170,63 @@ std::string num(double x, int prec = 3) {
   return os.str();
 }
 
-// gnuplot: log-log scatter, the frontier as a step line and filled points, labels per point.
-// Zero values cannot sit on a log axis: they are drawn at `floor` (stated in the axis label).
+// Label placement for the plot, in pixels of the plot area: each label goes to the first of a
+// list of positions around its point (right, left, above, below, then further out) where its
+// box overlaps no placed label and no point, or, when none is free, to the one overlapping least;
+// a label moved away from its point gets a leader line. The boxes are estimates from the font
+// size (gnuplot does not report text extents), generous so that near misses do not touch.
+struct Placed { double x0, y0, x1, y1; };
+double overlap(const Placed& a, const Placed& b) {
+  const double w = std::min(a.x1, b.x1) - std::max(a.x0, b.x0), h = std::min(a.y1, b.y1) - std::max(a.y0, b.y0);
+  return w > 0 && h > 0 ? w * h : 0;
+}
+struct LabelPos { double x, y; bool leader; };
+std::vector<LabelPos> place_labels(const std::vector<std::pair<double, double>>& pts, const std::vector<std::string>& text,
+                                   const std::vector<std::size_t>& order, double width, double height) {
+  constexpr double kCharW = 5.6, kLineH = 12, kGap = 6, kMark = 5;
+  std::vector<Placed> taken;
+  for (const auto& [x, y] : pts) taken.push_back({x - kMark, y - kMark, x + kMark, y + kMark});
+  std::vector<LabelPos> out(pts.size());
+  for (std::size_t k : order) {
+    const double w = kCharW * double(text[k].size()), x = pts[k].first, y = pts[k].second;
+    std::vector<std::pair<double, double>> cand;  // lower-left corners
+    for (int ring = 0; ring < 12; ++ring) {
+      const double dy = ring * (kLineH + 2);
+      for (double sy : {1.0, -1.0}) {
+        cand.push_back({x + kGap + kMark, y + sy * dy - kLineH / 2});
+        cand.push_back({x - kGap - kMark - w, y + sy * dy - kLineH / 2});
+        if (ring == 0) break;
+      }
+      if (ring < 4) {
+        cand.push_back({x - w / 2, y + kGap + kMark + dy});
+        cand.push_back({x - w / 2, y - kGap - kMark - kLineH - dy});
+      }
+    }
+    double best = INFINITY;
+    Placed pick{};
+    for (const auto& [cx, cy] : cand) {
+      const Placed b{cx, cy, cx + w, cy + kLineH};
+      double cost = 0;
+      if (b.x0 < 0 || b.y0 < 0 || b.x1 > width || b.y1 > height) cost += 1e9;  // off the plot area
+      for (const Placed& t : taken) cost += overlap(b, t);
+      if (cost < best) {
+        best = cost;
+        pick = b;
+      }
+      if (cost == 0) break;
+    }
+    taken.push_back(pick);
+    const double lx = pick.x0, ly = pick.y0 + kLineH / 2;  // left end, vertical centre
+    const bool near = std::abs(ly - y) < kLineH && (std::abs(lx - x) < kGap + kMark + 2 || std::abs(pick.x1 - x) < kGap + kMark + 2);
+    out[k] = {lx, ly, !near};
+  }
+  return out;
+}
+
+// gnuplot: log-log scatter, the frontier as a step line and filled points, a label per point
+// placed off the other labels and points (place_labels). The ranges and margins are fixed here so
+// that pixel positions are known. Zero values cannot sit on a log axis: they are drawn at `floor`
+// (stated in the axis label).
 bool plot(const fs::path& dir, const std::string& prim, const std::vector<CostRow*>& rows, bool bits,
           std::ostream& log) {
   const std::string what = bits ? "bits" : "error";
@@ -183,40 +238,88 @@ bool plot(const fs::path& dir, const std::string& prim, const std::vector<CostRo
     if (y > 0 && y < ymin) ymin = y;
   }
   const double floor = std::isfinite(ymin) ? ymin / 10 : 1e-6;
-  std::ofstream d(dat);
-  std::vector<const CostRow*> front;
-  d << "# ns_per_case y pareto label\n";
+  std::vector<const CostRow*> shown, front;
   for (const CostRow* r : rows) {
     const double y = bits ? r->bits() : r->err();
     if (std::isnan(r->ns) || std::isnan(y)) continue;
+    shown.push_back(r);
+    if (bits ? r->pareto_bits : r->pareto_err) front.push_back(r);
+  }
+  auto yval = [&](const CostRow* r) {
+    const double y = bits ? r->bits() : r->err();
+    return y > 0 ? y : floor;
+  };
+  // Ranges: whole decades around the points, one more decade above for the labels.
+  double lx0 = INFINITY, lx1 = -INFINITY, ly0 = INFINITY, ly1 = -INFINITY;
+  for (const CostRow* r : shown) {
+    lx0 = std::min(lx0, std::log10(r->ns)); lx1 = std::max(lx1, std::log10(r->ns));
+    ly0 = std::min(ly0, std::log10(yval(r))); ly1 = std::max(ly1, std::log10(yval(r)));
+  }
+  if (shown.empty()) { lx0 = -1; lx1 = 1; ly0 = -1; ly1 = 1; }
+  lx0 = std::floor(lx0); lx1 = std::ceil(lx1 + 0.15) + 0.6;  // room on the right for labels
+  ly0 = std::floor(ly0 - 0.1); ly1 = std::ceil(ly1) + 1;
+  // Canvas and plot area (pixels; gnuplot's margins `at screen` fractions of the same).
+  constexpr double W = 1400, H = 900, L = 0.08, R = 0.98, B = 0.08, T = 0.93;
+  const double pw = (R - L) * W, ph = (T - B) * H;
+  auto px = [&](double ns) { return (std::log10(ns) - lx0) / (lx1 - lx0) * pw; };
+  auto py = [&](double y) { return (std::log10(y) - ly0) / (ly1 - ly0) * ph; };
+  std::vector<std::pair<double, double>> pts;
+  std::vector<std::string> text;
+  for (const CostRow* r : shown) {
+    pts.push_back({px(r->ns), py(yval(r))});
+    text.push_back(r->method + " " + r->precision + " " + r->mode);
+  }
+  // The frontier's labels first (they matter most), then left to right.
+  std::vector<std::size_t> order(shown.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const bool fa = bits ? shown[a]->pareto_bits : shown[a]->pareto_err, fb = bits ? shown[b]->pareto_bits : shown[b]->pareto_err;
+    if (fa != fb) return fa;
+    return pts[a].first < pts[b].first;
+  });
+  const std::vector<LabelPos> lab = place_labels(pts, text, order, pw, ph);
+  auto unx = [&](double x) { return std::pow(10.0, lx0 + x / pw * (lx1 - lx0)); };
+  auto uny = [&](double y) { return std::pow(10.0, ly0 + y / ph * (ly1 - ly0)); };
+
+  std::ofstream d(dat);
+  d << "# ns_per_case y pareto label\n";
+  for (const CostRow* r : shown) {
     const bool p = bits ? r->pareto_bits : r->pareto_err;
-    d << r->ns << ' ' << (y > 0 ? y : floor) << ' ' << (p ? 1 : 0) << " \"" << r->method << ' ' << r->precision << ' '
-      << r->mode << "\"\n";
-    if (p) front.push_back(r);
+    d << r->ns << ' ' << yval(r) << ' ' << (p ? 1 : 0) << " \"" << r->method << ' ' << r->precision << ' ' << r->mode
+      << "\"\n";
   }
   d << "\n\n";  // index 1: the frontier, sorted by ns
   std::sort(front.begin(), front.end(), [](auto* a, auto* b) { return a->ns < b->ns; });
-  for (const CostRow* r : front) {
-    const double y = bits ? r->bits() : r->err();
-    d << r->ns << ' ' << (y > 0 ? y : floor) << "\n";
-  }
+  for (const CostRow* r : front) d << r->ns << ' ' << yval(r) << "\n";
   d.close();
   const std::string ylabel = bits ? "mean bits of error (log; 0 drawn at " + num(floor, 2) + ")"
                                   : "false-miss + false-hit rate (log; 0 drawn at " + num(floor, 2) + ")";
   std::ofstream g(gp);
   g << "# made by isect table cost\n"
-    << "set logscale xy\nset grid\nset key top right\nset format y '%.0e'\n"
+    << "set logscale xy\nset grid\nset key top right opaque box\nset format y '%.0e'\n"
     << "set xlabel 'ns per (ray, shape) pair (log)'\nset ylabel '" << ylabel << "'\n"
     << "set title '" << prim << ": what accuracy costs in time (filled: Pareto frontier)'\n"
-    << "set offsets graph 0.05, graph 0.3, graph 0.1, graph 0.1\n";
+    << "set lmargin at screen " << L << "\nset rmargin at screen " << R << "\nset bmargin at screen " << B
+    << "\nset tmargin at screen " << T << "\n"
+    << "set xrange [" << std::pow(10.0, lx0) << ":" << std::pow(10.0, lx1) << "]\nset yrange ["
+    << std::pow(10.0, ly0) << ":" << std::pow(10.0, ly1) << "]\n";
+  for (std::size_t k = 0; k < shown.size(); ++k) {
+    g << "set label " << k + 1 << " '" << text[k] << "' at first " << unx(lab[k].x) << ", first " << uny(lab[k].y)
+      << " left font ',8'\n";
+    if (lab[k].leader) {
+      // from the point to the label's nearer end
+      const double ex = lab[k].x > pts[k].first ? lab[k].x - 2 : lab[k].x + 5.6 * double(text[k].size()) + 2;
+      g << "set arrow from first " << shown[k]->ns << ", first " << yval(shown[k]) << " to first " << unx(ex)
+        << ", first " << uny(lab[k].y) << " nohead lw 0.5 lc rgb '#aaaaaa'\n";
+    }
+  }
   const std::string plotcmd =
       "plot '" + dat.filename().string() + "' index 0 using 1:($3==0?$2:1/0) with points pt 6 ps 1.2 lc rgb '#777777' title 'dominated', \\\n"
       "     '' index 0 using 1:($3==1?$2:1/0) with points pt 7 ps 1.4 lc rgb '#c0392b' title 'Pareto frontier', \\\n"
-      "     '' index 1 using 1:2 with steps lw 1.5 lc rgb '#c0392b' notitle, \\\n"
-      "     '' index 0 using 1:2:4 with labels font ',7' offset char 0.5,0.6 left rotate by 20 notitle\n";
-  g << "set terminal pngcairo noenhanced size 1200,800 font ',10'\nset output '" << "cost-" << prim << "-" << what
-    << ".png'\n" << plotcmd << "set terminal svg noenhanced size 1200,800 dynamic font ',10'\nset output 'cost-" << prim << "-"
-    << what << ".svg'\nreplot\nset output\n";
+      "     '' index 1 using 1:2 with steps lw 1.5 lc rgb '#c0392b' notitle\n";
+  g << "set terminal pngcairo noenhanced size " << W << "," << H << " font ',10'\nset output 'cost-" << prim << "-"
+    << what << ".png'\n" << plotcmd << "set terminal svg noenhanced size " << W << "," << H
+    << " dynamic font ',10'\nset output 'cost-" << prim << "-" << what << ".svg'\nreplot\nset output\n";
   g.close();
   const std::string cmd = "cd '" + dir.string() + "' && gnuplot '" + gp.filename().string() + "'";
   const int rc = std::system(cmd.c_str());
