@@ -1,19 +1,33 @@
 # made by isect table cost
 set logscale xy
 set grid
-set key top right
+set key top right opaque box
 set format y '%.0e'
 set xlabel 'ns per (ray, shape) pair (log)'
 set ylabel 'false-miss + false-hit rate (log; 0 drawn at 0.0039)'
 set title 'box: what accuracy costs in time (filled: Pareto frontier)'
-set offsets graph 0.05, graph 0.3, graph 0.1, graph 0.1
-set terminal pngcairo noenhanced size 1200,800 font ',10'
+set lmargin at screen 0.08
+set rmargin at screen 0.98
+set bmargin at screen 0.08
+set tmargin at screen 0.93
+set xrange [1:39810.7]
+set yrange [0.001:1]
+set label 1 'slab_robust f32 batch8' at first 4.03739, first 0.069113 left font ',8'
+set label 2 'slab f64 scalar' at first 10.1066, first 0.0039462 left font ',8'
+set label 3 'slab_naive f64 scalar' at first 3.27014, first 0.0039462 left font ',8'
+set label 4 'slab f32 scalar' at first 13.4609, first 0.039462 left font ',8'
+set label 5 'slab_naive f32 scalar' at first 4.21133, first 0.040409 left font ',8'
+set label 6 'slab_robust f32 scalar' at first 15.704, first 0.069113 left font ',8'
+set label 7 'slab_robust f64 scalar' at first 16.7269, first 0.00460093 left font ',8'
+set arrow from first 28.074, first 0.0039462 to first 47.9176, first 0.00460093 nohead lw 0.5 lc rgb '#aaaaaa'
+set label 8 'exact_filtered exact peer' at first 61.2201, first 0.0039462 left font ',8'
+set label 9 'exact_unfiltered exact peer' at first 1915.37, first 0.0039462 left font ',8'
+set terminal pngcairo noenhanced size 1400,900 font ',10'
 set output 'cost-box-error.png'
 plot 'cost-box-error.dat' index 0 using 1:($3==0?$2:1/0) with points pt 6 ps 1.2 lc rgb '#777777' title 'dominated', \
      '' index 0 using 1:($3==1?$2:1/0) with points pt 7 ps 1.4 lc rgb '#c0392b' title 'Pareto frontier', \
-     '' index 1 using 1:2 with steps lw 1.5 lc rgb '#c0392b' notitle, \
-     '' index 0 using 1:2:4 with labels font ',7' offset char 0.5,0.6 left rotate by 20 notitle
-set terminal svg noenhanced size 1200,800 dynamic font ',10'
+     '' index 1 using 1:2 with steps lw 1.5 lc rgb '#c0392b' notitle
+set terminal svg noenhanced size 1400,900 dynamic font ',10'
 set output 'cost-box-error.svg'
 replot
 set output

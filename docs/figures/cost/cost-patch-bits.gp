@@ -1,19 +1,37 @@
 # made by isect table cost
 set logscale xy
 set grid
-set key top right
+set key top right opaque box
 set format y '%.0e'
 set xlabel 'ns per (ray, shape) pair (log)'
 set ylabel 'mean bits of error (log; 0 drawn at 4e-06)'
 set title 'patch: what accuracy costs in time (filled: Pareto frontier)'
-set offsets graph 0.05, graph 0.3, graph 0.1, graph 0.1
-set terminal pngcairo noenhanced size 1200,800 font ',10'
+set lmargin at screen 0.08
+set rmargin at screen 0.98
+set bmargin at screen 0.08
+set tmargin at screen 0.93
+set xrange [1:398107]
+set yrange [1e-06:1000]
+set label 1 'bilinear f32 batch8' at first 7.04875, first 0.822881 left font ',8'
+set label 2 'nearest f64 scalar' at first 3.93795, first 12.0852 left font ',8'
+set label 3 'nearest f32 scalar' at first 7.60683, first 19.1624 left font ',8'
+set arrow from first 12.741, first 12.0907 to first 21.7817, first 19.1624 nohead lw 0.5 lc rgb '#aaaaaa'
+set label 4 'two_triangles f32 scalar' at first 44.8623, first 11.6566 left font ',8'
+set label 5 'two_triangles f64 scalar' at first 20.7194, first 7.11717 left font ',8'
+set arrow from first 41.214, first 11.28 to first 83.6759, first 7.11717 nohead lw 0.5 lc rgb '#aaaaaa'
+set label 6 'bilinear f32 scalar' at first 47.762, first 0.822881 left font ',8'
+set label 7 'reshetov f32 scalar' at first 24.8765, first 1.53912 left font ',8'
+set arrow from first 42.878, first 0.971121 to first 75.4341, first 1.53912 nohead lw 0.5 lc rgb '#aaaaaa'
+set label 8 'reshetov f64 scalar' at first 49.9903, first 0.00592602 left font ',8'
+set label 9 'bilinear f64 scalar' at first 53.9308, first 3.97896e-05 left font ',8'
+set label 10 'exact_filtered exact peer' at first 534.182, first 3.97896e-06 left font ',8'
+set label 11 'exact_unfiltered exact peer' at first 28930.1, first 3.97896e-06 left font ',8'
+set terminal pngcairo noenhanced size 1400,900 font ',10'
 set output 'cost-patch-bits.png'
 plot 'cost-patch-bits.dat' index 0 using 1:($3==0?$2:1/0) with points pt 6 ps 1.2 lc rgb '#777777' title 'dominated', \
      '' index 0 using 1:($3==1?$2:1/0) with points pt 7 ps 1.4 lc rgb '#c0392b' title 'Pareto frontier', \
-     '' index 1 using 1:2 with steps lw 1.5 lc rgb '#c0392b' notitle, \
-     '' index 0 using 1:2:4 with labels font ',7' offset char 0.5,0.6 left rotate by 20 notitle
-set terminal svg noenhanced size 1200,800 dynamic font ',10'
+     '' index 1 using 1:2 with steps lw 1.5 lc rgb '#c0392b' notitle
+set terminal svg noenhanced size 1400,900 dynamic font ',10'
 set output 'cost-patch-bits.svg'
 replot
 set output
