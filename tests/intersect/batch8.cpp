@@ -476,6 +476,29 @@ template <class Batch, class Twin> void nan_inf_planted_one_ray(Batch batch, Twi
   }
 }
 
+TEST_CASE("batch8::one_ray: valid exactly when fp.hpp's valid_ray says so") {
+  // valid_ray_bitwise is valid_ray without branches; the one-ray kernels trust its answer.
+  Gen g(0x5eed0015);
+  int valid = 0;
+  for (int k = 0; k < 400000; ++k) {
+    Ray<float> r{g.vec(1.0), g.vec(1.0), 0.0f, INFINITY};
+    float* f = &r.o.x;
+    switch (g.pick(4)) {
+      case 0: for (int i = 0; i < 8; ++i) f[i] = g.bits_float(); break;
+      case 1: g.plant_specials(f, 8); break;
+      case 2: r.d = {g.pick(2) ? 0.0f : -0.0f, g.pick(2) ? 0.0f : -0.0f, g.pick(2) ? 0.0f : g.special()}; break;
+      default: r.tmin = g.special(); r.tmax = g.special(); break;
+    }
+    INFO(hexs(f, 8));
+    REQUIRE(isect::batch8::valid_ray_bitwise(r) == isect::valid_ray(r));
+    CHECK(isect::batch8::one_ray(r).valid == isect::valid_ray(r));
+    CHECK(isect::batch8::watertight_one_ray(r).valid == isect::valid_ray(r));
+    valid += isect::valid_ray(r);
+  }
+  CHECK(valid > 50000);     // both answers are exercised
+  CHECK(valid < 350000);
+}
+
 TEST_CASE("batch8::triangle::moller_trumbore(OneRay): bit-identical to triangle::moller_trumbore<float>") {
   INFO("simd8 backend: " << isect::simd8::backend_name());
   int hits = 0;

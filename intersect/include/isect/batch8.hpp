@@ -99,7 +99,8 @@ inline TriangleHit<float> get_lane(const TriangleHits8& h, int i) {
   return {((h.mask >> i) & 1u) != 0, h.t[i], h.u[i], h.v[i]};
 }
 
-// One ray for all eight lanes, checked once (fp.hpp's valid_ray: the twins' first test).
+// One ray for all eight lanes, checked once (fp.hpp's valid_ray: the twins' first test). Build it
+// with one_ray(): the kernels trust `valid` (a valid ray's finite tmin is not tested again).
 struct OneRay {
   Ray<float> ray;
   bool valid = false;
@@ -119,7 +120,8 @@ inline OneRay one_ray(const Ray<float>& r) { return {r, valid_ray_bitwise(r)}; }
 // are kept as byte offsets from a vertex's x array to its kx, ky, kz arrays. Built field by
 // field in place: returned as an aggregate holding the twin's WtRay, GCC 12 assembled it on the
 // stack with narrow stores and copied it with 16-byte loads, which cannot be forwarded from
-// them: ~15 ns per ray (a scratch A/B with a ray per pack: 3.9 -> 2.0 ns per pair).
+// them: ~15 ns per ray (a scratch A/B with a ray per pack: 3.9 -> 2.0 ns per pair). Build it
+// with watertight_one_ray() (or the constructor); a default one is invalid: every lane misses.
 struct WatertightOneRay {
   Ray<float> ray;
   float sx = 0, sy = 0, sz = 0;  // the twin's shear constants
