@@ -108,10 +108,10 @@ struct OneRay {
 // fp.hpp's valid_ray, its tests combined by bitwise and instead of 13 branches: with a ray per
 // pack, moller_trumbore_1ray took ~13% less time with it (a scratch A/B, not in the repo).
 inline bool valid_ray_bitwise(const Ray<float>& r) {
-  auto fin = [](float x) { return (float_bits(x) & 0x7f800000u) != 0x7f800000u; };
-  const bool f = fin(r.o.x) & fin(r.o.y) & fin(r.o.z) & fin(r.d.x) & fin(r.d.y) & fin(r.d.z) & fin(r.tmin);
-  const bool nonzero = ((float_bits(r.d.x) | float_bits(r.d.y) | float_bits(r.d.z)) & 0x7fffffffu) != 0;
-  return f & nonzero & (r.tmin <= r.tmax);  // tmin <= tmax is false for a NaN tmax
+  auto fin = [](float x) { return unsigned((float_bits(x) & 0x7f800000u) != 0x7f800000u); };
+  const unsigned f = fin(r.o.x) & fin(r.o.y) & fin(r.o.z) & fin(r.d.x) & fin(r.d.y) & fin(r.d.z) & fin(r.tmin);
+  const unsigned nonzero = unsigned(((float_bits(r.d.x) | float_bits(r.d.y) | float_bits(r.d.z)) & 0x7fffffffu) != 0);
+  return (f & nonzero & unsigned(r.tmin <= r.tmax)) != 0;  // tmin <= tmax is false for a NaN tmax
 }
 inline OneRay one_ray(const Ray<float>& r) { return {r, valid_ray_bitwise(r)}; }
 // The same with watertight's per-ray precomputation (Woop et al. 2013, section 3: the axes kx, ky,

@@ -259,8 +259,9 @@ template <class T> TriangleHit<T> watertight(const Ray<T>& ray, const Triangle<T
   const T inv = T(1) / det;
   const T t = tn * (e.sz * inv);
   // One sign, so |det| >= |U|, |V|, |W|: a finite det means finite edge functions.
-  const bool finite = (std::fabs(det) <= std::numeric_limits<T>::max()) &
-                      (std::fabs(t) <= std::numeric_limits<T>::max());
+  // (unsigned &: both compares without a branch between them; clang warns on & of two bools)
+  const bool finite = (unsigned(std::fabs(det) <= std::numeric_limits<T>::max()) &
+                       unsigned(std::fabs(t) <= std::numeric_limits<T>::max())) != 0;
   if (!finite) return detail::wt_slow(ray, tri);  // an overflow: the exact fallback
   if (!(t >= ray.tmin && t <= ray.tmax)) return {};
   return {true, t, V * inv, W * inv};
