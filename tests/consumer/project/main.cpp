@@ -1,5 +1,6 @@
 // A tracer that links isect: every public header must compile as C++17, and every registered
 // method must answer a plain hit through the middle of its shape.
+#include <isect/batch8.hpp>  // not in isect.hpp: the batched kernels (here the portable backend)
 #include <isect/isect.hpp>
 
 #include <cstdio>
@@ -25,6 +26,20 @@ int main() {
   const Patch<float> patch{{0, 0, 0.5f}, {1, 0, 0.5f}, {0, 1, 0.5f}, {1, 1, 0.5f}};
   for (const auto& m : patch_methods())
     if (!m.f32(ray, patch).hit) { std::printf("patch %s missed\n", m.info.name); ++failures; }
+  // The batched triangle kernels in both layouts: 8 rays against 8 triangles, one ray against 8.
+  batch8::Rays8 rays8;
+  batch8::Triangles8 tris8;
+  for (int i = 0; i < 8; ++i) {
+    batch8::set_lane(rays8, i, ray);
+    batch8::set_lane(tris8, i, tri);
+  }
+  if (batch8::triangle::watertight(rays8, tris8).mask != 0xffu ||
+      batch8::triangle::moller_trumbore(rays8, tris8).mask != 0xffu ||
+      batch8::triangle::watertight(batch8::watertight_one_ray(ray), tris8).mask != 0xffu ||
+      batch8::triangle::moller_trumbore(batch8::one_ray(ray), tris8).mask != 0xffu) {
+    std::printf("batch8 triangle kernels missed (backend %s)\n", simd8::backend_name());
+    ++failures;
+  }
   const std::size_t n = triangle_methods().size() + box_methods().size() + sphere_methods().size() +
                         patch_methods().size();
   if (n < 14) { std::printf("only %zu methods registered\n", n); ++failures; }
