@@ -151,18 +151,16 @@ template <class T> struct Geometry {
     return h;
   }
 
-  // The library's 2D DDA (isect/heightfield.hpp) with the run's patch method; the cells it tests
-  // are counted through a thread-local counter around the method (it takes a plain function).
-  static inline thread_local std::uint64_t tl_cells = 0;
-  static inline PatchFn<T> hf_method = nullptr;  // set by the run (one patch method per process run)
-  static PatchHit<T> counted_patch(const Ray<T>& r, const Patch<T>& p) {
-    ++tl_cells;
-    return hf_method(r, p);
-  }
+  // The library's 2D DDA (isect/heightfield.hpp) with the run's height-field cell method; every
+  // cell it tests is counted (under kHeightField and kPatch).
+  PatchFn<T> hf_method = nullptr;
   PrimHit<T> heightfield(const HField<T>& f, const Ray<T>& r, Counters& c) const {
-    const std::uint64_t before = tl_cells;
-    const HeightFieldHit<T> hh = intersect_heightfield<T>(r, f.hf, &counted_patch);
-    const std::uint64_t n = tl_cells - before;
+    std::uint64_t n = 0;
+    const PatchFn<T> method = hf_method;
+    const HeightFieldHit<T> hh = intersect_heightfield_cells(r, f.hf, [&](const Ray<T>& q, const Patch<T>& p, Cell) {
+      ++n;
+      return method(q, p);
+    });
     c.tests[kHeightField] += n;
     c.tests[kPatch] += n;
     PrimHit<T> h;

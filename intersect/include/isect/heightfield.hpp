@@ -405,24 +405,31 @@ template <class T, class F> void traverse_cells(const Ray<T>& ray, const GridSpe
   detail::walk_cells(ray, grid, false, [&](Cell c, T) { return bool(visit(c)); });
 }
 
+// The first hit of the ray with the height field, each visited cell c tested with
+// test(ray, cell_patch(hf, c), c) -> PatchHit<T> (a method with per-cell bookkeeping: counting,
+// or skipping the cell a secondary ray leaves). A miss when h has the wrong size.
+template <class T, class F>
+HeightFieldHit<T> intersect_heightfield_cells(const Ray<T>& ray, const HeightField<T>& hf, F&& test) {
+  HeightFieldHit<T> best;
+  const GridSpec<T>& g = hf.grid;
+  if (g.nx <= 0 || g.ny <= 0 || hf.h.size() != std::size_t(g.nx + 1) * std::size_t(g.ny + 1)) return best;
+  detail::walk_cells(ray, g, true, [&](Cell c, T t_enter) {
+    if (best.hit && t_enter > best.t) return false;  // every later cell starts beyond the hit
+    const PatchHit<T> h = test(ray, cell_patch(hf, c), c);
+    if (h.hit && (!best.hit || h.t < best.t)) best = {true, h.t, h.u, h.v, c};
+    return true;
+  });
+  return best;
+}
+
 // The first hit of the ray with the height field, each visited cell tested with `method`.
 // A miss when method is null or h has the wrong size.
 // (method is a non-deduced parameter, so nullptr or a captureless lambda converts to PatchFn<T>.)
 template <class T>
 HeightFieldHit<T> intersect_heightfield(const Ray<T>& ray, const HeightField<T>& hf,
                                         typename detail::Identity<PatchFn<T>>::type method) {
-  HeightFieldHit<T> best;
-  const GridSpec<T>& g = hf.grid;
-  if (method == nullptr || g.nx <= 0 || g.ny <= 0 ||
-      hf.h.size() != std::size_t(g.nx + 1) * std::size_t(g.ny + 1))
-    return best;
-  detail::walk_cells(ray, g, true, [&](Cell c, T t_enter) {
-    if (best.hit && t_enter > best.t) return false;  // every later cell starts beyond the hit
-    const PatchHit<T> h = method(ray, cell_patch(hf, c));
-    if (h.hit && (!best.hit || h.t < best.t)) best = {true, h.t, h.u, h.v, c};
-    return true;
-  });
-  return best;
+  if (method == nullptr) return {};
+  return intersect_heightfield_cells(ray, hf, [method](const Ray<T>& r, const Patch<T>& p, Cell) { return method(r, p); });
 }
 
 }  // namespace isect

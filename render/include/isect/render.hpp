@@ -201,6 +201,21 @@ struct RenderResult {
 
 EffectPlan plan_effects(const Scene&, const RenderOptions&);
 
+// The documented caps of the options (render() refuses more with std::invalid_argument).
+struct RenderLimits {
+  static constexpr int max_side = 65535;                   // image width or height
+  static constexpr long long max_pixels = 1ll << 26;       // width x height
+  static constexpr int max_spp = 1 << 16;                  // pixel samples
+  static constexpr int max_light_samples = 1 << 20;        // per area light per shading point
+  static constexpr int max_glossy_samples = 1 << 16;
+  static constexpr int max_depth = 64;                     // ray-tree depth
+  static int max_threads();                                // 16 x the hardware threads (at least 64)
+};
+// Throws std::invalid_argument with a one-line reason naming the option when a value is out of
+// range: negative sizes or counts, counts above RenderLimits, a non-finite or negative epsilon or
+// contrast, an adaptive depth outside 0..8.
+void validate(const RenderOptions&);
+
 // The camera of a W x H image: eye ray through image position (px, py) in pixels (y down) with
 // the lens point (lx, ly) in the unit disc (ignored by a pinhole or a zero aperture). The tracer
 // and the benchmark's Embree side use this one definition.

@@ -1,0 +1,152 @@
+// The surface at a hit: the hit point (by the offset strategy's rule), the geometric normal, the
+// shading normal of smooth meshes, the material. One definition for the integrator and for the
+// primary-only normal colour, so both see the same bits.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include <glm/geometric.hpp>
+
+#include "frame.hpp"
+
+namespace isect::render::detail {
+
+template <class T> struct Surface {
+  vec3<T> p;   // hit point (by the strategy's rule)
+  vec3<T> n;   // unit geometric normal (outward for closed shapes, e1 x e2 for triangles)
+  const Material* mat;
+  std::uint8_t kind;
+  bool convex;
+  bool smooth = false;  // shade with `shading` (interpolated vertex normals), offset with n
+  dvec3 shading{0.0};   // unit, on the side of n
+  std::uint32_t prim = 0, object = 0, index = 0;  // BVH primitive, scene object, per-kind index
+  int ci = 0, cj = 0;   // height field: the cell hit
+};
+
+// The displacement of pr's object at `time` (zero unless it moves): the hit point in the
+// object's own frame is (o - shift) + t d.
+template <class T> vec3<T> shift_of(const Geometry<T>& g, const PrimRef& pr, T time) {
+  return g.moving[pr.object] ? g.velocity[pr.object] * time : vec3<T>(T(0));
+}
+
+template <class T> vec3<T> patch_normal(const Patch<T>& p, T u, T v) {
+  const vec3<T> du = (T(1) - v) * (p.p10 - p.p00) + v * (p.p11 - p.p01);
+  const vec3<T> dv = (T(1) - u) * (p.p01 - p.p00) + u * (p.p11 - p.p10);
+  vec3<T> n = glm::cross(du, dv);
+  if (!(glm::dot(n, n) > T(0))) n = glm::cross(p.p11 - p.p00, p.p01 - p.p10);
+  return n;
+}
+
+// The geometric normal at lo (the hit point in the primitive's frame) before its final
+// normalisation (a sphere's is normalised once already: rtg6 re-projects with it).
+template <class T> vec3<T> raw_normal(const Geometry<T>& g, const PrimRef& pr, const PrimHit<T>& h, const vec3<T>& lo) {
+  switch (pr.kind) {
+    case kSphere: return glm::normalize(lo - g.spheres[pr.index].c);
+    case kTriangle: {
+      const Triangle<T>& t = g.triangles[pr.index];
+      return glm::cross(t.b - t.a, t.c - t.a);
+    }
+    case kBoxPrim: {
+      const Box<T>& b = g.boxes[pr.index];
+      T best = std::numeric_limits<T>::infinity();
+      int axis = 0; bool hi = false;
+      for (int a = 0; a < 3; ++a) {
+        const T dl = std::fabs(lo[a] - b.lo[a]), dh = std::fabs(lo[a] - b.hi[a]);
+        if (dl < best) { best = dl; axis = a; hi = false; }
+        if (dh < best) { best = dh; axis = a; hi = true; }
+      }
+      vec3<T> n(T(0));
+      n[axis] = hi ? T(1) : T(-1);
+      return n;
+    }
+    case kPatch: return patch_normal(g.patches[pr.index], h.u, h.v);
+    case kCone: return TV<T>(ConeFrame(g.cones[pr.index]).normal(D(lo)));
+    case kHeightField: {
+      const vec3<T> n = patch_normal(g.hfields[pr.index].cell(h.ci, h.cj), h.u, h.v);
+      return n.z < T(0) ? -n : n;
+    }
+  }
+  return vec3<T>(0, 0, 1);
+}
+
+template <class T> vec3<T> unit_normal(const vec3<T>& n) {
+  const T len = glm::length(n);
+  return len > T(0) ? n / len : vec3<T>(0, 0, 1);
+}
+
+// primary_only: the colour is the geometric normal facing the ray, nothing else of the surface:
+// the normal alone, by surface()'s arithmetic (raw_normal, unit_normal), so the image is the
+// same bits as through surface(). dn: the unit ray direction in double, as the integrator has it.
+template <class T> dvec3 normal_colour(const Geometry<T>& g, const Ray<T>& r, const PrimHit<T>& h, const dvec3& dn, T time) {
+  const PrimRef& pr = g.prims[h.prim];
+  const vec3<T> lo = (r.o - shift_of(g, pr, time)) + h.t * r.d;
+  // A sphere (the common case) inline: raw_normal's sphere expression, without the call.
+  const vec3<T> n = pr.kind == kSphere ? glm::normalize(lo - g.spheres[pr.index].c) : raw_normal(g, pr, h, lo);
+  const dvec3 ng = D(unit_normal(n));
+  return 0.5 * ((glm::dot(ng, dn) < 0 ? ng : -ng) + dvec3(1.0));
+}
+
+template <class T> Surface<T> surface(const Frame<T>& fr, const Ray<T>& r, const PrimHit<T>& h, T time) {
+  const Geometry<T>& g = fr.g;
+  const PrimRef& pr = g.prims[h.prim];
+  const Object& ob = fr.sc.objects[pr.object];
+  Surface<T> s;
+  s.mat = &fr.sc.materials[ob.material];
+  s.kind = pr.kind;
+  // The side of a cone bounds a convex solid (the frustum): outward rays cannot re-hit it.
+  s.convex = pr.kind == kSphere || pr.kind == kBoxPrim || pr.kind == kCone;
+  s.prim = h.prim; s.object = pr.object; s.index = pr.index;
+  s.ci = h.ci; s.cj = h.cj;
+  const vec3<T> shift = shift_of(g, pr, time);
+  const vec3<T> lo = (r.o - shift) + h.t * r.d;  // o + t d in the object's frame
+  const bool interp = fr.opt.offset == Offset::rtg6;  // rtg6 wants the interpolated point
+  auto bilerp = [](const Patch<T>& p, T u, T v) {
+    return (T(1) - u) * (T(1) - v) * p.p00 + u * (T(1) - v) * p.p10 + (T(1) - u) * v * p.p01 + u * v * p.p11;
+  };
+  const vec3<T> n = raw_normal(g, pr, h, lo);
+  vec3<T> p = lo;
+  switch (pr.kind) {
+    case kSphere: {
+      const Sphere<T>& sp = g.spheres[pr.index];
+      if (interp) p = sp.c + sp.r * n;  // the point re-projected onto the sphere
+      break;
+    }
+    case kTriangle: {
+      const Triangle<T>& t = g.triangles[pr.index];
+      if (interp) p = (T(1) - h.u - h.v) * t.a + h.u * t.b + h.v * t.c;
+      if (const std::int64_t vn = fr.tri_normal[pr.index]; vn >= 0) {
+        // Phong shading normal: the vertex normals interpolated with the hit's barycentrics.
+        const double u = double(h.u), v = double(h.v);
+        const dvec3 sn = (1 - u - v) * fr.vertex_normals[std::size_t(vn)] + u * fr.vertex_normals[std::size_t(vn) + 1] +
+                         v * fr.vertex_normals[std::size_t(vn) + 2];
+        const double l = glm::length(sn);
+        if (l > 0) { s.smooth = true; s.shading = sn / l; }
+      }
+      break;
+    }
+    case kBoxPrim: {
+      const Box<T>& b = g.boxes[pr.index];
+      const int axis = n.x != T(0) ? 0 : n.y != T(0) ? 1 : 2;  // raw_normal's face: +-1 on one axis
+      if (interp) p[axis] = n[axis] > T(0) ? b.hi[axis] : b.lo[axis];  // snapped onto the face plane
+      break;
+    }
+    case kPatch:
+      if (interp) p = bilerp(g.patches[pr.index], h.u, h.v);
+      break;
+    case kCone:
+      if (interp) p = TV<T>(ConeFrame(g.cones[pr.index]).project(D(lo)));  // re-projected onto the side
+      break;
+    case kHeightField:
+      if (interp) p = bilerp(g.hfields[pr.index].cell(h.ci, h.cj), h.u, h.v);
+      break;
+  }
+  s.n = unit_normal(n);
+  s.p = p + shift;
+  // The vertex normals may disagree with the winding: keep the shading normal on n's side.
+  if (s.smooth && glm::dot(s.shading, D(s.n)) < 0) s.shading = -s.shading;
+  return s;
+}
+
+}  // namespace isect::render::detail
