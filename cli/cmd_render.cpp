@@ -1,5 +1,6 @@
 // `isect render SCENE ...`: the distribution ray tracer (render/).
 #include <atomic>
+#include <cmath>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -20,22 +21,67 @@ extern "C" void on_sigint(int) { g_cancel.store(true); }
 
 struct RenderArgs {
   std::string scene, out = "render.exr", png, maps, aa = "none", offset = "rtg6", light = "stratified",
-                     precision = "f32", spp_map;
+                     precision = "f32", spp_map, map_scale = "linear", scene_offset;
+  double scene_scale = 1;
   isect::render::RenderOptions o;
-  bool no_times = false, quiet = false;
+  bool no_times = false, quiet = false, map_overlay = false;
+  bool epsilon_given = false, spp_given = false;
 };
+
+std::string offset_names() {
+  std::string s;
+  for (isect::OffsetStrategy o : isect::kOffsetStrategies) s += (s.empty() ? "" : ", ") + std::string(isect::offset_strategy_name(o));
+  return s;
+}
+
+// "X,Y,Z": three finite numbers.
+isect::render::dvec3 parse_vec3(const std::string& opt, const std::string& v) {
+  double x[3];
+  std::size_t pos = 0;
+  for (int k = 0; k < 3; ++k) {
+    std::size_t used = 0;
+    try {
+      x[k] = std::stod(v.substr(pos), &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    pos += used;
+    if (!used || !std::isfinite(x[k]) || (k < 2 && (pos >= v.size() || v[pos] != ',')))
+      throw isect::cli::Exit(2, opt + ": expected X,Y,Z (three finite numbers), got '" + v + "'");
+    if (k < 2) ++pos;
+  }
+  if (pos != v.size()) throw isect::cli::Exit(2, opt + ": expected X,Y,Z (three finite numbers), got '" + v + "'");
+  return {x[0], x[1], x[2]};
+}
 
 void run(const RenderArgs& a_in) {
   using namespace isect::render;
   RenderArgs a = a_in;
   if (!parse(a.aa, a.o.aa)) throw isect::cli::Exit(2, "--aa: unknown strategy '" + a.aa + "' (none, regular, random, stratified, adaptive, corners)");
-  if (!parse(a.offset, a.o.offset)) throw isect::cli::Exit(2, "--offset: unknown strategy '" + a.offset + "' (none, eps-ray, eps-normal, rtg6)");
+  if (!parse(a.offset, a.o.offset)) throw isect::cli::Exit(2, "--offset: unknown strategy '" + a.offset + "' (" + offset_names() + ")");
+  // Options that do not apply are refused, never recorded as if they applied.
+  if (a.epsilon_given && !isect::offset_uses_epsilon(a.o.offset))
+    throw isect::cli::Exit(2, "--epsilon does not apply to --offset " + a.offset + " (only eps-ray, eps-normal, scaled-eps use it)");
+  if (a.spp_given && a.o.aa != PixelSampling::regular && a.o.aa != PixelSampling::random &&
+      a.o.aa != PixelSampling::stratified)
+    throw isect::cli::Exit(2, "--spp does not apply to --aa " + a.aa + " (only regular, random, stratified take it)");
+  if (a.map_scale != "linear" && a.map_scale != "log") throw isect::cli::Exit(2, "--map-scale: linear or log");
+  if ((a.map_overlay || a.map_scale != "linear") && a.maps.empty())
+    throw isect::cli::Exit(2, "--map-scale and --map-overlay apply to --maps DIR only");
   if (!parse(a.light, a.o.light_sampling)) throw isect::cli::Exit(2, "--light-sampling: unknown '" + a.light + "' (regular, random, stratified)");
   if (a.precision != "f32" && a.precision != "f64") throw isect::cli::Exit(2, "--precision: f32 or f64");
   a.o.f64 = a.precision == "f64";
   a.o.maps = !a.maps.empty();
   a.o.progress = !a.quiet;
   a.o.cancel = &g_cancel;
+  try {
+    validate(a.o);
+  } catch (const std::invalid_argument& e) {
+    throw isect::cli::Exit(2, e.what());
+  }
+  if (!(a.scene_scale > 0) || !std::isfinite(a.scene_scale))
+    throw isect::cli::Exit(2, "--scene-scale must be a finite number > 0");
+  const dvec3 offset = a.scene_offset.empty() ? dvec3(0.0) : parse_vec3("--scene-offset", a.scene_offset);
   Scene scene;
   const auto t0 = std::chrono::steady_clock::now();
   try {
@@ -43,6 +89,7 @@ void run(const RenderArgs& a_in) {
   } catch (const SceneError& e) {
     throw isect::cli::Exit(2, std::string("bad scene: ") + e.what());
   }
+  transform_scene(scene, a.scene_scale, offset);
   a.o.load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (const std::string& n : scene.notes) std::cerr << "note: " << n << "\n";
   auto old = std::signal(SIGINT, on_sigint);
@@ -54,6 +101,7 @@ void run(const RenderArgs& a_in) {
     throw isect::cli::Exit(2, e.what());
   }
   std::signal(SIGINT, old);
+  if (!r.precision.resolved) std::cerr << "warning: " << r.precision.warning << "\n";
   write_exr(r, a.out, a.scene, a.o, !a.no_times);
   if (!a.png.empty()) write_png(r, a.png);
   if (a.o.aa == PixelSampling::adaptive || !a.spp_map.empty()) {
@@ -61,7 +109,8 @@ void run(const RenderArgs& a_in) {
     if (p.empty()) p = std::filesystem::path(a.out).replace_extension("").string() + ".spp.exr";
     write_spp_map(r, p);
   }
-  if (a.o.maps) write_maps(r, a.maps);
+  if (a.o.maps)
+    write_maps(r, a.maps, a.scene, a.o, a.map_scale == "log" ? MapScale::log : MapScale::linear, a.map_overlay);
   const std::string json_path = std::filesystem::path(a.out).replace_extension(".json").string();
   std::ofstream(json_path) << stats_json(r, a.scene, a.o);
   std::cout << stats_text(r) << "wrote " << a.out << (a.png.empty() ? "" : ", " + a.png) << ", " << json_path
@@ -76,7 +125,7 @@ void add(CLI::App& root) {
   c->add_option("scene", a->scene, "scene (builtin: balls, mount, cornell, dof, motion, softshadow)")->required();
   c->add_option("--width", a->o.width, "image width (default: the scene's, else 256)");
   c->add_option("--height", a->o.height, "image height");
-  c->add_option("--spp", a->o.spp, "pixel samples (regular/random/stratified)");
+  c->add_option("--spp", a->o.spp, "pixel samples (regular/random/stratified only)")->each([a](const std::string&) { a->spp_given = true; })->capture_default_str();
   c->add_option("--aa", a->aa, "pixel sampling: none, regular, random, stratified, adaptive, corners (SPD)");
   c->add_option("--contrast", a->o.adaptive_threshold, "adaptive: contrast threshold");
   c->add_option("--adaptive-depth", a->o.adaptive_depth, "adaptive: subdivision levels below a pixel");
@@ -89,9 +138,18 @@ void add(CLI::App& root) {
   c->add_option("--out", a->out, "EXR output (linear float, metadata); statistics JSON beside it");
   c->add_option("--png", a->png, "PNG output (sRGB, clamped)");
   c->add_option("--spp-map", a->spp_map, "samples-per-pixel EXR (always written for --aa adaptive)");
-  c->add_option("--maps", a->maps, "directory for the self-hit and acne maps");
-  c->add_option("--offset", a->offset, "secondary-ray offset: none, eps-ray, eps-normal, rtg6");
-  c->add_option("--epsilon", a->o.epsilon, "epsilon of eps-ray / eps-normal");
+  c->add_option("--maps", a->maps,
+                "judge every secondary ray against the certified reference; write the class maps "
+                "(maps.exr, <class>.png) to this directory and the rates to the summary and JSON");
+  c->add_option("--map-scale", a->map_scale, "maps' PNG scale: linear (0..1) or log (1e-4..1)")->capture_default_str();
+  c->add_flag("--map-overlay", a->map_overlay, "draw the maps' PNGs over the rendered image");
+  c->add_option("--offset", a->offset, "secondary-ray strategy: " + offset_names())->capture_default_str();
+  c->add_option("--epsilon", a->o.epsilon, "epsilon of eps-ray, eps-normal, scaled-eps (finite, >= 0)")
+      ->each([a](const std::string&) { a->epsilon_given = true; })
+      ->capture_default_str();
+  c->add_option("--scene-scale", a->scene_scale, "scale the whole scene (camera and lights too) by S > 0")
+      ->capture_default_str();
+  c->add_option("--scene-offset", a->scene_offset, "then move it by X,Y,Z (e.g. 1e7,0,0)");
   c->add_option("--triangle", a->o.triangle, "triangle method (registry name)");
   c->add_option("--sphere", a->o.sphere, "sphere method");
   c->add_option("--patch", a->o.patch,

@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include "isect/skip_self.hpp"
 #include "isect/types.hpp"
 
 namespace isect::render::detail {
@@ -94,6 +95,23 @@ template <class T> ConeHit intersect_cone(const Ray<T>& r, const Cone<T>& c) {
     return out;
   }
   return out;
+}
+
+// skip-self on a cone's side (isect/skip_self.hpp's rule for a curved primitive): outward
+// (dot(n, d) > 0, n the outward normal at the origin) every hit, since the side bounds a convex
+// frustum; inward, hits before the midpoint -B/A of the side's two roots (the origin's and the far one).
+template <class T> SelfSkip<T> cone_self_skip(const Ray<T>& r, const Cone<T>& c, const glm::dvec3& n) {
+  const ConeFrame f(c);
+  const glm::dvec3 o(double(r.o.x), double(r.o.y), double(r.o.z)), d(double(r.d.x), double(r.d.y), double(r.d.z));
+  if (!(glm::dot(n, d) < 0)) return {true, T(0)};
+  const glm::dvec3 w = o - f.b;
+  const double dw = glm::dot(w, f.a), dd = glm::dot(d, f.a);
+  const glm::dvec3 qw = w - dw * f.a, qd = d - dd * f.a;
+  const double R0 = f.r0 + f.k * dw, K = f.k * dd;
+  const double A = glm::dot(qd, qd) - K * K, B = glm::dot(qw, qd) - R0 * K;
+  const double mid = -B / A;
+  if (!(mid > 0) || !std::isfinite(mid)) return {true, T(0)};
+  return {false, T(mid)};
 }
 
 }  // namespace isect::render::detail

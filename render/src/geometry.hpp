@@ -16,6 +16,7 @@
 
 #include "isect/fp.hpp"
 #include "isect/heightfield.hpp"
+#include "isect/skip_self.hpp"
 #include "isect/render.hpp"
 #include "isect/types.hpp"
 #include "cone.hpp"
@@ -69,6 +70,15 @@ template <class T> struct PrimHit {
   int ci = 0, cj = 0;  // height-field cell
 };
 
+// What a secondary ray skips of the primitive it leaves (skip-self strategies, isect/skip_self.hpp):
+// nothing when prim == kNone; for a height field only its cell (ci, cj).
+template <class T> struct Skip {
+  static constexpr std::uint32_t kNone = 0xffffffffu;
+  std::uint32_t prim = kNone;
+  SelfSkip<T> rule;
+  int ci = -1, cj = -1;
+};
+
 template <class T> struct Geometry {
   std::vector<Sphere<T>> spheres;
   std::vector<Triangle<T>> triangles;
@@ -89,10 +99,17 @@ template <class T> struct Geometry {
   bool any_moving = true;  // some object moves (set by build())
 
   // ------------------------------------------------------------------ per-primitive test
-  PrimHit<T> test(std::uint32_t pi, Ray<T> r, T time, Counters& c) const {
+  PrimHit<T> test(std::uint32_t pi, Ray<T> r, T time, Counters& c, const Skip<T>& skip = {}) const {
     const PrimRef& p = prims[pi];
     if (moving[p.object]) r.o = r.o - velocity[p.object] * time;  // move the ray, not the shape
     PrimHit<T> h;
+    h.prim = pi;
+    const bool own = pi == skip.prim;
+    if (own && p.kind != kHeightField) {
+      if (skip.rule.all) return h;
+      r.tmin = std::max(r.tmin, skip.rule.tmin);
+      if (!(r.tmin <= r.tmax)) return h;
+    }
     ++c.tests[p.kind];
     switch (p.kind) {
       case kSphere: {
@@ -118,7 +135,7 @@ template <class T> struct Geometry {
       }
       case kHeightField: {
         --c.tests[p.kind];
-        h = heightfield(hfields[p.index], r, c);
+        h = heightfield(hfields[p.index], r, c, own ? &skip : nullptr);
         break;
       }
       case kCone: {
@@ -134,9 +151,10 @@ template <class T> struct Geometry {
 
   // test() for a scene where nothing moves, with spheres and triangles inline (the common leaf
   // content: no call, no jump table): the same registry routine, the same result.
-  [[gnu::always_inline]] PrimHit<T> test_static(std::uint32_t pi, const Ray<T>& r, T time, Counters& c) const {
+  [[gnu::always_inline]] PrimHit<T> test_static(std::uint32_t pi, const Ray<T>& r, T time, Counters& c,
+                                                const Skip<T>& skip) const {
     const PrimRef& p = prims[pi];
-    if (any_moving || p.kind > kTriangle) return test(pi, r, time, c);
+    if (any_moving || p.kind > kTriangle || pi == skip.prim) return test(pi, r, time, c, skip);
     PrimHit<T> h;
     ++c.tests[p.kind];
     if (p.kind == kSphere) {
@@ -154,11 +172,19 @@ template <class T> struct Geometry {
   // The library's 2D DDA (isect/heightfield.hpp) with the run's height-field cell method; every
   // cell it tests is counted (under kHeightField and kPatch).
   PatchFn<T> hf_method = nullptr;
-  PrimHit<T> heightfield(const HField<T>& f, const Ray<T>& r, Counters& c) const {
+  // skip: the cell a secondary ray leaves (skip-self), tested by its rule.
+  PrimHit<T> heightfield(const HField<T>& f, const Ray<T>& r, Counters& c, const Skip<T>* skip = nullptr) const {
     std::uint64_t n = 0;
     const PatchFn<T> method = hf_method;
-    const HeightFieldHit<T> hh = intersect_heightfield_cells(r, f.hf, [&](const Ray<T>& q, const Patch<T>& p, Cell) {
+    const HeightFieldHit<T> hh = intersect_heightfield_cells(r, f.hf, [&](const Ray<T>& q, const Patch<T>& p, Cell cell) {
       ++n;
+      if (skip && cell.i == skip->ci && cell.j == skip->cj) {
+        if (skip->rule.all) return PatchHit<T>{};
+        Ray<T> q2 = q;
+        q2.tmin = std::max(q2.tmin, skip->rule.tmin);
+        if (!(q2.tmin <= q2.tmax)) return PatchHit<T>{};
+        return method(q2, p);
+      }
       return method(q, p);
     });
     c.tests[kHeightField] += n;
@@ -210,7 +236,7 @@ template <class T> struct Geometry {
   // next, tmax shrinking to the best hit. With the rcp test a popped entry beyond the best hit is
   // skipped (its entry is the widened one, so no box the ray enters before tmax is skipped); the
   // registry's methods report an unwidened entry, so that path only orders by it.
-  PrimHit<T> closest(Ray<T> r, T time, Counters& c) const {
+  PrimHit<T> closest(Ray<T> r, T time, Counters& c, const Skip<T>& skip = {}) const {
     PrimHit<T> best;
     if (nodes4.empty() || !valid_ray(r)) return best;
     RcpRay q{};
@@ -227,7 +253,7 @@ template <class T> struct Geometry {
       ++visited;
       if (cur.count) {
         for (std::uint32_t i = cur.ref; i < cur.ref + cur.count; ++i) {
-          const PrimHit<T> h = test_static(i, r, time, c);
+          const PrimHit<T> h = test_static(i, r, time, c, skip);
           if (h.hit && (!best.hit || h.t < best.t)) {
             best = h;
             r.tmax = h.t;
@@ -295,7 +321,7 @@ template <class T> struct Geometry {
   }
 
   // Any hit in [tmin, tmax] (shadow rays): no ordering.
-  bool occluded(const Ray<T>& r, T time, Counters& c) const {
+  bool occluded(const Ray<T>& r, T time, Counters& c, const Skip<T>& skip = {}) const {
     if (nodes4.empty() || !valid_ray(r)) return false;
     RcpRay q{};
     if constexpr (std::is_same_v<T, float>) q = make_rcp(r);
@@ -309,7 +335,7 @@ template <class T> struct Geometry {
       const Item it = stack[--sp];
       ++visited;
       if (it.count) {
-        for (std::uint32_t i = 0; i < it.count && !hit; ++i) hit = test_static(it.ref + i, r, time, c).hit;
+        for (std::uint32_t i = 0; i < it.count && !hit; ++i) hit = test_static(it.ref + i, r, time, c, skip).hit;
         continue;
       }
       const Node4<T>& n = nodes4[it.ref];

@@ -14,7 +14,8 @@
 #include "isect/offset.hpp"
 #include "lights.hpp"
 #include "sampling.hpp"
-#include "selfhit_check.hpp"
+#include "artifact_check.hpp"
+#include "spawn.hpp"
 #include "surface.hpp"
 #include "stop_flag.hpp"
 #include "trace_stats.hpp"
@@ -33,7 +34,7 @@ template <class T> struct Ctx {
 
 template <class T> class Integrator {
  public:
-  explicit Integrator(const Frame<T>& fr) : fr_(fr), g_(fr.g), sc_(fr.sc), opt_(fr.opt) {}
+  explicit Integrator(const Frame<T>& fr) : fr_(fr), g_(fr.g), sc_(fr.sc), opt_(fr.opt), checker_(fr) {}
 
   // An eye ray with primary_only: radiance() without what cannot apply (no area lights are
   // visible, plan_effects; no self-hit check): the closest hit's normal colour or the background.
@@ -44,13 +45,13 @@ template <class T> class Integrator {
     return normal_colour(g_, r, h, glm::normalize(D(r.d)), cx.time);
   }
 
+  // The light along r (an eye ray: from == null; a secondary ray of kind `kind` leaving *from,
+  // skipping what `skip` says of the primitive left, judged by the artifact check with maps on).
   dvec3 radiance(const Ray<T>& r, int depth, std::uint64_t path, Ctx<T>& cx, ThreadStats& st, const Surface<T>* from,
-                 bool check, bool primary) const {
-    const PrimHit<T> h = g_.closest(r, cx.time, st.c);
-    if (check) {
-      ++cx.pm->sec;
-      if (own_hit(*from, h)) ++cx.pm->self;
-    }
+                 const Skip<T>& skip = {}, int kind = kReflectionRay) const {
+    const PrimHit<T> h = g_.closest(r, cx.time, st.c, skip);
+    const bool primary = from == nullptr;
+    if (from && cx.pm) record(checker_.bounce(*from, r, h, cx.time), kind, *from, cx, st);
     // Visible area lights: a ray that meets a light's shape before any surface sees its emission.
     if (fr_.plan.area_lights) {
       double tl;
@@ -119,7 +120,7 @@ template <class T> class Integrator {
       case MaterialKind::diffuse: break;
       case MaterialKind::mirror:
         ++st.reflection;
-        c += m.tint * secondary(s, refl, depth + 1, combine(path, 1), cx, st);
+        c += m.tint * secondary(s, refl, depth + 1, combine(path, 1), cx, st, kReflectionRay);
         break;
       case MaterialKind::phong: {
         if (!(m.ks > 0)) break;
@@ -139,7 +140,7 @@ template <class T> class Integrator {
           const dvec3 dir = ct * refl + stt * (std::cos(phi) * t1 + std::sin(phi) * t2);
           if (glm::dot(dir, ns) <= 0) continue;  // below the surface: no ray, no light
           ++st.glossy;
-          acc += secondary(s, dir, depth + 1, combine(path, 3 + k), cx, st);
+          acc += secondary(s, dir, depth + 1, combine(path, 3 + k), cx, st, kGlossyRay);
         }
         c += m.ks * m.tint * acc / double(n);
         break;
@@ -177,11 +178,11 @@ template <class T> class Integrator {
         }
         if ((reflects || tir) && kr > 0) {
           ++st.reflection;
-          c += kr * m.tint * secondary(s, refl, depth + 1, combine(path, 1), cx, st);
+          c += kr * m.tint * secondary(s, refl, depth + 1, combine(path, 1), cx, st, kReflectionRay);
         }
         if (transmits && !tir && kt > 0) {
           ++st.refraction;
-          c += kt * m.tint * secondary(s, tdir, depth + 1, combine(path, 2), cx, st);
+          c += kt * m.tint * secondary(s, tdir, depth + 1, combine(path, 2), cx, st, kRefractionRay);
         }
         break;
       }
@@ -190,40 +191,63 @@ template <class T> class Integrator {
   }
 
  private:
-  Ray<T> spawn(const Surface<T>& s, const dvec3& dir, T tmax) const {
-    return secondary_ray<T>(opt_.offset, s.p, s.n, TV<T>(dir), T(opt_.epsilon), tmax);
+  // Traces a secondary ray of `kind` leaving s in direction dir.
+  dvec3 secondary(const Surface<T>& s, const dvec3& dir, int depth, std::uint64_t path, Ctx<T>& cx, ThreadStats& st,
+                  int kind) const {
+    const Spawned<T> sp = spawn(fr_, s, TV<T>(dir), std::numeric_limits<T>::infinity(), cx.time);
+    return radiance(sp.ray, depth, path, cx, st, &s, sp.skip, kind);
   }
 
-  // Traces a secondary ray and checks whether its first hit is the primitive it left.
-  dvec3 secondary(const Surface<T>& s, const dvec3& dir, int depth, std::uint64_t path, Ctx<T>& cx, ThreadStats& st) const {
-    const Ray<T> r = spawn(s, dir, std::numeric_limits<T>::infinity());
-    const bool check = cx.pm && checkable(g_, s, r, cx.time);
-    return radiance(r, depth, path, cx, st, &s, check, false);
+  // Whether the shadow ray r is blocked by the primitive it leaves (height field: its own cell),
+  // under the same skip as the traversal.
+  bool own_blocks(const Surface<T>& s, const Ray<T>& r, const Skip<T>& skip, Counters& c, T time) const {
+    if (s.kind != kHeightField) return g_.test(s.prim, r, time, c, skip).hit;
+    Ray<T> q = r;
+    if (g_.moving[s.object]) q.o = q.o - g_.velocity[s.object] * time;
+    if (skip.prim == s.prim) {
+      if (skip.rule.all) return false;
+      q.tmin = std::max(q.tmin, skip.rule.tmin);
+      if (!(q.tmin <= q.tmax)) return false;
+    }
+    ++c.tests[kHeightField];
+    ++c.tests[kPatch];  // cells count under both, as in the traversal
+    const auto ph = g_.hf_method(q, g_.hfields[s.index].cell(s.ci, s.cj));
+    return ph.hit && ph.t >= q.tmin && ph.t <= q.tmax;
   }
 
   // Shadow ray from the surface towards the point y (segment, tmax just short of y).
   bool shadowed(const Surface<T>& s, const dvec3& y, Ctx<T>& cx, ThreadStats& st) const {
     ++st.shadow;
     const dvec3 p = D(s.p);
-    Ray<T> r = spawn(s, glm::normalize(y - p), T(0));
+    Ray<T> r = secondary_ray<T>(opt_.offset, s.sp, TV<T>(glm::normalize(y - p)), T(opt_.epsilon), T(0));
     // Re-aimed at y from the (possibly moved) origin with a unit direction (so eps is a
     // distance); tmax just short of y so the light's own position never blocks.
     const dvec3 to = y - D(r.o);
     const double dist = glm::length(to);
     r.d = TV<T>(to / dist);
     r.tmax = T(dist * (1 - 1.0 / 1024));
-    if (!(r.tmax >= r.tmin)) return false;
-    if (cx.pm && checkable(g_, s, r, cx.time)) {
-      ++cx.pm->sh;
-      if (blocked_by_own(g_, s, r, st.c, cx.time)) { ++cx.pm->acne; return true; }
+    const Skip<T> skip = skips_self(opt_.offset) ? self_skip_of(g_, s, r, cx.time) : Skip<T>{};
+    if (!(r.tmax >= r.tmin)) {
+      if (cx.pm) record(checker_.shadow(s, r, false, false, cx.time), kShadowRay, s, cx, st);
+      return false;
     }
-    return g_.occluded(r, cx.time, st.c);
+    if (!cx.pm) return g_.occluded(r, cx.time, st.c, skip);
+    const bool own = own_blocks(s, r, skip, st.c, cx.time);
+    const bool occ = own || g_.occluded(r, cx.time, st.c, skip);
+    record(checker_.shadow(s, r, occ, own, cx.time), kShadowRay, s, cx, st);
+    return occ;
+  }
+
+  static void record(const Verdict& v, int kind, const Surface<T>& from, Ctx<T>& cx, ThreadStats& st) {
+    ++cx.pm->n[v.cls];
+    st.check.add(v, kind, from.kind);
   }
 
   const Frame<T>& fr_;
   const Geometry<T>& g_;
   const Scene& sc_;
   const RenderOptions& opt_;
+  ArtifactChecker<T> checker_;
 };
 
 }  // namespace isect::render::detail

@@ -27,38 +27,82 @@ float srgb(float x) {
   return x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.f / 2.4f) - 0.055f;
 }
 
-// A rate map colour-mapped with inferno, scaled to [0, max], with a legend strip below.
-void write_map_png(const std::vector<float>& rate, int W, int H, const std::string& title, const std::string& path) {
-  float mx = 0;
-  for (float r : rate) mx = std::max(mx, r);
-  const float scale = mx > 0 ? 1.f / mx : 1.f;
+// The run's description as metadata (EXR attributes, PNG text chunks).
+void describe(OIIO::ImageSpec& spec, const RenderResult& r, const std::string& scene_spec, const RenderOptions& opt) {
+  spec.attribute("isect:scene", scene_spec);
+  spec.attribute("isect:methods", r.methods);
+  spec.attribute("isect:precision", opt.f64 ? "f64" : "f32");
+  spec.attribute("isect:offset", name_of(opt.offset));
+  // epsilon only where the strategy uses it (never recorded as if it applied)
+  if (offset_uses_epsilon(opt.offset)) spec.attribute("isect:epsilon", float(opt.epsilon));
+  spec.attribute("isect:aa", name_of(opt.aa));
+  spec.attribute("isect:spp", r.plan.pixel_samples);
+  spec.attribute("isect:seed", std::to_string(opt.seed));
+}
+
+// A class's rate map on a fixed scale (linear 0 .. 1, or log10 from 1e-4 to 1; 0 is black in
+// both), colour-mapped with inferno, optionally over the rendered image (dimmed to grey where the
+// rate is 0), with a legend strip below: the gradient and its scale.
+void write_map_png(const RenderResult& r, const std::vector<float>& rate, const std::string& title, MapScale scale,
+                   bool overlay, const std::string& scene_spec, const RenderOptions& opt, const std::string& path) {
+  const int W = r.width, H = r.height;
   const int legend = 40;
+  auto level = [&](float v) -> float {
+    if (!(v > 0)) return 0.f;
+    if (scale == MapScale::linear) return std::clamp(v, 0.f, 1.f);
+    return std::clamp(float((std::log10(double(v)) + 4.0) / 4.0), 0.f, 1.f);  // 1e-4 .. 1
+  };
   OIIO::ImageBuf gray(OIIO::ImageSpec(W, H + legend, 1, OIIO::TypeDesc::FLOAT));
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
-      const float v = rate[std::size_t(y) * W + x] * scale;
+      const float v = level(rate[std::size_t(y) * W + x]);
       gray.setpixel(x, y, &v, 1);
     }
-  // Gradient bar 0 .. max across the width.
   for (int y = H + 4; y < H + 14; ++y)
     for (int x = 0; x < W; ++x) {
       const float v = W > 1 ? float(x) / float(W - 1) : 0.f;
       gray.setpixel(x, y, &v, 1);
     }
   OIIO::ImageBuf rgb = OIIO::ImageBufAlgo::color_map(gray, 0, "inferno");
-  // Black background behind the text.
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const std::size_t i = std::size_t(y) * W + x;
+      if (rate[i] > 0) continue;
+      float c[3] = {0, 0, 0};
+      if (overlay) {  // the image in grey, dimmed, where the class does not occur
+        const float* p = &r.rgb[3 * i];
+        const float g = 0.5f * srgb(0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2]);
+        c[0] = c[1] = c[2] = g;
+      }
+      rgb.setpixel(x, y, c, 3);
+    }
   const float black[3] = {0, 0, 0};
   OIIO::ImageBufAlgo::fill(rgb, black, OIIO::ROI(0, W, H + 14, H + legend, 0, 1, 0, 3));
   OIIO::ImageBufAlgo::fill(rgb, black, OIIO::ROI(0, W, H, H + 4, 0, 1, 0, 3));
-  char txt[160];
-  std::snprintf(txt, sizeof txt, "%s: 0 .. %.3g", title.c_str(), double(mx));
+  char txt[200];
+  std::snprintf(txt, sizeof txt, "%s: %s", title.c_str(), scale == MapScale::linear ? "0 .. 1" : "1e-4 .. 1 (log)");
   const float white[3] = {1, 1, 1};
   const int fs = std::clamp(W / 16, 8, 16);
-  if (std::filesystem::exists(kFont))
-    OIIO::ImageBufAlgo::render_text(rgb, 2, H + legend - 6, txt, fs, kFont, white);
+  if (std::filesystem::exists(kFont)) OIIO::ImageBufAlgo::render_text(rgb, 2, H + legend - 6, txt, fs, kFont, white);
   OIIO::ImageBuf out;
   out.copy(rgb, OIIO::TypeDesc::UINT8);
+  OIIO::ImageSpec& spec = out.specmod();
+  describe(spec, r, scene_spec, opt);
+  spec.attribute("isect:map", title);
+  spec.attribute("isect:map_scale", scale == MapScale::linear ? "linear 0..1" : "log 1e-4..1");
   write_buf(out, path);
+}
+
+void add_counts(nlohmann::ordered_json& j, const ClassCounts& c) {
+  const std::uint64_t n = c.total();
+  j["rays"] = n;
+  for (int k = 0; k < kRayClassCount; ++k) {
+    double lo, hi;
+    wilson95(c.n[std::size_t(k)], n, lo, hi);
+    j[kRayClassNames[k]] = {{"count", c.n[std::size_t(k)]},
+                            {"rate", n ? double(c.n[std::size_t(k)]) / double(n) : 0.0},
+                            {"ci95", {lo, hi}}};
+  }
 }
 
 }  // namespace
@@ -67,14 +111,7 @@ void write_exr(const RenderResult& r, const std::string& path, const std::string
                const RenderOptions& opt, bool with_times) {
   OIIO::ImageSpec spec(r.width, r.height, 3, OIIO::TypeDesc::FLOAT);
   spec.attribute("compression", "zip");
-  spec.attribute("isect:scene", scene_spec);
-  spec.attribute("isect:methods", r.methods);
-  spec.attribute("isect:precision", opt.f64 ? "f64" : "f32");
-  spec.attribute("isect:offset", name_of(opt.offset));
-  spec.attribute("isect:epsilon", float(opt.epsilon));
-  spec.attribute("isect:aa", name_of(opt.aa));
-  spec.attribute("isect:spp", opt.spp);
-  spec.attribute("isect:seed", std::to_string(opt.seed));
+  describe(spec, r, scene_spec, opt);
   spec.attribute("isect:interrupted", r.stats.interrupted ? 1 : 0);
   if (with_times) {
     char t[128];
@@ -115,23 +152,47 @@ void write_spp_map(const RenderResult& r, const std::string& path) {
   write_buf(b, path);
 }
 
-void write_maps(const RenderResult& r, const std::string& dir) {
-  if (r.self_hit_rate.empty()) throw std::runtime_error("the render did not collect maps (maps = false)");
-  std::filesystem::create_directories(dir);
-  OIIO::ImageSpec spec(r.width, r.height, 3, OIIO::TypeDesc::FLOAT);
+void wilson95(std::uint64_t k, std::uint64_t n, double& lo, double& hi) {
+  if (n == 0) { lo = 0; hi = 1; return; }
+  const double z = 1.959963984540054, p = double(k) / double(n), nn = double(n);
+  const double den = 1 + z * z / nn, centre = (p + z * z / (2 * nn)) / den;
+  const double half = z * std::sqrt(p * (1 - p) / nn + z * z / (4 * nn * nn)) / den;
+  lo = std::max(0.0, centre - half);
+  hi = std::min(1.0, centre + half);
+  if (k == 0) lo = 0;
+  if (k == n) hi = 1;
+}
+
+void write_maps(const RenderResult& r, const std::string& dir, const std::string& scene_spec, const RenderOptions& opt,
+                MapScale scale, bool overlay) {
+  if (r.secondary.empty()) throw std::runtime_error("the render did not judge its secondary rays (maps = false)");
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("cannot create '" + dir + "': " + ec.message());
   // EXR stores channels sorted by name: keep them in that order so every reader agrees.
-  spec.channelnames = {"acne_rate", "self_hit_rate", "spp"};
+  std::vector<std::pair<std::string, const std::vector<float>*>> ch;
+  for (int k = 0; k < kRayClassCount; ++k) ch.push_back({std::string(kRayClassNames[k]), &r.class_rate[std::size_t(k)]});
+  ch.push_back({"secondary_rays", &r.secondary});
+  ch.push_back({"spp", &r.spp});
+  std::sort(ch.begin(), ch.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  OIIO::ImageSpec spec(r.width, r.height, int(ch.size()), OIIO::TypeDesc::FLOAT);
+  spec.channelnames.clear();
+  for (const auto& c : ch) spec.channelnames.push_back(c.first);
+  spec.attribute("compression", "zip");
+  describe(spec, r, scene_spec, opt);
+  spec.attribute("isect:channels", "per class: the fraction of the pixel's secondary rays in it; secondary_rays: their count");
   OIIO::ImageBuf b(spec);
+  std::vector<float> px(ch.size());
   for (int y = 0; y < r.height; ++y)
     for (int x = 0; x < r.width; ++x) {
       const std::size_t i = std::size_t(y) * r.width + x;
-      const float v[3] = {r.acne_rate[i], r.self_hit_rate[i], r.spp[i]};
-      b.setpixel(x, y, v, 3);
+      for (std::size_t c = 0; c < ch.size(); ++c) px[c] = (*ch[c].second)[i];
+      b.setpixel(x, y, px.data(), int(px.size()));
     }
   write_buf(b, (std::filesystem::path(dir) / "maps.exr").string());
-  write_map_png(r.self_hit_rate, r.width, r.height, "self-hit rate",
-                (std::filesystem::path(dir) / "selfhit.png").string());
-  write_map_png(r.acne_rate, r.width, r.height, "acne rate", (std::filesystem::path(dir) / "acne.png").string());
+  for (int k = 1; k < kRayClassCount; ++k)
+    write_map_png(r, r.class_rate[std::size_t(k)], std::string(kRayClassNames[k]) + " rate", scale, overlay, scene_spec,
+                  opt, (std::filesystem::path(dir) / (std::string(kRayClassNames[k]) + ".png")).string());
 }
 
 std::string stats_text(const RenderResult& r) {
@@ -154,9 +215,38 @@ std::string stats_text(const RenderResult& r) {
     for (const auto& [k, v] : s.node_test_rays) o << " " << k << " " << v << ";";
     o << "\n";
   }
-  if (s.secondary_checked || s.shadow_checked)
-    o << "self-hits    " << s.self_hits << " of " << s.secondary_checked << " checked secondary rays; acne "
-      << s.acne << " of " << s.shadow_checked << " checked shadow rays\n";
+  if (s.check.on) {
+    const ClassCounts& a = s.check.all;
+    const std::uint64_t n = a.total();
+    o << "secondary    " << n << " rays judged against the certified reference (every one: "
+      << s.shadow + s.reflection + s.refraction + s.glossy << " traced)\n";
+    auto line = [&](const char* label, const ClassCounts& c) {
+      const std::uint64_t m = c.total();
+      if (!m) return;
+      o << "  " << label << " (" << m << "):";
+      for (int k = 0; k < kRayClassCount; ++k) {
+        if (!c.n[std::size_t(k)] && k != 0) continue;
+        double lo, hi;
+        wilson95(c.n[std::size_t(k)], m, lo, hi);
+        char b[160];
+        std::snprintf(b, sizeof b, " %s %llu (%.3g%%, 95%% %.3g..%.3g%%)", kRayClassNames[k],
+                      static_cast<unsigned long long>(c.n[std::size_t(k)]), 100.0 * double(c.n[std::size_t(k)]) / double(m),
+                      100 * lo, 100 * hi);
+        o << b;
+      }
+      o << "\n";
+    };
+    line("all", a);
+    for (int k = 0; k < 4; ++k) line(kRayKindNames[k], s.check.by_ray[std::size_t(k)]);
+    for (int k = 0; k < 6; ++k) line((std::string("from ") + kPrimKindNames[k]).c_str(), s.check.by_prim[std::size_t(k)]);
+    if (a.n[kRayClassCount - 1]) {
+      o << "  undecided:";
+      for (int k = 0; k < 3; ++k)
+        if (s.check.undecided[std::size_t(k)]) o << " " << kUndecidedNames[k] << " " << s.check.undecided[std::size_t(k)];
+      o << "\n";
+    }
+  }
+  if (!r.precision.resolved) o << "WARNING      " << r.precision.warning << "\n";
   char t[256];
   std::snprintf(t, sizeof t, "time         load %.3f s, build %.3f s, trace %.3f s; %.3g rays/s; peak %.1f MB\n",
                 s.t_load, s.t_build, s.t_trace, s.rays_per_second, s.peak_rss_kb / 1024.0);
@@ -174,9 +264,9 @@ std::string stats_json(const RenderResult& r, const std::string& scene_spec, con
   j["methods"] = r.methods;
   j["precision"] = opt.f64 ? "f64" : "f32";
   j["offset"] = name_of(opt.offset);
-  j["epsilon"] = opt.epsilon;
+  if (offset_uses_epsilon(opt.offset)) j["epsilon"] = opt.epsilon;
   j["aa"] = name_of(opt.aa);
-  j["spp"] = opt.spp;
+  j["spp"] = r.plan.pixel_samples;
   j["light_sampling"] = name_of(opt.light_sampling);
   j["light_samples"] = opt.light_samples;
   j["seed"] = opt.seed;
@@ -192,8 +282,35 @@ std::string stats_json(const RenderResult& r, const std::string& scene_spec, con
   j["tests"] = s.tests;
   j["bvh_nodes_visited"] = s.bvh_nodes;
   j["node_test_rays"] = s.node_test_rays;
-  j["self_hits"] = {{"secondary_checked", s.secondary_checked}, {"self_hits", s.self_hits},
-                    {"shadow_checked", s.shadow_checked}, {"acne", s.acne}};
+  if (s.check.on) {
+    nlohmann::ordered_json c;
+    c["secondary_rays_traced"] = s.shadow + s.reflection + s.refraction + s.glossy;
+    nlohmann::ordered_json all;
+    add_counts(all, s.check.all);
+    c["all"] = all;
+    for (int k = 0; k < 4; ++k) {
+      nlohmann::ordered_json x;
+      add_counts(x, s.check.by_ray[std::size_t(k)]);
+      c["by_ray"][kRayKindNames[k]] = x;
+    }
+    for (int k = 0; k < 6; ++k) {
+      if (!s.check.by_prim[std::size_t(k)].total()) continue;
+      nlohmann::ordered_json x;
+      add_counts(x, s.check.by_prim[std::size_t(k)]);
+      c["by_primitive_left"][kPrimKindNames[k]] = x;
+    }
+    for (int k = 0; k < 3; ++k) c["undecided_reasons"][kUndecidedNames[k]] = s.check.undecided[std::size_t(k)];
+    j["check"] = c;
+  } else {
+    j["check"] = nullptr;  // secondary rays were not judged (no --maps)
+  }
+  j["precision_check"] = {{"extent", r.precision.extent},
+                          {"ulp", r.precision.ulp},
+                          {"resolvable_feature", r.precision.resolvable},
+                          {"smallest_feature", r.precision.smallest_feature},
+                          {"smallest_object", r.precision.smallest_what},
+                          {"resolved", r.precision.resolved},
+                          {"warning", r.precision.warning}};
   j["times"] = {{"load", s.t_load}, {"build", s.t_build}, {"trace", s.t_trace}};
   j["rays_per_second"] = s.rays_per_second;
   j["peak_memory_kb"] = s.peak_rss_kb;

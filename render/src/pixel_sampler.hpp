@@ -139,7 +139,7 @@ template <class T> class PixelSampler {
     ++st.primary;
     Ctx<T> cx{pixel, sample, T(tau), pm, stop_};
     if (opt_.primary_only && !plan_.area_lights) return in_.primary_radiance(camera_ray(px, py, lx, ly), cx, st);
-    return in_.radiance(camera_ray(px, py, lx, ly), 1, 1, cx, st, nullptr, false, true);
+    return in_.radiance(camera_ray(px, py, lx, ly), 1, 1, cx, st, nullptr);
   }
 
   static double contrast(const dvec3& a, const dvec3& b) {

@@ -9,7 +9,10 @@
 
 #include <glm/geometric.hpp>
 
+#include "cone.hpp"
 #include "frame.hpp"
+#include "isect/hit_point.hpp"
+#include "isect/offset.hpp"
 
 namespace isect::render::detail {
 
@@ -23,6 +26,9 @@ template <class T> struct Surface {
   dvec3 shading{0.0};   // unit, on the side of n
   std::uint32_t prim = 0, object = 0, index = 0;  // BVH primitive, scene object, per-kind index
   int ci = 0, cj = 0;   // height field: the cell hit
+  SurfacePoint<T> sp;   // the point and normal the offset strategy starts from (error-bound: with bounds)
+  Ray<T> in{};          // the ray that hit the surface, and its hit (the artifact check's parent)
+  PrimHit<T> hit{};
 };
 
 // The displacement of pr's object at `time` (zero unless it moves): the hit point in the
@@ -88,6 +94,43 @@ template <class T> dvec3 normal_colour(const Geometry<T>& g, const Ray<T>& r, co
   return 0.5 * ((glm::dot(ng, dn) < 0 ? ng : -ng) + dvec3(1.0));
 }
 
+// error-bound's hit point with its bound (isect/hit_point.hpp), in the world frame: a moving
+// primitive's point is shifted back, one more rounding (u |p_c|, doubled for the bound's own
+// evaluation) in the bound.
+template <class T>
+SurfacePoint<T> error_bound_point(const Geometry<T>& g, const PrimRef& pr, const PrimHit<T>& h, const vec3<T>& lo,
+                                  const vec3<T>& shift) {
+  SurfacePoint<T> sp;
+  switch (pr.kind) {
+    case kSphere: sp = sphere_point(g.spheres[pr.index], lo); break;
+    case kTriangle: sp = triangle_point(g.triangles[pr.index], h.u, h.v); break;
+    case kBoxPrim: sp = box_point(g.boxes[pr.index], lo); break;
+    case kPatch: sp = patch_point(g.patches[pr.index], h.u, h.v); break;
+    case kHeightField: sp = patch_point(g.hfields[pr.index].cell(h.ci, h.cj), h.u, h.v); break;
+    case kCone: {
+      // Re-projected onto the side in double (cone.hpp), then rounded to T: half a ULP of T per
+      // component, plus the double evaluation's error (far below it for float; for double runs a
+      // few ULPs of the cone's coordinates). Curvature 1/(2 r) at the point's radius.
+      const ConeFrame f(g.cones[pr.index]);
+      const dvec3 q = f.project(D(lo));
+      sp.p = TV<T>(q);
+      sp.n = TV<T>(f.normal(q));
+      const double scale = glm::length(f.b) + f.h + f.r0 + std::fabs(f.k) * f.h;
+      for (int c = 0; c < 3; ++c)
+        sp.p_error[c] = T(double(unit_roundoff<T>()) * 2 * std::fabs(q[c]) + 64 * double(unit_roundoff<double>()) * scale);
+      sp.n_error = gamma<T>(4);
+      const double rad = f.r0 + f.k * glm::dot(q - f.b, f.a);
+      sp.curvature = rad > 0 ? T(1 / rad) : std::numeric_limits<T>::infinity();
+      break;
+    }
+  }
+  if (shift != vec3<T>(T(0))) {
+    sp.p = sp.p + shift;
+    for (int c = 0; c < 3; ++c) sp.p_error[c] = sp.p_error[c] * (T(1) + gamma<T>(2)) + gamma<T>(2) * std::fabs(sp.p[c]);
+  }
+  return sp;
+}
+
 template <class T> Surface<T> surface(const Frame<T>& fr, const Ray<T>& r, const PrimHit<T>& h, T time) {
   const Geometry<T>& g = fr.g;
   const PrimRef& pr = g.prims[h.prim];
@@ -101,7 +144,10 @@ template <class T> Surface<T> surface(const Frame<T>& fr, const Ray<T>& r, const
   s.ci = h.ci; s.cj = h.cj;
   const vec3<T> shift = shift_of(g, pr, time);
   const vec3<T> lo = (r.o - shift) + h.t * r.d;  // o + t d in the object's frame
-  const bool interp = fr.opt.offset == Offset::rtg6;  // rtg6 wants the interpolated point
+  s.in = r;
+  s.hit = h;
+  const Offset rule = origin_rule(fr.opt.offset);
+  const bool interp = rule == Offset::rtg6;  // rtg6 wants the interpolated point
   auto bilerp = [](const Patch<T>& p, T u, T v) {
     return (T(1) - u) * (T(1) - v) * p.p00 + u * (T(1) - v) * p.p10 + (T(1) - u) * v * p.p01 + u * v * p.p11;
   };
@@ -144,6 +190,12 @@ template <class T> Surface<T> surface(const Frame<T>& fr, const Ray<T>& r, const
   }
   s.n = unit_normal(n);
   s.p = p + shift;
+  s.sp.p = s.p;
+  s.sp.n = s.n;
+  if (rule == Offset::error_bound) {
+    s.sp = error_bound_point(g, pr, h, lo, shift);
+    s.p = s.sp.p;
+  }
   // The vertex normals may disagree with the winding: keep the shading normal on n's side.
   if (s.smooth && glm::dot(s.shading, D(s.n)) < 0) s.shading = -s.shading;
   return s;

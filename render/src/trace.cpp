@@ -15,6 +15,7 @@
 #include "isect/render.hpp"
 #include "pixel_sampler.hpp"
 #include "scene_convert.hpp"
+#include "precision_check.hpp"
 #include "schedule.hpp"
 
 namespace isect::render {
@@ -103,14 +104,23 @@ template <class T> void run(Frame<T>& fr, RenderResult& res) {
   s.interrupted = sched.stopped();
   for (const ThreadStats& t : tls) add_thread_stats(s, t, fr.method_name);
   if (!maps.empty()) {
-    res.self_hit_rate.assign(maps.size(), 0.f);
-    res.acne_rate.assign(maps.size(), 0.f);
+    CheckStats& ck = s.check;
+    ck.on = true;
+    for (const ThreadStats& t : tls) {
+      for (int k = 0; k < kRayKinds; ++k)
+        for (int c = 0; c < kRayClasses; ++c) { ck.by_ray[k].n[c] += t.check.by_ray[k][c]; ck.all.n[c] += t.check.by_ray[k][c]; }
+      for (int k = 0; k < kKinds; ++k)
+        for (int c = 0; c < kRayClasses; ++c) ck.by_prim[k].n[c] += t.check.by_prim[k][c];
+      for (int r = 0; r < kUndecidedReasons; ++r) ck.undecided[r] += t.check.reasons[r];
+    }
+    res.secondary.assign(maps.size(), 0.f);
+    for (auto& m : res.class_rate) m.assign(maps.size(), 0.f);
     for (std::size_t i = 0; i < maps.size(); ++i) {
-      const std::uint64_t sec = maps[i].sec, self = maps[i].self, sh = maps[i].sh, acne = maps[i].acne;
-      s.secondary_checked += sec; s.self_hits += self;
-      s.shadow_checked += sh; s.acne += acne;
-      if (sec) res.self_hit_rate[i] = float(double(self) / double(sec));
-      if (sh) res.acne_rate[i] = float(double(acne) / double(sh));
+      std::uint64_t n = 0;
+      for (int c = 0; c < kRayClasses; ++c) n += maps[i].n[c];
+      res.secondary[i] = float(n);
+      if (n)
+        for (int c = 0; c < kRayClasses; ++c) res.class_rate[c][i] = float(double(maps[i].n[c]) / double(n));
     }
   }
 }
@@ -127,6 +137,7 @@ template <class T> RenderResult render_t(const Scene& sc, const RenderOptions& o
   const auto t0 = std::chrono::steady_clock::now();
   build_scene(fr);
   res.methods = fr.methods;
+  res.precision = precision_check(fr);
   const auto t1 = std::chrono::steady_clock::now();
   run(fr, res);
   const auto t2 = std::chrono::steady_clock::now();

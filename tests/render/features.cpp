@@ -136,7 +136,7 @@ c
     }
   CHECK(compared > 2200);
   CHECK(hits > 300);
-  SECTION("maps: outward rays from the side are checked, rtg6 shows no self-hits") {
+  SECTION("maps: every ray leaving the side is judged, rtg6 shows no self-hits") {
     Scene mir = s;
     Material mm;
     mm.kind = MaterialKind::mirror;
@@ -145,12 +145,14 @@ c
     om.maps = true;
     om.max_depth = 2;
     const RenderResult rr = render(mir, om);
-    CHECK(rr.stats.secondary_checked > 100);
-    CHECK(rr.stats.self_hits == 0);
+    INFO(stats_text(rr));
+    CHECK(rr.stats.reflection > 100);
+    CHECK(rr.stats.check.all.total() == traced_secondary(rr.stats));
+    CHECK(rr.stats.check.by_prim[5].total() == rr.stats.reflection);  // every one leaves the cone
+    CHECK(count(rr.stats, "self_hit") == 0);
     om.offset = Offset::none;
     const RenderResult rn = render(mir, om);
-    CHECK(rn.stats.secondary_checked == rr.stats.secondary_checked);
-    INFO(stats_text(rn));
+    CHECK(rn.stats.check.all.total() == traced_secondary(rn.stats));
   }
 }
 
@@ -234,8 +236,9 @@ TEST_CASE("render: meshes with vertex normals are shaded with the interpolated n
     RenderOptions om = tiny(8, 8);
     om.maps = true;
     const RenderResult r = render(s, om);
-    CHECK(r.stats.shadow_checked == 64);
-    CHECK(r.stats.acne == 0);
+    CHECK(r.stats.check.by_ray[0].total() == 64);
+    CHECK(count(r.stats, "acne") == 0);
+    CHECK(count(r.stats, "ok") == 64);
   }
   SECTION("OBJ vn and NFF pp normals are read") {
     const std::string dir = std::string(ISECT_TEST_DATA) + "/render/";
@@ -313,7 +316,7 @@ static Scene patch_scene() {
   return s;
 }
 
-TEST_CASE("render: self-hit and acne maps cover patches and height fields") {
+TEST_CASE("render: the artifact check judges rays leaving patches and height-field cells") {
   const Scene s = patch_scene();
   RenderOptions o = tiny(32, 32);
   o.maps = true;
@@ -321,26 +324,30 @@ TEST_CASE("render: self-hit and acne maps cover patches and height fields") {
   o.offset = Offset::none;
   const RenderResult none = render(s, o);
   INFO(stats_text(none));
-  // Mirror rays leave the patch, shadow rays leave the patch and the terrain cells: checked now.
-  CHECK(none.stats.secondary_checked > 100);
-  CHECK(none.stats.shadow_checked > 300);
-  CHECK(none.stats.self_hits > none.stats.secondary_checked / 20);  // a measurable fraction
-  CHECK(none.stats.acne > none.stats.shadow_checked / 20);
-  // Rays whose other root lies ahead inside the patch are left out (they may re-hit it legitimately).
-  CHECK(none.stats.secondary_checked < none.stats.reflection);
-  // With offsets that clear the surface no checked ray re-hits its own patch or cell: a checked
-  // legitimate re-hit would show up here.
+  // Mirror rays leave the patch, shadow rays leave the patch and the terrain cells: every one is
+  // judged, those whose other root lies ahead inside the patch included.
+  const std::uint64_t n = traced_secondary(none.stats);
+  CHECK(none.stats.reflection > 100);
+  CHECK(none.stats.shadow > 300);
+  CHECK(none.stats.check.all.total() == n);
+  CHECK(none.stats.check.by_prim[3].total() > 100);  // from the patch
+  CHECK(none.stats.check.by_prim[4].total() > 100);  // from height-field cells
+  CHECK(count(none.stats, "self_hit") + count(none.stats, "acne") > n / 20);  // a measurable fraction
+  // With offsets that clear the surface no ray re-hits its own patch or cell where the reference
+  // does not: a legitimate re-hit (the other root ahead) is `ok`, because the reference finds it too.
   for (Offset off : {Offset::eps_normal, Offset::rtg6}) {
     o.offset = off;
     o.epsilon = 1e-3;
     const RenderResult r = render(s, o);
     INFO(name_of(off) << ": " << stats_text(r));
-    CHECK(r.stats.secondary_checked > 100);
-    CHECK(r.stats.self_hits == 0);
-    CHECK(r.stats.acne == 0);
+    CHECK(r.stats.check.all.total() == traced_secondary(r.stats));
+    CHECK(count(r.stats, "self_hit") == 0);
+    CHECK(count(r.stats, "acne") == 0);
+    CHECK(count(r.stats, "undecided") < r.stats.check.all.total() / 100);
   }
-  std::vector<float> m = none.self_hit_rate;
-  CHECK(*std::max_element(m.begin(), m.end()) > 0.f);
+  const std::vector<float>& m = none.class_rate[1];  // self_hit
+  const std::vector<float>& a = none.class_rate[2];  // acne
+  CHECK(std::max(*std::max_element(m.begin(), m.end()), *std::max_element(a.begin(), a.end())) > 0.f);
 }
 
 TEST_CASE("render: general patches default to reshetov, height-field cells to bilinear") {

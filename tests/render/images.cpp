@@ -43,7 +43,8 @@ TEST_CASE("render: images are bit-identical for any thread count, with every eff
   CHECK(a.plan.glossy);
   CHECK(same_bits(a.rgb, b.rgb));
   CHECK(same_bits(a.rgb, c.rgb));
-  CHECK(same_bits(a.self_hit_rate, b.self_hit_rate));
+  for (int k = 0; k < kRayClassCount; ++k) CHECK(same_bits(a.class_rate[std::size_t(k)], b.class_rate[std::size_t(k)]));
+  CHECK(a.stats.check.all.n == c.stats.check.all.n);
   CHECK(a.stats.total_rays() == b.stats.total_rays());
   CHECK(a.stats.tests == c.stats.tests);
   SECTION("adaptive and corners too") {
@@ -150,25 +151,28 @@ TEST_CASE("render: none offsets show self-hits on a sphere and rtg6 none on the 
   const RenderResult none = render(s, o);
   o.offset = Offset::rtg6;
   const RenderResult rtg6 = render(s, o);
-  REQUIRE(none.stats.secondary_checked > 100);
-  REQUIRE(none.stats.shadow_checked > 20);
-  CHECK(none.stats.self_hits > none.stats.secondary_checked / 20);  // a measurable fraction
-  CHECK(none.stats.acne > 0);
-  CHECK(rtg6.stats.secondary_checked == none.stats.secondary_checked);
-  CHECK(rtg6.stats.self_hits == 0);
-  CHECK(rtg6.stats.acne == 0);
+  INFO(stats_text(none));
+  INFO(stats_text(rtg6));
+  REQUIRE(none.stats.reflection > 100);
+  REQUIRE(none.stats.shadow > 20);
+  CHECK(none.stats.check.all.total() == traced_secondary(none.stats));
+  CHECK(count(none.stats, "self_hit") > none.stats.reflection / 20);  // a measurable fraction
+  CHECK(count(none.stats, "acne") > 0);
+  CHECK(rtg6.stats.check.all.total() == traced_secondary(rtg6.stats));
+  CHECK(count(rtg6.stats, "self_hit") == 0);
+  CHECK(count(rtg6.stats, "acne") == 0);
   // The per-pixel map agrees with the totals.
   float mx = 0;
-  for (float v : none.self_hit_rate) mx = std::max(mx, v);
+  for (float v : none.class_rate[1]) mx = std::max(mx, v);
   CHECK(mx > 0);
-  for (float v : rtg6.self_hit_rate) CHECK(v == 0.f);
+  for (float v : rtg6.class_rate[1]) CHECK(v == 0.f);
   SECTION("eps-normal with a sensible epsilon removes them too; f64 with none still self-hits") {
     o.offset = Offset::eps_normal;
     o.epsilon = 1e-3;
-    CHECK(render(s, o).stats.self_hits == 0);
+    CHECK(count(render(s, o).stats, "self_hit") == 0);
     o.offset = Offset::none;
     o.f64 = true;
-    CHECK(render(s, o).stats.self_hits > 0);
+    CHECK(count(render(s, o).stats, "self_hit") > 0);
   }
 }
 

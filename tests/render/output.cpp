@@ -27,7 +27,7 @@ TEST_CASE("write_exr / write_png / write_maps / stats_json: files with the metad
   const RenderResult r = render(s, o);
   write_exr(r, (dir / "a.exr").string(), "test:wall", o);
   write_png(r, (dir / "a.png").string());
-  write_maps(r, (dir / "maps").string());
+  write_maps(r, (dir / "maps").string(), "test:wall", o);
 
   OIIO::ImageBuf exr((dir / "a.exr").string());
   REQUIRE(exr.read(0, 0, true, OIIO::TypeDesc::FLOAT));
@@ -51,28 +51,45 @@ TEST_CASE("write_exr / write_png / write_maps / stats_json: files with the metad
 
   OIIO::ImageBuf maps((dir / "maps" / "maps.exr").string());
   REQUIRE(maps.read(0, 0, true, OIIO::TypeDesc::FLOAT));
-  REQUIRE(maps.spec().nchannels == 3);
-  CHECK(maps.spec().channelnames[0] == "acne_rate");
-  CHECK(maps.spec().channelnames[1] == "self_hit_rate");
-  double acne = 0;
+  // A channel per class, the secondary-ray count and spp, sorted by name (EXR's order).
+  const std::vector<std::string> want = {"acne", "false_occlusion", "leak", "ok", "secondary_rays",
+                                         "self_hit", "spp", "undecided", "wrong_hit"};
+  REQUIRE(maps.spec().nchannels == int(want.size()));
+  for (std::size_t c = 0; c < want.size(); ++c) CHECK(maps.spec().channelnames[c] == want[c]);
+  CHECK(maps.spec().get_string_attribute("isect:offset") == "none");
+  CHECK(maps.spec().get_string_attribute("isect:epsilon").empty());  // none takes no epsilon
+  double acne = 0, sum = 0;
   for (int y = 0; y < 12; ++y)
     for (int x = 0; x < 16; ++x) {
-      float v[3];
-      maps.getpixel(x, y, v, 3);
-      CHECK(v[0] == r.acne_rate[std::size_t(y) * 16 + x]);
-      CHECK(v[1] == r.self_hit_rate[std::size_t(y) * 16 + x]);
+      float v[9];
+      maps.getpixel(x, y, v, 9);
+      const std::size_t i = std::size_t(y) * 16 + x;
+      CHECK(v[0] == r.class_rate[2][i]);  // acne
+      CHECK(v[5] == r.class_rate[1][i]);  // self_hit
+      CHECK(v[4] == r.secondary[i]);
       acne += v[0];
+      if (v[4] > 0) sum += v[0] + v[1] + v[2] + v[3] + v[5] + v[7] + v[8];
     }
   CHECK(acne > 0);  // offset none on a triangle and a sphere: shadow acne somewhere
+  // The classes of a pixel sum to 1 wherever it sent secondary rays.
+  std::size_t with = 0;
+  for (float n : r.secondary) with += n > 0;
+  CHECK(sum == Approx(double(with)).epsilon(1e-5));
   OIIO::ImageBuf legend((dir / "maps" / "acne.png").string());
   REQUIRE(legend.read());
   CHECK(legend.spec().height > 12);  // the legend strip below the map
-  CHECK(std::filesystem::exists(dir / "maps" / "selfhit.png"));
+  CHECK(legend.spec().get_string_attribute("isect:map_scale") == "linear 0..1");
+  for (const char* c : {"self_hit", "leak", "false_occlusion", "wrong_hit", "undecided"})
+    CHECK(std::filesystem::exists(dir / "maps" / (std::string(c) + ".png")));
 
   const auto j = nlohmann::json::parse(stats_json(r, "test:wall", o));
   CHECK(j["rays"]["primary"] == r.stats.primary);
   CHECK(j["rays"]["shadow"] == r.stats.shadow);
-  CHECK(j["self_hits"]["acne"] == r.stats.acne);
+  CHECK(j["check"]["all"]["acne"]["count"] == count(r.stats, "acne"));
+  std::uint64_t classes = 0;
+  for (int k = 0; k < kRayClassCount; ++k) classes += j["check"]["all"][kRayClassNames[k]]["count"].get<std::uint64_t>();
+  CHECK(classes == j["check"]["secondary_rays_traced"].get<std::uint64_t>());
+  CHECK(classes == traced_secondary(r.stats));
   CHECK(j["offset"] == "none");
   CHECK(j.contains("peak_memory_kb"));
   CHECK(j["times"].contains("trace"));

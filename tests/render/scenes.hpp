@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+#include <string>
 
 #include "isect/render.hpp"
 
@@ -64,6 +66,16 @@ inline Scene half_plane(double edge_px, int W) {
   l.position = {0, 0, 10};
   s.lights.push_back(l);
   return s;
+}
+
+// The secondary rays a run traced (the artifact check judges each of them exactly once).
+inline std::uint64_t traced_secondary(const RenderStats& s) { return s.shadow + s.reflection + s.refraction + s.glossy; }
+// Count of one class among the judged rays (kRayClassNames order: ok, self_hit, acne, leak,
+// false_occlusion, wrong_hit, undecided).
+inline std::uint64_t count(const RenderStats& s, const char* cls) {
+  for (int k = 0; k < kRayClassCount; ++k)
+    if (std::string(kRayClassNames[k]) == cls) return s.check.all.n[std::size_t(k)];
+  return ~std::uint64_t(0);
 }
 
 inline RenderOptions tiny(int w = 8, int h = 8) {

@@ -1,14 +1,25 @@
 // isect/offset.hpp — building a secondary ray from a hit point (the tracer's self-intersection
-// avoidance), four strategies:
+// avoidance). Strategies (the name is what `isect render --offset` takes):
 //   none        origin p, tmin 0: the rounded p lies on either side of the surface, so the new
 //               ray can re-hit the surface it leaves at t ~ 0 (shadow acne);
 //   eps-ray     origin p, tmin = eps (in units of dir, like every t): skips hits closer than that
 //               (scale-dependent; fails for grazing directions, where the surface stays near);
 //   eps-normal  origin p + eps n', n' the unit normal turned to the side of the new direction;
+//   scaled-eps  origin p + eps max(1, |p|_inf) n': eps relative to the hit point's magnitude (as
+//               Mitsuba's spawn_ray does), so the offset grows with the coordinates' ULPs;
 //   rtg6        Wächter & Binder, "A Fast and Robust Method for Avoiding Self-Intersection",
 //               Ray Tracing Gems ch. 6: p moved along n' by an integer number of ULPs per
 //               component (int_scale * n'_c, so relative to |p_c|), and by a fixed float_scale * n'_c
-//               for components with |p_c| < origin, where ULPs are too fine; tmin 0.
+//               for components with |p_c| < origin, where ULPs are too fine; tmin 0;
+//   error-bound pbrt-v4's approach: the hit point comes with a bound on its error
+//               (isect/hit_point.hpp, per primitive), and the origin moves along n' just past that
+//               bound (its projection on the normal, the normal's own error and the surface's
+//               curvature included), each component rounded away from p; tmin 0;
+//   skip-self   origin p, tmin 0, and the ray ignores the primitive it leaves, as production
+//               tracers do by primitive id (isect/skip_self.hpp says what is skipped per primitive:
+//               every hit on a planar one, only the root at the origin on a curved one);
+//   skip-self+rtg6, skip-self+error-bound: both the offset origin and the skip.
+// secondary_ray builds the ray (origin, tmin); the skip is the traversal's part (skips_self()).
 //
 // Contract
 // - n need not be unit length (it is normalized here) and may face either way: it is turned to
@@ -19,12 +30,19 @@
 //   same, because the error of a computed hit point scales with eps (docs/bounds/offset.md).
 // - A component whose ULP step would leave the finite range keeps its value (nothing larger than
 //   it is representable); |p| near FLT_MAX is not a meaningful scene anyway.
+// - error-bound: with the SurfacePoint of isect/hit_point.hpp (X the exact surface point it
+//   stands for, n_error < 1/4) the origin lies strictly on n's side of X's tangent plane, farther
+//   than the curvature bound lets the surface come (docs/bounds/offset.md); with n_error >= 1/4
+//   (the normal's direction is not known) the offset is 4 (|p_error| + |ulp(p)|), uncertified.
+//   With a SurfacePoint that has no error bound (p_error = 0) it is a one-ULP step off p.
 // - NaN safety: a non-finite p or dir is passed through, so the returned ray fails valid_ray and
-//   every routine misses it. A zero or non-finite n cannot give an offset: eps-normal and rtg6
-//   then return origin p unchanged (tmin 0). A non-finite or negative eps is treated as 0.
-//   eps > tmax leaves tmin > tmax: a ray that every routine misses, as nothing is in range.
+//   every routine misses it. A zero or non-finite n cannot give an offset: eps-normal, scaled-eps,
+//   rtg6 and error-bound then return origin p unchanged (tmin 0). A non-finite or negative eps is
+//   treated as 0 (the tracer's command line refuses it). eps > tmax leaves tmin > tmax: a ray that
+//   every routine misses, as nothing is in range.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -35,30 +53,65 @@
 #include <glm/geometric.hpp>
 
 #include "isect/fp.hpp"
+#include "isect/hit_point.hpp"
 #include "isect/types.hpp"
 
 namespace isect {
 
-enum class OffsetStrategy { none, eps_ray, eps_normal, rtg6 };
+enum class OffsetStrategy {
+  none, eps_ray, eps_normal, scaled_eps, rtg6, error_bound, skip_self, skip_self_rtg6, skip_self_error_bound
+};
 
-inline constexpr OffsetStrategy kOffsetStrategies[] = {OffsetStrategy::none, OffsetStrategy::eps_ray,
-                                                       OffsetStrategy::eps_normal, OffsetStrategy::rtg6};
+inline constexpr OffsetStrategy kOffsetStrategies[] = {
+    OffsetStrategy::none,      OffsetStrategy::eps_ray,     OffsetStrategy::eps_normal,
+    OffsetStrategy::scaled_eps, OffsetStrategy::rtg6,       OffsetStrategy::error_bound,
+    OffsetStrategy::skip_self, OffsetStrategy::skip_self_rtg6, OffsetStrategy::skip_self_error_bound};
 
 inline const char* offset_strategy_name(OffsetStrategy s) {
   switch (s) {
     case OffsetStrategy::none: return "none";
     case OffsetStrategy::eps_ray: return "eps-ray";
     case OffsetStrategy::eps_normal: return "eps-normal";
+    case OffsetStrategy::scaled_eps: return "scaled-eps";
     case OffsetStrategy::rtg6: return "rtg6";
+    case OffsetStrategy::error_bound: return "error-bound";
+    case OffsetStrategy::skip_self: return "skip-self";
+    case OffsetStrategy::skip_self_rtg6: return "skip-self+rtg6";
+    case OffsetStrategy::skip_self_error_bound: return "skip-self+error-bound";
   }
   return "?";
 }
 
-// The strategy with this exact name ("none", "eps-ray", "eps-normal", "rtg6"), or nothing.
+// The strategy with this exact name (offset_strategy_name), or nothing.
 inline std::optional<OffsetStrategy> parse_offset_strategy(std::string_view name) {
   for (OffsetStrategy s : kOffsetStrategies)
     if (name == offset_strategy_name(s)) return s;
   return std::nullopt;
+}
+
+// Whether eps means anything to the strategy (eps-ray, eps-normal, scaled-eps).
+inline bool offset_uses_epsilon(OffsetStrategy s) {
+  return s == OffsetStrategy::eps_ray || s == OffsetStrategy::eps_normal || s == OffsetStrategy::scaled_eps;
+}
+// Whether the ray skips the primitive it leaves (isect/skip_self.hpp); the traversal's part.
+inline bool skips_self(OffsetStrategy s) {
+  return s == OffsetStrategy::skip_self || s == OffsetStrategy::skip_self_rtg6 ||
+         s == OffsetStrategy::skip_self_error_bound;
+}
+// The origin rule alone: skip-self -> none, skip-self+rtg6 -> rtg6, skip-self+error-bound -> error-bound.
+inline OffsetStrategy origin_rule(OffsetStrategy s) {
+  switch (s) {
+    case OffsetStrategy::skip_self: return OffsetStrategy::none;
+    case OffsetStrategy::skip_self_rtg6: return OffsetStrategy::rtg6;
+    case OffsetStrategy::skip_self_error_bound: return OffsetStrategy::error_bound;
+    default: return s;
+  }
+}
+// Whether the strategy wants the hit point interpolated on the surface (rtg6's premise: the
+// point's error relative to its own coordinates) rather than o + t d.
+inline bool offset_wants_surface_point(OffsetStrategy s) {
+  const OffsetStrategy o = origin_rule(s);
+  return o == OffsetStrategy::rtg6 || o == OffsetStrategy::error_bound;
 }
 
 template <class T> struct Rtg6Constants;
@@ -118,25 +171,80 @@ template <class T> vec3<T> offset_point_rtg6(const vec3<T>& p, const vec3<T>& n)
   return r;
 }
 
-// The secondary ray leaving hit point p (geometric normal n) in direction dir.
+// error-bound's origin: p moved along the unit normal n (already on the wanted side) past the
+// error bound of sp (docs/bounds/offset.md, "error-bound"), each moved component rounded away from p.
+template <class T> vec3<T> offset_point_error_bound(const SurfacePoint<T>& sp, const vec3<T>& n) {
+  using detail::vabs;
+  const vec3<T>& p = sp.p;
+  const vec3<T> e = sp.p_error;
+  const vec3<T> ulp{next_up(std::fabs(p.x)) - std::fabs(p.x), next_up(std::fabs(p.y)) - std::fabs(p.y),
+                    next_up(std::fabs(p.z)) - std::fabs(p.z)};
+  const T le = glm::length(e), lu = glm::length(ulp);
+  const T sigma = sp.n_error;
+  T d;
+  if (sigma < T(0.25)) {
+    // The exact normal N is within 2 sigma of n: (po - X).N >= d n.N - sum |N_c| e_c, with
+    // n.N >= 1 - 2 sigma^2 and sum |N_c| e_c <= sum |n_c| e_c + 2 sigma |e|; the extra ULP of the
+    // rounding away moves po by at most |ulp| in a direction within 2 sigma of n.
+    const T proj = glm::dot(vabs(n), e);
+    const T d0 = (proj + T(2) * sigma * (le + lu)) / (T(1) - T(2) * sigma * sigma);
+    // The surface comes within curvature * rho^2 of X's tangent plane, rho <= |e| + d0 + |ulp|.
+    const T rho = le + d0 + lu;
+    d = (d0 + T(2) * sp.curvature * rho * rho) * (T(1) + gamma<T>(16));
+  } else {
+    d = T(4) * (le + lu);
+  }
+  if (!std::isfinite(d)) return p;
+  vec3<T> r;
+  for (int c = 0; c < 3; ++c) {
+    const T m = p[c] + d * n[c];
+    r[c] = n[c] > T(0) ? next_up(m) : n[c] < T(0) ? next_down(m) : m;
+    if (!std::isfinite(r[c])) r[c] = p[c];
+  }
+  return r;
+}
+
+// The secondary ray leaving the surface point sp in direction dir (the skip of skip-self is the
+// traversal's part: skips_self()).
 template <class T>
-Ray<T> secondary_ray(OffsetStrategy s, const vec3<T>& p, const vec3<T>& n, const vec3<T>& dir, T eps,
+Ray<T> secondary_ray(OffsetStrategy s, const SurfacePoint<T>& sp, const vec3<T>& dir, T eps,
                      T tmax = std::numeric_limits<T>::infinity()) {
   if (!(eps >= T(0)) || !std::isfinite(eps)) eps = T(0);
+  const vec3<T>& p = sp.p;
   Ray<T> r{p, dir, T(0), tmax};
   if (!all_finite(p) || !all_finite(dir)) return r;  // fails valid_ray downstream
   vec3<T> ns;
-  switch (s) {
+  switch (origin_rule(s)) {
     case OffsetStrategy::none: break;
     case OffsetStrategy::eps_ray: r.tmin = eps; break;
     case OffsetStrategy::eps_normal:
-      if (detail::side_normal(n, dir, ns)) r.o = p + eps * ns;
+      if (detail::side_normal(sp.n, dir, ns)) r.o = p + eps * ns;
+      break;
+    case OffsetStrategy::scaled_eps:
+      if (detail::side_normal(sp.n, dir, ns)) {
+        const T m = std::max({T(1), std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+        r.o = p + (eps * m) * ns;
+      }
       break;
     case OffsetStrategy::rtg6:
-      if (detail::side_normal(n, dir, ns)) r.o = offset_point_rtg6(p, ns);
+      if (detail::side_normal(sp.n, dir, ns)) r.o = offset_point_rtg6(p, ns);
       break;
+    case OffsetStrategy::error_bound:
+      if (detail::side_normal(sp.n, dir, ns)) r.o = offset_point_error_bound(sp, ns);
+      break;
+    default: break;  // origin_rule() returns no skip-self strategy
   }
   return r;
+}
+
+// The same with a hit point p and normal n that carry no error bound.
+template <class T>
+Ray<T> secondary_ray(OffsetStrategy s, const vec3<T>& p, const vec3<T>& n, const vec3<T>& dir, T eps,
+                     T tmax = std::numeric_limits<T>::infinity()) {
+  SurfacePoint<T> sp;
+  sp.p = p;
+  sp.n = n;
+  return secondary_ray(s, sp, dir, eps, tmax);
 }
 
 }  // namespace isect

@@ -1,5 +1,6 @@
 // isect/render.hpp — the lab's distribution ray tracer (Cook, Porter & Carpenter 1984) with
-// swappable intersection routines and ray-offset strategies, and maps of its own self-hits.
+// swappable intersection routines and ray-offset strategies, and the epsilon lab: every secondary
+// ray judged against a certified reference (self-hits, acne, leaks, false occlusion) as maps and rates.
 //
 // A Scene is plain data (double precision, the "true" scene); render() converts it to the
 // precision of the run (f32/f64), builds a binned-SAH BVH, and traces it with the registry's
@@ -113,6 +114,11 @@ struct SceneError : std::runtime_error {
   SceneError(std::string f, std::size_t l, std::string fld, const std::string& msg);
 };
 
+// Scales the whole scene by s about the origin, then moves it by t: objects, camera (from, at,
+// focus distance, aperture), lights and motion alike, so the image is the same picture at another
+// scale or distance from the origin. s must be finite and > 0, t finite (std::invalid_argument).
+void transform_scene(Scene& scene, double s, const dvec3& t);
+
 // "builtin:NAME" (optionally "builtin:NAME:SIZE"), a .toml file or a .nff file.
 Scene load_scene(const std::string& spec);
 Scene parse_scene_toml(const std::string& text, const std::string& filename);
@@ -123,7 +129,7 @@ std::vector<std::string> builtin_names();
 // ---------------------------------------------------------------- options
 enum class PixelSampling { none, regular, random, stratified, adaptive, corners };
 enum class LightSampling { regular, random, stratified };
-using Offset = ::isect::OffsetStrategy;  // none, eps_ray, eps_normal, rtg6 (isect/offset.hpp)
+using Offset = ::isect::OffsetStrategy;  // the strategies of isect/offset.hpp
 
 const char* name_of(PixelSampling);
 const char* name_of(LightSampling);
@@ -153,7 +159,8 @@ struct RenderOptions {
   int adaptive_depth = 2;           // subdivision levels below one pixel
   int max_depth = 0;          // 0 = the scene's
   bool primary_only = false;  // eye rays only, colour = hit normal (benchmarks)
-  bool maps = false;          // collect self-hit / acne rates per pixel
+  bool maps = false;          // judge every secondary ray against the certified reference (class maps, rates)
+  bool brute_force_check = false;  // the reference's candidates: every primitive, not the BVH (tests)
   bool progress = false;      // progress on stderr
   int tile = 16;
   const std::atomic<bool>* cancel = nullptr;  // set => stop after the current tiles
@@ -162,6 +169,43 @@ struct RenderOptions {
 };
 
 // ---------------------------------------------------------------- results
+// The artifact check's classes of a secondary ray (docs/epsilon-lab.md), in this order everywhere.
+inline constexpr int kRayClassCount = 7;
+inline constexpr const char* kRayClassNames[kRayClassCount] = {"ok", "self_hit", "acne", "leak",
+                                                               "false_occlusion", "wrong_hit", "undecided"};
+inline constexpr const char* kRayKindNames[4] = {"shadow", "reflection", "refraction", "glossy"};
+inline constexpr const char* kPrimKindNames[6] = {"sphere", "triangle", "box", "patch", "heightfield", "cone"};
+inline constexpr const char* kUndecidedNames[3] = {"parent_false_hit", "parent_tangent", "degenerate"};
+
+struct ClassCounts {
+  std::array<std::uint64_t, kRayClassCount> n{};
+  std::uint64_t total() const {
+    std::uint64_t t = 0;
+    for (std::uint64_t v : n) t += v;
+    return t;
+  }
+  std::uint64_t failures() const { return total() - n[0] - n[kRayClassCount - 1]; }  // all but ok, undecided
+};
+struct CheckStats {
+  bool on = false;                        // the run judged its secondary rays (maps)
+  ClassCounts all;                        // every secondary ray, one class each
+  std::array<ClassCounts, 4> by_ray{};    // by kRayKindNames
+  std::array<ClassCounts, 6> by_prim{};   // by the kind of the primitive the ray leaves (kPrimKindNames)
+  std::array<std::uint64_t, 3> undecided{};  // by kUndecidedNames (sum: all.n[undecided])
+};
+// The 95% Wilson score interval of k successes in n trials ([0, 1] when n == 0).
+void wilson95(std::uint64_t k, std::uint64_t n, double& lo, double& hi);
+
+// Whether the run's precision resolves the scene: its extent (largest coordinate magnitude), the
+// precision's ULP there, and the smallest feature of the scene against what that ULP can still
+// separate (2^10 ULPs); a warning when the feature is smaller.
+struct PrecisionCheck {
+  double extent = 0, ulp = 0, smallest_feature = 0, resolvable = 0;
+  std::string smallest_what;  // which object
+  bool resolved = true;
+  std::string warning;        // empty when resolved
+};
+
 struct RenderStats {
   std::uint64_t primary = 0, shadow = 0, reflection = 0, refraction = 0, glossy = 0;
   std::uint64_t primary_hits = 0;
@@ -173,8 +217,7 @@ struct RenderStats {
   // Rays traced per form of the BVH node test slab_robust_rcp ("float", "double-folded",
   // "double-widening"; docs/render-bvh.md); empty with a registry routine at the nodes.
   std::map<std::string, std::uint64_t> node_test_rays;
-  std::uint64_t secondary_checked = 0, self_hits = 0;  // outgoing secondary rays / first hit = own primitive
-  std::uint64_t shadow_checked = 0, acne = 0;          // shadow rays / blocked by own primitive
+  CheckStats check;            // the artifact check (maps)
   double t_load = 0, t_build = 0, t_trace = 0;
   double rays_per_second = 0;
   long peak_rss_kb = 0;
@@ -191,8 +234,10 @@ struct RenderResult {
   int width = 0, height = 0;
   std::vector<float> rgb;            // linear, row-major, top row first
   std::vector<float> spp;            // primary rays per pixel (always filled)
-  std::vector<float> self_hit_rate;  // per pixel (maps)
-  std::vector<float> acne_rate;
+  // maps: per pixel, the secondary rays judged and the rate of each class among them
+  std::vector<float> secondary;
+  std::array<std::vector<float>, kRayClassCount> class_rate;
+  PrecisionCheck precision;
   RenderStats stats;
   EffectPlan plan;
   std::string methods;               // "triangle=watertight sphere=stable ..."
@@ -238,7 +283,12 @@ void write_exr(const RenderResult&, const std::string& path, const std::string& 
                const RenderOptions&, bool with_times = true);
 void write_png(const RenderResult&, const std::string& path);
 void write_spp_map(const RenderResult&, const std::string& path_exr);
-// DIR/selfhit.exr, DIR/acne.exr (rate channels) and colour-mapped PNGs with a legend.
-void write_maps(const RenderResult&, const std::string& dir);
+// The maps of a --maps run: DIR/maps.exr (a rate channel per class, the secondary-ray count, spp)
+// and DIR/<class>.png per class on a fixed scale (linear 0 .. 1, or log 1e-4 .. 1) with a legend,
+// over the rendered image when `overlay`; both carry the scene, strategy, epsilon, precision,
+// methods and seed as metadata.
+enum class MapScale { linear, log };
+void write_maps(const RenderResult&, const std::string& dir, const std::string& scene_spec, const RenderOptions&,
+                MapScale scale = MapScale::linear, bool overlay = false);
 
 }  // namespace isect::render

@@ -1,0 +1,154 @@
+// isect/hit_point.hpp — hit points with a bound on their error, for the `error-bound` offset
+// strategy (pbrt-v4's approach): each function computes the point of a primitive's surface that a
+// routine's answer stands for, in T, and a per-component bound on how far the computed point can
+// be from that exact surface point.
+//
+// Contract (derivations: docs/bounds/offset.md, "error-bound")
+// - SurfacePoint::p is computed in T; X is the exact surface point the inputs stand for:
+//     triangle_point(tri, u, v):  X = a + u (b - a) + v (c - a)  (exactly on the plane for any u, v)
+//     patch_point(patch, u, v):   X = the bilinear patch P(u, v) (exactly on the patch)
+//     sphere_point(sphere, q):    X = c + r (q - c) / |q - c|    (the exact radial projection of q)
+//     box_point(box, q):          X = q with its nearest face's coordinate set to the face's value
+//   and |p_c - X_c| <= p_error_c for each component c (p_error computed in T, rounded so that it
+//   still bounds the exact error).
+// - n is the computed geometric normal (unit length up to rounding); n_error bounds the sine of
+//   the angle between n and the exact surface normal at X (for the triangle: its plane's normal;
+//   sphere: (X - c) / r; patch: dP/du x dP/dv at (u, v); box: the face's axis, exact).
+// - curvature: a bound k with dist(Y, tangent plane at X) <= k |Y - X|^2 for surface points Y near X
+//   (0 for planes; 1/(2r) for a sphere; for a patch from its twist vector, see the doc).
+// - The bounds assume no overflow or underflow in the operations (finite inputs of magnitude
+//   within about 2^±60 for float, 2^±500 for double). Non-finite inputs give a non-finite p, so
+//   the ray built from it fails valid_ray.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "isect/fp.hpp"
+#include "isect/types.hpp"
+
+namespace isect {
+
+template <class T> struct SurfacePoint {
+  vec3<T> p{T(0)};        // the hit point
+  vec3<T> n{T(0)};        // the geometric normal (any length, either side)
+  vec3<T> p_error{T(0)};  // |p_c - X_c| <= p_error_c for the exact surface point X (0: not known)
+  T n_error = T(0);       // sine of the angle between n and the exact normal at X (bound)
+  T curvature = T(0);     // distance of the surface from X's tangent plane <= curvature |Y - X|^2
+};
+
+namespace detail {
+template <class T> vec3<T> vabs(const vec3<T>& v) { return {std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)}; }
+
+// A bound on |fl(a x b) - (A x B)| per component, where |a_c - A_c| <= ea_c and |b_c - B_c| <= eb_c:
+// the rounding of the two products and the difference (gamma(2) of the terms, plus gamma(1) for
+// the evaluation of this bound) and the propagated input errors (first and second order).
+template <class T> vec3<T> cross_error(const vec3<T>& a, const vec3<T>& ea, const vec3<T>& b, const vec3<T>& eb) {
+  const vec3<T> aa = vabs(a), ab = vabs(b);
+  auto term = [&](int i, int j) {
+    return gamma<T>(4) * (aa[i] * ab[j] + aa[j] * ab[i]) +
+           (T(1) + gamma<T>(4)) * ((ea[i] * ab[j] + aa[i] * eb[j] + ea[i] * eb[j]) +
+                                   (ea[j] * ab[i] + aa[j] * eb[i] + ea[j] * eb[i]));
+  };
+  return {term(1, 2), term(2, 0), term(0, 1)};
+}
+
+// The sine of the angle between n (computed) and the exact N with |n_c - N_c| <= e_c: at most
+// |e| / (|n| - |e|) (the exact normal lies in the ball of radius |e| around n). 1 when the ball
+// reaches the origin (the direction is not known).
+template <class T> T direction_error(const vec3<T>& n, const vec3<T>& e) {
+  const T ln = glm::length(n), le = glm::length(e) * (T(1) + gamma<T>(4));
+  if (!(ln > le * T(2)) || !std::isfinite(ln)) return T(1);
+  return std::min(T(1), le / (ln * (T(1) - gamma<T>(4)) - le) * (T(1) + gamma<T>(4)));
+}
+}  // namespace detail
+
+// The point a + u (b - a) + v (c - a) of the triangle's plane (barycentrics of b and c).
+// p = fl(fl(a + fl(u e1)) + fl(v e2)) with e1 = fl(b - a), e2 = fl(c - a): |p - X| <=
+// gamma(2)|a| + gamma(4)|u||b - a| + gamma(3)|v||c - a| per component; evaluated in T as
+// gamma(6) (|a| + |u e1| + |v e2|), which covers both |b - a| <= |e1| / (1 - u) and the
+// rounding of the bound's own evaluation (a relative (1 - u)^4 on a positive sum).
+template <class T> SurfacePoint<T> triangle_point(const Triangle<T>& tri, T u, T v) {
+  using detail::vabs;
+  SurfacePoint<T> s;
+  const vec3<T> e1 = tri.b - tri.a, e2 = tri.c - tri.a;
+  s.p = (tri.a + u * e1) + v * e2;
+  s.p_error = gamma<T>(6) * ((vabs(tri.a) + std::fabs(u) * vabs(e1)) + std::fabs(v) * vabs(e2));
+  s.n = glm::cross(e1, e2);
+  // e1, e2 carry one rounding each: |e - E| <= u |e| (1 + u).
+  const vec3<T> ee1 = gamma<T>(2) * vabs(e1), ee2 = gamma<T>(2) * vabs(e2);
+  s.n_error = detail::direction_error(s.n, detail::cross_error(e1, ee1, e2, ee2));
+  return s;
+}
+
+// The bilinear patch's point P(u, v) = p00 + u e10 + v e01 + u v q (e10 = p10 - p00,
+// e01 = p01 - p00, q = p11 - p10 - p01 + p00, each computed in T). The twist q carries up to
+// gamma(3) m_q (m_q = |p11| + |p10| + |p01| + |p00|), each product up to two roundings (uv q: three),
+// the four-term sum three more: |p - X| <= gamma(5) (|p00| + |u E10| + |v E01| + |uv Q|) +
+// gamma(4) |uv| m_q, evaluated in T as gamma(8) (|p00| + |u e10| + |v e01| + |uv| (|q| + m_q)).
+// The normal is dP/du x dP/dv at (u, v) with dP/du = e10 + v q, dP/dv = e01 + u q.
+template <class T> SurfacePoint<T> patch_point(const Patch<T>& pt, T u, T v) {
+  using detail::vabs;
+  SurfacePoint<T> s;
+  const vec3<T> e10 = pt.p10 - pt.p00, e01 = pt.p01 - pt.p00;
+  const vec3<T> q = ((pt.p11 - pt.p10) - pt.p01) + pt.p00;
+  const T uv = u * v;
+  s.p = ((pt.p00 + u * e10) + v * e01) + uv * q;
+  // |q - Q| <= gamma(3) (|p11| + |p10| + |p01| + |p00|): kept apart from the sum's own rounding.
+  const vec3<T> mq = ((vabs(pt.p11) + vabs(pt.p10)) + vabs(pt.p01)) + vabs(pt.p00);
+  s.p_error = gamma<T>(8) * (((vabs(pt.p00) + std::fabs(u) * vabs(e10)) + std::fabs(v) * vabs(e01)) +
+                              std::fabs(uv) * (vabs(q) + mq));
+  const vec3<T> du = e10 + v * q, dv = e01 + u * q;
+  // du, dv: |e10 - E10| <= gamma(1)|e10|-ish, v q with q's error; bounded generously by gamma(6).
+  const vec3<T> edu = gamma<T>(6) * ((vabs(e10) + std::fabs(v) * (vabs(q) + mq)));
+  const vec3<T> edv = gamma<T>(6) * ((vabs(e01) + std::fabs(u) * (vabs(q) + mq)));
+  s.n = glm::cross(du, dv);
+  s.n_error = detail::direction_error(s.n, detail::cross_error(du, edu, dv, edv));
+  // Curvature: P(u + a, v + b) - (X + a dP/du + b dP/dv) = a b Q, so a surface point Y near X is
+  // |a b| |Q| <= |Q| (a^2 + b^2) / 2 off the tangent plane, and (a^2 + b^2) <= |Y - X|^2 / sigma_min^2
+  // to first order, sigma_min of [dP/du dP/dv] >= |du x dv| / (sqrt(2) max(|du|, |dv|)): the
+  // bound |Q| max(|du|,|dv|)^2 / |du x dv|^2, doubled for the first-order step.
+  const T lq = glm::length(q), ln = glm::length(s.n), lm = std::max(glm::length(du), glm::length(dv));
+  s.curvature = ln > T(0) ? T(2) * lq * (lm / ln) * (lm / ln) : std::numeric_limits<T>::infinity();
+  return s;
+}
+
+// The radial projection of a point q (near the sphere) onto it: p = c + r (q - c) / |q - c|.
+// With n = fl((q - c) / fl(|q - c|)), each n_c = N_c (1 + eta), |eta| <= gamma(6) (N the exact
+// unit radial direction of q); p_c = fl(c_c + fl(r n_c)): |p_c - X_c| <= gamma(8) (|c_c| + r |N_c|),
+// evaluated as gamma(10) (|c_c| + r |n_c|).
+template <class T> SurfacePoint<T> sphere_point(const Sphere<T>& sp, const vec3<T>& q) {
+  using detail::vabs;
+  SurfacePoint<T> s;
+  const vec3<T> w = q - sp.c;
+  const T len = glm::length(w);
+  s.n = w / len;
+  s.p = sp.c + sp.r * s.n;
+  s.p_error = gamma<T>(10) * (vabs(sp.c) + sp.r * vabs(s.n));
+  s.n_error = gamma<T>(8);  // |n - N| <= gamma(6) |N| per component: the sine is below sqrt(3) gamma(6)
+  s.curvature = T(1) / (T(2) * sp.r) * (T(1) + gamma<T>(4));
+  return s;
+}
+
+// A point q on (or near) the box's surface snapped onto its nearest face: that coordinate is the
+// face's value exactly, so the error along the face's normal is 0 (the others do not matter for
+// an offset along an axis). n: the face's outward axis.
+template <class T> SurfacePoint<T> box_point(const Box<T>& b, const vec3<T>& q) {
+  SurfacePoint<T> s;
+  s.p = q;
+  T best = std::numeric_limits<T>::infinity();
+  int axis = 0;
+  bool hi = false;
+  for (int a = 0; a < 3; ++a) {
+    const T dl = std::fabs(q[a] - b.lo[a]), dh = std::fabs(q[a] - b.hi[a]);
+    if (dl < best) { best = dl; axis = a; hi = false; }
+    if (dh < best) { best = dh; axis = a; hi = true; }
+  }
+  s.p[axis] = hi ? b.hi[axis] : b.lo[axis];
+  s.n[axis] = hi ? T(1) : T(-1);
+  return s;
+}
+
+}  // namespace isect
