@@ -5,6 +5,7 @@
 // template of each geometric test serves both. Private to oracle/src.
 #pragma once
 
+#include <gmpxx.h>
 #include <mpfi.h>
 
 #include <algorithm>
@@ -136,5 +137,77 @@ inline MI imin(const MI& a, const MI& b) {
 inline MI iabs(const MI& a) { MI r; mpfi_abs(r.get(), a.get()); return r; }
 // The enclosure [l, h] of doubles as an MI.
 inline MI mi_interval(double l, double h) { MI r; mpfi_interv_d(r.get(), l, h); return r; }
+
+// ------------------------------------------------------------------ QN: exact rationals
+// The last level for planar primitives, where every quantity is rational: signs are exact, so a
+// point exactly on an edge or a plane is decided (closed primitives: on it is on it). Infinite
+// values (a box's open slab) are kept as a sign; a division by exactly 0 or a square root gives
+// `whole`, which every test reads as "not known".
+struct QN {
+  mpq_class v;
+  int inf = 0;         // -1 / +1: -inf / +inf
+  bool whole = false;  // no value known
+  QN() = default;
+  QN(double x) {
+    if (std::isinf(x)) inf = x > 0 ? 1 : -1;
+    else v = x;  // exact
+  }
+  static QN all() { QN q; q.whole = true; return q; }
+};
+inline QN operator+(const QN& a, const QN& b) {
+  if (a.whole || b.whole || (a.inf && b.inf && a.inf != b.inf)) return QN::all();
+  if (a.inf || b.inf) { QN r; r.inf = a.inf ? a.inf : b.inf; return r; }
+  QN r; r.v = a.v + b.v; return r;
+}
+inline QN operator-(const QN& a) { QN r = a; r.v = -a.v; r.inf = -a.inf; return r; }
+inline QN operator-(const QN& a, const QN& b) { return a + (-b); }
+inline int qsign(const QN& a) { return a.inf ? a.inf : sgn(a.v); }
+inline QN operator*(const QN& a, const QN& b) {
+  if (a.whole || b.whole) return QN::all();
+  if (a.inf || b.inf) {
+    const int s = qsign(a) * qsign(b);
+    if (s == 0) return QN::all();
+    QN r; r.inf = s; return r;
+  }
+  QN r; r.v = a.v * b.v; return r;
+}
+inline QN operator/(const QN& a, const QN& b) {
+  if (a.whole || b.whole || b.inf || qsign(b) == 0) return QN::all();
+  if (a.inf) { QN r; r.inf = a.inf * qsign(b); return r; }
+  QN r; r.v = a.v / b.v; return r;
+}
+inline QN sqr(const QN& a) { return a * a; }
+inline QN sqrt(const QN&) { return QN::all(); }
+inline int sign(const QN& a) { return a.whole ? 0 : qsign(a); }
+inline bool is_zero(const QN& a) { return !a.whole && !a.inf && sgn(a.v) == 0; }
+inline double q_round(const mpq_class& v, mpfr_rnd_t rnd) {
+  mpfr_t f;
+  mpfr_init2(f, 53);
+  mpfr_set_q(f, v.get_mpq_t(), rnd);
+  const double d = mpfr_get_d(f, rnd);
+  mpfr_clear(f);
+  return d;
+}
+inline double lo(const QN& a) {
+  if (a.whole) return -std::numeric_limits<double>::infinity();
+  if (a.inf) return a.inf * std::numeric_limits<double>::infinity();
+  return q_round(a.v, MPFR_RNDD);
+}
+inline double hi(const QN& a) {
+  if (a.whole) return std::numeric_limits<double>::infinity();
+  if (a.inf) return a.inf * std::numeric_limits<double>::infinity();
+  return q_round(a.v, MPFR_RNDU);
+}
+inline bool qless(const QN& a, const QN& b) { return qsign(b - a) > 0; }
+inline QN imax(const QN& a, const QN& b) {
+  if (a.whole || b.whole) return QN::all();
+  return qless(a, b) ? b : a;
+}
+inline QN imin(const QN& a, const QN& b) {
+  if (a.whole || b.whole) return QN::all();
+  return qless(a, b) ? a : b;
+}
+inline QN iabs(const QN& a) { return qsign(a) < 0 ? -a : a; }
+inline QN hull(const QN& a, const QN& b) { return (a.whole || b.whole || sign(a - b) != 0) ? QN::all() : a; }
 
 }  // namespace isect::oracle::detail

@@ -15,6 +15,7 @@ namespace {
 
 using detail::DI;
 using detail::MI;
+using detail::QN;
 using Kind = RefPrim::Kind;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -25,6 +26,10 @@ thread_local SegmentStats tl_stats;
 template <class I> I make(double l, double h);
 template <> DI make<DI>(double l, double h) { return DI(l, h); }
 template <> MI make<MI>(double l, double h) { return detail::mi_interval(l, h); }
+template <> QN make<QN>(double l, double h) { return l == h ? QN(l) : QN::all(); }
+
+// Planar primitives: their exact points and their tests are rational, so level 3 (exact) applies.
+bool planar(const RefPrim& p) { return p.kind == Kind::triangle || p.kind == Kind::box; }
 
 template <class I> struct V3 {
   I c[3];
@@ -376,6 +381,31 @@ template <class I> Pick pick_root(const Ray<double>& ray, const RefPrim& prim, d
   return p;
 }
 
+// pick_root without the box-face requirement (exact level: the point needs no snapping).
+template <class I> Pick pick_root_any_face(const Ray<double>& ray, const RefPrim& prim, double t_hint) {
+  RefPrim p = prim;
+  Pick out = pick_root<I>(ray, p, t_hint);
+  if (out.status != ExactHit::Status::ambiguous) return out;
+  // Re-run the choice with the face check off: the triangle branch never asks for it.
+  const Roots<I> rs = roots_of(v3<I>(ray.o), ray.d, prim, false);
+  int cand[2], nc = 0;
+  for (int i = 0; i < rs.n; ++i)
+    if (rs.r[i].on != Certain::no && !(hi(rs.r[i].s) < ray.tmin || lo(rs.r[i].s) > ray.tmax)) cand[nc++] = i;
+  if (nc == 0) { out.status = ExactHit::Status::no_root; return out; }
+  int k = cand[0];
+  if (nc == 2) {
+    const I d0 = detail::iabs(rs.r[cand[0]].s - I(t_hint)), d1 = detail::iabs(rs.r[cand[1]].s - I(t_hint));
+    if (hi(d1) < lo(d0)) k = cand[1];
+    else if (!(hi(d0) < lo(d1))) return out;
+  }
+  out.status = ExactHit::Status::ok;
+  out.root = k;
+  out.t_lo = lo(rs.r[k].s);
+  out.t_hi = hi(rs.r[k].s);
+  out.axis = -1;
+  return out;
+}
+
 // The exact point at a level, from the isolating enclosure [t_lo, t_hi] of its root.
 template <class I> V3<I> point_at(const ExactHit& h, double t_lo, double t_hi, int axis, bool hi_face, int level) {
   I t = make<I>(t_lo, t_hi);
@@ -386,7 +416,7 @@ template <class I> V3<I> point_at(const ExactHit& h, double t_lo, double t_hi, i
       if (lo(rs.r[i].s) >= t_lo && hi(rs.r[i].s) <= t_hi) { t = rs.r[i].s; break; }
   }
   V3<I> X = v3<I>(h.ray().o) + t * v3<I>(h.ray().d);
-  if (h.prim().kind == Kind::box && axis >= 0) {
+  if (h.prim().kind == Kind::box && axis >= 0 && level < 3) {
     // On the box face exactly: that coordinate is the face's (moved with the box).
     I f = I(hi_face ? h.prim().v[1][axis] : h.prim().v[0][axis]);
     if (h.prim().vel != glm::dvec3(0.0) && h.prim().time != 0) f = f + I(h.prim().time) * I(h.prim().vel[axis]);
@@ -431,9 +461,14 @@ template <class I> SegmentHit first_hit_at(const ExactHit& from, const glm::dvec
 
 ExactHit::ExactHit(const Ray<double>& ray, const RefPrim& prim, double t_hint) : ray_(ray), prim_(prim) {
   Pick p;
-  for (int level = 0; level < 3; ++level) {
+  for (int level = 0; level < (planar(prim) ? 4 : 3); ++level) {
     if (level == 0) {
       p = pick_root<DI>(ray, prim, t_hint);
+    } else if (level == 3) {
+      p = pick_root<QN>(ray, prim, t_hint);
+      // Exact: a box root on an edge or a corner lies on every face it ties with, and the point
+      // itself is exact at this level (no face needs to be snapped).
+      if (p.status == Status::ambiguous && prim.kind == Kind::box) p = pick_root_any_face<QN>(ray, prim, t_hint);
     } else {
       const detail::MiPrecision prec(kLevelBits[level]);
       p = pick_root<MI>(ray, prim, t_hint);
@@ -454,9 +489,13 @@ ExactHit::ExactHit(const Ray<double>& ray, const RefPrim& prim, double t_hint) :
 SegmentHit first_hit(const ExactHit& from, const glm::dvec3& d, double smax, const RefPrim& q, bool own, int level) {
   ++tl_stats.tests;
   SegmentHit h;
-  for (int L = std::max(0, level); L < 3; ++L) {
+  const int top = planar(from.prim()) && planar(q) ? 4 : 3;
+  for (int L = std::max(0, level); L < top; ++L) {
     if (L == 0) {
       h = first_hit_at<DI>(from, d, smax, q, own, 0);
+    } else if (L == 3) {
+      ++tl_stats.level3;
+      h = first_hit_at<QN>(from, d, smax, q, own, 3);
     } else {
       ++(L == 1 ? tl_stats.level1 : tl_stats.level2);
       const detail::MiPrecision prec(kLevelBits[L]);

@@ -270,9 +270,179 @@ Scene softshadow() {
   return s;
 }
 
+
+// ---------------------------------------------------------------- the epsilon lab's scenes
+// Each is there to provoke one failure of a ray-offset strategy; all are small (fast to render
+// with --maps) and of unit scale, to be scaled and moved with --scene-scale / --scene-offset.
+
+// A closed box mesh (12 triangles, outward winding) from lo to hi.
+Object box_mesh(const dvec3& lo, const dvec3& hi, int mat, const std::string& name) {
+  Object o;
+  o.kind = ShapeKind::mesh;
+  o.material = mat;
+  o.name = name;
+  const dvec3 p[8] = {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}, {lo.x, hi.y, lo.z},
+                      {lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z}, {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}};
+  const int f[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {2, 3, 7, 6}, {1, 2, 6, 5}, {0, 4, 7, 3}};
+  for (const auto& q : f) {
+    for (int k : {q[0], q[1], q[2], q[0], q[2], q[3]}) o.triangles.push_back(p[k]);
+  }
+  return o;
+}
+
+// Leaks (offsets too large): a 2 mm opaque wall and a 2 mm glass pane (both closed slabs, 12
+// triangles each) standing on a floor, the light low behind them, the camera near their feet.
+// The floor at the wall's foot is in its shadow: a shadow ray from there passes through the wall
+// within a few mm of its origin, so an eps-ray tmin or an eps-normal step larger than that jumps
+// past the wall and lights a strip at its foot. A ray refracted into the pane meets its far side
+// 2 mm on: a larger tmin skips it, and the ray travels on "inside" the glass.
+Scene thin() {
+  Scene s;
+  s.name = "thin";
+  s.width = 200; s.height = 150;
+  s.camera.from = {0.0, -0.62, 0.62};
+  s.camera.at = {0.0, 0.0, 0.02};
+  s.camera.up = {0, 0, 1};
+  s.camera.fov_deg = 40;
+  s.ambient = dvec3(0.05);
+  s.background = {0.05, 0.05, 0.08};
+  Material fl; fl.name = "floor"; fl.color = dvec3(0.75);
+  Material w; w.name = "wall"; w.color = {0.8, 0.35, 0.3};
+  Material g; g.name = "glass"; g.kind = MaterialKind::dielectric; g.ior = 1.5;
+  const int fm = add_material(s, fl), wm = add_material(s, w), gm = add_material(s, g);
+  s.objects.push_back(quad({-4, -4, 0}, {4, -4, 0}, {4, 4, 0}, {-4, 4, 0}, fm));
+  s.objects.back().name = "floor";
+  s.objects.push_back(box_mesh({-0.6, 0.0, 0.0}, {-0.05, 0.002, 0.3}, wm, "wall"));
+  s.objects.push_back(box_mesh({0.05, -0.1, 0.0}, {0.5, -0.098, 0.25}, gm, "pane"));
+  Light l;
+  l.position = {-0.1, 3.5, 0.9};  // behind the wall and the pane, low
+  l.color = dvec3(1.0);
+  s.lights.push_back(l);
+  return s;
+}
+
+// Contact shadows: spheres resting on a plane (touching it at one point) and touching each other,
+// a glossy and a glass one among them, the light high and to the side. Near each contact point
+// the shadow ray from the floor (or from a neighbour) meets the other surface within a tiny
+// distance: offsets larger than that lose the contact shadow (leaks), too small ones leave acne.
+Scene contact() {
+  Scene s;
+  s.name = "contact";
+  s.width = 160; s.height = 120;
+  s.camera.from = {0.0, -3.0, 1.2};
+  s.camera.at = {0.0, 0.0, 0.35};
+  s.camera.up = {0, 0, 1};
+  s.camera.fov_deg = 38;
+  s.ambient = dvec3(0.05);
+  s.background = {0.3, 0.4, 0.55};
+  Material fl; fl.name = "floor"; fl.color = dvec3(0.75);
+  Material b; b.name = "ball"; b.color = {0.3, 0.5, 0.8};
+  Material g; g.name = "glossy"; g.kind = MaterialKind::phong; g.color = {0.8, 0.6, 0.3}; g.kd = 0.5; g.ks = 0.5; g.exponent = 40;
+  Material gl; gl.name = "glass"; gl.kind = MaterialKind::dielectric; gl.ior = 1.5;
+  const int fm = add_material(s, fl), bm = add_material(s, b), gm = add_material(s, g), glm_ = add_material(s, gl);
+  s.objects.push_back(quad({-4, -4, 0}, {4, -4, 0}, {4, 4, 0}, {-4, 4, 0}, fm));
+  s.objects.back().name = "floor";
+  const double r = 0.35;
+  s.objects.push_back(sphere({-0.35, 0.0, r}, r, bm));
+  s.objects.push_back(sphere({0.35, 0.0, r}, r, gm));   // touches the first at (0, 0, r)
+  s.objects.push_back(sphere({0.0, -0.6062177826491071, r}, r, glm_));  // touches both (centres 2r apart)
+  s.objects.push_back(sphere({0.0, 0.0, 2 * r + 0.2}, 0.2, bm));  // on top of the first two? (resting on their contact line)
+  s.objects.back().center.z = r + std::sqrt((r + 0.2) * (r + 0.2) - 0.35 * 0.35);
+  for (std::size_t i = 1; i < s.objects.size(); ++i) s.objects[i].name = "sphere " + std::to_string(i);
+  Light l;
+  l.position = {1.5, -1.0, 4.0};
+  l.color = dvec3(1.0);
+  s.lights.push_back(l);
+  return s;
+}
+
+// False occlusion by neighbours: a finely tessellated wavy surface (2 x 48 x 48 triangles sharing
+// their edges) seen and lit at grazing angles. A shadow ray whose origin moved, by the offset or
+// by the hit point's error, under a neighbouring triangle (or whose direction grazes the surface)
+// is blocked by that neighbour where the exact point sees the light.
+Scene grazing() {
+  Scene s;
+  s.name = "grazing";
+  s.width = 160; s.height = 120;
+  s.camera.from = {-2.6, -2.6, 0.45};
+  s.camera.at = {0.0, 0.0, 0.0};
+  s.camera.up = {0, 0, 1};
+  s.camera.fov_deg = 35;
+  s.ambient = dvec3(0.03);
+  s.background = {0.2, 0.25, 0.35};
+  Material m; m.name = "surface"; m.color = {0.7, 0.7, 0.65};
+  const int mm = add_material(s, m);
+  Object o;
+  o.kind = ShapeKind::mesh;
+  o.material = mm;
+  o.name = "wavy surface";
+  const int n = 48;
+  auto h = [](double x, double y) { return 0.06 * std::sin(3.1 * x + 0.4) * std::cos(2.3 * y - 0.2); };
+  auto P = [&](int i, int j) {
+    const double x = -2 + 4.0 * i / n, y = -2 + 4.0 * j / n;
+    return dvec3(x, y, h(x, y));
+  };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const dvec3 a = P(i, j), b = P(i + 1, j), c = P(i + 1, j + 1), d = P(i, j + 1);
+      for (const dvec3& v : {a, b, c, a, c, d}) o.triangles.push_back(v);
+    }
+  s.objects.push_back(o);
+  Light l;
+  l.position = {6.0, -3.0, 0.35};  // grazing
+  l.color = dvec3(1.0);
+  s.lights.push_back(l);
+  return s;
+}
+
+// A height field (2D DDA + bilinear cells) under a low sun, with a mirror sphere resting on it:
+// self-shadowing across cells at grazing angles and reflections off the terrain.
+Scene terrain() {
+  Scene s;
+  s.name = "terrain";
+  s.width = 160; s.height = 120;
+  s.camera.from = {-1.8, -2.6, 1.1};
+  s.camera.at = {0.0, 0.0, 0.1};
+  s.camera.up = {0, 0, 1};
+  s.camera.fov_deg = 40;
+  s.ambient = dvec3(0.05);
+  s.background = {0.35, 0.45, 0.6};
+  Material rock; rock.name = "terrain"; rock.color = {0.7, 0.62, 0.5};
+  Material mir; mir.name = "mirror"; mir.kind = MaterialKind::mirror; mir.tint = dvec3(0.9);
+  const int rm = add_material(s, rock), mm = add_material(s, mir);
+  Object t;
+  t.name = "terrain";
+  t.kind = ShapeKind::heightfield;
+  t.material = rm;
+  t.hf = detail::fractal_heightfield(5, -2, -2, 4, 0.5, 0.55, 3);
+  s.objects.push_back(t);
+  const auto& hf = s.objects[0].hf;
+  const int i = hf.nx / 2, j = hf.ny / 2;
+  const double z = hf.h[std::size_t(j) * (hf.nx + 1) + i];
+  s.objects.push_back(sphere({hf.x0 + i * hf.sx, hf.y0 + j * hf.sy, z + 0.3}, 0.3, mm));
+  s.objects.back().name = "mirror sphere";
+  Light l;
+  l.position = {-6.0, 4.0, 1.6};  // a low sun
+  l.color = dvec3(1.0);
+  s.lights.push_back(l);
+  return s;
+}
+
+// Far from the origin: the contact scene's floor and one sphere, moved to x = 1e7. In f32 a ULP
+// there is 1, larger than the features: the sphere is faceted, the shadow speckled, and the
+// precision check warns that the scene is beyond what f32 resolves.
+Scene far() {
+  Scene s = contact();
+  s.name = "far";
+  s.objects.resize(2);
+  transform_scene(s, 1.0, {1e7, 0, 0});
+  return s;
+}
 }  // namespace
 
-std::vector<std::string> builtin_names() { return {"balls", "mount", "cornell", "dof", "motion", "softshadow"}; }
+std::vector<std::string> builtin_names() {
+  return {"balls", "mount", "cornell", "dof", "motion", "softshadow", "thin", "contact", "grazing", "terrain", "far"};
+}
 
 Scene builtin_scene(const std::string& name, int size) {
   if (name == "balls") {
@@ -287,6 +457,11 @@ Scene builtin_scene(const std::string& name, int size) {
   if (name == "dof") return dof();
   if (name == "motion") return motion();
   if (name == "softshadow") return softshadow();
+  if (name == "thin") return thin();
+  if (name == "contact") return contact();
+  if (name == "grazing") return grazing();
+  if (name == "terrain") return terrain();
+  if (name == "far") return far();
   std::string list;
   for (const auto& n : builtin_names()) list += (list.empty() ? "" : ", ") + n;
   throw SceneError("builtin:" + name, 0, "", "unknown built-in scene (" + list + ")");

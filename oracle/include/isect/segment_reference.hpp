@@ -12,9 +12,11 @@
 //   hit of a planar one, and the root at x of a curved one; for any other primitive a hit at exactly
 //   s = 0 as well). The answer is certain: each predicate (root existence, the sign of s, s <= smax,
 //   the root inside the primitive) is evaluated in double interval arithmetic with outward rounding,
-//   and, where an interval cannot decide, again in MPFI intervals at 128 and then 1024 bits. What
-//   even 1024 bits cannot decide (a segment through an edge, a vertex or a tangent point exactly, or
-//   starting exactly on another surface) is `unknown`, never guessed.
+//   and, where an interval cannot decide, again in MPFI intervals at 128 and then 1024 bits, and
+//   for a planar primitive seen from a planar one's point (everything rational) in exact rational
+//   arithmetic (GMP), which decides every case: a closed primitive is met on its edge. What even
+//   1024 bits cannot decide with a curved primitive involved (a segment through a tangent point or
+//   an edge exactly, or starting exactly on another surface) is `unknown`, never guessed.
 // Inputs are double (the run's float or double values, exact). A moving primitive is displaced by
 // vel * time, the exact product of the two values given. No CGAL, GMP or MPFR type appears here.
 #pragma once
@@ -50,7 +52,7 @@ class ExactHit {
   const glm::dvec3& hi() const { return hi_; }
   const RefPrim& prim() const { return prim_; }
   const Ray<double>& ray() const { return ray_; }
-  int level() const { return level_; }  // 0 double, 1 MPFI 128 bits, 2 MPFI 1024 bits: where it was isolated
+  int level() const { return level_; }  // 0 double, 1 MPFI 128, 2 MPFI 1024, 3 exact: where it was isolated
   // The root's parameter along the ray: an enclosure [t_lo, t_hi] that isolates it; for a box,
   // the axis and side of the face it lies on.
   double t_lo() const { return t_lo_; }
@@ -72,7 +74,7 @@ class ExactHit {
 struct SegmentHit {
   Certain hit = Certain::unknown;
   double s_lo = 0, s_hi = 0;  // hit == yes: an enclosure of the first proper hit's s
-  int level = 0;              // the level that decided (0 double, 1 MPFI 128, 2 MPFI 1024)
+  int level = 0;              // the level that decided (0 double, 1 MPFI 128, 2 MPFI 1024, 3 exact)
 };
 
 // The first proper hit of x + s d, s in (0, smax] (smax may be +inf), with q; q_is_origin: q is the
@@ -93,7 +95,7 @@ RootList proper_roots(const ExactHit& from, const glm::dvec3& d, const RefPrim& 
 
 // How often the fallback levels ran (this thread, since the last reset).
 struct SegmentStats {
-  std::uint64_t tests = 0, level1 = 0, level2 = 0, unknown = 0;
+  std::uint64_t tests = 0, level1 = 0, level2 = 0, level3 = 0, unknown = 0;
 };
 SegmentStats segment_stats();
 void reset_segment_stats();
