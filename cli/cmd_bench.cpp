@@ -9,7 +9,9 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "isect/bench.hpp"
+#include "isect/numbers.hpp"
 #include "isect/oracle_bench.hpp"
+#include "options.hpp"
 
 #if defined(ISECT_HAVE_RENDER) && __has_include("isect/render_bench.hpp")
 #include "isect/render_bench.hpp"
@@ -111,10 +113,11 @@ void add(CLI::App& root) {
   cmd->add_option("--family", a.families,
                   "comma-separated families (default: all of the fuzz generators', and for triangles\n"
                   "random_1x64 and random_1x8: the random triangles 64 or 8 to a ray, for the one-ray kernels)");
-  cmd->add_option("--cases", a.cases, "pairs per case set (default 2048, in cache)");
-  cmd->add_option("--reps", a.reps, "timed repetitions per measurement (default 31)");
-  cmd->add_option("--min-rep-ms", a.min_rep_ms, "minimum length of one repetition in ms (default 0.5: short repetitions, so the median skips the ones another process shared)");
-  cmd->add_option("--seed", a.seed, "case generator seed (default 1)");
+  add_size(cmd, "--cases", a.cases, 8, io::kMaxBenchCases, "pairs per case set (default 2048, in cache)");
+  add_int(cmd, "--reps", a.reps, 1, io::kMaxBenchReps, "timed repetitions per measurement (default 31)");
+  add_real(cmd, "--min-rep-ms", a.min_rep_ms, 1e-3, io::kMaxBenchRepMs,
+           "minimum length of one repetition in ms (default 0.5: short repetitions, so the median skips the ones another process shared)");
+  add_seed(cmd, "--seed", a.seed, "case generator seed (default 1)");
   cmd->add_option("-o,--output", a.output, "write to this file instead of stdout");
   cmd->add_flag("--no-peers", a.no_peers, "only the registry's methods and the batched kernels");
   cmd->add_flag("--no-slow-peers", a.no_slow, "skip the exact path alone and CGAL EPECK");

@@ -52,9 +52,35 @@ void run(const Options& o) {
     }
     text = norm;
   }
+  const auto precs = select_precisions(o.precision);  // before anything is printed
   std::size_t nfields = io::split_csv(text).size();
+  // An id is never a number: with one field too many and a number first, the columns would shift
+  // silently (an extra value, a decimal comma), so that is an error.
+  bool id_first = false;
+  if (nfields >= nums + 1) {
+    const std::string first(io::split_csv(text)[0]);
+    try {
+      (void)io::parse_float32(first);
+    } catch (const std::invalid_argument&) {
+      id_first = true;
+    }
+    if (!id_first)
+      throw Exit(2, "explain: " + source + ": " + std::to_string(nfields) + " fields, expected " +
+                        std::to_string(nums) + " numbers (ox,oy,oz,dx,dy,dz,tmin,tmax and " +
+                        std::to_string(nums - 8) + " " + primitive_name(p) +
+                        " columns), optionally after an id (a decimal comma or an extra value?)");
+  }
   if (nfields > nums + 1) {
-    // A findings row (id, the case, then kind,class,hit,t): explain the case part.
+    // A findings row (id, the case, then kind,class,hit,t...): explain the case part. Anything
+    // else after the case is an error, not ignored.
+    const std::string kind(io::split_csv(text)[nums + 1]);
+    bool known = false;
+    for (const char* k : {"false_miss", "false_hit", "nan_t", "out_of_range", "t_error", "leak", "worst_t"})
+      known = known || kind == k;
+    if (!known)
+      throw Exit(2, "explain: " + source + ": " + std::to_string(nfields) + " fields: after the id and the " +
+                        std::to_string(nums) + " numbers of a " + primitive_name(p) +
+                        " case only a findings row's kind,class,hit,t may follow, not '" + kind + "'");
     std::size_t cut = 0;
     for (std::size_t k = 0; k < nums + 1; ++k) cut = text.find(',', cut) + 1;
     text.resize(cut - 1);
@@ -83,7 +109,6 @@ void run(const Options& o) {
   std::printf("%s\n\n", ex.filtered ? "" : "  (decided by the exact path: the filter could not certify it)");
   std::printf("%-16s %-4s %-5s %-22s %-16s %-10s %s\n", "method", "prec", "hit", "t", "t (decimal)", "err (ulp)",
               "verdict");
-  const auto precs = select_precisions(o.precision);
   for (std::size_t m = 0; m < method_count(p); ++m)
     for (io::Precision prec : precs) {
       const io::MethodAnswer a = io::evaluate(p, m, prec, row);

@@ -13,14 +13,13 @@
 
 #include "commands.hpp"
 #include "common.hpp"
+#include "isect/numbers.hpp"
+#include "options.hpp"
+#include "signals.hpp"
 #include "isect/fuzz/campaign.hpp"
 
 namespace isect::cli {
 namespace {
-
-std::atomic<bool> g_stop{false};
-static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs a lock-free flag");
-extern "C" void on_signal(int) { g_stop.store(true); }
 
 std::vector<std::string> split_list(const std::string& s) {
   std::vector<std::string> out;
@@ -39,23 +38,6 @@ struct Options {
   bool quiet = false;
   std::string merge_out;
   std::vector<std::string> merge_dirs;
-};
-
-// Installs the SIGINT/SIGTERM handlers for the life of a campaign, then restores the old ones.
-struct SignalScope {
-  struct sigaction old_int {}, old_term {};
-  SignalScope() {
-    g_stop.store(false);
-    struct sigaction sa {};
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, &old_int);
-    sigaction(SIGTERM, &sa, &old_term);
-  }
-  ~SignalScope() {
-    sigaction(SIGINT, &old_int, nullptr);
-    sigaction(SIGTERM, &old_term, nullptr);
-  }
 };
 
 void run(const Options& o, CLI::App* cmd) {
@@ -83,8 +65,8 @@ void run(const Options& o, CLI::App* cmd) {
   } catch (const std::invalid_argument& e) {
     throw Exit(2, e.what());
   }
-  SignalScope signals;
-  c.stop = &g_stop;
+  StopOnSignal signals;
+  c.stop = signals.flag();
   fuzz::Campaign result;
   try {
     result = fuzz::run_campaign(c);
@@ -113,14 +95,16 @@ void add(CLI::App& root) {
   auto* cmd = root.add_subcommand("fuzz", "Run a fuzz campaign against the oracle (or merge shards)");
   cmd->add_option("primitive", o.primitive, "triangle, box, sphere or patch");
   cmd->add_option("-o,--out", o.out, "output directory (created)");
-  cmd->add_option("-n,--cases", o.cases, "number of cases (default 1000000; findings can take ~0.5 KB per disagreement)");
-  cmd->add_option("--time", o.seconds, "run for this many seconds instead of a number of cases");
-  cmd->add_option("-s,--seed", o.seed, "seed (default 1)");
+  add_unsigned(cmd, "-n,--cases", o.cases, 1, io::kMaxCampaignCases, "number of cases (default 1000000)");
+  add_real(cmd, "--time", o.seconds, 1e-3, io::kMaxCampaignSeconds,
+           "run for this many seconds instead of a number of cases (at most 30 days)");
+  add_seed(cmd, "-s,--seed", o.seed, "seed (default 1)");
   cmd->add_option("-f,--families", o.families, "comma-separated families (default: all)");
   cmd->add_option("-m,--methods", o.methods, "comma-separated methods (default: all)");
-  cmd->add_option("-j,--threads", o.threads, "worker threads (default: all cores)");
+  add_threads(cmd, "-j,--threads", o.threads, "worker threads (default: all cores)");
   cmd->add_option("--shard", o.shard, "K/N: run shard K of N (default 1/1)");
-  cmd->add_option("--t-error", o.t_error, "write a t_error finding above this many float32 ULPs (default 1024)");
+  add_unsigned(cmd, "--t-error", o.t_error, 0, std::uint64_t(1) << 32,
+               "write a t_error finding above this many float32 ULPs (default 1024)");
   cmd->add_flag("-q,--quiet", o.quiet, "no progress on stderr");
   cmd->footer(
       "Families: triangle random,edge,vertex,far,grazing,sliver,selfhit,scale,bits; box random,parallel,\n"

@@ -1,6 +1,7 @@
 // `isect render SCENE ...`: the distribution ray tracer (render/).
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -9,14 +10,15 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "isect/files.hpp"
+#include "isect/numbers.hpp"
+#include "options.hpp"
+#include "signals.hpp"
 
 #ifdef ISECT_HAVE_RENDER
 #include "isect/render.hpp"
 
 namespace {
-
-std::atomic<bool> g_cancel{false};
-extern "C" void on_sigint(int) { g_cancel.store(true); }
 
 struct RenderArgs {
   std::string scene, out = "render.exr", png, maps, aa = "none", offset = "rtg6", light = "stratified",
@@ -35,35 +37,72 @@ void run(const RenderArgs& a_in) {
   a.o.f64 = a.precision == "f64";
   a.o.maps = !a.maps.empty();
   a.o.progress = !a.quiet;
-  a.o.cancel = &g_cancel;
+  // Every output path is checked before the scene is loaded: a bad one fails at once, not after
+  // the render (each file is then written beside its path and renamed over it).
+  const std::string json_path = std::filesystem::path(a.out).replace_extension(".json").string();
+  std::string spp_path = a.spp_map;
+  if (spp_path.empty() && a.o.aa == PixelSampling::adaptive)
+    spp_path = std::filesystem::path(a.out).replace_extension("").string() + ".spp.exr";
+  try {
+    isect::io::check_output_file(a.out, "--out");
+    isect::io::check_output_file(json_path, "the statistics file");
+    if (!a.png.empty()) isect::io::check_output_file(a.png, "--png");
+    if (!spp_path.empty()) isect::io::check_output_file(spp_path, "--spp-map");
+    if (!a.maps.empty() && std::filesystem::exists(a.maps) && !std::filesystem::is_directory(a.maps))
+      throw isect::io::FileError("--maps " + a.maps + ": exists and is not a directory");
+  } catch (const isect::io::FileError& e) {
+    throw isect::cli::Exit(2, e.what());
+  }
   Scene scene;
   const auto t0 = std::chrono::steady_clock::now();
   try {
     scene = load_scene(a.scene);
   } catch (const SceneError& e) {
     throw isect::cli::Exit(2, std::string("bad scene: ") + e.what());
+  } catch (const std::bad_alloc&) {
+    throw isect::cli::Exit(2, "bad scene: " + a.scene + ": out of memory while loading it");
   }
   a.o.load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  {  // The image size cap (isect/numbers.hpp), on the size the options and the scene give.
+    const double w = a.o.width ? a.o.width : (scene.width ? scene.width : 256);
+    double h = a.o.height ? a.o.height : (scene.height ? scene.height : 256);
+    if (a.o.width && !a.o.height && scene.width > 0 && scene.height > 0) h = std::ceil(w * scene.height / scene.width);
+    if (w * h > double(isect::io::kMaxImagePixels) || h > isect::io::kMaxImageSide)
+      throw isect::cli::Exit(2, "render: a " + std::to_string((long long)w) + "x" + std::to_string((long long)h) +
+                                    " image is larger than the limit of " +
+                                    std::to_string(isect::io::kMaxImagePixels) + " pixels");
+  }
   for (const std::string& n : scene.notes) std::cerr << "note: " << n << "\n";
-  auto old = std::signal(SIGINT, on_sigint);
   RenderResult r;
-  try {
-    r = render(scene, a.o);
-  } catch (const std::invalid_argument& e) {
-    std::signal(SIGINT, old);
-    throw isect::cli::Exit(2, e.what());
+  {
+    isect::cli::StopOnSignal stop;  // SIGINT and SIGTERM: the partial image is written, exit 1
+    a.o.cancel = stop.flag();
+    try {
+      r = render(scene, a.o);
+    } catch (const std::invalid_argument& e) {
+      throw isect::cli::Exit(2, e.what());
+    } catch (const std::bad_alloc&) {
+      throw isect::cli::Exit(2, "render: out of memory: " + a.scene +
+                                    " with these options (image size, samples) needs more memory than there is");
+    }
   }
-  std::signal(SIGINT, old);
-  write_exr(r, a.out, a.scene, a.o, !a.no_times);
-  if (!a.png.empty()) write_png(r, a.png);
-  if (a.o.aa == PixelSampling::adaptive || !a.spp_map.empty()) {
-    std::string p = a.spp_map;
-    if (p.empty()) p = std::filesystem::path(a.out).replace_extension("").string() + ".spp.exr";
-    write_spp_map(r, p);
-  }
+  // Each image is written to a temporary beside it and renamed over it: never half a file.
+  auto atomically = [](const std::string& path, auto&& write) {
+    const std::string tmp = isect::io::temp_path_beside(path);
+    try {
+      write(tmp);
+    } catch (...) {
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw;
+    }
+    isect::io::commit_temp(tmp, path);
+  };
+  atomically(a.out, [&](const std::string& p) { write_exr(r, p, a.scene, a.o, !a.no_times); });
+  if (!a.png.empty()) atomically(a.png, [&](const std::string& p) { write_png(r, p); });
+  if (!spp_path.empty()) atomically(spp_path, [&](const std::string& p) { write_spp_map(r, p); });
   if (a.o.maps) write_maps(r, a.maps);
-  const std::string json_path = std::filesystem::path(a.out).replace_extension(".json").string();
-  std::ofstream(json_path) << stats_json(r, a.scene, a.o);
+  isect::io::write_file_atomic(json_path, stats_json(r, a.scene, a.o));
   std::cout << stats_text(r) << "wrote " << a.out << (a.png.empty() ? "" : ", " + a.png) << ", " << json_path
             << (a.o.maps ? ", maps in " + a.maps : "") << "\n";
   if (r.stats.interrupted) throw isect::cli::Exit(1, "interrupted: the partial image was written");
@@ -74,18 +113,22 @@ void add(CLI::App& root) {
   CLI::App* c = root.add_subcommand("render", "Render a scene with the distribution ray tracer "
                                               "(SCENE: file.toml, file.nff or builtin:NAME[:SIZE])");
   c->add_option("scene", a->scene, "scene (builtin: balls, mount, cornell, dof, motion, softshadow)")->required();
-  c->add_option("--width", a->o.width, "image width (default: the scene's, else 256)");
-  c->add_option("--height", a->o.height, "image height");
-  c->add_option("--spp", a->o.spp, "pixel samples (regular/random/stratified)");
+  using isect::io::kMaxImageSide;
+  using isect::io::kMaxSamples;
+  isect::cli::add_int(c, "--width", a->o.width, 1, kMaxImageSide, "image width (default: the scene's, else 256)");
+  isect::cli::add_int(c, "--height", a->o.height, 1, kMaxImageSide, "image height");
+  isect::cli::add_int(c, "--spp", a->o.spp, 1, kMaxSamples, "pixel samples (regular/random/stratified)");
   c->add_option("--aa", a->aa, "pixel sampling: none, regular, random, stratified, adaptive, corners (SPD)");
-  c->add_option("--contrast", a->o.adaptive_threshold, "adaptive: contrast threshold");
-  c->add_option("--adaptive-depth", a->o.adaptive_depth, "adaptive: subdivision levels below a pixel");
+  isect::cli::add_real(c, "--contrast", a->o.adaptive_threshold, 0, 1, "adaptive: contrast threshold");
+  isect::cli::add_int(c, "--adaptive-depth", a->o.adaptive_depth, 0, isect::io::kMaxAdaptiveDepth,
+                      "adaptive: subdivision levels below a pixel");
   c->add_option("--light-sampling", a->light, "area lights: regular, random, stratified");
-  c->add_option("--light-samples", a->o.light_samples, "shadow rays per area light per shading point");
-  c->add_option("--glossy-samples", a->o.glossy_samples, "glossy rays per glossy shading point");
-  c->add_option("--threads", a->o.threads, "threads (0 = all)");
-  c->add_option("--seed", a->o.seed, "seed of every sample stream");
-  c->add_option("--max-depth", a->o.max_depth, "ray-tree depth (0 = the scene's)");
+  isect::cli::add_int(c, "--light-samples", a->o.light_samples, 0, kMaxSamples,
+                      "shadow rays per area light per shading point");
+  isect::cli::add_int(c, "--glossy-samples", a->o.glossy_samples, 1, kMaxSamples, "glossy rays per glossy shading point");
+  isect::cli::add_threads(c, "--threads", a->o.threads, "threads (0 = all)");
+  isect::cli::add_seed(c, "--seed", a->o.seed, "seed of every sample stream");
+  isect::cli::add_int(c, "--max-depth", a->o.max_depth, 0, isect::io::kMaxDepth, "ray-tree depth (0 = the scene's)");
   c->add_option("--out", a->out, "EXR output (linear float, metadata); statistics JSON beside it");
   c->add_option("--png", a->png, "PNG output (sRGB, clamped)");
   c->add_option("--spp-map", a->spp_map, "samples-per-pixel EXR (always written for --aa adaptive)");

@@ -34,14 +34,18 @@ std::string family_of(const std::string& id) {
   return f;
 }
 
-void report_primitive(Primitive p, const std::string& dir) {
-  const std::string path = dir + "/" + primitive_name(p) + ".csv";
-  std::vector<io::CaseRow> rows;
+std::string suite_path(Primitive p, const std::string& dir) { return dir + "/" + primitive_name(p) + ".csv"; }
+
+std::vector<io::CaseRow> read_suite(Primitive p, const std::string& dir) {
   try {
-    rows = io::read_case_file(path, p);
+    return io::read_case_file(suite_path(p, dir), p);
   } catch (const io::CaseFileError& e) {
     throw Exit(2, e.what());
   }
+}
+
+void report_primitive(Primitive p, const std::string& dir, const std::vector<io::CaseRow>& rows) {
+  const std::string path = suite_path(p, dir);
   const std::size_t nm = method_count(p);
   // key: family, then method*2+precision
   std::map<std::string, std::vector<Cell>> table;
@@ -111,12 +115,17 @@ void report_primitive(Primitive p, const std::string& dir) {
 }
 
 void run(const Options& o) {
+  std::vector<Primitive> prims;  // every name checked before anything is printed
+  std::string list = o.primitives + ",";
+  for (std::size_t pos; (pos = list.find(',')) != std::string::npos; list.erase(0, pos + 1))
+    if (pos) prims.push_back(primitive_arg(list.substr(0, pos)));
+  if (prims.empty()) throw Exit(2, "report: --primitives names no primitive");
+  std::vector<std::vector<io::CaseRow>> suites;  // read and checked before anything is printed
+  for (Primitive p : prims) suites.push_back(read_suite(p, o.cases));
   std::printf("# isect report: every method on the example suites, against the exact oracle\n");
   std::printf("\nSuites: %s (float32-exact case files). Oracle: exact class and correctly rounded t.\n",
               o.cases.c_str());
-  std::string list = o.primitives + ",";
-  for (std::size_t pos; (pos = list.find(',')) != std::string::npos; list.erase(0, pos + 1))
-    if (pos) report_primitive(primitive_arg(list.substr(0, pos)), o.cases);
+  for (std::size_t i = 0; i < prims.size(); ++i) report_primitive(prims[i], o.cases, suites[i]);
 }
 
 void add(CLI::App& root) {

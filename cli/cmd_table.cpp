@@ -16,6 +16,8 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "isect/fuzz/campaign.hpp"
+#include "isect/numbers.hpp"
+#include "options.hpp"
 
 namespace isect::cli {
 namespace {
@@ -82,9 +84,9 @@ void add(CLI::App& root) {
   auto* acc = table->add_subcommand("accuracy", "Accuracy per primitive, method, precision and family");
   acc->add_option("--from", o.from, "a campaign's output directory (default: run a small campaign first)");
   acc->add_option("--format", o.format, "md or csv (default md)");
-  acc->add_option("-n,--cases", o.cases, "cases per primitive of the default campaign (default 200000)");
-  acc->add_option("-s,--seed", o.seed, "seed of the default campaign (default 1)");
-  acc->add_option("-j,--threads", o.threads, "threads of the default campaign (default: all cores)");
+  add_unsigned(acc, "-n,--cases", o.cases, 1, io::kMaxCampaignCases, "cases per primitive of the default campaign (default 200000)");
+  add_seed(acc, "-s,--seed", o.seed, "seed of the default campaign (default 1)");
+  add_threads(acc, "-j,--threads", o.threads, "threads of the default campaign (default: all cores)");
   acc->footer("Columns: those of summary.csv (see `isect fuzz --help`). Exit codes: 0 ok, 2 bad usage or input.");
   acc->callback([] { accuracy(o); });
 }

@@ -8,6 +8,8 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "isect/bench.hpp"
+#include "isect/numbers.hpp"
+#include "options.hpp"
 
 namespace isect::cli {
 namespace {
@@ -37,7 +39,7 @@ void add(CLI::App& root) {
   cmd->add_option("--bench", a.bench, "an `isect bench --format csv` file; default: run a quick benchmark first");
   cmd->add_option("-o,--out", a.out, "output directory for cost.md, cost.csv and the plots (default ./cost)");
   cmd->add_option("--format", a.format, "what to print: md (default) or csv")->check(CLI::IsMember({"md", "csv"}));
-  cmd->add_option("--cases", a.cases, "cases per primitive of the default campaign (default 20000)");
+  add_unsigned(cmd, "--cases", a.cases, 1, io::kMaxCampaignCases, "cases per primitive of the default campaign (default 20000)");
   cmd->add_flag("--no-plot", a.no_plot, "skip gnuplot");
   cmd->callback([] {
     bench::CostOptions o;

@@ -1,6 +1,8 @@
 // isect — the lab's one program. Subcommands live in cli/cmd_*.cpp and register themselves.
 #include <algorithm>
+#include <csignal>
 #include <cstdio>
+#include <new>
 
 #include "commands.hpp"
 
@@ -9,6 +11,8 @@ int main(int argc, char** argv) {
                "Every routine against exact answers: methods, eval, explain, fuzz, table, bench, "
                "render, report.",
                "isect"};
+  // A file-size limit (ulimit -f) is then a write error with its reason, not a kill by SIGXFSZ.
+  std::signal(SIGXFSZ, SIG_IGN);
   app.require_subcommand(1);
   app.set_version_flag("--version", "isect 0.1.0");
   auto& table = isect::cli::command_table();
@@ -23,6 +27,10 @@ int main(int argc, char** argv) {
   } catch (const isect::cli::Exit& e) {
     if (e.what()[0]) std::fprintf(stderr, "isect: %s\n", e.what());
     return e.code;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "isect: error: out of memory: the input or the options asked for more memory than "
+                         "this machine has\n");
+    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "isect: error: %s\n", e.what());
     return 1;

@@ -1,8 +1,12 @@
 #include "isect/casefile.hpp"
 
 #include "isect/hexfloat.hpp"
+#include "isect/numbers.hpp"
+
+#include <sys/stat.h>
 
 #include <cerrno>
+#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -39,6 +43,34 @@ std::string lower(std::string_view s) {
 }
 
 vec3<float> v3(const float* p) { return {p[0], p[1], p[2]}; }
+
+// std::getline with a cap: a file without newlines (/dev/zero) is an error after kMaxLineBytes,
+// not a string that grows until memory runs out.
+bool read_line(std::istream& in, std::string& line, const std::string& path, std::size_t line_no) {
+  line.clear();
+  std::streambuf* sb = in.rdbuf();
+  for (;;) {
+    const int c = sb->sbumpc();
+    if (c == std::char_traits<char>::eof()) {
+      in.setstate(std::ios::eofbit);
+      return !line.empty();
+    }
+    if (c == '\n') return true;
+    if (line.size() >= kMaxLineBytes)
+      throw CaseFileError(path, line_no, 0, "line longer than " + std::to_string(kMaxLineBytes) + " bytes");
+    line.push_back(char(c));
+  }
+}
+
+// A case id is printable text: a NUL or escape byte would be echoed into every output.
+void check_id(std::string_view id, const std::string& file, std::size_t line) {
+  if (id.empty()) throw CaseFileError(file, line, 1, "column 1 (id): empty case id");
+  for (char ch : id) {
+    const unsigned char u = static_cast<unsigned char>(ch);
+    if (u < 0x20 || u == 0x7f)
+      throw CaseFileError(file, line, 1, "column 1 (id): " + quoted(id) + " holds a control character");
+  }
+}
 
 void fill_numbers(CaseRow& row, const std::vector<std::string_view>& f, std::size_t first,
                   Primitive p, const std::string& file, std::size_t line) {
@@ -107,24 +139,25 @@ float parse_float32(std::string_view text) {
   const std::string s(t);
   const std::string l = lower(s);
   if (l == "nan" || l == "+nan" || l == "-nan") return std::nanf("");
-  if (l == "inf" || l == "+inf" || l == "infinity") return INFINITY;
+  if (l == "inf" || l == "+inf" || l == "infinity" || l == "+infinity") return INFINITY;
   if (l == "-inf" || l == "-infinity") return -INFINITY;
+  if (s.find('\0') != std::string::npos) throw std::invalid_argument("bad number " + quoted(s));
   const bool is_hex = l.find("0x") != std::string::npos;
   char* end = nullptr;
   errno = 0;
   if (is_hex) {
     const double d = std::strtod(s.c_str(), &end);
-    if (end != s.c_str() + s.size()) throw std::invalid_argument("bad number '" + s + "'");
+    if (end != s.c_str() + s.size()) throw std::invalid_argument("bad number " + quoted(s));
     const float f = static_cast<float>(d);
     if (!std::isfinite(d) || static_cast<double>(f) != d)
-      throw std::invalid_argument("hex float '" + s + "' is not exactly representable in float32");
+      throw std::invalid_argument("hex float " + quoted(s) + " is not exactly representable in float32");
     return f;
   }
   // Decimal: strtof rounds correctly to nearest float (ERANGE on overflow gives +-inf: refuse it,
   // since the text did not say inf; underflow to a subnormal or zero is the correct rounding).
   const float f = std::strtof(s.c_str(), &end);
-  if (end != s.c_str() + s.size() || end == s.c_str()) throw std::invalid_argument("bad number '" + s + "'");
-  if (std::isinf(f)) throw std::invalid_argument("number '" + s + "' overflows float32");
+  if (end != s.c_str() + s.size() || end == s.c_str()) throw std::invalid_argument("bad number " + quoted(s));
+  if (std::isinf(f)) throw std::invalid_argument("number " + quoted(s) + " overflows float32");
   return f;
 }
 
@@ -147,13 +180,20 @@ CaseReader::CaseReader(const std::string& path, Primitive p) : path_(path), prim
     in_ = &std::cin;
     path_ = "<stdin>";
   } else {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+      throw CaseFileError(path, 0, 0, "cannot open case file: it is a directory");
+    errno = 0;
     file_ = std::make_unique<std::ifstream>(path);
-    if (!*file_) throw CaseFileError(path, 0, 0, "cannot open case file");
+    if (!*file_)
+      throw CaseFileError(path, 0, 0, std::string("cannot open case file: ") +
+                                          (errno ? std::strerror(errno) : "unknown reason"));
     in_ = file_.get();
   }
   std::string header;
-  while (std::getline(*in_, header)) {
+  while (read_line(*in_, header, path_, line_no_ + 1)) {
     ++line_no_;
+    if (line_no_ == 1 && header.rfind("\xEF\xBB\xBF", 0) == 0) header.erase(0, 3);  // a UTF-8 byte-order mark
     const auto t = trim(header);
     if (!t.empty() && t.front() != '#') break;
     header.clear();
@@ -169,15 +209,15 @@ CaseReader::CaseReader(const std::string& path, Primitive p) : path_(path), prim
                               std::to_string(want.size()) + " columns)");
     if (trim(fields[k]) != want[k])
       throw CaseFileError(path_, line_no_, k + 1,
-                          "header: column " + std::to_string(k + 1) + " is '" + std::string(trim(fields[k])) +
-                              "', expected '" + want[k] + "' for a " + primitive_name(p) + " case file");
+                          "header: column " + std::to_string(k + 1) + " is " + quoted(trim(fields[k])) +
+                              ", expected '" + want[k] + "' for a " + primitive_name(p) + " case file");
   }
   for (std::size_t k = want.size(); k < fields.size(); ++k) extra_.emplace_back(trim(fields[k]));
 }
 
 bool CaseReader::next(CaseRow& row) {
   std::string line;
-  while (std::getline(*in_, line)) {
+  while (read_line(*in_, line, path_, line_no_ + 1)) {
     ++line_no_;
     const auto t = trim(line);
     if (t.empty() || t.front() == '#') continue;
@@ -197,7 +237,7 @@ bool CaseReader::next(CaseRow& row) {
                               std::to_string(total));
     row.primitive = prim_;
     row.id = std::string(trim(fields[0]));
-    if (row.id.empty()) throw CaseFileError(path_, line_no_, 1, "column 1 (id): empty case id");
+    check_id(row.id, path_, line_no_);
     row.line = line_no_;
     fill_numbers(row, fields, 1, prim_, path_, line_no_);
     row.extra.clear();
@@ -233,6 +273,7 @@ CaseRow parse_case_line(std::string_view text, Primitive p, const std::string& s
   std::vector<std::string_view> f = fields;
   if (has_id) {
     row.id = std::string(trim(fields[0]));
+    check_id(row.id, source, 1);
   } else {
     row.id = "case";
     f.insert(f.begin(), std::string_view("case"));

@@ -2,24 +2,49 @@
 // p, pp, c. Polygons are fanned into triangles; `pp` patches keep their vertex normals (smooth
 // shading, SPD rule 3); cones/cylinders are cone primitives (render/src/cone.hpp). NFF's angle
 // convention and the SPD testing rules are flagged (camera.angle_at_pixel_centres, scene.spd).
+// Every number goes through the scene rules (scene_util.hpp) with the line and the command; a line
+// holds exactly the numbers its command takes (trailing text is an error, not ignored).
+#include <algorithm>
 #include <cmath>
-#include <sstream>
+#include <string_view>
 
 #include <glm/geometric.hpp>
 
+#include "isect/numbers.hpp"
 #include "isect/render.hpp"
 #include "scene_util.hpp"
 
 namespace isect::render {
-Scene parse_nff(const std::string& text, const std::string& filename) {
+namespace {
+
+using detail::Rule;
+using detail::Tokens;
+using detail::Where;
+
+std::vector<std::string_view> split_lines(std::string_view text) {
+  std::vector<std::string_view> out;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    std::size_t eol = text.find('\n', pos);
+    if (eol == std::string_view::npos) eol = text.size();
+    out.push_back(text.substr(pos, eol - pos));
+    pos = eol + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+Scene parse_nff(const std::string& text_in, const std::string& filename) {
   Scene s;
   s.name = filename;
   s.spd = true;
   s.max_depth = 5;
   s.camera.angle_at_pixel_centres = true;
-  std::istringstream in(text);
-  std::string line;
-  std::size_t ln = 0;
+  std::string_view text(text_in);
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a UTF-8 byte-order mark
+  const std::vector<std::string_view> lines = split_lines(text);
+  std::size_t ln = 0;  // 1-based number of the line last read
   int material = -1;
   // Per material, flushed into mesh objects on material change: flat polygons, and smooth ones
   // (pp patches) with a vertex normal per triangle vertex.
@@ -45,87 +70,134 @@ Scene parse_nff(const std::string& text, const std::string& filename) {
     }
     tris.clear(); stris.clear(); snormals.clear();
   };
+  auto tokens_of = [&](std::string_view line) {
+    if (line.size() > io::kMaxLineBytes)
+      throw SceneError(filename, ln, "", "line longer than " + std::to_string(io::kMaxLineBytes) + " bytes");
+    if (line.find('\0') != std::string_view::npos) throw SceneError(filename, ln, "", "a NUL byte in the line");
+    return Tokens(line);
+  };
+  // The next line, for a command that continues on it.
   auto need_line = [&](const char* what) {
-    if (!std::getline(in, line)) throw SceneError(filename, ln, what, "unexpected end of file");
-    ++ln;
-    return std::istringstream(line);
+    if (ln >= lines.size()) throw SceneError(filename, ln, what, "unexpected end of file");
+    return tokens_of(lines[ln++]);
+  };
+  // Exactly `n` numbers after the first `skip` tokens, or the usage message.
+  auto want = [&](const Tokens& tk, std::size_t skip, std::size_t n, const char* key, const char* usage) {
+    if (tk.size() != skip + n)
+      throw SceneError(filename, ln, key,
+                       std::string("expected '") + usage + "'" +
+                           (tk.size() > skip + n ? ", not trailing text '" + std::string(tk.t[skip + n]) + "'" : ""));
+  };
+  auto num = [&](const Tokens& tk, std::size_t i, const char* key, Rule r) {
+    return detail::real_token(Where{filename, ln, key}, tk.t[i], r);
+  };
+  auto vec3 = [&](const Tokens& tk, std::size_t i, const char* key, Rule r) {
+    return dvec3(num(tk, i, key, r), num(tk, i + 1, key, r), num(tk, i + 2, key, r));
   };
   auto need_material = [&](const char* what) {
     if (material < 0) throw SceneError(filename, ln, what, "primitive before any 'f' material line");
   };
-  while (std::getline(in, line)) {
-    ++ln;
-    std::istringstream ls(line);
-    std::string cmd;
-    if (!(ls >> cmd) || cmd[0] == '#') continue;
+  while (ln < lines.size()) {
+    const Tokens ls = tokens_of(lines[ln++]);
+    if (ls.size() == 0 || ls.t[0][0] == '#') continue;
+    const std::string cmd(ls.t[0]);
     if (cmd == "v") {
-      auto read3 = [&](const char* key, dvec3& v) {
-        auto l2 = need_line(key);
-        std::string k;
-        if (!(l2 >> k) || k != key || !(l2 >> v.x >> v.y >> v.z))
-          throw SceneError(filename, ln, key, std::string("expected '") + key + " x y z'");
+      want(ls, 1, 0, "v", "v");
+      Where at, up;
+      auto read3 = [&](const char* key, dvec3& v, Where* where) {
+        const Tokens l2 = need_line(key);
+        if (l2.size() == 0 || l2.t[0] != key) throw SceneError(filename, ln, key, std::string("expected '") + key + " x y z'");
+        want(l2, 1, 3, key, (std::string(key) + " x y z").c_str());
+        v = std::string(key) == "up" ? detail::check_direction(Where{filename, ln, key},
+                                                                dvec3(num(l2, 1, key, Rule::coordinate),
+                                                                      num(l2, 2, key, Rule::coordinate),
+                                                                      num(l2, 3, key, Rule::coordinate)))
+                                     : vec3(l2, 1, key, Rule::coordinate);
+        if (where) *where = Where{filename, ln, key};
       };
-      read3("from", s.camera.from);
-      read3("at", s.camera.at);
-      read3("up", s.camera.up);
+      read3("from", s.camera.from, nullptr);
+      read3("at", s.camera.at, &at);
+      read3("up", s.camera.up, &up);
+      detail::check_camera(s.camera, at, up);
       {
-        auto l2 = need_line("angle");
-        std::string k;
-        if (!(l2 >> k) || k != "angle" || !(l2 >> s.camera.fov_deg))
-          throw SceneError(filename, ln, "angle", "expected 'angle degrees'");
+        const Tokens l2 = need_line("angle");
+        if (l2.size() == 0 || l2.t[0] != "angle") throw SceneError(filename, ln, "angle", "expected 'angle degrees'");
+        want(l2, 1, 1, "angle", "angle degrees");
+        s.camera.fov_deg = num(l2, 1, "angle", Rule::angle);
       }
       {
-        auto l2 = need_line("hither");
-        std::string k;
-        double h;
-        if (!(l2 >> k) || k != "hither" || !(l2 >> h)) throw SceneError(filename, ln, "hither", "expected 'hither d'");
+        const Tokens l2 = need_line("hither");
+        if (l2.size() == 0 || l2.t[0] != "hither") throw SceneError(filename, ln, "hither", "expected 'hither d'");
+        want(l2, 1, 1, "hither", "hither d");
+        num(l2, 1, "hither", Rule::non_negative);  // read and checked; the tracer starts rays at the eye
       }
       {
-        auto l2 = need_line("resolution");
-        std::string k;
-        if (!(l2 >> k) || k != "resolution" || !(l2 >> s.width >> s.height) || s.width < 1 || s.height < 1)
+        const Tokens l2 = need_line("resolution");
+        if (l2.size() == 0 || l2.t[0] != "resolution")
           throw SceneError(filename, ln, "resolution", "expected 'resolution w h'");
+        want(l2, 1, 2, "resolution", "resolution w h");
+        const Where w{filename, ln, "resolution"};
+        const std::int64_t rw = detail::int_token(w, l2.t[1], 1, io::kMaxImageSide);
+        const std::int64_t rh = detail::int_token(w, l2.t[2], 1, io::kMaxImageSide);
+        detail::check_resolution(w, rw, rh);
+        s.width = int(rw);
+        s.height = int(rh);
       }
     } else if (cmd == "b") {
-      if (!(ls >> s.background.x >> s.background.y >> s.background.z))
-        throw SceneError(filename, ln, "b", "expected 'b r g b'");
+      want(ls, 1, 3, "b", "b r g b");
+      s.background = vec3(ls, 1, "b", Rule::colour);
     } else if (cmd == "l") {
+      if (ls.size() != 4 && ls.size() != 7)
+        throw SceneError(filename, ln, "l",
+                         ls.size() > 7 ? "expected 'l x y z [r g b]', not trailing text '" + std::string(ls.t[7]) + "'"
+                                       : "expected 'l x y z [r g b]' (a colour has all three components)");
       Light l;
-      if (!(ls >> l.position.x >> l.position.y >> l.position.z)) throw SceneError(filename, ln, "l", "expected 'l x y z [r g b]'");
-      double r, g, b;
-      if (ls >> r >> g >> b) l.color = {r, g, b};
+      l.position = vec3(ls, 1, "l", Rule::coordinate);
+      if (ls.size() == 7) l.color = vec3(ls, 4, "l", Rule::colour);
       s.lights.push_back(l);
     } else if (cmd == "f") {
+      want(ls, 1, 8, "f", "f r g b Kd Ks Shine T ior");
       Material m;
       m.kind = MaterialKind::nff;
-      double kd, ks, shine, t, ior;
-      if (!(ls >> m.color.x >> m.color.y >> m.color.z >> kd >> ks >> shine >> t >> ior))
-        throw SceneError(filename, ln, "f", "expected 'f r g b Kd Ks Shine T ior'");
-      m.kd = kd; m.ks = ks; m.exponent = shine; m.kt = t; m.ior = ior > 0 ? ior : 1.0;
+      m.color = vec3(ls, 1, "f", Rule::colour);
+      m.kd = num(ls, 4, "f", Rule::non_negative);
+      m.ks = num(ls, 5, "f", Rule::non_negative);
+      m.exponent = num(ls, 6, "f", Rule::non_negative);
+      m.kt = num(ls, 7, "f", Rule::non_negative);
+      // ior 0 is common in SPD files for opaque materials: it means 1 (no refraction).
+      const double ior = num(ls, 8, "f", Rule::non_negative);
+      m.ior = ior > 0 ? detail::check(Where{filename, ln, "f"}, ior, Rule::length) : 1.0;
       m.name = "f@" + std::to_string(ln);
       material = detail::add_material(s, m);
     } else if (cmd == "s") {
       need_material("s");
+      want(ls, 1, 4, "s", "s x y z radius");
       Object o;
       o.kind = ShapeKind::sphere;
       o.material = material;
-      if (!(ls >> o.center.x >> o.center.y >> o.center.z >> o.radius) || !(o.radius > 0))
-        throw SceneError(filename, ln, "s", "expected 's x y z radius' with radius > 0");
+      o.center = vec3(ls, 1, "s", Rule::coordinate);
+      o.radius = num(ls, 4, "s", Rule::length);
       s.objects.push_back(o);
     } else if (cmd == "p" || cmd == "pp") {
       need_material(cmd.c_str());
       const bool smooth = cmd == "pp";
-      int n = 0;
-      if (!(ls >> n) || n < 3) throw SceneError(filename, ln, cmd, "expected a vertex count >= 3");
-      std::vector<dvec3> v(static_cast<std::size_t>(n)), vn(smooth ? std::size_t(n) : 0);
-      for (int i = 0; i < n; ++i) {
-        auto l2 = need_line(cmd.c_str());
-        if (!(l2 >> v[i].x >> v[i].y >> v[i].z))
-          throw SceneError(filename, ln, cmd, smooth ? "expected a vertex 'x y z nx ny nz'" : "expected a vertex 'x y z'");
+      want(ls, 1, 1, cmd.c_str(), (cmd + " count").c_str());
+      // The count against what the file can hold: one line per vertex follows.
+      const std::size_t left = lines.size() - ln;
+      const std::int64_t n = detail::int_token(Where{filename, ln, cmd}, ls.t[1], 3, std::int64_t(1) << 40);
+      if (std::uint64_t(n) > left)
+        throw SceneError(filename, ln, cmd, "vertex count " + std::to_string(n) + " but only " + std::to_string(left) +
+                                                " lines follow");
+      std::vector<dvec3> v, vn;
+      for (std::int64_t i = 0; i < n; ++i) {
+        const Tokens l2 = need_line(cmd.c_str());
+        want(l2, 0, smooth ? 6 : 3, cmd.c_str(), smooth ? "x y z nx ny nz" : "x y z");
+        v.push_back(vec3(l2, 0, cmd.c_str(), Rule::coordinate));
         if (smooth) {
-          if (!(l2 >> vn[i].x >> vn[i].y >> vn[i].z) || !(glm::length(vn[i]) > 0))
-            throw SceneError(filename, ln, cmd, "expected a vertex 'x y z nx ny nz' with a non-zero normal");
-          vn[i] = glm::normalize(vn[i]);
+          const dvec3 nrm = detail::check_direction(Where{filename, ln, cmd}, dvec3(num(l2, 3, cmd.c_str(), Rule::coordinate),
+                                                                                 num(l2, 4, cmd.c_str(), Rule::coordinate),
+                                                                                 num(l2, 5, cmd.c_str(), Rule::coordinate)));
+          vn.push_back(glm::normalize(nrm));
         }
       }
       if (tris_material != material) { flush(); tris_material = material; }
@@ -138,21 +210,29 @@ Scene parse_nff(const std::string& text, const std::string& filename) {
       }
     } else if (cmd == "c") {
       need_material("c");
+      want(ls, 1, 0, "c", "c");
       const std::size_t at = ln;
       dvec3 base, apex;
       double r0, r1;
       {
-        auto l2 = need_line("c");
-        if (!(l2 >> base.x >> base.y >> base.z >> r0)) throw SceneError(filename, ln, "c", "expected 'base.x base.y base.z base_radius'");
+        const Tokens l2 = need_line("c");
+        want(l2, 0, 4, "c", "base.x base.y base.z base_radius");
+        base = vec3(l2, 0, "c", Rule::coordinate);
+        r0 = num(l2, 3, "c", Rule::coordinate);
       }
       {
-        auto l2 = need_line("c");
-        if (!(l2 >> apex.x >> apex.y >> apex.z >> r1)) throw SceneError(filename, ln, "c", "expected 'apex.x apex.y apex.z apex_radius'");
+        const Tokens l2 = need_line("c");
+        want(l2, 0, 4, "c", "apex.x apex.y apex.z apex_radius");
+        apex = vec3(l2, 0, "c", Rule::coordinate);
+        r1 = num(l2, 3, "c", Rule::coordinate);
       }
       // Negative radii mark an inside-visible cone (NFF.txt); every surface here is two-sided.
       if (r0 < 0) { r0 = -r0; r1 = -r1; }
       if (!(r0 >= 0 && r1 >= 0 && r0 + r1 > 0)) throw SceneError(filename, ln, "c", "radii must have one sign and not both be 0");
-      if (!(glm::length(apex - base) > 0)) throw SceneError(filename, ln, "c", "base and apex coincide");
+      if (std::max(r0, r1) < detail::kMinSceneLength)
+        throw SceneError(filename, ln, "c", "the larger radius must be at least 1e-30");
+      if (dvec3(glm::vec3(apex)) == dvec3(glm::vec3(base)))
+        throw SceneError(filename, ln, "c", "base and apex coincide (in float32)");
       Object o;
       o.kind = ShapeKind::cone;
       o.material = material;
