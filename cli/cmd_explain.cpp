@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "isect/fp.hpp"
+#include "isect/fuzz/campaign.hpp"
 
 namespace isect::cli {
 namespace {
@@ -75,8 +76,7 @@ void run(const Options& o) {
     // else after the case is an error, not ignored.
     const std::string kind(io::split_csv(text)[nums + 1]);
     bool known = false;
-    for (const char* k : {"false_miss", "false_hit", "nan_t", "out_of_range", "t_error", "leak", "worst_t"})
-      known = known || kind == k;
+    for (const std::string& k : fuzz::finding_kinds()) known = known || kind == k;
     if (!known)
       throw Exit(2, "explain: " + source + ": " + std::to_string(nfields) + " fields: after the id and the " +
                         std::to_string(nums) + " numbers of a " + primitive_name(p) +

@@ -34,6 +34,7 @@ std::vector<fuzz::Campaign> load(const std::string& dir) {
   std::vector<fuzz::Campaign> out;
   try {
     if (fs::exists(fs::path(dir) / "campaign.json")) {
+      fuzz::require_complete_dir(dir);
       out.push_back(fuzz::read_campaign_json((fs::path(dir) / "campaign.json").string()));
       return out;
     }
@@ -42,7 +43,12 @@ std::vector<fuzz::Campaign> load(const std::string& dir) {
     for (const auto& e : fs::directory_iterator(dir))
       if (e.is_directory() && fs::exists(e.path() / "campaign.json")) subs.push_back(e.path());
     std::sort(subs.begin(), subs.end());
-    for (const auto& s : subs) out.push_back(fuzz::read_campaign_json((s / "campaign.json").string()));
+    for (const auto& s : subs) {
+      fuzz::require_complete_dir(s.string());
+      out.push_back(fuzz::read_campaign_json((s / "campaign.json").string()));
+    }
+  } catch (const std::invalid_argument& e) {
+    throw Exit(2, std::string("table: ") + e.what());
   } catch (const std::runtime_error& e) {
     if (dynamic_cast<const Exit*>(&e)) throw;
     throw Exit(2, std::string("table: ") + e.what());
@@ -63,6 +69,7 @@ std::vector<fuzz::Campaign> default_campaign(const Options& o) {
     c.seed = o.seed;
     c.threads = o.threads;
     c.progress = false;
+    c.out_mode = fuzz::OutMode::replace;  // a directory of this program's own, named by its pid
     out.push_back(fuzz::run_campaign(c));
   }
   std::fprintf(stderr, "table: ran a default campaign of %llu cases per primitive (seed %llu); outputs in %s\n",

@@ -101,6 +101,7 @@ std::map<AccKey, Accuracy> load_accuracy(const CostOptions& o, std::ostream& log
       c.out_dir = (root / primitive_name(p)).string();
       c.cases = o.default_cases;
       c.progress = false;
+      c.out_mode = fuzz::OutMode::replace;  // the table's own scratch campaign, rerun each time
       log << "table cost: no --from; running a default campaign of " << o.default_cases << " cases for "
           << primitive_name(p) << " into " << c.out_dir << " (use `isect fuzz` for a real one)\n";
       jsons.push_back(fs::path(c.out_dir) / "campaign.json");

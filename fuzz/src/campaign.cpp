@@ -1,7 +1,11 @@
 // The campaign runner: workers claim chunks of case indices, generate each case from (seed, index,
 // family), ask the oracle once per (ray, shape), run every chosen method in both precisions and
 // count. Statistics are per-thread fixed-size arrays merged at the end (no per-case growth);
-// findings go to per-thread buffers flushed to the shared files at every chunk end.
+// findings are offered to per-thread bounded selections (merged at the end and written then), or
+// with --all-findings go to per-thread buffers flushed to the shared files at every chunk end.
+// Workers stop only between chunks, so an interrupted run has done exactly the chunk slots
+// 0..slots_done-1 of its shard and can be resumed from there. Merging and resuming read findings
+// files back through one checker (every row's case regenerated and compared).
 #include "isect/fuzz/campaign.hpp"
 
 #include <fcntl.h>
@@ -16,14 +20,20 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <stdexcept>
 #include <thread>
 
+#include "isect/casefile.hpp"
+#include "isect/files.hpp"
 #include "isect/fp.hpp"
 #include "isect/fuzz/generators.hpp"
+#include "isect/fuzz/rng.hpp"
 #include "isect/hexfloat.hpp"
+#include "isect/numbers.hpp"
 #include "isect/oracle.hpp"
 
 #ifndef ISECT_VERSION
@@ -137,35 +147,116 @@ struct PatchGlue {
   }
 };
 
-// ---- findings ---------------------------------------------------------------------------------
-// One file per (method, precision), shared by the workers: each worker formats rows into its own
-// buffer and appends whole buffers with write(2) under the file's lock (rows never interleave).
+// ---- findings: kinds, rows, selections ---------------------------------------------------------
+enum Kind : std::uint8_t { kFalseMiss, kFalseHit, kNanT, kOutOfRange, kTError, kLeak, kKinds, kWorstT = kKinds };
+const char* const kKindNames[] = {"false_miss", "false_hit", "nan_t", "out_of_range", "t_error", "leak", "worst_t"};
+
+int kind_of(std::string_view name) {
+  for (int i = 0; i <= kWorstT; ++i)
+    if (name == kKindNames[i]) return i;
+  return -1;
+}
+
+// One representative: a case (and group member, -1 for a whole leak group) with what the method
+// answered. prio orders the deterministic sample.
+struct Rep {
+  std::uint64_t k = 0;
+  std::int32_t member = -1;
+  Class cls = Class::miss;
+  bool hit = false;
+  double t = 0;
+  std::uint64_t ulps = 0;
+  std::uint64_t prio = 0;
+};
+bool key_less(const Rep& a, const Rep& b) { return a.k != b.k ? a.k < b.k : a.member < b.member; }
+bool prio_less(const Rep& a, const Rep& b) { return a.prio != b.prio ? a.prio < b.prio : key_less(a, b); }
+
+// The first `nf` representatives by case index, and the `ns` smallest priorities among the rest.
+// Offering the same set in any order (threads, shards, files read back) gives the same selection.
+struct Selection {
+  std::vector<Rep> first;   // max-heap by key
+  std::vector<Rep> sample;  // max-heap by priority
+  void offer(const Rep& r, std::size_t nf, std::size_t ns) {
+    if (nf > 0) {
+      if (first.size() < nf) {
+        first.push_back(r);
+        std::push_heap(first.begin(), first.end(), key_less);
+        return;
+      }
+      if (key_less(r, first.front())) {
+        std::pop_heap(first.begin(), first.end(), key_less);
+        const Rep evicted = first.back();
+        first.back() = r;
+        std::push_heap(first.begin(), first.end(), key_less);
+        offer_sample(evicted, ns);
+        return;
+      }
+    }
+    offer_sample(r, ns);
+  }
+  void offer_sample(const Rep& r, std::size_t ns) {
+    if (ns == 0) return;
+    if (sample.size() < ns) {
+      sample.push_back(r);
+      std::push_heap(sample.begin(), sample.end(), prio_less);
+    } else if (prio_less(r, sample.front())) {
+      std::pop_heap(sample.begin(), sample.end(), prio_less);
+      sample.back() = r;
+      std::push_heap(sample.begin(), sample.end(), prio_less);
+    }
+  }
+  std::size_t size() const { return first.size() + sample.size(); }
+};
+
+std::size_t first_share(std::uint64_t per_cell) { return std::size_t((per_cell + 1) / 2); }
+
+std::uint64_t hash_text(std::string_view s) {  // FNV-1a, for the cell's part of the priority
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (char c : s) h = (h ^ std::uint8_t(c)) * 0x100000001b3ull;
+  return h;
+}
+
+// Per (family, method, precision) cell: a selection per kind and the worst t error.
+struct CellFindings {
+  Selection kinds[kKinds];
+  Rep worst;
+  bool has_worst = false;
+  void offer_worst(const Rep& r) {
+    if (!has_worst || r.ulps > worst.ulps || (r.ulps == worst.ulps && key_less(r, worst))) {
+      worst = r;
+      has_worst = true;
+    }
+  }
+};
+
+// One file per (method, precision), shared by the workers in --all-findings mode: each worker
+// formats rows into its own buffer and appends whole buffers with write(2) under the file's lock
+// (rows never interleave).
 struct FindingsFile {
   int fd = -1;
   std::mutex mu;
   ~FindingsFile() { if (fd >= 0) ::close(fd); }
 };
 
-// Writes all of [p, p + n); false on an error (EINTR, from the campaign's signal handlers, retried).
-bool write_all(int fd, const char* p, std::size_t n) {
+// Writes all of [p, p + n); the errno of a failure, 0 on success (EINTR, from the campaign's
+// signal handlers, retried).
+int write_all(int fd, const char* p, std::size_t n) {
   while (n > 0) {
     const ssize_t w = ::write(fd, p, n);
     if (w < 0) {
       if (errno == EINTR) continue;
-      return false;
+      return errno;
     }
     p += w;
     n -= std::size_t(w);
   }
-  return true;
+  return 0;
 }
 
-// A worker's rows for one file. A row is at most kMaxRow characters (an id of at most 30, 20
-// numbers of at most kHexMaxChars + 1, the kind, class and hit of at most 30, and t); the buffer
-// is written out before a row (and the formatter's scratch bytes, io::kHexScratch) could overflow
-// it, and at the end of every chunk. Small enough that
-// a worker's buffers stay in cache between formatting and the kernel's copy.
-constexpr std::size_t kMaxRow = 30 + 21 * (io::kHexMaxChars + 1) + 30;
+// A row is at most kMaxRow characters (an id of at most 30, 20 numbers of at most
+// kHexMaxChars + 1, the kind, class and hit of at most 30, t and ulps); a buffer is written out
+// before a row (and the formatter's scratch bytes, io::kHexScratch) could overflow it.
+constexpr std::size_t kMaxRow = 30 + 21 * (io::kHexMaxChars + 1) + 30 + 24;
 constexpr std::size_t kBufBytes = 1 << 16;
 static_assert(kBufBytes > 2 * (kMaxRow + io::kHexScratch));
 struct RowBuffer {
@@ -178,7 +269,302 @@ std::string header_line(Primitive p) {
   static const char* shapes[] = {"ax,ay,az,bx,by,bz,cx,cy,cz", "minx,miny,minz,maxx,maxy,maxz",
                                  "cx,cy,cz,r",
                                  "p00x,p00y,p00z,p10x,p10y,p10z,p01x,p01y,p01z,p11x,p11y,p11z"};
-  return std::string("id,") + ray + "," + shapes[int(p)] + ",kind,class,hit,t\n";
+  return std::string("id,") + ray + "," + shapes[int(p)] + ",kind,class,hit,t,ulps\n";
+}
+
+std::string findings_name(const std::string& method, int prec) {
+  return method + (prec == 0 ? "-f32.csv" : "-f64.csv");
+}
+
+// Formats findings rows of one primitive: the id and the case's numbers once per case and member
+// (the ray's once per case), reused by every method's row.
+template <class G> struct RowFormatter {
+  using Case = typename G::Case;
+  char prefix[kMaxGroup][kMaxRow + io::kHexScratch];
+  std::size_t prefix_len[kMaxGroup];
+  std::uint64_t prefix_case[kMaxGroup];
+  char ray_text[8 * (io::kHexMaxChars + 1) + io::kHexScratch];  // ",ox,...,tmax" of ray_case
+  std::size_t ray_len = 0;
+  std::uint64_t ray_case = ~std::uint64_t(0);
+  RowFormatter() { for (auto& k : prefix_case) k = ~std::uint64_t(0); }
+
+  // Writes one row at p (at most kMaxRow + kHexScratch bytes of room); returns the end.
+  char* row(char* p, const Case& c, int fam, std::uint64_t k, int member, int kind, Class cls, bool hit, double t,
+            std::uint64_t ulps, bool f32) {
+    const std::size_t pm = std::size_t(member < 0 ? 0 : member);
+    char* const pre = prefix[pm];
+    if (prefix_case[pm] != k) {
+      prefix_case[pm] = k;
+      const std::string& name = family_names(G::kP)[std::size_t(fam)];
+      char* q = pre;
+      std::memcpy(q, name.data(), name.size());
+      q += name.size();
+      char num[24];
+      int nd = 0;
+      std::uint64_t kk = k;
+      do { num[nd++] = char('0' + kk % 10); kk /= 10; } while (kk);
+      while (nd) *q++ = num[--nd];
+      if (member >= 0) *q++ = char('a' + member);
+      if (ray_case != k) {  // the ray's text is shared by every member of a group
+        ray_case = k;
+        const float ray[8] = {c.ray.o.x, c.ray.o.y, c.ray.o.z, c.ray.d.x, c.ray.d.y, c.ray.d.z, c.ray.tmin, c.ray.tmax};
+        char* r = ray_text;
+        for (float v : ray) { *r++ = ','; r = io::format_hex(r, v); }
+        ray_len = std::size_t(r - ray_text);
+      }
+      std::memcpy(q, ray_text, ray_len);
+      q += ray_len;
+      float s[12];
+      const int n = G::shape(c, int(pm), s);
+      for (int i = 0; i < n; ++i) { *q++ = ','; q = io::format_hex(q, s[i]); }
+      prefix_len[pm] = std::size_t(q - pre);
+    }
+    std::memcpy(p, pre, prefix_len[pm]);
+    p += prefix_len[pm];
+    *p++ = ',';
+    const std::size_t nk = std::strlen(kKindNames[kind]);
+    std::memcpy(p, kKindNames[kind], nk);
+    p += nk;
+    *p++ = ',';
+    const char* cn = oracle::class_name(cls);
+    const std::size_t nc = std::strlen(cn);
+    std::memcpy(p, cn, nc);
+    p += nc;
+    std::memcpy(p, hit ? ",1," : ",0,", 3);
+    p += 3;
+    p = f32 ? io::format_hex(p, float(t)) : io::format_hex(p, t);
+    *p++ = ',';
+    if (kind == kTError || kind == kWorstT) {
+      char num[24];
+      int nd = 0;
+      std::uint64_t u = ulps;
+      do { num[nd++] = char('0' + u % 10); u /= 10; } while (u);
+      while (nd) *p++ = num[--nd];
+    }
+    *p++ = '\n';
+    return p;
+  }
+};
+
+// The representatives of a campaign or a merge: [family][method][precision].
+struct FindingsSet {
+  std::size_t F = 0, M = 0;
+  std::vector<CellFindings> cells;  // (fi * M + mi) * 2 + prec
+  void resize(std::size_t f, std::size_t m) { F = f; M = m; cells.assign(F * M * 2, CellFindings{}); }
+  CellFindings& at(std::size_t fi, std::size_t mi, int p) { return cells[(fi * M + mi) * 2 + std::size_t(p)]; }
+};
+
+struct Priority {  // the sample's hash: (seed, cell, kind, case, member)
+  std::uint64_t seed;
+  std::vector<std::uint64_t> cell;  // per (fi, mi, prec, kind)
+  std::size_t M = 0;
+  Priority(std::uint64_t s, const std::vector<std::string>& fams, const std::vector<std::string>& methods) : seed(s), M(methods.size()) {
+    for (const auto& f : fams)
+      for (const auto& m : methods)
+        for (const char* p : {"f32", "f64"})
+          for (int k = 0; k < kKinds; ++k) cell.push_back(hash_text(f + "/" + m + "/" + p + "/" + kKindNames[k]));
+  }
+  std::uint64_t of(std::size_t fi, std::size_t mi, int p, int kind, std::uint64_t k, int member) const {
+    const std::uint64_t c = cell[((fi * M + mi) * 2 + std::size_t(p)) * kKinds + std::size_t(kind)];
+    return splitmix64(seed ^ splitmix64(c ^ splitmix64(k * 64 + std::uint64_t(member + 1))));
+  }
+};
+
+// Writes the representatives, one file per (method, precision), rows sorted by case, member and
+// kind; each file beside its name, then renamed.
+template <class G>
+void write_representatives(const std::string& dir, const Campaign& c, const std::vector<int>& fam_index,
+                           const FindingsSet& fs_) {
+  using Case = typename G::Case;
+  const fs::path fdir = fs::path(dir) / "findings";
+  fs::create_directories(fdir);
+  for (std::size_t mi = 0; mi < c.methods.size(); ++mi)
+    for (int p = 0; p < 2; ++p) {
+      struct Item { Rep r; int kind; std::size_t fi; };
+      std::vector<Item> items;
+      for (std::size_t fi = 0; fi < c.families.size(); ++fi) {
+        const CellFindings& cf = fs_.cells[(fi * fs_.M + mi) * 2 + std::size_t(p)];
+        for (int kind = 0; kind < kKinds; ++kind) {
+          for (const Rep& r : cf.kinds[kind].first) items.push_back({r, kind, fi});
+          for (const Rep& r : cf.kinds[kind].sample) items.push_back({r, kind, fi});
+        }
+        if (cf.has_worst) items.push_back({cf.worst, kWorstT, fi});
+      }
+      std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
+        if (a.r.k != b.r.k) return a.r.k < b.r.k;
+        if (a.r.member != b.r.member) return a.r.member < b.r.member;
+        return a.kind < b.kind;
+      });
+      std::string text = header_line(G::kP);
+      auto fmt = std::make_unique<RowFormatter<G>>();
+      auto c_ = std::make_unique<Case>();
+      char buf[kMaxRow + io::kHexScratch];
+      for (const Item& it : items) {
+        const int fam = fam_index[it.fi];
+        generate(fam, c.seed, it.r.k, *c_);
+        if (it.kind == kLeak) {  // a row per member, each with its exact class
+          for (int j = 0; j < G::count(*c_); ++j) {
+            const Class cls = G::ask(*c_, j).cls;
+            text.append(buf, fmt->row(buf, *c_, fam, it.r.k, j, kLeak, cls, false, 0, 0, p == 0));
+          }
+        } else {
+          text.append(buf, fmt->row(buf, *c_, fam, it.r.k, it.r.member, it.kind, it.r.cls, it.r.hit, it.r.t, it.r.ulps, p == 0));
+        }
+      }
+      io::write_file_atomic((fdir / findings_name(c.methods[mi], p)).string(), text);
+    }
+}
+
+// ---- reading findings files back (merge, resume) -------------------------------------------------
+// Every row of a campaign's findings files, checked: the columns, the id (family, case index,
+// member), that the case belongs to the record's families and shards, that its numbers are the
+// case regenerated from (seed, index), the kind and class names, hit, t and ulps; then the counts
+// per (family, kind) against the record's statistics (all of them, or min(count, cap)
+// representatives, and one worst_t per cell with ULP statistics). Calls add(fi, mi, p, kind, rep)
+// per finding (a leak group once). Throws std::invalid_argument naming file and line.
+template <class G, class Add>
+void read_findings(const std::string& dir, const Campaign& c, const std::vector<int>& fam_index, Add add) {
+  using Case = typename G::Case;
+  const fs::path fdir = fs::path(dir) / "findings";
+  std::set<std::string> expected;
+  for (const auto& m : c.methods)
+    for (int p = 0; p < 2; ++p) expected.insert(findings_name(m, p));
+  if (!fs::is_directory(fdir)) throw std::invalid_argument(dir + ": no findings/ directory");
+  for (const auto& e : fs::directory_iterator(fdir)) {
+    const std::string n = e.path().filename().string();
+    if (!expected.count(n))
+      throw std::invalid_argument(e.path().string() + ": not a findings file of this campaign (methods " +
+                                  std::to_string(c.methods.size()) + ", f32 and f64)");
+  }
+  const std::size_t F = c.families.size(), M = c.methods.size();
+  std::map<std::string, std::size_t> fam_of;
+  for (std::size_t i = 0; i < F; ++i) fam_of[c.families[i]] = i;
+  const std::vector<std::string> want_extra = {"kind", "class", "hit", "t", "ulps"};
+  auto regen = std::make_unique<Case>();
+  for (std::size_t mi = 0; mi < M; ++mi)
+    for (int p = 0; p < 2; ++p) {
+      const std::string path = (fdir / findings_name(c.methods[mi], p)).string();
+      if (!fs::exists(path)) throw std::invalid_argument(path + ": missing");
+      std::vector<std::array<std::uint64_t, kWorstT + 1>> counts(F);
+      for (auto& a : counts) a.fill(0);
+      std::set<std::tuple<std::uint64_t, int, int>> seen;
+      std::map<std::uint64_t, std::pair<int, std::uint32_t>> leak_members;  // k -> (n, member mask)
+      try {
+        io::CaseReader reader(path, G::kP);
+        if (reader.extra_columns() != want_extra)
+          throw io::CaseFileError(path, 1, 0, "header: the findings columns after the case must be kind,class,hit,t,ulps");
+        io::CaseRow row;
+        while (reader.next(row)) {
+          auto bad = [&](const std::string& why) { throw io::CaseFileError(path, row.line, 0, why); };
+          // id: family name, case index, optional member letter
+          const std::string& id = row.id;
+          const std::size_t d = id.find_first_of("0123456789");
+          if (d == std::string::npos || d == 0) bad("id '" + id + "' is not FAMILY<index>[member]");
+          const auto fit = fam_of.find(id.substr(0, d));
+          if (fit == fam_of.end()) bad("id '" + id + "': family not in this campaign");
+          std::size_t e = d;
+          while (e < id.size() && std::isdigit(static_cast<unsigned char>(id[e]))) ++e;
+          std::uint64_t k = 0;
+          try {
+            k = io::parse_unsigned(std::string_view(id).substr(d, e - d), 0, ~std::uint64_t(0));
+          } catch (const std::invalid_argument& ex) {
+            bad("id '" + id + "': " + ex.what());
+          }
+          int member = -1;
+          if (e + 1 == id.size() && id[e] >= 'a' && id[e] < 'a' + kMaxGroup) member = id[e] - 'a';
+          else if (e != id.size()) bad("id '" + id + "' is not FAMILY<index>[member]");
+          const std::size_t fi = fit->second;
+          if (k % F != fi) bad("case " + std::to_string(k) + " is not of family " + c.families[fi]);
+          const std::uint64_t chunk = k / kChunk;
+          bool owned = false;
+          for (int s : c.shards_done) owned = owned || chunk % std::uint64_t(c.shards) == std::uint64_t(s - 1);
+          if (!owned) bad("case " + std::to_string(k) + " belongs to another shard");
+          if (c.cases_requested && k >= c.cases_requested) bad("case " + std::to_string(k) + " is beyond the campaign's cases");
+          if (c.slots_done && chunk / std::uint64_t(c.shards) >= c.slots_done) bad("case " + std::to_string(k) + " is beyond the chunks done");
+          // The numbers must be that case, regenerated.
+          generate(fam_index[fi], c.seed, k, *regen);
+          const int n = G::count(*regen);
+          const bool group = is_group_family(G::kP, fam_index[fi]);
+          if (group ? (member < 0 || member >= n) : member >= 0) bad("id '" + id + "': wrong member for this case");
+          float s[12];
+          const int ns = G::shape(*regen, member < 0 ? 0 : member, s);
+          const float ray[8] = {regen->ray.o.x, regen->ray.o.y, regen->ray.o.z, regen->ray.d.x,
+                                regen->ray.d.y, regen->ray.d.z, regen->ray.tmin, regen->ray.tmax};
+          auto same = [](float a, float b) { return (std::isnan(a) && std::isnan(b)) || std::memcmp(&a, &b, 4) == 0; };
+          for (int i = 0; i < 8; ++i)
+            if (!same(row.ray[i], ray[i])) bad("the numbers are not case " + id + " of seed " + std::to_string(c.seed));
+          for (int i = 0; i < ns; ++i)
+            if (!same(row.shape[i], s[i])) bad("the numbers are not case " + id + " of seed " + std::to_string(c.seed));
+          const int kind = kind_of(row.extra[0]);
+          if (kind < 0) bad("unknown kind '" + row.extra[0] + "'");
+          Rep r;
+          r.k = k;
+          r.member = kind == kLeak ? -1 : member;
+          bool cls_ok = false;
+          for (Class cl : {Class::interior, Class::boundary, Class::miss, Class::degenerate, Class::invalid})
+            if (row.extra[1] == oracle::class_name(cl)) { r.cls = cl; cls_ok = true; }
+          if (!cls_ok) bad("unknown class '" + row.extra[1] + "'");
+          if (row.extra[2] != "0" && row.extra[2] != "1") bad("hit must be 0 or 1");
+          r.hit = row.extra[2] == "1";
+          try {
+            r.t = p == 0 ? double(io::parse_float32(row.extra[3])) : [&] {
+              const std::string& tt = row.extra[3];
+              if (tt == "nan") return double(NAN);
+              if (tt == "inf") return double(INFINITY);
+              if (tt == "-inf") return -double(INFINITY);
+              return io::parse_real(tt, -HUGE_VAL, HUGE_VAL);
+            }();
+          } catch (const std::invalid_argument& ex) {
+            bad(std::string("t: ") + ex.what());
+          }
+          if (kind == kTError || kind == kWorstT) {
+            try {
+              r.ulps = io::parse_unsigned(row.extra[4], 0, ~std::uint64_t(0));
+            } catch (const std::invalid_argument& ex) {
+              bad(std::string("ulps: ") + ex.what());
+            }
+          } else if (!row.extra[4].empty()) {
+            bad("ulps must be empty for kind " + row.extra[0]);
+          }
+          if (!seen.insert({k, member, kind}).second) bad("row " + id + " " + row.extra[0] + " appears twice");
+          if (kind == kLeak) {
+            auto& lm = leak_members[k];
+            lm.first = n;
+            lm.second |= 1u << member;
+            if (lm.second == (1u << n) - 1) {  // the whole group: one finding
+              ++counts[fi][kLeak];
+              add(fi, mi, p, kLeak, r);
+            }
+          } else {
+            ++counts[fi][std::size_t(kind)];
+            add(fi, mi, p, kind, r);
+          }
+        }
+      } catch (const io::CaseFileError& ex) {
+        throw std::invalid_argument(ex.what());
+      }
+      for (const auto& [k, lm] : leak_members)
+        if (lm.second != (1u << lm.first) - 1)
+          throw std::invalid_argument(path + ": leak of case " + std::to_string(k) + " lacks some of its members' rows");
+      for (std::size_t fi = 0; fi < F; ++fi) {
+        const SummaryCell* cell = c.find(c.methods[mi], p == 0 ? "f32" : "f64", c.families[fi]);
+        if (!cell) throw std::invalid_argument(dir + "/campaign.json: no cell for " + c.methods[mi]);
+        const CellStats& st = cell->s;
+        const std::uint64_t stat[kKinds] = {st.false_miss, st.false_hit, st.nan_t, st.out_of_range, st.t_error, st.leaks};
+        for (int kind = 0; kind < kKinds; ++kind) {
+          const std::uint64_t want = c.all_findings ? stat[kind] : std::min(stat[kind], c.findings_per_cell);
+          if (counts[fi][std::size_t(kind)] != want)
+            throw std::invalid_argument(path + ": " + std::to_string(counts[fi][std::size_t(kind)]) + " " + kKindNames[kind] +
+                                        " findings of family " + c.families[fi] + ", campaign.json counts " +
+                                        std::to_string(stat[kind]) + (c.all_findings ? "" : " (cap " + std::to_string(c.findings_per_cell) + ")") +
+                                        ": the file and the record disagree");
+        }
+        const std::uint64_t worst_want = c.all_findings ? 0 : (st.compared > 0 ? 1 : 0);
+        if (counts[fi][kWorstT] != worst_want)
+          throw std::invalid_argument(path + ": " + std::to_string(counts[fi][kWorstT]) + " worst_t rows for family " +
+                                      c.families[fi] + ", expected " + std::to_string(worst_want));
+      }
+    }
 }
 
 // ---- the runner -------------------------------------------------------------------------------
@@ -193,20 +579,33 @@ template <class G> class Runner {
       : opt_(opt), fams_(std::move(fams)), methods_(std::move(methods)) {
     M_ = methods_.size();
     ncells_ = fams_.size() * M_ * 2;
+    nf_ = first_share(opt_.findings_per_cell);
+    ns_ = std::size_t(opt_.findings_per_cell) - nf_;
   }
 
-  Campaign run() {
+  // Continue from an interrupted record (its statistics, representatives and chunk slots).
+  void resume_from(const Campaign& base, FindingsSet reps) {
+    base_ = &base;
+    reps_ = std::move(reps);
+    next_slot_.store(base.slots_done);
+    slots_done_.store(base.slots_done);
+  }
+
+  Campaign run(OutputDir& out) {
     const auto t0 = std::chrono::steady_clock::now();
-    open_findings();
+    if (opt_.all_findings) {
+      out.mark_incomplete("a campaign is appending --all-findings rows (or was killed while it did)");
+      open_findings();
+    }
     const int T = std::max(1, opt_.threads > 0 ? opt_.threads : int(std::thread::hardware_concurrency()));
     limit_ = opt_.seconds > 0 ? std::numeric_limits<std::uint64_t>::max() : opt_.cases;
     done_ = std::make_unique<Uint64Counter[]>(std::size_t(T));
     checks_ = std::make_unique<Uint64Counter[]>(std::size_t(T));
     std::vector<std::vector<CellStats>> stats(static_cast<std::size_t>(T));
+    std::vector<FindingsSet> found(static_cast<std::size_t>(T));
     std::vector<std::thread> workers;
     for (int w = 0; w < T; ++w)
-      workers.emplace_back([this, w, &stats] { work(w, stats[std::size_t(w)]); });
-
+      workers.emplace_back([this, w, &stats, &found] { work(w, stats[std::size_t(w)], found[std::size_t(w)]); });
     bool interrupted = false;
     auto last_report = t0;
     while (finished_.load() < T) {
@@ -227,7 +626,9 @@ template <class G> class Runner {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (opt_.progress) report(T, wall, true);
     files_.clear();  // closes the findings files
-    if (write_failed_.load()) throw std::runtime_error("cannot write the findings in " + opt_.out_dir);
+    if (const int e = write_errno_.load())
+      throw io::FileError("cannot write the findings in " + opt_.out_dir + ": " + io::errno_text(e) +
+                          " (the directory is marked INCOMPLETE)");
 
     Campaign c;
     c.primitive = G::kP;
@@ -241,6 +642,9 @@ template <class G> class Runner {
     c.shards_done = {opt_.shard};
     c.t_error_ulps = opt_.t_error_ulps;
     c.threads = T;
+    c.all_findings = opt_.all_findings;
+    c.findings_per_cell = opt_.all_findings ? 0 : opt_.findings_per_cell;
+    c.slots_done = slots_done_.load();
     for (int w = 0; w < T; ++w) {
       c.cases += done_[std::size_t(w)].v.load();
       c.checks += checks_[std::size_t(w)].v.load();
@@ -256,7 +660,34 @@ template <class G> class Runner {
           for (auto& s : stats) cell.s.merge(s[(fi * M_ + mi) * 2 + std::size_t(p)]);
           c.cells.push_back(std::move(cell));
         }
+    if (base_) {  // a resumed run: the earlier part's counts and time
+      c.cases += base_->cases;
+      c.checks += base_->checks;
+      c.wall_seconds += base_->wall_seconds;
+      c.oracle_calls += base_->oracle_calls;
+      c.oracle_fallbacks += base_->oracle_fallbacks;
+      for (std::size_t i = 0; i < c.cells.size(); ++i) c.cells[i].s.merge(base_->cells[i].s);
+    }
+    if (!opt_.all_findings) {
+      if (reps_.cells.empty()) reps_.resize(fams_.size(), M_);
+      for (auto& f : found) merge_into(reps_, f);
+      out.mark_incomplete(interrupted ? "an interrupted campaign is writing its files (or was killed while it did)"
+                                      : "a campaign is writing its files (or was killed while it did)");
+      write_representatives<G>(opt_.out_dir, c, fams_, reps_);
+    }
+    write_outputs(opt_.out_dir, c);
+    out.clear_incomplete();
     return c;
+  }
+
+  void merge_into(FindingsSet& into, const FindingsSet& from) {
+    for (std::size_t i = 0; i < from.cells.size(); ++i) {
+      for (int kind = 0; kind < kKinds; ++kind) {
+        for (const Rep& r : from.cells[i].kinds[kind].first) into.cells[i].kinds[kind].offer(r, nf_, ns_);
+        for (const Rep& r : from.cells[i].kinds[kind].sample) into.cells[i].kinds[kind].offer(r, nf_, ns_);
+      }
+      if (from.cells[i].has_worst) into.cells[i].offer_worst(from.cells[i].worst);
+    }
   }
 
  private:
@@ -266,12 +697,16 @@ template <class G> class Runner {
     const std::string head = header_line(G::kP);
     files_.clear();
     for (auto* m : methods_)
-      for (const char* prec : {"f32", "f64"}) {
+      for (int p = 0; p < 2; ++p) {
         auto ff = std::make_unique<FindingsFile>();
-        const fs::path path = dir / (std::string(m->info.name) + "-" + prec + ".csv");
-        ff->fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-        if (ff->fd < 0 || !write_all(ff->fd, head.data(), head.size()))
-          throw std::runtime_error("cannot write " + path.string());
+        const fs::path path = dir / findings_name(m->info.name, p);
+        // A resumed run appends to the rows of the chunks already done.
+        const int flags = base_ ? (O_WRONLY | O_APPEND | O_CLOEXEC) : (O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC);
+        ff->fd = ::open(path.c_str(), flags, 0666);
+        if (ff->fd < 0) throw io::FileError("cannot write " + path.string() + ": " + io::errno_text(errno));
+        if (!base_)
+          if (const int e = write_all(ff->fd, head.data(), head.size()))
+            throw io::FileError("cannot write " + path.string() + ": " + io::errno_text(e));
         files_.push_back(std::move(ff));
       }
   }
@@ -286,8 +721,8 @@ template <class G> class Runner {
     double eta = 0;
     if (opt_.seconds > 0) eta = std::max(0.0, opt_.seconds - elapsed);
     else if (rate > 0) {
-      // This shard's share of the cases (every N-th chunk).
-      const double mine = double(opt_.cases) / double(opt_.shards);
+      // This shard's share of the cases (every N-th chunk), less what a resumed run had done.
+      const double mine = double(opt_.cases) / double(opt_.shards) - (base_ ? double(base_->cases) : 0.0);
       eta = std::max(0.0, (mine - double(cases)) / rate);
     }
     std::fprintf(stderr, "fuzz %s: %llu cases (%llu checks), %.3f M cases/s, %s %.0fs, findings %llu%s",
@@ -305,36 +740,35 @@ template <class G> class Runner {
     lo = chunk * kChunk;
     if (lo >= limit_) return false;
     hi = std::min(limit_, lo + kChunk);
+    // Slots are claimed in order and every claimed one is finished: the slots done are 0..max.
+    std::uint64_t cur = slots_done_.load();
+    while (cur < slot + 1 && !slots_done_.compare_exchange_weak(cur, slot + 1)) {}
     return true;
   }
 
   struct Local {
     std::vector<CellStats>* stats = nullptr;
-    std::vector<RowBuffer> buf;  // one findings buffer per (method, precision)
-    // A formatted case (id, ray, shape) per group member, and the case index it belongs to.
-    char prefix[kMaxGroup][kMaxRow + io::kHexScratch];
-    std::size_t prefix_len[kMaxGroup];
-    std::uint64_t prefix_case[kMaxGroup];
-    char ray_text[8 * (io::kHexMaxChars + 1) + io::kHexScratch];  // ",ox,...,tmax" of ray_case
-    std::size_t ray_len = 0;
-    std::uint64_t ray_case = ~std::uint64_t(0);
+    FindingsSet* found = nullptr;
+    std::vector<RowBuffer> buf;  // --all-findings: one buffer per (method, precision)
+    RowFormatter<G> fmt;
     std::uint64_t findings = 0;
   };
 
-  void work(int w, std::vector<CellStats>& stats) {
+  void work(int w, std::vector<CellStats>& stats, FindingsSet& found) {
     oracle::reset_stats();
     stats.assign(ncells_, CellStats{});
+    found.resize(fams_.size(), M_);
     auto Lp = std::make_unique<Local>();  // ~12 KB of prefixes: not on the thread's stack
     Local& L = *Lp;
     L.stats = &stats;
-    L.buf.resize(M_ * 2);
-    for (auto& k : L.prefix_case) k = ~std::uint64_t(0);
+    L.found = &found;
+    if (opt_.all_findings) L.buf.resize(M_ * 2);
     std::uint64_t lo, hi, checks = 0;
     auto& done = done_[std::size_t(w)].v;
     Case c;
+    // Stops only between chunks: a claimed chunk is always finished (see claim()).
     while (!stop_.load(std::memory_order_relaxed) && claim(lo, hi)) {
       for (std::uint64_t k = lo; k < hi; ++k) {
-        if (stop_.load(std::memory_order_relaxed)) break;
         checks += one_case(k, c, L);
         done.store(done.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
       }
@@ -352,7 +786,11 @@ template <class G> class Runner {
     if (b.size == 0) return;
     {
       std::lock_guard<std::mutex> lock(files_[file]->mu);
-      if (!write_all(files_[file]->fd, b.data.get(), b.size)) write_failed_.store(true);
+      if (const int e = write_all(files_[file]->fd, b.data.get(), b.size)) {
+        int zero = 0;
+        write_errno_.compare_exchange_strong(zero, e);
+        stop_.store(true);  // a full disk stops the run: nothing more could be written
+      }
     }
     b.size = 0;
   }
@@ -363,58 +801,27 @@ template <class G> class Runner {
     L.findings = 0;
   }
 
-  void emit(Local& L, std::size_t file, const Case& c, int fam, std::uint64_t k, int member,
-            const char* kind, Class cls, bool hit, double t, bool f32) {
-    // The id and the case's numbers are formatted once per case and member (the ray's once per
-    // case), then reused by every method's row (the id as case_id() writes it, no temporaries).
-    const std::size_t pm = std::size_t(member < 0 ? 0 : member);
-    char* const pre = L.prefix[pm];
-    if (L.prefix_case[pm] != k) {
-      L.prefix_case[pm] = k;
-      const std::string& name = family_names(G::kP)[std::size_t(fam)];
-      char* p = pre;
-      std::memcpy(p, name.data(), name.size());
-      p += name.size();
-      char num[24];
-      int nd = 0;
-      std::uint64_t kk = k;
-      do { num[nd++] = char('0' + kk % 10); kk /= 10; } while (kk);
-      while (nd) *p++ = num[--nd];
-      if (member >= 0) *p++ = char('a' + member);
-      if (L.ray_case != k) {  // the ray's text is shared by every member of a group
-        L.ray_case = k;
-        const float ray[8] = {c.ray.o.x, c.ray.o.y, c.ray.o.z, c.ray.d.x, c.ray.d.y, c.ray.d.z, c.ray.tmin, c.ray.tmax};
-        char* q = L.ray_text;
-        for (float v : ray) { *q++ = ','; q = io::format_hex(q, v); }
-        L.ray_len = std::size_t(q - L.ray_text);
-      }
-      std::memcpy(p, L.ray_text, L.ray_len);
-      p += L.ray_len;
-      float s[12];
-      const int n = G::shape(c, int(pm), s);
-      for (int i = 0; i < n; ++i) { *p++ = ','; p = io::format_hex(p, s[i]); }
-      L.prefix_len[pm] = std::size_t(p - pre);
-    }
-    RowBuffer& out = L.buf[file];
-    if (out.size + kMaxRow + io::kHexScratch > kBufBytes) write_out(out, file);
-    char* p = out.data.get() + out.size;
-    std::memcpy(p, pre, L.prefix_len[pm]);
-    p += L.prefix_len[pm];
-    *p++ = ',';
-    const std::size_t nk = std::strlen(kind);
-    std::memcpy(p, kind, nk);
-    p += nk;
-    *p++ = ',';
-    const char* cn = oracle::class_name(cls);
-    const std::size_t nc = std::strlen(cn);
-    std::memcpy(p, cn, nc);
-    p += nc;
-    std::memcpy(p, hit ? ",1," : ",0,", 3);
-    p += 3;
-    p = f32 ? io::format_hex(p, float(t)) : io::format_hex(p, t);
-    *p++ = '\n';
-    out.size = std::size_t(p - out.data.get());
+  void emit(Local& L, std::size_t fi, std::size_t slot, const Case& c, int fam, std::uint64_t k, int member,
+            int kind, Class cls, bool hit, double t, std::uint64_t ulps, bool f32) {
     ++L.findings;
+    if (!opt_.all_findings) {
+      CellFindings& cf = L.found->at(fi, slot / 2, int(slot % 2));
+      Rep r;
+      r.k = k;
+      r.member = member;
+      r.cls = cls;
+      r.hit = hit;
+      r.t = t;
+      r.ulps = ulps;
+      if (ns_ > 0) r.prio = prio_->of(fi, slot / 2, int(slot % 2), kind, k, member);
+      cf.kinds[kind].offer(r, nf_, ns_);
+      return;
+    }
+    RowBuffer& out = L.buf[slot];
+    if (out.size + kMaxRow + io::kHexScratch > kBufBytes) write_out(out, slot);
+    char* p = out.data.get() + out.size;
+    p = L.fmt.row(p, c, fam, k, member, kind, cls, hit, t, ulps, f32);
+    out.size = std::size_t(p - out.data.get());
   }
 
   // One case index: returns the number of (ray, shape) checks made.
@@ -439,7 +846,7 @@ template <class G> class Runner {
           const Outcome o = p == 0 ? G::f32(m, c, r64, j) : G::f64(m, c, r64, j);
           const std::size_t slot = mi * 2 + std::size_t(p);
           if (o.hit && slot < 64) hit_mask[slot] |= 1u << j;
-          check(cells[slot], L, slot, m.info.contract, a, o, c, fam, k, group ? j : -1, p == 0);
+          check(cells[slot], L, fi, slot, m.info.contract, a, o, c, fam, k, group ? j : -1, p == 0);
         }
       }
     }
@@ -449,14 +856,18 @@ template <class G> class Runner {
         ++s.groups;
         if (hit_mask[slot] == 0) {
           ++s.leaks;
-          for (int j = 0; j < n; ++j) emit(L, slot, c, fam, k, j, "leak", cls[j], false, 0, slot % 2 == 0);
+          if (opt_.all_findings) {
+            for (int j = 0; j < n; ++j) emit(L, fi, slot, c, fam, k, j, kLeak, cls[j], false, 0, 0, slot % 2 == 0);
+          } else {
+            emit(L, fi, slot, c, fam, k, -1, kLeak, Class::miss, false, 0, 0, slot % 2 == 0);
+          }
         }
       }
     }
     return n;
   }
 
-  void check(CellStats& s, Local& L, std::size_t slot, unsigned contract, const Answer& a,
+  void check(CellStats& s, Local& L, std::size_t fi, std::size_t slot, unsigned contract, const Answer& a,
              const Outcome& o, const Case& c, int fam, std::uint64_t k, int member, bool f32) {
     ++s.cases;
     if (a.cls == Class::boundary) ++s.boundary;
@@ -464,12 +875,12 @@ template <class G> class Runner {
     if (o.hit) {
       if (std::isnan(o.t)) {
         ++s.nan_t;
-        emit(L, slot, c, fam, k, member, "nan_t", a.cls, true, o.t, f32);
+        emit(L, fi, slot, c, fam, k, member, kNanT, a.cls, true, o.t, 0, f32);
         t_ok = false;
       } else if (!(o.t >= double(c.ray.tmin) && o.t <= double(c.ray.tmax)) || !std::isfinite(o.t)) {
         // A hit's t must be finite and inside [tmin, tmax] (types.hpp).
         ++s.out_of_range;
-        emit(L, slot, c, fam, k, member, "out_of_range", a.cls, true, o.t, f32);
+        emit(L, fi, slot, c, fam, k, member, kOutOfRange, a.cls, true, o.t, 0, f32);
         t_ok = false;
       }
     }
@@ -477,24 +888,31 @@ template <class G> class Runner {
       case Class::interior:
         if (!o.hit) {
           ++s.false_miss;
-          emit(L, slot, c, fam, k, member, "false_miss", a.cls, false, o.t, f32);
+          emit(L, fi, slot, c, fam, k, member, kFalseMiss, a.cls, false, o.t, 0, f32);
         } else if (t_ok) {
           const float t = float(o.t);  // a double t rounded to float first
           const std::uint64_t ulps = ulp_distance(t, a.t32);
           ++s.compared;
           s.hist.add(ulps);
           s.bits_sum += bits_fixed(ulps);
-          s.ulp_max = std::max(s.ulp_max, ulps);
+          if (ulps > s.ulp_max || s.compared == 1) {
+            s.ulp_max = std::max(s.ulp_max, ulps);
+            if (!opt_.all_findings) {
+              Rep r;
+              r.k = k; r.member = member; r.cls = a.cls; r.hit = true; r.t = o.t; r.ulps = ulps;
+              L.found->at(fi, slot / 2, int(slot % 2)).offer_worst(r);
+            }
+          }
           if (ulps > opt_.t_error_ulps) {
             ++s.t_error;
-            emit(L, slot, c, fam, k, member, "t_error", a.cls, true, o.t, f32);
+            emit(L, fi, slot, c, fam, k, member, kTError, a.cls, true, o.t, ulps, f32);
           }
         }
         break;
       case Class::miss:
         if (o.hit) {
           ++s.false_hit;
-          emit(L, slot, c, fam, k, member, "false_hit", a.cls, true, o.t, f32);
+          emit(L, fi, slot, c, fam, k, member, kFalseHit, a.cls, true, o.t, 0, f32);
         }
         break;
       case Class::invalid:
@@ -502,7 +920,7 @@ template <class G> class Runner {
         // written as a false_hit with class `invalid`.
         if (o.hit && (contract & kNoNaN)) {
           ++s.false_hit;
-          emit(L, slot, c, fam, k, member, "false_hit", a.cls, true, o.t, f32);
+          emit(L, fi, slot, c, fam, k, member, kFalseHit, a.cls, true, o.t, 0, f32);
         }
         break;
       case Class::boundary:
@@ -524,63 +942,247 @@ template <class G> class Runner {
     return std::uint64_t(std::llround(std::log2(1.0 + double(ulps)) * (1 << kBitsFracBits)));
   }
 
+ public:
+  void set_priority(const Priority* p) { prio_ = p; }
+
+ private:
   const CampaignOptions& opt_;
   std::vector<int> fams_;
   std::vector<const Method*> methods_;
-  std::size_t M_ = 0, ncells_ = 0;
+  std::size_t M_ = 0, ncells_ = 0, nf_ = 0, ns_ = 0;
   std::uint64_t limit_ = 0;
-  std::atomic<std::uint64_t> next_slot_{0};
-  std::atomic<bool> stop_{false}, write_failed_{false};
+  std::atomic<std::uint64_t> next_slot_{0}, slots_done_{0};
+  std::atomic<bool> stop_{false};
+  std::atomic<int> write_errno_{0};
   std::atomic<int> finished_{0};
   std::atomic<std::uint64_t> findings_{0}, oracle_calls_{0}, oracle_fallbacks_{0};
   std::unique_ptr<Uint64Counter[]> done_, checks_;
   std::vector<std::unique_ptr<FindingsFile>> files_;
+  const Campaign* base_ = nullptr;
+  FindingsSet reps_;
+  const Priority* prio_ = nullptr;
 };
 
-template <class G> Campaign run_with(const CampaignOptions& opt) {
+template <class G> std::vector<int> family_indices(const std::vector<std::string>& names_in) {
   const auto& names = family_names(G::kP);
   std::vector<int> fams;
-  if (opt.families.empty()) {
+  if (names_in.empty()) {
     for (std::size_t i = 0; i < names.size(); ++i) fams.push_back(int(i));
   } else {
-    for (const auto& f : opt.families) {
+    for (const auto& f : names_in) {
       const int i = family_index(G::kP, f);
       if (i < 0) throw std::invalid_argument("unknown " + std::string(primitive_name(G::kP)) + " family '" + f + "'");
       if (std::find(fams.begin(), fams.end(), i) == fams.end()) fams.push_back(i);
     }
   }
+  return fams;
+}
+
+template <class G> std::vector<const typename G::Method*> method_rows(const std::vector<std::string>& names) {
   std::vector<const typename G::Method*> methods;
-  const auto all = G::methods();
-  if (opt.methods.empty()) {
+  static const auto all = G::methods();
+  if (names.empty()) {
     for (const auto& m : all) methods.push_back(&m);
   } else {
-    for (const auto& name : opt.methods) {
+    for (const auto& name : names) {
       const auto* m = all.find(name);
       if (!m) throw std::invalid_argument("unknown " + std::string(primitive_name(G::kP)) + " method '" + name + "'");
       if (std::find(methods.begin(), methods.end(), m) == methods.end()) methods.push_back(m);
     }
   }
   if (methods.size() > 32) throw std::invalid_argument("at most 32 methods per campaign");
-  Runner<G> runner(opt, std::move(fams), std::move(methods));
-  return runner.run();
+  return methods;
+}
+
+// A record's findings read back into selections with the cap of `per_cell` (merge, resume).
+template <class G>
+void collect(const std::string& dir, const Campaign& c, const std::vector<int>& fams, FindingsSet& into,
+             std::uint64_t per_cell, const Priority& prio) {
+  const std::size_t nf = first_share(per_cell), ns = std::size_t(per_cell) - nf;
+  read_findings<G>(dir, c, fams, [&](std::size_t fi, std::size_t mi, int p, int kind, Rep r) {
+    CellFindings& cf = into.at(fi, mi, p);
+    if (kind == kWorstT) {
+      cf.offer_worst(r);
+      return;
+    }
+    r.prio = prio.of(fi, mi, p, kind, r.k, r.member);
+    cf.kinds[kind].offer(r, nf, ns);
+  });
+}
+
+template <class G> Campaign run_with(const CampaignOptions& opt_in) {
+  CampaignOptions opt = opt_in;
+  OutputDir out(opt.out_dir, opt.out_mode, "--out");
+  Campaign base;
+  FindingsSet reps;
+  if (opt.out_mode == OutMode::resume) {
+    base = read_campaign_json((fs::path(opt.out_dir) / "campaign.json").string());
+    if (base.primitive != G::kP)
+      throw std::invalid_argument("--resume: " + opt.out_dir + " holds a " + primitive_name(base.primitive) + " campaign");
+    if (!base.interrupted) throw std::invalid_argument("--resume: the campaign in " + opt.out_dir + " is complete");
+    if (base.cases_requested == 0)
+      throw std::invalid_argument("--resume: a --time campaign has no fixed set of cases to complete");
+    if (base.shards_done.size() != 1) throw std::invalid_argument("--resume: " + opt.out_dir + " is a merged record");
+    // The campaign is the record's: its seed, families, methods, cases, shard and findings mode.
+    opt.seed = base.seed;
+    opt.families = base.families;
+    opt.methods = base.methods;
+    opt.cases = base.cases_requested;
+    opt.seconds = 0;
+    opt.shards = base.shards;
+    opt.shard = base.shards_done[0];
+    opt.t_error_ulps = base.t_error_ulps;
+    opt.all_findings = base.all_findings;
+    if (!base.all_findings) opt.findings_per_cell = base.findings_per_cell;
+  }
+  const std::vector<int> fams = family_indices<G>(opt.families);
+  auto methods = method_rows<G>(opt.methods);
+  std::vector<std::string> fam_names, method_names;
+  for (int f : fams) fam_names.push_back(family_names(G::kP)[std::size_t(f)]);
+  for (auto* m : methods) method_names.push_back(m->info.name);
+  const Priority prio(opt.seed, fam_names, method_names);
+  Runner<G> runner(opt, fams, std::move(methods));
+  runner.set_priority(&prio);
+  if (opt.out_mode == OutMode::resume) {
+    if (!base.all_findings) {
+      reps.resize(fams.size(), method_names.size());
+      collect<G>(opt.out_dir, base, fams, reps, base.findings_per_cell, prio);
+    } else {
+      read_findings<G>(opt.out_dir, base, fams, [](std::size_t, std::size_t, int, int, const Rep&) {});
+    }
+    runner.resume_from(base, std::move(reps));
+  }
+  return runner.run(out);
+}
+
+// ---- merge --------------------------------------------------------------------------------------
+template <class G>
+Campaign merge_with(const std::vector<Campaign>& in, const std::vector<std::string>& dirs, Campaign m,
+                    const std::string& out_dir, OutputDir& out) {
+  const std::vector<int> fams = family_indices<G>(m.families);
+  const Priority prio(m.seed, m.families, m.methods);
+  if (!m.all_findings) {
+    FindingsSet reps;
+    reps.resize(fams.size(), m.methods.size());
+    for (std::size_t i = 0; i < in.size(); ++i) collect<G>(dirs[i], in[i], fams, reps, m.findings_per_cell, prio);
+    out.mark_incomplete("a merge is writing its files (or was killed while it did)");
+    write_representatives<G>(out_dir, m, fams, reps);
+  } else {
+    for (std::size_t i = 0; i < in.size(); ++i)  // every row checked before anything is written
+      read_findings<G>(dirs[i], in[i], fams, [](std::size_t, std::size_t, int, int, const Rep&) {});
+    out.mark_incomplete("a merge is writing its files (or was killed while it did)");
+    const fs::path fdir = fs::path(out_dir) / "findings";
+    fs::create_directories(fdir);
+    for (const auto& method : m.methods)
+      for (int p = 0; p < 2; ++p) {
+        const std::string name = findings_name(method, p);
+        const std::string path = (fdir / name).string();
+        const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+        {
+          std::ofstream o(tmp, std::ios::binary);
+          o << header_line(G::kP);
+          for (const auto& d : dirs) {  // streamed: these files can be large
+            std::ifstream f(fs::path(d) / "findings" / name, std::ios::binary);
+            std::string line;
+            std::getline(f, line);  // the header
+            while (std::getline(f, line)) o << line << '\n';
+          }
+          o.flush();
+          if (!o) {
+            std::error_code ec;
+            fs::remove(tmp, ec);
+            throw io::FileError("cannot write " + path + ": " + io::errno_text(errno));
+          }
+        }
+        io::commit_temp(tmp, path);
+      }
+  }
+  write_outputs(out_dir, m);
+  out.clear_incomplete();
+  return m;
 }
 
 }  // namespace
+
+const std::vector<std::string>& finding_kinds() {
+  static const std::vector<std::string> k(std::begin(kKindNames), std::end(kKindNames));
+  return k;
+}
 
 Campaign run_campaign(const CampaignOptions& opt) {
   if (opt.out_dir.empty()) throw std::invalid_argument("no output directory");
   if (opt.shards < 1 || opt.shard < 1 || opt.shard > opt.shards) throw std::invalid_argument("bad shard");
   if (opt.seconds <= 0 && opt.cases == 0) throw std::invalid_argument("no cases to run");
-  fs::create_directories(opt.out_dir);
-  Campaign c;
+  if (opt.threads < 0 || opt.threads > io::max_threads())
+    throw std::invalid_argument("threads: at most " + std::to_string(io::max_threads()));
   switch (opt.primitive) {
-    case Primitive::triangle: c = run_with<TriangleGlue>(opt); break;
-    case Primitive::box: c = run_with<BoxGlue>(opt); break;
-    case Primitive::sphere: c = run_with<SphereGlue>(opt); break;
-    case Primitive::patch: c = run_with<PatchGlue>(opt); break;
+    case Primitive::triangle: return run_with<TriangleGlue>(opt);
+    case Primitive::box: return run_with<BoxGlue>(opt);
+    case Primitive::sphere: return run_with<SphereGlue>(opt);
+    case Primitive::patch: return run_with<PatchGlue>(opt);
   }
-  write_outputs(opt.out_dir, c);
-  return c;
+  return {};
+}
+
+Campaign merge_campaigns(const std::vector<std::string>& dirs, const std::string& out_dir, bool allow_partial,
+                         OutMode mode) {
+  if (dirs.empty()) throw std::invalid_argument("merge: no input directories");
+  std::vector<Campaign> in;
+  for (const auto& d : dirs) {
+    require_complete_dir(d);
+    in.push_back(read_campaign_json((fs::path(d) / "campaign.json").string()));
+  }
+  for (const auto& d : dirs)
+    if (fs::exists(out_dir) && fs::equivalent(d, out_dir))
+      throw std::invalid_argument("merge: the output directory must not be one of the inputs");
+  Campaign m = in[0];
+  std::set<int> shards(m.shards_done.begin(), m.shards_done.end());
+  for (std::size_t i = 1; i < in.size(); ++i) {
+    const Campaign& c = in[i];
+    if (c.primitive != m.primitive || c.seed != m.seed || c.families != m.families ||
+        c.methods != m.methods || c.t_error_ulps != m.t_error_ulps || c.shards != m.shards ||
+        c.cases_requested != m.cases_requested || c.cells.size() != m.cells.size() ||
+        c.all_findings != m.all_findings || c.findings_per_cell != m.findings_per_cell)
+      throw std::invalid_argument("merge: " + dirs[i] + " is not a shard of the same campaign as " + dirs[0] +
+                                  " (primitive, seed, families, methods, cases, shard count, threshold and "
+                                  "findings mode must agree)");
+    for (int s : c.shards_done)
+      if (!shards.insert(s).second)
+        throw std::invalid_argument("merge: shard " + std::to_string(s) + " appears twice");
+    for (std::size_t k = 0; k < c.cells.size(); ++k) {
+      if (c.cells[k].method != m.cells[k].method || c.cells[k].precision != m.cells[k].precision ||
+          c.cells[k].family != m.cells[k].family)
+        throw std::invalid_argument("merge: cell order differs in " + dirs[i]);
+      m.cells[k].s.merge(c.cells[k].s);
+    }
+    m.cases += c.cases;
+    m.checks += c.checks;
+    // Shards run side by side: the merged wall time is the longest shard's.
+    m.wall_seconds = std::max(m.wall_seconds, c.wall_seconds);
+    m.interrupted = m.interrupted || c.interrupted;
+    m.threads += c.threads;
+    m.oracle_calls += c.oracle_calls;
+    m.oracle_fallbacks += c.oracle_fallbacks;
+  }
+  m.shards_done.assign(shards.begin(), shards.end());
+  m.slots_done = 0;  // per shard; the merged record's rows are checked against each input's
+  if ((int(shards.size()) != m.shards || m.interrupted) && !allow_partial) {
+    std::string missing;
+    for (int s = 1; s <= m.shards; ++s)
+      if (!shards.count(s)) missing += (missing.empty() ? "" : ",") + std::to_string(s);
+    throw std::invalid_argument("merge: an incomplete campaign: " +
+                                (missing.empty() ? std::string("some shards were interrupted")
+                                                 : "shards " + missing + " of " + std::to_string(m.shards) + " missing") +
+                                "; give --allow-partial to merge what there is (the record then says so)");
+  }
+  OutputDir out(out_dir, mode, "merge --out");
+  switch (m.primitive) {
+    case Primitive::triangle: return merge_with<TriangleGlue>(in, dirs, m, out_dir, out);
+    case Primitive::box: return merge_with<BoxGlue>(in, dirs, m, out_dir, out);
+    case Primitive::sphere: return merge_with<SphereGlue>(in, dirs, m, out_dir, out);
+    case Primitive::patch: return merge_with<PatchGlue>(in, dirs, m, out_dir, out);
+  }
+  return m;
 }
 
 }  // namespace isect::fuzz

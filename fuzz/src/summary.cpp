@@ -12,6 +12,7 @@
 
 #include "isect/fuzz/campaign.hpp"
 #include "isect/casefile.hpp"
+#include "isect/files.hpp"
 
 namespace isect::fuzz {
 
@@ -112,11 +113,8 @@ std::vector<std::string> row_fields(const Campaign& c, const SummaryCell& cell) 
   return r;
 }
 
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + path);
-}
+// Each file is written beside its name and renamed over it: never half a file.
+void write_text(const std::string& path, const std::string& text) { io::write_file_atomic(path, text); }
 
 }  // namespace
 
@@ -141,6 +139,17 @@ std::string summary_markdown(const std::vector<Campaign>& campaigns) {
                   primitive_name(c.primitive), (unsigned long long)c.seed, (unsigned long long)c.cases,
                   (unsigned long long)c.checks, c.interrupted ? " (interrupted)" : "", c.cases_per_second() / 1e6);
     out += head;
+    if (!c.complete_shard_set()) {
+      std::string have;
+      for (int s : c.shards_done) have += (have.empty() ? "" : ", ") + std::to_string(s);
+      out += "**INCOMPLETE: shards " + have + " of " + std::to_string(c.shards) +
+             " only; the counts cover those shards' cases.**\n\n";
+    }
+    out += c.all_findings ? std::string("Findings: every finding (--all-findings).\n\n")
+                          : "Findings: every one counted here; the files hold at most " +
+                                std::to_string(c.findings_per_cell) +
+                                " per (method, precision, family, kind) (the first ones and a deterministic "
+                                "sample) and the worst t error per cell.\n\n";
     out += "| method | precision | family | cases | false_miss | false_hit | boundary | nan_t | "
            "out_of_range | leaks | groups | bits_mean | bits_max | ulp_p50 | ulp_p99 | ulp_max |\n";
     out += "|---|---|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|--:|\n";
@@ -183,6 +192,10 @@ void write_campaign_json(const std::string& path, const Campaign& c) {
   j["interrupted"] = c.interrupted;
   j["oracle_calls"] = c.oracle_calls;
   j["oracle_fallbacks"] = c.oracle_fallbacks;
+  j["findings_mode"] = c.all_findings ? "all" : "representatives";
+  j["findings_per_cell"] = c.findings_per_cell;
+  j["slots_done"] = c.slots_done;
+  j["complete"] = c.complete_shard_set() && !c.interrupted;
   json cells = json::array();
   for (const auto& cell : c.cells) {
     const CellStats& s = cell.s;
@@ -226,6 +239,18 @@ Campaign read_campaign_json(const std::string& path) {
     c.interrupted = j.at("interrupted").get<bool>();
     c.oracle_calls = j.value("oracle_calls", std::uint64_t(0));
     c.oracle_fallbacks = j.value("oracle_fallbacks", std::uint64_t(0));
+    const std::string mode = j.value("findings_mode", std::string("all"));
+    if (mode != "all" && mode != "representatives") throw std::runtime_error("findings_mode '" + mode + "'");
+    c.all_findings = mode == "all";
+    c.findings_per_cell = j.value("findings_per_cell", std::uint64_t(0));
+    c.slots_done = j.value("slots_done", std::uint64_t(0));
+    if (c.shards < 1) throw std::runtime_error("shards < 1");
+    {
+      std::set<int> seen;
+      for (int s : c.shards_done)
+        if (s < 1 || s > c.shards || !seen.insert(s).second) throw std::runtime_error("bad shards_done");
+      if (c.shards_done.empty()) throw std::runtime_error("no shards_done");
+    }
     for (const auto& e : j.at("cells")) {
       SummaryCell cell;
       cell.method = e.at("method").get<std::string>();
@@ -242,8 +267,19 @@ Campaign read_campaign_json(const std::string& path) {
         if (bin < 0 || bin >= UlpHistogram::kBins) throw std::runtime_error("histogram bin out of range");
         s.hist.bins[std::size_t(bin)] = b.at(1).get<std::uint64_t>();
       }
+      if (s.hist.count() != s.compared) throw std::runtime_error("cell " + cell.method + " " + cell.family +
+                                                                 ": the ULP histogram does not hold 'compared' checks");
       c.cells.push_back(std::move(cell));
     }
+    if (c.cells.size() != c.families.size() * c.methods.size() * 2)
+      throw std::runtime_error("cells: not one per family, method and precision");
+    for (std::size_t fi = 0, i = 0; fi < c.families.size(); ++fi)
+      for (std::size_t mi = 0; mi < c.methods.size(); ++mi)
+        for (const char* p : {"f32", "f64"}) {
+          const SummaryCell& cell = c.cells[i++];
+          if (cell.family != c.families[fi] || cell.method != c.methods[mi] || cell.precision != p)
+            throw std::runtime_error("cells out of order");
+        }
     return c;
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": not a campaign record: " + e.what());
@@ -256,77 +292,6 @@ void write_outputs(const std::string& dir, const Campaign& c) {
   write_summary_csv((d / "summary.csv").string(), {c});
   write_summary_md((d / "summary.md").string(), {c});
   write_campaign_json((d / "campaign.json").string(), c);
-}
-
-// ---- merge --------------------------------------------------------------------------------------
-Campaign merge_campaigns(const std::vector<std::string>& dirs, const std::string& out_dir) {
-  if (dirs.empty()) throw std::invalid_argument("merge: no input directories");
-  std::vector<Campaign> in;
-  for (const auto& d : dirs) in.push_back(read_campaign_json((fs::path(d) / "campaign.json").string()));
-  for (const auto& d : dirs)
-    if (fs::exists(out_dir) && fs::equivalent(d, out_dir))
-      throw std::invalid_argument("merge: the output directory must not be one of the inputs");
-  Campaign m = in[0];
-  std::set<int> shards(m.shards_done.begin(), m.shards_done.end());
-  for (std::size_t i = 1; i < in.size(); ++i) {
-    const Campaign& c = in[i];
-    if (c.primitive != m.primitive || c.seed != m.seed || c.families != m.families ||
-        c.methods != m.methods || c.t_error_ulps != m.t_error_ulps || c.shards != m.shards ||
-        c.cases_requested != m.cases_requested || c.cells.size() != m.cells.size())
-      throw std::invalid_argument("merge: " + dirs[i] + " is not a shard of the same campaign as " + dirs[0] +
-                                  " (primitive, seed, families, methods, cases, shard count and threshold must agree)");
-    for (int s : c.shards_done)
-      if (!shards.insert(s).second)
-        throw std::invalid_argument("merge: shard " + std::to_string(s) + " appears twice");
-    for (std::size_t k = 0; k < c.cells.size(); ++k) {
-      if (c.cells[k].method != m.cells[k].method || c.cells[k].precision != m.cells[k].precision ||
-          c.cells[k].family != m.cells[k].family)
-        throw std::invalid_argument("merge: cell order differs in " + dirs[i]);
-      m.cells[k].s.merge(c.cells[k].s);
-    }
-    m.cases += c.cases;
-    m.checks += c.checks;
-    // Shards run side by side: the merged wall time is the longest shard's.
-    m.wall_seconds = std::max(m.wall_seconds, c.wall_seconds);
-    m.interrupted = m.interrupted || c.interrupted;
-    m.threads += c.threads;
-    m.oracle_calls += c.oracle_calls;
-    m.oracle_fallbacks += c.oracle_fallbacks;
-  }
-  m.shards_done.assign(shards.begin(), shards.end());
-
-  // Findings: each input's rows after its header, in input order.
-  const fs::path out(out_dir);
-  fs::create_directories(out / "findings");
-  std::set<std::string> names;
-  for (const auto& d : dirs) {
-    const fs::path fd = fs::path(d) / "findings";
-    if (!fs::is_directory(fd)) continue;
-    for (const auto& e : fs::directory_iterator(fd))
-      if (e.path().extension() == ".csv") names.insert(e.path().filename().string());
-  }
-  for (const auto& name : names) {
-    // Streamed line by line: findings files can be large.
-    std::ofstream o(out / "findings" / name, std::ios::binary);
-    bool have_header = false;
-    for (const auto& d : dirs) {
-      std::ifstream f(fs::path(d) / "findings" / name, std::ios::binary);
-      if (!f) continue;
-      std::string line;
-      bool first = true;
-      while (std::getline(f, line)) {
-        if (first) {
-          first = false;
-          if (have_header) continue;
-          have_header = true;
-        }
-        o << line << '\n';
-      }
-    }
-    if (!o) throw std::runtime_error("cannot write " + (out / "findings" / name).string());
-  }
-  write_outputs(out_dir, m);
-  return m;
 }
 
 }  // namespace isect::fuzz

@@ -82,7 +82,9 @@ std::vector<std::string> fields(const std::string& line) {
   return f;
 }
 
-// Checks that summary counts equal the findings rows, kind by kind, for every (method, precision).
+// Checks that summary counts equal the findings rows (every finding, or min(count, cap)
+// representatives and one worst_t row per cell with ULP statistics), kind by kind, for every
+// (method, precision).
 void check_counts_match_findings(const fs::path& dir, const Campaign& c) {
   for (const auto& method : c.methods)
     for (const char* prec : {"f32", "f64"}) {
@@ -106,12 +108,14 @@ void check_counts_match_findings(const fs::path& dir, const Campaign& c) {
         REQUIRE(cell);
         INFO(method << " " << prec << " " << fam);
         auto& k = by_family[fam];
-        CHECK(cell->s.false_miss == k["false_miss"]);
-        CHECK(cell->s.false_hit == k["false_hit"]);
-        CHECK(cell->s.nan_t == k["nan_t"]);
-        CHECK(cell->s.out_of_range == k["out_of_range"]);
-        CHECK(cell->s.t_error == k["t_error"]);
-        CHECK(cell->s.leaks == leak_groups[fam].size());
+        auto want = [&](std::uint64_t n) { return c.all_findings ? n : std::min<std::uint64_t>(n, c.findings_per_cell); };
+        CHECK(want(cell->s.false_miss) == k["false_miss"]);
+        CHECK(want(cell->s.false_hit) == k["false_hit"]);
+        CHECK(want(cell->s.nan_t) == k["nan_t"]);
+        CHECK(want(cell->s.out_of_range) == k["out_of_range"]);
+        CHECK(want(cell->s.t_error) == k["t_error"]);
+        CHECK(want(cell->s.leaks) == leak_groups[fam].size());
+        CHECK(k["worst_t"] == (c.all_findings || cell->s.compared == 0 ? 0u : 1u));
         CHECK(cell->s.compared == cell->s.hist.count());
       }
     }
@@ -126,6 +130,7 @@ CampaignOptions small(Primitive p, const fs::path& out, std::uint64_t cases) {
   o.threads = 2;
   o.progress = false;
   o.t_error_ulps = 64;  // low, so t_error rows appear in small runs
+  o.findings_per_cell = 16;  // small, so the cap is reached in small runs
   return o;
 }
 
@@ -212,7 +217,69 @@ TEST_CASE("fuzz::run_campaign: reruns and thread counts give the same statistics
   run_campaign(a);
   run_campaign(b);
   REQUIRE(slurp(root / "a" / "summary.csv") == slurp(root / "b" / "summary.csv"));
-  REQUIRE(findings_of(root / "a") == findings_of(root / "b"));
+  // The representatives are the same files byte for byte (sorted, selected by case alone).
+  for (const auto& e : fs::directory_iterator(root / "a" / "findings"))
+    REQUIRE(slurp(e.path()) == slurp(root / "b" / "findings" / e.path().filename()));
+  // --all-findings: every finding, the same set in any thread count.
+  auto c = small(Primitive::triangle, root / "c", 5000);
+  c.threads = 1;
+  c.all_findings = true;
+  auto d = c;
+  d.out_dir = (root / "d").string();
+  d.threads = 2;
+  const Campaign cc = run_campaign(c);
+  run_campaign(d);
+  REQUIRE(findings_of(root / "c") == findings_of(root / "d"));
+  check_counts_match_findings(root / "c", cc);
+}
+
+TEST_CASE("fuzz::run_campaign: representatives are bounded per cell, every finding is still counted", "[fuzz]") {
+  const fs::path root = scratch("bounded");
+  auto o = small(Primitive::triangle, root / "b", 30000);
+  o.findings_per_cell = 10;
+  const Campaign c = run_campaign(o);
+  check_counts_match_findings(root / "b", c);
+  std::uint64_t counted = 0, rows = 0;
+  for (const auto& cell : c.cells) counted += cell.s.false_miss + cell.s.false_hit + cell.s.t_error;
+  for (const auto& [name, r] : findings_of(root / "b")) rows += r.size();
+  INFO("counted " << counted << ", rows " << rows);
+  CHECK(counted > 10 * rows / 10);  // more findings counted than any file could hold at this cap
+  // The first half of a full cell are the smallest case indices found.
+  auto all = o;
+  all.out_dir = (root / "all").string();
+  all.all_findings = true;
+  run_campaign(all);
+  // method-prec/family/kind -> (case index, group member)
+  std::map<std::string, std::set<std::pair<std::uint64_t, int>>> every, kept;
+  auto index_of = [](const std::string& id) {
+    const std::size_t d = id.find_first_of("0123456789");
+    const bool member = std::isalpha(static_cast<unsigned char>(id.back()));
+    return std::make_pair(std::uint64_t(std::stoull(id.substr(d))), member ? id.back() - 'a' : -1);
+  };
+  for (const char* sub : {"all", "b"})
+    for (const auto& [name, r] : findings_of(root / sub))
+      for (const auto& row : r) {
+        const auto f = fields(row);
+        const std::string id = f[0], kind = f[f.size() - 5];
+        if (kind == "worst_t" || kind == "leak") continue;
+        const std::string fam = id.substr(0, id.find_first_of("0123456789"));
+        (std::string(sub) == "all" ? every : kept)[name + "/" + fam + "/" + kind].insert(index_of(id));
+      }
+  int full = 0;
+  for (const auto& [key, ks] : kept) {
+    INFO(key);
+    const auto& e = every[key];
+    REQUIRE(std::includes(e.begin(), e.end(), ks.begin(), ks.end()));
+    if (e.size() > 10) {
+      ++full;
+      REQUIRE(ks.size() == 10);
+      auto it = e.begin();
+      for (int i = 0; i < 5; ++i, ++it) CHECK(ks.count(*it));  // the first five by index
+    } else {
+      REQUIRE(ks == e);
+    }
+  }
+  CHECK(full > 0);
 }
 
 TEST_CASE("fuzz::run_campaign: summary counts equal the findings rows, and the output files are complete", "[fuzz]") {
@@ -282,7 +349,7 @@ TEST_CASE("fuzz::run_campaign: every finding holds up against the exact oracle a
         for (const auto& row : rows) {
           if (++n > 300) break;  // enough per file to stay fast
           INFO(file << ":" << row.line << " " << row.id);
-          REQUIRE(row.extra.size() == 4);
+          REQUIRE(row.extra.size() == 5);
           const std::string& kind = row.extra[0];
           const std::string& cls = row.extra[1];
           oracle::Answer exact;
@@ -299,7 +366,7 @@ TEST_CASE("fuzz::run_campaign: every finding holds up against the exact oracle a
           const io::MethodAnswer m = io::evaluate(p, index, prec, row);
           REQUIRE(m.hit == (row.extra[2] == "1"));
           if (kind == "false_miss" || kind == "leak") REQUIRE_FALSE(m.hit);
-          if (kind == "false_hit" || kind == "t_error") REQUIRE(m.hit);
+          if (kind == "false_hit" || kind == "t_error" || kind == "worst_t") REQUIRE(m.hit);
           ++checked;
         }
       }

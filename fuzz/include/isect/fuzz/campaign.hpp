@@ -5,7 +5,7 @@
 //   summary.csv   primitive,method,precision,family,cases,false_miss,false_hit,boundary,nan_t,
 //                 out_of_range,leaks,groups,bits_mean,bits_max,ulp_p50,ulp_p99,ulp_max
 //   summary.md    the same, one Markdown table per primitive
-//   findings/METHOD-PRECISION.csv   case rows + kind,class,hit,t (written as found)
+//   findings/METHOD-PRECISION.csv   case rows + kind,class,hit,t,ulps: representatives (below)
 //   campaign.json seed, version, families, methods, cases, wall time, cases per second, and the
 //                 raw per-cell counters and ULP histograms that `merge` sums.
 //
@@ -21,6 +21,14 @@
 // their 1/64-octave bin above (ulp_max is always exact). Summing shard histograms gives the
 // unsharded histogram bit for bit.
 //
+// Findings. Every disagreement is counted in the summary, per method x precision x family x
+// kind. The files hold representatives, at most `findings_per_cell` per (family, kind) of a
+// (method, precision): the first ones by case index and a deterministic sample of the others (the
+// smallest of a hash of (seed, case, cell)), plus per (family) the worst case by t error (kind
+// worst_t, above the threshold or not). Both selections depend on the cases alone, not on the
+// order they were found in: threads, shards, resume and merge give the same files. A leak counts
+// as one finding with a row per member. --all-findings writes every finding as it is found.
+//
 // Sharding. Case indices come in chunks of kChunk; shard K of N owns the chunks c with
 // c mod N == K-1. Case k is generated from (seed, k, family) alone, so it is the same case in
 // whichever shard or thread owns it.
@@ -32,6 +40,7 @@
 #include <string>
 #include <vector>
 
+#include "isect/fuzz/outdir.hpp"
 #include "isect/registry.hpp"
 
 namespace isect::fuzz {
@@ -95,6 +104,11 @@ struct Campaign {
   bool interrupted = false;
   std::uint64_t oracle_calls = 0, oracle_fallbacks = 0;
   std::vector<SummaryCell> cells;            // families x methods x {f32, f64}, in that nesting order
+  bool all_findings = false;                 // every finding written (else representatives)
+  std::uint64_t findings_per_cell = 0;       // the representatives' cap per (family, kind)
+  std::uint64_t slots_done = 0;              // chunk slots of this shard done (0..slots_done-1)
+
+  bool complete_shard_set() const { return int(shards_done.size()) == shards; }
 
   double cases_per_second() const { return wall_seconds > 0 ? double(cases) / wall_seconds : 0; }
   const SummaryCell* find(const std::string& method, const std::string& precision, const std::string& family) const;
@@ -113,6 +127,9 @@ struct CampaignOptions {
   // A hit whose t is more than this many float32 ULPs from the correctly rounded t is written
   // as a `t_error` finding (it is in the ULP statistics either way).
   std::uint64_t t_error_ulps = 1024;
+  std::uint64_t findings_per_cell = 2000;  // representatives per (family, kind); see above
+  bool all_findings = false;               // every finding (today's unbounded files)
+  OutMode out_mode = OutMode::fresh;       // an existing DIR: refused, replaced or resumed
   bool progress = true;                    // progress lines on stderr
   const std::atomic<bool>* stop = nullptr;  // set from outside (a signal handler) to interrupt
 };
@@ -131,10 +148,18 @@ Campaign read_campaign_json(const std::string& path);
 // Writes summary.csv, summary.md and campaign.json of `c` into dir.
 void write_outputs(const std::string& dir, const Campaign& c);
 
-// Combines shard outputs (same primitive, seed, families, methods, threshold; disjoint shards)
-// into out_dir: summed statistics and concatenated findings. Throws std::invalid_argument when
-// the inputs do not belong to one campaign or overlap.
-Campaign merge_campaigns(const std::vector<std::string>& dirs, const std::string& out_dir);
+// Combines shard outputs (same primitive, seed, families, methods, threshold, findings mode;
+// disjoint shards) into out_dir: summed statistics and the findings (representatives selected
+// again from the shards', or every row). Every input file is checked: campaign.json, the set of
+// findings files, every row (its columns, its case regenerated from seed and index, its shard,
+// its counts against the statistics). Throws std::invalid_argument naming the file and line.
+// An incomplete set of shards is refused unless allow_partial (the record then says which
+// shards it covers, and summary.md says INCOMPLETE).
+Campaign merge_campaigns(const std::vector<std::string>& dirs, const std::string& out_dir,
+                         bool allow_partial = false, OutMode mode = OutMode::fresh);
+
+// The kinds of findings rows: false_miss, false_hit, nan_t, out_of_range, t_error, leak, worst_t.
+const std::vector<std::string>& finding_kinds();
 
 // The summary as text: CSV (summary.csv's columns) or Markdown (one table per primitive).
 std::string summary_csv(const std::vector<Campaign>& campaigns);
