@@ -9,9 +9,11 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "isect/bench.hpp"
+#include "isect/files.hpp"
 #include "isect/numbers.hpp"
 #include "isect/oracle_bench.hpp"
 #include "options.hpp"
+#include "signals.hpp"
 
 #if defined(ISECT_HAVE_RENDER) && __has_include("isect/render_bench.hpp")
 #include "isect/render_bench.hpp"
@@ -58,17 +60,44 @@ void run_oracle(const Args& a, std::ostream& os) {
        << r.fallback_rate << '\n';
 }
 
-void run(Args a) {
+void run_to(Args a, std::ostream& os);
+
+// The output goes to a string first, then to stdout or (checked before the run, renamed into place
+// after it) to --output: an error or a signal never leaves half a file.
+void run(const Args& a) {
+  if (!a.output.empty()) {
+    try {
+      io::check_output_file(a.output, "--output");
+    } catch (const io::FileError& e) {
+      throw Exit(2, e.what());
+    }
+  }
+  std::ostringstream os;
+  auto flush = [&] {
+    if (a.output.empty()) {
+      std::cout << os.str() << std::flush;
+    } else {
+      try {
+        io::write_file_atomic(a.output, os.str());
+      } catch (const io::FileError& e) {
+        throw Exit(1, e.what());
+      }
+    }
+  };
+  try {
+    run_to(a, os);
+  } catch (const Exit& e) {
+    if (e.code == 1) flush();  // interrupted: what was measured is kept
+    throw;
+  }
+  flush();
+}
+
+void run_to(Args a, std::ostream& os) {
   const bool render = !a.targets.empty() && a.targets[0] == "render";
   if (a.format.empty()) a.format = render ? "md" : "csv";
   if (a.format == "json" && !render) throw Exit(2, "--format json is for `isect bench render` only");
   if (a.format != "csv" && a.format != "md" && a.format != "json") throw Exit(2, "--format must be csv or md");
-  std::ofstream file;
-  if (!a.output.empty()) {
-    file.open(a.output);
-    if (!file) throw Exit(2, "cannot write " + a.output);
-  }
-  std::ostream& os = a.output.empty() ? std::cout : file;
   if (!a.targets.empty() && a.targets[0] == "oracle") return run_oracle(a, os);
   if (render) {
 #ifdef ISECT_CLI_RENDER_BENCH
@@ -91,15 +120,19 @@ void run(Args a) {
   o.peers = !a.no_peers;
   o.slow_peers = !a.no_slow;
   o.progress = !a.quiet;
-  if (o.cases < 8) throw Exit(2, "--cases must be at least 8");
   bench::BenchResult r;
-  try {
-    r = bench::run_bench(o);
-  } catch (const std::invalid_argument& e) {
-    throw Exit(2, e.what());
+  {
+    StopOnSignal stop;  // SIGINT/SIGTERM: the rows timed so far are written, exit 1
+    o.stop = stop.flag();
+    try {
+      r = bench::run_bench(o);
+    } catch (const std::invalid_argument& e) {
+      throw Exit(2, e.what());
+    }
   }
   if (a.format == "md") bench::write_markdown(os, r);
   else bench::write_csv(os, r);
+  if (r.interrupted) throw Exit(1, "bench: interrupted; the measurements done were written");
 }
 
 void add(CLI::App& root) {

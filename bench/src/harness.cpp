@@ -14,6 +14,7 @@
 #include <tuple>
 
 #include "internal.hpp"
+#include "isect/numbers.hpp"
 
 namespace isect::bench {
 
@@ -30,15 +31,34 @@ double quantile(std::vector<double> v, double q) {  // linear interpolation betw
   return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
 }
 volatile std::uint64_t g_sink;
+std::atomic<const std::atomic<bool>*> g_stop{nullptr};
+void poll_stop() {
+  const std::atomic<bool>* s = g_stop.load(std::memory_order_relaxed);
+  if (s && s->load(std::memory_order_relaxed)) throw Interrupted{};
+}
 }  // namespace
 
+void set_stop_flag(const std::atomic<bool>* stop) { g_stop.store(stop); }
+
+void check_timing_options(int reps, double min_rep_ms) {
+  if (reps < 1 || reps > io::kMaxBenchReps)
+    throw std::invalid_argument("repetitions must be in 1.." + std::to_string(io::kMaxBenchReps));
+  // NaN fails both tests: a calibration that could never reach it would run forever.
+  if (!(min_rep_ms > 0 && min_rep_ms <= io::kMaxBenchRepMs))
+    throw std::invalid_argument("the minimum repetition length must be in (0, " + std::to_string(int(io::kMaxBenchRepMs)) + "] ms");
+}
+
 Timing time_sweeps(const std::function<std::uint64_t()>& sweep, std::size_t pairs, int reps, double min_rep_ms) {
+  check_timing_options(reps, min_rep_ms);
   std::uint64_t sink = sweep();  // warm-up: caches, branch predictors, page faults
   // Calibrate: sweeps per repetition so that one repetition lasts at least min_rep_ms.
   std::size_t n = 1;
   for (;;) {
     const auto t0 = Clock::now();
-    for (std::size_t k = 0; k < n; ++k) sink += sweep();
+    for (std::size_t k = 0; k < n; ++k) {
+      sink += sweep();
+      poll_stop();
+    }
     const double s = seconds_since(t0);
     if (s * 1e3 >= min_rep_ms || n >= (std::size_t(1) << 30)) break;
     n = s <= 0 ? n * 16 : std::max(n + 1, std::size_t(double(n) * 1.2 * min_rep_ms / (s * 1e3)));
@@ -46,7 +66,10 @@ Timing time_sweeps(const std::function<std::uint64_t()>& sweep, std::size_t pair
   std::vector<double> ns;
   for (int r = 0; r < std::max(reps, 1); ++r) {
     const auto t0 = Clock::now();
-    for (std::size_t k = 0; k < n; ++k) sink += sweep();
+    for (std::size_t k = 0; k < n; ++k) {
+      sink += sweep();
+      poll_stop();
+    }
     ns.push_back(seconds_since(t0) * 1e9 / double(n * std::max<std::size_t>(pairs, 1)));
   }
   g_sink = sink;
@@ -55,13 +78,17 @@ Timing time_sweeps(const std::function<std::uint64_t()>& sweep, std::size_t pair
 
 std::vector<Timing> time_interleaved(const std::vector<std::function<std::uint64_t()>>& sweeps, std::size_t pairs,
                                      int reps, double min_rep_ms) {
+  check_timing_options(reps, min_rep_ms);
   std::uint64_t sink = 0;
   std::vector<std::size_t> n(sweeps.size(), 1);
   for (std::size_t i = 0; i < sweeps.size(); ++i) {
     sink += sweeps[i]();  // warm-up
     for (;;) {
       const auto t0 = Clock::now();
-      for (std::size_t k = 0; k < n[i]; ++k) sink += sweeps[i]();
+      for (std::size_t k = 0; k < n[i]; ++k) {
+        sink += sweeps[i]();
+        poll_stop();
+      }
       const double s = seconds_since(t0);
       if (s * 1e3 >= min_rep_ms || n[i] >= (std::size_t(1) << 30)) break;
       n[i] = s <= 0 ? n[i] * 16 : std::max(n[i] + 1, std::size_t(double(n[i]) * 1.2 * min_rep_ms / (s * 1e3)));
@@ -71,7 +98,10 @@ std::vector<Timing> time_interleaved(const std::vector<std::function<std::uint64
   for (int r = 0; r < std::max(reps, 1); ++r)
     for (std::size_t i = 0; i < sweeps.size(); ++i) {
       const auto t0 = Clock::now();
-      for (std::size_t k = 0; k < n[i]; ++k) sink += sweeps[i]();
+      for (std::size_t k = 0; k < n[i]; ++k) {
+        sink += sweeps[i]();
+        poll_stop();
+      }
       ns[i].push_back(seconds_since(t0) * 1e9 / double(n[i] * std::max<std::size_t>(pairs, 1)));
     }
   g_sink = sink;

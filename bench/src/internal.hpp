@@ -1,6 +1,8 @@
 // bench/src/internal.hpp — the pieces of the benchmark shared by its translation units.
 #pragma once
 
+#include <atomic>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
@@ -65,6 +67,12 @@ Timing time_sweeps(const std::function<std::uint64_t()>& sweep, std::size_t pair
 // every repetition (sweep 0, 1, ..., then again): one Timing per sweep, all under the same drift.
 std::vector<Timing> time_interleaved(const std::vector<std::function<std::uint64_t()>>& sweeps, std::size_t pairs,
                                      int reps, double min_rep_ms);
+// The stop flag of the run (BenchOptions::stop): the timing loops check it after every sweep and
+// throw Interrupted, so a signal ends a benchmark within one sweep.
+struct Interrupted {};
+void set_stop_flag(const std::atomic<bool>* stop);
+// Throws std::invalid_argument unless reps and min_rep_ms are within the documented caps.
+void check_timing_options(int reps, double min_rep_ms);
 
 // Peers in their own translation units. Each returns false when it cannot run (not built).
 struct PeerTiming {

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "internal.hpp"
+#include "isect/numbers.hpp"
 #include "peer_mt_avx2.hpp"
 #include "isect/oracle.hpp"
 #include "isect/registry.hpp"
@@ -456,14 +457,26 @@ BenchResult run_bench(const BenchOptions& o) {
     }
     if (!known) throw std::invalid_argument("unknown family `" + f + "` for the chosen primitives");
   }
-  for (Primitive p : prims) {
-    switch (p) {
-      case Primitive::triangle: bench_triangle(c); break;
-      case Primitive::box: bench_box(c); break;
-      case Primitive::sphere: bench_sphere(c); break;
-      case Primitive::patch: bench_patch(c); break;
+  check_timing_options(o.repetitions, o.min_rep_ms);
+  if (o.cases < 8 || o.cases > io::kMaxBenchCases)
+    throw std::invalid_argument("cases must be in 8.." + std::to_string(io::kMaxBenchCases));
+  set_stop_flag(o.stop);
+  try {
+    for (Primitive p : prims) {
+      switch (p) {
+        case Primitive::triangle: bench_triangle(c); break;
+        case Primitive::box: bench_box(c); break;
+        case Primitive::sphere: bench_sphere(c); break;
+        case Primitive::patch: bench_patch(c); break;
+      }
     }
+  } catch (const Interrupted&) {
+    set_stop_flag(nullptr);
+    res.interrupted = true;
+    res.notes.push_back("interrupted: the rows above are the measurements finished before the signal");
+    return res;
   }
+  set_stop_flag(nullptr);
   // The peak again at the end: the rate the kernels saw lies between (clocks drift on shared VMs).
   double sp = 0;
   const double peak2 = measure_peak_vfma(&sp);

@@ -10,6 +10,7 @@
 // interquartile range (p75 - p25), both per (ray, shape) pair.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <iosfwd>
 #include <string>
@@ -29,6 +30,7 @@ struct BenchOptions {
   bool peers = true;    // oracle, CGAL, Embree, the hand-written AVX2 kernel
   bool slow_peers = true;  // CGAL EPECK and the exact path: fewer cases (they take microseconds)
   bool progress = true;  // one line per case set on stderr
+  const std::atomic<bool>* stop = nullptr;  // set (by a signal handler) to end the run early
 };
 
 struct BenchRow {
@@ -84,6 +86,7 @@ struct BenchResult {
   std::vector<BenchRow> rows;
   std::vector<KernelNote> kernels;
   std::vector<std::string> notes;  // free-text lines (target checks, skipped peers)
+  bool interrupted = false;        // the stop flag ended the run: rows holds what was timed
 };
 
 // Measures the machine's peak vector-FMA rate (a loop of independent _mm256_fmadd_ps chains).
