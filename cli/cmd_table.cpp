@@ -16,6 +16,8 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "isect/fuzz/campaign.hpp"
+#include "isect/numbers.hpp"
+#include "options.hpp"
 
 namespace isect::cli {
 namespace {
@@ -32,6 +34,7 @@ std::vector<fuzz::Campaign> load(const std::string& dir) {
   std::vector<fuzz::Campaign> out;
   try {
     if (fs::exists(fs::path(dir) / "campaign.json")) {
+      fuzz::require_complete_dir(dir);
       out.push_back(fuzz::read_campaign_json((fs::path(dir) / "campaign.json").string()));
       return out;
     }
@@ -40,7 +43,12 @@ std::vector<fuzz::Campaign> load(const std::string& dir) {
     for (const auto& e : fs::directory_iterator(dir))
       if (e.is_directory() && fs::exists(e.path() / "campaign.json")) subs.push_back(e.path());
     std::sort(subs.begin(), subs.end());
-    for (const auto& s : subs) out.push_back(fuzz::read_campaign_json((s / "campaign.json").string()));
+    for (const auto& s : subs) {
+      fuzz::require_complete_dir(s.string());
+      out.push_back(fuzz::read_campaign_json((s / "campaign.json").string()));
+    }
+  } catch (const std::invalid_argument& e) {
+    throw Exit(2, std::string("table: ") + e.what());
   } catch (const std::runtime_error& e) {
     if (dynamic_cast<const Exit*>(&e)) throw;
     throw Exit(2, std::string("table: ") + e.what());
@@ -61,6 +69,7 @@ std::vector<fuzz::Campaign> default_campaign(const Options& o) {
     c.seed = o.seed;
     c.threads = o.threads;
     c.progress = false;
+    c.out_mode = fuzz::OutMode::replace;  // a directory of this program's own, named by its pid
     out.push_back(fuzz::run_campaign(c));
   }
   std::fprintf(stderr, "table: ran a default campaign of %llu cases per primitive (seed %llu); outputs in %s\n",
@@ -82,9 +91,9 @@ void add(CLI::App& root) {
   auto* acc = table->add_subcommand("accuracy", "Accuracy per primitive, method, precision and family");
   acc->add_option("--from", o.from, "a campaign's output directory (default: run a small campaign first)");
   acc->add_option("--format", o.format, "md or csv (default md)");
-  acc->add_option("-n,--cases", o.cases, "cases per primitive of the default campaign (default 200000)");
-  acc->add_option("-s,--seed", o.seed, "seed of the default campaign (default 1)");
-  acc->add_option("-j,--threads", o.threads, "threads of the default campaign (default: all cores)");
+  add_unsigned(acc, "-n,--cases", o.cases, 1, io::kMaxCampaignCases, "cases per primitive of the default campaign (default 200000)");
+  add_seed(acc, "-s,--seed", o.seed, "seed of the default campaign (default 1)");
+  add_threads(acc, "-j,--threads", o.threads, "threads of the default campaign (default: all cores)");
   acc->footer("Columns: those of summary.csv (see `isect fuzz --help`). Exit codes: 0 ok, 2 bad usage or input.");
   acc->callback([] { accuracy(o); });
 }

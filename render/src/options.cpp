@@ -4,8 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
-#include <thread>
 
+#include "isect/numbers.hpp"
 #include "isect/render.hpp"
 #include "options.hpp"
 
@@ -76,8 +76,6 @@ EffectPlan plan_effects(const Scene& sc, const RenderOptions& opt) {
   return p;
 }
 
-int RenderLimits::max_threads() { return std::max(64, 16 * int(std::thread::hardware_concurrency())); }
-
 namespace {
 void range(const char* name, long long v, long long lo, long long hi) {
   if (v < lo || v > hi)
@@ -91,14 +89,14 @@ void finite_nonneg(const char* name, double v) {
 }  // namespace
 
 void validate(const RenderOptions& o) {
-  range("--width", o.width, 0, RenderLimits::max_side);
-  range("--height", o.height, 0, RenderLimits::max_side);
-  range("--spp", o.spp, 1, RenderLimits::max_spp);
-  range("--light-samples", o.light_samples, 1, RenderLimits::max_light_samples);
-  range("--glossy-samples", o.glossy_samples, 1, RenderLimits::max_glossy_samples);
-  range("--threads", o.threads, 0, RenderLimits::max_threads());
-  range("--max-depth", o.max_depth, 0, RenderLimits::max_depth);
-  range("--adaptive-depth", o.adaptive_depth, 0, 8);
+  range("--width", o.width, 0, io::kMaxImageSide);
+  range("--height", o.height, 0, io::kMaxImageSide);
+  range("--spp", o.spp, 1, io::kMaxSamples);
+  range("--light-samples", o.light_samples, 1, io::kMaxSamples);
+  range("--glossy-samples", o.glossy_samples, 1, io::kMaxSamples);
+  range("--threads", o.threads, 0, io::max_threads());
+  range("--max-depth", o.max_depth, 0, io::kMaxDepth);
+  range("--adaptive-depth", o.adaptive_depth, 0, io::kMaxAdaptiveDepth);
   range("tile", o.tile, 1, 1 << 16);
   finite_nonneg("--epsilon", o.epsilon);
   finite_nonneg("--contrast", o.adaptive_threshold);

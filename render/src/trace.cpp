@@ -12,6 +12,7 @@
 
 #include <tbb/enumerable_thread_specific.h>
 
+#include "isect/numbers.hpp"
 #include "isect/render.hpp"
 #include "pixel_sampler.hpp"
 #include "scene_convert.hpp"
@@ -128,12 +129,12 @@ template <class T> void run(Frame<T>& fr, RenderResult& res) {
 template <class T> RenderResult render_t(const Scene& sc, const RenderOptions& opt) {
   RenderResult res;
   Frame<T> fr(sc, opt);
-  if (std::int64_t(fr.W) * fr.H > RenderLimits::max_pixels)
+  if (std::uint64_t(fr.W) * std::uint64_t(fr.H) > io::kMaxImagePixels)
     throw std::invalid_argument("image " + std::to_string(fr.W) + "x" + std::to_string(fr.H) + " exceeds the cap of " +
-                                std::to_string(RenderLimits::max_pixels) + " pixels (--width, --height)");
-  if (fr.max_depth < 1 || fr.max_depth > RenderLimits::max_depth)
+                                std::to_string(io::kMaxImagePixels) + " pixels (--width, --height)");
+  if (fr.max_depth < 1 || fr.max_depth > io::kMaxDepth)
     throw std::invalid_argument("ray-tree depth " + std::to_string(fr.max_depth) + " outside 1.." +
-                                std::to_string(RenderLimits::max_depth));
+                                std::to_string(io::kMaxDepth));
   const auto t0 = std::chrono::steady_clock::now();
   build_scene(fr);
   res.methods = fr.methods;
