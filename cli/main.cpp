@@ -21,9 +21,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    // CLI11 uses exit code 0 for --help; every usage error is 2.
-    int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
+    // CLI11 uses exit code 0 for --help and --version; every usage error is 2, on one line.
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::fprintf(stderr, "isect: %s (see --help)\n", e.what());
+    return 2;
   } catch (const isect::cli::Exit& e) {
     if (e.what()[0]) std::fprintf(stderr, "isect: %s\n", e.what());
     return e.code;

@@ -77,9 +77,19 @@ double parse_real(std::string_view t, double lo, double hi) {
   if (!std::isfinite(v))
     throw std::invalid_argument(quoted(t) + (errno == ERANGE ? " overflows a double" : " is not a finite number"));
   if (!(v >= lo && v <= hi)) {
-    char b[96];
-    std::snprintf(b, sizeof b, " is out of range (%.17g..%.17g)", lo, hi);
-    throw std::invalid_argument(quoted(t) + b);
+    // The shortest text that reads back as the bound; "> 0" / ">= x" for the open-ended ranges.
+    auto shortest = [](double x) {
+      char b[40];
+      for (int p = 1; p <= 17; ++p) {
+        std::snprintf(b, sizeof b, "%.*g", p, x);
+        if (std::strtod(b, nullptr) == x) break;
+      }
+      return std::string(b);
+    };
+    std::string range;
+    if (hi >= 1e300) range = lo > 0 && lo < 1e-300 ? "must be > 0" : "must be >= " + shortest(lo);
+    else range = "out of range (" + shortest(lo) + ".." + shortest(hi) + ")";
+    throw std::invalid_argument(quoted(t) + (hi >= 1e300 ? ": " : " is ") + range);
   }
   return v;
 }

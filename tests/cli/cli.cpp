@@ -12,41 +12,14 @@
 
 #include "isect/casefile.hpp"
 #include "isect/registry.hpp"
+#include "run.hpp"
 
 namespace {
 
-struct Run {
-  int code;
-  std::string out, err;
-};
-
-// ctest runs the test cases of this file as parallel processes: every scratch file carries the pid,
-// or one process reads another's stderr.
-std::string scratch(const std::string& name) {
-  return "/tmp/isect_cli_" + std::to_string(::getpid()) + "_" + name;
-}
-
-Run run(const std::string& args) {
-  const std::string err_path = scratch("stderr.txt");
-  const std::string cmd = std::string(ISECT_BIN_DIR) + "/isect " + args + " 2>" + err_path;
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p);
-  std::string out;
-  char buf[4096];
-  for (std::size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
-  const int status = pclose(p);
-  std::ifstream e(err_path);
-  std::stringstream ss;
-  ss << e.rdbuf();
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, ss.str()};
-}
-
-std::vector<std::string> lines(const std::string& s) {
-  std::vector<std::string> v;
-  std::stringstream ss(s);
-  for (std::string l; std::getline(ss, l);) v.push_back(l);
-  return v;
-}
+using isect::test::lines;
+using isect::test::run;
+using isect::test::Run;
+using isect::test::scratch;
 
 const std::string kCases = std::string(ISECT_TEST_DATA) + "/cases/";
 
@@ -274,12 +247,7 @@ TEST_CASE("isect table cost: a campaign and a bench CSV give cost.md, cost.csv a
   const Run r = run("table cost triangle --from " + dir + "/camp --bench " + dir + "/bench.csv -o " + dir + "/cost");
   INFO(r.err);
   REQUIRE(r.code == 0);
-  auto slurp = [](const std::string& path) {
-    std::ifstream f(path, std::ios::binary);
-    std::stringstream ss;
-    ss << f.rdbuf();
-    return ss.str();
-  };
+  using isect::test::slurp;
   for (const char* what : {"error", "bits"}) {
     const std::string png = slurp(dir + "/cost/cost-triangle-" + what + ".png");
     const std::string svg = slurp(dir + "/cost/cost-triangle-" + what + ".svg");

@@ -206,3 +206,43 @@ TEST_CASE("secondary_ray: rtg6 puts the origin on the right side of a sphere; no
   CHECK(none_inside > cases / 20);
   CHECK(rtg6_wrong == 0);
 }
+
+TEST_CASE("offset strategies: which take epsilon, which skip the primitive left, their origin rules", "[offset]") {
+  using S = OffsetStrategy;
+  for (S s : kOffsetStrategies) {
+    const bool eps = s == S::eps_ray || s == S::eps_normal || s == S::scaled_eps;
+    CHECK(offset_uses_epsilon(s) == eps);
+    const bool skip = s == S::skip_self || s == S::skip_self_rtg6 || s == S::skip_self_error_bound;
+    CHECK(skips_self(s) == skip);
+    CHECK_FALSE(skips_self(origin_rule(s)));
+  }
+  CHECK(origin_rule(S::skip_self) == S::none);
+  CHECK(origin_rule(S::skip_self_rtg6) == S::rtg6);
+  CHECK(origin_rule(S::skip_self_error_bound) == S::error_bound);
+  // skip-self+rtg6 builds rtg6's ray, skip-self none's.
+  const vec3<float> p(3, -2, 7), n(0, 0, 1), d(0.3f, 0.1f, 1);
+  const Ray<float> a = secondary_ray(S::skip_self_rtg6, p, n, d, 0.f), b = secondary_ray(S::rtg6, p, n, d, 0.f);
+  CHECK(a.o == b.o);
+  CHECK(secondary_ray(S::skip_self, p, n, d, 0.f).o == p);
+}
+
+TEST_CASE("scaled-eps: the step along the normal is eps * max(1, |p|_inf)", "[offset]") {
+  const vec3<float> n(0, 0, 2), d(0, 0.2f, 1);
+  const Ray<float> near = secondary_ray(OffsetStrategy::scaled_eps, vec3<float>(0.25f, 0.5f, 0), n, d, 0.01f);
+  CHECK(near.o.z == 0.01f);  // |p| < 1: eps itself
+  const Ray<float> far = secondary_ray(OffsetStrategy::scaled_eps, vec3<float>(-1000, 5, 0), n, d, 0.01f);
+  CHECK(far.o.z == 10.0f);   // 0.01 * 1000
+  CHECK(far.o.x == -1000.0f);
+  const Ray<float> below = secondary_ray(OffsetStrategy::scaled_eps, vec3<float>(4, 0, 0), n, -d, 0.5f);
+  CHECK(below.o.z == -2.0f);  // turned to the side of dir
+  CHECK(below.tmin == 0.f);
+}
+
+TEST_CASE("error-bound without a bound: a one-ULP step off p, towards dir's side", "[offset]") {
+  const vec3<float> p(1, 2, 3), n(0, 0, 1);
+  const Ray<float> up = secondary_ray(OffsetStrategy::error_bound, p, n, vec3<float>(0, 0, 1), 0.f);
+  CHECK(up.o.z == std::nextafter(3.0f, 4.0f));
+  CHECK(up.o.x == 1.0f);
+  const Ray<float> down = secondary_ray(OffsetStrategy::error_bound, p, n, vec3<float>(0, 0, -1), 0.f);
+  CHECK(down.o.z == std::nextafter(3.0f, 2.0f));
+}
