@@ -20,7 +20,15 @@
 #include "stop_flag.hpp"
 #include "trace_stats.hpp"
 
+// The artifact check is compiled in unless ISECT_ARTIFACT_CHECK is 0 (a build that measures what
+// the check's counters cost a render with --maps off: scripts/check-overhead.sh).
+#ifndef ISECT_ARTIFACT_CHECK
+#define ISECT_ARTIFACT_CHECK 1
+#endif
+
 namespace isect::render::detail {
+
+inline constexpr bool kArtifactCheck = ISECT_ARTIFACT_CHECK != 0;
 
 // One eye sample's identity (it keys the sample streams), its time, its pixel's map counters
 // (null without maps) and the run's stop flag (polled inside long sample loops).
@@ -51,7 +59,7 @@ template <class T> class Integrator {
                  const Skip<T>& skip = {}, int kind = kReflectionRay) const {
     const PrimHit<T> h = g_.closest(r, cx.time, st.c, skip);
     const bool primary = from == nullptr;
-    if (from && cx.pm) record(checker_.bounce(*from, r, h, cx.time), kind, *from, cx, st);
+    if (kArtifactCheck && from && cx.pm) record(checker_.bounce(*from, r, h, cx.time), kind, *from, cx, st);
     // Visible area lights: a ray that meets a light's shape before any surface sees its emission.
     if (fr_.plan.area_lights) {
       double tl;
@@ -228,10 +236,10 @@ template <class T> class Integrator {
     r.tmax = T(dist * (1 - 1.0 / 1024));
     const Skip<T> skip = skips_self(opt_.offset) ? self_skip_of(g_, s, r, cx.time) : Skip<T>{};
     if (!(r.tmax >= r.tmin)) {
-      if (cx.pm) record(checker_.shadow(s, r, false, false, cx.time), kShadowRay, s, cx, st);
+      if (kArtifactCheck && cx.pm) record(checker_.shadow(s, r, false, false, cx.time), kShadowRay, s, cx, st);
       return false;
     }
-    if (!cx.pm) return g_.occluded(r, cx.time, st.c, skip);
+    if (!kArtifactCheck || !cx.pm) return g_.occluded(r, cx.time, st.c, skip);
     const bool own = own_blocks(s, r, skip, st.c, cx.time);
     const bool occ = own || g_.occluded(r, cx.time, st.c, skip);
     record(checker_.shadow(s, r, occ, own, cx.time), kShadowRay, s, cx, st);

@@ -154,6 +154,8 @@ template <class T> RenderResult render_t(const Scene& sc, const RenderOptions& o
 
 RenderResult render(const Scene& sc, const RenderOptions& opt) {
   validate(opt);
+  if (opt.maps && !kArtifactCheck)
+    throw std::invalid_argument("--maps: this build has no artifact check (configured with ISECT_ARTIFACT_CHECK=OFF)");
   return opt.f64 ? render_t<double>(sc, opt) : render_t<float>(sc, opt);
 }
 
