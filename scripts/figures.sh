@@ -48,5 +48,14 @@ scripts/bench-ratios.sh 20 > "$out/bench-ratios.txt" 2>/dev/null
 scripts/vcpu-ratios.sh 3 > "$out/vcpu-ratios.txt"
 scripts/campaign-cache.sh 6 > "$out/campaign-cache.txt"
 $B table cost --from "$tmp" --bench "$out/bench.csv" -o "$out/cost" > "$out/cost.md"
+# The epsilon lab's default sweep: which offset strategy is clean where, and what each costs.
+$B sweep --out "$tmp/sweep" --quiet
+cp "$tmp/sweep/summary.md" "$out/sweep-summary.md"
+cp "$tmp/sweep/sweep.csv" "$out/sweep.csv"
+mkdir -p "$out/sweep"
+cp "$tmp"/sweep/sheet-*.png "$out/sweep/"
+cp "$tmp"/sweep/plots/scale-*.png "$tmp"/sweep/plots/distance-*.png "$out/sweep/"
+# What the artifact check's counters cost a render with --maps off.
+scripts/check-overhead.sh 5 "$out/check-overhead.md" > /dev/null
 rm -rf "$tmp"
 echo "figures written to $out"

@@ -118,6 +118,14 @@ void check_list(const char* what, std::size_t n) {
   if (n == 0) throw std::invalid_argument(std::string("sweep: no ") + what);
 }
 
+// The epsilon in the list nearest `want` in log scale (want when the list is empty).
+double eps_or(const std::vector<double>& eps, double want) {
+  double best = -1;
+  for (double e : eps)
+    if (e > 0 && (best < 0 || std::fabs(std::log10(e / want)) < std::fabs(std::log10(best / want)))) best = e;
+  return best > 0 ? best : want;
+}
+
 double rate(const ClassCounts& c, std::initializer_list<int> classes) {
   const std::uint64_t n = c.total();
   if (!n) return 0;
@@ -301,6 +309,96 @@ SweepResult run_sweep(const SweepConfig& cfg) {
     res.files.push_back("sweep.md");
   }
 
+  // ---------------------------------------------------------------- the summary
+  // Which strategy is clean where: per precision, strategy (with epsilon) and scene, how many of
+  // the placements had no failure among the judged rays (and none undecided), and the worst
+  // failure rate; then what each strategy costs in render time with --maps off.
+  {
+    std::ofstream sm(fs::path(cfg.out_dir) / "summary.md");
+    sm << "# Which offset strategy is clean where\n\n"
+       << "From `isect sweep` (" << cfg.width << "x" << cfg.height << " renders, seed " << cfg.seed << "). A cell: "
+       << "the placements (scale x offset from the origin) where no judged secondary ray failed and none was "
+       << "undecided, of " << places.size() << "; then the worst failure rate (and, marked u, the worst undecided "
+       << "rate) over the placements. Placements beyond what the precision resolves (a warning) count like "
+       << "the others.\n";
+    for (bool f64 : cfg.f64) {
+      const std::string prec = f64 ? "f64" : "f32";
+      sm << "\n## " << prec << "\n\n| strategy | ε |";
+      for (const std::string& spec : cfg.scenes) sm << " " << scene_name(spec) << " |";
+      sm << "\n|---|--:|";
+      for (std::size_t k = 0; k < cfg.scenes.size(); ++k) sm << "---|";
+      sm << "\n";
+      for (const Strategy& st : strategies) {
+        sm << "| " << name_of(st.offset) << " | " << (st.eps >= 0 ? num(st.eps) : "—") << " |";
+        for (const std::string& spec : cfg.scenes) {
+          const std::string sname = scene_name(spec);
+          int clean = 0, n = 0;
+          double worst = 0, worst_u = 0;
+          for (const SweepRow& r : res.rows) {
+            if (r.scene != sname || r.precision != prec || r.strategy != name_of(st.offset) || r.epsilon != st.eps) continue;
+            ++n;
+            const double t = double(std::max<std::uint64_t>(1, r.counts.total()));
+            const double f = double(r.counts.failures()) / t, u = double(r.counts.n[kRayClassCount - 1]) / t;
+            if (f == 0 && u == 0) ++clean;
+            worst = std::max(worst, f);
+            worst_u = std::max(worst_u, u);
+          }
+          if (!n) { sm << " |"; continue; }
+          sm << " " << clean << "/" << n;
+          if (worst > 0) sm << ", " << pct(worst) << "%";
+          if (worst_u > 0) sm << ", u " << pct(worst_u) << "%";
+          sm << " |";
+        }
+        sm << "\n";
+      }
+    }
+    if (cfg.with_times && !res.interrupted) {
+      // The cost: each strategy's render time with --maps off, at 4x the sweep's resolution, scale 1,
+      // offset 0, f32, the median of 3, relative to `none` on the same scene.
+      sm << "\n## Render time with --maps off\n\n"
+         << "Each scene at " << 4 * cfg.width << "x" << 4 * cfg.height << ", scale 1, offset 0, f32, "
+         << (cfg.threads ? std::to_string(cfg.threads) : std::string("all")) << " threads, --maps off; the median "
+         << "of 3 renders (build + trace), relative to `none` on the same scene.\n\n| strategy |";
+      for (const std::string& spec : cfg.scenes) sm << " " << scene_name(spec) << " |";
+      sm << "\n|---|";
+      for (std::size_t k = 0; k < cfg.scenes.size(); ++k) sm << "--:|";
+      sm << "\n";
+      std::vector<std::vector<double>> secs(cfg.offsets.size(), std::vector<double>(scenes.size(), 0));
+      for (std::size_t si = 0; si < scenes.size(); ++si)
+        for (std::size_t k = 0; k < cfg.offsets.size(); ++k) {
+          RenderOptions o = base;
+          o.maps = false;
+          o.width = 4 * cfg.width;
+          o.height = 4 * cfg.height;
+          o.offset = cfg.offsets[k];
+          o.epsilon = eps_or(cfg.epsilons, 1e-4);
+          double t[3];
+          for (double& x : t) {
+            const RenderResult rr = render(scenes[si], o);
+            x = rr.stats.t_build + rr.stats.t_trace;
+          }
+          std::sort(t, t + 3);
+          secs[k][si] = t[1];
+        }
+      std::size_t none_k = cfg.offsets.size();
+      for (std::size_t k = 0; k < cfg.offsets.size(); ++k)
+        if (cfg.offsets[k] == Offset::none) none_k = k;
+      for (std::size_t k = 0; k < cfg.offsets.size(); ++k) {
+        sm << "| " << name_of(cfg.offsets[k]) << " |";
+        for (std::size_t si = 0; si < scenes.size(); ++si) {
+          char b[48];
+          if (none_k < cfg.offsets.size() && secs[none_k][si] > 0)
+            std::snprintf(b, sizeof b, " %.2fx (%.3g s) |", secs[k][si] / secs[none_k][si], secs[k][si]);
+          else
+            std::snprintf(b, sizeof b, " %.3g s |", secs[k][si]);
+          sm << b;
+        }
+        sm << "\n";
+      }
+    }
+    res.files.push_back("summary.md");
+  }
+
   // ---------------------------------------------------------------- the plots
   const fs::path pd = fs::path(cfg.out_dir) / "plots";
   const double floor_rate = 1e-5;  // log axes: a rate of 0 is drawn at this floor
@@ -308,9 +406,7 @@ SweepResult run_sweep(const SweepConfig& cfg) {
   std::map<std::string, std::vector<const SweepRow*>> by_scene;
   for (const SweepRow& r : res.rows) by_scene[r.scene + "-" + r.precision].push_back(&r);
   // The epsilon of the eps strategies in the scale and distance plots: the one nearest 1e-4.
-  double eps_ref = -1;
-  for (double e : cfg.epsilons)
-    if (e > 0 && (eps_ref < 0 || std::fabs(std::log10(e) + 4) < std::fabs(std::log10(eps_ref) + 4))) eps_ref = e;
+  const double eps_ref = cfg.epsilons.empty() ? -1 : eps_or(cfg.epsilons, 1e-4);
   double scale_ref = cfg.scales[0];
   for (double s : cfg.scales)
     if (std::fabs(std::log10(s)) < std::fabs(std::log10(scale_ref))) scale_ref = s;
