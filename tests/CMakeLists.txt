@@ -10,7 +10,7 @@ target_compile_definitions(test_intersect PRIVATE ISECT_TEST_DATA="${CMAKE_CURRE
 catch_discover_tests(test_intersect TEST_PREFIX "intersect/")
 
 if(ISECT_BUILD_TOOLS)
-  foreach(mod io oracle fuzz render cli regressions)
+  foreach(mod io oracle fuzz render cli hostile regressions)
     file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${mod}/*.cpp)
     if(_srcs AND (NOT mod STREQUAL "render" OR TARGET isect_render))
       add_executable(test_${mod} main.cpp ${_srcs})

@@ -562,7 +562,8 @@ void read_findings(const std::string& dir, const Campaign& c, const std::vector<
         const std::uint64_t worst_want = c.all_findings ? 0 : (st.compared > 0 ? 1 : 0);
         if (counts[fi][kWorstT] != worst_want)
           throw std::invalid_argument(path + ": " + std::to_string(counts[fi][kWorstT]) + " worst_t rows for family " +
-                                      c.families[fi] + ", expected " + std::to_string(worst_want));
+                                      c.families[fi] + ", expected " + std::to_string(worst_want) +
+                                      ": the file and the record disagree");
       }
     }
 }

@@ -190,6 +190,15 @@ CaseReader::CaseReader(const std::string& path, Primitive p) : path_(path), prim
                                           (errno ? std::strerror(errno) : "unknown reason"));
     in_ = file_.get();
   }
+  read_header();
+}
+
+CaseReader::CaseReader(std::istream& in, const std::string& name, Primitive p) : path_(name), prim_(p), in_(&in) {
+  read_header();
+}
+
+void CaseReader::read_header() {
+  const Primitive p = prim_;
   std::string header;
   while (read_line(*in_, header, path_, line_no_ + 1)) {
     ++line_no_;

@@ -63,6 +63,8 @@ class CaseReader {
  public:
   // path "-" reads standard input. Reads and checks the header; throws CaseFileError.
   CaseReader(const std::string& path, Primitive p);
+  // Reads from `in` (not owned), named `name` in errors (the case-file fuzz target's entry).
+  CaseReader(std::istream& in, const std::string& name, Primitive p);
   // Reads the next case; false at the end of the file. Throws CaseFileError on a malformed line.
   bool next(CaseRow& row);
   const std::vector<std::string>& extra_columns() const { return extra_; }
@@ -75,6 +77,7 @@ class CaseReader {
   std::istream* in_ = nullptr;
   std::size_t line_no_ = 0;
   std::vector<std::string> extra_;
+  void read_header();
 };
 
 std::vector<CaseRow> read_case_file(const std::string& path, Primitive p);
