@@ -43,3 +43,13 @@ target_link_libraries(test_fp PRIVATE Catch2::Catch2)
 set_source_files_properties(fp/contract_off.cpp PROPERTIES COMPILE_OPTIONS "-O2;-mfma")
 set_source_files_properties(fp/contract_fast.cpp PROPERTIES COMPILE_OPTIONS "-O2;-mfma;-ffp-contract=fast")
 catch_discover_tests(test_fp TEST_PREFIX "fp/")
+
+# The shard recipes (scripts/fuzz-shards.sh with GNU parallel, scripts/fuzz-shards.slurm as a job
+# array would run it): merged summaries equal the unsharded campaign's.
+if(TARGET isect)
+  add_test(NAME shards/parallel_and_job_array
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shards/shards_test.sh $<TARGET_FILE:isect> ${PROJECT_SOURCE_DIR})
+endif()
+
+# The ClusterFuzzLite/OSS-Fuzz build script, run locally for one target (tests/fuzz_build).
+add_test(NAME fuzz/oss_fuzz_build_sh COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_build/oss_fuzz_build_test.sh ${PROJECT_SOURCE_DIR})
