@@ -670,8 +670,16 @@ template <class G> class Runner {
       for (std::size_t i = 0; i < c.cells.size(); ++i) c.cells[i].s.merge(base_->cells[i].s);
     }
     if (!opt_.all_findings) {
-      if (reps_.cells.empty()) reps_.resize(fams_.size(), M_);
-      for (auto& f : found) merge_into(reps_, f);
+      // Into the first worker's set when not resuming (no third copy of the representatives).
+      std::size_t from = 0;
+      if (reps_.cells.empty()) {
+        reps_ = std::move(found[0]);
+        from = 1;
+      }
+      for (std::size_t w = from; w < found.size(); ++w) {
+        merge_into(reps_, found[w]);
+        found[w] = FindingsSet{};
+      }
       out.mark_incomplete(interrupted ? "an interrupted campaign is writing its files (or was killed while it did)"
                                       : "a campaign is writing its files (or was killed while it did)");
       write_representatives<G>(opt_.out_dir, c, fams_, reps_);

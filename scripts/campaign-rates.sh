@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# The default campaign of every primitive: rate (cases_per_second from campaign.json), maximum RSS
+# (/usr/bin/time -v) and the output's size, for 3 seeds at 1M cases and one at 10M.
+#   flock -x -w 3600 /tmp/isect-cpu.lock scripts/campaign-rates.sh build/release/bin/isect [CASES]
+# Prints one line per run: primitive seed cases rate_M/s max_rss_MB output_MB.
+set -euo pipefail
+isect=${1:-isect}
+cases=${2:-1000000}
+work=$(mktemp -d "${TMPDIR:-/tmp}/isect-rates-XXXXXX")
+trap 'rm -rf "$work"' EXIT
+printf '%-9s %-4s %-9s %-9s %-11s %s\n' primitive seed cases M_cases/s max_rss_MB output_MB
+run() {  # primitive seed cases
+  local out=$work/$1-$2-$3
+  /usr/bin/time -v "$isect" fuzz "$1" --out "$out" --cases "$3" --seed "$2" -q 2>"$out.time"
+  local rate rss size
+  rate=$(sed -n 's/.*"cases_per_second": \([0-9.e+]*\).*/\1/p' "$out/campaign.json")
+  rss=$(sed -n 's/.*Maximum resident set size (kbytes): \([0-9]*\)/\1/p' "$out.time")
+  size=$(du -sk "$out" | cut -f1)
+  printf '%-9s %-4s %-9s %-9.3f %-11.1f %.1f\n' "$1" "$2" "$3" "$(echo "$rate / 1000000" | bc -l)" \
+    "$(echo "$rss / 1024" | bc -l)" "$(echo "$size / 1024" | bc -l)"
+  rm -rf "$out"
+}
+for p in triangle box sphere patch; do
+  for s in 1 2 3; do run "$p" "$s" "$cases"; done
+  run "$p" 1 $((cases * 10))
+done
