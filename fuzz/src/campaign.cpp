@@ -683,6 +683,10 @@ template <class G> class Runner {
       out.mark_incomplete(interrupted ? "an interrupted campaign is writing its files (or was killed while it did)"
                                       : "a campaign is writing its files (or was killed while it did)");
       write_representatives<G>(opt_.out_dir, c, fams_, reps_);
+      // The run's time includes writing its findings (what a user waits for), as the streamed
+      // writes of --all-findings are inside it.
+      c.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() +
+                       (base_ ? base_->wall_seconds : 0.0);
     }
     write_outputs(opt_.out_dir, c);
     out.clear_incomplete();
