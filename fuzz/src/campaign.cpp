@@ -562,7 +562,8 @@ void read_findings(const std::string& dir, const Campaign& c, const std::vector<
         const std::uint64_t worst_want = c.all_findings ? 0 : (st.compared > 0 ? 1 : 0);
         if (counts[fi][kWorstT] != worst_want)
           throw std::invalid_argument(path + ": " + std::to_string(counts[fi][kWorstT]) + " worst_t rows for family " +
-                                      c.families[fi] + ", expected " + std::to_string(worst_want));
+                                      c.families[fi] + ", expected " + std::to_string(worst_want) +
+                                      ": the file and the record disagree");
       }
     }
 }
@@ -669,11 +670,23 @@ template <class G> class Runner {
       for (std::size_t i = 0; i < c.cells.size(); ++i) c.cells[i].s.merge(base_->cells[i].s);
     }
     if (!opt_.all_findings) {
-      if (reps_.cells.empty()) reps_.resize(fams_.size(), M_);
-      for (auto& f : found) merge_into(reps_, f);
+      // Into the first worker's set when not resuming (no third copy of the representatives).
+      std::size_t from = 0;
+      if (reps_.cells.empty()) {
+        reps_ = std::move(found[0]);
+        from = 1;
+      }
+      for (std::size_t w = from; w < found.size(); ++w) {
+        merge_into(reps_, found[w]);
+        found[w] = FindingsSet{};
+      }
       out.mark_incomplete(interrupted ? "an interrupted campaign is writing its files (or was killed while it did)"
                                       : "a campaign is writing its files (or was killed while it did)");
       write_representatives<G>(opt_.out_dir, c, fams_, reps_);
+      // The run's time includes writing its findings (what a user waits for), as the streamed
+      // writes of --all-findings are inside it.
+      c.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() +
+                       (base_ ? base_->wall_seconds : 0.0);
     }
     write_outputs(opt_.out_dir, c);
     out.clear_incomplete();
