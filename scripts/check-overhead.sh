@@ -22,7 +22,7 @@ median() { sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2
 {
   echo "# What the artifact check costs with --maps off"
   echo
-  echo "\`scripts/check-overhead.sh $runs\`: \`isect render builtin:SCENE --threads 2\` (maps off), the release preset"
+  echo "\`scripts/check-overhead.sh $runs\`: \`isect render builtin:SCENE --width 480 --threads 2\` (maps off), the release preset"
   echo "(\`-O2 -DNDEBUG -ffp-contract=off -fno-tree-slp-vectorize\`) as built against the same sources with"
   echo "\`ISECT_ARTIFACT_CHECK=OFF\` (check and counters compiled out), interleaved $runs times; median trace seconds."
   echo "Machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) cores; commit $(git rev-parse --short HEAD)."
