@@ -356,18 +356,21 @@ Scene contact() {
   return s;
 }
 
-// False occlusion by neighbours: a finely tessellated wavy surface (2 x 48 x 48 triangles sharing
-// their edges) seen and lit at grazing angles. A shadow ray whose origin moved, by the offset or
-// by the hit point's error, under a neighbouring triangle (or whose direction grazes the surface)
-// is blocked by that neighbour where the exact point sees the light.
+// False occlusion by neighbours: a corrugated surface (V-grooves, 2 x 32 x 32 triangles sharing
+// their edges) seen at a grazing angle along the grooves and lit from the side. Near a groove's
+// valley the two facets meet at a concave fold: an origin that moves sideways instead of along
+// the normal ends up behind the other facet, and its shadow ray is blocked by that neighbour where
+// the exact point sees the light. rtg6 does exactly that away from the origin (try
+// --scene-offset 1e3,1e3,0): its steps are ULPs of each coordinate, so a large x moves far while a
+// small z barely does. Unoffset origins (none) show acne on every facet.
 Scene grazing() {
   Scene s;
   s.name = "grazing";
   s.width = 160; s.height = 120;
-  s.camera.from = {-2.6, -2.6, 0.45};
+  s.camera.from = {0.15, -2.4, 0.35};
   s.camera.at = {0.0, 0.0, 0.0};
   s.camera.up = {0, 0, 1};
-  s.camera.fov_deg = 35;
+  s.camera.fov_deg = 38;
   s.ambient = dvec3(0.03);
   s.background = {0.2, 0.25, 0.35};
   Material m; m.name = "surface"; m.color = {0.7, 0.7, 0.65};
@@ -375,21 +378,18 @@ Scene grazing() {
   Object o;
   o.kind = ShapeKind::mesh;
   o.material = mm;
-  o.name = "wavy surface";
-  const int n = 48;
-  auto h = [](double x, double y) { return 0.06 * std::sin(3.1 * x + 0.4) * std::cos(2.3 * y - 0.2); };
-  auto P = [&](int i, int j) {
-    const double x = -2 + 4.0 * i / n, y = -2 + 4.0 * j / n;
-    return dvec3(x, y, h(x, y));
-  };
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
+  o.name = "corrugated surface";
+  const int nx = 32, ny = 32;
+  auto z = [](int i) { return (i % 2) ? 0.06 : 0.0; };  // valleys at even columns, ridges at odd
+  auto P = [&](int i, int j) { return dvec3(-2 + 4.0 * i / nx, -2 + 4.0 * j / ny, z(i)); };
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
       const dvec3 a = P(i, j), b = P(i + 1, j), c = P(i + 1, j + 1), d = P(i, j + 1);
       for (const dvec3& v : {a, b, c, a, c, d}) o.triangles.push_back(v);
     }
   s.objects.push_back(o);
   Light l;
-  l.position = {6.0, -3.0, 0.35};  // grazing
+  l.position = {3.0, -1.0, 1.6};  // to the side, above: both facets of a groove lit, the valleys' folds concave
   l.color = dvec3(1.0);
   s.lights.push_back(l);
   return s;
