@@ -13,5 +13,12 @@ foreach(mod render bench)
   endif()
 endforeach()
 target_compile_definitions(isect PRIVATE ISECT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# What the report says it was built with (the build type's flags and the project's own options).
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _isect_bt)
+target_compile_definitions(isect PRIVATE
+  ISECT_BUILD_FLAGS="${CMAKE_BUILD_TYPE}: ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_isect_bt}} -ffp-contract=off -fno-fast-math -fno-tree-slp-vectorize")
+# isect report renders its Markdown to HTML with cmark-gfm (tables extension).
+pkg_check_modules(CMARK_GFM REQUIRED IMPORTED_TARGET libcmark-gfm)
+target_link_libraries(isect PRIVATE PkgConfig::CMARK_GFM)
 target_compile_options(isect PRIVATE -Wall -Wextra)
 install(TARGETS isect RUNTIME DESTINATION bin)

@@ -34,6 +34,17 @@ if(ISECT_BUILD_TOOLS)
   endforeach()
 endif()
 
+# isect report end to end, with the browser test (headless Chromium): not in sanitizer builds,
+# where the report's dozen child runs would take minutes.
+if(TARGET isect AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
+  add_executable(test_report main.cpp report/report.cpp)
+  target_link_libraries(test_report PRIVATE Catch2::Catch2)
+  target_include_directories(test_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(test_report PRIVATE ISECT_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
+  add_dependencies(test_report isect)
+  catch_discover_tests(test_report TEST_PREFIX "report/")
+endif()
+
 add_subdirectory(consumer)
 
 # The floating-point build test: -ffp-contract=off must hold even where FMA instructions exist.

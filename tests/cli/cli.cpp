@@ -135,8 +135,8 @@ TEST_CASE("isect explain: every method beside the exact answer", "[cli]") {
   CHECK(bad.code == 2);
 }
 
-TEST_CASE("isect report: the main job covers every primitive and method", "[cli]") {
-  const Run r = run("report");
+TEST_CASE("isect report suites: the sample suites' table covers every primitive and method", "[cli]") {
+  const Run r = run("report suites");
   INFO(r.err);
   REQUIRE(r.code == 0);
   for (const char* s : {"## triangle", "## box", "## sphere", "## patch", "watertight f32", "slab_robust f64"})
