@@ -6,3 +6,5 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 find_package(isect REQUIRED)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE isect::intersect)
+add_executable(example example.cpp)  # the README's example, verbatim
+target_link_libraries(example PRIVATE isect::intersect)
