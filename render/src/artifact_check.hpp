@@ -30,7 +30,11 @@ namespace isect::render::detail {
 
 enum RayClassIndex : int { kOk = 0, kSelfHit, kAcne, kLeak, kFalseOcclusion, kWrongHit, kUndecided };
 enum RayKindIndex : int { kShadowRay = 0, kReflectionRay, kRefractionRay, kGlossyRay };
-enum UndecidedIndex : int { kParentFalseHit = 0, kParentTangent, kDegenerate };
+enum UndecidedIndex : int { kParentFalseHit = 0, kParentTangent, kDegenerate, kBudget };
+// A ray whose reference needs more candidates than this beyond double intervals (a scene collapsed
+// below its precision: every primitive overlapping every other) is undecided (escalation_budget)
+// rather than judged at MPFI and GMP cost for each of thousands of candidates.
+constexpr int kEscalationBudget = 8;
 
 struct Verdict {
   int cls = kOk;
@@ -47,8 +51,9 @@ template <class T> class ArtifactChecker {
     const Origin o = origin(s, time);
     if (o.reason >= 0) return {kUndecided, o.reason};
     const glm::dvec3 d = D(r.d);
-    bool unknown = false;
-    const bool ref = any_hit(*o.hit, s, d, double(r.tmax), time, unknown);
+    bool unknown = false, over = false;
+    const bool ref = any_hit(*o.hit, s, d, double(r.tmax), time, unknown, over);
+    if (over) return {kUndecided, kBudget};
     if (!ref && unknown) return {kUndecided, kDegenerate};
     if (ref == run_occluded) return v;
     if (run_occluded) return {run_own ? kAcne : kFalseOcclusion, -1};
@@ -61,6 +66,7 @@ template <class T> class ArtifactChecker {
     if (o.reason >= 0) return {kUndecided, o.reason};
     const glm::dvec3 d = D(r.d);
     Nearest ref = nearest(*o.hit, s, d, time);
+    if (ref.over) return {kUndecided, kBudget};
     if (ref.unknown) return {kUndecided, kDegenerate};
     if (!h.hit) return {ref.found ? kLeak : kOk, -1};
     // The run's hit in the reference's parameter: o_run + t d = x + s d.
@@ -98,7 +104,7 @@ template <class T> class ArtifactChecker {
     double s_lo, s_hi;
   };
   struct Nearest {
-    bool found = false, unknown = false;
+    bool found = false, unknown = false, over = false;
     double s_lo = 0, s_hi = std::numeric_limits<double>::infinity();
     std::vector<Cand> hits;  // certain hits (the first and any tied with it)
     bool is_tied(std::uint32_t prim, int ci, int cj) const {
@@ -287,22 +293,26 @@ template <class T> class ArtifactChecker {
   }
 
   bool any_hit(const oracle::ExactHit& x, const Surface<T>& s, const glm::dvec3& d, double smax, T time,
-               bool& unknown) const {
+               bool& unknown, bool& over) const {
     bool hit = false;
+    int escalated = 0;
     candidates(x, d, [&] { return smax; }, [&](std::uint32_t prim, int ci, int cj) {
       const oracle::SegmentHit h = oracle::first_hit(x, d, smax, ref_prim(prim, ci, cj, time), is_origin_prim(s, prim, ci, cj));
       if (h.hit == oracle::Certain::yes) { hit = true; return false; }
       if (h.hit == oracle::Certain::unknown) unknown = true;
+      if ((h.level > 0 || h.hit == oracle::Certain::unknown) && ++escalated > kEscalationBudget) { over = true; return false; }
       return true;
     });
-    return hit;
+    return hit && !over;
   }
 
   Nearest nearest(const oracle::ExactHit& x, const Surface<T>& s, const glm::dvec3& d, T time) const {
     Nearest n;
     std::vector<Cand> unknowns;
+    int escalated = 0;
     candidates(x, d, [&] { return n.s_hi; }, [&](std::uint32_t prim, int ci, int cj) {
       const oracle::SegmentHit h = oracle::first_hit(x, d, n.s_hi, ref_prim(prim, ci, cj, time), is_origin_prim(s, prim, ci, cj));
+      if ((h.level > 0 || h.hit == oracle::Certain::unknown) && ++escalated > kEscalationBudget) { n.over = true; return false; }
       if (h.hit == oracle::Certain::yes) {
         n.hits.push_back({prim, ci, cj, h.s_lo, h.s_hi});
         if (!n.found || h.s_hi < n.s_hi) { n.s_hi = h.s_hi; }
@@ -312,6 +322,7 @@ template <class T> class ArtifactChecker {
       }
       return true;
     });
+    if (n.over) return n;
     // The first hit's enclosure: the smallest upper end, and every hit whose enclosure reaches it
     // is tied with it; a primitive left undecided within that range makes the answer unknown.
     if (n.found) {

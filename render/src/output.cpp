@@ -241,7 +241,7 @@ std::string stats_text(const RenderResult& r) {
     for (int k = 0; k < 6; ++k) line((std::string("from ") + kPrimKindNames[k]).c_str(), s.check.by_prim[std::size_t(k)]);
     if (a.n[kRayClassCount - 1]) {
       o << "  undecided:";
-      for (int k = 0; k < 3; ++k)
+      for (int k = 0; k < kUndecidedCount; ++k)
         if (s.check.undecided[std::size_t(k)]) o << " " << kUndecidedNames[k] << " " << s.check.undecided[std::size_t(k)];
       o << "\n";
     }
@@ -299,7 +299,7 @@ std::string stats_json(const RenderResult& r, const std::string& scene_spec, con
       add_counts(x, s.check.by_prim[std::size_t(k)]);
       c["by_primitive_left"][kPrimKindNames[k]] = x;
     }
-    for (int k = 0; k < 3; ++k) c["undecided_reasons"][kUndecidedNames[k]] = s.check.undecided[std::size_t(k)];
+    for (int k = 0; k < kUndecidedCount; ++k) c["undecided_reasons"][kUndecidedNames[k]] = s.check.undecided[std::size_t(k)];
     j["check"] = c;
   } else {
     j["check"] = nullptr;  // secondary rays were not judged (no --maps)

@@ -14,7 +14,7 @@ namespace isect::render::detail {
 
 constexpr int kRayClasses = 7;       // ok, self_hit, acne, leak, false_occlusion, wrong_hit, undecided
 constexpr int kRayKinds = 4;         // shadow, reflection, refraction, glossy
-constexpr int kUndecidedReasons = 3; // parent false hit, parent tangent, degenerate
+constexpr int kUndecidedReasons = kUndecidedCount;  // kUndecidedNames
 
 // The artifact check's counts of one thread: class per ray kind and per primitive kind left, and
 // the reasons of the undecided ones (artifact_check.hpp's indices).

@@ -175,7 +175,9 @@ inline constexpr const char* kRayClassNames[kRayClassCount] = {"ok", "self_hit",
                                                                "false_occlusion", "wrong_hit", "undecided"};
 inline constexpr const char* kRayKindNames[4] = {"shadow", "reflection", "refraction", "glossy"};
 inline constexpr const char* kPrimKindNames[6] = {"sphere", "triangle", "box", "patch", "heightfield", "cone"};
-inline constexpr const char* kUndecidedNames[3] = {"parent_false_hit", "parent_tangent", "degenerate"};
+inline constexpr int kUndecidedCount = 4;
+inline constexpr const char* kUndecidedNames[kUndecidedCount] = {"parent_false_hit", "parent_tangent", "degenerate",
+                                                                 "escalation_budget"};
 
 struct ClassCounts {
   std::array<std::uint64_t, kRayClassCount> n{};
@@ -191,7 +193,7 @@ struct CheckStats {
   ClassCounts all;                        // every secondary ray, one class each
   std::array<ClassCounts, 4> by_ray{};    // by kRayKindNames
   std::array<ClassCounts, 6> by_prim{};   // by the kind of the primitive the ray leaves (kPrimKindNames)
-  std::array<std::uint64_t, 3> undecided{};  // by kUndecidedNames (sum: all.n[undecided])
+  std::array<std::uint64_t, kUndecidedCount> undecided{};  // by kUndecidedNames (sum: all.n[undecided])
 };
 // The 95% Wilson score interval of k successes in n trials ([0, 1] when n == 0).
 void wilson95(std::uint64_t k, std::uint64_t n, double& lo, double& hi);
