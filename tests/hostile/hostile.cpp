@@ -76,6 +76,20 @@ void refused(const Run& r, const std::vector<std::string>& want) {
 
 const std::string kScene = std::string(ISECT_TEST_DATA) + "/render/";
 
+// Waits (up to 60 s: the program loads slowly on a busy machine) until process `pid` catches
+// `sig` (/proc/PID/status, SigCgt), so that the signal a test sends reaches the program's handler
+// and not the default action of a process still starting.
+void wait_for_handler(pid_t pid, int sig) {
+  for (int i = 0; i < 3000; ++i) {
+    std::ifstream st("/proc/" + std::to_string(pid) + "/status");
+    std::string line;
+    while (std::getline(st, line))
+      if (line.rfind("SigCgt:", 0) == 0 && (std::stoull(line.substr(7), nullptr, 16) >> (sig - 1)) & 1) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  FAIL("process " << pid << " never installed a handler for signal " << sig);
+}
+
 // A minimal TOML scene with one extra table text.
 std::string toml_scene(const std::string& extra, const std::string& object = "center = [0, 0, 0]\nradius = 1\n") {
   return extra + "\n[materials.m]\ntype = \"diffuse\"\n[[objects]]\ntype = \"sphere\"\nmaterial = \"m\"\n" + object;
@@ -251,7 +265,7 @@ TEST_CASE("hostile: render checks its output paths before rendering and never wr
   CHECK(!fs::exists(d / "p.exr"));
 }
 
-TEST_CASE("hostile: SIGTERM and SIGINT stop a render, keep the partial image and exit 1", "[hostile]") {
+TEST_CASE("hostile: SIGTERM and SIGINT stop a render within a second whatever the sample counts, keep the partial image, exit 1", "[hostile]") {
   const fs::path d = scratch("sigterm");
   fs::create_directories(d);
   for (int sig : {SIGTERM, SIGINT}) {
@@ -263,16 +277,20 @@ TEST_CASE("hostile: SIGTERM and SIGINT stop a render, keep the partial image and
     if (pid == 0) {
       std::freopen("/dev/null", "w", stderr);
       std::freopen("/dev/null", "w", stdout);
-      ::execl(bin.c_str(), bin.c_str(), "render", "builtin:cornell", "--width", "256", "--height", "256", "--spp", "256",
-              "--aa", "stratified", "--quiet", "--out", out.c_str(), static_cast<char*>(nullptr));
+      // 65536 shadow rays per shading point: one tile takes minutes, so only a check inside the
+      // tile (the tracer's, per light sample) stops it in time.
+      ::execl(bin.c_str(), bin.c_str(), "render", "builtin:softshadow", "--width", "64", "--height", "64",
+              "--light-samples", "65536", "--quiet", "--out", out.c_str(), static_cast<char*>(nullptr));
       ::_exit(127);
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    wait_for_handler(pid, sig);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // into the tiles
     REQUIRE(::kill(pid, sig) == 0);
     const auto t0 = std::chrono::steady_clock::now();
     int status = 0;
     REQUIRE(::waitpid(pid, &status, 0) == pid);
-    CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(10));
+    // A second for the stop, one more for writing the partial image and the JSON on a loaded machine.
+    CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(2));
     REQUIRE(WIFEXITED(status));
     CHECK(WEXITSTATUS(status) == 1);
     CHECK(fs::exists(out));
@@ -292,7 +310,8 @@ TEST_CASE("hostile: SIGINT stops a benchmark within a second, keeps the rows tim
             static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  wait_for_handler(pid, SIGINT);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // into the measurements
   REQUIRE(::kill(pid, SIGINT) == 0);
   const auto t0 = std::chrono::steady_clock::now();
   int status = 0;
@@ -315,7 +334,8 @@ TEST_CASE("hostile: a campaign's --out is owned by one run: lock, non-empty refu
             static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  for (int i = 0; i < 100 && !fs::exists(d / "a" / "campaign.lock"); ++i)
+  wait_for_handler(pid, SIGINT);
+  for (int i = 0; i < 3000 && !fs::exists(d / "a" / "campaign.lock"); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   const auto t0 = std::chrono::steady_clock::now();
@@ -348,7 +368,8 @@ TEST_CASE("hostile: an interrupted campaign resumed gives the uninterrupted camp
             "--findings", "50", "-q", static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  wait_for_handler(pid, SIGINT);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
   ::kill(pid, SIGINT);
   int status = 0;
   ::waitpid(pid, &status, 0);
