@@ -22,6 +22,7 @@
 #include "isect/fuzz/campaign.hpp"
 #include "isect/fuzz/generators.hpp"
 #include "isect/oracle.hpp"
+#include "wait_for_handler.hpp"
 
 using namespace isect;
 using namespace isect::fuzz;
@@ -427,6 +428,7 @@ TEST_CASE("isect fuzz: SIGINT stops a campaign, keeps its findings, writes its s
             "--seed", "5", static_cast<char*>(nullptr));
     ::_exit(127);
   }
+  wait_for_handler(pid, SIGINT);
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   REQUIRE(::kill(pid, SIGINT) == 0);
   int status = 0;

@@ -16,6 +16,8 @@
 #include <thread>
 #include <vector>
 
+#include "wait_for_handler.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -76,19 +78,7 @@ void refused(const Run& r, const std::vector<std::string>& want) {
 
 const std::string kScene = std::string(ISECT_TEST_DATA) + "/render/";
 
-// Waits (up to 60 s: the program loads slowly on a busy machine) until process `pid` catches
-// `sig` (/proc/PID/status, SigCgt), so that the signal a test sends reaches the program's handler
-// and not the default action of a process still starting.
-void wait_for_handler(pid_t pid, int sig) {
-  for (int i = 0; i < 3000; ++i) {
-    std::ifstream st("/proc/" + std::to_string(pid) + "/status");
-    std::string line;
-    while (std::getline(st, line))
-      if (line.rfind("SigCgt:", 0) == 0 && (std::stoull(line.substr(7), nullptr, 16) >> (sig - 1)) & 1) return;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  FAIL("process " << pid << " never installed a handler for signal " << sig);
-}
+
 
 // A minimal TOML scene with one extra table text.
 std::string toml_scene(const std::string& extra, const std::string& object = "center = [0, 0, 0]\nradius = 1\n") {
@@ -97,8 +87,39 @@ std::string toml_scene(const std::string& extra, const std::string& object = "ce
 
 }  // namespace
 
-TEST_CASE("hostile: every numeric option goes through the checked parser (negative, overflow, NaN, junk)", "[hostile]") {
-  struct Opt { std::string cmd, opt; };
+namespace {
+struct Opt { std::string cmd, opt; };
+// Every option with a negative value (CLI11 wrapped -5 into 2^64 - 5); overflow and non-finite
+// values on the options listed in `more` (each run loads the whole program: keep the count low).
+void check_options(const std::vector<Opt>& opts, const std::vector<std::size_t>& more) {
+  for (const auto& o : opts) {
+    INFO(o.cmd << " " << o.opt);
+    refused(isect(o.cmd + " " + o.opt + " -5"), {o.opt});
+  }
+  for (std::size_t i : more)
+    for (const char* v : {"18446744073709551616", "nan"}) {
+      INFO(opts[i].cmd << " " << opts[i].opt << " " << v);
+      refused(isect(opts[i].cmd + " " + opts[i].opt + " " + v), {opts[i].opt});
+    }
+  CHECK(!fs::exists(root() / "never"));
+}
+}  // namespace
+
+TEST_CASE("hostile: every numeric option of render goes through the checked parser", "[hostile]") {
+  check_options({{"render builtin:softshadow", "--width"}, {"render builtin:softshadow", "--height"},
+                 {"render builtin:softshadow", "--spp"}, {"render builtin:softshadow", "--threads"},
+                 {"render builtin:softshadow", "--seed"}, {"render builtin:softshadow", "--max-depth"},
+                 {"render builtin:softshadow", "--contrast"}, {"render builtin:softshadow", "--light-samples"},
+                 {"render builtin:softshadow", "--glossy-samples"}, {"render builtin:softshadow", "--adaptive-depth"}},
+                {0, 6});
+  refused(isect("render builtin:softshadow --threads 100000"), {"--threads", "out of range"});
+  refused(isect("render builtin:softshadow --spp 2147483647 --aa stratified"), {"--spp", "1..65536"});
+  refused(isect("render builtin:softshadow --width 65536 --height 65536"), {"larger than the limit"});
+  refused(isect("render builtin:softshadow --width 0"), {"--width"});
+  refused(isect("render builtin:softshadow --contrast inf"), {"--contrast", "not a finite number"});
+}
+
+TEST_CASE("hostile: every numeric option of fuzz, bench and table goes through the checked parser (negative, overflow, NaN, junk)", "[hostile]") {
   const std::vector<Opt> opts = {
       {"fuzz triangle --out " + (root() / "never").string(), "--cases"},
       {"fuzz triangle --out " + (root() / "never").string(), "--seed"},
@@ -109,35 +130,14 @@ TEST_CASE("hostile: every numeric option goes through the checked parser (negati
       {"bench triangle", "--cases"}, {"bench triangle", "--reps"}, {"bench triangle", "--min-rep-ms"},
       {"bench triangle", "--seed"},
       {"table accuracy", "--cases"}, {"table accuracy", "--seed"}, {"table accuracy", "--threads"},
-      {"table cost", "--cases"},
-      {"render builtin:softshadow", "--width"}, {"render builtin:softshadow", "--height"},
-      {"render builtin:softshadow", "--spp"}, {"render builtin:softshadow", "--threads"},
-      {"render builtin:softshadow", "--seed"}, {"render builtin:softshadow", "--max-depth"},
-      {"render builtin:softshadow", "--contrast"}, {"render builtin:softshadow", "--light-samples"},
-      {"render builtin:softshadow", "--glossy-samples"}, {"render builtin:softshadow", "--adaptive-depth"}};
-  // Every option with a negative value (CLI11 wrapped -5 into 2^64 - 5); overflow and non-finite
-  // values on one option of each kind (each run loads the whole program: keep the count low).
-  for (const auto& o : opts) {
-    INFO(o.cmd << " " << o.opt);
-    refused(isect(o.cmd + " " + o.opt + " -5"), {o.opt});
-  }
-  for (const auto& o : {opts[0], opts[1], opts[8], opts[14], opts[20]})
-    for (const char* v : {"18446744073709551616", "nan"}) {
-      INFO(o.cmd << " " << o.opt << " " << v);
-      refused(isect(o.cmd + " " + o.opt + " " + v), {o.opt});
-    }
-  CHECK(!fs::exists(root() / "never"));
+      {"table cost", "--cases"}};
+  check_options(opts, {0, 1, 8});
   // Caps on what an option may ask for, each with its documented range in the message.
   refused(isect("fuzz triangle --out " + (root() / "never").string() + " --threads 100000"), {"--threads", "out of range"});
-  refused(isect("render builtin:softshadow --threads 100000"), {"--threads", "out of range"});
-  refused(isect("render builtin:softshadow --spp 2147483647 --aa stratified"), {"--spp", "1..65536"});
-  refused(isect("render builtin:softshadow --width 65536 --height 65536"), {"larger than the limit"});
-  refused(isect("render builtin:softshadow --width 0"), {"--width"});
   refused(isect("bench triangle --cases 18446744073709551615"), {"--cases"});
   refused(isect("bench triangle --cases 16 --reps 1 --min-rep-ms nan"), {"--min-rep-ms", "not a finite number"});
   refused(isect("bench triangle --reps 0"), {"--reps"});
   refused(isect("fuzz triangle --out " + (root() / "never").string() + " --cases 1,5"), {"--cases", "not an integer"});
-  refused(isect("render builtin:softshadow --contrast inf"), {"--contrast", "not a finite number"});
 }
 
 TEST_CASE("hostile: explain and report check their whole input before printing anything", "[hostile]") {
@@ -201,6 +201,10 @@ TEST_CASE("hostile: scene values in TOML, NFF and OBJ: one set of rules, file:li
     refused(isect("render " + (d / c.name).string() + " --quiet --out " + out.string()), {c.where, c.why});
     CHECK(!fs::exists(out));
   }
+}
+
+TEST_CASE("hostile: OBJ files: the scene rules at the OBJ's own line, indices in 64 bits, no material libraries", "[hostile]") {
+  const fs::path d = scratch("objs");
   // OBJ: the same rules, with the OBJ's own line, and indices checked in 64 bits.
   put(d / "short.obj", "v 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   put(d / "big.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 1431655766\n");
@@ -256,8 +260,10 @@ TEST_CASE("hostile: render checks its output paths before rendering and never wr
   const fs::path d = scratch("outputs");
   fs::create_directories(d);
   const auto t0 = std::chrono::steady_clock::now();
-  refused(isect("render builtin:softshadow --quiet --out /nonexistent-dir/x.exr"), {"/nonexistent-dir", "does not exist"});
-  CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(5));  // before the scene, not after a render
+  // A render that would take minutes (65536 shadow rays per shading point) is refused at once.
+  refused(isect("render builtin:softshadow --light-samples 65536 --quiet --out /nonexistent-dir/x.exr"),
+          {"/nonexistent-dir", "does not exist"});
+  CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(15));
   fs::create_directories(d / "o.json");  // the statistics path is a directory
   refused(isect("render builtin:softshadow --quiet --out " + (d / "o.exr").string()), {"o.json", "is a directory"});
   CHECK(!fs::exists(d / "o.exr"));
@@ -340,7 +346,8 @@ TEST_CASE("hostile: a campaign's --out is owned by one run: lock, non-empty refu
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   const auto t0 = std::chrono::steady_clock::now();
   refused(isect("fuzz box --out " + (d / "a").string() + " --cases 1000 -q"), {"another isect run"});
-  CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(3));
+  // At once: not after the first run's 30 s (the bound is the program's start on a busy machine).
+  CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(15));
   ::kill(pid, SIGINT);
   int status = 0;
   ::waitpid(pid, &status, 0);
