@@ -109,15 +109,6 @@ void run(const RenderArgs& a_in) {
   }
   transform_scene(scene, a.scene_scale, offset);
   a.o.load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  {  // The image size cap (isect/numbers.hpp), on the size the options and the scene give.
-    const double w = a.o.width ? a.o.width : (scene.width ? scene.width : 256);
-    double h = a.o.height ? a.o.height : (scene.height ? scene.height : 256);
-    if (a.o.width && !a.o.height && scene.width > 0 && scene.height > 0) h = std::ceil(w * scene.height / scene.width);
-    if (w * h > double(isect::io::kMaxImagePixels) || h > isect::io::kMaxImageSide)
-      throw isect::cli::Exit(2, "render: a " + std::to_string((long long)w) + "x" + std::to_string((long long)h) +
-                                    " image is larger than the limit of " +
-                                    std::to_string(isect::io::kMaxImagePixels) + " pixels");
-  }
   for (const std::string& n : scene.notes) std::cerr << "note: " << n << "\n";
   RenderResult r;
   {

@@ -8,17 +8,27 @@
 
 namespace isect::render {
 
-CameraModel::CameraModel(const Camera& c, int width, int height) : cam(c), W(width), H(height) {
+CameraProblem camera_problem(const Camera& c) {
   const dvec3 f = c.at - c.from;
   const double flen = glm::length(f);
-  if (!(flen > 0)) throw std::invalid_argument("camera: 'from' and 'at' coincide");
+  if (!(flen > 0) || !std::isfinite(flen)) return CameraProblem::coincide;
+  if (!(glm::length(glm::cross(f / flen, c.up)) > 0)) return CameraProblem::up_parallel;
+  return CameraProblem::none;
+}
+
+CameraModel::CameraModel(const Camera& c, int width, int height) : cam(c), W(width), H(height) {
+  switch (camera_problem(c)) {
+    case CameraProblem::coincide: throw std::invalid_argument("camera: 'from' and 'at' coincide (or are too far apart)");
+    case CameraProblem::up_parallel: throw std::invalid_argument("camera: 'up' is parallel to the view direction");
+    case CameraProblem::none: break;
+  }
+  const dvec3 f = c.at - c.from;
+  const double flen = glm::length(f);
   fwd = f / flen;
   // The image's right is view x up. This is also the SPD's convention: its preview
   // (lib_create_view_matrix) maps right = up x view to screen x with a negative scale, and its
   // POV-Ray output writes `right -(up x view)`, so SPD images are not mirrored under it.
-  right = glm::cross(fwd, c.up);
-  if (!(glm::length(right) > 0)) throw std::invalid_argument("camera: 'up' is parallel to the view direction");
-  right = glm::normalize(right);
+  right = glm::normalize(glm::cross(fwd, c.up));
   up = glm::cross(right, fwd);
   tan_half = std::tan(c.fov_deg * 3.14159265358979323846 / 360.0);
   // NFF's angle reaches the centres of the outer pixel rows, half a pixel inside the image edge.

@@ -86,10 +86,11 @@ void check_resolution(const Where& w, std::int64_t width, std::int64_t height) {
 }
 
 void check_camera(const Camera& c, const Where& at, const Where& up) {
-  const dvec3 f = c.at - c.from;
-  const double flen = glm::length(f);
-  if (!(flen > 0) || !std::isfinite(flen)) refuse(at, "'from' and 'at' coincide (or are too far apart)");
-  if (!(glm::length(glm::cross(f / flen, c.up)) > 0)) refuse(up, "'up' is parallel to the view direction");
+  switch (camera_problem(c)) {
+    case CameraProblem::coincide: refuse(at, "'from' and 'at' coincide (or are too far apart)");
+    case CameraProblem::up_parallel: refuse(up, "'up' is parallel to the view direction");
+    case CameraProblem::none: break;
+  }
 }
 
 void check_heightfield(const Where& w, const HeightFieldData& hf) {

@@ -129,9 +129,12 @@ template <class T> void run(Frame<T>& fr, RenderResult& res) {
 template <class T> RenderResult render_t(const Scene& sc, const RenderOptions& opt) {
   RenderResult res;
   Frame<T> fr(sc, opt);
-  if (std::uint64_t(fr.W) * std::uint64_t(fr.H) > io::kMaxImagePixels)
-    throw std::invalid_argument("image " + std::to_string(fr.W) + "x" + std::to_string(fr.H) + " exceeds the cap of " +
-                                std::to_string(io::kMaxImagePixels) + " pixels (--width, --height)");
+  // The image size cap (isect/numbers.hpp) on the size the options and the scene give, before
+  // anything is allocated.
+  if (std::uint64_t(fr.W) * std::uint64_t(fr.H) > io::kMaxImagePixels || fr.W > io::kMaxImageSide || fr.H > io::kMaxImageSide)
+    throw std::invalid_argument("render: a " + std::to_string(fr.W) + "x" + std::to_string(fr.H) +
+                                " image is larger than the limit of " + std::to_string(io::kMaxImagePixels) +
+                                " pixels, " + std::to_string(io::kMaxImageSide) + " a side (--width, --height)");
   if (fr.max_depth < 1 || fr.max_depth > io::kMaxDepth)
     throw std::invalid_argument("ray-tree depth " + std::to_string(fr.max_depth) + " outside 1.." +
                                 std::to_string(io::kMaxDepth));

@@ -256,6 +256,11 @@ void validate(const RenderOptions&);
 // The camera of a W x H image: eye ray through image position (px, py) in pixels (y down) with
 // the lens point (lx, ly) in the unit disc (ignored by a pinhole or a zero aperture). The tracer
 // and the benchmark's Embree side use this one definition.
+// Why a camera cannot make rays, or none: the one rule behind the scene parsers' errors (with the
+// key's place) and CameraModel's.
+enum class CameraProblem { none, coincide, up_parallel };
+CameraProblem camera_problem(const Camera&);
+
 struct CameraModel {
   CameraModel(const Camera& c, int width, int height);
   void ray(double px, double py, double lx, double ly, dvec3& o, dvec3& d) const;
