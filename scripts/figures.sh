@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates every figure the README quotes, into docs/figures/, with the machine it ran on.
 # Needs a release build (cmake --preset release && cmake --build --preset release) and taskset.
-# ~2-3 minutes.
+# Tens of minutes (the full benchmark, 20 more benchmark runs, the sweep, the report).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 B=build/release/bin/isect
@@ -16,7 +16,7 @@ mkdir -p "$out"
   echo "build: cmake --preset release (-O2 -DNDEBUG -ffp-contract=off -fno-tree-slp-vectorize)"
   echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
 } > "$out/machine.txt"
-$B report > "$out/report.md"
+$B report suites > "$out/report.md"
 $B bench oracle --format csv > "$out/oracle-bench.csv"
 for p in triangle box sphere patch; do
   # The default campaign (1M cases, every family and method, both precisions, all cores), as issue 4 states its rate.
@@ -57,5 +57,13 @@ cp "$tmp"/sweep/sheet-*.png "$out/sweep/"
 cp "$tmp"/sweep/plots/scale-*.png "$tmp"/sweep/plots/distance-*.png "$out/sweep/"
 # What the artifact check's counters cost a render with --maps off.
 scripts/check-overhead.sh 5 "$out/check-overhead.md" > /dev/null
+# The main job's report and a screenshot of it for the README (headless Chromium, no network).
+$B report --out "$tmp/report" > /dev/null
+chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking \
+  --disable-component-update --disable-sync --user-data-dir="$tmp/chromium" --window-size=1280,1500 \
+  --screenshot="$out/report.png" "file://$tmp/report/index.html" 2>/dev/null
+# The README's generated tables.
+scripts/headlines.py
+scripts/readme-figures.sh
 rm -rf "$tmp"
 echo "figures written to $out"
