@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cfloat>
+#include <iterator>
 
 #include "isect/offset.hpp"
 #include "isect/triangle_moller_trumbore.hpp"
@@ -106,7 +107,7 @@ struct Counts {
 // o + t d (error relative to |o| + |t d|, which can exceed the 256-ULP offset of a small component).
 TEST_CASE("secondary_ray: rtg6 never re-hits the triangle it leaves; none does, measurably", "[offset]") {
   Rng rng(606);
-  Counts c[4], otd;
+  Counts c[std::size(kOffsetStrategies)], otd;
   int otd_none_rehit = 0;
   for (int k = 0; k < 20000; ++k) {
     const double scale = std::pow(10.0, rng.uni(-1, 3));  // scenes from 0.1 to 1000 units
@@ -151,16 +152,18 @@ TEST_CASE("secondary_ray: rtg6 never re-hits the triangle it leaves; none does, 
     otd.wrong_side += wrong_side(r.o);
     otd_none_rehit += triangle::moller_trumbore(secondary_ray(OffsetStrategy::none, p_otd, n, dir, 0.0f), tri).hit;
   }
-  INFO("barycentric p: re-hits none " << c[0].rehit << ", eps-ray " << c[1].rehit << ", eps-normal " << c[2].rehit
-                                      << ", rtg6 " << c[3].rehit << " of " << c[3].cases
-                                      << "; origin on the wrong side: none " << c[0].wrong_side << ", rtg6 "
-                                      << c[3].wrong_side << ". p = o + t d: rtg6 re-hits " << otd.rehit
+  const Counts &none = c[int(OffsetStrategy::none)], &eps_ray = c[int(OffsetStrategy::eps_ray)],
+               &eps_normal = c[int(OffsetStrategy::eps_normal)], &rtg6 = c[int(OffsetStrategy::rtg6)];
+  INFO("barycentric p: re-hits none " << none.rehit << ", eps-ray " << eps_ray.rehit << ", eps-normal "
+                                      << eps_normal.rehit << ", rtg6 " << rtg6.rehit << " of " << rtg6.cases
+                                      << "; origin on the wrong side: none " << none.wrong_side << ", rtg6 "
+                                      << rtg6.wrong_side << ". p = o + t d: rtg6 re-hits " << otd.rehit
                                       << " (none " << otd_none_rehit << ")");
-  REQUIRE(c[3].cases > 15000);
-  CHECK(c[0].rehit > c[0].cases / 20);  // no offset: self-intersection is real (about half in theory)
-  CHECK(c[3].rehit == 0);
-  CHECK(c[3].wrong_side == 0);
-  CHECK(c[2].rehit == 0);  // eps = 1e-4 of the scene size is plenty for these well-shaped triangles
+  REQUIRE(rtg6.cases > 15000);
+  CHECK(none.rehit > none.cases / 20);  // no offset: self-intersection is real (about half in theory)
+  CHECK(rtg6.rehit == 0);
+  CHECK(rtg6.wrong_side == 0);
+  CHECK(eps_normal.rehit == 0);  // eps = 1e-4 of the scene size is plenty for these well-shaped triangles
   // from o + t d the point can be off by more than rtg6's offset (see docs/bounds/offset.md);
   // still far better than no offset
   CHECK(otd.rehit * 100 < otd_none_rehit);
