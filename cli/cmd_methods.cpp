@@ -18,6 +18,7 @@ std::string flags(unsigned c) {
   add(kConservative, "conservative");
   add(kExactShape, "exact-shape");
   add(kNoNaN, "no-nan");
+  add(kCertifiedT, "certified-t");
   return s.empty() ? "-" : s;
 }
 
@@ -33,14 +34,14 @@ void add(CLI::App& root) {
     for (Primitive p : prims)
       for (std::size_t i = 0; i < method_count(p); ++i)
         w = std::max(w, int(std::string(method_info(p, i).name).size()));
-    std::printf("%-9s %-*s %-12s %-34s %s\n", "primitive", w, "method", "precisions", "contract", "description");
+    std::printf("%-9s %-*s %-12s %-46s %s\n", "primitive", w, "method", "precisions", "contract", "description");
     for (Primitive p : prims) {
       for (std::size_t i = 0; i < method_count(p); ++i) {
         const MethodInfo& m = method_info(p, i);
-        std::printf("%-9s %-*s %-12s %-34s %s\n", primitive_name(p), w, m.name, "f32,f64",
+        std::printf("%-9s %-*s %-12s %-46s %s\n", primitive_name(p), w, m.name, "f32,f64",
                     flags(m.contract).c_str(), m.description);
       }
-      std::printf("%-9s %-*s %-12s %-34s %s\n", primitive_name(p), w, "exact", "exact", "oracle",
+      std::printf("%-9s %-*s %-12s %-46s %s\n", primitive_name(p), w, "exact", "exact", "oracle",
                   "exact class and correctly rounded t (CGAL/GMP/MPFR, filtered)");
     }
   });

@@ -10,6 +10,7 @@
 
 #include "internal.hpp"
 #include "peer_mt_avx2.hpp"
+#include "isect/batch8_accurate.hpp"
 #include "isect/oracle.hpp"
 #include "isect/registry.hpp"
 
@@ -208,20 +209,23 @@ void bench_triangle_one_ray(Ctx& c, std::size_t group) {
   std::vector<TriangleMethod> twins;
   for (const auto& m : triangle_methods())
     if (std::string(m.info.name) == "moller_trumbore" || std::string(m.info.name) == "moller_trumbore_fma" ||
-        std::string(m.info.name) == "watertight")
+        std::string(m.info.name) == "watertight" || std::string(m.info.name) == "watertight_accurate")
       twins.push_back(m);
   scalar_rows(c, p, s, twins);
   using H8 = batch8::TriangleHits8;
-  std::vector<H8> o_mt, o_mtf, o_wt, o_mt1, o_mtf1, o_wt1;
+  std::vector<H8> o_mt, o_mtf, o_wt, o_mt1, o_mtf1, o_wt1, o_wa, o_wa1;
   auto one = [](const Ray<float>& r) { return batch8::one_ray(r); };
   auto wone = [](const Ray<float>& r) { return batch8::watertight_one_ray(r); };
+  auto waone = [](const Ray<float>& r) { return batch8::watertight_accurate_one_ray(r); };
   const std::vector<std::function<std::uint64_t()>> sweeps = {
       batch_sweep(s, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::moller_trumbore<simd8::Native>(r, t, h); }, o_mt),
       batch_sweep(s, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::moller_trumbore_fma<simd8::Native>(r, t, h); }, o_mtf),
       batch_sweep(s, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::watertight<simd8::Native>(r, t, h); }, o_wt),
       one_ray_sweep(s, group, one, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::moller_trumbore_1ray<simd8::Native>(r, t, h); }, o_mt1),
       one_ray_sweep(s, group, one, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::moller_trumbore_fma_1ray<simd8::Native>(r, t, h); }, o_mtf1),
-      one_ray_sweep(s, group, wone, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::watertight_1ray<simd8::Native>(r, t, h); }, o_wt1)};
+      one_ray_sweep(s, group, wone, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::watertight_1ray<simd8::Native>(r, t, h); }, o_wt1),
+      batch_sweep(s, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::watertight_accurate<simd8::Native>(r, t, h); }, o_wa),
+      one_ray_sweep(s, group, waone, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::watertight_accurate_1ray<simd8::Native>(r, t, h); }, o_wa1)};
   const std::vector<Timing> tk = time_interleaved(sweeps, s.packs.size() * 8, c.o.repetitions, c.o.min_rep_ms);
   auto mt = [](auto& r, auto& t) { return triangle::moller_trumbore<float>(r, t); };
   auto mtf = [](auto& r, auto& t) { return triangle::moller_trumbore_fma<float>(r, t); };
@@ -235,6 +239,9 @@ void bench_triangle_one_ray(Ctx& c, std::size_t group) {
   batch_note(c, p, "moller_trumbore_1ray", s, tk[3], [](auto& r, auto& t, auto& h) { return batch8::detail::moller_trumbore_1ray<CB>(batch8::one_ray(batch8::get_lane(r, 0)), t, h); }, mt, o_mt1);
   batch_note(c, p, "moller_trumbore_fma_1ray", s, tk[4], [](auto& r, auto& t, auto& h) { return batch8::detail::moller_trumbore_fma_1ray<CB>(batch8::one_ray(batch8::get_lane(r, 0)), t, h); }, mtf, o_mtf1);
   batch_note(c, p, "watertight_1ray", s, tk[5], [](auto& r, auto& t, auto& h) { return batch8::detail::watertight_1ray<CB>(batch8::watertight_one_ray(batch8::get_lane(r, 0)), t, h); }, wt, o_wt1);
+  auto wa = [](auto& r, auto& t) { return triangle::watertight_accurate<float>(r, t); };
+  batch_note(c, p, "watertight_accurate", s, tk[6], [](auto& r, auto& t, auto& h) { return batch8::detail::watertight_accurate<CB>(r, t, h); }, wa, o_wa);
+  batch_note(c, p, "watertight_accurate_1ray", s, tk[7], [](auto& r, auto& t, auto& h) { return batch8::detail::watertight_accurate_1ray<CB>(batch8::watertight_accurate_one_ray(batch8::get_lane(r, 0)), t, h); }, wa, o_wa1);
 }
 
 void bench_triangle(Ctx& c) {
@@ -251,11 +258,13 @@ void bench_triangle(Ctx& c) {
     // in turn), so that the ratios the targets compare see the same machine state: on a shared VM
     // rows timed a few seconds apart drift by 5-10%.
     using H8 = batch8::TriangleHits8;
-    std::vector<H8> o_mt, o_mtf, o_wt, o_pu, o_pf;
+    std::vector<H8> o_mt, o_mtf, o_wt, o_wa, o_sa, o_pu, o_pf;
     std::vector<std::function<std::uint64_t()>> sweeps = {
         batch_sweep(s, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::moller_trumbore<simd8::Native>(r, t, h); }, o_mt),
         batch_sweep(s, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::moller_trumbore_fma<simd8::Native>(r, t, h); }, o_mtf),
-        batch_sweep(s, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::watertight<simd8::Native>(r, t, h); }, o_wt)};
+        batch_sweep(s, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::watertight<simd8::Native>(r, t, h); }, o_wt),
+        batch_sweep(s, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::watertight_accurate<simd8::Native>(r, t, h); }, o_wa),
+        batch_sweep(s, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return batch8::detail::segura_feito_accurate<simd8::Native>(r, t, h); }, o_sa)};
     if (c.o.peers) {
       sweeps.push_back(batch_sweep(s, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return mt_avx2_handwritten_unfused(r, t, h); }, o_pu));
       sweeps.push_back(batch_sweep(s, [](auto& r, auto& t, auto& h) ISECT_BENCH_INLINE { return mt_avx2_handwritten_fma(r, t, h); }, o_pf));
@@ -270,6 +279,12 @@ void bench_triangle(Ctx& c) {
     batch_note(c, p, "watertight", s, tk[2],
                [](auto& r, auto& t, auto& h) { return batch8::detail::watertight<simd8::counting::Backend>(r, t, h); },
                [](auto& r, auto& t) { return triangle::watertight<float>(r, t); }, o_wt);
+    batch_note(c, p, "watertight_accurate", s, tk[3],
+               [](auto& r, auto& t, auto& h) { return batch8::detail::watertight_accurate<simd8::counting::Backend>(r, t, h); },
+               [](auto& r, auto& t) { return triangle::watertight_accurate<float>(r, t); }, o_wa);
+    batch_note(c, p, "segura_feito_accurate", s, tk[4],
+               [](auto& r, auto& t, auto& h) { return batch8::detail::segura_feito_accurate<simd8::counting::Backend>(r, t, h); },
+               [](auto& r, auto& t) { return triangle::segura_feito_accurate<float>(r, t); }, o_sa);
     if (!c.o.peers) continue;
     auto peer = [&](const char* name, const Timing& t, int ops, int mul, int add) {
       c.row(p, name, "f32", "peer", fam, s.packs.size() * 8, t);
@@ -284,8 +299,8 @@ void bench_triangle(Ctx& c) {
       k.achieved = t.ns_per_case > 0 ? k.limit_ns / t.ns_per_case : 0;
       c.res.kernels.push_back(k);
     };
-    peer("moller_trumbore_avx2_handwritten", tk[3], kMtAvx2UnfusedOps, kMtAvx2UnfusedMulOps, kMtAvx2UnfusedAddOps);
-    peer("moller_trumbore_fma_avx2_handwritten", tk[4], kMtAvx2Ops, kMtAvx2MulOps, kMtAvx2AddOps);
+    peer("moller_trumbore_avx2_handwritten", tk[5], kMtAvx2UnfusedOps, kMtAvx2UnfusedMulOps, kMtAvx2UnfusedAddOps);
+    peer("moller_trumbore_fma_avx2_handwritten", tk[6], kMtAvx2Ops, kMtAvx2MulOps, kMtAvx2AddOps);
     oracle_rows(
         c, p, s, [](auto& r, auto& t) { return oracle::triangle(r, t, oracle::kT32); },
         [](auto& r, auto& t) { return oracle::triangle_exact(r, t); });
@@ -300,11 +315,18 @@ void bench_box(Ctx& c) {
     progress(c, p, fam);
     const BoxSet s = box_set(fam, c.o.cases, c.o.seed);
     scalar_rows(c, p, s, box_methods());
-    batch_row<BoxSet, batch8::BoxHits8>(
-        c, p, "slab_robust", s,
-        [](auto& r, auto& b, auto& h) ISECT_BENCH_INLINE { return batch8::detail::slab_robust<simd8::Native>(r, b, h); },
-        [](auto& r, auto& b, auto& h) { return batch8::detail::slab_robust<simd8::counting::Backend>(r, b, h); },
-        [](auto& r, auto& b) { return box::slab_robust<float>(r, b); });
+    // The float kernel and its accurate rung, interleaved (their ratio is read off one machine state).
+    std::vector<batch8::BoxHits8> o_sr, o_sra;
+    const std::vector<Timing> tk = time_interleaved(
+        {batch_sweep(s, [](auto& r, auto& b, auto& h) ISECT_BENCH_INLINE { return batch8::detail::slab_robust<simd8::Native>(r, b, h); }, o_sr),
+         batch_sweep(s, [](auto& r, auto& b, auto& h) ISECT_BENCH_INLINE { return batch8::detail::slab_robust_accurate<simd8::Native>(r, b, h); }, o_sra)},
+        s.packs.size() * 8, c.o.repetitions, c.o.min_rep_ms);
+    batch_note(c, p, "slab_robust", s, tk[0],
+               [](auto& r, auto& b, auto& h) { return batch8::detail::slab_robust<simd8::counting::Backend>(r, b, h); },
+               [](auto& r, auto& b) { return box::slab_robust<float>(r, b); }, o_sr);
+    batch_note(c, p, "slab_robust_accurate", s, tk[1],
+               [](auto& r, auto& b, auto& h) { return batch8::detail::slab_robust_accurate<simd8::counting::Backend>(r, b, h); },
+               [](auto& r, auto& b) { return box::slab_robust_accurate<float>(r, b); }, o_sra);
     if (!c.o.peers) continue;
     oracle_rows(
         c, p, s, [](auto& r, auto& b) { return oracle::box(r, b, oracle::kT32); },
@@ -319,11 +341,17 @@ void bench_sphere(Ctx& c) {
     progress(c, p, fam);
     const SphereSet s = sphere_set(fam, c.o.cases, c.o.seed);
     scalar_rows(c, p, s, sphere_methods());
-    batch_row<SphereSet, batch8::SphereHits8>(
-        c, p, "stable", s,
-        [](auto& r, auto& b, auto& h) ISECT_BENCH_INLINE { return batch8::detail::stable<simd8::Native>(r, b, h); },
-        [](auto& r, auto& b, auto& h) { return batch8::detail::stable<simd8::counting::Backend>(r, b, h); },
-        [](auto& r, auto& b) { return sphere::stable<float>(r, b); });
+    std::vector<batch8::SphereHits8> o_st, o_sta;
+    const std::vector<Timing> tk = time_interleaved(
+        {batch_sweep(s, [](auto& r, auto& b, auto& h) ISECT_BENCH_INLINE { return batch8::detail::stable<simd8::Native>(r, b, h); }, o_st),
+         batch_sweep(s, [](auto& r, auto& b, auto& h) ISECT_BENCH_INLINE { return batch8::detail::stable_accurate<simd8::Native>(r, b, h); }, o_sta)},
+        s.packs.size() * 8, c.o.repetitions, c.o.min_rep_ms);
+    batch_note(c, p, "stable", s, tk[0],
+               [](auto& r, auto& b, auto& h) { return batch8::detail::stable<simd8::counting::Backend>(r, b, h); },
+               [](auto& r, auto& b) { return sphere::stable<float>(r, b); }, o_st);
+    batch_note(c, p, "stable_accurate", s, tk[1],
+               [](auto& r, auto& b, auto& h) { return batch8::detail::stable_accurate<simd8::counting::Backend>(r, b, h); },
+               [](auto& r, auto& b) { return sphere::stable_accurate<float>(r, b); }, o_sta);
     if (!c.o.peers) continue;
     oracle_rows(
         c, p, s, [](auto& r, auto& b) { return oracle::sphere(r, b, oracle::kT32); },
@@ -403,6 +431,16 @@ void target_notes(BenchResult& r) {
                       "moller_trumbore = " + fmt2(w1b->ns_per_case / m8b->ns_per_case) + ", / batch8 "
                       "moller_trumbore_1ray = " + fmt2(w1b->ns_per_case / m1b->ns_per_case) +
                       " (each ray's preparation paid per 8 pairs)");
+  // The accurate rungs (issue 15): the accurate watertight against batched float moller_trumbore,
+  // one ray per 64 triangles (the layout of a BVH traversal) and eight rays per pack.
+  const BenchRow* wa1 = find_row(r, "triangle", "watertight_accurate_1ray", "f32", "batch8", one);
+  const BenchRow* wa8 = find_row(r, "triangle", "watertight_accurate", "f32", "batch8", "random");
+  if (m8 && wa1) check(("batch8 watertight_accurate_1ray / batch8 moller_trumbore (" + one + ")").c_str(),
+                       wa1->ns_per_case / m8->ns_per_case, "<=", 2.5, wa1->ns_per_case / m8->ns_per_case <= 2.5);
+  if (m1 && wa1) check(("batch8 watertight_accurate_1ray / batch8 moller_trumbore_1ray (" + one + ")").c_str(),
+                       wa1->ns_per_case / m1->ns_per_case, "<=", 2.5, wa1->ns_per_case / m1->ns_per_case <= 2.5);
+  if (mb && wa8) check("batch8 watertight_accurate / batch8 moller_trumbore (random)", wa8->ns_per_case / mb->ns_per_case,
+                       "<=", 2.5, wa8->ns_per_case / mb->ns_per_case <= 2.5);
   if (ms && ws) check("scalar watertight / scalar moller_trumbore f32 (random)", ws->ns_per_case / ms->ns_per_case,
                       "<=", 1.15, ws->ns_per_case / ms->ns_per_case <= 1.15);
   // Each batched kernel against the hand-written kernel of the same arithmetic (unfused against

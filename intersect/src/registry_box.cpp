@@ -2,6 +2,7 @@
 #include "isect/box_slab.hpp"
 #include "isect/box_slab_naive.hpp"
 #include "isect/box_slab_robust.hpp"
+#include "isect/box_slab_robust_accurate.hpp"
 #include "isect/registry.hpp"
 
 namespace isect {
@@ -18,6 +19,10 @@ const BoxMethod kBox[] = {
       "conservative slab test (Ize 2013, Williams 2005): wide slab t, far t widened by 1+2gamma(3)",
       kBase | kConservative},
      &slab_robust<float>, &slab_robust<double>},
+    {{Primitive::box, "slab_robust_accurate",
+      "conservative slab test in double (float input), widened by 4 eps of the wider type, exit rounded up",
+      kBase | kConservative | kCertifiedT},
+     &slab_robust_accurate<float>, &slab_robust_accurate<double>},
 };
 }  // namespace
 MethodList<BoxMethod> box_methods() { return {kBox, sizeof kBox / sizeof kBox[0]}; }

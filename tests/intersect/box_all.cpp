@@ -12,6 +12,7 @@
 #include "isect/box_slab.hpp"
 #include "isect/box_slab_naive.hpp"
 #include "isect/box_slab_robust.hpp"
+#include "isect/box_slab_robust_accurate.hpp"
 #include "isect/fp.hpp"
 #include "isect/registry.hpp"
 #include "intersect/test_rng.hpp"
@@ -30,19 +31,23 @@ template <class T> Ray<T> ray(vec3<T> o, vec3<T> d, T tmin = 0, T tmax = std::nu
 
 template <class T> const Box<T> kUnit{{0, 0, 0}, {1, 1, 1}};
 
-bool robust(const BoxMethod& m) { return std::string(m.info.name) == "slab_robust"; }
+// The conservative ones (slab_robust and its accurate rung): the exit is widened, never lowered.
+bool robust(const BoxMethod& m) {
+  return std::string(m.info.name) == "slab_robust" || std::string(m.info.name) == "slab_robust_accurate";
+}
 
 using Rng = isect::test::SplitMix;
 
 }  // namespace
 
-TEST_CASE("box registry: names and order are slab_naive, slab, slab_robust", "[box][registry]") {
+TEST_CASE("box registry: names and order are slab_naive, slab, slab_robust, slab_robust_accurate", "[box][registry]") {
   const auto list = box_methods();
-  REQUIRE(list.size() == 3);
+  REQUIRE(list.size() == 4);
   CHECK(std::string(list[0].info.name) == "slab_naive");
   CHECK(std::string(list[1].info.name) == "slab");
   CHECK(std::string(list[2].info.name) == "slab_robust");
-  CHECK(method_count(Primitive::box) == 3);
+  CHECK(std::string(list[3].info.name) == "slab_robust_accurate");
+  CHECK(method_count(Primitive::box) == 4);
   for (const auto& m : list) {
     CHECK(m.info.primitive == Primitive::box);
     CHECK(m.f32 != nullptr);
@@ -50,7 +55,10 @@ TEST_CASE("box registry: names and order are slab_naive, slab, slab_robust", "[b
     CHECK(std::string(m.info.description).size() > 10);
     CHECK((m.info.contract & kNoNaN) != 0);
     CHECK(((m.info.contract & kConservative) != 0) == robust(m));
+    CHECK(((m.info.contract & kCertifiedT) != 0) == (std::string(m.info.name) == "slab_robust_accurate"));
   }
+  CHECK(list[3].f32 == &box::slab_robust_accurate<float>);
+  CHECK(list[3].f64 == &box::slab_robust_accurate<double>);
   CHECK(list.find("slab_robust") == &list[2]);
   CHECK(list[2].f32 == &box::slab_robust<float>);
   CHECK(list[0].f64 == &box::slab_naive<double>);

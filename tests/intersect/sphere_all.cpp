@@ -36,13 +36,14 @@ using Rng = isect::test::SplitMix;
 
 }  // namespace
 
-TEST_CASE("sphere registry: names and order are geometric, algebraic, stable", "[sphere][registry]") {
+TEST_CASE("sphere registry: names and order are geometric, algebraic, stable, stable_accurate", "[sphere][registry]") {
   const auto list = sphere_methods();
-  REQUIRE(list.size() == 3);
+  REQUIRE(list.size() == 4);
   CHECK(std::string(list[0].info.name) == "geometric");
   CHECK(std::string(list[1].info.name) == "algebraic");
   CHECK(std::string(list[2].info.name) == "stable");
-  CHECK(method_count(Primitive::sphere) == 3);
+  CHECK(std::string(list[3].info.name) == "stable_accurate");
+  CHECK(method_count(Primitive::sphere) == 4);
   for (const auto& m : list) {
     CHECK(m.info.primitive == Primitive::sphere);
     CHECK(m.f32 != nullptr);
@@ -50,6 +51,7 @@ TEST_CASE("sphere registry: names and order are geometric, algebraic, stable", "
     CHECK(std::string(m.info.description).size() > 10);
     CHECK((m.info.contract & kNoNaN) != 0);
     CHECK((m.info.contract & kConservative) == 0);
+    CHECK(((m.info.contract & kCertifiedT) != 0) == (std::string(m.info.name) == "stable_accurate"));
   }
   CHECK(list[0].f32 == &sphere::geometric<float>);
   CHECK(list[1].f64 == &sphere::algebraic<double>);

@@ -1,6 +1,6 @@
 // Every registered triangle method, in both precisions, through the registry: the table itself,
 // the textbook cases, well-formed answers on random input, and the hole counts on edge/vertex
-// groups (an observation printed for every method; only `watertight` is held to zero, in
+// groups (an observation printed for every method; the kWatertight methods are held to zero, here and in
 // triangle_watertight.cpp).
 #include "triangle_common.hpp"
 
@@ -11,14 +11,15 @@
 
 using namespace tri_test;
 
-TEST_CASE("triangle_methods: exactly badouel, moller_trumbore, moller_trumbore_fma, segura_feito, watertight", "[triangle][registry]") {
+TEST_CASE("triangle_methods: exactly badouel, moller_trumbore, moller_trumbore_fma, segura_feito, segura_feito_accurate, watertight, watertight_accurate", "[triangle][registry]") {
   const auto methods = isect::triangle_methods();
-  REQUIRE(methods.size() == 5);
-  const char* names[] = {"badouel", "moller_trumbore", "moller_trumbore_fma", "segura_feito", "watertight"};
-  for (std::size_t i = 0; i < 5; ++i) {
+  REQUIRE(methods.size() == 7);
+  const std::string names[] = {"badouel",    "moller_trumbore",       "moller_trumbore_fma", "segura_feito",
+                               "segura_feito_accurate", "watertight", "watertight_accurate"};
+  for (std::size_t i = 0; i < 7; ++i) {
     const auto& m = methods[i];
     INFO("row " << i);
-    CHECK(std::string(m.info.name) == names[i]);
+    CHECK(m.info.name == names[i]);
     CHECK(m.info.primitive == isect::Primitive::triangle);
     CHECK(m.f32 != nullptr);
     CHECK(m.f64 != nullptr);
@@ -26,12 +27,13 @@ TEST_CASE("triangle_methods: exactly badouel, moller_trumbore, moller_trumbore_f
     CHECK(std::strlen(m.info.description) > 0);
     CHECK((m.info.contract & isect::kExactShape) != 0);
     CHECK((m.info.contract & isect::kNoNaN) != 0);
-    CHECK(((m.info.contract & isect::kWatertight) != 0) == (std::string(names[i]) == "watertight"));
+    CHECK(((m.info.contract & isect::kWatertight) != 0) == (names[i] == "watertight" || names[i] == "watertight_accurate"));
+    CHECK(((m.info.contract & isect::kCertifiedT) != 0) == (names[i].find("_accurate") != std::string::npos));
     CHECK((m.info.contract & isect::kConservative) == 0);
     CHECK(methods.find(names[i]) == &m);
   }
   CHECK(methods.find("plucker") == nullptr);
-  CHECK(isect::method_count(isect::Primitive::triangle) == 5);
+  CHECK(isect::method_count(isect::Primitive::triangle) == 7);
 }
 
 TEST_CASE("triangle_methods: every method passes the textbook cases in float and double", "[triangle][registry]") {

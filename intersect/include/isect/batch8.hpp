@@ -322,25 +322,27 @@ ISECT_BATCH8_KERNEL unsigned moller_trumbore_fma(const Rays8& r, const Triangles
   return moller_trumbore_kernel<B, true>(EightRays<B>{r}, s, out);
 }
 
-// The lanes `sl` of a watertight pack answered by the twin itself (its exact fallback), out of
-// line: inlined, this code shared registers with the one-ray kernel's loop, which took ~2.0 ns per
-// pair with it inline and ~1.5 without (a scratch A/B); the 8-ray kernel timed the same.
+// The lanes `sl` of a triangle pack answered by the twin itself (watertight's exact fallback, the
+// accurate rungs' double-word t), out of line: inlined, this code shared registers with the
+// one-ray kernel's loop, which took ~2.0 ns per pair with it inline and ~1.5 without (a scratch
+// A/B); the 8-ray kernel timed the same.
 // Lanes with invalid input (NaN/Inf, a zero direction, an empty range: the twin's first test) are
 // a miss already; they are dropped here in vector form first, so that such lanes (most of the
 // `bits` family) do not each cost a scalar call. rays: the one ray of a OneRay pack, or null for
 // the rays of r8.
-template <class B>
+using TriangleTwin = TriangleHit<float> (*)(const Ray<float>&, const Triangle<float>&);
+template <class B, TriangleTwin Twin = &isect::triangle::watertight<float>>
 #if defined(__GNUC__)
 __attribute__((noinline, cold))
 #endif
-unsigned watertight_twin_lanes(const Ray<float>* rays, const Rays8* r8, const Triangles8& s, unsigned sl,
-                               unsigned mask, TriangleHits8& out) {
+unsigned triangle_twin_lanes(const Ray<float>* rays, const Rays8* r8, const Triangles8& s, unsigned sl,
+                             unsigned mask, TriangleHits8& out) {
   const auto tri_ok = all_finite<B>(B::load(s.ax), B::load(s.ay), B::load(s.az), B::load(s.bx), B::load(s.by),
                                     B::load(s.bz), B::load(s.cx), B::load(s.cy), B::load(s.cz));
   sl &= bits(r8 ? valid_rays<B>(*r8) & tri_ok : tri_ok);  // a OneRay is valid here
   for (; sl; sl &= sl - 1) {
     const int i = __builtin_ctz(sl);
-    const TriangleHit<float> h = isect::triangle::watertight<float>(rays ? *rays : get_lane(*r8, i), get_lane(s, i));
+    const TriangleHit<float> h = Twin(rays ? *rays : get_lane(*r8, i), get_lane(s, i));
     out.t[i] = h.t; out.u[i] = h.u; out.v[i] = h.v;
     mask = (mask & ~(1u << i)) | (unsigned(h.hit) << i);
   }
@@ -428,7 +430,7 @@ ISECT_BATCH8_KERNEL unsigned watertight(const Rays8& r, const Triangles8& s, Tri
       shear(s.ax, s.ay, s.az), shear(s.bx, s.by, s.bz), shear(s.cx, s.cy, s.cz), sz, tmin, tmax,
       [ray_terms](F det, F t) { return (det + t) + ray_terms; }, out, sl);
   // Invalid input is a miss already (never fast); the twin for the rest.
-  if (sl) mask = watertight_twin_lanes<B>(nullptr, &r, s, sl, mask, out);
+  if (sl) mask = triangle_twin_lanes<B>(nullptr, &r, s, sl, mask, out);
   return out.mask = mask;
 }
 
@@ -476,7 +478,7 @@ ISECT_BATCH8_KERNEL unsigned watertight_1ray(const WatertightOneRay& r, const Tr
   unsigned sl = 0;
   unsigned mask = watertight_tail<B>(shear(s.ax), shear(s.bx), shear(s.cx), B::splat(r.sz), B::splat(r.ray.tmin),
                                      B::splat(r.ray.tmax), [](F det, F t) { return det + t; }, out, sl);
-  if (sl) mask = watertight_twin_lanes<B>(&r.ray, nullptr, s, sl, mask, out);
+  if (sl) mask = triangle_twin_lanes<B>(&r.ray, nullptr, s, sl, mask, out);
   return out.mask = mask;
 }
 

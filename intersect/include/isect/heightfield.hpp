@@ -50,6 +50,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "isect/double_word.hpp"
 #include "isect/fp.hpp"
 #include "isect/types.hpp"
 
@@ -116,17 +117,10 @@ namespace detail {
 
 template <class X> struct Identity { using type = X; };  // std::type_identity is C++20
 
-// Error-free transformations (Knuth's TwoSum; TwoProduct with std::fma, the only FMA here: it
+// Error-free transformations: double_word.hpp's (Knuth's TwoSum; TwoProduct with std::fma, which
 // yields the exact rounding error of a*b). Valid without overflow/underflow.
-inline void two_sum(double a, double b, double& s, double& e) {
-  s = a + b;
-  const double bb = s - a;
-  e = (a - (s - bb)) + (b - bb);
-}
-inline void two_prod(double a, double b, double& p, double& e) {
-  p = a * b;
-  e = std::fma(a, b, -p);
-}
+using dw::two_prod;
+using dw::two_sum;
 
 // An exact sum of up to kCap doubles as a non-overlapping expansion (Shewchuk 1997,
 // Grow-Expansion with zero elimination); its sign is the sign of its largest component.

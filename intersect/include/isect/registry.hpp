@@ -30,6 +30,8 @@ enum Contract : unsigned {
   kConservative = 1u << 1,   // never a false miss (a box hit whenever the exact answer hits)
   kExactShape = 1u << 2,     // intersects the true shape (not an approximation such as `nearest`)
   kNoNaN = 1u << 3,          // NaN/Inf input is a miss and a hit's t is finite in [tmin, tmax]
+  kCertifiedT = 1u << 4,     // a hit's t is within 1 ULP of the correctly rounded t (proved per call;
+                             // the method's contract names the rare cases it cannot prove)
 };
 
 struct MethodInfo {

@@ -1,0 +1,31 @@
+// isect/certified_t.hpp — when is a computed t within one ULP of the correctly rounded t?
+//
+// Precision contract
+// - within_one_ulp<T>(x, e): given x (the value the routine rounds to T, a double) and e >= |t - x|
+//   (a proven bound on its distance from the exact t), true only if RN_T(x) is within one T ULP of
+//   RN_T(t). The test is e <= |x| 2^-(p+2) (1 - 2^-20), p = 24 (float) or 53 (double) significand
+//   bits: then t lies between the two neighbours of RN_T(x), which are at least |x| 2^-(p+1)
+//   away from x on either side (docs/bounds/accurate.md, "The one-ULP test"). For x = 0 it needs
+//   e = 0 (then t = 0 exactly). NaN or infinite e or x: false.
+// - The accurate rungs (triangle watertight_accurate / segura_feito_accurate, sphere
+//   stable_accurate) all report t through this test: a t that passes is reported as computed, one
+//   that does not is recomputed in double-word arithmetic (and passes that test, or is reported as
+//   the double-word value, uncertified, in the rare cases the contracts name).
+#pragma once
+
+#include <cmath>
+#include <type_traits>
+
+namespace isect::accurate {
+
+// 2^-(p+2) (1 - 2^-20) for T's p significand bits.
+template <class T> constexpr double one_ulp_rel() {
+  static_assert(std::is_same_v<T, float> || std::is_same_v<T, double>, "float or double");
+  return (std::is_same_v<T, float> ? 0x1p-26 : 0x1p-55) * (1 - 0x1p-20);
+}
+
+template <class T> inline bool within_one_ulp(double x, double e) {
+  return e <= std::fabs(x) * one_ulp_rel<T>();  // false for NaN; |x| = inf needs e finite, see callers
+}
+
+}  // namespace isect::accurate
