@@ -337,7 +337,7 @@ ISECT_BATCH8_KERNEL unsigned stable_accurate(const Rays8& r, const Spheres8& s, 
   const D aq = abs(q), ac = abs(c);
   const D fd = sqrt(ff * a);
   const D lf = sqrt(ll * ff);
-  const D e_disc = ((a * ((B::splatd(32) * lf + B::splatd(4) * ll) + B::splatd(0x1p-42) * ff)) + B::splatd(5) * disc) *
+  const D e_disc = ((a * ((B::splatd(32) * lf + B::splatd(8) * ll) + B::splatd(0x1p-42) * ff)) + B::splatd(5) * disc) *
                    B::splatd(u);
   const D e_q = ((fd * B::splatd(5 * u)) * sq + e_disc) + (aq * sq) * B::splatd(3 * u);
   const D e_c = (ff + rr) * B::splatd(7 * u);

@@ -53,7 +53,7 @@ inline StAccCert st_acc_certified(double a, double ff, double ll, double rr, dou
   const double aq = std::fabs(q), ac = std::fabs(c);
   const double fd = std::sqrt(ff * a);  // >= |f||d|, up to rounding (inside the constants)
   const double lf = std::sqrt(ll * ff);
-  const double e_disc = ((a * ((32 * lf + 4 * ll) + 0x1p-42 * ff)) + 5 * disc) * u;
+  const double e_disc = ((a * ((32 * lf + 8 * ll) + 0x1p-42 * ff)) + 5 * disc) * u;
   const double e_q = ((fd * (5 * u)) * sq + e_disc) + (aq * sq) * (3 * u);  // (error of q) * sqrt(disc)
   const double e_c = (ff + rr) * (7 * u);
   constexpr double k = 0x1p-27 - 0x1p-49;  // half of 2^-26, less the final roundings
