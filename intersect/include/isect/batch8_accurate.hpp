@@ -26,6 +26,7 @@
 
 #include "isect/batch8.hpp"
 #include "isect/box_slab_robust_accurate.hpp"
+#include "isect/certified_t.hpp"
 #include "isect/simd8.hpp"
 #include "isect/sphere_stable_accurate.hpp"
 #include "isect/triangle_segura_feito_accurate.hpp"
@@ -39,6 +40,11 @@ inline namespace avx2 {
 inline namespace portable {
 #endif
 
+// The largest double whose rounding to float is finite (accurate::kFloatOverflow's predecessor):
+// t <= min(this, tmax) is accurate::in_range's upper half.
+constexpr double kBelowFloatOverflow = 0x1.fffffefffffffp127;
+static_assert(kBelowFloatOverflow < accurate::kFloatOverflow, "the predecessor");
+
 // One ray for watertight_accurate's one-ray kernel: the twin's per-ray shear in double (wt_ray on
 // the ray converted to double), the component arrays of its axes as byte offsets (as in
 // WatertightOneRay), and the certificate's per-ray factors |Sz| and |d_kz| 2^-23. Build it with
@@ -48,6 +54,7 @@ struct WatertightAccurateOneRay {
   double sx = 0, sy = 0, sz = 0;  // the twin's shear constants, in double
   double ox = 0, oy = 0, oz = 0;  // the origin's kx, ky and kz components
   double asz = 0, cz = 0;         // |Sz| and |d_kz| 2^-23
+  double thi = 0;                 // min(the largest double below the float overflow, tmax)
   std::ptrdiff_t bx = 0, by = 0, bz = 0;
   bool valid = false;
   WatertightAccurateOneRay() = default;
@@ -61,6 +68,7 @@ struct WatertightAccurateOneRay {
     asz = std::fabs(w.sz);
     cz = std::fabs(td::wt_at(rd.d, w.k.z)) * 0x1p-23;
     bx = a * w.k.x; by = a * w.k.y; bz = a * w.k.z;
+    thi = kBelowFloatOverflow < double(r.tmax) ? kBelowFloatOverflow : double(r.tmax);
     valid = valid_ray_bitwise(r);
   }
 };
@@ -90,7 +98,8 @@ template <class B> ISECT_BATCH8_KERNEL typename B::F4 wt_acc_diam4(const Triangl
 // Both watertight_accurate kernels from the sheared vertices on, for half a pack (lanes
 // 4h..4h+3: the two halves one after the other keep the double values of one half in registers;
 // computed side by side, as 8-lane doubles, they spilled): the twin's edge functions, sign test,
-// det, T', reciprocal, t, u, v, its certificate and range test. The twin's usual path needs det
+// det, T', reciprocal, t, u, v, its certificate and range test (on the double t, against tmin and
+// thi = min(the largest double below accurate::kFloatOverflow, tmax)). The twin's usual path needs det
 // and t finite; no separate test: the certificate's strict comparison fails for an infinite or NaN
 // t (det is finite when t is: t = T' Sz / det, and g > 0 makes det non-zero). Lanes that are
 // neither mixed-sign misses nor certified go to the twin (bits of `sl`); the certificate and the
@@ -99,8 +108,8 @@ template <class B> ISECT_BATCH8_KERNEL typename B::F4 wt_acc_diam4(const Triangl
 template <class B>
 ISECT_BATCH8_KERNEL unsigned wt_acc_tail(const WtAccSheared<typename B::D4>& A, const WtAccSheared<typename B::D4>& Bv,
                                          const WtAccSheared<typename B::D4>& C, typename B::D4 sz, typename B::D4 asz,
-                                         typename B::D4 cz, const Triangles8& s, int h, typename B::F4 tmin,
-                                         typename B::F4 tmax, TriangleHits8& out, unsigned& sl) {
+                                         typename B::D4 cz, const Triangles8& s, int h, typename B::D4 tmin,
+                                         typename B::D4 thi, TriangleHits8& out, unsigned& sl) {
   using D4 = typename B::D4;
   using F4 = typename B::F4;
   const D4 zero = B::splatd4(0.0);
@@ -127,9 +136,9 @@ ISECT_BATCH8_KERNEL unsigned wt_acc_tail(const WtAccSheared<typename B::D4>& A, 
   const D4 p = asz * dm + at;
   const auto cert = (p * (q * q)) < (at * abs(det)) * B::splatd4(0x1p16);
   const auto done = fast & cert;
-  const F4 tf = to_float(t);
-  const auto hit = to_float(done) & (tf >= tmin) & ((tf - tmax) <= B::splat4(0.0f));
-  B::store4(out.t + 4 * h, keep(hit, tf));
+  // accurate::in_range on t: tmin <= t <= tmax and RN_f(t) finite, as t <= thi.
+  const auto hit = to_float(done & (t >= tmin) & (t <= thi));
+  B::store4(out.t + 4 * h, keep(hit, to_float(t)));
   B::store4(out.u + 4 * h, keep(hit, to_float(V * inv)));
   B::store4(out.v + 4 * h, keep(hit, to_float(W * inv)));
   sl |= (~bits(mixed | done) & 0xfu) << (4 * h);  // the twin for these
@@ -172,7 +181,8 @@ ISECT_BATCH8_KERNEL unsigned watertight_accurate(const Rays8& r, const Triangles
   const D pcx = to_double(cx(cx_, cy_)), pcy = to_double(cy(cy_, cz_)), pcz = to_double(cz(cx_, cy_, cz_));
   const D acz = abs(dkz) * B::splatd(0x1p-23);
   // tmin = -inf would pass t >= tmin: such lanes get tmin = NaN, which fails it (the twin misses).
-  const F tmin_ok = select(tmin > B::splat(-INFINITY), B::splat(NAN), tmin);
+  const D tmin_d = to_double(select(tmin > B::splat(-INFINITY), B::splat(NAN), tmin));
+  const D thi = min(B::splatd(kBelowFloatOverflow), to_double(tmax));  // NaN tmax stays NaN
   unsigned sl = 0;
   // The halves by a compile-time index: with a run-time one, GCC moved the 256-bit halves through
   // general registers (`h ? a.hi : a.lo` on a loop variable): ~25 ns per pair instead of ~4.
@@ -188,8 +198,8 @@ ISECT_BATCH8_KERNEL unsigned watertight_accurate(const Rays8& r, const Triangles
     const WtAccSheared<typename B::D4> C{(B::template half<h>(pcx) - hox) - hsx * qc,
                                         (B::template half<h>(pcy) - hoy) - hsy * qc, qc};
     const auto hsz = B::template half<h>(sz);
-    return wt_acc_tail<B>(A, Bv, C, hsz, abs(hsz), B::template half<h>(acz), s, h, B::template half<h>(tmin_ok),
-                          B::template half<h>(tmax), out, sl);
+    return wt_acc_tail<B>(A, Bv, C, hsz, abs(hsz), B::template half<h>(acz), s, h, B::template half<h>(tmin_d),
+                          B::template half<h>(thi), out, sl);
   };
   unsigned mask = half(std::integral_constant<int, 0>{});
   mask |= half(std::integral_constant<int, 1>{});
@@ -227,7 +237,7 @@ ISECT_BATCH8_KERNEL unsigned watertight_accurate_1ray(const WatertightAccurateOn
   for (int h = 0; h < 2; ++h) {
     mask |= wt_acc_tail<B>(wt_acc_shear1<B>(r, s.ax, h, sx, sy, ox, oy, oz), wt_acc_shear1<B>(r, s.bx, h, sx, sy, ox, oy, oz),
                            wt_acc_shear1<B>(r, s.cx, h, sx, sy, ox, oy, oz), B::splatd4(r.sz), B::splatd4(r.asz),
-                           B::splatd4(r.cz), s, h, B::splat4(r.ray.tmin), B::splat4(r.ray.tmax), out, sl);
+                           B::splatd4(r.cz), s, h, B::splatd4(double(r.ray.tmin)), B::splatd4(r.thi), out, sl);
   }
   if (sl) mask = triangle_twin_lanes<B, &isect::triangle::watertight_accurate<float>>(&r.ray, nullptr, s, sl, mask, out);
   return out.mask = mask;
@@ -237,7 +247,7 @@ ISECT_BATCH8_KERNEL unsigned watertight_accurate_1ray(const WatertightAccurateOn
 // double, glm's cross and dot products operation for operation, and its certificate. Input checks:
 // a non-finite input makes a volume non-finite (a miss, as the twin's), a zero direction makes
 // S = 0 (a miss); only tmin = -inf needs a test (it would pass t >= tmin); NaN tmax and
-// tmin > tmax fail the range test. Lanes with a t the certificate rejects go to the twin.
+// tmin > tmax fail the range test (on the double t, as the twin's). Lanes with a t the certificate rejects go to the twin.
 template <class B>
 ISECT_BATCH8_KERNEL unsigned segura_feito_accurate(const Rays8& r, const Triangles8& s, TriangleHits8& out) {
   using F = typename B::F;
@@ -271,9 +281,11 @@ ISECT_BATCH8_KERNEL unsigned segura_feito_accurate(const Rays8& r, const Triangl
   const D d1 = (abs(dx) + abs(dy)) + abs(dz);
   const auto cert = ((m * m) * (m + at * d1)) < (at * abs(S)) * B::splatd(0x1p19);
   const auto done = ok & cert;
-  const F tf = to_float(t);
-  const auto hit = to_float(done) & (tf >= tmin) & ((tf - tmax) <= B::splat(0.0f)) & (tmin > B::splat(-INFINITY));
-  B::store(out.t, keep(hit, tf));
+  // accurate::in_range on t (tmin = -inf, an invalid ray, becomes NaN: it fails).
+  const D tmin_d = to_double(select(tmin > B::splat(-INFINITY), B::splat(NAN), tmin));
+  const D thi = min(B::splatd(kBelowFloatOverflow), to_double(tmax));
+  const auto hit = to_float(done & (t >= tmin_d) & (t <= thi));
+  B::store(out.t, keep(hit, to_float(t)));
   B::store(out.u, keep(hit, to_float(wb / S)));
   B::store(out.v, keep(hit, to_float(wc / S)));
   unsigned mask = bits(hit);
@@ -349,15 +361,17 @@ ISECT_BATCH8_KERNEL unsigned stable_accurate(const Rays8& r, const Spheres8& s, 
   const D n0 = select(sw, t0, t1), n1 = select(sw, t1, t0);
   const auto c0 = (sw & c_far) | andnot(sw, c_near);
   const auto c1 = (sw & c_near) | andnot(sw, c_far);
-  const F r0 = to_float(n0), r1 = to_float(n1);
-  const M in0 = (r0 >= tmin) & (r0 <= tmax) & finite(r0);
-  const M in1 = (r1 >= tmin) & (r1 <= tmax) & finite(r1);
-  const M k0 = to_float(ok & qnz & c0), k1 = to_float(ok & qnz & c1);
-  const M done = k0 & (in0 | k1);  // decided here: a certified t0 in range, or both certified
-  const M hit = done & (in0 | in1);
-  B::store(out.t, keep(hit, select(in0, r1, r0) + zero));  // + 0: the twin reports a zero t as +0
+  // accurate::in_range on the double roots (a valid ray has a finite tmin).
+  const D tmin_d = to_double(tmin);
+  const D thi = min(B::splatd(kBelowFloatOverflow), to_double(tmax));
+  const auto in0 = (n0 >= tmin_d) & (n0 <= thi);
+  const auto in1 = (n1 >= tmin_d) & (n1 <= thi);
+  const auto k0 = ok & qnz & c0, k1 = ok & qnz & c1;
+  const auto done = k0 & (in0 | k1);  // decided here: a certified t0 in range, or both certified
+  const M hit = to_float(done & (in0 | in1));
+  B::store(out.t, keep(hit, to_float(select(in0, n1, n0)) + zero));  // + 0: the twin reports a zero t as +0
   unsigned mask = bits(hit);
-  const unsigned sl = bits(andnot(done, to_float(ok)));
+  const unsigned sl = bits(andnot(done, ok));
   if (sl) mask = sphere_twin_lanes<B>(r, s, sl, mask, out);
   return out.mask = mask;
 }

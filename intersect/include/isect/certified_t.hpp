@@ -7,6 +7,7 @@
 //   bits: then t lies between the two neighbours of RN_T(x), which are at least |x| 2^-(p+1)
 //   away from x on either side (docs/bounds/accurate.md, "The one-ULP test"). For x = 0 it needs
 //   e = 0 (then t = 0 exactly). NaN or infinite e or x: false.
+// - in_range<T>(x, tmin, tmax): the rungs' range test, on x rather than on its rounding.
 // - The accurate rungs (triangle watertight_accurate / segura_feito_accurate, sphere
 //   stable_accurate) all report t through this test: a t that passes is reported as computed, one
 //   that does not is recomputed in double-word arithmetic (and passes that test, or is reported as
@@ -26,6 +27,17 @@ template <class T> constexpr double one_ulp_rel() {
 
 template <class T> inline bool within_one_ulp(double x, double e) {
   return e <= std::fabs(x) * one_ulp_rel<T>();  // false for NaN; |x| = inf needs e finite, see callers
+}
+
+// The range test of the accurate rungs, on the unrounded value x (not on RN_T(x): an exact t a
+// quarter ULP above tmax is a miss, and x, within 2^-26 relative of it, says so): tmin <= x <= tmax
+// and RN_T(x) finite. Then RN_T(x) lies in [tmin, tmax] too (rounding is monotone, tmin and tmax
+// are T values). For float, RN(x) is finite exactly when |x| < 0x1.ffffffp127 (the midpoint between
+// FLT_MAX and 2^128 rounds to 2^128: FLT_MAX's last bit is odd).
+constexpr double kFloatOverflow = 0x1.ffffffp127;
+template <class T> inline bool in_range(double x, T tmin, T tmax) {
+  const bool fits = std::is_same_v<T, float> ? x < kFloatOverflow : x <= 0x1.fffffffffffffp1023;
+  return x >= double(tmin) && x <= double(tmax) && fits;
 }
 
 }  // namespace isect::accurate

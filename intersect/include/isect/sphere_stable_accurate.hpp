@@ -19,8 +19,8 @@
 //   ground sphere seen from near its surface (c = f.f - r^2 cancels, and f = o - c itself is
 //   inexact in double when o and c differ by 2^29 in scale), small spheres far away — pass through
 //   the double-word path and are certified.
-// - The reported t is the first root in [tmin, tmax] by its certified value (origin inside: the
-//   exit root). A zero t is +0.
+// - The reported t is the first root whose unrounded value (double, or the double word's high
+//   part) passes accurate::in_range (origin inside: the exit root). A zero t is +0.
 // - Invalid input: NaN/Inf anywhere, zero direction, tmin > tmax: miss. r <= 0 or NaN: miss.
 //   Overflow in double (double input only): miss. Never a NaN t, never outside [tmin, tmax].
 // - Batched twin: batch8::sphere::stable_accurate (batch8_accurate.hpp), bit-identical.
@@ -64,6 +64,7 @@ inline StAccCert st_acc_certified(double a, double ff, double ll, double rr, dou
 // Both roots in double-word arithmetic, ordered, each certified.
 template <class T> struct StAccRoots {
   T t0 = 0, t1 = 0;
+  double x0 = 0, x1 = 0;  // the double words' high parts (the range test reads them)
   bool c0 = false, c1 = false;
 };
 template <class T> StAccRoots<T> st_acc_roots_dw(const Ray<T>& ray, const Sphere<T>& s) {
@@ -108,6 +109,8 @@ template <class T> StAccRoots<T> st_acc_roots_dw(const Ray<T>& ray, const Sphere
   }
   out.t0 = dw::round_to<T>(tn);
   out.t1 = dw::round_to<T>(tf);
+  out.x0 = tn.hi;
+  out.x1 = tf.hi;
   // Magnitudes within double's comfortable range (always, for float input).
   auto ok = [](double x) { return x == 0 || (std::fabs(x) >= 0x1p-300 && std::fabs(x) <= 0x1p300); };
   bool ranges = ok(r);
@@ -155,18 +158,24 @@ template <class T> SphereHit<T> stable_accurate(const Ray<T>& ray, const Sphere<
   }
   detail::StAccRoots<T> dwr;
   bool have_dw = false;
-  auto root = [&](int k) {
-    if (k == 0 ? c0 : c1) return T(k == 0 ? t0 : t1);
+  // Root k as (unrounded value, T value): the double root, or the double word's.
+  auto root = [&](int k, double& x) {
+    if (k == 0 ? c0 : c1) {
+      x = k == 0 ? t0 : t1;
+      return T(x);
+    }
     if (!have_dw) {
       dwr = detail::st_acc_roots_dw(ray, s);
       have_dw = true;
     }
+    x = k == 0 ? dwr.x0 : dwr.x1;
     return k == 0 ? dwr.t0 : dwr.t1;
   };
-  const T r0 = root(0);
-  if (r0 >= ray.tmin && r0 <= ray.tmax && std::isfinite(r0)) return {true, r0 + T(0)};  // + 0: a zero t is +0
-  const T r1 = root(1);
-  if (r1 >= ray.tmin && r1 <= ray.tmax && std::isfinite(r1)) return {true, r1 + T(0)};
+  double x = 0;
+  const T r0 = root(0, x);
+  if (accurate::in_range(x, ray.tmin, ray.tmax)) return {true, r0 + T(0)};  // + 0: a zero t is +0
+  const T r1 = root(1, x);
+  if (accurate::in_range(x, ray.tmin, ray.tmax)) return {true, r1 + T(0)};
   return miss;
 }
 

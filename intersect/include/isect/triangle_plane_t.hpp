@@ -33,7 +33,8 @@
 namespace isect::triangle {
 
 template <class T> struct PlaneT {
-  T t = 0;
+  T t = 0;             // the double word rounded to T
+  double x = 0;        // its high part (the value the range test reads: accurate::in_range)
   bool certified = false;
 };
 
@@ -64,10 +65,12 @@ template <class T> PlaneT<T> plane_t_dw(const Ray<T>& ray, const Triangle<T>& tr
   PlaneT<T> out;
   if (D.hi == 0) {
     out.t = std::numeric_limits<T>::quiet_NaN();
+    out.x = std::numeric_limits<double>::quiet_NaN();
     return out;
   }
   const DW q = dw::div(N, D);
   out.t = dw::round_to<T>(q);
+  out.x = q.hi;
   const double g5 = dw::gamma_dw(5), g1 = dw::gamma_dw(1);
   const double den = std::fabs(D.hi) - 2 * g5 * Dm;
   if (!(den > 0)) return out;

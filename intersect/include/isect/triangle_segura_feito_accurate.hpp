@@ -15,8 +15,8 @@
 //   T = double, t is recomputed by triangle::plane_t_dw (see triangle_plane_t.hpp for its rare
 //   uncertified cases).
 // - u, v: the double w_b / S, w_c / S rounded to T.
-// - Range: a hit has tmin <= t <= tmax for the reported t (an exact t within one ULP of tmin or
-//   tmax may be decided either way). NaN/Inf input, zero direction, tmin > tmax: miss. Never a
+// - Range: decided on the unrounded value (accurate::in_range), within 2^-26 relative of the exact
+//   t; the reported t lies in [tmin, tmax]. NaN/Inf input, zero direction, tmin > tmax: miss. Never a
 //   NaN t; a hit has finite t, u, v.
 // - Batched twin: batch8::triangle::segura_feito_accurate (batch8_accurate.hpp), bit-identical.
 #pragma once
@@ -26,6 +26,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "isect/certified_t.hpp"
 #include "isect/fp.hpp"
 #include "isect/triangle_plane_t.hpp"
 #include "isect/types.hpp"
@@ -65,6 +66,7 @@ template <class T> TriangleHit<T> segura_feito_accurate(const Ray<T>& ray, const
   const double t = V / S;
   if (!std::isfinite(t)) return {};
   T tt;
+  double x = t;  // the unrounded t the range test reads
   bool done = false;
   if constexpr (std::is_same_v<T, float>) {
     const double M = detail::sf_acc_max(detail::sf_acc_max(detail::sf_acc_norm_inf(A), detail::sf_acc_norm_inf(B)),
@@ -77,9 +79,10 @@ template <class T> TriangleHit<T> segura_feito_accurate(const Ray<T>& ray, const
   }
   if (!done) {
     const PlaneT<T> p = plane_t_dw(ray, tri);
-    tt = std::isnan(p.t) ? T(t) : p.t;
+    tt = std::isnan(p.x) ? T(t) : p.t;
+    x = std::isnan(p.x) ? t : p.x;
   }
-  if (!(tt >= ray.tmin && tt <= ray.tmax) || !std::isfinite(tt)) return {};
+  if (!accurate::in_range(x, ray.tmin, ray.tmax)) return {};
   return {true, tt, T(wb / S), T(wc / S)};
 }
 

@@ -22,8 +22,9 @@
 //   (then the double-word value is reported, uncertified; see triangle_plane_t.hpp).
 // - u, v: the double u = V r, v = W r rounded to T (the bound of docs/bounds/triangle.md with
 //   double roundoff, plus one rounding).
-// - Range: a hit has tmin <= t <= tmax for the reported (certified) t; an exact t within one ULP
-//   of tmin or tmax may be decided either way.
+// - Range: decided on the unrounded value (the double t, or the double word's high part), which
+//   is within 2^-26 relative of the exact t (accurate::in_range): an exact t outside [tmin, tmax]
+//   by more than that is a miss; the reported t lies in [tmin, tmax].
 // - Degenerate triangle (det == 0 after shearing in double) -> miss. NaN/Inf input, zero
 //   direction, tmin > tmax (valid_ray): miss. Never a NaN t; a hit has finite t, u, v.
 // - Batched twin: batch8::triangle::watertight_accurate (batch8_accurate.hpp), bit-identical.
@@ -61,16 +62,22 @@ inline bool wt_acc_certified(double t, double det, double asz, double cz, double
   return p * (q * q) < (at * std::fabs(det)) * 0x1p16;
 }
 
-template <class T> inline TriangleHit<T> wt_acc_result(const Ray<T>& ray, T t, double u, double v) {
-  if (!(t >= ray.tmin && t <= ray.tmax) || !std::isfinite(t)) return {};
+// A hit when x (the unrounded t) passes the range test (accurate::in_range); t is RN_T(x).
+template <class T> inline TriangleHit<T> wt_acc_result(const Ray<T>& ray, double x, T t, double u, double v) {
+  if (!accurate::in_range(x, ray.tmin, ray.tmax)) return {};
   return {true, t, T(u), T(v)};
 }
 
 // The t of a hit whose double t did not pass the test (or T = double): the double-word plane t,
-// or the method's own t where the plane t does not exist in double words (D == 0).
-template <class T> inline T wt_acc_refined_t(const Ray<T>& ray, const Triangle<T>& tri, double t) {
-  const PlaneT<T> p = plane_t_dw(ray, tri);
-  return std::isnan(p.t) ? T(t) : p.t;
+// or the method's own t where the plane t does not exist in double words (D == 0). With its
+// unrounded value (the double word's high part).
+template <class T> inline PlaneT<T> wt_acc_refined_t(const Ray<T>& ray, const Triangle<T>& tri, double t) {
+  PlaneT<T> p = plane_t_dw(ray, tri);
+  if (std::isnan(p.x)) {
+    p.x = t;
+    p.t = T(t);
+  }
+  return p;
 }
 
 template <class T> inline Ray<double> wt_acc_widen(const Ray<T>& r) {
@@ -105,9 +112,10 @@ template <class T> TriangleHit<T> watertight_accurate(const Ray<T>& ray, const T
   if constexpr (std::is_same_v<T, float>) {
     const double dkz = detail::wt_at(r.d, detail::wt_axes(r.d).z);
     if (detail::wt_acc_certified(t, det, std::fabs(e.sz), std::fabs(dkz) * 0x1p-23, double(detail::wt_acc_diam(tri))))
-      return detail::wt_acc_result(ray, T(t), V * inv, W * inv);
+      return detail::wt_acc_result(ray, t, T(t), V * inv, W * inv);
   }
-  return detail::wt_acc_result(ray, detail::wt_acc_refined_t(ray, tri, t), V * inv, W * inv);
+  const PlaneT<T> p = detail::wt_acc_refined_t(ray, tri, t);
+  return detail::wt_acc_result(ray, p.x, p.t, V * inv, W * inv);
 }
 
 namespace detail {
@@ -121,7 +129,8 @@ template <class T> TriangleHit<T> wt_acc_slow(const Ray<T>& ray, const Triangle<
   unbounded.tmax = std::numeric_limits<double>::infinity();
   const TriangleHit<double> h = wt_fallback(e.s, e.sz, e.U, e.V, e.W, unbounded);
   if (!h.hit) return {};
-  return wt_acc_result(ray, wt_acc_refined_t(ray, tri, h.t), h.u, h.v);
+  const PlaneT<T> p = wt_acc_refined_t(ray, tri, h.t);
+  return wt_acc_result(ray, p.x, p.t, h.u, h.v);
 }
 }  // namespace detail
 
