@@ -1,0 +1,38 @@
+# made by isect table cost
+set logscale xy
+set grid
+set key top right opaque box
+set format y '%.0e'
+set xlabel 'ns per (ray, shape) pair (log)'
+set ylabel 'mean bits of error (log; 0 drawn at 4.4e-06)'
+set title 'sphere: what accuracy costs in time (filled: Pareto frontier)'
+set lmargin at screen 0.08
+set rmargin at screen 0.98
+set bmargin at screen 0.08
+set tmargin at screen 0.93
+set xrange [1:39810.7]
+set yrange [1e-06:100]
+set label 1 'stable f32 batch8' at first 2.11423, first 6.44446 left font ',8'
+set label 2 'stable_accurate f32 batch8' at first 6.40994, first 4.42314e-05 left font ',8'
+set label 3 'algebraic f32 scalar' at first 4.87161, first 12.151 left font ',8'
+set arrow from first 7.8004, first 8.06925 to first 12.7017, first 12.151 nohead lw 0.5 lc rgb '#aaaaaa'
+set label 4 'geometric f32 scalar' at first 4.88529, first 17.0068 left font ',8'
+set arrow from first 7.8223, first 8.06195 to first 12.7374, first 17.0068 nohead lw 0.5 lc rgb '#aaaaaa'
+set label 5 'algebraic f64 scalar' at first 2.94256, first 0.018167 left font ',8'
+set label 6 'geometric f64 scalar' at first 5.23321, first 0.0273565 left font ',8'
+set arrow from first 8.3794, first 0.018167 to first 13.6445, first 0.0273565 nohead lw 0.5 lc rgb '#aaaaaa'
+set label 7 'stable f32 scalar' at first 11.8002, first 6.44446 left font ',8'
+set label 8 'stable f64 scalar' at first 13.02, first 0.0150139 left font ',8'
+set label 9 'stable_accurate f32 scalar' at first 26.0476, first 4.42314e-05 left font ',8'
+set label 10 'stable_accurate f64 scalar' at first 16.4588, first 4.42314e-06 left font ',8'
+set label 11 'exact_filtered exact peer' at first 129.695, first 4.42314e-06 left font ',8'
+set label 12 'exact_unfiltered exact peer' at first 5955.18, first 4.42314e-06 left font ',8'
+set terminal pngcairo noenhanced size 1400,900 font ',10'
+set output 'cost-sphere-bits.png'
+plot 'cost-sphere-bits.dat' index 0 using 1:($3==0?$2:1/0) with points pt 6 ps 1.2 lc rgb '#777777' title 'dominated', \
+     '' index 0 using 1:($3==1?$2:1/0) with points pt 7 ps 1.4 lc rgb '#c0392b' title 'Pareto frontier', \
+     '' index 1 using 1:2 with steps lw 1.5 lc rgb '#c0392b' notitle
+set terminal svg noenhanced size 1400,900 dynamic font ',10'
+set output 'cost-sphere-bits.svg'
+replot
+set output
