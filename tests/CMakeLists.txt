@@ -10,7 +10,7 @@ target_compile_definitions(test_intersect PRIVATE ISECT_TEST_DATA="${CMAKE_CURRE
 catch_discover_tests(test_intersect TEST_PREFIX "intersect/")
 
 if(ISECT_BUILD_TOOLS)
-  foreach(mod io oracle fuzz render cli regressions)
+  foreach(mod io oracle fuzz render cli hostile regressions)
     file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${mod}/*.cpp)
     if(_srcs AND (NOT mod STREQUAL "render" OR TARGET isect_render))
       add_executable(test_${mod} main.cpp ${_srcs})
@@ -43,3 +43,13 @@ target_link_libraries(test_fp PRIVATE Catch2::Catch2)
 set_source_files_properties(fp/contract_off.cpp PROPERTIES COMPILE_OPTIONS "-O2;-mfma")
 set_source_files_properties(fp/contract_fast.cpp PROPERTIES COMPILE_OPTIONS "-O2;-mfma;-ffp-contract=fast")
 catch_discover_tests(test_fp TEST_PREFIX "fp/")
+
+# The shard recipes (scripts/fuzz-shards.sh with GNU parallel, scripts/fuzz-shards.slurm as a job
+# array would run it): merged summaries equal the unsharded campaign's.
+if(TARGET isect)
+  add_test(NAME shards/parallel_and_job_array
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shards/shards_test.sh $<TARGET_FILE:isect> ${PROJECT_SOURCE_DIR})
+endif()
+
+# The ClusterFuzzLite/OSS-Fuzz build script, run locally for one target (tests/fuzz_build).
+add_test(NAME fuzz/oss_fuzz_build_sh COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_build/oss_fuzz_build_test.sh ${PROJECT_SOURCE_DIR})
