@@ -30,14 +30,8 @@ for p in triangle box sphere patch; do
   cp "$tmp/camp-$p/summary.md" "$out/accuracy-$p.md"
   rm -rf "$tmp/camp-$p/findings"
 done
-# The vCPU that is quiet now (figures.sh does the same): a short probe per vCPU.
-best=0 best_ns=
-for c in $(seq 0 $(($(nproc) - 1))); do
-  ns=$(taskset -c "$c" "$B" bench triangle --family random --no-peers -q |
-    awk -F, '$1 == "triangle" && $2 == "moller_trumbore" && $3 == "f32" && $4 == "scalar" && $5 == "random" { print $7 }')
-  echo "cpu $c: scalar moller_trumbore $ns ns" >> "$out/machine.txt"
-  if [ -z "$best_ns" ] || awk -v a="$ns" -v b="$best_ns" 'BEGIN { exit !(a < b) }'; then best=$c best_ns=$ns; fi
-done
+# The vCPU that is quiet now, as figures.sh picks it.
+best=$(scripts/quiet-cpu.sh 2>> "$out/machine.txt")
 echo "full benchmark pinned to cpu $best" >> "$out/machine.txt"
 taskset -c "$best" $B bench --format csv -o "$out/bench.csv" -q
 $B table cost --from "$tmp" --bench "$out/bench.csv" -o "$out/cost" > "$out/cost.md"

@@ -31,15 +31,9 @@ done
 $B bench render > "$out/render-bench.md"
 # The full benchmark pinned to the vCPU that is quiet now: on the development VM one vCPU at times
 # shares its core with a neighbour, which slows everything ~1.5x and moves the ratios (README,
-# "the two vCPUs"). A short probe per vCPU (scalar moller_trumbore, random) picks the faster one;
+# "the two vCPUs"). A short probe per vCPU (scripts/quiet-cpu.sh) picks the faster one;
 # vcpu-ratios.sh below records both.
-best=0 best_ns=
-for c in $(seq 0 $(($(nproc) - 1))); do
-  ns=$(taskset -c "$c" "$B" bench triangle --family random --no-peers -q |
-    awk -F, '$1 == "triangle" && $2 == "moller_trumbore" && $3 == "f32" && $4 == "scalar" && $5 == "random" { print $7 }')
-  echo "cpu $c: scalar moller_trumbore $ns ns" >> "$out/machine.txt"
-  if [ -z "$best_ns" ] || awk -v a="$ns" -v b="$best_ns" 'BEGIN { exit !(a < b) }'; then best=$c best_ns=$ns; fi
-done
+best=$(scripts/quiet-cpu.sh 2>> "$out/machine.txt")
 echo "full benchmark pinned to cpu $best" >> "$out/machine.txt"
 taskset -c "$best" $B bench --format csv -o "$out/bench.csv" -q
 # The same ratios over 20 more runs of the triangle benchmark: how much one run's ratios move.

@@ -50,9 +50,11 @@ void accurate_triangle_case(Gen& g, Ray<float>& r, Triangle<float>& t) {
   }
 }
 
-template <class Batched> int compare_wt8(std::uint64_t seed, int batches, Batched batched, int& hits) {
+template <class Batched>
+int compare_wt8(std::uint64_t seed, int batches, Batched batched, int& hits, TriangleMake make = &triangle_case) {
   return compare_triangles(seed, batches, batched,
-                           [](auto& r, auto& t) { return isect::triangle::watertight_accurate<float>(r, t); }, hits);
+                           [](auto& r, auto& t) { return isect::triangle::watertight_accurate<float>(r, t); }, hits,
+                           make);
 }
 
 }  // namespace
@@ -64,29 +66,9 @@ TEST_CASE("batch8::triangle::watertight_accurate: bit-identical to triangle::wat
                     hits) == 0);
   CHECK(hits > 5000);
   // The same with the pairs that take the twin's rare paths.
-  Gen g(0x5eed0a02);
-  int bad = 0, rare_hits = 0;
-  for (int b = 0; b < 6000; ++b) {
-    isect::batch8::Rays8 rays;
-    isect::batch8::Triangles8 tris;
-    Ray<float> r[8];
-    Triangle<float> t[8];
-    for (int i = 0; i < 8; ++i) {
-      accurate_triangle_case(g, r[i], t[i]);
-      isect::batch8::set_lane(rays, i, r[i]);
-      isect::batch8::set_lane(tris, i, t[i]);
-    }
-    const auto h = isect::batch8::triangle::watertight_accurate(rays, tris);
-    for (int i = 0; i < 8; ++i) {
-      const auto want = isect::triangle::watertight_accurate<float>(r[i], t[i]);
-      rare_hits += want.hit;
-      if (!same_hit(want, isect::batch8::get_lane(h, i))) {
-        if (bad == 0) FAIL_CHECK("lane " << i << " differs: " << describe(r[i], t[i]));
-        ++bad;
-      }
-    }
-  }
-  CHECK(bad == 0);
+  int rare_hits = 0;
+  CHECK(compare_wt8(0x5eed0a02, 6000, [](auto& r, auto& t) { return isect::batch8::triangle::watertight_accurate(r, t); },
+                    rare_hits, &accurate_triangle_case) == 0);
   CHECK(rare_hits > 3000);
 }
 
@@ -145,26 +127,10 @@ TEST_CASE("batch8::triangle::segura_feito_accurate: bit-identical to triangle::s
                           [](auto& r, auto& t) { return isect::batch8::triangle::segura_feito_accurate(r, t); },
                           [](auto& r, auto& t) { return isect::triangle::segura_feito_accurate<float>(r, t); }, hits) == 0);
   CHECK(hits > 5000);
-  Gen g(0x5eed0a05);
-  int bad = 0;
-  for (int b = 0; b < 6000; ++b) {
-    isect::batch8::Rays8 rays;
-    isect::batch8::Triangles8 tris;
-    Ray<float> r[8];
-    Triangle<float> t[8];
-    for (int i = 0; i < 8; ++i) {
-      accurate_triangle_case(g, r[i], t[i]);
-      isect::batch8::set_lane(rays, i, r[i]);
-      isect::batch8::set_lane(tris, i, t[i]);
-    }
-    const auto h = isect::batch8::triangle::segura_feito_accurate(rays, tris);
-    for (int i = 0; i < 8; ++i)
-      if (!same_hit(isect::triangle::segura_feito_accurate<float>(r[i], t[i]), isect::batch8::get_lane(h, i))) {
-        if (bad == 0) FAIL_CHECK("lane " << i << " differs: " << describe(r[i], t[i]));
-        ++bad;
-      }
-  }
-  CHECK(bad == 0);
+  CHECK(compare_triangles(0x5eed0a05, 6000,
+                          [](auto& r, auto& t) { return isect::batch8::triangle::segura_feito_accurate(r, t); },
+                          [](auto& r, auto& t) { return isect::triangle::segura_feito_accurate<float>(r, t); }, hits,
+                          &accurate_triangle_case) == 0);
 }
 
 TEST_CASE("batch8::triangle::segura_feito_accurate: NaN/Inf in any input is a miss with zeros") {

@@ -144,11 +144,13 @@ inline std::string describe(const Ray<float>& r, const Triangle<float>& t) {
   return os.str();
 }
 
-// Runs `batches` batches of 8 adversarial pairs through the batched kernel and the scalar twin;
-// returns the number of lanes that differ (and reports the first), and counts hits so the test can
-// check the case mix is not all misses.
+// Runs `batches` batches of 8 adversarial pairs (drawn by `make`, triangle_case by default) through
+// the batched kernel and the scalar twin; returns the number of lanes that differ (and reports the
+// first), and counts hits so the test can check the case mix is not all misses.
+using TriangleMake = void (*)(Gen&, Ray<float>&, Triangle<float>&);
 template <class Batched, class Scalar>
-inline int compare_triangles(std::uint64_t seed, int batches, Batched batched, Scalar scalar, int& hits) {
+inline int compare_triangles(std::uint64_t seed, int batches, Batched batched, Scalar scalar, int& hits,
+                             TriangleMake make = &triangle_case) {
   Gen g(seed);
   int bad = 0;
   hits = 0;
@@ -158,7 +160,7 @@ inline int compare_triangles(std::uint64_t seed, int batches, Batched batched, S
     Ray<float> r[8];
     Triangle<float> t[8];
     for (int i = 0; i < 8; ++i) {
-      triangle_case(g, r[i], t[i]);
+      make(g, r[i], t[i]);
       isect::batch8::set_lane(rays, i, r[i]);
       isect::batch8::set_lane(tris, i, t[i]);
     }
