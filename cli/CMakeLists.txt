@@ -5,6 +5,8 @@ if(NOT TARGET isect_bench)  # bench and table cost need the bench module (ISECT_
 endif()
 add_executable(isect ${_cli})
 target_link_libraries(isect PRIVATE isect::intersect isect_io isect_oracle isect_fuzz CLI11::CLI11 fmt::fmt)
+# CLI11 is header-only and most of the CLI's compile time: parsed once for all its files.
+target_precompile_headers(isect PRIVATE <CLI/CLI.hpp>)
 foreach(mod render bench)
   if(TARGET isect_${mod})
     string(TOUPPER ${mod} _M)

@@ -1,10 +1,20 @@
 find_package(Catch2 2 CONFIG REQUIRED)
 include(Catch)
 
+# Catch2's main is the costliest translation unit of the tests: compiled once, linked into every
+# test program. Each test target precompiles <catch2/catch.hpp> for its own files.
+add_library(isect_test_main OBJECT main.cpp)
+target_link_libraries(isect_test_main PUBLIC Catch2::Catch2)
+function(isect_test_target name)
+  target_link_libraries(${name} PRIVATE isect_test_main Catch2::Catch2)
+  target_precompile_headers(${name} PRIVATE <catch2/catch.hpp>)
+endfunction()
+
 # Unit tests of the intersect library: one file per header (tests/intersect/<header>.cpp).
 file(GLOB ISECT_INTERSECT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/intersect/*.cpp)
-add_executable(test_intersect main.cpp ${ISECT_INTERSECT_TESTS})
-target_link_libraries(test_intersect PRIVATE isect::intersect Catch2::Catch2)
+add_executable(test_intersect ${ISECT_INTERSECT_TESTS})
+isect_test_target(test_intersect)
+target_link_libraries(test_intersect PRIVATE isect::intersect)
 target_include_directories(test_intersect PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_intersect PRIVATE ISECT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 catch_discover_tests(test_intersect TEST_PREFIX "intersect/")
@@ -13,8 +23,9 @@ if(ISECT_BUILD_TOOLS)
   foreach(mod io oracle fuzz render cli hostile regressions)
     file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${mod}/*.cpp)
     if(_srcs AND (NOT mod STREQUAL "render" OR TARGET isect_render))
-      add_executable(test_${mod} main.cpp ${_srcs})
-      target_link_libraries(test_${mod} PRIVATE isect::intersect Catch2::Catch2)
+      add_executable(test_${mod} ${_srcs})
+      isect_test_target(test_${mod})
+      target_link_libraries(test_${mod} PRIVATE isect::intersect)
       target_include_directories(test_${mod} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
       target_compile_definitions(test_${mod} PRIVATE ISECT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                  ISECT_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
@@ -29,6 +40,9 @@ if(ISECT_BUILD_TOOLS)
         list(APPEND _deps isect_render)
       endif()
       target_link_libraries(test_${mod} PRIVATE ${_deps})
+      if(TARGET isect_bench)  # `isect bench` and `isect table cost` exist
+        target_compile_definitions(test_${mod} PRIVATE ISECT_HAVE_BENCH=1)
+      endif()
       catch_discover_tests(test_${mod} TEST_PREFIX "${mod}/")
     endif()
   endforeach()
@@ -37,8 +51,8 @@ endif()
 # isect report end to end, with the browser test (headless Chromium): not in sanitizer builds,
 # where the report's dozen child runs would take minutes.
 if(TARGET isect AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
-  add_executable(test_report main.cpp report/report.cpp)
-  target_link_libraries(test_report PRIVATE Catch2::Catch2)
+  add_executable(test_report report/report.cpp)
+  isect_test_target(test_report)
   target_include_directories(test_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(test_report PRIVATE ISECT_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
   add_dependencies(test_report isect)
@@ -48,8 +62,8 @@ endif()
 add_subdirectory(consumer)
 
 # The floating-point build test: -ffp-contract=off must hold even where FMA instructions exist.
-add_executable(test_fp main.cpp fp/contract_test.cpp fp/contract_off.cpp fp/contract_fast.cpp fp/narrowing.cpp)
-target_link_libraries(test_fp PRIVATE Catch2::Catch2)
+add_executable(test_fp fp/contract_test.cpp fp/contract_off.cpp fp/contract_fast.cpp fp/narrowing.cpp)
+target_link_libraries(test_fp PRIVATE isect_test_main Catch2::Catch2)
 # -O2 in both: GCC fuses a*b+c only from -O2 on, so the control must be built where it would.
 set_source_files_properties(fp/contract_off.cpp PROPERTIES COMPILE_OPTIONS "-O2;-mfma")
 set_source_files_properties(fp/contract_fast.cpp PROPERTIES COMPILE_OPTIONS "-O2;-mfma;-ffp-contract=fast")
