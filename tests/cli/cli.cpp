@@ -143,12 +143,8 @@ TEST_CASE("isect report suites: the sample suites' table covers every primitive 
     CHECK_THAT(r.out, Catch::Contains(s));
 }
 
+#ifdef ISECT_HAVE_BENCH  // bench and table cost: only where the bench module is built
 TEST_CASE("isect bench: --format is checked, and `bench render` takes md, csv and json", "[cli]") {
-  // The subcommand's own line in --help (the program's description names every subcommand).
-  if (run("--help").out.find("\n  bench ") == std::string::npos) {
-    WARN("isect was built without the bench subcommand (ISECT_BUILD_BENCH=OFF): nothing to check");
-    return;
-  }
   CHECK(run("bench triangle --format json").code == 2);  // json is for `bench render` only
   CHECK(run("bench triangle --format xml").code != 0);
   const Run r = run("bench render --format json");
@@ -160,13 +156,11 @@ TEST_CASE("isect bench: --format is checked, and `bench render` takes md, csv an
   REQUIRE(c.code == 0);
   CHECK(c.out.rfind("tracer,methods,spheres,width,height,threads,rays,hits,build_s,trace_s,rays_per_s\n", 0) == 0);
 }
+#endif
 
+#ifdef ISECT_HAVE_BENCH  // bench and table cost: only where the bench module is built
 TEST_CASE("isect bench: the CSV holds every triangle method in both precisions, the batched kernels and the peers",
           "[cli]") {
-  if (run("--help").out.find("\n  bench ") == std::string::npos) {
-    WARN("isect was built without the bench subcommand (ISECT_BUILD_BENCH=OFF): nothing to check");
-    return;
-  }
   // A short run: the shape of the output is checked, not its times (benchmarks are not tests).
   const Run r = run("bench triangle --family random,random_1x64,random_1x8 --cases 128 --reps 3 --min-rep-ms 0.05 --no-slow-peers -q");
   INFO(r.err);
@@ -232,12 +226,10 @@ TEST_CASE("isect bench: the CSV holds every triangle method in both precisions, 
                           "embree_rtcIntersect8_mesh", "embree_rtcIntersect1_one_robust"})
       CHECK(has(p, "f32", "peer"));
 }
+#endif
 
+#ifdef ISECT_HAVE_BENCH
 TEST_CASE("isect table cost: a campaign and a bench CSV give cost.md, cost.csv and the PNG and SVG plots", "[cli]") {
-  if (run("--help").out.find("\n  bench ") == std::string::npos) {
-    WARN("isect was built without the bench subcommand (ISECT_BUILD_BENCH=OFF): nothing to check");
-    return;
-  }
   const std::string dir = scratch("cost");
   REQUIRE(std::system(("rm -rf '" + dir + "' && mkdir -p '" + dir + "'").c_str()) == 0);
   REQUIRE(run("fuzz triangle -n 4000 -q -o " + dir + "/camp").code == 0);
@@ -278,3 +270,4 @@ TEST_CASE("isect table cost: a campaign and a bench CSV give cost.md, cost.csv a
   CHECK(std::atoll(checks.c_str()) > 0);
   std::system(("rm -rf '" + dir + "'").c_str());
 }
+#endif

@@ -119,7 +119,7 @@ TEST_CASE("hostile: every numeric option of render goes through the checked pars
   refused(isect("render builtin:softshadow --contrast inf"), {"--contrast", "not a finite number"});
 }
 
-TEST_CASE("hostile: every numeric option of fuzz, bench and table goes through the checked parser (negative, overflow, NaN, junk)", "[hostile]") {
+TEST_CASE("hostile: every numeric option of fuzz and table accuracy goes through the checked parser (negative, overflow, NaN, junk)", "[hostile]") {
   const std::vector<Opt> opts = {
       {"fuzz triangle --out " + (root() / "never").string(), "--cases"},
       {"fuzz triangle --out " + (root() / "never").string(), "--seed"},
@@ -127,18 +127,25 @@ TEST_CASE("hostile: every numeric option of fuzz, bench and table goes through t
       {"fuzz triangle --out " + (root() / "never").string(), "--t-error"},
       {"fuzz triangle --out " + (root() / "never").string(), "--time"},
       {"fuzz triangle --out " + (root() / "never").string(), "--findings"},
-      {"bench triangle", "--cases"}, {"bench triangle", "--reps"}, {"bench triangle", "--min-rep-ms"},
-      {"bench triangle", "--seed"},
-      {"table accuracy", "--cases"}, {"table accuracy", "--seed"}, {"table accuracy", "--threads"},
-      {"table cost", "--cases"}};
-  check_options(opts, {0, 1, 8});
+      {"table accuracy", "--cases"}, {"table accuracy", "--seed"}, {"table accuracy", "--threads"}};
+  check_options(opts, {0, 1});
   // Caps on what an option may ask for, each with its documented range in the message.
   refused(isect("fuzz triangle --out " + (root() / "never").string() + " --threads 100000"), {"--threads", "out of range"});
+  refused(isect("fuzz triangle --out " + (root() / "never").string() + " --cases 1,5"), {"--cases", "not an integer"});
+}
+
+// `bench` and `table cost` exist only where the bench module is built (not in the sanitizer build).
+#ifdef ISECT_HAVE_BENCH
+TEST_CASE("hostile: every numeric option of bench and table cost goes through the checked parser (negative, overflow, NaN, junk)", "[hostile]") {
+  const std::vector<Opt> opts = {
+      {"bench triangle", "--cases"}, {"bench triangle", "--reps"}, {"bench triangle", "--min-rep-ms"},
+      {"bench triangle", "--seed"}, {"table cost", "--cases"}};
+  check_options(opts, {0, 2});
   refused(isect("bench triangle --cases 18446744073709551615"), {"--cases"});
   refused(isect("bench triangle --cases 16 --reps 1 --min-rep-ms nan"), {"--min-rep-ms", "not a finite number"});
   refused(isect("bench triangle --reps 0"), {"--reps"});
-  refused(isect("fuzz triangle --out " + (root() / "never").string() + " --cases 1,5"), {"--cases", "not an integer"});
 }
+#endif
 
 TEST_CASE("hostile: explain and report check their whole input before printing anything", "[hostile]") {
   refused(isect("explain sphere 0,0,-5,0,0,1,0,inf,0,0,0,1,2"), {"13 fields"});          // one extra field
@@ -157,7 +164,8 @@ TEST_CASE("hostile: case files: special files, encodings and bytes", "[hostile]"
   refused(isect("eval sphere --input /dev/zero"), {"/dev/zero:1", "line longer than"});
   refused(isect("eval sphere --input " + d.string()), {"is a directory"});
   refused(isect("eval sphere --input " + (d / "missing.csv").string()), {"missing.csv", "No such file or directory"});
-  put(d / "nul.csv", head + std::string("a\0b,0,0,-5,0,0,1,0,inf,0,0,0,1\n", 33));
+  static const char nul_row[] = "a\0b,0,0,-5,0,0,1,0,inf,0,0,0,1\n";  // a NUL inside the id
+  put(d / "nul.csv", head + std::string(nul_row, sizeof nul_row - 1));
   refused(isect("eval sphere --input " + (d / "nul.csv").string()), {"nul.csv:2:1", "control character"});
   // A byte-order mark and +infinity are what they look like.
   put(d / "bom.csv", "\xEF\xBB\xBF" + head + "s,0,0,-5,0,0,1,0,+infinity,0,0,0,1\n");
@@ -304,6 +312,7 @@ TEST_CASE("hostile: SIGTERM and SIGINT stop a render within a second whatever th
   }
 }
 
+#ifdef ISECT_HAVE_BENCH
 TEST_CASE("hostile: SIGINT stops a benchmark within a second, keeps the rows timed, exits 1", "[hostile]") {
   const fs::path d = scratch("bench");
   fs::create_directories(d);
@@ -327,6 +336,7 @@ TEST_CASE("hostile: SIGINT stops a benchmark within a second, keeps the rows tim
   CHECK(WEXITSTATUS(status) == 1);
   CHECK_THAT(slurp(d / "b.csv"), Catch::Contains("interrupted"));
 }
+#endif
 
 TEST_CASE("hostile: a campaign's --out is owned by one run: lock, non-empty refusal, replace, resume", "[hostile]") {
   const fs::path d = scratch("owned");
