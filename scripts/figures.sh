@@ -2,20 +2,58 @@
 # Regenerates every figure the README quotes, into docs/figures/, with the machine it ran on.
 # Needs a release build (cmake --preset release && cmake --build --preset release) and taskset.
 # Tens of minutes (the full benchmark, 20 more benchmark runs, the sweep, the report).
+#   scripts/figures.sh           everything; the machine in docs/figures/machine.txt
+#   scripts/figures.sh --readme  only what the README's blocks and screenshot need (the tracer bench,
+#                                the sweep, the report); ~10 minutes; docs/figures/machine-readme.txt
 set -euo pipefail
 cd "$(dirname "$0")/.."
 B=build/release/bin/isect
 out=docs/figures
+part=full
+case "${1:-}" in
+  "") ;;
+  --readme) part=readme ;;
+  *) echo "usage: scripts/figures.sh [--readme]" >&2; exit 2 ;;
+esac
 tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
 mkdir -p "$out"
+machine=$out/machine.txt
+[ "$part" = readme ] && machine=$out/machine-readme.txt
+cpu="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) cores"
+flags="cmake --preset release (-O2 -DNDEBUG -ffp-contract=off -fno-tree-slp-vectorize)"
 {
   echo "date: $(date -u +%Y-%m-%dT%H:%MZ)"
   echo "commit: $(git rev-parse --short HEAD)"
-  echo "cpu: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) cores"
+  echo "cpu: $cpu"
   echo "compiler: $(c++ --version | head -1)"
-  echo "build: cmake --preset release (-O2 -DNDEBUG -ffp-contract=off -fno-tree-slp-vectorize)"
+  echo "build: $flags"
   echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
-} > "$out/machine.txt"
+} > "$machine"
+# The line under a generated table: which command made it, on which commit, machine and flags.
+provenance() { printf '\n_`%s`, commit %s, %s; %s._\n' "$1" "$(git rev-parse --short HEAD)" "$cpu" "$flags"; }
+
+readme_figures() {
+  { $B bench render; provenance "isect bench render"; } > "$out/render-bench.md"
+  # The epsilon lab's default sweep: which offset strategy is clean where, and what each costs.
+  $B sweep --out "$tmp/sweep" --quiet
+  { cat "$tmp/sweep/summary.md"; provenance "isect sweep"; } > "$out/sweep-summary.md"
+  cp "$tmp/sweep/sweep.csv" "$out/sweep.csv"
+  mkdir -p "$out/sweep"
+  cp "$tmp"/sweep/sheet-*.png "$out/sweep/"
+  cp "$tmp"/sweep/plots/scale-*.png "$tmp"/sweep/plots/distance-*.png "$out/sweep/"
+  # The main job's report and a screenshot of it for the README (headless Chromium, no network).
+  $B report --out "$tmp/report" > /dev/null
+  chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking \
+    --disable-component-update --disable-sync --user-data-dir="$tmp/chromium" --window-size=1280,1500 \
+    --screenshot="$out/report.png" "file://$tmp/report/index.html" 2>/dev/null
+  scripts/readme-figures.sh
+}
+if [ "$part" = readme ]; then
+  readme_figures
+  echo "figures written to $out (README part)"
+  exit 0
+fi
 $B report suites > "$out/report.md"
 $B bench oracle --format csv > "$out/oracle-bench.csv"
 for p in triangle box sphere patch; do
@@ -28,7 +66,6 @@ for p in triangle box sphere patch; do
   # (~3 GB) made later campaigns up to 2x slower (see README, "Fuzz campaigns").
   rm -rf "$tmp/camp-$p/findings"
 done
-$B bench render > "$out/render-bench.md"
 # The full benchmark pinned to the vCPU that is quiet now: on the development VM one vCPU at times
 # shares its core with a neighbour, which slows everything ~1.5x and moves the ratios (README,
 # "the two vCPUs"). A short probe per vCPU (scripts/quiet-cpu.sh) picks the faster one;
@@ -42,22 +79,9 @@ scripts/bench-ratios.sh 20 > "$out/bench-ratios.txt" 2>/dev/null
 scripts/vcpu-ratios.sh 3 > "$out/vcpu-ratios.txt"
 scripts/campaign-cache.sh 6 > "$out/campaign-cache.txt"
 $B table cost --from "$tmp" --bench "$out/bench.csv" -o "$out/cost" > "$out/cost.md"
-# The epsilon lab's default sweep: which offset strategy is clean where, and what each costs.
-$B sweep --out "$tmp/sweep" --quiet
-cp "$tmp/sweep/summary.md" "$out/sweep-summary.md"
-cp "$tmp/sweep/sweep.csv" "$out/sweep.csv"
-mkdir -p "$out/sweep"
-cp "$tmp"/sweep/sheet-*.png "$out/sweep/"
-cp "$tmp"/sweep/plots/scale-*.png "$tmp"/sweep/plots/distance-*.png "$out/sweep/"
 # What the artifact check's counters cost a render with --maps off.
 scripts/check-overhead.sh 5 "$out/check-overhead.md" > /dev/null
-# The main job's report and a screenshot of it for the README (headless Chromium, no network).
-$B report --out "$tmp/report" > /dev/null
-chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking \
-  --disable-component-update --disable-sync --user-data-dir="$tmp/chromium" --window-size=1280,1500 \
-  --screenshot="$out/report.png" "file://$tmp/report/index.html" 2>/dev/null
 # The README's generated tables.
 scripts/headlines.py
-scripts/readme-figures.sh
-rm -rf "$tmp"
+readme_figures
 echo "figures written to $out"
