@@ -76,5 +76,8 @@ if(TARGET isect)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shards/shards_test.sh $<TARGET_FILE:isect> ${PROJECT_SOURCE_DIR})
 endif()
 
-# The ClusterFuzzLite/OSS-Fuzz build script, run locally for one target (tests/fuzz_build).
-add_test(NAME fuzz/oss_fuzz_build_sh COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_build/oss_fuzz_build_test.sh ${PROJECT_SOURCE_DIR})
+# The ClusterFuzzLite/OSS-Fuzz build script, run locally for one target (tests/fuzz_build). It builds
+# with its own flags whatever this build's are: once, in the non-sanitizer build.
+if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
+  add_test(NAME fuzz/oss_fuzz_build_sh COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_build/oss_fuzz_build_test.sh ${PROJECT_SOURCE_DIR})
+endif()
