@@ -30,6 +30,11 @@ option(ISECT_BUILD_RENDER "Build the distribution ray tracer (needs OpenImageIO,
 option(ISECT_BUILD_BENCH  "Build benchmarks (Google Benchmark, Embree)" ON)
 option(ISECT_LIBFUZZER    "Also build libFuzzer targets when the compiler is clang" ON)
 
+# Every ctest entry runs one Catch2 test case by name (catch_discover_tests); a name that selects
+# nothing (a ';' in a test name splits it into CMake list items) fails instead of passing.
+# (Catch2 2.13 takes one --warn only.)
+set(ISECT_CATCH_ARGS --warn NoTests)
+
 find_package(glm CONFIG REQUIRED)
 include(${PROJECT_SOURCE_DIR}/cmake/IsectModule.cmake)
 

@@ -17,7 +17,7 @@ isect_test_target(test_intersect)
 target_link_libraries(test_intersect PRIVATE isect::intersect)
 target_include_directories(test_intersect PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(test_intersect PRIVATE ISECT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-catch_discover_tests(test_intersect TEST_PREFIX "intersect/")
+catch_discover_tests(test_intersect TEST_PREFIX "intersect/" EXTRA_ARGS ${ISECT_CATCH_ARGS})
 
 if(ISECT_BUILD_TOOLS)
   foreach(mod io oracle fuzz render cli hostile regressions)
@@ -43,7 +43,7 @@ if(ISECT_BUILD_TOOLS)
       if(TARGET isect_bench)  # `isect bench` and `isect table cost` exist
         target_compile_definitions(test_${mod} PRIVATE ISECT_HAVE_BENCH=1)
       endif()
-      catch_discover_tests(test_${mod} TEST_PREFIX "${mod}/")
+      catch_discover_tests(test_${mod} TEST_PREFIX "${mod}/" EXTRA_ARGS ${ISECT_CATCH_ARGS})
     endif()
   endforeach()
 endif()
@@ -56,7 +56,7 @@ if(TARGET isect AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
   target_include_directories(test_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(test_report PRIVATE ISECT_BIN_DIR="${PROJECT_BINARY_DIR}/bin")
   add_dependencies(test_report isect)
-  catch_discover_tests(test_report TEST_PREFIX "report/")
+  catch_discover_tests(test_report TEST_PREFIX "report/" EXTRA_ARGS ${ISECT_CATCH_ARGS})
 endif()
 
 add_subdirectory(consumer)
@@ -67,7 +67,7 @@ target_link_libraries(test_fp PRIVATE isect_test_main Catch2::Catch2)
 # -O2 in both: GCC fuses a*b+c only from -O2 on, so the control must be built where it would.
 set_source_files_properties(fp/contract_off.cpp PROPERTIES COMPILE_OPTIONS "-O2;-mfma")
 set_source_files_properties(fp/contract_fast.cpp PROPERTIES COMPILE_OPTIONS "-O2;-mfma;-ffp-contract=fast")
-catch_discover_tests(test_fp TEST_PREFIX "fp/")
+catch_discover_tests(test_fp TEST_PREFIX "fp/" EXTRA_ARGS ${ISECT_CATCH_ARGS})
 
 # The shard recipes (scripts/fuzz-shards.sh with GNU parallel, scripts/fuzz-shards.slurm as a job
 # array would run it): merged summaries equal the unsharded campaign's.

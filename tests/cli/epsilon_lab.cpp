@@ -11,7 +11,7 @@
 using namespace isect::test;
 namespace fs = std::filesystem;
 
-TEST_CASE("isect render --maps: the thin wall leaks with eps-ray 1e-2, not with rtg6; classes sum to the rays", "[cli]") {
+TEST_CASE("isect render --maps: the thin wall leaks with eps-ray 1e-2, not with rtg6, classes sum to the rays", "[cli]") {
   const std::string dir = scratch("lab");
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -82,7 +82,7 @@ TEST_CASE("isect render: options that do not apply or are bad exit 2 with one li
   CHECK(ok.code == 0);
 }
 
-TEST_CASE("isect sweep: the table, the sheets and the plots; --no-times reproduces them byte for byte", "[cli]") {
+TEST_CASE("isect sweep: the table, the sheets and the plots, --no-times reproduces them byte for byte", "[cli]") {
   const std::string a = scratch("sweep_a"), b = scratch("sweep_b");
   fs::remove_all(a);
   fs::remove_all(b);

@@ -162,7 +162,7 @@ TEST_CASE("traverse_cells: a range of one point gives the cell containing it", "
   CHECK(show(walk_both({5, 1.5f, 0}, {-1, 0, 0}, 0, 1)) == "(3,1)");
 }
 
-TEST_CASE("traverse_cells: invalid rays and grids visit nothing; visit can stop the walk", "[heightfield][dda]") {
+TEST_CASE("traverse_cells: invalid rays and grids visit nothing, visit can stop the walk", "[heightfield][dda]") {
   const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
   const GridSpec<float> g{0, 0, 1, 1, 4, 3};
   CHECK(walk(Ray<float>{{nan, 1.5f, 0}, {1, 0, 0}, 0, inf}, g).empty());

@@ -105,7 +105,7 @@ struct Counts {
 // The hit point is computed the two ways a tracer does: from the barycentrics, a + u e1 + v e2
 // (rounding error relative to the vertex coordinates: what Wächter & Binder assume), and as
 // o + t d (error relative to |o| + |t d|, which can exceed the 256-ULP offset of a small component).
-TEST_CASE("secondary_ray: rtg6 never re-hits the triangle it leaves; none does, measurably", "[offset]") {
+TEST_CASE("secondary_ray: rtg6 never re-hits the triangle it leaves, none does, measurably", "[offset]") {
   Rng rng(606);
   Counts c[std::size(kOffsetStrategies)], otd;
   int otd_none_rehit = 0;
@@ -169,7 +169,7 @@ TEST_CASE("secondary_ray: rtg6 never re-hits the triangle it leaves; none does, 
   CHECK(otd.rehit * 100 < otd_none_rehit);
 }
 
-TEST_CASE("secondary_ray: rtg6 puts the origin on the right side of a sphere; none often does not", "[offset]") {
+TEST_CASE("secondary_ray: rtg6 puts the origin on the right side of a sphere, none often does not", "[offset]") {
   Rng rng(6060);
   int none_inside = 0, rtg6_wrong = 0, cases = 0;
   for (int k = 0; k < 20000; ++k) {

@@ -31,7 +31,7 @@ TEST_CASE("triangle::badouel: tmax clips (closed at tmax)", "[triangle][badouel]
   SECTION("double") { tmax_clipping<double>(f64); }
 }
 
-TEST_CASE("triangle::badouel: tmin clips (closed at tmin); an empty range never hits", "[triangle][badouel]") {
+TEST_CASE("triangle::badouel: tmin clips (closed at tmin), an empty range never hits", "[triangle][badouel]") {
   SECTION("float") { tmin_clipping<float>(f32); }
   SECTION("double") { tmin_clipping<double>(f64); }
 }
@@ -56,12 +56,12 @@ TEST_CASE("triangle::badouel: a zero direction is a miss", "[triangle][badouel]"
   SECTION("double") { zero_direction<double>(f64); }
 }
 
-TEST_CASE("triangle::badouel: t is in units of a non-unit direction; u, v do not change", "[triangle][badouel]") {
+TEST_CASE("triangle::badouel: t is in units of a non-unit direction, u, v do not change", "[triangle][badouel]") {
   SECTION("float") { non_unit_direction<float>(f32); }
   SECTION("double") { non_unit_direction<double>(f64); }
 }
 
-TEST_CASE("triangle::badouel: both windings hit; swapping b and c swaps u and v", "[triangle][badouel]") {
+TEST_CASE("triangle::badouel: both windings hit, swapping b and c swaps u and v", "[triangle][badouel]") {
   SECTION("float") { both_windings<float>(f32); }
   SECTION("double") { both_windings<double>(f64); }
 }
@@ -81,7 +81,7 @@ TEST_CASE("triangle::badouel: overflowing products give a well-formed answer, ne
   SECTION("double") { overflow_inputs<double>(f64, true); }
 }
 
-TEST_CASE("triangle::badouel: float and double agree away from edges; t within the stated bound",
+TEST_CASE("triangle::badouel: float and double agree away from edges, t within the stated bound",
           "[triangle][badouel][property]") {
   const PropertyStats st = float_vs_double(f32, f64, &bounds_badouel, 0xBAD0E1u, 20000, 10000);
   INFO("cases " << st.cases << ", compared " << st.compared << ", skipped near an edge " << st.skipped

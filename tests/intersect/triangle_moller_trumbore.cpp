@@ -31,7 +31,7 @@ TEST_CASE("triangle::moller_trumbore: tmax clips (closed at tmax)", "[triangle][
   SECTION("double") { tmax_clipping<double>(f64); }
 }
 
-TEST_CASE("triangle::moller_trumbore: tmin clips (closed at tmin); an empty range never hits", "[triangle][moller_trumbore]") {
+TEST_CASE("triangle::moller_trumbore: tmin clips (closed at tmin), an empty range never hits", "[triangle][moller_trumbore]") {
   SECTION("float") { tmin_clipping<float>(f32); }
   SECTION("double") { tmin_clipping<double>(f64); }
 }
@@ -56,12 +56,12 @@ TEST_CASE("triangle::moller_trumbore: a zero direction is a miss", "[triangle][m
   SECTION("double") { zero_direction<double>(f64); }
 }
 
-TEST_CASE("triangle::moller_trumbore: t is in units of a non-unit direction; u, v do not change", "[triangle][moller_trumbore]") {
+TEST_CASE("triangle::moller_trumbore: t is in units of a non-unit direction, u, v do not change", "[triangle][moller_trumbore]") {
   SECTION("float") { non_unit_direction<float>(f32); }
   SECTION("double") { non_unit_direction<double>(f64); }
 }
 
-TEST_CASE("triangle::moller_trumbore: both windings hit; swapping b and c swaps u and v", "[triangle][moller_trumbore]") {
+TEST_CASE("triangle::moller_trumbore: both windings hit, swapping b and c swaps u and v", "[triangle][moller_trumbore]") {
   SECTION("float") { both_windings<float>(f32); }
   SECTION("double") { both_windings<double>(f64); }
 }
@@ -81,7 +81,7 @@ TEST_CASE("triangle::moller_trumbore: overflowing products give a well-formed an
   SECTION("double") { overflow_inputs<double>(f64, true); }
 }
 
-TEST_CASE("triangle::moller_trumbore: float and double agree away from edges; t within the stated bound",
+TEST_CASE("triangle::moller_trumbore: float and double agree away from edges, t within the stated bound",
           "[triangle][moller_trumbore][property]") {
   const PropertyStats st = float_vs_double(f32, f64, &bounds_moller_trumbore, 0x311E7u, 20000, 10000);
   INFO("cases " << st.cases << ", compared " << st.compared << ", skipped near an edge " << st.skipped

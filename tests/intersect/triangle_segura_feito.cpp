@@ -31,7 +31,7 @@ TEST_CASE("triangle::segura_feito: tmax clips (closed at tmax)", "[triangle][seg
   SECTION("double") { tmax_clipping<double>(f64); }
 }
 
-TEST_CASE("triangle::segura_feito: tmin clips (closed at tmin); an empty range never hits", "[triangle][segura_feito]") {
+TEST_CASE("triangle::segura_feito: tmin clips (closed at tmin), an empty range never hits", "[triangle][segura_feito]") {
   SECTION("float") { tmin_clipping<float>(f32); }
   SECTION("double") { tmin_clipping<double>(f64); }
 }
@@ -56,12 +56,12 @@ TEST_CASE("triangle::segura_feito: a zero direction is a miss", "[triangle][segu
   SECTION("double") { zero_direction<double>(f64); }
 }
 
-TEST_CASE("triangle::segura_feito: t is in units of a non-unit direction; u, v do not change", "[triangle][segura_feito]") {
+TEST_CASE("triangle::segura_feito: t is in units of a non-unit direction, u, v do not change", "[triangle][segura_feito]") {
   SECTION("float") { non_unit_direction<float>(f32); }
   SECTION("double") { non_unit_direction<double>(f64); }
 }
 
-TEST_CASE("triangle::segura_feito: both windings hit; swapping b and c swaps u and v", "[triangle][segura_feito]") {
+TEST_CASE("triangle::segura_feito: both windings hit, swapping b and c swaps u and v", "[triangle][segura_feito]") {
   SECTION("float") { both_windings<float>(f32); }
   SECTION("double") { both_windings<double>(f64); }
 }
@@ -81,7 +81,7 @@ TEST_CASE("triangle::segura_feito: overflowing products give a well-formed answe
   SECTION("double") { overflow_inputs<double>(f64, true); }
 }
 
-TEST_CASE("triangle::segura_feito: float and double agree away from edges; t within the stated bound",
+TEST_CASE("triangle::segura_feito: float and double agree away from edges, t within the stated bound",
           "[triangle][segura_feito][property]") {
   const PropertyStats st = float_vs_double(f32, f64, &bounds_segura_feito, 0x5E6F17u, 20000, 10000);
   INFO("cases " << st.cases << ", compared " << st.compared << ", skipped near an edge " << st.skipped

@@ -31,7 +31,7 @@ TEST_CASE("triangle::watertight: tmax clips (closed at tmax)", "[triangle][water
   SECTION("double") { tmax_clipping<double>(f64); }
 }
 
-TEST_CASE("triangle::watertight: tmin clips (closed at tmin); an empty range never hits", "[triangle][watertight]") {
+TEST_CASE("triangle::watertight: tmin clips (closed at tmin), an empty range never hits", "[triangle][watertight]") {
   SECTION("float") { tmin_clipping<float>(f32); }
   SECTION("double") { tmin_clipping<double>(f64); }
 }
@@ -56,12 +56,12 @@ TEST_CASE("triangle::watertight: a zero direction is a miss", "[triangle][watert
   SECTION("double") { zero_direction<double>(f64); }
 }
 
-TEST_CASE("triangle::watertight: t is in units of a non-unit direction; u, v do not change", "[triangle][watertight]") {
+TEST_CASE("triangle::watertight: t is in units of a non-unit direction, u, v do not change", "[triangle][watertight]") {
   SECTION("float") { non_unit_direction<float>(f32); }
   SECTION("double") { non_unit_direction<double>(f64); }
 }
 
-TEST_CASE("triangle::watertight: both windings hit; swapping b and c swaps u and v", "[triangle][watertight]") {
+TEST_CASE("triangle::watertight: both windings hit, swapping b and c swaps u and v", "[triangle][watertight]") {
   SECTION("float") { both_windings<float>(f32); }
   SECTION("double") { both_windings<double>(f64); }
 }
@@ -82,7 +82,7 @@ TEST_CASE("triangle::watertight: overflowing products give a well-formed answer,
   SECTION("double") { overflow_inputs<double>(f64, true); }
 }
 
-TEST_CASE("triangle::watertight: float and double agree away from edges; t within the stated bound",
+TEST_CASE("triangle::watertight: float and double agree away from edges, t within the stated bound",
           "[triangle][watertight][property]") {
   const PropertyStats st = float_vs_double(f32, f64, &bounds_watertight, 0xA7E77u, 20000, 10000);
   INFO("cases " << st.cases << ", compared " << st.compared << ", skipped near an edge " << st.skipped

@@ -89,7 +89,7 @@ TEST_CASE("oracle::box_exact: the range ends: touching at tmin or tmax is bounda
   expect(ray({-1, 2, 0.5f}, {1, 0, 0}), kUnit, Class::miss);  // parallel outside
 }
 
-TEST_CASE("oracle::box_exact: an inverted box is empty; NaN, infinite input and a zero direction are invalid") {
+TEST_CASE("oracle::box_exact: an inverted box is empty, NaN, infinite input and a zero direction are invalid") {
   expect(ray({-1, 0.5f, 0.5f}, {1, 0, 0}), Box<float>{{1, 0, 0}, {0, 1, 1}}, Class::miss);
   const float nan = std::numeric_limits<float>::quiet_NaN();
   expect(ray({-1, nan, 0.5f}, {1, 0, 0}), kUnit, Class::invalid);

@@ -69,7 +69,7 @@ TriCase tri_case(test::SplitMix& g, double size, double far) {
 
 }  // namespace
 
-TEST_CASE("triangle_point: the exact plane point at the routine's (u, v) lies inside the bound; the normal within n_error") {
+TEST_CASE("triangle_point: the exact plane point at the routine's (u, v) lies inside the bound, the normal within n_error") {
   test::SplitMix g{21};
   for (int i = 0; i < 3000; ++i) {
     const double size = std::pow(10.0, g.uniform(-3, 3)), far = g.coin() ? size : std::pow(10.0, g.uniform(0, 6));
@@ -145,7 +145,7 @@ TEST_CASE("sphere_point: the exact radial projection of the point lies inside th
   mpfr_clears(s, t, w[0], w[1], w[2], (mpfr_ptr)nullptr);
 }
 
-TEST_CASE("error-bound: the offset origin is strictly on the ray's side of the exact surface; no exact re-hit") {
+TEST_CASE("error-bound: the offset origin is strictly on the ray's side of the exact surface, no exact re-hit") {
   test::SplitMix g{24};
   int tri = 0, sph = 0;
   for (int i = 0; i < 2000; ++i) {

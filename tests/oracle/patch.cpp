@@ -132,7 +132,7 @@ TEST_CASE("patch_exact: a planar trapezoid needs the quadratic and gives irratio
   CHECK(same_bits(b.v64, a.v64));
 }
 
-TEST_CASE("patch_exact: a saddle crossed twice reports the first hit; a tangent ray is boundary") {
+TEST_CASE("patch_exact: a saddle crossed twice reports the first hit, a tangent ray is boundary") {
   // z = xy along x = y: z = x^2. The line z = x - 3/16 meets it at x = 1/4 and x = 3/4.
   check_hit(oracle::patch_exact(ray(0, 0, -0.1875f, 1, 1, 1), kSaddle), Class::interior, 0.25f, 0.25f,
             0.25f);
@@ -170,7 +170,7 @@ TEST_CASE("patch_exact: vertical rays into a curved height-field cell") {
   CHECK(oracle::patch_exact(ray(1.5f, 2, 10, 0, 0, -1), q).cls == Class::miss);
 }
 
-TEST_CASE("patch_exact: rays lying in the surface are degenerate; parallel and off it, a miss") {
+TEST_CASE("patch_exact: rays lying in the surface are degenerate, parallel and off it, a miss") {
   // In the plane of the flat patch, crossing it.
   CHECK(oracle::patch_exact(ray(-1, 0.5f, 0, 1, 0, 0), kFlat).cls == Class::degenerate);
   CHECK(oracle::patch_exact(ray(-1, -1, 0, 1, 1, 0), kFlat).cls == Class::degenerate);

@@ -48,7 +48,7 @@ vec3<float> rv(test::SplitMix& g, double lo, double hi) { return {g.f(lo, hi), g
 
 }  // namespace
 
-TEST_CASE("ExactHit: the enclosure of the exact root holds the oracle's t; no root where the oracle misses") {
+TEST_CASE("ExactHit: the enclosure of the exact root holds the oracle's t, no root where the oracle misses") {
   test::SplitMix g{11};
   int hits = 0, misses = 0;
   for (int i = 0; i < 3000; ++i) {
@@ -149,7 +149,7 @@ TEST_CASE("first_hit: from float-exact origins it agrees with the exact oracle, 
   CHECK(unknown < 10);
 }
 
-TEST_CASE("first_hit: the primitive left — planar: nothing; a box inward: its exit; outward: nothing") {
+TEST_CASE("first_hit: the primitive left — planar: nothing, a box inward: its exit, outward: nothing") {
   const Box<float> b{{-1, -1, -1}, {1, 1, 1}};
   const ExactHit from(Ray<double>{{0.25, 0.5, 5}, {0, 0, -1}, 0, HUGE_VAL}, ref(b), 4.0);
   REQUIRE(from.status() == ExactHit::Status::ok);

@@ -158,7 +158,7 @@ TEST_CASE("sphere_exact: an irrational first root is correctly rounded to float 
   mpfr_clear(x);
 }
 
-TEST_CASE("sphere_exact: NaN, infinite and negative inputs are invalid; r = 0 is a point") {
+TEST_CASE("sphere_exact: NaN, infinite and negative inputs are invalid, r = 0 is a point") {
   const Sphere<float> s = sph(0, 0, 0, 1);
   const float nan = std::nanf("");
   CHECK(oracle::sphere_exact(ray(nan, 0, -5, 0, 0, 1), s).cls == Class::invalid);

@@ -115,7 +115,7 @@ TEST_CASE("render: regular and random pixel sampling take spp eye rays per pixel
   CHECK(render(s, o).stats.primary == 6 * 4);
 }
 
-TEST_CASE("render: a mirror casts one reflection ray per hit and no shadow ray; glossy rays only with glossy materials") {
+TEST_CASE("render: a mirror casts one reflection ray per hit and no shadow ray, glossy rays only with glossy materials") {
   SECTION("mirror") {
     const RenderResult r = render(wall(MaterialKind::mirror), tiny());
     CHECK(r.stats.reflection == 64);

@@ -37,7 +37,7 @@ TEST_CASE("epsilon lab: the BVH's reference candidates give brute force's classe
   }
 }
 
-TEST_CASE("epsilon lab: thin wall, eps-ray 1e-2 leaks where the floor is wrongly lit; rtg6 does not") {
+TEST_CASE("epsilon lab: thin wall, eps-ray 1e-2 leaks where the floor is wrongly lit, rtg6 does not") {
   const Scene s = builtin_scene("thin");
   RenderOptions o = tiny(100, 75);
   o.maps = true;
@@ -85,7 +85,7 @@ TEST_CASE("epsilon lab: the far scene in f32 warns and is never clean, whatever 
   CHECK(render(s, o).precision.resolved);
 }
 
-TEST_CASE("epsilon lab: every strategy judges every secondary ray; undecided reasons add up") {
+TEST_CASE("epsilon lab: every strategy judges every secondary ray, undecided reasons add up") {
   for (const char* name : {"cornell", "contact", "grazing"})
     for (Offset off : isect::kOffsetStrategies) {
       RenderOptions o = tiny(16, 12);

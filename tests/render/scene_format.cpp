@@ -208,7 +208,7 @@ TEST_CASE("parse_nff: SPD's neutral file format") {
   }
 }
 
-TEST_CASE("builtin_scene: SPD balls has sum of 9^i spheres and the floor; every built-in loads") {
+TEST_CASE("builtin_scene: SPD balls has sum of 9^i spheres and the floor, every built-in loads") {
   CHECK(builtin_scene("balls", 1).objects.size() == 10 + 1);
   CHECK(builtin_scene("balls", 2).objects.size() == 91 + 1);
   const Scene b4 = load_scene("builtin:balls");

@@ -28,7 +28,7 @@ std::string attr(const std::string& dom, const std::string& name) {
 }
 }  // namespace
 
-TEST_CASE("isect report --quick: every section, every figure's command; Chromium loads every image and table") {
+TEST_CASE("isect report --quick: every section, every figure's command, Chromium loads every image and table") {
   const std::string dir = scratch("report");
   fs::remove_all(dir);
   const Run r = run("report --quick --out " + dir);
