@@ -29,6 +29,8 @@ option(ISECT_BUILD_TESTS  "Build the Catch2 tests" ON)
 option(ISECT_BUILD_RENDER "Build the distribution ray tracer (needs OpenImageIO, TBB)" ON)
 option(ISECT_BUILD_BENCH  "Build benchmarks (Google Benchmark, Embree)" ON)
 option(ISECT_LIBFUZZER    "Also build libFuzzer targets when the compiler is clang" ON)
+option(ISECT_AVX2         "Build the tracer and the benchmark for AVX2 + FMA (else the SIMD layer's portable backend)" ON)
+set(ISECT_AVX2_FLAGS -mavx2 -mfma -ffp-contract=off)
 
 find_package(glm CONFIG REQUIRED)
 include(${PROJECT_SOURCE_DIR}/cmake/IsectModule.cmake)

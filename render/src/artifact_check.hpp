@@ -199,13 +199,13 @@ template <class T> class ArtifactChecker {
         if (!leaf_prim(i)) return;
       return;
     }
-    if (g_.nodes4.empty()) return;
+    if (g_.bvh.nodes.empty()) return;
     std::vector<std::uint32_t> stack{0};
     while (!stack.empty()) {
-      const Node4<T>& n = g_.nodes4[stack.back()];
+      const bvh4::Node4<T>& n = g_.bvh.nodes[stack.back()];
       stack.pop_back();
       for (int c = 0; c < 4; ++c) {
-        if (n.child[c] == Node4<T>::kEmpty) continue;
+        if (n.child[c] == bvh4::Node4<T>::kEmpty) continue;
         const double bl[3] = {n.lo[0][c], n.lo[1][c], n.lo[2][c]}, bh[3] = {n.hi[0][c], n.hi[1][c], n.hi[2][c]};
         if (!may_meet(xl, xh, d, smax(), bl, bh)) continue;
         if (n.count[c] == 0) { stack.push_back(n.child[c]); continue; }

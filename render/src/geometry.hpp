@@ -1,5 +1,10 @@
-// The scene in the precision of the run, its BVH (binned SAH) and its traversal through the
-// registry's routines (function pointers chosen by name once per run).
+// The scene in the precision of the run and how a ray meets it: the primitives per kind, the
+// library's 4-wide BVH over them (isect/bvh4.hpp, node tests isect/box_slab_rcp.hpp), and the
+// leaf tests. A leaf tests its primitives with the batched one-ray kernels (isect/batch8.hpp:
+// one ray against packs of eight triangles, spheres or patches) where the run's method has a
+// batched twin (float runs), else with the registry's routines one primitive at a time (the
+// scalar path, always available as an option). Both give the same hits, bit for bit: each
+// kernel's lanes are its scalar twin's answers, and a leaf keeps the scalar order's tie rule.
 #pragma once
 
 #include <algorithm>
@@ -14,27 +19,31 @@
 
 #include <glm/geometric.hpp>
 
+#include "isect/batch8.hpp"
+#include "isect/bvh4.hpp"
 #include "isect/fp.hpp"
 #include "isect/heightfield.hpp"
-#include "isect/skip_self.hpp"
 #include "isect/render.hpp"
+#include "isect/skip_self.hpp"
 #include "isect/types.hpp"
 #include "cone.hpp"
-
-#include "bvh4.hpp"
 
 namespace isect::render::detail {
 
 enum PrimKind : std::uint8_t { kSphere = 0, kTriangle = 1, kBoxPrim = 2, kPatch = 3, kHeightField = 4, kCone = 5 };
 constexpr int kKinds = 6;
 
+// How the BVH nodes are tested: slab_robust_rcp, its form chosen per ray (narrow when in range)
+// or forced to the folded or widening form; or a registry box method per child.
+enum class NodeTest : std::uint8_t { rcp, rcp_folded, rcp_widening, registry };
+
 // Per-thread counters (summed after the run: integer sums do not depend on the order).
 struct Counters {
   std::uint64_t tests[kKinds] = {};  // primitive tests (height field: one per visited cell)
   std::uint64_t box_tests = 0;       // BVH node box tests
-  std::uint64_t nodes = 0;           // BVH nodes visited (popped)
-  // Rays (closest and any hit) per form of the rcp node test: float, double folded, double
-  // widening (bvh4.hpp); none with a registry routine at the nodes.
+  std::uint64_t nodes = 0;           // BVH nodes visited (inner and leaf)
+  // Rays (closest and any hit) per form of slab_robust_rcp at the nodes (box::RcpForm order:
+  // narrow, folded, widening); none with a registry routine at the nodes.
   std::uint64_t rcp_form[3] = {};
 };
 
@@ -50,18 +59,23 @@ struct PrimRef {
   std::uint32_t object;  // scene object (material, motion)
 };
 
-template <class T> struct Node {
-  Box<T> b;
-  std::uint32_t first;  // inner: left child (right = first + 1); leaf: first primitive
-  std::uint32_t count;  // 0 = inner
-};
-
 template <class T> struct Methods {
   SphereFn<T> sphere = nullptr;
   TriangleFn<T> triangle = nullptr;
   PatchFn<T> patch = nullptr;
-  BoxFn<T> box = nullptr;  // BVH nodes and box primitives
+  BoxFn<T> box = nullptr;  // box primitives (and the BVH nodes with NodeTest::registry)
 };
+
+// The batched one-ray kernel of a triangle method, if it has one (batch8.hpp's twins).
+enum class TriangleKernel : std::uint8_t { none, moller_trumbore, moller_trumbore_fma, watertight };
+inline TriangleKernel triangle_kernel_of(const std::string& method) {
+  if (method == "moller_trumbore") return TriangleKernel::moller_trumbore;
+  if (method == "moller_trumbore_fma") return TriangleKernel::moller_trumbore_fma;
+  if (method == "watertight") return TriangleKernel::watertight;
+  return TriangleKernel::none;
+}
+inline bool sphere_kernel_of(const std::string& method) { return method == "stable"; }
+inline bool patch_kernel_of(const std::string& method) { return method == "bilinear"; }
 
 template <class T> struct PrimHit {
   bool hit = false;
@@ -79,24 +93,46 @@ template <class T> struct Skip {
   int ci = -1, cj = -1;
 };
 
+// A leaf's batched packs (float runs): its first ntri primitives are static triangles in
+// ceil(ntri / 8) packs from tri8[tri], then nsph static spheres (sph8[sph]...), then npat static
+// patches (pat8[pat]...); the rest are tested one at a time.
+struct LeafPacks {
+  std::uint32_t tri = 0, sph = 0, pat = 0;
+  std::uint32_t ntri = 0, nsph = 0, npat = 0;
+};
+
 template <class T> struct Geometry {
+  using Node4 = bvh4::Node4<T>;
   std::vector<Sphere<T>> spheres;
   std::vector<Triangle<T>> triangles;
   std::vector<Box<T>> boxes;
   std::vector<Patch<T>> patches;
   std::vector<HField<T>> hfields;
   std::vector<Cone<T>> cones;        // NFF cones/cylinders (render-internal routine, cone.hpp)
-  std::vector<PrimRef> prims;        // BVH order after build
+  std::vector<PrimRef> prims;        // BVH (leaf) order after build
   std::vector<vec3<T>> velocity;     // per object
   std::vector<bool> moving;          // per object
-  std::vector<Node<T>> nodes;        // the binary tree (build order; the traversal uses nodes4)
-  std::vector<Node4<T>> nodes4;      // the same tree collapsed to 4-wide nodes
-  // float runs: nodes4 with float bounds (the same values) for the rcp test's float form; empty
-  // unless every box lies in its range (bvh4.hpp, f_tame_node)
-  std::vector<Node4F> nodes4f;
+  bvh4::Bvh4<T> bvh;                 // nodes over prims (built by build())
+  bvh4::BuildOptions build_options;
   Methods<T> m;
-  bool rcp_nodes = false;  // "slab_robust_rcp" node test (float only)
+  // The height-field cell method (the library's 2D DDA, isect/heightfield.hpp, tests every cell
+  // it visits with it; counted under kHeightField and kPatch).
+  PatchFn<T> hf_method = nullptr;
+  NodeTest node_test = NodeTest::rcp;
+  // Leaf kernels: requested (batched) and, per kind, whether the run's method has a batched twin
+  // (set before build(); float only).
+  bool batched = false;
+  TriangleKernel tri_kernel = TriangleKernel::none;
+  bool sph_kernel = false, pat_kernel = false;
   bool any_moving = true;  // some object moves (set by build())
+
+  // Batched leaves (built by build() when batched): per primitive position, the index in `leaves`
+  // of the leaf starting there.
+  std::vector<std::uint32_t> leaf_at;
+  std::vector<LeafPacks> leaves;
+  std::vector<batch8::Triangles8> tri8;
+  std::vector<batch8::Spheres8> sph8;
+  std::vector<batch8::Patches8> pat8;
 
   // ------------------------------------------------------------------ per-primitive test
   PrimHit<T> test(std::uint32_t pi, Ray<T> r, T time, Counters& c, const Skip<T>& skip = {}) const {
@@ -171,7 +207,6 @@ template <class T> struct Geometry {
 
   // The library's 2D DDA (isect/heightfield.hpp) with the run's height-field cell method; every
   // cell it tests is counted (under kHeightField and kPatch).
-  PatchFn<T> hf_method = nullptr;
   // skip: the cell a secondary ray leaves (skip-self), tested by its rule.
   PrimHit<T> heightfield(const HField<T>& f, const Ray<T>& r, Counters& c, const Skip<T>* skip = nullptr) const {
     std::uint64_t n = 0;
@@ -194,273 +229,279 @@ template <class T> struct Geometry {
     return h;
   }
 
-  // ------------------------------------------------------------------ traversal (4-wide BVH)
-  // Stack entries: a Node4 (count 0) or a leaf (first primitive, count), with the entry t its
-  // node test reported. Depth: a Node4 level takes at least one binary level (at most 61), and a
-  // visit pushes at most four after popping one: at most 1 + 3 * 61 entries.
-  struct Item { std::uint32_t ref, count; double entry; };
-  static constexpr int kStack = 256;
-
-  static unsigned valid_children(const Node4<T>& n) { return valid_children(n.child); }
-  static unsigned valid_children(const std::uint32_t* child) {
-#if defined(__SSE2__)
-    const __m128i c = _mm_load_si128(reinterpret_cast<const __m128i*>(child));
-    return ~unsigned(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(c, _mm_set1_epi32(-1))))) & 0xfu;
-#else
-    unsigned v = 0;
-    for (int i = 0; i < 4; ++i) v |= unsigned(child[i] != Node4<T>::kEmpty) << i;
-    return v;
-#endif
-  }
-  static constexpr unsigned char kPop4[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
-  // The children of n the ray enters within [tmin, tmax] (bit i), their entries in e: the
-  // render-internal SIMD twin (rcp, float) or the registry's box method per child.
-  // `boxes` counts the box tests (a local of the walk, kept in a register, added to the Counters
-  // once per ray).
-  [[gnu::always_inline]] unsigned children(const RcpRay& q, const Ray<T>& r, const Node4<T>& n, double e[4],
-                                           std::uint64_t& boxes) const {
-    const unsigned v = valid_children(n);
-    boxes += kPop4[v];
-    if constexpr (std::is_same_v<T, float>)
-      if (rcp_nodes) return node4_rcp(q, n, double(r.tmax), e) & v;
-    unsigned hits = 0;
-    for (int i = 0; i < 4; ++i) {
-      if (!(v >> i & 1)) continue;
-      const BoxHit<T> h = m.box(r, n.box(i));
-      if (h.hit) { hits |= 1u << i; e[i] = double(h.t); }
-    }
-    return hits;
-  }
-
-  // Closest hit: front to back, the hit children pushed farthest first so the nearest is popped
-  // next, tmax shrinking to the best hit. With the rcp test a popped entry beyond the best hit is
-  // skipped (its entry is the widened one, so no box the ray enters before tmax is skipped); the
-  // registry's methods report an unwidened entry, so that path only orders by it.
-  PrimHit<T> closest(Ray<T> r, T time, Counters& c, const Skip<T>& skip = {}) const {
+  // ------------------------------------------------------------------ leaves
+  // One ray's leaf tests for closest(): `best` the closest hit so far; tmax shrinks with it.
+  struct ClosestLeaf {
+    const Geometry& g;
+    Ray<T> r;  // r.tmax follows tmax
+    T time;
+    Counters& c;
+    const Skip<T>& skip;
     PrimHit<T> best;
-    if (nodes4.empty() || !valid_ray(r)) return best;
-    RcpRay q{};
-    if constexpr (std::is_same_v<T, float>) q = make_rcp(r);
-    const bool cull = rcp_nodes;
-    // The float form of the rcp test when the ray and the tree lie in its range (bvh4.hpp).
-    const bool use_f = rcp_nodes && !nodes4f.empty() && q.ftame;
-    if (rcp_nodes) ++c.rcp_form[use_f ? 0 : q.fold ? 1 : 2];
-    Item stack[kStack];
-    int sp = 0;
-    Item cur{0, 0, -std::numeric_limits<double>::infinity()};
-    std::uint64_t visited = 0, boxes = 0;
-    for (;;) {
-      ++visited;
-      if (cur.count) {
-        for (std::uint32_t i = cur.ref; i < cur.ref + cur.count; ++i) {
-          const PrimHit<T> h = test_static(i, r, time, c, skip);
-          if (h.hit && (!best.hit || h.t < best.t)) {
-            best = h;
-            r.tmax = h.t;
+    // The per-ray preparation of the batched kernels (float runs; unused otherwise).
+    batch8::OneRay one{};
+    batch8::WatertightOneRay wt{};
+
+    // The scalar order's rule: a hit replaces the best only when strictly closer.
+    void take(const PrimHit<T>& h, T& tmax) {
+      if (h.hit && (!best.hit || h.t < best.t)) {
+        best = h;
+        tmax = h.t;
+      }
+    }
+    void scalar(std::uint32_t first, std::uint32_t count, T& tmax) {
+      for (std::uint32_t i = first; i < first + count; ++i) {
+        r.tmax = tmax;
+        take(g.test_static(i, r, time, c, skip), tmax);
+      }
+    }
+    // The lanes of a pack in lane order (the scalar order), each as its scalar twin answered.
+    template <class Hits> void lanes(unsigned mask, const Hits& h, std::uint32_t pos, T& tmax, bool uv) {
+      for (; mask; mask &= mask - 1) {
+        const int i = __builtin_ctz(mask);
+        PrimHit<T> p;
+        p.hit = h.t[i] >= r.tmin && h.t[i] <= tmax;  // the contract, enforced (as test())
+        p.t = h.t[i];
+        if constexpr (std::is_same_v<Hits, batch8::SphereHits8>) (void)uv;
+        else { p.u = h.u[i]; p.v = h.v[i]; }
+        p.prim = pos + std::uint32_t(i);
+        take(p, tmax);
+      }
+    }
+    void operator()(std::uint32_t first, std::uint32_t count, T& tmax) {
+      if constexpr (std::is_same_v<T, float>) {
+        if (g.batched && skip.prim - first >= count) {
+          const LeafPacks& L = g.leaves[g.leaf_at[first]];
+          for (std::uint32_t k = 0; k * 8 < L.ntri; ++k) {
+            batch8::TriangleHits8 h;
+            unsigned mask;
+            const batch8::Triangles8& s = g.tri8[L.tri + k];
+            if (g.tri_kernel == TriangleKernel::watertight) {
+              wt.ray.tmax = tmax;
+              mask = batch8::detail::watertight_1ray<simd8::Native>(wt, s, h);
+            } else {
+              one.ray.tmax = tmax;
+              mask = g.tri_kernel == TriangleKernel::moller_trumbore
+                         ? batch8::detail::moller_trumbore_1ray<simd8::Native>(one, s, h)
+                         : batch8::detail::moller_trumbore_fma_1ray<simd8::Native>(one, s, h);
+            }
+            const std::uint32_t n = std::min<std::uint32_t>(8, L.ntri - k * 8);
+            c.tests[kTriangle] += n;
+            lanes(mask & ((1u << n) - 1), h, first + 8 * k, tmax, true);
           }
-        }
-      } else {
-        double e[4];
-        unsigned msk;
-        const std::uint32_t *child, *count;
-        if (use_f) {  // float runs only (use_f is false otherwise)
-          const Node4F& n = nodes4f[cur.ref];
-          const unsigned v = valid_children(n.child);
-          boxes += kPop4[v];
-          if constexpr (std::is_same_v<T, float>) msk = node4f_rcp(q, n, r.tmax, e) & v;
-          else msk = 0;
-          child = n.child;
-          count = n.count;
-        } else {
-          const Node4<T>& n = nodes4[cur.ref];
-          msk = children(q, r, n, e, boxes);
-          child = n.child;
-          count = n.count;
-        }
-        if (msk) {
-          // The nearest hit child is visited next without a round trip through the stack; the
-          // others are pushed farthest first. Ties go to the lower slot (deterministic).
-          const int i0 = __builtin_ctz(msk);
-          msk &= msk - 1;
-          if (!msk) {
-            cur = {child[i0], count[i0], e[i0]};
-            continue;
+          for (std::uint32_t k = 0; k * 8 < L.nsph; ++k) {
+            batch8::SphereHits8 h;
+            one.ray.tmax = tmax;
+            const unsigned mask = batch8::detail::stable_1ray<simd8::Native>(one, g.sph8[L.sph + k], h);
+            const std::uint32_t n = std::min<std::uint32_t>(8, L.nsph - k * 8);
+            c.tests[kSphere] += n;
+            lanes(mask & ((1u << n) - 1), h, first + L.ntri + 8 * k, tmax, false);
           }
-          const int i1 = __builtin_ctz(msk);
-          msk &= msk - 1;
-          if (!msk) {
-            const bool swap = e[i1] < e[i0];
-            const int nr = swap ? i1 : i0, fr = swap ? i0 : i1;
-            stack[sp++] = {child[fr], count[fr], e[fr]};
-            cur = {child[nr], count[nr], e[nr]};
-            continue;
+          for (std::uint32_t k = 0; k * 8 < L.npat; ++k) {
+            batch8::PatchHits8 h;
+            one.ray.tmax = tmax;
+            const unsigned mask = batch8::detail::bilinear_1ray<simd8::Native>(one, g.pat8[L.pat + k], h);
+            const std::uint32_t n = std::min<std::uint32_t>(8, L.npat - k * 8);
+            c.tests[kPatch] += n;
+            lanes(mask & ((1u << n) - 1), h, first + L.ntri + L.nsph + 8 * k, tmax, true);
           }
-          Item h[4];
-          h[0] = {child[i0], count[i0], e[i0]};
-          int k = 1;
-          for (msk |= 1u << i1; msk; msk &= msk - 1) {
-            const int i = __builtin_ctz(msk);
-            int j = k++;
-            for (; j > 0 && h[j - 1].entry > e[i]; --j) h[j] = h[j - 1];  // ascending by entry
-            h[j] = {child[i], count[i], e[i]};
-          }
-          for (int j = k - 1; j > 0; --j) stack[sp++] = h[j];
-          cur = h[0];
-          continue;
+          const std::uint32_t rest = first + L.ntri + L.nsph + L.npat;
+          if (rest < first + count) scalar(rest, first + count - rest, tmax);
+          return;
         }
       }
-      do {
-        if (!sp) {
-          c.nodes += visited;
-          c.box_tests += boxes;
-          return best;
-        }
-        cur = stack[--sp];
-      } while (cull && cur.entry > double(r.tmax));
+      scalar(first, count, tmax);  // also the leaf holding the primitive a secondary ray skips
     }
+  };
+
+  // One ray's leaf tests for occluded(): any hit.
+  struct AnyLeaf {
+    const Geometry& g;
+    const Ray<T>& r;
+    T time;
+    Counters& c;
+    const Skip<T>& skip;
+    batch8::OneRay one{};
+    batch8::WatertightOneRay wt{};
+    bool scalar(std::uint32_t first, std::uint32_t count) {
+      for (std::uint32_t i = first; i < first + count; ++i)
+        if (g.test_static(i, r, time, c, skip).hit) return true;
+      return false;
+    }
+    // Any lane inside [tmin, tmax] (the contract, enforced as test() does).
+    template <class Hits> bool any_lane(unsigned mask, const Hits& h) const {
+      for (; mask; mask &= mask - 1) {
+        const int i = __builtin_ctz(mask);
+        if (h.t[i] >= r.tmin && h.t[i] <= r.tmax) return true;
+      }
+      return false;
+    }
+    bool operator()(std::uint32_t first, std::uint32_t count) {
+      if constexpr (std::is_same_v<T, float>) {
+        if (g.batched && skip.prim - first >= count) {
+          const LeafPacks& L = g.leaves[g.leaf_at[first]];
+          for (std::uint32_t k = 0; k * 8 < L.ntri; ++k) {
+            batch8::TriangleHits8 h;
+            const batch8::Triangles8& s = g.tri8[L.tri + k];
+            const unsigned mask = g.tri_kernel == TriangleKernel::watertight
+                                      ? batch8::detail::watertight_1ray<simd8::Native>(wt, s, h)
+                                  : g.tri_kernel == TriangleKernel::moller_trumbore
+                                      ? batch8::detail::moller_trumbore_1ray<simd8::Native>(one, s, h)
+                                      : batch8::detail::moller_trumbore_fma_1ray<simd8::Native>(one, s, h);
+            const std::uint32_t n = std::min<std::uint32_t>(8, L.ntri - k * 8);
+            c.tests[kTriangle] += n;
+            if (any_lane(mask & ((1u << n) - 1), h)) return true;
+          }
+          for (std::uint32_t k = 0; k * 8 < L.nsph; ++k) {
+            batch8::SphereHits8 h;
+            const unsigned mask = batch8::detail::stable_1ray<simd8::Native>(one, g.sph8[L.sph + k], h);
+            const std::uint32_t n = std::min<std::uint32_t>(8, L.nsph - k * 8);
+            c.tests[kSphere] += n;
+            if (any_lane(mask & ((1u << n) - 1), h)) return true;
+          }
+          for (std::uint32_t k = 0; k * 8 < L.npat; ++k) {
+            batch8::PatchHits8 h;
+            const unsigned mask = batch8::detail::bilinear_1ray<simd8::Native>(one, g.pat8[L.pat + k], h);
+            const std::uint32_t n = std::min<std::uint32_t>(8, L.npat - k * 8);
+            c.tests[kPatch] += n;
+            if (any_lane(mask & ((1u << n) - 1), h)) return true;
+          }
+          const std::uint32_t rest = first + L.ntri + L.nsph + L.npat;
+          return rest < first + count && scalar(rest, first + count - rest);
+        }
+      }
+      return scalar(first, count);
+    }
+  };
+
+  // ------------------------------------------------------------------ traversal
+  // The closest hit in [tmin, tmax] (the BVH's front-to-back walk, isect/bvh4.hpp).
+  PrimHit<T> closest(const Ray<T>& r, T time, Counters& c, const Skip<T>& skip = {}) const {
+    if (bvh.empty() || !valid_ray(r)) return {};
+    ClosestLeaf leaf{*this, r, time, c, skip, {}};
+    prepare(leaf, r);
+    T tmax = r.tmax;
+    bvh4::Counters bc;
+    if (node_test == NodeTest::registry) {
+      bvh4::closest(bvh, bvh4::BoxFnNodes<T>(m.box, r), tmax, leaf, bc);
+    } else {
+      const bvh4::RcpNodes<T> nodes(r, bvh, want_form());
+      ++c.rcp_form[int(nodes.form)];
+      bvh4::closest(bvh, nodes, tmax, leaf, bc);
+    }
+    c.nodes += bc.nodes;
+    c.box_tests += bc.boxes;
+    return leaf.best;
   }
 
   // Any hit in [tmin, tmax] (shadow rays): no ordering.
   bool occluded(const Ray<T>& r, T time, Counters& c, const Skip<T>& skip = {}) const {
-    if (nodes4.empty() || !valid_ray(r)) return false;
-    RcpRay q{};
-    if constexpr (std::is_same_v<T, float>) q = make_rcp(r);
-    if (rcp_nodes) ++c.rcp_form[q.fold ? 1 : 2];  // any hit: the double forms
-    Item stack[kStack];
-    int sp = 0;
-    stack[sp++] = {0, 0, 0.0};
-    std::uint64_t visited = 0, boxes = 0;
-    bool hit = false;
-    while (sp && !hit) {
-      const Item it = stack[--sp];
-      ++visited;
-      if (it.count) {
-        for (std::uint32_t i = 0; i < it.count && !hit; ++i) hit = test_static(it.ref + i, r, time, c, skip).hit;
-        continue;
-      }
-      const Node4<T>& n = nodes4[it.ref];
-      double e[4];
-      for (unsigned msk = children(q, r, n, e, boxes); msk; msk &= msk - 1) {
-        const int i = __builtin_ctz(msk);
-        stack[sp++] = {n.child[i], n.count[i], e[i]};
-      }
+    if (bvh.empty() || !valid_ray(r)) return false;
+    AnyLeaf leaf{*this, r, time, c, skip};
+    prepare(leaf, r);
+    bvh4::Counters bc;
+    bool hit;
+    if (node_test == NodeTest::registry) {
+      hit = bvh4::any(bvh, bvh4::BoxFnNodes<T>(m.box, r), r.tmax, leaf, bc);
+    } else {
+      const bvh4::RcpNodes<T> nodes(r, bvh, want_form());
+      ++c.rcp_form[int(nodes.form)];
+      hit = bvh4::any(bvh, nodes, r.tmax, leaf, bc);
     }
-    c.nodes += visited;
-    c.box_tests += boxes;
+    c.nodes += bc.nodes;
+    c.box_tests += bc.boxes;
     return hit;
   }
 
   // ------------------------------------------------------------------ build
-  struct BuildPrim { double lo[3], hi[3], c[3]; };
+  using BuildPrim = bvh4::PrimBounds;
 
+  // Builds the BVH over prims (bounds bp, in prims' order), puts prims in leaf order and, within
+  // each leaf, static triangles first, then static spheres, static patches and the rest (an
+  // order both leaf paths share), then packs the batched leaves.
   void build(const std::vector<BuildPrim>& bp) {
-    nodes.clear();
-    nodes4.clear();
-    nodes4f.clear();
-    if (prims.empty()) return;
-    for (const BuildPrim& p : bp)
-      for (int a = 0; a < 3; ++a)
-        if (!std::isfinite(p.lo[a]) || !std::isfinite(p.hi[a]))
-          throw std::invalid_argument("a primitive has non-finite bounds (NaN or Inf coordinates)");
-    std::vector<std::uint32_t> idx(prims.size());
-    for (std::uint32_t i = 0; i < idx.size(); ++i) idx[i] = i;
-    nodes.reserve(2 * prims.size());
-    nodes.push_back({});
-    build_rec(0, bp, idx, 0, std::uint32_t(idx.size()), 0);
-    std::vector<PrimRef> ordered(prims.size());
-    for (std::size_t i = 0; i < idx.size(); ++i) ordered[i] = prims[idx[i]];
-    prims.swap(ordered);
-    nodes4 = collapse4<T>(nodes);
-    nodes4f.clear();
-    if constexpr (std::is_same_v<T, float>) {
-      nodes4f.reserve(nodes4.size());
-      for (const Node4<T>& n : nodes4) nodes4f.push_back(to_float_node(n));
-      for (const Node4F& n : nodes4f)
-        if (!f_tame_node(n)) { nodes4f.clear(); break; }
-    }
+    bvh = {};
+    leaf_at.clear(); leaves.clear(); tri8.clear(); sph8.clear(); pat8.clear();
     any_moving = std::find(moving.begin(), moving.end(), true) != moving.end();
+    if (prims.empty()) return;
+    std::vector<std::uint32_t> order;
+    bvh = bvh4::build<T>(bp, order, build_options);
+    std::vector<PrimRef> ordered(prims.size());
+    for (std::size_t i = 0; i < order.size(); ++i) ordered[i] = prims[order[i]];
+    prims.swap(ordered);
+    auto rank = [&](const PrimRef& p) {
+      if (moving[p.object]) return 3;
+      return p.kind == kTriangle ? 0 : p.kind == kSphere ? 1 : p.kind == kPatch ? 2 : 3;
+    };
+    for_each_leaf([&](std::uint32_t first, std::uint32_t count) {
+      std::stable_sort(prims.begin() + first, prims.begin() + first + count,
+                       [&](const PrimRef& a, const PrimRef& b) { return rank(a) < rank(b); });
+    });
+    if constexpr (std::is_same_v<T, float>) {
+      if (!batched) return;
+      leaf_at.assign(prims.size(), 0);
+      for_each_leaf([&](std::uint32_t first, std::uint32_t count) {
+        LeafPacks L;
+        std::uint32_t i = first;
+        const std::uint32_t end = first + count;
+        auto take = [&](int want, bool on, std::uint32_t& n) {
+          if (!on) return;
+          while (i < end && rank(prims[i]) == want) { ++n; ++i; }
+        };
+        take(0, tri_kernel != TriangleKernel::none, L.ntri);
+        take(1, sph_kernel, L.nsph);
+        take(2, pat_kernel, L.npat);
+        L.tri = std::uint32_t(tri8.size());
+        for (std::uint32_t k = 0; k < L.ntri; ++k) {
+          if (k % 8 == 0) tri8.push_back(pad(batch8::Triangles8{}, triangles[prims[first].index]));
+          batch8::set_lane(tri8.back(), int(k % 8), triangles[prims[first + k].index]);
+        }
+        L.sph = std::uint32_t(sph8.size());
+        for (std::uint32_t k = 0; k < L.nsph; ++k) {
+          if (k % 8 == 0) sph8.push_back(pad(batch8::Spheres8{}, spheres[prims[first + L.ntri].index]));
+          batch8::set_lane(sph8.back(), int(k % 8), spheres[prims[first + L.ntri + k].index]);
+        }
+        L.pat = std::uint32_t(pat8.size());
+        for (std::uint32_t k = 0; k < L.npat; ++k) {
+          if (k % 8 == 0) pat8.push_back(pad(batch8::Patches8{}, patches[prims[first + L.ntri + L.nsph].index]));
+          batch8::set_lane(pat8.back(), int(k % 8), patches[prims[first + L.ntri + L.nsph + k].index]);
+        }
+        leaf_at[first] = std::uint32_t(leaves.size());
+        leaves.push_back(L);
+      });
+    }
   }
 
  private:
-  static T down(double x) {  // the largest T <= x
-    T t = T(x);
-    return double(t) > x ? next_down(t) : t;
-  }
-  static T up(double x) {
-    T t = T(x);
-    return double(t) < x ? next_up(t) : t;
+  // Unused lanes hold a copy of a real shape (finite, so no lane can trap or slow down); their
+  // answers are masked off.
+  template <class Pack, class Shape> static Pack pad(Pack p, const Shape& s) {
+    for (int i = 0; i < 8; ++i) batch8::set_lane(p, i, s);
+    return p;
   }
 
-  void build_rec(std::uint32_t ni, const std::vector<BuildPrim>& bp, std::vector<std::uint32_t>& idx,
-                 std::uint32_t b, std::uint32_t e, int depth) {
-    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-    double clo[3] = {1e300, 1e300, 1e300}, chi[3] = {-1e300, -1e300, -1e300};
-    for (std::uint32_t i = b; i < e; ++i)
-      for (int a = 0; a < 3; ++a) {
-        const BuildPrim& p = bp[idx[i]];
-        lo[a] = std::min(lo[a], p.lo[a]); hi[a] = std::max(hi[a], p.hi[a]);
-        clo[a] = std::min(clo[a], p.c[a]); chi[a] = std::max(chi[a], p.c[a]);
-      }
-    // Rounded outward: a box of T never shrinks below the double bounds.
-    nodes[ni].b = {{down(lo[0]), down(lo[1]), down(lo[2])}, {up(hi[0]), up(hi[1]), up(hi[2])}};
-    const std::uint32_t n = e - b;
-    auto make_leaf = [&] { nodes[ni].first = b; nodes[ni].count = n; };
-    if (n <= 2 || depth >= 60) return make_leaf();
+  template <class F> void for_each_leaf(F&& f) const {
+    for (const Node4& n : bvh.nodes)
+      for (int i = 0; i < 4; ++i)
+        if (n.child[i] != Node4::kEmpty && n.count[i]) f(n.child[i], n.count[i]);
+  }
 
-    constexpr int kBins = 16;
-    auto area = [](const double* l, const double* h) {
-      const double dx = h[0] - l[0], dy = h[1] - l[1], dz = h[2] - l[2];
-      return dx < 0 ? 0.0 : 2 * (dx * dy + dy * dz + dz * dx);
-    };
-    double best_cost = 1e300;
-    int best_axis = -1, best_split = 0;
-    for (int a = 0; a < 3; ++a) {
-      const double ext = chi[a] - clo[a];
-      if (!(ext > 0)) continue;
-      struct Bin { double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300}; int n = 0; };
-      Bin bins[kBins];
-      for (std::uint32_t i = b; i < e; ++i) {
-        const BuildPrim& p = bp[idx[i]];
-        int k = std::min(kBins - 1, int(kBins * (p.c[a] - clo[a]) / ext));
-        Bin& bn = bins[k];
-        ++bn.n;
-        for (int q = 0; q < 3; ++q) { bn.lo[q] = std::min(bn.lo[q], p.lo[q]); bn.hi[q] = std::max(bn.hi[q], p.hi[q]); }
-      }
-      double rarea[kBins];
-      int rcount[kBins];
-      Bin acc;
-      for (int k = kBins - 1; k > 0; --k) {
-        acc.n += bins[k].n;
-        for (int q = 0; q < 3; ++q) { acc.lo[q] = std::min(acc.lo[q], bins[k].lo[q]); acc.hi[q] = std::max(acc.hi[q], bins[k].hi[q]); }
-        rarea[k] = area(acc.lo, acc.hi);
-        rcount[k] = acc.n;
-      }
-      Bin lacc;
-      for (int k = 0; k < kBins - 1; ++k) {
-        lacc.n += bins[k].n;
-        for (int q = 0; q < 3; ++q) { lacc.lo[q] = std::min(lacc.lo[q], bins[k].lo[q]); lacc.hi[q] = std::max(lacc.hi[q], bins[k].hi[q]); }
-        if (lacc.n == 0 || rcount[k + 1] == 0) continue;
-        const double cost = area(lacc.lo, lacc.hi) * lacc.n + rarea[k + 1] * rcount[k + 1];
-        if (cost < best_cost) { best_cost = cost; best_axis = a; best_split = k; }
-      }
+  box::RcpForm want_form() const {
+    return node_test == NodeTest::rcp_folded     ? box::RcpForm::folded
+           : node_test == NodeTest::rcp_widening ? box::RcpForm::widening
+                                                 : box::RcpForm::narrow;
+  }
+
+  template <class Leaf> void prepare(Leaf& leaf, const Ray<T>& r) const {
+    if constexpr (std::is_same_v<T, float>) {
+      if (!batched) return;
+      if (tri_kernel == TriangleKernel::watertight) leaf.wt = batch8::watertight_one_ray(r);
+      if (tri_kernel == TriangleKernel::moller_trumbore || tri_kernel == TriangleKernel::moller_trumbore_fma ||
+          sph_kernel || pat_kernel)
+        leaf.one = batch8::one_ray(r);
+    } else {
+      (void)leaf; (void)r;
     }
-    // SAH with traversal cost 1 and intersection cost 1 per primitive.
-    const double leaf_cost = area(lo, hi) * n;
-    if (best_axis < 0 || (n <= 8 && best_cost + area(lo, hi) >= leaf_cost)) return make_leaf();
-    const double ext = chi[best_axis] - clo[best_axis];
-    auto mid = std::partition(idx.begin() + b, idx.begin() + e, [&](std::uint32_t i) {
-      int k = std::min(kBins - 1, int(kBins * (bp[i].c[best_axis] - clo[best_axis]) / ext));
-      return k <= best_split;
-    });
-    std::uint32_t m_ = std::uint32_t(mid - idx.begin());
-    if (m_ == b || m_ == e) m_ = b + n / 2;  // cannot happen with non-empty sides; kept as a guard
-    const std::uint32_t left = std::uint32_t(nodes.size());
-    nodes.push_back({});
-    nodes.push_back({});
-    nodes[ni].first = left;
-    nodes[ni].count = 0;
-    build_rec(left, bp, idx, b, m_, depth + 1);
-    build_rec(left + 1, bp, idx, m_, e, depth + 1);
   }
 };
 

@@ -211,7 +211,7 @@ std::string stats_text(const RenderResult& r) {
   for (const auto& [k, v] : s.tests) o << " " << k << " " << v << ";";
   o << "\nbvh nodes    " << s.bvh_nodes << "\n";
   if (!s.node_test_rays.empty()) {
-    o << "node test    slab_robust_rcp rays:";
+    o << "node test    rays per form:";
     for (const auto& [k, v] : s.node_test_rays) o << " " << k << " " << v << ";";
     o << "\n";
   }

@@ -38,7 +38,7 @@ template <class T> void build_scene(Frame<T>& fr) {
   const RenderOptions& opt = fr.opt;
   bool has[kKinds] = {};
   Geometry<T>& g = fr.g;
-  std::vector<typename Geometry<T>::BuildPrim> bp;
+  std::vector<bvh4::PrimBounds> bp;
   const double t0 = sc.shutter_open, t1 = fr.plan.time ? sc.shutter_close : sc.shutter_open;
   auto cv = [](const dvec3& v) { return vec3<T>(T(v.x), T(v.y), T(v.z)); };
   auto back = [](const vec3<T>& v) { return dvec3(double(v.x), double(v.y), double(v.z)); };
@@ -50,7 +50,7 @@ template <class T> void build_scene(Frame<T>& fr) {
     auto add = [&](std::uint8_t kind, std::uint32_t index, dvec3 lo, dvec3 hi) {
       g.prims.push_back({kind, index, oi});
       has[kind] = true;
-      typename Geometry<T>::BuildPrim b;
+      bvh4::PrimBounds b;
       const dvec3 l = glm::min(lo + m0, lo + m1), h = glm::max(hi + m0, hi + m1);
       for (int a = 0; a < 3; ++a) { b.lo[a] = l[a]; b.hi[a] = h[a]; b.c[a] = 0.5 * (l[a] + h[a]); }
       bp.push_back(b);
@@ -130,15 +130,21 @@ template <class T> void build_scene(Frame<T>& fr) {
     fr.methods += std::string(fr.methods.empty() ? "" : " ") + k + "=" + n;
     fr.method_name[std::string(k)] = n;
   };
-  // f32 default: BVH nodes through slab_robust's render-internal twin (bvh4.hpp, same guarantee);
-  // --box slab_robust puts the registry's routine at the nodes.
-  const bool rcp = opt.box == "slab_robust_rcp" || (opt.box.empty() && sizeof(T) == 4);
-  if (rcp && sizeof(T) != 4) throw std::invalid_argument("box method slab_robust_rcp is float-only (--precision f32)");
-  if (const BoxMethod* m = pick(box_methods(), rcp ? std::string("slab_robust") : opt.box, {"slab_robust", "slab"}, "box")) {
+  // BVH nodes: slab_robust_rcp (isect/box_slab_rcp.hpp), its form chosen per ray, unless --box
+  // names another row: an rcp row forces that form (the node tests' entry is a lower bound, not a
+  // hit distance: box primitives keep slab_robust), any other row is called per child at the nodes
+  // and for box primitives.
+  const std::string& box = opt.box;
+  const bool rcp = box.empty() || box == "slab_robust_rcp_narrow" || box == "slab_robust_rcp_folded" ||
+                   box == "slab_robust_rcp";
+  g.node_test = box == "slab_robust_rcp_folded" ? NodeTest::rcp_folded
+                : box == "slab_robust_rcp"      ? NodeTest::rcp_widening
+                : rcp                           ? NodeTest::rcp
+                                                : NodeTest::registry;
+  if (const BoxMethod* m = pick(box_methods(), rcp ? std::string("slab_robust") : box, {"slab_robust", "slab"}, "box")) {
     g.m.box = precision_fn<T>(m->f32, m->f64);
-    g.rcp_nodes = rcp;
-    // With rcp the BVH nodes use the render-internal twin; box primitives keep slab_robust.
-    note("box", rcp ? std::string("slab_robust_rcp(nodes)+slab_robust(prims)") : std::string(m->info.name));
+    note("box", rcp ? std::string(box.empty() ? "slab_robust_rcp_narrow" : box) + "(nodes)+" + m->info.name + "(prims)"
+                    : std::string(m->info.name));
   } else {
     throw std::invalid_argument("no box method registered");
   }
@@ -168,6 +174,19 @@ template <class T> void build_scene(Frame<T>& fr) {
     g.hf_method = precision_fn<T>(m->f32, m->f64); note("heightfield", m->info.name);
   }
   if (has[kCone]) note("cone", "analytic_f64");  // render-internal (cone.hpp): no registry family
+  // Leaves: the batched one-ray kernels of the chosen methods (float runs), unless --leaves scalar.
+  g.batched = sizeof(T) == 4 && !opt.scalar_leaves;
+  if (g.batched) {
+    if (has[kTriangle]) g.tri_kernel = triangle_kernel_of(fr.method_name["triangle"]);
+    if (has[kSphere]) g.sph_kernel = sphere_kernel_of(fr.method_name["sphere"]);
+    if (has[kPatch]) g.pat_kernel = patch_kernel_of(fr.method_name["patch"]);
+  }
+  std::string batched;
+  if (g.tri_kernel != TriangleKernel::none) batched += "triangle";
+  if (g.sph_kernel) batched += std::string(batched.empty() ? "" : ",") + "sphere";
+  if (g.pat_kernel) batched += std::string(batched.empty() ? "" : ",") + "patch";
+  g.batched = g.batched && !batched.empty();
+  note("leaves", g.batched ? "batched(" + batched + ")" : std::string("scalar"));
   fr.methods += std::string(" precision=") + (sizeof(T) == 8 ? "f64" : "f32");
   g.build(bp);
 }

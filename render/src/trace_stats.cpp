@@ -9,9 +9,8 @@ void add_thread_stats(RenderStats& s, const ThreadStats& t, const std::map<std::
   s.pixel_samples += t.pixel_samples; s.lens_samples += t.lens_samples; s.time_samples += t.time_samples;
   s.light_samples += t.light_samples; s.glossy_samples += t.glossy_samples;
   s.bvh_nodes += t.c.nodes;
-  static const char* forms[3] = {"float", "double-folded", "double-widening"};
   for (int f = 0; f < 3; ++f)
-    if (t.c.rcp_form[f]) s.node_test_rays[forms[f]] += t.c.rcp_form[f];
+    if (t.c.rcp_form[f]) s.node_test_rays[box::rcp_form_name(box::RcpForm(f))] += t.c.rcp_form[f];
   // Height-field cells are counted under both kHeightField and kPatch by the traversal; the
   // general patches are the difference (their method may differ from the cells').
   const std::uint64_t counts[kKinds] = {t.c.tests[kSphere], t.c.tests[kTriangle], t.c.tests[kBoxPrim],

@@ -188,6 +188,90 @@ TEST_CASE("batch8::patch::bilinear: bit-identical to patch::bilinear<float>") {
   CHECK(hits > 20000);
 }
 
+// One ray against eight shapes: the ray and shape of one adversarial pair and seven shapes of
+// other pairs, the lanes rotated at random; every lane against the scalar twin.
+template <class Shape, class Pack, class Make, class Batched, class Scalar>
+int compare_one_ray_all(std::uint64_t seed, int batches, Make make, Batched batched, Scalar scalar, int& hits) {
+  Gen g(seed);
+  int bad = 0;
+  hits = 0;
+  for (int b = 0; b < batches; ++b) {
+    Ray<float> r, unused;
+    Shape s[8];
+    const int rot = g.pick(8);
+    make(g, r, s[rot]);
+    for (int i = 1; i < 8; ++i) make(g, unused, s[(i + rot) % 8]);
+    Pack pack;
+    for (int i = 0; i < 8; ++i) isect::batch8::set_lane(pack, i, s[i]);
+    const auto h = batched(isect::batch8::one_ray(r), pack);
+    unsigned mask = 0;
+    for (int i = 0; i < 8; ++i) {
+      const auto want = scalar(r, s[i]);
+      const auto got = isect::batch8::get_lane(h, i);
+      hits += want.hit;
+      mask |= unsigned(want.hit) << i;
+      if (!same_any(want, got)) {
+        if (bad == 0)
+          FAIL_CHECK("lane " << i << " differs: ray " << hexs(&r.o.x, 8) << " shape "
+                             << hexs(reinterpret_cast<const float*>(&s[i]), int(sizeof(Shape) / 4)) << std::hexfloat
+                             << " scalar {" << want.hit << "," << want.t << "} batch8 {" << got.hit << "," << got.t << "}");
+        ++bad;
+      }
+    }
+    if (h.mask != mask) FAIL_CHECK("mask differs from the lanes' hits");
+  }
+  return bad;
+}
+
+TEST_CASE("batch8::sphere::stable(OneRay): bit-identical to sphere::stable<float>") {
+  INFO("simd8 backend: " << isect::simd8::backend_name());
+  int hits = 0;
+  const int bad = compare_one_ray_all<isect::Sphere<float>, isect::batch8::Spheres8>(
+      0x5eed0014, 40000, sphere_case, [](auto r, auto& s) { return isect::batch8::sphere::stable(r, s); },
+      [](auto& r, auto& s) { return isect::sphere::stable<float>(r, s); }, hits);
+  CHECK(bad == 0);
+  INFO("hits: " << hits);
+  CHECK(hits > 12000);  // ~15000 of 320000 lanes: mostly the pair's own sphere
+}
+
+TEST_CASE("batch8::patch::bilinear(OneRay): bit-identical to patch::bilinear<float>") {
+  INFO("simd8 backend: " << isect::simd8::backend_name());
+  int hits = 0;
+  const int bad = compare_one_ray_all<isect::Patch<float>, isect::batch8::Patches8>(
+      0x5eed0015, 40000, patch_case, [](auto r, auto& p) { return isect::batch8::patch::bilinear(r, p); },
+      [](auto& r, auto& p) { return isect::patch::bilinear<float>(r, p); }, hits);
+  CHECK(bad == 0);
+  INFO("hits: " << hits);
+  CHECK(hits > 12000);  // ~18000 of 320000 lanes: mostly the pair's own patch
+}
+
+TEST_CASE("batch8::sphere::stable and patch::bilinear(OneRay): an invalid ray is a miss with zeros in every lane") {
+  isect::batch8::Spheres8 sp;
+  isect::batch8::Patches8 pa;
+  for (int i = 0; i < 8; ++i) {
+    isect::batch8::set_lane(sp, i, {{0, 0, 0}, 1});
+    isect::batch8::set_lane(pa, i, {{-1, -1, 0}, {1, -1, 0}, {-1, 1, 0}, {1, 1, 0}});
+  }
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const Ray<float> bad[] = {{{0, 0, 5}, {0, 0, 0}, 0, INFINITY}, {{nan, 0, 5}, {0, 0, -1}, 0, INFINITY},
+                            {{0, 0, 5}, {0, 0, -1}, 2, 1}, {{0, 0, 5}, {0, 0, -1}, -INFINITY, INFINITY}};
+  for (const Ray<float>& r : bad) {
+    const auto hs = isect::batch8::sphere::stable(isect::batch8::one_ray(r), sp);
+    const auto hp = isect::batch8::patch::bilinear(isect::batch8::one_ray(r), pa);
+    CHECK(hs.mask == 0u);
+    CHECK(hp.mask == 0u);
+    for (int i = 0; i < 8; ++i) {
+      CHECK(isect::float_bits(hs.t[i]) == 0u);
+      CHECK(isect::float_bits(hp.t[i]) == 0u);
+      CHECK(isect::float_bits(hp.u[i]) == 0u);
+    }
+  }
+  // The same ray, valid: every lane hits.
+  const Ray<float> ok{{0, 0, 5}, {0, 0, -1}, 0, INFINITY};
+  CHECK(isect::batch8::sphere::stable(isect::batch8::one_ray(ok), sp).mask == 0xffu);
+  CHECK(isect::batch8::patch::bilinear(isect::batch8::one_ray(ok), pa).mask == 0xffu);
+}
+
 TEST_CASE("batch8: the counting backend gives the native backend's answers") {
   Gen g(11);
   for (int b = 0; b < 2000; ++b) {

@@ -12,6 +12,7 @@
 #include "isect/box_slab.hpp"
 #include "isect/box_slab_naive.hpp"
 #include "isect/box_slab_robust.hpp"
+#include "isect/box_slab_rcp.hpp"
 #include "isect/box_slab_robust_accurate.hpp"
 #include "isect/fp.hpp"
 #include "isect/registry.hpp"
@@ -31,23 +32,32 @@ template <class T> Ray<T> ray(vec3<T> o, vec3<T> d, T tmin = 0, T tmax = std::nu
 
 template <class T> const Box<T> kUnit{{0, 0, 0}, {1, 1, 1}};
 
-// The conservative ones (slab_robust and its accurate rung): the exit is widened, never lowered.
+// The conservative ones (slab_robust, its accurate rung and the BVH node tests slab_robust_rcp*):
+// the exit is widened, never lowered.
 bool robust(const BoxMethod& m) {
-  return std::string(m.info.name) == "slab_robust" || std::string(m.info.name) == "slab_robust_accurate";
+  const std::string n = m.info.name;
+  return n == "slab_robust" || n == "slab_robust_accurate" || n.rfind("slab_robust_rcp", 0) == 0;
+}
+// The node tests report the conservative entry (lowered by their widening, a few ULPs at most);
+// the others the entry itself.
+bool lowered(const BoxMethod& m) { return std::string(m.info.name).rfind("slab_robust_rcp", 0) == 0; }
+template <class T> bool entry_is(const BoxMethod& m, T t, T want) {
+  if (!lowered(m)) return t == want;
+  return t <= want && std::fabs(double(t) - double(want)) <= 16 * double(unit_roundoff<T>()) * std::fabs(double(want));
 }
 
 using Rng = isect::test::SplitMix;
 
 }  // namespace
 
-TEST_CASE("box registry: names and order are slab_naive, slab, slab_robust, slab_robust_accurate", "[box][registry]") {
+TEST_CASE("box registry: names and order are slab_naive, slab, slab_robust, slab_robust_accurate, the node tests",
+          "[box][registry]") {
   const auto list = box_methods();
-  REQUIRE(list.size() == 4);
-  CHECK(std::string(list[0].info.name) == "slab_naive");
-  CHECK(std::string(list[1].info.name) == "slab");
-  CHECK(std::string(list[2].info.name) == "slab_robust");
-  CHECK(std::string(list[3].info.name) == "slab_robust_accurate");
-  CHECK(method_count(Primitive::box) == 4);
+  REQUIRE(list.size() == 7);
+  const char* names[] = {"slab_naive", "slab", "slab_robust", "slab_robust_accurate", "slab_robust_rcp",
+                         "slab_robust_rcp_folded", "slab_robust_rcp_narrow"};
+  for (std::size_t i = 0; i < 7; ++i) CHECK(std::string(list[i].info.name) == names[i]);
+  CHECK(method_count(Primitive::box) == 7);
   for (const auto& m : list) {
     CHECK(m.info.primitive == Primitive::box);
     CHECK(m.f32 != nullptr);
@@ -62,6 +72,8 @@ TEST_CASE("box registry: names and order are slab_naive, slab, slab_robust, slab
   CHECK(list.find("slab_robust") == &list[2]);
   CHECK(list[2].f32 == &box::slab_robust<float>);
   CHECK(list[0].f64 == &box::slab_naive<double>);
+  CHECK(list[4].f32 == &box::slab_robust_rcp<float>);
+  CHECK(list[6].f64 == &box::slab_robust_rcp_narrow<double>);
 }
 
 TEMPLATE_TEST_CASE("box (all methods): textbook hits, misses and clipping", "[box]", float, double) {
@@ -74,7 +86,7 @@ TEMPLATE_TEST_CASE("box (all methods): textbook hits, misses and clipping", "[bo
     // Straight hit along z: entry and exit are exact (the robust exit is widened, never lowered).
     auto h = f(ray<T>({0.5, 0.5, -2}, {0, 0, 1}), kUnit<T>);
     REQUIRE(h.hit);
-    CHECK(h.t == T(2));
+    CHECK(entry_is(m, h.t, T(2)));
     if (rb) {
       CHECK(h.t_exit >= T(3));
       CHECK(h.t_exit <= T(3) * (1 + 3 * gamma<T>(3)));
@@ -84,11 +96,11 @@ TEMPLATE_TEST_CASE("box (all methods): textbook hits, misses and clipping", "[bo
     // Non-unit direction: t in units of d.
     h = f(ray<T>({0.5, 0.5, -2}, {0, 0, 4}), kUnit<T>);
     REQUIRE(h.hit);
-    CHECK(h.t == T(0.5));
+    CHECK(entry_is(m, h.t, T(0.5)));
     // Oblique hit through the face z = 0 at (0.5, 0.5): t exact.
     h = f(ray<T>({-0.5, 0.25, -1}, {1, 0.25, 1}), kUnit<T>);
     REQUIRE(h.hit);
-    CHECK(h.t == T(1));
+    CHECK(entry_is(m, h.t, T(1)));
     // Misses: parallel outside the x slab, and an oblique ray passing above the box.
     CHECK_FALSE(f(ray<T>({2, 0.5, -2}, {0, 0, 1}), kUnit<T>).hit);
     CHECK_FALSE(f(ray<T>({0.5, 3, -2}, {0, 0.125, 1}), kUnit<T>).hit);
@@ -96,22 +108,22 @@ TEMPLATE_TEST_CASE("box (all methods): textbook hits, misses and clipping", "[bo
     CHECK_FALSE(f(ray<T>({0.5, 0.5, 5}, {0, 0, 1}), kUnit<T>).hit);
     h = f(ray<T>({0.5, 0.5, 5}, {0, 0, 1}, -10), kUnit<T>);
     REQUIRE(h.hit);
-    CHECK(h.t == T(-5));
+    CHECK(entry_is(m, h.t, T(-5)));
     // tmax clipping: before the entry -> miss; inside -> t_exit == tmax.
     CHECK_FALSE(f(ray<T>({0.5, 0.5, -2}, {0, 0, 1}, 0, 1.5), kUnit<T>).hit);
     h = f(ray<T>({0.5, 0.5, -2}, {0, 0, 1}, 0, 2.5), kUnit<T>);
     REQUIRE(h.hit);
-    CHECK(h.t == T(2));
+    CHECK(entry_is(m, h.t, T(2)));
     CHECK(h.t_exit == T(2.5));
     // tmin clipping: t == tmin inside, a miss beyond the exit.
     h = f(ray<T>({0.5, 0.5, -2}, {0, 0, 1}, 2.5), kUnit<T>);
     REQUIRE(h.hit);
-    CHECK(h.t == T(2.5));
+    CHECK(entry_is(m, h.t, T(2.5)));
     CHECK_FALSE(f(ray<T>({0.5, 0.5, -2}, {0, 0, 1}, 3.5), kUnit<T>).hit);
     // tmax = +inf is an unbounded ray.
     h = f(ray<T>({0.5, 0.5, -2}, {0, 0, 1}, 0, inf), kUnit<T>);
     REQUIRE(h.hit);
-    CHECK(h.t == T(2));
+    CHECK(entry_is(m, h.t, T(2)));
     CHECK(std::isfinite(h.t_exit));
   }
 }
@@ -124,32 +136,32 @@ TEMPLATE_TEST_CASE("box (all methods): origin inside, on a face, and parallel ra
     // Origin inside: t == tmin.
     auto h = f(ray<T>({0.5, 0.5, 0.5}, {0, 0, 1}), kUnit<T>);
     REQUIRE(h.hit);
-    CHECK(h.t == T(0));
+    CHECK(entry_is(m, h.t, T(0)));
     CHECK(h.t_exit >= T(0.5));
     h = f(ray<T>({0.5, 0.5, 0.5}, {0.25, -1, 0.5}, T(0.125)), kUnit<T>);
     REQUIRE(h.hit);
-    CHECK(h.t == T(0.125));
+    CHECK(entry_is(m, h.t, T(0.125)));
     // Origin exactly on the face z = 0, moving in and moving out (the closed box is touched at t=0).
     h = f(ray<T>({0.5, 0.5, 0}, {0, 0, 1}), kUnit<T>);
     REQUIRE(h.hit);
-    CHECK(h.t == T(0));
+    CHECK(entry_is(m, h.t, T(0)));
     h = f(ray<T>({0.5, 0.5, 0}, {0, 0, -1}), kUnit<T>);
     REQUIRE(h.hit);
-    CHECK(h.t == T(0));
+    CHECK(entry_is(m, h.t, T(0)));
     CHECK(h.t_exit >= T(0));
     // Origin on the face z = 0 moving out with an oblique direction: still touched at t = 0 only.
     h = f(ray<T>({0.5, 0.5, 0}, {0.25, 0.5, -1}), kUnit<T>);
     REQUIRE(h.hit);
-    CHECK(h.t == T(0));
+    CHECK(entry_is(m, h.t, T(0)));
     // Parallel rays with ±0 components, origin strictly inside / outside the parallel slabs.
     for (T zx : {T(0), -T(0)})
       for (T zy : {T(0), -T(0)}) {
         h = f(ray<T>({0.5, 0.75, -1}, {zx, zy, 1}), kUnit<T>);
         REQUIRE(h.hit);
-        CHECK(h.t == T(1));
+        CHECK(entry_is(m, h.t, T(1)));
         h = f(ray<T>({0.5, 0.75, 3}, {zx, zy, -2}), kUnit<T>);
         REQUIRE(h.hit);
-        CHECK(h.t == T(1));
+        CHECK(entry_is(m, h.t, T(1)));
         CHECK_FALSE(f(ray<T>({1.5, 0.75, -1}, {zx, zy, 1}), kUnit<T>).hit);
         CHECK_FALSE(f(ray<T>({0.5, -0.25, -1}, {zx, zy, 1}), kUnit<T>).hit);
       }
@@ -204,12 +216,12 @@ TEMPLATE_TEST_CASE("box (all methods): invalid input and degenerate boxes are de
     // A flat box (zero extent in z) is a closed square: hit at the plane.
     auto h = f(ray<T>({0.5, 0.5, -2}, {0, 0, 1}), Box<T>{{0, 0, 0.5}, {1, 1, 0.5}});
     REQUIRE(h.hit);
-    CHECK(h.t == T(2.5));
+    CHECK(entry_is(m, h.t, T(2.5)));
     CHECK(h.t_exit >= T(2.5));
     // A degenerate point box hit exactly.
     h = f(ray<T>({-1, -1, -1}, {1, 1, 1}), Box<T>{{0.5, 0.5, 0.5}, {0.5, 0.5, 0.5}});
     REQUIRE(h.hit);
-    CHECK(h.t == T(1.5));
+    CHECK(entry_is(m, h.t, T(1.5)));
     // A zero t is +0, also for tmin = -0 and for an exit at -0 (origin on a face, moving out).
     h = f(ray<T>({0.5, 0.5, 0.5}, {0, 0, 1}, -T(0)), kUnit<T>);
     REQUIRE(h.hit);
@@ -290,8 +302,9 @@ TEST_CASE("box (all methods): float and double agree away from boundaries, t wit
       REQUIRE(h64.hit == exact_hit);
       if (!exact_hit) continue;
       // |t32 - t64| <= 2 gamma_f(3) |t64|: float carries <= gamma(3) (naive), gamma(2) (slab) or one
-      // rounding of a double value (robust); double is ~1e-16 off the exact entry.
-      const double tol_t = 2 * gamma<float>(3) * std::fabs(h64.t) + 1e-300;
+      // rounding of a double value (robust); double is ~1e-16 off the exact entry. The node tests'
+      // entry is lowered besides (the narrow form: by 4 u_f and three roundings), hence twice that.
+      const double tol_t = (lowered(m) ? 4 : 2) * gamma<float>(3) * std::fabs(h64.t) + 1e-300;
       REQUIRE(std::fabs(double(h32.t) - h64.t) <= tol_t);
       // The exit: the robust one is widened by 2 gamma(3) of its own precision, hence 4 gamma_f(3).
       const double tol_e = 4 * gamma<float>(3) * std::fabs(h64.t_exit) + 1e-300;

@@ -1,6 +1,8 @@
-// The renderer's BVH (render/src/geometry.hpp, bvh4.hpp): the 4-wide SIMD node test against its
-// scalar definition and the exact oracle, the collapsed tree's structure, and closest / any hit
-// against brute force over every primitive, in f32 (rcp nodes and registry nodes) and f64.
+// The tracer's traversal (render/src/geometry.hpp over the library's BVH, isect/bvh4.hpp): the
+// collapsed tree's structure, closest / any hit against brute force over every primitive in f32
+// (each form of the rcp node test, a registry routine at the nodes, batched and scalar leaves) and
+// f64, the batched leaves' answers against the scalar ones, and the node-test statistics. The node
+// kernels themselves: tests/intersect/bvh4_node.cpp and tests/oracle/box_rcp.cpp.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -9,8 +11,6 @@
 
 #include "../../render/src/geometry.hpp"
 #include "intersect/test_rng.hpp"
-#include "isect/oracle.hpp"
-#include "isect/oracle_bench.hpp"
 #include "isect/registry.hpp"
 
 using namespace isect;
@@ -19,25 +19,14 @@ using isect::test::SplitMix;
 
 namespace {
 
-// Node i of `boxes` into lane i of a Node4 (all four lanes valid).
-Node4<float> node_of(const Box<float> (&boxes)[4]) {
-  Node4<float> n{};
-  for (int i = 0; i < 4; ++i) {
-    for (int a = 0; a < 3; ++a) { n.lo[a][i] = boxes[i].lo[a]; n.hi[a][i] = boxes[i].hi[a]; }
-    n.child[i] = 0;
-    n.count[i] = 1;
-  }
-  return n;
-}
-
 template <class T> struct TestScene {
   Geometry<T> g;
-  std::vector<typename Geometry<T>::BuildPrim> bp;
+  std::vector<bvh4::PrimBounds> bp;
   void add(std::uint8_t kind, std::uint32_t index, const double* lo, const double* hi) {
     g.prims.push_back({kind, index, std::uint32_t(g.moving.size())});
     g.moving.push_back(false);
     g.velocity.push_back(vec3<T>(0));
-    typename Geometry<T>::BuildPrim b;
+    bvh4::PrimBounds b;
     for (int a = 0; a < 3; ++a) { b.lo[a] = lo[a]; b.hi[a] = hi[a]; b.c[a] = 0.5 * (lo[a] + hi[a]); }
     bp.push_back(b);
   }
@@ -57,7 +46,9 @@ template <class T> struct TestScene {
     }
     add(kTriangle, std::uint32_t(g.triangles.size() - 1), lo, hi);
   }
-  void methods(bool rcp) {
+  // The registry's methods (watertight, stable; slab_robust for box primitives), the node test and
+  // the leaf path; batched leaves take the batched twins of watertight and stable (float only).
+  void methods(NodeTest nodes, bool batched = false) {
     auto pick = [&](auto list, const char* name) {
       const auto* m = list.find(name);
       REQUIRE(m);
@@ -66,7 +57,10 @@ template <class T> struct TestScene {
     g.m.sphere = pick(sphere_methods(), "stable");
     g.m.triangle = pick(triangle_methods(), "watertight");
     g.m.box = pick(box_methods(), "slab_robust");
-    g.rcp_nodes = rcp;
+    g.node_test = nodes;
+    g.batched = batched && sizeof(T) == 4;
+    g.tri_kernel = g.batched ? TriangleKernel::watertight : TriangleKernel::none;
+    g.sph_kernel = g.batched;
   }
 };
 
@@ -129,8 +123,7 @@ struct Brute {
 
 // The BVH's closest hit is the brute-force closest hit (same t bit for bit; the same primitive
 // unless another one reports the same t), and its any-hit answer is brute force's.
-template <class T> void compare_with_brute_force(const TestScene<T>& s, const Ray<T>& r, Brute& b) {
-  Counters c;
+template <class T> void compare_with_brute_force(const TestScene<T>& s, const Ray<T>& r, Brute& b, Counters& c) {
   const PrimHit<T> h = s.g.closest(r, T(0), c);
   PrimHit<T> best;
   bool tie = false;
@@ -155,245 +148,76 @@ template <class T> void compare_with_brute_force(const TestScene<T>& s, const Ra
   else if (h.prim != best.prim) ++b.disagree;
 }
 
-template <class T> void brute_force_suite(bool rcp) {
-  TestScene<T> s = random_scene<T>(7 + (rcp ? 1 : 0) + sizeof(T), 600, 300);
-  s.methods(rcp);
+template <class T> void brute_force_suite(NodeTest nodes, bool batched) {
+  TestScene<T> s = random_scene<T>(7 + int(nodes) + sizeof(T), 600, 300);
+  s.methods(nodes, batched);
   s.g.build(s.bp);
-  if (sizeof(T) == 4 && rcp) CHECK(s.g.nodes4f.size() == s.g.nodes4.size());  // the float form in use
+  CHECK(s.g.bvh.tame);
+  if (batched) CHECK(!s.g.leaves.empty());
   SplitMix rng{99};
   Brute b;
   const int n = 20000;
-  for (int i = 0; i < n; ++i) compare_with_brute_force(s, random_ray<T>(rng), b);
+  Counters c;
+  for (int i = 0; i < n; ++i) compare_with_brute_force(s, random_ray<T>(rng), b, c);
   CHECK(b.disagree == 0);
   CHECK(b.any_disagree == 0);
   // Not vacuous: most rays hit, some miss.
   CHECK(b.hits_both > n / 2);
   CHECK(b.misses_both > n / 50);
-}
-
-// Lane i of a 4-wide node test (hit bit in m, entry e4[i]) against the one-box test one(i, entry).
-template <class One> void same_lanes(unsigned m, const double (&e4)[4], One one, int& hits, int& total) {
-  for (int i = 0; i < 4; ++i) {
-    double e1 = 0;
-    const bool h = one(i, e1);
-    ++total;
-    hits += h;
-    CHECK(bool(m >> i & 1) == h);
-    if (h) CHECK(e4[i] == e1);  // the sign of a zero entry may differ (max over axes as a tree)
+  if (nodes == NodeTest::rcp) {  // the rays took every form (tmin < 0: widening; tiny components:
+    // folded, in float; double's narrow range holds them)
+    for (int f = 0; f < 3; ++f) CHECK((c.rcp_form[f] > 100 || (f == 1 && sizeof(T) == 8)));
+  } else if (nodes == NodeTest::rcp_folded) {
+    CHECK(c.rcp_form[0] == 0);
+    CHECK(c.rcp_form[1] > 0);
+  } else if (nodes == NodeTest::rcp_widening) {
+    CHECK(c.rcp_form[0] + c.rcp_form[1] == 0);
   }
 }
 
 }  // namespace
 
-TEST_CASE("node4_rcp: every lane is node_rcp (the same hit and the same entry value), both forms") {
-  SplitMix rng{5};
-  int hits = 0, total = 0, folded = 0, widened = 0;
-  for (const std::string fam : oracle::bench_families("box")) {
-    const auto cases = oracle::make_box_cases(fam, 4000, 11);
-    for (std::size_t k = 0; k + 3 < cases.size(); k += 4) {
-      const Box<float> boxes[4] = {cases[k].box, cases[k + 1].box, cases[k + 2].box, cases[k + 3].box};
-      const Node4<float> n = node_of(boxes);
-      for (int j = 0; j < 4; ++j) {
-        Ray<float> r = cases[k + j].ray;
-        if (!valid_ray(r)) continue;
-        if (rng.below(4) == 0) r.d[rng.below(3)] = rng.coin() ? 0.f : -0.f;  // parallel axes too
-        if (r.d == vec3<float>(0.f)) continue;
-        if (rng.below(4) == 0) r.tmin = -float(rng.f(0, 4));  // a negative tmin: the widening form
-        // Each ray in its own form (folded when tmin >= 0) and forced to the widening form.
-        for (int force_widen = 0; force_widen < 2; ++force_widen) {
-          RcpRay q = make_rcp(r);
-          CHECK(q.fold == (r.tmin >= 0.f));
-          if (force_widen) q.fold = false;
-          (q.fold ? folded : widened) += 1;
-          const double tmax = rng.coin() ? double(r.tmax) : double(rng.f(0, 4));
-          double e4[4];
-          const unsigned m = node4_rcp(q, n, tmax, e4);
-          same_lanes(m, e4, [&](int i, double& e1) { return node_rcp(q, boxes[i], tmax, e1); }, hits, total);
-        }
-      }
-    }
-  }
-  CHECK(hits > total / 10);
-  CHECK(hits < total);
-  CHECK(folded > 1000);
-  CHECK(widened > folded);
-}
-
-TEST_CASE("node4_rcp: never misses a box the exact oracle says the ray segment meets, both forms") {
-  // Every lane of a node holds the case's box in turn, the others random boxes of other cases.
-  // Three variants per case: the case's ray in its own form (folded: tmin >= 0), the same ray
-  // forced to the widening form, and the ray with a negative tmin (the widening form).
-  int exact_hits = 0, cases_run = 0, misses = 0, folded = 0;
-  double entry_excess = 0;  // how far the entry lies beyond the exact one (must be <= 0)
-  SplitMix rng{41};
-  for (const std::string fam : oracle::bench_families("box")) {
-    const auto cases = oracle::make_box_cases(fam, 3000, 23);
-    for (std::size_t k = 0; k < cases.size(); ++k) {
-      for (int variant = 0; variant < 3; ++variant) {
-        Ray<float> r = cases[k].ray;
-        if (variant == 2) r.tmin = -float(rng.f(0, 8));
-        if (!valid_ray(r)) continue;
-        const oracle::Answer a = oracle::box(r, cases[k].box, oracle::kT32);
-        ++cases_run;
-        if (!a.hit()) continue;
-        ++exact_hits;
-        const int lane = int(k % 4);
-        Box<float> boxes[4];
-        for (int i = 0; i < 4; ++i) boxes[i] = cases[(k + std::size_t(i) + 1) % cases.size()].box;
-        boxes[lane] = cases[k].box;
-        RcpRay q = make_rcp(r);
-        if (variant == 1) q.fold = false;
-        folded += q.fold;
-        double e[4];
-        const unsigned m = node4_rcp(q, node_of(boxes), double(r.tmax), e);
-        if (!(m >> lane & 1)) {
-          ++misses;
-          UNSCOPED_INFO(fam << " case " << k << " variant " << variant);
-          continue;
-        }
-        // The entry is conservative: not beyond the exact entry (t32 is it, correctly rounded).
-        if (a.t32 != 0.f)
-          entry_excess = std::max(entry_excess, (e[lane] - double(a.t32)) / std::fabs(double(a.t32)));
-      }
-    }
-  }
-  CHECK(misses == 0);
-  CHECK(exact_hits > cases_run / 10);
-  CHECK(folded > exact_hits / 4);  // the folded form ran on many of the hits
-  // t32 is the exact entry rounded to float: the widened entry may lie at most half a float ulp
-  // above it (2^-24 relative), never more.
-  CHECK(entry_excess <= 0x1p-24);
-}
-
-// A Node4F of four boxes (all four lanes valid).
-Node4F node_f_of(const Box<float> (&boxes)[4]) { return to_float_node(node_of(boxes)); }
-
-TEST_CASE("node4f_rcp: every lane is node_rcp_f (the same hit and the same entry value)") {
-  SplitMix rng{6};
-  int hits = 0, total = 0;
-  for (const std::string fam : oracle::bench_families("box")) {
-    const auto cases = oracle::make_box_cases(fam, 4000, 13);
-    for (std::size_t k = 0; k + 3 < cases.size(); k += 4) {
-      const Box<float> boxes[4] = {cases[k].box, cases[k + 1].box, cases[k + 2].box, cases[k + 3].box};
-      const Node4F n = node_f_of(boxes);
-      if (!f_tame_node(n)) continue;
-      for (int j = 0; j < 4; ++j) {
-        Ray<float> r = cases[k + j].ray;
-        if (!valid_ray(r)) continue;
-        if (rng.below(4) == 0) r.d[rng.below(3)] = rng.coin() ? 0.f : -0.f;  // parallel axes too
-        if (r.d == vec3<float>(0.f)) continue;
-        const RcpRay q = make_rcp(r);
-        if (!q.ftame) continue;
-        const float tmax = rng.coin() ? r.tmax : float(rng.f(0, 4));
-        double e4[4];
-        const unsigned m = node4f_rcp(q, n, tmax, e4);
-        same_lanes(m, e4, [&](int i, double& e1) { return node_rcp_f(q, boxes[i], tmax, e1); }, hits, total);
-      }
-    }
-  }
-  CHECK(total > 20000);  // most oracle cases lie in the float form's range
-  CHECK(hits > total / 10);
-  CHECK(hits < total);
-}
-
-TEST_CASE("node4f_rcp: never misses a box the exact oracle says the ray segment meets") {
-  int exact_hits = 0, cases_run = 0, misses = 0, out_of_range = 0;
-  double entry_excess = 0;
-  for (const std::string fam : oracle::bench_families("box")) {
-    const auto cases = oracle::make_box_cases(fam, 3000, 29);
-    for (std::size_t k = 0; k < cases.size(); ++k) {
-      const Ray<float>& r = cases[k].ray;
-      if (!valid_ray(r)) continue;
-      const int lane = int(k % 4);
-      Box<float> boxes[4];
-      for (int i = 0; i < 4; ++i) boxes[i] = cases[(k + std::size_t(i) + 1) % cases.size()].box;
-      boxes[lane] = cases[k].box;
-      const Node4F n = node_f_of(boxes);
-      const RcpRay q = make_rcp(r);
-      if (!q.ftame || !f_tame_node(n)) { ++out_of_range; continue; }
-      ++cases_run;
-      const oracle::Answer a = oracle::box(r, cases[k].box, oracle::kT32);
-      if (!a.hit()) continue;
-      ++exact_hits;
-      double e[4];
-      const unsigned m = node4f_rcp(q, n, r.tmax, e);
-      if (!(m >> lane & 1)) {
-        ++misses;
-        UNSCOPED_INFO(fam << " case " << k);
-        continue;
-      }
-      if (a.t32 != 0.f)
-        entry_excess = std::max(entry_excess, (e[lane] - double(a.t32)) / std::fabs(double(a.t32)));
-    }
-  }
-  CHECK(misses == 0);
-  CHECK(cases_run > 4 * out_of_range);  // not vacuous: most cases are in range
-  CHECK(exact_hits > cases_run / 10);
-  CHECK(entry_excess <= 0x1p-24);
-}
-
-TEST_CASE("Geometry::build: float nodes only when every box lies in the float form's range") {
-  TestScene<float> s = random_scene<float>(5, 60, 20);
-  s.methods(true);
-  s.g.build(s.bp);
-  CHECK(s.g.nodes4f.size() == s.g.nodes4.size());
-  TestScene<float> t = random_scene<float>(5, 60, 20);
-  t.triangle({1e-30f, 0.5f, 0.5f}, {1, 0.5f, 0.5f}, {1, 1, 0.5f});  // a coordinate below 2^-60
-  t.methods(true);
-  t.g.build(t.bp);
-  CHECK(t.g.nodes4f.empty());
-  // Rays beyond the range (a tiny direction component) take the double forms: the brute-force
-  // suites below give them (random_ray's 1e-30 components) and check their closest hits.
-  Ray<float> r{{0, 0, 0}, {1, 1e-30f, 0.5f}, 0, 1};
-  CHECK_FALSE(make_rcp(r).ftame);
-  r.d.y = 0.25f;
-  CHECK(make_rcp(r).ftame);
-  r.tmin = -1;
-  CHECK_FALSE(make_rcp(r).ftame);
-}
-
-TEST_CASE("collapse4: every primitive in exactly one leaf, child boxes contain their primitives") {
+TEST_CASE("collapse: every primitive in exactly one leaf, child boxes contain their primitives") {
   auto check = [](auto tag) {
     using T = decltype(tag);
     TestScene<T> s = random_scene<T>(3, 500, 200);
-    s.methods(false);
+    s.methods(NodeTest::rcp);
     const auto bp = s.bp;  // build order: prims are permuted, the BuildPrims are not
     s.g.build(s.bp);
-    const auto& n4 = s.g.nodes4;
+    const auto& n4 = s.g.bvh.nodes;
     REQUIRE(!n4.empty());
     std::vector<int> seen(s.g.prims.size(), 0);
     std::size_t inner_children = 0;
-    // Leaf prims' bounds (after the permutation) lie in their slot's box.
+    // Map each permuted prim back to its BuildPrim by its (kind, index).
     std::vector<std::uint32_t> order(s.g.prims.size());
-    {
-      // Map each permuted prim back to its BuildPrim by its (kind, index).
-      for (std::uint32_t i = 0; i < s.g.prims.size(); ++i)
-        order[i] = s.g.prims[i].kind == kSphere ? s.g.prims[i].index
-                                                : std::uint32_t(s.g.spheres.size()) + s.g.prims[i].index;
-    }
-    auto contains = [&](const Node4<T>& n, int slot, const typename Geometry<T>::BuildPrim& p) {
+    for (std::uint32_t i = 0; i < s.g.prims.size(); ++i)
+      order[i] = s.g.prims[i].kind == kSphere ? s.g.prims[i].index
+                                              : std::uint32_t(s.g.spheres.size()) + s.g.prims[i].index;
+    auto contains = [&](const bvh4::Node4<T>& n, int slot, const bvh4::PrimBounds& p) {
       for (int a = 0; a < 3; ++a)
         if (!(double(n.lo[a][slot]) <= p.lo[a] && p.hi[a] <= double(n.hi[a][slot]))) return false;
       return true;
     };
-    int bad = 0;
+    int bad = 0, unsorted = 0;
     auto walk = [&](auto& self, std::uint32_t ni, int depth) -> void {
       REQUIRE(depth < 64);
-      const Node4<T>& n = n4[ni];
+      const bvh4::Node4<T>& n = n4[ni];
       int kids = 0;
       for (int i = 0; i < 4; ++i) {
-        if (n.child[i] == Node4<T>::kEmpty) continue;
+        if (n.child[i] == bvh4::Node4<T>::kEmpty) continue;
         ++kids;
         if (n.count[i]) {
           for (std::uint32_t p = n.child[i]; p < n.child[i] + n.count[i]; ++p) {
             ++seen[p];
             if (!contains(n, i, bp[order[p]])) ++bad;
+            // Triangles before spheres in a leaf (the batched packs' order, shared by both paths).
+            if (p > n.child[i] && s.g.prims[p].kind == kTriangle && s.g.prims[p - 1].kind == kSphere) ++unsorted;
           }
         } else {
           ++inner_children;
-          const Node4<T>& c = n4[n.child[i]];
+          const bvh4::Node4<T>& c = n4[n.child[i]];
           for (int j = 0; j < 4; ++j) {  // the child's boxes lie in this slot's box
-            if (c.child[j] == Node4<T>::kEmpty) continue;
+            if (c.child[j] == bvh4::Node4<T>::kEmpty) continue;
             for (int a = 0; a < 3; ++a)
               if (!(n.lo[a][i] <= c.lo[a][j] && c.hi[a][j] <= n.hi[a][i])) ++bad;
           }
@@ -404,28 +228,74 @@ TEST_CASE("collapse4: every primitive in exactly one leaf, child boxes contain t
     };
     walk(walk, 0, 0);
     CHECK(bad == 0);
+    CHECK(unsorted == 0);
     CHECK(inner_children + 1 == n4.size());  // every Node4 but the root is one slot's child
     for (int v : seen) REQUIRE(v == 1);
     // Wider: fewer than a third as many nodes as the binary tree (inner nodes and leaves).
-    CHECK(n4.size() * 3 < s.g.nodes.size());
+    CHECK(n4.size() * 3 < s.g.bvh.binary_nodes);
   };
   check(float{});
   check(double{});
 }
 
-TEST_CASE("Geometry::closest: the 4-wide BVH finds brute force's closest hit, f32 with rcp nodes") {
-  brute_force_suite<float>(true);
+TEST_CASE("Geometry::closest: brute force's closest hit, f32, rcp nodes (form per ray), batched leaves") {
+  brute_force_suite<float>(NodeTest::rcp, true);
 }
 
-TEST_CASE("Geometry::closest: the 4-wide BVH finds brute force's closest hit, f32 with slab_robust nodes") {
-  brute_force_suite<float>(false);
+TEST_CASE("Geometry::closest: brute force's closest hit, f32, rcp nodes (form per ray), scalar leaves") {
+  brute_force_suite<float>(NodeTest::rcp, false);
 }
 
-TEST_CASE("Geometry::closest: the 4-wide BVH finds brute force's closest hit, f64 with slab_robust nodes") {
-  brute_force_suite<double>(false);
+TEST_CASE("Geometry::closest: brute force's closest hit, f32, rcp folded and widening forms at the nodes") {
+  brute_force_suite<float>(NodeTest::rcp_folded, true);
+  brute_force_suite<float>(NodeTest::rcp_widening, true);
 }
 
-TEST_CASE("Geometry::closest: SPD balls eye rays find brute force's closest hit (f32 rcp)") {
+TEST_CASE("Geometry::closest: brute force's closest hit, f32, registry slab_robust at the nodes") {
+  brute_force_suite<float>(NodeTest::registry, true);
+}
+
+TEST_CASE("Geometry::closest: brute force's closest hit, f64, rcp nodes and registry nodes") {
+  brute_force_suite<double>(NodeTest::rcp, false);
+  brute_force_suite<double>(NodeTest::registry, false);
+}
+
+TEST_CASE("Geometry: batched leaves give the scalar leaves' closest hit bit for bit (t, u, v, primitive)") {
+  // One scene, two leaf paths; rays of every kind, including ones that skip their own primitive
+  // (a secondary ray's skip-self rule) and ones whose tmax ends inside a leaf.
+  TestScene<float> a = random_scene<float>(21, 400, 400), b = random_scene<float>(21, 400, 400);
+  a.methods(NodeTest::rcp, true);
+  b.methods(NodeTest::rcp, false);
+  a.g.build(a.bp);
+  b.g.build(b.bp);
+  REQUIRE(a.g.prims.size() == b.g.prims.size());
+  SplitMix rng{5};
+  int hits = 0, differ = 0, skips = 0;
+  Counters ca, cb, oa, ob;  // closest (the same primitives tested) and any hit (a pack tests all 8 lanes)
+  for (int i = 0; i < 20000; ++i) {
+    const Ray<float> r = random_ray<float>(rng);
+    Skip<float> skip;
+    if (rng.below(4) == 0) {  // skip a primitive (all of it, or below a tmin)
+      skip.prim = std::uint32_t(rng.below(int(a.g.prims.size())));
+      skip.rule = rng.coin() ? SelfSkip<float>{true, 0.f} : SelfSkip<float>{false, float(rng.f(0, 2))};
+      ++skips;
+    }
+    const PrimHit<float> ha = a.g.closest(r, 0.f, ca, skip), hb = b.g.closest(r, 0.f, cb, skip);
+    if (ha.hit != hb.hit || float_bits(ha.t) != float_bits(hb.t) || float_bits(ha.u) != float_bits(hb.u) ||
+        float_bits(ha.v) != float_bits(hb.v) || ha.prim != hb.prim)
+      ++differ;
+    if (a.g.occluded(r, 0.f, oa, skip) != b.g.occluded(r, 0.f, ob, skip)) ++differ;
+    hits += ha.hit;
+  }
+  CHECK(differ == 0);
+  CHECK(hits > 8000);
+  CHECK(skips > 4000);
+  CHECK(ca.tests[kTriangle] == cb.tests[kTriangle]);  // the same primitives tested
+  CHECK(ca.tests[kSphere] == cb.tests[kSphere]);
+  CHECK(ca.nodes == cb.nodes);
+}
+
+TEST_CASE("Geometry::closest: SPD balls eye rays find brute force's closest hit (narrow form, batched leaves)") {
   const render::Scene sc = render::builtin_scene("balls", 3);
   TestScene<float> s;
   for (const render::Object& o : sc.objects) {
@@ -441,37 +311,41 @@ TEST_CASE("Geometry::closest: SPD balls eye rays find brute force's closest hit 
     }
   }
   REQUIRE(s.g.spheres.size() == 820);
-  s.methods(true);
+  s.methods(NodeTest::rcp, true);
   s.g.build(s.bp);
-  CHECK(s.g.nodes4f.size() == s.g.nodes4.size());  // eye rays take the float form
+  CHECK(s.g.bvh.tame);
   const render::CameraModel cam(sc.camera, 48, 48);
   Brute b;
+  Counters c;
   for (int y = 0; y < 48; ++y)
     for (int x = 0; x < 48; ++x) {
       render::dvec3 o, d;
       cam.ray(x + 0.5, y + 0.5, 0, 0, o, d);
       const Ray<float> r{{float(o.x), float(o.y), float(o.z)}, {float(d.x), float(d.y), float(d.z)}, 0.f,
                          std::numeric_limits<float>::infinity()};
-      compare_with_brute_force(s, r, b);
+      compare_with_brute_force(s, r, b, c);
     }
   CHECK(b.disagree == 0);
   CHECK(b.any_disagree == 0);
   CHECK(b.hits_both > 48 * 48 * 9 / 10);  // balls: eye rays hit a ball or the ground
+  CHECK(c.rcp_form[0] == 2 * 48 * 48);   // eye rays (closest and any) take the narrow form
 }
 
 TEST_CASE("Geometry::closest: NaN and Inf rays are a miss, never a crash") {
-  TestScene<float> s = random_scene<float>(1, 50, 20);
-  s.methods(true);
-  s.g.build(s.bp);
-  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
-  const Ray<float> bad[] = {{{nan, 0, 0}, {1, 0, 0}, 0, inf}, {{0, 0, 0}, {nan, 1, 0}, 0, inf},
-                            {{inf, 0, 0}, {-1, 0, 0}, 0, inf}, {{0, 0, 0}, {0, 0, inf}, 0, inf},
-                            {{0, 0, 0}, {0, 0, 0}, 0, inf},    {{0, 0, 0}, {1, 1, 1}, nan, inf},
-                            {{0, 0, 0}, {1, 1, 1}, 0, nan},    {{0, 0, 0}, {1, 1, 1}, 2, 1}};
-  for (const Ray<float>& r : bad) {
-    Counters c;
-    CHECK_FALSE(s.g.closest(r, 0.f, c).hit);
-    CHECK_FALSE(s.g.occluded(r, 0.f, c));
+  for (int batched = 0; batched < 2; ++batched) {
+    TestScene<float> s = random_scene<float>(1, 50, 20);
+    s.methods(NodeTest::rcp, batched != 0);
+    s.g.build(s.bp);
+    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    const Ray<float> bad[] = {{{nan, 0, 0}, {1, 0, 0}, 0, inf}, {{0, 0, 0}, {nan, 1, 0}, 0, inf},
+                              {{inf, 0, 0}, {-1, 0, 0}, 0, inf}, {{0, 0, 0}, {0, 0, inf}, 0, inf},
+                              {{0, 0, 0}, {0, 0, 0}, 0, inf},    {{0, 0, 0}, {1, 1, 1}, nan, inf},
+                              {{0, 0, 0}, {1, 1, 1}, 0, nan},    {{0, 0, 0}, {1, 1, 1}, 2, 1}};
+    for (const Ray<float>& r : bad) {
+      Counters c;
+      CHECK_FALSE(s.g.closest(r, 0.f, c).hit);
+      CHECK_FALSE(s.g.occluded(r, 0.f, c));
+    }
   }
 }
 
@@ -483,19 +357,23 @@ TEST_CASE("render: node_test_rays counts the rays per form of the rcp node test"
   o.threads = 2;
   o.primary_only = true;
   const render::RenderResult a = render::render(sc, o);
-  // Eye rays (tmin 0, in range) all take the float form.
-  CHECK(a.stats.node_test_rays == std::map<std::string, std::uint64_t>{{"float", 40 * 30}});
+  // Eye rays (tmin 0, in range) all take the narrow form.
+  CHECK(a.stats.node_test_rays == std::map<std::string, std::uint64_t>{{"slab_robust_rcp_narrow", 40 * 30}});
+  CHECK(a.methods.find("leaves=batched(triangle,sphere)") != std::string::npos);
   o.box = "slab_robust";  // the registry's routine at the nodes: no rcp form
   CHECK(render::render(sc, o).stats.node_test_rays.empty());
+  o.box = "slab_robust_rcp_folded";
+  CHECK(render::render(sc, o).stats.node_test_rays == std::map<std::string, std::uint64_t>{{"slab_robust_rcp_folded", 40 * 30}});
   o.box = "";
-  o.f64 = true;
-  CHECK(render::render(sc, o).stats.node_test_rays.empty());
+  o.f64 = true;  // double: the narrow form in double lanes
+  CHECK(render::render(sc, o).stats.node_test_rays == std::map<std::string, std::uint64_t>{{"slab_robust_rcp_narrow", 40 * 30}});
   o.f64 = false;
-  o.primary_only = false;  // shadow and reflection rays too: any-hit rays take a double form
+  o.primary_only = false;  // shadow and reflection rays too
   const render::RenderResult b = render::render(sc, o);
   std::uint64_t sum = 0;
   for (const auto& [k, v] : b.stats.node_test_rays) sum += v;
-  CHECK(b.stats.node_test_rays.count("float") == 1);
-  CHECK(b.stats.node_test_rays.count("double-folded") + b.stats.node_test_rays.count("double-widening") >= 1);
+  CHECK(b.stats.node_test_rays.count("slab_robust_rcp_narrow") == 1);
   CHECK(sum == b.stats.total_rays());
+  o.scalar_leaves = true;
+  CHECK(render::render(sc, o).methods.find("leaves=scalar") != std::string::npos);
 }

@@ -170,18 +170,3 @@ TEST_CASE("render: primary-only mode casts eye rays only") {
   CHECK(r.stats.primary == 64);
   CHECK(r.stats.total_rays() == 64);
 }
-
-#include <sstream>
-
-#include "isect/render_bench.hpp"
-
-TEST_CASE("run_render_bench: our tracer and Embree agree on the eye-ray hits of SPD balls") {
-  RenderBenchOptions b;
-  b.width = b.height = 48;
-  b.size_factor = 2;
-  b.format = "csv";
-  std::ostringstream out;
-  CHECK(run_render_bench(b, out) == 0);
-  INFO(out.str());
-  CHECK(out.str().find("embree3") != std::string::npos);
-}

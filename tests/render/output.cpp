@@ -141,25 +141,25 @@ TEST_CASE("render: interrupted in the corner pass, corners and adaptive keep the
   }
 }
 
-TEST_CASE("render: slab_robust_rcp BVH nodes find the same closest hits as the registry's slab_robust") {
+TEST_CASE("render: slab_robust_rcp BVH nodes (each form) find the same closest hits as the registry's slab_robust") {
   const Scene s = builtin_scene("cornell");
-  RenderOptions o = tiny(20, 20);
-  o.box = "slab_robust";
-  const RenderResult a = render(s, o);
-  CHECK(a.methods.find("box=slab_robust ") != std::string::npos);
-  o.box = "slab_robust_rcp";
-  const RenderResult b = render(s, o);
-  CHECK(b.methods.find("slab_robust_rcp") != std::string::npos);
-  CHECK(a.stats.primary_hits == b.stats.primary_hits);
-  CHECK(a.stats.shadow == b.stats.shadow);
-  CHECK(a.stats.reflection == b.stats.reflection);
-  CHECK(a.rgb == b.rgb);
-  o.box = "";  // the f32 default is the rcp twin
-  CHECK(render(s, o).methods.find("slab_robust_rcp") != std::string::npos);
-  o.f64 = true;
-  CHECK(render(s, o).methods.find("box=slab_robust ") != std::string::npos);  // f64 default: the registry's
-  o.box = "slab_robust_rcp";
-  CHECK_THROWS_AS(render(s, o), std::invalid_argument);
+  for (int f64 = 0; f64 < 2; ++f64) {
+    RenderOptions o = tiny(20, 20);
+    o.f64 = f64 != 0;
+    o.box = "slab_robust";
+    const RenderResult a = render(s, o);
+    CHECK(a.methods.find("box=slab_robust ") != std::string::npos);
+    for (const char* form : {"slab_robust_rcp", "slab_robust_rcp_folded", "slab_robust_rcp_narrow", ""}) {
+      o.box = form;
+      const RenderResult b = render(s, o);
+      INFO("--box '" << form << "' f64 " << f64);
+      CHECK(b.methods.find(std::string("box=") + (*form ? form : "slab_robust_rcp_narrow") + "(nodes)") != std::string::npos);
+      CHECK(a.stats.primary_hits == b.stats.primary_hits);
+      CHECK(a.stats.shadow == b.stats.shadow);
+      CHECK(a.stats.reflection == b.stats.reflection);
+      CHECK(a.rgb == b.rgb);
+    }
+  }
 }
 
 TEST_CASE("render: an unknown method name is refused with the registered names") {

@@ -1,12 +1,11 @@
-// SPD statistics (Haines' Readme table) and the Embree comparison at full size. Both are tagged
-// hidden: they render 512x512 (run them with test_render "[spd]" / "[bench]").
+// SPD statistics (Haines' Readme table) at full size, tagged hidden: it renders 512x512 (run it
+// with test_render "[spd]").
 #include <catch2/catch.hpp>
 
 #include <iostream>
 #include <sstream>
 
 #include "isect/render.hpp"
-#include "isect/render_bench.hpp"
 
 using namespace isect::render;
 
@@ -26,10 +25,4 @@ TEST_CASE("render: SPD balls at 512x512 under the SPD testing rules gives the Re
   CHECK(double(r.stats.reflection) == Approx(175095).epsilon(0.10));
   CHECK(r.stats.refraction == 0);
   CHECK(double(r.stats.shadow) == Approx(954368).epsilon(0.10));
-}
-
-TEST_CASE("run_render_bench: SPD balls 512x512, 2 threads, isect vs Embree", "[.][bench]") {
-  std::ostringstream out;
-  CHECK(run_render_bench(RenderBenchOptions{}, out) == 0);
-  std::cout << out.str();
 }

@@ -1,5 +1,5 @@
 // isect/batch8.hpp — batched float kernels, structure of arrays: eight (ray, shape) pairs at a time,
-// or (triangles) one ray against eight triangles.
+// or one ray against eight shapes.
 //
 // Precision contract (every kernel here)
 // - Bit-identical to its scalar twin in float: the same IEEE operations in the same order (no FMA
@@ -12,10 +12,11 @@
 //   the twin itself, so the answer cannot differ.
 // - The twin's contract (error bounds, degenerate, NaN/Inf handling) therefore holds unchanged.
 // - Two layouts. Rays8 kernels: 8 different rays against 8 different shapes, lane by lane.
-//   OneRay kernels (triangles): one ray against 8 triangles, the layout of Woop et al. 2013 and of
-//   Embree's Triangle8 intersectors, where the per-ray work (validity; watertight's axes and shear
-//   constants) is done once per ray by one_ray()/watertight_one_ray() and reused for every pack
-//   of triangles the ray meets (a BVH leaf, say). Same twins, same bit-identity.
+//   OneRay kernels (triangles, spheres, patches): one ray against 8 shapes, the layout of Woop et
+//   al. 2013 and of Embree's Triangle8 intersectors, where the per-ray work (validity;
+//   watertight's axes and shear constants) is done once per ray by one_ray()/watertight_one_ray()
+//   and reused for every pack the ray meets (a BVH leaf: the tracer's leaves call these). Same
+//   twins, same bit-identity.
 //
 // Each kernel is a template on the backend (simd8::Native, or simd8::counting::Backend, which
 // counts the vector operations executed; the benchmark prints ops per case with it).
@@ -531,17 +532,18 @@ ISECT_BATCH8_KERNEL unsigned slab_robust(const Rays8& r, const Boxes8& s, BoxHit
 }
 
 // Twin: sphere::stable<float> (sphere_stable.hpp), every check explicit (the twin's order of
-// tests does not matter to the answer: each failing test is a miss with zeros).
-template <class B>
-ISECT_BATCH8_KERNEL unsigned stable(const Rays8& r, const Spheres8& s, SphereHits8& out) {
+// tests does not matter to the answer: each failing test is a miss with zeros). The rays come
+// from src (eight rays, or one valid ray broadcast); ray_ok: the lanes whose ray is valid.
+template <class B, class Src>
+ISECT_BATCH8_KERNEL unsigned stable_kernel(const Src& r, typename B::M ray_ok, const Spheres8& s, SphereHits8& out) {
   using F = typename B::F;
   using M = typename B::M;
   const F zero = B::splat(0.0f);
   const F cx = B::load(s.cx), cy = B::load(s.cy), cz = B::load(s.cz), rad = B::load(s.r);
-  const F dx = B::load(r.dx), dy = B::load(r.dy), dz = B::load(r.dz);
-  const F tmin = B::load(r.tmin), tmax = B::load(r.tmax);
-  M valid = valid_rays<B>(r) & all_finite<B>(cx, cy, cz, rad) & (rad > zero);
-  const F fx = B::load(r.ox) - cx, fy = B::load(r.oy) - cy, fz = B::load(r.oz) - cz;
+  const F dx = r.dx(), dy = r.dy(), dz = r.dz();
+  const F tmin = r.tmin(), tmax = r.tmax();
+  M valid = ray_ok & all_finite<B>(cx, cy, cz, rad) & (rad > zero);
+  const F fx = r.ox() - cx, fy = r.oy() - cy, fz = r.oz() - cz;
   const F a = (dx * dx + dy * dy) + dz * dz;
   valid = valid & (a > zero) & finite(a);
   const F b = (fx * dx + fy * dy) + fz * dz;
@@ -567,12 +569,27 @@ ISECT_BATCH8_KERNEL unsigned stable(const Rays8& r, const Spheres8& s, SphereHit
   B::store(out.t, keep(hit, select(h0, n1, n0) + zero));  // + 0: the twin reports a zero t as +0
   return out.mask = bits(hit);
 }
+template <class B>
+ISECT_BATCH8_KERNEL unsigned stable(const Rays8& r, const Spheres8& s, SphereHits8& out) {
+  return stable_kernel<B>(EightRays<B>{r}, valid_rays<B>(r), s, out);
+}
+// One ray against eight spheres (OneRay): stable's kernel with the ray broadcast; an invalid ray
+// is a miss with zeros in every lane (the twin's first test).
+template <class B>
+ISECT_BATCH8_KERNEL unsigned stable_1ray(const OneRay& r, const Spheres8& s, SphereHits8& out) {
+  if (!r.valid) {
+    B::store(out.t, B::splat(0.0f));
+    return out.mask = 0;
+  }
+  return stable_kernel<B>(OneValidRay<B>{r.ray}, B::from_bits(0xffu), s, out);
+}
 
 // Twin: patch::bilinear<float> (patch_bilinear.hpp): both root branches computed in every lane
 // and selected per lane, each root polished by the twin's guarded Newton step, the roots tried in
 // the twin's order.
-template <class B>
-ISECT_BATCH8_KERNEL unsigned bilinear(const Rays8& r, const Patches8& p, PatchHits8& out) {
+// (src and ray_ok as in stable_kernel.)
+template <class B, class Src>
+ISECT_BATCH8_KERNEL unsigned bilinear_kernel(const Src& r, typename B::M ray_ok, const Patches8& p, PatchHits8& out) {
   using F = typename B::F;
   using M = typename B::M;
   const F zero = B::splat(0.0f), one = B::splat(1.0f);
@@ -580,16 +597,15 @@ ISECT_BATCH8_KERNEL unsigned bilinear(const Rays8& r, const Patches8& p, PatchHi
   const F p10x = B::load(p.p10x), p10y = B::load(p.p10y), p10z = B::load(p.p10z);
   const F p01x = B::load(p.p01x), p01y = B::load(p.p01y), p01z = B::load(p.p01z);
   const F p11x = B::load(p.p11x), p11y = B::load(p.p11y), p11z = B::load(p.p11z);
-  const F dx = B::load(r.dx), dy = B::load(r.dy), dz = B::load(r.dz);
-  const F tmin = B::load(r.tmin), tmax = B::load(r.tmax);
-  M valid = valid_rays<B>(r) &
-            all_finite<B>(p00x, p00y, p00z, p10x, p10y, p10z, p01x, p01y, p01z, p11x, p11y, p11z);
+  const F dx = r.dx(), dy = r.dy(), dz = r.dz();
+  const F tmin = r.tmin(), tmax = r.tmax();
+  M valid = ray_ok & all_finite<B>(p00x, p00y, p00z, p10x, p10y, p10z, p01x, p01y, p01z, p11x, p11y, p11z);
   valid = valid & (p00x == p01x) & (p10x == p11x) & (p00y == p10y) & (p01y == p11y) & (p00x != p10x) &
           (p00y != p01y);
   const F wx = p10x - p00x, wy = p01y - p00y;
   const F b = p10z - p00z, c = p01z - p00z;
   const F e = (p11z - p10z) - (p01z - p00z);
-  const F X = B::load(r.ox) - p00x, Y = B::load(r.oy) - p00y, Z = B::load(r.oz) - p00z;
+  const F X = r.ox() - p00x, Y = r.oy() - p00y, Z = r.oz() - p00z;
   const F s0 = X / wx, r0 = Y / wy, ds = dx / wx, dr = dy / wy;
   const F A = (e * ds) * dr;
   const F Bq = ((b * ds + c * dr) + e * (s0 * dr + r0 * ds)) - dz;
@@ -640,6 +656,20 @@ ISECT_BATCH8_KERNEL unsigned bilinear(const Rays8& r, const Patches8& p, PatchHi
   B::store(out.u, keep(hit, select(h0, u1, u0)));
   B::store(out.v, keep(hit, select(h0, v1, v0)));
   return out.mask = bits(hit);
+}
+template <class B>
+ISECT_BATCH8_KERNEL unsigned bilinear(const Rays8& r, const Patches8& p, PatchHits8& out) {
+  return bilinear_kernel<B>(EightRays<B>{r}, valid_rays<B>(r), p, out);
+}
+// One ray against eight patches (OneRay): bilinear's kernel with the ray broadcast.
+template <class B>
+ISECT_BATCH8_KERNEL unsigned bilinear_1ray(const OneRay& r, const Patches8& p, PatchHits8& out) {
+  if (!r.valid) {
+    const typename B::F zero = B::splat(0.0f);
+    B::store(out.t, zero); B::store(out.u, zero); B::store(out.v, zero);
+    return out.mask = 0;
+  }
+  return bilinear_kernel<B>(OneValidRay<B>{r.ray}, B::from_bits(0xffu), p, out);
 }
 
 }  // namespace detail
@@ -699,6 +729,12 @@ inline SphereHits8 stable(const Rays8& r, const Spheres8& s) {
   detail::stable<simd8::Native>(r, s, h);
   return h;
 }
+// One ray against eight spheres; lane i is sphere::stable<float>(r.ray, sphere i).
+inline SphereHits8 stable(const OneRay& r, const Spheres8& s) {
+  SphereHits8 h;
+  detail::stable_1ray<simd8::Native>(r, s, h);
+  return h;
+}
 }  // namespace sphere
 
 namespace patch {
@@ -706,6 +742,12 @@ namespace patch {
 inline PatchHits8 bilinear(const Rays8& r, const Patches8& s) {
   PatchHits8 h;
   detail::bilinear<simd8::Native>(r, s, h);
+  return h;
+}
+// One ray against eight patches; lane i is patch::bilinear<float>(r.ray, patch i).
+inline PatchHits8 bilinear(const OneRay& r, const Patches8& s) {
+  PatchHits8 h;
+  detail::bilinear_1ray<simd8::Native>(r, s, h);
   return h;
 }
 }  // namespace patch

@@ -13,6 +13,7 @@
 #include "isect/box_slab.hpp"
 #include "isect/box_slab_naive.hpp"
 #include "isect/box_slab_robust.hpp"
+#include "isect/box_slab_rcp.hpp"
 
 #include "isect/sphere_algebraic.hpp"
 #include "isect/sphere_geometric.hpp"
@@ -25,3 +26,5 @@
 
 #include "isect/heightfield.hpp"
 #include "isect/offset.hpp"
+
+#include "isect/bvh4.hpp"  // the BVH (build, collapse, traversal) and its 4-wide node tests

@@ -172,6 +172,8 @@ inline m8 combine(m4 lo, m4 hi) { return {_mm256_set_m128(hi.v, lo.v)}; }
 struct d4 { __m256d v; };
 struct md4 { __m256d v; };
 
+inline d4 load4(const double* p) { return {_mm256_loadu_pd(p)}; }
+inline void store(double* p, d4 a) { _mm256_storeu_pd(p, a.v); }
 inline d4 to_double(f4 a) { return {_mm256_cvtps_pd(a.v)}; }
 inline f4 to_float(d4 a) { return {_mm256_cvtpd_ps(a.v)}; }  // round to nearest
 inline d4 splatd4(double x) { return {_mm256_set1_pd(x)}; }
@@ -252,6 +254,7 @@ using md4 = mask<double, 4>;
 template <class T, int N> inline vec<T, N> splat_n(T x) { vec<T, N> r; for (T& e : r.v) e = x; return r; }
 inline f8 load(const float* p) { f8 r; std::memcpy(r.v, p, sizeof r.v); return r; }
 inline f4 load4(const float* p) { f4 r; std::memcpy(r.v, p, sizeof r.v); return r; }
+inline d4 load4(const double* p) { d4 r; std::memcpy(r.v, p, sizeof r.v); return r; }
 template <class T, int N> inline void store(T* p, vec<T, N> a) { std::memcpy(p, a.v, sizeof a.v); }
 inline f8 splat(float x) { return splat_n<float, 8>(x); }
 inline f8 zero() { return splat(0.0f); }

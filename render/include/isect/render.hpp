@@ -147,12 +147,15 @@ struct RenderOptions {
   int glossy_samples = 1;     // glossy rays per glossy shading point
   int threads = 0;            // 0 = all cores
   std::uint64_t seed = 1;
-  // Registry method names; "" = the default: watertight, stable, slab_robust (box primitives; f32
-  // BVH nodes default to the render-internal slab_robust_rcp), and for patches
+  // Registry method names; "" = the default: watertight, stable, slab_robust (box primitives; the
+  // BVH nodes default to slab_robust_rcp, its form chosen per ray), and for patches
   // reshetov (general bilinear patches) and bilinear (height-field cells, z = bilinear(x, y)); each
   // falling back to the first registered row while the preferred one is not registered.
   std::string triangle, sphere, patch, box;
   bool f64 = false;           // precision of the geometry and the routines
+  // BVH leaves test their primitives one at a time through the registry's routines, not through
+  // the batched one-ray kernels (isect/batch8.hpp) of the same methods: the same image, bit for bit.
+  bool scalar_leaves = false;
   Offset offset = Offset::rtg6;
   double epsilon = 1e-4;      // eps-ray / eps-normal
   double adaptive_threshold = 0.1;  // contrast (max-min)/(max+min) per channel
@@ -214,8 +217,9 @@ struct RenderStats {
                 glossy_samples = 0;
   std::map<std::string, std::uint64_t> tests;  // "sphere/stable" -> intersection tests
   std::uint64_t bvh_nodes = 0;
-  // Rays traced per form of the BVH node test slab_robust_rcp ("float", "double-folded",
-  // "double-widening"; docs/render-bvh.md); empty with a registry routine at the nodes.
+  // Rays traced per form of the BVH node test, by its registry name (slab_robust_rcp_narrow,
+  // slab_robust_rcp_folded, slab_robust_rcp; docs/render-bvh.md); empty with another registry
+  // routine at the nodes.
   std::map<std::string, std::uint64_t> node_test_rays;
   CheckStats check;            // the artifact check (maps)
   double t_load = 0, t_build = 0, t_trace = 0;

@@ -1,0 +1,222 @@
+// isect/box_slab_rcp.hpp — the BVH node tests: slab_robust's conservative slab test with the
+// per-ray reciprocals computed once (products instead of quotients), in three forms.
+//
+// Precision contract (flag kConservative; proofs in docs/bounds/box.md, "slab_robust_rcp")
+// - Guarantee: never a false miss. For every valid ray and finite box with lo <= hi, if the closed
+//   box meets the segment {o + t d : tmin <= t <= tmax} in exact arithmetic, the result is a hit;
+//   and the reported entry is a lower bound of the exact entry max(tmin, tnear*), so a BVH may
+//   skip a node whose entry lies beyond its best hit. Float: unconditional. Double: unconditional
+//   where long double is wider than double (x86-64 and AArch64 Linux), as slab_robust.
+// - Method (Williams et al. 2005, Ize 2013, as slab_robust): per axis, d_i == 0 (either sign) is
+//   the parallel case, decided exactly by lo_i <= o_i <= hi_i; otherwise the per-ray reciprocal
+//   inv_i = 1 / d_i (in the wide type W: double for float, long double for double) multiplies
+//   (lo_i - o_i) and (hi_i - o_i), near and far plane chosen by the sign of d_i; the interval is
+//   clipped to [tmin, tmax]. Hit iff enter <= exit. The forms differ in where the widening goes:
+//   * widening (`slab_robust_rcp`, any valid ray): in W, each slab t is three roundings from the
+//     exact one; the interval is widened after the max/min, tnear - |tnear| c_W and
+//     tfar + |tfar| c_W with c_W = RcpWidening<T>::wide = 8 u_W (a power of two: |t| c_W is exact).
+//   * folded (`slab_robust_rcp_folded`, rays with tmin >= 0): in W, the widening folded into the
+//     reciprocals, inv_n = inv (1 - c_W) for near planes and inv_f = inv (1 + c_W) for far planes:
+//     four roundings, nothing after the max/min. For tmin < 0 (a negative exact tnear would move
+//     up) the row runs the widening form.
+//   * narrow (`slab_robust_rcp_narrow`, the BVH's common case): the folded form computed in T
+//     itself, t = fl(fl(lo - o) * fin) with fin = T(inv (1 - c_T)), fif = T(inv (1 + c_T)),
+//     c_T = RcpWidening<T>::narrow (4 u_T), on rays with tmin >= 0 whose origin and direction lie
+//     in T's tame range (RcpRange<T>) against boxes in that range, where no T operation
+//     overflows or underflows; outside it the row runs the folded (or widening) form.
+//   All widenings live in RcpWidening<T>; the ranges in RcpRange<T>.
+// - Output (the registry rows): t = the conservative entry rounded to T (a few ULPs below the
+//   exact entry at most, never NaN, finite: clamped to the largest T), t_exit = the widened exit
+//   clipped to tmax, rounded to T (<= tmax; +inf only for tmax = +inf); t <= t_exit. A zero t is +0.
+//   Not bit-identical to slab_robust (which divides), hence its own names.
+// - Invalid input: NaN/Inf anywhere, zero direction, tmin > tmax: miss. lo_i > hi_i: miss.
+// The 4-wide node kernels (isect/bvh4_node.hpp) are lane-for-lane twins of rcp_test() below.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+
+#include "isect/box_slab_robust.hpp"
+#include "isect/fp.hpp"
+#include "isect/types.hpp"
+
+namespace isect::box {
+
+// The wide type of the forms computed in W (slab_robust's: double for float, long double for
+// double where it is wider, else T).
+template <class T> using RcpWide = typename detail::RobustWide<T>::type;
+
+// The widenings, in one place. Each is the smallest power of two the proof admits for the
+// arithmetic of its form (docs/bounds/box.md): the W forms carry 3 (widening) or 4 (folded)
+// roundings of W, so the factor must exceed about 4 u_W; the narrow form carries three roundings
+// of T and two of W, so about 3 u_T + 2 u_W (5 u_T when W is T itself).
+template <class T> struct RcpWidening {
+  using W = RcpWide<T>;
+  static constexpr W wide = W(8) * unit_roundoff<W>();
+  static constexpr T narrow = (std::is_same_v<W, T> ? T(8) : T(4)) * unit_roundoff<T>();
+  static constexpr W near_wide = W(1) - wide, far_wide = W(1) + wide;  // exact
+  static constexpr W near_narrow = W(1) - W(narrow), far_narrow = W(1) + W(narrow);  // exact
+};
+
+// The narrow form's range: every box coordinate and origin component 0 or of magnitude in
+// [2^coord_lo, 2^coord_hi], every non-zero direction component of magnitude in [2^-dir, 2^dir];
+// then (lo - o) * fin stays normal in T (float: |t| in [2^-124, 2^82]; double: [2^-853, 2^802]).
+template <class T> struct RcpRange;
+template <> struct RcpRange<float> {
+  static constexpr int coord_lo = -60, coord_hi = 40, dir = 40;
+  static constexpr float min_coord = 0x1p-60f, max_coord = 0x1p40f, min_dir = 0x1p-40f, max_dir = 0x1p40f;
+};
+template <> struct RcpRange<double> {
+  static constexpr int coord_lo = -400, coord_hi = 400, dir = 400;
+  static constexpr double min_coord = 0x1p-400, max_coord = 0x1p400, min_dir = 0x1p-400, max_dir = 0x1p400;
+};
+template <class T> inline bool rcp_tame_coord(T x) {
+  const T a = std::fabs(x);
+  return a == T(0) || (a >= RcpRange<T>::min_coord && a <= RcpRange<T>::max_coord);
+}
+template <class T> inline bool rcp_tame_dir(T x) {
+  const T a = std::fabs(x);
+  return a == T(0) || (a >= RcpRange<T>::min_dir && a <= RcpRange<T>::max_dir);
+}
+template <class T> inline bool rcp_tame_box(const Box<T>& b) {
+  for (int a = 0; a < 3; ++a)
+    if (!rcp_tame_coord(b.lo[a]) || !rcp_tame_coord(b.hi[a])) return false;
+  return true;
+}
+
+enum class RcpForm : std::uint8_t { narrow = 0, folded = 1, widening = 2 };
+inline const char* rcp_form_name(RcpForm f) {
+  switch (f) {
+    case RcpForm::narrow: return "slab_robust_rcp_narrow";
+    case RcpForm::folded: return "slab_robust_rcp_folded";
+    case RcpForm::widening: return "slab_robust_rcp";
+  }
+  return "?";
+}
+
+// A ray prepared once for every box it is tested against. Build it with rcp_ray(); a ray that is
+// not valid_ray() has valid == false and every test misses.
+template <class T> struct RcpRay {
+  using W = RcpWide<T>;
+  W o[3], inv[3];             // the origin in W, 1/d (0 on a parallel axis)
+  W inv_n[3], inv_f[3];       // the folded form's near and far reciprocals
+  T no[3], nin[3], nif[3];    // the narrow form: origin, near and far reciprocals in T
+  bool par[3];                // d_i == 0
+  bool neg[3];                // d_i < 0: the near plane is hi
+  bool any_par;
+  bool valid;
+  bool fold;                  // tmin >= 0: the folded forms apply
+  bool tame;                  // fold, and origin and direction in RcpRange<T>: the narrow form applies
+  T tmin;
+};
+
+template <class T> inline RcpRay<T> rcp_ray(const Ray<T>& r) {
+  using W = RcpWide<T>;
+  using C = RcpWidening<T>;
+  RcpRay<T> q{};
+  q.valid = valid_ray(r);
+  q.tmin = r.tmin;
+  q.tame = true;
+  for (int a = 0; a < 3; ++a) {
+    q.par[a] = r.d[a] == T(0);
+    q.neg[a] = r.d[a] < T(0);
+    q.o[a] = W(r.o[a]);
+    q.inv[a] = q.par[a] ? W(0) : W(1) / W(r.d[a]);
+    q.inv_n[a] = q.inv[a] * C::near_wide;
+    q.inv_f[a] = q.inv[a] * C::far_wide;
+    q.no[a] = r.o[a];
+    q.nin[a] = T(q.inv[a] * C::near_narrow);
+    q.nif[a] = T(q.inv[a] * C::far_narrow);
+    q.tame = q.tame && rcp_tame_coord(r.o[a]) && rcp_tame_dir(r.d[a]);
+  }
+  q.any_par = q.par[0] || q.par[1] || q.par[2];
+  q.fold = r.tmin >= T(0);
+  q.tame = q.tame && q.fold && q.valid;
+  return q;
+}
+
+// The form a ray takes: narrow when it and the boxes (box_tame) lie in the narrow range, else
+// folded when tmin >= 0, else widening.
+template <class T> inline RcpForm rcp_form(const RcpRay<T>& q, bool box_tame) {
+  return q.tame && box_tame ? RcpForm::narrow : q.fold ? RcpForm::folded : RcpForm::widening;
+}
+
+// One box in one form: whether the prepared ray (valid) enters it within [tmin, tmax], and its
+// conservative entry (W; the narrow form's T entry widened exactly). The form's precondition
+// (folded: tmin >= 0; narrow: tame ray and box) is the caller's; the box must be finite with
+// lo <= hi (a BVH's node boxes are). The 4-wide kernels of bvh4_node.hpp compute the same per lane.
+template <class T>
+inline bool rcp_test(const RcpRay<T>& r, RcpForm form, const Box<T>& b, T tmax, RcpWide<T>& entry, RcpWide<T>& exit) {
+  using W = RcpWide<T>;
+  if (form == RcpForm::narrow) {
+    T tn = r.tmin, tf = tmax;
+    for (int a = 0; a < 3; ++a) {
+      if (r.par[a]) {
+        if (r.no[a] < b.lo[a] || r.no[a] > b.hi[a]) return false;
+        continue;
+      }
+      const T nearp = r.neg[a] ? b.hi[a] : b.lo[a], farp = r.neg[a] ? b.lo[a] : b.hi[a];
+      const T t0 = (nearp - r.no[a]) * r.nin[a], t1 = (farp - r.no[a]) * r.nif[a];
+      tn = t0 > tn ? t0 : tn;
+      tf = t1 < tf ? t1 : tf;
+    }
+    entry = W(tn);
+    exit = W(tf);
+    return tn <= tf;
+  }
+  const bool fold = form == RcpForm::folded;
+  W tn = -std::numeric_limits<W>::infinity(), tf = std::numeric_limits<W>::infinity();
+  for (int a = 0; a < 3; ++a) {
+    if (r.par[a]) {
+      if (r.no[a] < b.lo[a] || r.no[a] > b.hi[a]) return false;
+      continue;
+    }
+    const W nearp = W(r.neg[a] ? b.hi[a] : b.lo[a]), farp = W(r.neg[a] ? b.lo[a] : b.hi[a]);
+    const W t0 = (nearp - r.o[a]) * (fold ? r.inv_n[a] : r.inv[a]);
+    const W t1 = (farp - r.o[a]) * (fold ? r.inv_f[a] : r.inv[a]);
+    tn = t0 > tn ? t0 : tn;
+    tf = t1 < tf ? t1 : tf;
+  }
+  constexpr W c = RcpWidening<T>::wide;
+  const W lo = fold ? tn : tn - std::fabs(tn) * c, hi = fold ? tf : tf + std::fabs(tf) * c;
+  const W tmn = W(r.tmin), tmx = W(tmax);
+  entry = lo > tmn ? lo : tmn;
+  exit = hi < tmx ? hi : tmx;
+  return entry <= exit;
+}
+
+namespace detail {
+template <class T> inline BoxHit<T> rcp_row(const Ray<T>& ray, const Box<T>& box, RcpForm want) {
+  using W = RcpWide<T>;
+  BoxHit<T> miss;
+  if (!valid_ray(ray) || !all_finite(box.lo) || !all_finite(box.hi)) return miss;
+  for (int a = 0; a < 3; ++a)
+    if (!(box.lo[a] <= box.hi[a])) return miss;
+  const RcpRay<T> q = rcp_ray(ray);
+  RcpForm form = want;
+  if (form == RcpForm::narrow && !(q.tame && rcp_tame_box(box))) form = RcpForm::folded;
+  if (form == RcpForm::folded && !q.fold) form = RcpForm::widening;
+  W enter, exit;
+  if (!rcp_test(q, form, box, ray.tmax, enter, exit)) return miss;
+  // enter and exit lie in [tmin, tmax]; rounding to nearest is monotone, tmin and tmax are T values.
+  T t = T(enter);
+  if (!(t <= std::numeric_limits<T>::max())) t = std::numeric_limits<T>::max();
+  T te = T(exit);
+  if (t > te) te = t;  // only when the entry was clamped to the largest T (tmax = +inf)
+  return {true, t + T(0), te + T(0)};
+}
+}  // namespace detail
+
+template <class T> BoxHit<T> slab_robust_rcp(const Ray<T>& ray, const Box<T>& box) {
+  return detail::rcp_row(ray, box, RcpForm::widening);
+}
+template <class T> BoxHit<T> slab_robust_rcp_folded(const Ray<T>& ray, const Box<T>& box) {
+  return detail::rcp_row(ray, box, RcpForm::folded);
+}
+template <class T> BoxHit<T> slab_robust_rcp_narrow(const Ray<T>& ray, const Box<T>& box) {
+  return detail::rcp_row(ray, box, RcpForm::narrow);
+}
+
+}  // namespace isect::box

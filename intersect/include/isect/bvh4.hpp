@@ -1,0 +1,397 @@
+// isect/bvh4.hpp — a 4-wide bounding volume hierarchy over any primitives: binned-SAH build of a
+// binary tree, collapse to 4-wide nodes (isect/bvh4_node.hpp), and closest-hit and any-hit
+// traversal with a conservative node test. The primitives stay the caller's: the tree knows only
+// their bounds, and a traversal hands each leaf (a range of primitives in the tree's order) to the
+// caller's leaf test. Usable by any tracer; isect's own (render/) is one.
+//
+// Precision contract
+// - Node boxes: computed in double from the primitives' double bounds and rounded outward to T, so
+//   a node box of T never shrinks below the bounds the caller gave; a primitive whose exact shape
+//   lies inside its bounds lies inside every box above it.
+// - Node tests: a form of box::slab_robust_rcp (RcpNodes: never a false miss, entries that are lower
+//   bounds of the exact entries, so a node entered beyond the best hit so far is skipped safely) or
+//   any registry box method per child (BoxFnNodes: its own contract; no skipping by entry, since a
+//   method's t need not be a lower bound).
+// - So closest() visits every leaf whose box the segment [tmin, tmax] meets exactly, before
+//   tmax has shrunk below it, and returns what the caller's leaf tests give; any() stops at the
+//   first leaf test that reports a hit. The visiting order is deterministic: nearest entry first,
+//   ties to the lower slot.
+// - build() refuses non-finite bounds (std::invalid_argument).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+#include "isect/box_slab_rcp.hpp"
+#include "isect/bvh4_node.hpp"
+#include "isect/fp.hpp"
+#include "isect/types.hpp"
+
+namespace isect::bvh4 {
+
+// A primitive's bounds (double, any margin the caller wants) and its centroid for the binning.
+struct PrimBounds {
+  double lo[3], hi[3], c[3];
+};
+
+struct BuildOptions {
+  int bins = 16;       // SAH bins per axis on the centroids
+  int max_leaf = 8;    // leaves of at most this many primitives when SAH prefers a leaf
+  int min_split = 2;   // always a leaf at this many primitives or fewer
+  int max_depth = 60;  // a leaf at this depth, whatever its size
+};
+
+template <class T> struct Bvh4 {
+  std::vector<Node4<T>> nodes;  // root: nodes[0]; empty when there are no primitives
+  // Every node box lies in the narrow form's range (box::RcpRange<T>): rays in range may take it.
+  bool tame = false;
+  std::size_t binary_nodes = 0;  // nodes of the binary tree it was collapsed from
+  bool empty() const { return nodes.empty(); }
+};
+
+namespace detail {
+
+template <class T> T round_down(double x) {  // the largest T <= x
+  T t = T(x);
+  return double(t) > x ? next_down(t) : t;
+}
+template <class T> T round_up(double x) {
+  T t = T(x);
+  return double(t) < x ? next_up(t) : t;
+}
+
+template <class T> struct BinNode {
+  Box<T> b;
+  std::uint32_t first;  // inner: left child (right = first + 1); leaf: first primitive
+  std::uint32_t count;  // 0 = inner
+};
+
+template <class T> struct Builder {
+  const std::vector<PrimBounds>& bp;
+  std::vector<std::uint32_t>& idx;
+  const BuildOptions& opt;
+  std::vector<BinNode<T>> nodes;
+
+  static double area(const double* l, const double* h) {
+    const double dx = h[0] - l[0], dy = h[1] - l[1], dz = h[2] - l[2];
+    return dx < 0 ? 0.0 : 2 * (dx * dy + dy * dz + dz * dx);
+  }
+
+  void rec(std::uint32_t ni, std::uint32_t b, std::uint32_t e, int depth) {
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    double clo[3] = {1e300, 1e300, 1e300}, chi[3] = {-1e300, -1e300, -1e300};
+    for (std::uint32_t i = b; i < e; ++i)
+      for (int a = 0; a < 3; ++a) {
+        const PrimBounds& p = bp[idx[i]];
+        lo[a] = std::min(lo[a], p.lo[a]); hi[a] = std::max(hi[a], p.hi[a]);
+        clo[a] = std::min(clo[a], p.c[a]); chi[a] = std::max(chi[a], p.c[a]);
+      }
+    // Rounded outward: a box of T never shrinks below the double bounds.
+    nodes[ni].b = {{round_down<T>(lo[0]), round_down<T>(lo[1]), round_down<T>(lo[2])},
+                   {round_up<T>(hi[0]), round_up<T>(hi[1]), round_up<T>(hi[2])}};
+    const std::uint32_t n = e - b;
+    auto make_leaf = [&] { nodes[ni].first = b; nodes[ni].count = n; };
+    if (n <= std::uint32_t(opt.min_split) || depth >= opt.max_depth) return make_leaf();
+
+    const int kBins = std::max(2, std::min(opt.bins, 64));
+    struct Bin { double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300}; int n = 0; };
+    double best_cost = 1e300;
+    int best_axis = -1, best_split = 0;
+    for (int a = 0; a < 3; ++a) {
+      const double ext = chi[a] - clo[a];
+      if (!(ext > 0)) continue;
+      Bin bins[64];
+      for (std::uint32_t i = b; i < e; ++i) {
+        const PrimBounds& p = bp[idx[i]];
+        const int k = std::min(kBins - 1, int(kBins * (p.c[a] - clo[a]) / ext));
+        Bin& bn = bins[k];
+        ++bn.n;
+        for (int q = 0; q < 3; ++q) { bn.lo[q] = std::min(bn.lo[q], p.lo[q]); bn.hi[q] = std::max(bn.hi[q], p.hi[q]); }
+      }
+      double rarea[64];
+      int rcount[64];
+      Bin acc;
+      for (int k = kBins - 1; k > 0; --k) {
+        acc.n += bins[k].n;
+        for (int q = 0; q < 3; ++q) { acc.lo[q] = std::min(acc.lo[q], bins[k].lo[q]); acc.hi[q] = std::max(acc.hi[q], bins[k].hi[q]); }
+        rarea[k] = area(acc.lo, acc.hi);
+        rcount[k] = acc.n;
+      }
+      Bin lacc;
+      for (int k = 0; k < kBins - 1; ++k) {
+        lacc.n += bins[k].n;
+        for (int q = 0; q < 3; ++q) { lacc.lo[q] = std::min(lacc.lo[q], bins[k].lo[q]); lacc.hi[q] = std::max(lacc.hi[q], bins[k].hi[q]); }
+        if (lacc.n == 0 || rcount[k + 1] == 0) continue;
+        const double cost = area(lacc.lo, lacc.hi) * lacc.n + rarea[k + 1] * rcount[k + 1];
+        if (cost < best_cost) { best_cost = cost; best_axis = a; best_split = k; }
+      }
+    }
+    // SAH with traversal cost 1 and intersection cost 1 per primitive.
+    const double leaf_cost = area(lo, hi) * n;
+    if (best_axis < 0 || (n <= std::uint32_t(opt.max_leaf) && best_cost + area(lo, hi) >= leaf_cost)) return make_leaf();
+    const double ext = chi[best_axis] - clo[best_axis];
+    auto mid = std::partition(idx.begin() + b, idx.begin() + e, [&](std::uint32_t i) {
+      const int k = std::min(kBins - 1, int(kBins * (bp[i].c[best_axis] - clo[best_axis]) / ext));
+      return k <= best_split;
+    });
+    std::uint32_t m = std::uint32_t(mid - idx.begin());
+    if (m == b || m == e) m = b + n / 2;  // cannot happen with non-empty sides; kept as a guard
+    const std::uint32_t left = std::uint32_t(nodes.size());
+    nodes.push_back({});
+    nodes.push_back({});
+    nodes[ni].first = left;
+    nodes[ni].count = 0;
+    rec(left, b, m, depth + 1);
+    rec(left + 1, m, e, depth + 1);
+  }
+};
+
+}  // namespace detail
+
+// Collapse a binary tree (nodes with `first` = left child, right = first + 1, `count` = 0 for an
+// inner node) into Node4s: an inner node adopts the grandchildren of its largest-area inner child
+// until it has four children or only leaves. The root Node4 is index 0; a binary root that is a
+// leaf becomes a Node4 with that one leaf child. Child boxes are the binary nodes' boxes.
+template <class T, class BinNode> std::vector<Node4<T>> collapse(const std::vector<BinNode>& bin) {
+  std::vector<Node4<T>> out;
+  if (bin.empty()) return out;
+  auto area = [&](std::uint32_t i) {
+    const Box<T>& b = bin[i].b;
+    const double dx = double(b.hi[0]) - b.lo[0], dy = double(b.hi[1]) - b.lo[1], dz = double(b.hi[2]) - b.lo[2];
+    return dx * dy + dy * dz + dz * dx;
+  };
+  auto make = [&](auto& self, std::uint32_t bi) -> std::uint32_t {
+    std::uint32_t kids[4];
+    int k = 0;
+    if (bin[bi].count) {
+      kids[k++] = bi;
+    } else {
+      kids[k++] = bin[bi].first;
+      kids[k++] = bin[bi].first + 1;
+      while (k < 4) {
+        int best = -1;
+        for (int i = 0; i < k; ++i)
+          if (!bin[kids[i]].count && (best < 0 || area(kids[i]) > area(kids[best]))) best = i;
+        if (best < 0) break;
+        const std::uint32_t f = bin[kids[best]].first;
+        kids[best] = f;
+        kids[k++] = f + 1;
+      }
+    }
+    const std::uint32_t me = std::uint32_t(out.size());
+    out.emplace_back();
+    for (int i = 0; i < 4; ++i) {
+      Node4<T>& n = out[me];
+      if (i >= k) {  // an empty slot: never entered (masked out by child == kEmpty)
+        for (int a = 0; a < 3; ++a) { n.lo[a][i] = 0; n.hi[a][i] = 0; }
+        n.child[i] = Node4<T>::kEmpty;
+        n.count[i] = 0;
+        continue;
+      }
+      const BinNode& c = bin[kids[i]];
+      for (int a = 0; a < 3; ++a) { n.lo[a][i] = c.b.lo[a]; n.hi[a][i] = c.b.hi[a]; }
+      if (c.count) {
+        n.child[i] = c.first;
+        n.count[i] = c.count;
+      } else {
+        const std::uint32_t sub = self(self, kids[i]);  // may reallocate `out`: index again
+        out[me].child[i] = sub;
+        out[me].count[i] = 0;
+      }
+    }
+    return me;
+  };
+  out.reserve(bin.size() / 2 + 1);
+  make(make, 0);
+  return out;
+}
+
+// Builds the tree over bounds.size() primitives. order receives the primitives in leaf order:
+// leaf (first, count) holds order[first] .. order[first + count - 1] (indices into bounds).
+template <class T>
+Bvh4<T> build(const std::vector<PrimBounds>& bounds, std::vector<std::uint32_t>& order, const BuildOptions& opt = {}) {
+  Bvh4<T> out;
+  order.resize(bounds.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  if (bounds.empty()) return out;
+  if (bounds.size() >= std::size_t(Node4<T>::kEmpty)) throw std::invalid_argument("bvh4: too many primitives");
+  for (const PrimBounds& p : bounds)
+    for (int a = 0; a < 3; ++a)
+      if (!std::isfinite(p.lo[a]) || !std::isfinite(p.hi[a]))
+        throw std::invalid_argument("a primitive has non-finite bounds (NaN or Inf coordinates)");
+  detail::Builder<T> b{bounds, order, opt, {}};
+  b.nodes.reserve(2 * bounds.size());
+  b.nodes.push_back({});
+  b.rec(0, 0, std::uint32_t(order.size()), 0);
+  out.binary_nodes = b.nodes.size();
+  out.nodes = collapse<T>(b.nodes);
+  out.tame = true;
+  for (const Node4<T>& n : out.nodes)
+    for (int i = 0; i < 4; ++i)
+      if (n.child[i] != Node4<T>::kEmpty && !box::rcp_tame_box(n.box(i))) out.tame = false;
+  return out;
+}
+
+// ---------------------------------------------------------------------------------- node tests
+
+#if ISECT_SIMD8_AVX2
+inline namespace avx2 {
+#else
+inline namespace portable {
+#endif
+// slab_robust_rcp in a form chosen per ray (rcp_form: narrow when the ray and the tree are in
+// range, else folded or widening), or forced to a form (a row of the registry: the folded row
+// still takes the widening form for tmin < 0, and the narrow row the folded one out of range).
+template <class T> struct RcpNodes {
+  static constexpr bool kCull = true;  // entries are lower bounds: skipping by entry is safe
+  Node4Ray<T> q;
+  box::RcpForm form;
+  RcpNodes(const Ray<T>& r, const Bvh4<T>& bvh, box::RcpForm want = box::RcpForm::narrow) : q(node4_ray(r)) {
+    form = want == box::RcpForm::widening ? want : box::rcp_form(q.r, bvh.tame && want == box::RcpForm::narrow);
+  }
+  bool valid() const { return q.r.valid; }
+  unsigned children(const Node4<T>& n, T tmax, double e[4]) const { return node4_test(q, form, n, tmax, e); }
+};
+
+}  // inline namespace avx2 / portable
+
+// A registry box method per child (BoxFn<T>), its t as the entry (ordering only).
+template <class T> struct BoxFnNodes {
+  static constexpr bool kCull = false;
+  BoxFn<T> fn;
+  Ray<T> ray;
+  BoxFnNodes(BoxFn<T> f, const Ray<T>& r) : fn(f), ray(r) {}
+  bool valid() const { return valid_ray(ray); }
+  unsigned children(const Node4<T>& n, T tmax, double e[4]) const {
+    Ray<T> r = ray;
+    r.tmax = tmax;
+    unsigned hits = 0;
+    for (int i = 0; i < 4; ++i) {
+      if (n.child[i] == Node4<T>::kEmpty) continue;
+      const BoxHit<T> h = fn(r, n.box(i));
+      if (h.hit) { hits |= 1u << i; e[i] = double(h.t); }
+    }
+    return hits;
+  }
+};
+
+// ---------------------------------------------------------------------------------- traversal
+
+// Work counters of one traversal (kept in registers, added to these once per ray).
+struct Counters {
+  std::uint64_t nodes = 0;  // nodes visited (inner and leaf)
+  std::uint64_t boxes = 0;  // child boxes tested
+};
+
+namespace detail {
+constexpr unsigned char kPop4[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
+// The lowest set bit of a non-zero 4-bit mask (a table: standard C++, no compiler builtin).
+constexpr unsigned char kLow4[16] = {0, 0, 1, 0, 2, 0, 1, 0, 3, 0, 1, 0, 2, 0, 1, 0};
+// Stack entries: a Node4 (count 0) or a leaf (first primitive, count), with the entry its node
+// test reported. Depth: a Node4 level takes at least one binary level (at most 61), and a visit
+// pushes at most three more than it pops: at most 1 + 3 * 61 entries.
+struct Item { std::uint32_t ref, count; double entry; };
+constexpr int kStack = 256;
+}  // namespace detail
+
+// Closest hit: front to back, the hit children pushed farthest first so the nearest is visited
+// next, tmax shrinking as the leaf tests find hits. leaf(first, count, tmax) tests the leaf's
+// primitives and lowers tmax to a closer hit's t. With a culling node test (RcpNodes) a popped
+// entry beyond tmax is skipped.
+template <class T, class Nodes, class Leaf>
+inline void closest(const Bvh4<T>& bvh, const Nodes& nt, T& tmax, Leaf&& leaf, Counters& c) {
+  using detail::Item;
+  if (bvh.nodes.empty() || !nt.valid()) return;
+  Item stack[detail::kStack];
+  int sp = 0;
+  Item cur{0, 0, -std::numeric_limits<double>::infinity()};
+  std::uint64_t visited = 0, boxes = 0;
+  for (;;) {
+    ++visited;
+    if (cur.count) {
+      leaf(cur.ref, cur.count, tmax);
+    } else {
+      const Node4<T>& n = bvh.nodes[cur.ref];
+      double e[4];
+      const unsigned v = n.valid();
+      boxes += detail::kPop4[v];
+      unsigned msk = nt.children(n, tmax, e) & v;
+      if (msk) {
+        // The nearest hit child is visited next without a round trip through the stack; the
+        // others are pushed farthest first. Ties go to the lower slot (deterministic).
+        const int i0 = detail::kLow4[msk];
+        msk &= msk - 1;
+        if (!msk) {
+          cur = {n.child[i0], n.count[i0], e[i0]};
+          continue;
+        }
+        const int i1 = detail::kLow4[msk];
+        msk &= msk - 1;
+        if (!msk) {
+          const bool swap = e[i1] < e[i0];
+          const int nr = swap ? i1 : i0, fr = swap ? i0 : i1;
+          stack[sp++] = {n.child[fr], n.count[fr], e[fr]};
+          cur = {n.child[nr], n.count[nr], e[nr]};
+          continue;
+        }
+        Item h[4];
+        h[0] = {n.child[i0], n.count[i0], e[i0]};
+        int k = 1;
+        for (msk |= 1u << i1; msk; msk &= msk - 1) {
+          const int i = detail::kLow4[msk];
+          int j = k++;
+          for (; j > 0 && h[j - 1].entry > e[i]; --j) h[j] = h[j - 1];  // ascending by entry
+          h[j] = {n.child[i], n.count[i], e[i]};
+        }
+        for (int j = k - 1; j > 0; --j) stack[sp++] = h[j];
+        cur = h[0];
+        continue;
+      }
+    }
+    do {
+      if (!sp) {
+        c.nodes += visited;
+        c.boxes += boxes;
+        return;
+      }
+      cur = stack[--sp];
+    } while (Nodes::kCull && cur.entry > double(tmax));
+  }
+}
+
+// Any hit in [tmin, tmax]: no ordering; leaf(first, count) returns true when it found a hit.
+template <class T, class Nodes, class Leaf>
+inline bool any(const Bvh4<T>& bvh, const Nodes& nt, T tmax, Leaf&& leaf, Counters& c) {
+  using detail::Item;
+  if (bvh.nodes.empty() || !nt.valid()) return false;
+  Item stack[detail::kStack];
+  int sp = 0;
+  stack[sp++] = {0, 0, 0.0};
+  std::uint64_t visited = 0, boxes = 0;
+  bool hit = false;
+  while (sp) {
+    const Item it = stack[--sp];
+    ++visited;
+    if (it.count) {
+      if (leaf(it.ref, it.count)) { hit = true; break; }
+      continue;
+    }
+    const Node4<T>& n = bvh.nodes[it.ref];
+    double e[4];
+    const unsigned v = n.valid();
+    boxes += detail::kPop4[v];
+    for (unsigned msk = nt.children(n, tmax, e) & v; msk; msk &= msk - 1) {
+      const int i = detail::kLow4[msk];
+      stack[sp++] = {n.child[i], n.count[i], e[i]};
+    }
+  }
+  c.nodes += visited;
+  c.boxes += boxes;
+  return hit;
+}
+
+}  // namespace isect::bvh4

@@ -1,0 +1,265 @@
+// Tests of isect/bvh4_node.hpp and isect/bvh4.hpp: every lane of the 4-wide node kernels is the
+// scalar node test rcp_test (the registry rows' definition), in every form and both precisions,
+// and the BVH built and walked on its own (no tracer) finds brute force's closest and any hit.
+// Compiled twice, as batch8.cpp: into test_intersect (portable backend) and test_batch8_avx2 (AVX2).
+// The rows against the exact oracle: tests/oracle/box_rcp.cpp.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "batch8_cases.hpp"
+#include "isect/box_slab_rcp.hpp"
+#include "isect/bvh4.hpp"
+#include "isect/registry.hpp"
+#include "isect/sphere_stable.hpp"
+
+using namespace isect;
+using batch8_test::Gen;
+
+namespace {
+
+template <class T> bool finite_box(const Box<T>& b) {
+  for (int a = 0; a < 3; ++a)
+    if (!std::isfinite(b.lo[a]) || !std::isfinite(b.hi[a]) || !(b.lo[a] <= b.hi[a])) return false;
+  return true;
+}
+
+template <class T> bvh4::Node4<T> node_of(const Box<T> (&b)[4]) {
+  bvh4::Node4<T> n{};
+  for (int i = 0; i < 4; ++i) {
+    for (int a = 0; a < 3; ++a) { n.lo[a][i] = b[i].lo[a]; n.hi[a][i] = b[i].hi[a]; }
+    n.child[i] = 0;
+    n.count[i] = 1;
+  }
+  return n;
+}
+
+// Boxes and rays from batch8's adversarial box cases (faces, edges, corners, parallel, inside,
+// flat, tiny and huge scales), the node tests' preconditions kept: finite boxes with lo <= hi,
+// valid rays; a quarter of the rays with a zero component, some with a negative tmin.
+template <class T> struct NodeCases {
+  Gen g;
+  explicit NodeCases(std::uint64_t seed) : g(seed) {}
+  Box<T> box() {
+    for (;;) {
+      Ray<float> r;
+      Box<float> b;
+      batch8_test::box_case(g, r, b);
+      const Box<T> c{vec3<T>(b.lo), vec3<T>(b.hi)};
+      if (finite_box(c)) return c;
+    }
+  }
+  // A ray aimed at a point of `aim` (inside, on a face, an edge or a corner, or just outside).
+  Ray<T> ray(const Box<T>& aim) {
+    for (;;) {
+      vec3<double> p;
+      double ext = 0;
+      for (int a = 0; a < 3; ++a) {
+        const double lo = double(aim.lo[a]), hi = double(aim.hi[a]);
+        p[a] = lo + (hi - lo) * g.unit();
+        if (g.pick(3) == 0) p[a] = g.pick(2) ? lo : hi;
+        ext = std::max(ext, hi - lo);
+      }
+      if (g.pick(6) == 0) p = p * 1.01;
+      const Ray<float> r = g.ray_at(p, ext > 0 ? ext : 1.0, nullptr);
+      Ray<T> q{vec3<T>(r.o), vec3<T>(r.d), T(r.tmin), T(r.tmax)};
+      if (g.pick(4) == 0) q.d[g.pick(3)] = g.pick(2) ? T(0) : -T(0);
+      if (g.pick(5) == 0) q.tmin = -T(4 * g.unit());
+      if (valid_ray(q)) return q;
+    }
+  }
+};
+
+template <class T> void lanes_are_rcp_test(std::uint64_t seed) {
+  NodeCases<T> nc(seed);
+  int hits = 0, total = 0, per_form[3] = {0, 0, 0};
+  for (int k = 0; k < 30000; ++k) {
+    const Box<T> b[4] = {nc.box(), nc.box(), nc.box(), nc.box()};
+    const bvh4::Node4<T> n = node_of(b);
+    const Ray<T> r = nc.ray(b[nc.g.pick(4)]);
+    const bvh4::Node4Ray<T> q = bvh4::node4_ray(r);
+    bool tame = true;
+    for (const Box<T>& x : b) tame = tame && box::rcp_tame_box(x);
+    for (int f = 0; f < 3; ++f) {
+      const auto form = box::RcpForm(f);
+      if (form == box::RcpForm::narrow && !(q.r.tame && tame)) continue;
+      if (form == box::RcpForm::folded && !q.r.fold) continue;
+      ++per_form[f];
+      const T tmax = nc.g.pick(2) ? r.tmax : T(4 * nc.g.unit());
+      double e4[4];
+      const unsigned m = bvh4::node4_test(q, form, n, tmax, e4);
+      for (int i = 0; i < 4; ++i) {
+        box::RcpWide<T> e1 = 0, x1 = 0;
+        const bool h = box::rcp_test(q.r, form, b[i], tmax, e1, x1);
+        ++total;
+        hits += h;
+        INFO("form " << box::rcp_form_name(form) << " lane " << i);
+        REQUIRE(bool(m >> i & 1) == h);
+        if (h) REQUIRE(e4[i] == double(e1));  // the same value (a zero's sign may differ: the max as a tree)
+      }
+    }
+  }
+  CHECK(hits > total / 10);
+  CHECK(hits < total);
+  CHECK(per_form[0] > 5000);  // the narrow form ran on many
+  CHECK(per_form[1] > 10000);
+  CHECK(per_form[2] == 30000);
+}
+
+}  // namespace
+
+TEST_CASE("bvh4::node4_test: every lane is box::rcp_test (hit and entry), every form, float") {
+  INFO("simd8 backend: " << simd8::backend_name());
+  lanes_are_rcp_test<float>(0xb0c5);
+}
+
+TEST_CASE("bvh4::node4_test: every lane is box::rcp_test (hit and entry), every form, double") {
+  INFO("simd8 backend: " << simd8::backend_name());
+  lanes_are_rcp_test<double>(0xb0c6);
+}
+
+TEST_CASE("box::rcp_ray: the narrow form only for folded rays in range, the folded form only for tmin >= 0") {
+  Ray<float> r{{0, 0, 0}, {1, 1e-30f, 0.5f}, 0, 1};
+  CHECK_FALSE(box::rcp_ray(r).tame);  // a direction component below 2^-40
+  r.d.y = 0.25f;
+  CHECK(box::rcp_ray(r).tame);
+  CHECK(box::rcp_form(box::rcp_ray(r), true) == box::RcpForm::narrow);
+  CHECK(box::rcp_form(box::rcp_ray(r), false) == box::RcpForm::folded);  // boxes out of range
+  r.o.x = 0x1p41f;
+  CHECK_FALSE(box::rcp_ray(r).tame);  // an origin beyond 2^40
+  r.o.x = 0;
+  r.tmin = -1;
+  CHECK_FALSE(box::rcp_ray(r).tame);
+  CHECK(box::rcp_form(box::rcp_ray(r), true) == box::RcpForm::widening);
+  CHECK(box::rcp_tame_box(Box<float>{{0, -1, 0x1p-60f}, {1, 0x1p40f, 2}}));
+  CHECK_FALSE(box::rcp_tame_box(Box<float>{{0, -1, 0x1p-61f}, {1, 2, 2}}));
+}
+
+TEST_CASE("box::slab_robust_rcp rows: registered as conservative box methods, the three forms") {
+  const auto list = box_methods();
+  const struct { const char* name; BoxFn<float> f32; BoxFn<double> f64; } rows[] = {
+      {"slab_robust_rcp", &box::slab_robust_rcp<float>, &box::slab_robust_rcp<double>},
+      {"slab_robust_rcp_folded", &box::slab_robust_rcp_folded<float>, &box::slab_robust_rcp_folded<double>},
+      {"slab_robust_rcp_narrow", &box::slab_robust_rcp_narrow<float>, &box::slab_robust_rcp_narrow<double>}};
+  for (const auto& row : rows) {
+    const BoxMethod* m = list.find(row.name);
+    REQUIRE(m);
+    CHECK(m->f32 == row.f32);
+    CHECK(m->f64 == row.f64);
+    CHECK((m->info.contract & kConservative) != 0);
+    CHECK((m->info.contract & kNoNaN) != 0);
+  }
+  for (int f = 0; f < 3; ++f) CHECK(list.find(box::rcp_form_name(box::RcpForm(f))));
+}
+
+TEST_CASE("box::slab_robust_rcp rows: the node test's answer, t the conservative entry, t <= t_exit <= tmax") {
+  NodeCases<float> nc(0xb0c7);
+  int hits = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const Box<float> b = nc.box();
+    const Ray<float> r = nc.ray(b);
+    const box::RcpRay<float> q = box::rcp_ray(r);
+    const BoxHit<float> rows[3] = {box::slab_robust_rcp_narrow(r, b), box::slab_robust_rcp_folded(r, b),
+                                   box::slab_robust_rcp(r, b)};
+    // The form each row runs on this input (the narrow row falls back out of range, the folded
+    // one for tmin < 0).
+    const box::RcpForm forms[3] = {box::rcp_form(q, box::rcp_tame_box(b)), q.fold ? box::RcpForm::folded : box::RcpForm::widening,
+                                   box::RcpForm::widening};
+    for (int f = 0; f < 3; ++f) {
+      double e = 0, x = 0;
+      const bool h = box::rcp_test(q, forms[f], b, r.tmax, e, x);
+      REQUIRE(rows[f].hit == h);
+      if (!h) continue;
+      ++hits;
+      CHECK(rows[f].t >= r.tmin);
+      CHECK(rows[f].t <= rows[f].t_exit);
+      CHECK(rows[f].t_exit <= r.tmax);
+      CHECK(std::isfinite(rows[f].t));
+      CHECK(float(e) == rows[f].t);
+    }
+  }
+  CHECK(hits > 10000);
+}
+
+TEST_CASE("bvh4: built and walked on its own, closest and any hit are brute force's") {
+  // Spheres of very different sizes (nested and overlapping); a leaf test through the registry's
+  // sphere::stable; rays from inside and outside, some with a zero component or a finite tmax.
+  Gen g(0xb0c8);
+  std::vector<Sphere<float>> sph;
+  std::vector<bvh4::PrimBounds> bounds;
+  for (int i = 0; i < 700; ++i) {
+    const Sphere<float> s{g.vec(10), float(std::pow(10.0, -3 + 3.3 * g.unit()))};
+    sph.push_back(s);
+    bvh4::PrimBounds b;
+    const double m = double(s.r) * (1 + 1e-6);
+    for (int a = 0; a < 3; ++a) { b.lo[a] = s.c[a] - m; b.hi[a] = s.c[a] + m; b.c[a] = s.c[a]; }
+    bounds.push_back(b);
+  }
+  std::vector<std::uint32_t> order;
+  const bvh4::Bvh4<float> t = bvh4::build<float>(bounds, order);
+  REQUIRE(order.size() == sph.size());
+  CHECK(t.tame);
+  CHECK(t.nodes.size() * 3 < t.binary_nodes);
+  int disagree = 0, hits = 0, forms[3] = {0, 0, 0};
+  for (int k = 0; k < 20000; ++k) {
+    Ray<float> r{g.vec(k % 2 ? 10 : 40), {}, 0, INFINITY};
+    r.d = g.vec(10) - r.o;
+    if (g.pick(6) == 0) r.d[g.pick(3)] = 0;
+    if (g.pick(4) == 0) r.tmax = float(g.unit());
+    if (g.pick(8) == 0) r.tmin = -float(g.unit());
+    if (!valid_ray(r)) continue;
+    float best = INFINITY;
+    std::uint32_t best_i = 0;
+    for (std::uint32_t i = 0; i < sph.size(); ++i) {
+      const SphereHit<float> h = sphere::stable(r, sph[i]);
+      if (h.hit && h.t < best) { best = h.t; best_i = i; }
+    }
+    for (int nodes = 0; nodes < 2; ++nodes) {
+      float tmax = r.tmax, got = INFINITY;
+      std::uint32_t got_i = 0;
+      auto leaf = [&](std::uint32_t first, std::uint32_t count, float& tm) {
+        for (std::uint32_t i = first; i < first + count; ++i) {
+          Ray<float> q = r;
+          q.tmax = tm;
+          const SphereHit<float> h = sphere::stable(q, sph[order[i]]);
+          if (h.hit && h.t < got) { got = h.t; got_i = order[i]; tm = h.t; }
+        }
+      };
+      auto any_leaf = [&](std::uint32_t first, std::uint32_t count) {
+        for (std::uint32_t i = first; i < first + count; ++i)
+          if (sphere::stable(r, sph[order[i]]).hit) return true;
+        return false;
+      };
+      bvh4::Counters c;
+      bool any;
+      if (nodes == 0) {
+        const bvh4::RcpNodes<float> nt(r, t);
+        ++forms[int(nt.form)];
+        bvh4::closest(t, nt, tmax, leaf, c);
+        any = bvh4::any(t, nt, r.tmax, any_leaf, c);
+      } else {  // a registry routine at the nodes
+        const bvh4::BoxFnNodes<float> nt(&box::slab_robust<float>, r);
+        bvh4::closest(t, nt, tmax, leaf, c);
+        any = bvh4::any(t, nt, r.tmax, any_leaf, c);
+      }
+      if (got != best || (best < INFINITY && got_i != best_i && sphere::stable(r, sph[got_i]).t != best)) ++disagree;
+      if (any != (best < INFINITY)) ++disagree;
+      CHECK(c.nodes > 0);
+    }
+    hits += best < INFINITY;
+  }
+  CHECK(disagree == 0);
+  CHECK(hits > 5000);
+  CHECK(forms[0] > 5000);  // narrow
+  CHECK(forms[2] > 1000);  // widening (tmin < 0)
+}
+
+TEST_CASE("bvh4::build: non-finite bounds are refused; no primitives give an empty tree") {
+  std::vector<std::uint32_t> order;
+  CHECK(bvh4::build<float>({}, order).empty());
+  bvh4::PrimBounds b{{0, 0, 0}, {1, std::numeric_limits<double>::infinity(), 1}, {0, 0, 0}};
+  CHECK_THROWS_AS(bvh4::build<float>({b, b, b}, order), std::invalid_argument);
+}
