@@ -22,7 +22,7 @@ namespace {
 
 struct RenderArgs {
   std::string scene, out = "render.exr", png, maps, aa = "none", offset = "rtg6", light = "stratified",
-                     precision = "f32", spp_map, map_scale = "linear", scene_offset;
+                     precision = "f32", spp_map, map_scale = "linear", scene_offset, leaves = "batched";
   double scene_scale = 1;
   isect::render::RenderOptions o;
   bool no_times = false, quiet = false, map_overlay = false;
@@ -71,6 +71,8 @@ void run(const RenderArgs& a_in) {
     throw isect::cli::Exit(2, "--map-scale and --map-overlay apply to --maps DIR only");
   if (!parse(a.light, a.o.light_sampling)) throw isect::cli::Exit(2, "--light-sampling: unknown '" + a.light + "' (regular, random, stratified)");
   if (a.precision != "f32" && a.precision != "f64") throw isect::cli::Exit(2, "--precision: f32 or f64");
+  if (a.leaves != "batched" && a.leaves != "scalar") throw isect::cli::Exit(2, "--leaves: batched or scalar");
+  a.o.scalar_leaves = a.leaves == "scalar";
   a.o.f64 = a.precision == "f64";
   a.o.maps = !a.maps.empty();
   a.o.progress = !a.quiet;
@@ -202,6 +204,10 @@ void add(CLI::App& root) {
                 "bilinear for height-field cells; bilinear misses non-height-field patches by contract)");
   c->add_option("--box", a->o.box, "box method (BVH nodes and box primitives)");
   c->add_option("--precision", a->precision, "f32 or f64");
+  c->add_option("--leaves", a->leaves,
+                "BVH leaf tests: batched (the methods' batched one-ray kernels, f32) or scalar (the registry's "
+                "routines one primitive at a time); the same image")
+      ->capture_default_str();
   c->add_flag("--primary-only", a->o.primary_only, "eye rays only (normals as colour)");
   c->add_flag("--no-times", a->no_times, "leave the times out of the EXR metadata (byte-identical files)");
   c->add_flag("--quiet", a->quiet, "no progress on stderr");

@@ -238,9 +238,19 @@ template <class T> struct Geometry {
     Counters& c;
     const Skip<T>& skip;
     PrimHit<T> best;
-    // The per-ray preparation of the batched kernels (float runs; unused otherwise).
+    // The per-ray preparation of the batched kernels (float runs; unused otherwise), made at the
+    // first leaf that needs it.
     batch8::OneRay one{};
     batch8::WatertightOneRay wt{};
+    bool one_ready = false, wt_ready = false;
+    batch8::OneRay& one_ray() {
+      if (!one_ready) { one = batch8::one_ray(r); one_ready = true; }
+      return one;
+    }
+    batch8::WatertightOneRay& wt_ray() {
+      if (!wt_ready) { wt = batch8::watertight_one_ray(r); wt_ready = true; }
+      return wt;
+    }
 
     // The scalar order's rule: a hit replaces the best only when strictly closer.
     void take(const PrimHit<T>& h, T& tmax) {
@@ -277,13 +287,15 @@ template <class T> struct Geometry {
             unsigned mask;
             const batch8::Triangles8& s = g.tri8[L.tri + k];
             if (g.tri_kernel == TriangleKernel::watertight) {
-              wt.ray.tmax = tmax;
-              mask = batch8::detail::watertight_1ray<simd8::Native>(wt, s, h);
+              batch8::WatertightOneRay& w = wt_ray();
+              w.ray.tmax = tmax;
+              mask = batch8::detail::watertight_1ray<simd8::Native>(w, s, h);
             } else {
-              one.ray.tmax = tmax;
+              batch8::OneRay& o = one_ray();
+              o.ray.tmax = tmax;
               mask = g.tri_kernel == TriangleKernel::moller_trumbore
-                         ? batch8::detail::moller_trumbore_1ray<simd8::Native>(one, s, h)
-                         : batch8::detail::moller_trumbore_fma_1ray<simd8::Native>(one, s, h);
+                         ? batch8::detail::moller_trumbore_1ray<simd8::Native>(o, s, h)
+                         : batch8::detail::moller_trumbore_fma_1ray<simd8::Native>(o, s, h);
             }
             const std::uint32_t n = std::min<std::uint32_t>(8, L.ntri - k * 8);
             c.tests[kTriangle] += n;
@@ -291,16 +303,18 @@ template <class T> struct Geometry {
           }
           for (std::uint32_t k = 0; k * 8 < L.nsph; ++k) {
             batch8::SphereHits8 h;
-            one.ray.tmax = tmax;
-            const unsigned mask = batch8::detail::stable_1ray<simd8::Native>(one, g.sph8[L.sph + k], h);
+            batch8::OneRay& o = one_ray();
+            o.ray.tmax = tmax;
+            const unsigned mask = batch8::detail::stable_1ray<simd8::Native>(o, g.sph8[L.sph + k], h);
             const std::uint32_t n = std::min<std::uint32_t>(8, L.nsph - k * 8);
             c.tests[kSphere] += n;
             lanes(mask & ((1u << n) - 1), h, first + L.ntri + 8 * k, tmax, false);
           }
           for (std::uint32_t k = 0; k * 8 < L.npat; ++k) {
             batch8::PatchHits8 h;
-            one.ray.tmax = tmax;
-            const unsigned mask = batch8::detail::bilinear_1ray<simd8::Native>(one, g.pat8[L.pat + k], h);
+            batch8::OneRay& o = one_ray();
+            o.ray.tmax = tmax;
+            const unsigned mask = batch8::detail::bilinear_1ray<simd8::Native>(o, g.pat8[L.pat + k], h);
             const std::uint32_t n = std::min<std::uint32_t>(8, L.npat - k * 8);
             c.tests[kPatch] += n;
             lanes(mask & ((1u << n) - 1), h, first + L.ntri + L.nsph + 8 * k, tmax, true);
@@ -323,6 +337,15 @@ template <class T> struct Geometry {
     const Skip<T>& skip;
     batch8::OneRay one{};
     batch8::WatertightOneRay wt{};
+    bool one_ready = false, wt_ready = false;
+    const batch8::OneRay& one_ray() {
+      if (!one_ready) { one = batch8::one_ray(r); one_ready = true; }
+      return one;
+    }
+    const batch8::WatertightOneRay& wt_ray() {
+      if (!wt_ready) { wt = batch8::watertight_one_ray(r); wt_ready = true; }
+      return wt;
+    }
     bool scalar(std::uint32_t first, std::uint32_t count) {
       for (std::uint32_t i = first; i < first + count; ++i)
         if (g.test_static(i, r, time, c, skip).hit) return true;
@@ -344,24 +367,24 @@ template <class T> struct Geometry {
             batch8::TriangleHits8 h;
             const batch8::Triangles8& s = g.tri8[L.tri + k];
             const unsigned mask = g.tri_kernel == TriangleKernel::watertight
-                                      ? batch8::detail::watertight_1ray<simd8::Native>(wt, s, h)
+                                      ? batch8::detail::watertight_1ray<simd8::Native>(wt_ray(), s, h)
                                   : g.tri_kernel == TriangleKernel::moller_trumbore
-                                      ? batch8::detail::moller_trumbore_1ray<simd8::Native>(one, s, h)
-                                      : batch8::detail::moller_trumbore_fma_1ray<simd8::Native>(one, s, h);
+                                      ? batch8::detail::moller_trumbore_1ray<simd8::Native>(one_ray(), s, h)
+                                      : batch8::detail::moller_trumbore_fma_1ray<simd8::Native>(one_ray(), s, h);
             const std::uint32_t n = std::min<std::uint32_t>(8, L.ntri - k * 8);
             c.tests[kTriangle] += n;
             if (any_lane(mask & ((1u << n) - 1), h)) return true;
           }
           for (std::uint32_t k = 0; k * 8 < L.nsph; ++k) {
             batch8::SphereHits8 h;
-            const unsigned mask = batch8::detail::stable_1ray<simd8::Native>(one, g.sph8[L.sph + k], h);
+            const unsigned mask = batch8::detail::stable_1ray<simd8::Native>(one_ray(), g.sph8[L.sph + k], h);
             const std::uint32_t n = std::min<std::uint32_t>(8, L.nsph - k * 8);
             c.tests[kSphere] += n;
             if (any_lane(mask & ((1u << n) - 1), h)) return true;
           }
           for (std::uint32_t k = 0; k * 8 < L.npat; ++k) {
             batch8::PatchHits8 h;
-            const unsigned mask = batch8::detail::bilinear_1ray<simd8::Native>(one, g.pat8[L.pat + k], h);
+            const unsigned mask = batch8::detail::bilinear_1ray<simd8::Native>(one_ray(), g.pat8[L.pat + k], h);
             const std::uint32_t n = std::min<std::uint32_t>(8, L.npat - k * 8);
             c.tests[kPatch] += n;
             if (any_lane(mask & ((1u << n) - 1), h)) return true;
@@ -379,7 +402,6 @@ template <class T> struct Geometry {
   PrimHit<T> closest(const Ray<T>& r, T time, Counters& c, const Skip<T>& skip = {}) const {
     if (bvh.empty() || !valid_ray(r)) return {};
     ClosestLeaf leaf{*this, r, time, c, skip, {}};
-    prepare(leaf, r);
     T tmax = r.tmax;
     bvh4::Counters bc;
     if (node_test == NodeTest::registry) {
@@ -398,7 +420,6 @@ template <class T> struct Geometry {
   bool occluded(const Ray<T>& r, T time, Counters& c, const Skip<T>& skip = {}) const {
     if (bvh.empty() || !valid_ray(r)) return false;
     AnyLeaf leaf{*this, r, time, c, skip};
-    prepare(leaf, r);
     bvh4::Counters bc;
     bool hit;
     if (node_test == NodeTest::registry) {
@@ -490,18 +511,6 @@ template <class T> struct Geometry {
     return node_test == NodeTest::rcp_folded     ? box::RcpForm::folded
            : node_test == NodeTest::rcp_widening ? box::RcpForm::widening
                                                  : box::RcpForm::narrow;
-  }
-
-  template <class Leaf> void prepare(Leaf& leaf, const Ray<T>& r) const {
-    if constexpr (std::is_same_v<T, float>) {
-      if (!batched) return;
-      if (tri_kernel == TriangleKernel::watertight) leaf.wt = batch8::watertight_one_ray(r);
-      if (tri_kernel == TriangleKernel::moller_trumbore || tri_kernel == TriangleKernel::moller_trumbore_fma ||
-          sph_kernel || pat_kernel)
-        leaf.one = batch8::one_ray(r);
-    } else {
-      (void)leaf; (void)r;
-    }
   }
 };
 

@@ -89,7 +89,7 @@ template <class T> void lanes_are_rcp_test(std::uint64_t seed) {
       if (form == box::RcpForm::folded && !q.r.fold) continue;
       ++per_form[f];
       const T tmax = nc.g.pick(2) ? r.tmax : T(4 * nc.g.unit());
-      double e4[4];
+      T e4[4];
       const unsigned m = bvh4::node4_test(q, form, n, tmax, e4);
       for (int i = 0; i < 4; ++i) {
         box::RcpWide<T> e1 = 0, x1 = 0;
@@ -98,7 +98,7 @@ template <class T> void lanes_are_rcp_test(std::uint64_t seed) {
         hits += h;
         INFO("form " << box::rcp_form_name(form) << " lane " << i);
         REQUIRE(bool(m >> i & 1) == h);
-        if (h) REQUIRE(e4[i] == double(e1));  // the same value (a zero's sign may differ: the max as a tree)
+        if (h) REQUIRE(e4[i] == T(e1));  // the same value (a zero's sign may differ: the max as a tree)
       }
     }
   }
@@ -119,6 +119,33 @@ TEST_CASE("bvh4::node4_test: every lane is box::rcp_test (hit and entry), every 
 TEST_CASE("bvh4::node4_test: every lane is box::rcp_test (hit and entry), every form, double") {
   INFO("simd8 backend: " << simd8::backend_name());
   lanes_are_rcp_test<double>(0xb0c6);
+}
+
+TEST_CASE("bvh4::Node4: an empty slot (the inverted box) is missed by every form, whatever the ray") {
+  NodeCases<float> nc(0xb0c9);
+  NodeCases<double> nd(0xb0ca);
+  int runs = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const Box<float> bf = nc.box();
+    bvh4::Node4<float> n{};
+    for (int i = 0; i < 4; ++i) n.empty_slot(i);
+    const Ray<float> r = nc.ray(bf);
+    const Box<double> bd = nd.box();
+    bvh4::Node4<double> m{};
+    for (int i = 0; i < 4; ++i) m.empty_slot(i);
+    const Ray<double> rd = nd.ray(bd);
+    const bvh4::Node4Ray<float> q = bvh4::node4_ray(r);
+    const bvh4::Node4Ray<double> qd = bvh4::node4_ray(rd);
+    for (int f = 0; f < 3; ++f) {  // the narrow form too: its arithmetic is defined on any box
+      float e[4];
+      double ed[4];
+      if (f == 1 && !q.r.fold) continue;
+      CHECK(bvh4::node4_test(q, box::RcpForm(f), n, std::numeric_limits<float>::infinity(), e) == 0u);
+      if (!(f == 1 && !qd.r.fold)) CHECK(bvh4::node4_test(qd, box::RcpForm(f), m, rd.tmax, ed) == 0u);
+      ++runs;
+    }
+  }
+  CHECK(runs > 40000);
 }
 
 TEST_CASE("box::rcp_ray: the narrow form only for folded rays in range, the folded form only for tmin >= 0") {

@@ -58,7 +58,7 @@ TEST_CASE("slab_robust_rcp, all forms, scalar rows and 4-wide kernels: never mis
           if (form == box::RcpForm::narrow && !(q.r.tame && box::rcp_tame_box(b))) continue;
           if (form == box::RcpForm::folded && !q.r.fold) continue;
           ++runs[f];
-          double e[4];
+          float e[4];
           const unsigned m = bvh4::node4_test(q, form, n, r.tmax, e);
           if (!(m >> lane & 1)) {
             ++misses;

@@ -377,3 +377,25 @@ TEST_CASE("render: node_test_rays counts the rays per form of the rcp node test"
   o.scalar_leaves = true;
   CHECK(render::render(sc, o).methods.find("leaves=scalar") != std::string::npos);
 }
+
+TEST_CASE("render: every built-in scene gives the same image, bit for bit, with batched and scalar leaves") {
+  // Each scene at 40x40 with its own effects (lights, reflection, refraction, depth of field,
+  // motion, area lights), 2 threads; the batched leaves must run (f32) and change nothing.
+  int batched_runs = 0;
+  for (const std::string& name : render::builtin_names()) {
+    const render::Scene sc = render::builtin_scene(name, name == "balls" ? 2 : name == "mount" ? 5 : -1);
+    render::RenderOptions o;
+    o.width = o.height = 40;
+    o.threads = 2;
+    const render::RenderResult a = render::render(sc, o);
+    o.scalar_leaves = true;
+    const render::RenderResult b = render::render(sc, o);
+    INFO(name << ": " << a.methods);
+    CHECK(b.methods.find("leaves=scalar") != std::string::npos);
+    batched_runs += a.methods.find("leaves=batched") != std::string::npos;
+    CHECK(a.rgb == b.rgb);
+    CHECK(a.stats.total_rays() == b.stats.total_rays());
+    CHECK(a.stats.primary_hits == b.stats.primary_hits);
+  }
+  CHECK(batched_runs >= 8);  // every scene with triangles, spheres or patches
+}

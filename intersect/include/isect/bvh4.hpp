@@ -186,10 +186,8 @@ template <class T, class BinNode> std::vector<Node4<T>> collapse(const std::vect
     out.emplace_back();
     for (int i = 0; i < 4; ++i) {
       Node4<T>& n = out[me];
-      if (i >= k) {  // an empty slot: never entered (masked out by child == kEmpty)
-        for (int a = 0; a < 3; ++a) { n.lo[a][i] = 0; n.hi[a][i] = 0; }
-        n.child[i] = Node4<T>::kEmpty;
-        n.count[i] = 0;
+      if (i >= k) {  // an empty slot: the inverted box, which every node test misses
+        n.empty_slot(i);
         continue;
       }
       const BinNode& c = bin[kids[i]];
@@ -254,7 +252,11 @@ template <class T> struct RcpNodes {
     form = want == box::RcpForm::widening ? want : box::rcp_form(q.r, bvh.tame && want == box::RcpForm::narrow);
   }
   bool valid() const { return q.r.valid; }
-  unsigned children(const Node4<T>& n, T tmax, double e[4]) const { return node4_test(q, form, n, tmax, e); }
+  // The node's hit children (bit i) and their entries; `boxes` counts the slots tested (four).
+  ISECT_BVH4_INLINE unsigned children(const Node4<T>& n, T tmax, T e[4], std::uint64_t& boxes) const {
+    boxes += 4;
+    return node4_test(q, form, n, tmax, e);
+  }
 };
 
 }  // inline namespace avx2 / portable
@@ -266,14 +268,15 @@ template <class T> struct BoxFnNodes {
   Ray<T> ray;
   BoxFnNodes(BoxFn<T> f, const Ray<T>& r) : fn(f), ray(r) {}
   bool valid() const { return valid_ray(ray); }
-  unsigned children(const Node4<T>& n, T tmax, double e[4]) const {
+  unsigned children(const Node4<T>& n, T tmax, T e[4], std::uint64_t& boxes) const {
     Ray<T> r = ray;
     r.tmax = tmax;
     unsigned hits = 0;
     for (int i = 0; i < 4; ++i) {
       if (n.child[i] == Node4<T>::kEmpty) continue;
+      ++boxes;
       const BoxHit<T> h = fn(r, n.box(i));
-      if (h.hit) { hits |= 1u << i; e[i] = double(h.t); }
+      if (h.hit) { hits |= 1u << i; e[i] = h.t; }
     }
     return hits;
   }
@@ -284,17 +287,16 @@ template <class T> struct BoxFnNodes {
 // Work counters of one traversal (kept in registers, added to these once per ray).
 struct Counters {
   std::uint64_t nodes = 0;  // nodes visited (inner and leaf)
-  std::uint64_t boxes = 0;  // child boxes tested
+  std::uint64_t boxes = 0;  // child slots tested (the 4-wide tests: four per inner node)
 };
 
 namespace detail {
-constexpr unsigned char kPop4[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
 // The lowest set bit of a non-zero 4-bit mask (a table: standard C++, no compiler builtin).
 constexpr unsigned char kLow4[16] = {0, 0, 1, 0, 2, 0, 1, 0, 3, 0, 1, 0, 2, 0, 1, 0};
 // Stack entries: a Node4 (count 0) or a leaf (first primitive, count), with the entry its node
 // test reported. Depth: a Node4 level takes at least one binary level (at most 61), and a visit
 // pushes at most three more than it pops: at most 1 + 3 * 61 entries.
-struct Item { std::uint32_t ref, count; double entry; };
+template <class T> struct Item { std::uint32_t ref, count; T entry; };
 constexpr int kStack = 256;
 }  // namespace detail
 
@@ -304,11 +306,11 @@ constexpr int kStack = 256;
 // entry beyond tmax is skipped.
 template <class T, class Nodes, class Leaf>
 inline void closest(const Bvh4<T>& bvh, const Nodes& nt, T& tmax, Leaf&& leaf, Counters& c) {
-  using detail::Item;
+  using Item = detail::Item<T>;
   if (bvh.nodes.empty() || !nt.valid()) return;
   Item stack[detail::kStack];
   int sp = 0;
-  Item cur{0, 0, -std::numeric_limits<double>::infinity()};
+  Item cur{0, 0, -std::numeric_limits<T>::infinity()};
   std::uint64_t visited = 0, boxes = 0;
   for (;;) {
     ++visited;
@@ -316,10 +318,8 @@ inline void closest(const Bvh4<T>& bvh, const Nodes& nt, T& tmax, Leaf&& leaf, C
       leaf(cur.ref, cur.count, tmax);
     } else {
       const Node4<T>& n = bvh.nodes[cur.ref];
-      double e[4];
-      const unsigned v = n.valid();
-      boxes += detail::kPop4[v];
-      unsigned msk = nt.children(n, tmax, e) & v;
+      T e[4];
+      unsigned msk = nt.children(n, tmax, e, boxes);
       if (msk) {
         // The nearest hit child is visited next without a round trip through the stack; the
         // others are pushed farthest first. Ties go to the lower slot (deterministic).
@@ -359,18 +359,18 @@ inline void closest(const Bvh4<T>& bvh, const Nodes& nt, T& tmax, Leaf&& leaf, C
         return;
       }
       cur = stack[--sp];
-    } while (Nodes::kCull && cur.entry > double(tmax));
+    } while (Nodes::kCull && cur.entry > tmax);
   }
 }
 
 // Any hit in [tmin, tmax]: no ordering; leaf(first, count) returns true when it found a hit.
 template <class T, class Nodes, class Leaf>
 inline bool any(const Bvh4<T>& bvh, const Nodes& nt, T tmax, Leaf&& leaf, Counters& c) {
-  using detail::Item;
+  using Item = detail::Item<T>;
   if (bvh.nodes.empty() || !nt.valid()) return false;
   Item stack[detail::kStack];
   int sp = 0;
-  stack[sp++] = {0, 0, 0.0};
+  stack[sp++] = {0, 0, T(0)};
   std::uint64_t visited = 0, boxes = 0;
   bool hit = false;
   while (sp) {
@@ -381,10 +381,8 @@ inline bool any(const Bvh4<T>& bvh, const Nodes& nt, T tmax, Leaf&& leaf, Counte
       continue;
     }
     const Node4<T>& n = bvh.nodes[it.ref];
-    double e[4];
-    const unsigned v = n.valid();
-    boxes += detail::kPop4[v];
-    for (unsigned msk = nt.children(n, tmax, e) & v; msk; msk &= msk - 1) {
+    T e[4];
+    for (unsigned msk = nt.children(n, tmax, e, boxes); msk; msk &= msk - 1) {
       const int i = detail::kLow4[msk];
       stack[sp++] = {n.child[i], n.count[i], e[i]};
     }

@@ -12,8 +12,13 @@
 //   entry that is a lower bound of the exact one. tests/intersect/bvh4_node.cpp checks the lanes
 //   against rcp_test and the exact oracle on both backends.
 // - The form's precondition is the caller's (rcp_form: folded needs tmin >= 0; narrow a tame ray
-//   and a tree of tame boxes, Bvh4::tame). Empty slots (child == kEmpty) are not masked here:
-//   valid() gives them.
+//   and a tree of tame boxes, Bvh4::tame). An empty slot (child == kEmpty) holds the inverted box
+//   lo = +max, hi = -max of T (empty_slot()), which every form misses: its near t is positive and
+//   its far t negative (finite, or +-inf after an overflow of the narrow form's product; never NaN,
+//   the inputs being finite), so enter > exit; a parallel axis fails lo <= o. No mask is needed.
+// - Entries are written in T: the W forms' entries rounded to nearest, which keeps "entry > tmax"
+//   exactly when the W entry exceeds tmax (tmax a T value, rounding monotone), so a traversal that
+//   skips by entry skips no node the W entry would keep.
 // - Double trees: the narrow form in four double lanes; the wide forms in long double, lane by
 //   lane (rcp_test itself: no SIMD type has long double lanes).
 #pragma once
@@ -26,6 +31,16 @@
 #include "isect/simd8.hpp"
 #include "isect/types.hpp"
 
+// The node kernels are inlined into the traversal loop always: a call per node visit costs more
+// than the test itself (GCC left node4_test out of line in the tracer's walk).
+#if defined(__GNUC__)
+#define ISECT_BVH4_INLINE inline __attribute__((always_inline))
+#define ISECT_BVH4_LAMBDA_INLINE __attribute__((always_inline))
+#else
+#define ISECT_BVH4_INLINE inline
+#define ISECT_BVH4_LAMBDA_INLINE
+#endif
+
 namespace isect::bvh4 {
 
 // Four children's boxes as structure of arrays (lo[axis][child]), in the tree's precision T, and
@@ -37,10 +52,14 @@ template <class T> struct alignas(64) Node4 {
   std::uint32_t child[4];  // inner child: Node4 index; leaf: first primitive; kEmpty: no child
   std::uint32_t count[4];  // 0: inner child; else a leaf of count primitives
   Box<T> box(int i) const { return {{lo[0][i], lo[1][i], lo[2][i]}, {hi[0][i], hi[1][i], hi[2][i]}}; }
-  // Bit i set: slot i holds a child.
-  unsigned valid() const {
-    return unsigned(child[0] != kEmpty) | unsigned(child[1] != kEmpty) << 1 | unsigned(child[2] != kEmpty) << 2 |
-           unsigned(child[3] != kEmpty) << 3;
+  // Slot i as an empty slot: no child, the inverted box every node test misses.
+  void empty_slot(int i) {
+    for (int a = 0; a < 3; ++a) {
+      lo[a][i] = std::numeric_limits<T>::max();
+      hi[a][i] = -std::numeric_limits<T>::max();
+    }
+    child[i] = kEmpty;
+    count[i] = 0;
   }
 };
 static_assert(sizeof(Node4<float>) == 128, "Node4<float>: two cache lines");
@@ -77,18 +96,16 @@ inline simd8::f4 vload(const float* p) { return simd8::load4(p); }
 inline simd8::d4 vload(const double* p) { return simd8::load4(p); }
 inline simd8::f4 vsplat(float x) { return simd8::splat4(x); }
 inline simd8::d4 vsplat(double x) { return simd8::splatd4(x); }
-inline void vstore_entry(double* e, simd8::f4 v) { simd8::store(e, simd8::to_double(v)); }
-inline void vstore_entry(double* e, simd8::d4 v) { simd8::store(e, v); }
 template <class T> inline const T* plane(const Node4<T>& n, std::uint32_t off) {
   return reinterpret_cast<const T*>(reinterpret_cast<const char*>(&n) + off);
 }
 
 // The narrow form on the four children: rcp_test's narrow branch per lane, in T's lanes.
 template <bool Par, class T>
-inline unsigned node4_narrow(const Node4Ray<T>& q, const Node4<T>& n, T tmax, double entry[4]) {
+ISECT_BVH4_INLINE unsigned node4_narrow(const Node4Ray<T>& q, const Node4<T>& n, T tmax, T entry[4]) {
   using V = decltype(vsplat(T(0)));
   unsigned inside = 0xfu;
-  auto axis = [&](int a, V& nr, V& fr) {
+  auto axis = [&](int a, V& nr, V& fr) ISECT_BVH4_LAMBDA_INLINE {
     const V o = vsplat(q.r.no[a]);
     if (Par && q.r.par[a]) {  // exact: lo <= o <= hi
       inside &= simd8::bits((vload(n.lo[a]) <= o) & (o <= vload(n.hi[a])));
@@ -105,17 +122,17 @@ inline unsigned node4_narrow(const Node4Ray<T>& q, const Node4<T>& n, T tmax, do
   axis(2, zn, zf);
   const V e = simd8::max(simd8::max(xn, yn), simd8::max(zn, vsplat(q.r.tmin)));
   const V x = simd8::min(simd8::min(xf, yf), simd8::min(zf, vsplat(tmax)));
-  vstore_entry(entry, e);
+  simd8::store(entry, e);
   const unsigned m = simd8::bits(e <= x);
   return Par ? m & inside : m;
 }
 
 // The folded (Fold) or widening form on the four children of a float node, in double lanes.
 template <bool Par, bool Fold>
-inline unsigned node4_wide(const Node4Ray<float>& q, const Node4<float>& n, float tmax, double entry[4]) {
+ISECT_BVH4_INLINE unsigned node4_wide(const Node4Ray<float>& q, const Node4<float>& n, float tmax, float entry[4]) {
   using simd8::d4;
   unsigned inside = 0xfu;
-  auto axis = [&](int a, d4& nr, d4& fr) {
+  auto axis = [&](int a, d4& nr, d4& fr) ISECT_BVH4_LAMBDA_INLINE {
     if (Par && q.r.par[a]) {
       const simd8::f4 o = simd8::splat4(q.r.no[a]);
       inside &= simd8::bits((simd8::load4(n.lo[a]) <= o) & (o <= simd8::load4(n.hi[a])));
@@ -144,7 +161,7 @@ inline unsigned node4_wide(const Node4Ray<float>& q, const Node4<float>& n, floa
     e = simd8::max(tn - simd8::abs(tn) * c, tmn);
     x = simd8::min(tf + simd8::abs(tf) * c, tmx);
   }
-  simd8::store(entry, e);
+  simd8::store(entry, simd8::to_float(e));  // rounded to nearest (see the contract)
   const unsigned m = simd8::bits(e <= x);
   return Par ? m & inside : m;
 }
@@ -164,9 +181,9 @@ inline unsigned node4_wide_lanes(const Node4Ray<double>& q, box::RcpForm form, c
 }  // namespace detail
 
 // The children of n the prepared ray enters within [tmin, tmax] in the given form (bit i), and
-// their conservative entries. Empty slots are not masked (Node4::valid()).
+// their conservative entries, in T.
 template <class T>
-inline unsigned node4_test(const Node4Ray<T>& q, box::RcpForm form, const Node4<T>& n, T tmax, double entry[4]) {
+ISECT_BVH4_INLINE unsigned node4_test(const Node4Ray<T>& q, box::RcpForm form, const Node4<T>& n, T tmax, T entry[4]) {
   if (form == box::RcpForm::narrow)
     return q.r.any_par ? detail::node4_narrow<true>(q, n, tmax, entry) : detail::node4_narrow<false>(q, n, tmax, entry);
   if constexpr (std::is_same_v<T, float>) {
