@@ -2,6 +2,9 @@
 // its peers, on the same case sets; `isect bench oracle` times the oracle against CGAL EPECK;
 // `isect bench render` times the tracer (when built).
 #include <cstdio>
+#include <algorithm>
+#include <filesystem>
+#include <thread>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -31,6 +34,10 @@ struct Args {
   double min_rep_ms = 0.5;
   std::uint64_t seed = 1;
   bool no_peers = false, no_slow = false, quiet = false;
+  bool reps_given = false;
+  // bench render
+  std::string rows, scene_dir, levels;
+  int width = 512, height = 512, threads = 2;
 };
 
 std::vector<std::string> split(const std::string& s) {
@@ -94,16 +101,58 @@ void run(const Args& a) {
 }
 
 void run_to(Args a, std::ostream& os) {
-  const bool render = !a.targets.empty() && a.targets[0] == "render";
+  const bool render = !a.targets.empty() && (a.targets[0] == "render" || a.targets[0] == "heightfield");
   if (a.format.empty()) a.format = render ? "md" : "csv";
   if (a.format == "json" && !render) throw Exit(2, "--format json is for `isect bench render` only");
   if (a.format != "csv" && a.format != "md" && a.format != "json") throw Exit(2, "--format must be csv or md");
   if (!a.targets.empty() && a.targets[0] == "oracle") return run_oracle(a, os);
+  if (!a.targets.empty() && a.targets[0] == "heightfield") {
+#ifdef ISECT_CLI_RENDER_BENCH
+    HeightfieldBenchOptions ho;
+    if (a.format == "csv" || a.format == "md") ho.format = a.format;
+    ho.width = a.width;
+    ho.height = a.height;
+    ho.threads = a.threads > 0 ? a.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+    ho.reps = a.reps_given ? a.reps : 3;
+    if (!a.levels.empty()) {
+      ho.levels.clear();
+      for (const std::string& l : split(a.levels)) {
+        try {
+          ho.levels.push_back(int(io::parse_integer(l, 1, 11)));
+        } catch (const std::invalid_argument& e) {
+          throw Exit(2, std::string("--levels: ") + e.what());
+        }
+      }
+    }
+    try {
+      run_heightfield_bench(ho, os);
+    } catch (const std::invalid_argument& e) {
+      throw Exit(2, e.what());
+    }
+    return;
+#else
+    throw Exit(2, "`isect bench heightfield` needs the renderer (configure with -DISECT_BUILD_RENDER=ON)");
+#endif
+  }
   if (render) {
 #ifdef ISECT_CLI_RENDER_BENCH
     RenderBenchOptions ro;
     ro.format = a.format;
-    const int rc = run_render_bench(ro, os);
+    ro.width = a.width;
+    ro.height = a.height;
+    ro.threads = a.threads > 0 ? a.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+    ro.reps = a.reps_given ? a.reps : 5;
+    ro.rows = split(a.rows);
+    ro.scene_dir = a.scene_dir;
+    // Each row also runs its own `isect render` command once (this program).
+    std::error_code ec;
+    ro.isect_binary = std::filesystem::read_symlink("/proc/self/exe", ec).string();
+    int rc = 0;
+    try {
+      rc = run_render_bench(ro, os);
+    } catch (const std::invalid_argument& e) {
+      throw Exit(2, e.what());
+    }
     if (rc != 0) throw Exit(rc, "");
     return;
 #else
@@ -147,7 +196,8 @@ void add(CLI::App& root) {
                   "comma-separated families (default: all of the fuzz generators', and for triangles\n"
                   "random_1x64 and random_1x8: the random triangles 64 or 8 to a ray, for the one-ray kernels)");
   add_size(cmd, "--cases", a.cases, 8, io::kMaxBenchCases, "pairs per case set (default 2048, in cache)");
-  add_int(cmd, "--reps", a.reps, 1, io::kMaxBenchReps, "timed repetitions per measurement (default 31)");
+  add_int(cmd, "--reps", a.reps, 1, io::kMaxBenchReps, "timed repetitions per measurement (default 31; `bench render`: 5)")
+      ->each([](const std::string&) { a.reps_given = true; });
   add_real(cmd, "--min-rep-ms", a.min_rep_ms, 1e-3, io::kMaxBenchRepMs,
            "minimum length of one repetition in ms (default 0.5: short repetitions, so the median skips the ones another process shared)");
   add_seed(cmd, "--seed", a.seed, "case generator seed (default 1)");
@@ -155,6 +205,14 @@ void add(CLI::App& root) {
   cmd->add_flag("--no-peers", a.no_peers, "only the registry's methods and the batched kernels");
   cmd->add_flag("--no-slow-peers", a.no_slow, "skip the exact path alone and CGAL EPECK");
   cmd->add_flag("-q,--quiet", a.quiet, "no progress lines on stderr");
+  cmd->add_option("--rows", a.rows,
+                  "`bench render`: comma-separated rows (default all: balls-eye, terrain-eye, mount-eye, balls-full, "
+                  "terrain-full, mount-full)");
+  add_int(cmd, "--width", a.width, 1, io::kMaxImageSide, "`bench render`: image width (default 512)");
+  add_int(cmd, "--height", a.height, 1, io::kMaxImageSide, "`bench render`: image height (default 512)");
+  add_threads(cmd, "--threads", a.threads, "`bench render`: threads of both tracers (default 2)");
+  cmd->add_option("--levels", a.levels, "`bench heightfield`: comma-separated mount levels L (n = 2^L; default 6..11)");
+  cmd->add_option("--scene-dir", a.scene_dir, "`bench render`: where the OBJ terrain scene is written (default: a temp dir)");
   cmd->callback([] { run(a); });
 }
 

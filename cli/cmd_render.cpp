@@ -22,7 +22,8 @@ namespace {
 
 struct RenderArgs {
   std::string scene, out = "render.exr", png, maps, aa = "none", offset = "rtg6", light = "stratified",
-                     precision = "f32", spp_map, map_scale = "linear", scene_offset, leaves = "batched";
+                     precision = "f32", spp_map, map_scale = "linear", scene_offset, leaves = "batched",
+                     heightfield = "cells";
   double scene_scale = 1;
   isect::render::RenderOptions o;
   bool no_times = false, quiet = false, map_overlay = false;
@@ -72,6 +73,8 @@ void run(const RenderArgs& a_in) {
   if (!parse(a.light, a.o.light_sampling)) throw isect::cli::Exit(2, "--light-sampling: unknown '" + a.light + "' (regular, random, stratified)");
   if (a.precision != "f32" && a.precision != "f64") throw isect::cli::Exit(2, "--precision: f32 or f64");
   if (a.leaves != "batched" && a.leaves != "scalar") throw isect::cli::Exit(2, "--leaves: batched or scalar");
+  if (a.heightfield != "cells" && a.heightfield != "triangles")
+    throw isect::cli::Exit(2, "--heightfield: cells or triangles");
   a.o.scalar_leaves = a.leaves == "scalar";
   a.o.f64 = a.precision == "f64";
   a.o.maps = !a.maps.empty();
@@ -110,6 +113,7 @@ void run(const RenderArgs& a_in) {
     throw isect::cli::Exit(2, "bad scene: " + a.scene + ": out of memory while loading it");
   }
   transform_scene(scene, a.scene_scale, offset);
+  if (a.heightfield == "triangles") tessellate_heightfields(scene);
   a.o.load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   {  // The image size cap (isect/numbers.hpp), on the size the options and the scene give.
     const double w = a.o.width ? a.o.width : (scene.width ? scene.width : 256);
@@ -204,6 +208,9 @@ void add(CLI::App& root) {
                 "bilinear for height-field cells; bilinear misses non-height-field patches by contract)");
   c->add_option("--box", a->o.box, "box method (BVH nodes and box primitives)");
   c->add_option("--precision", a->precision, "f32 or f64");
+  c->add_option("--heightfield", a->heightfield,
+                "height fields as cells (the 2D DDA and bilinear cells) or triangles (2 per cell, in the BVH)")
+      ->capture_default_str();
   c->add_option("--leaves", a->leaves,
                 "BVH leaf tests: batched (the methods' batched one-ray kernels, f32) or scalar (the registry's "
                 "routines one primitive at a time); the same image")

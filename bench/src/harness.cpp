@@ -1,5 +1,4 @@
 // The timing harness, the machine's peak FMA rate, and the benchmark's CSV/Markdown output.
-#include <immintrin.h>
 
 #include <algorithm>
 #include <chrono>
@@ -117,37 +116,36 @@ std::vector<Timing> time_interleaved(const std::vector<std::function<std::uint64
 // m, blend chains keep their value (the mask c is positive): the values do not matter, only that
 // each operation waits for its chain's previous one.
 namespace op {
-struct Fma { static __m256 f(__m256 a, __m256 m, __m256 c) { return _mm256_fmadd_ps(a, m, c); } };
-struct Add { static __m256 f(__m256 a, __m256, __m256 c) { return _mm256_add_ps(a, c); } };
-struct And {
-  static __m256 f(__m256 a, __m256, __m256) { return _mm256_and_ps(a, _mm256_castsi256_ps(_mm256_set1_epi32(-1))); }
-};
-struct Cmp { static __m256 f(__m256 a, __m256 m, __m256) { return _mm256_cmp_ps(a, m, _CMP_LT_OQ); } };
-struct Min { static __m256 f(__m256 a, __m256 m, __m256) { return _mm256_min_ps(a, m); } };
-struct Blend { static __m256 f(__m256 a, __m256 m, __m256 c) { return _mm256_blendv_ps(a, m, c); } };
+using simd8::f8;
+struct Fma { static f8 f(f8 a, f8 m, f8 c) { return simd8::fma(a, m, c); } };
+struct Add { static f8 f(f8 a, f8, f8 c) { return a + c; } };
+struct And { static f8 f(f8 a, f8, f8) { return simd8::keep(simd8::mask_all(), a); } };
+struct Cmp { static f8 f(f8 a, f8 m, f8) { return simd8::as_float(a < m); } };
+struct Min { static f8 f(f8 a, f8 m, f8) { return simd8::min(a, m); } };
+struct Blend { static f8 f(f8 a, f8 m, f8 c) { return simd8::select(simd8::as_mask(c), a, m); } };
 }  // namespace op
 template <class... Ops> __attribute__((noinline)) static double chains_loop(std::uint64_t iters) {
   constexpr std::size_t n = sizeof...(Ops);
   static_assert(12 % n == 0, "12 chains, an equal number per operation");
   using All = std::tuple<Ops...>;
-  __m256 m = _mm256_set1_ps(0.999999f), c = _mm256_set1_ps(1e-7f);
-#define ISECT_CHAIN_INIT(i) __m256 a##i = _mm256_set1_ps(1.0f + 0.01f * float(i));
+  simd8::f8 m = simd8::splat(0.999999f), c = simd8::splat(1e-7f);
+#define ISECT_CHAIN_INIT(i) simd8::f8 a##i = simd8::splat(1.0f + 0.01f * float(i));
 #define ISECT_CHAIN_STEP(i) a##i = std::tuple_element_t<(i) % n, All>::f(a##i, m, c);
 #define ISECT_CHAINS(X) X(0) X(1) X(2) X(3) X(4) X(5) X(6) X(7) X(8) X(9) X(10) X(11)
   ISECT_CHAINS(ISECT_CHAIN_INIT)
   for (std::uint64_t k = 0; k < iters; ++k) {
     // m and c opaque (no instruction): else a blend on a constant mask is folded away.
-    __asm__ volatile("" : "+x"(m), "+x"(c));
+    simd8::opaque(m);
+    simd8::opaque(c);
     ISECT_CHAINS(ISECT_CHAIN_STEP)
   }
-  __m256 s = _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(a0, a1), _mm256_add_ps(a2, a3)),
-                           _mm256_add_ps(_mm256_add_ps(a4, a5), _mm256_add_ps(a6, a7)));
-  s = _mm256_add_ps(s, _mm256_add_ps(_mm256_add_ps(a8, a9), _mm256_add_ps(a10, a11)));
+  simd8::f8 s = ((a0 + a1) + (a2 + a3)) + ((a4 + a5) + (a6 + a7));
+  s = s + ((a8 + a9) + (a10 + a11));
 #undef ISECT_CHAINS
 #undef ISECT_CHAIN_STEP
 #undef ISECT_CHAIN_INIT
   alignas(32) float out[8];
-  _mm256_store_ps(out, s);
+  simd8::store(out, s);
   return double(out[0]);
 }
 

@@ -88,4 +88,24 @@ std::vector<PeerTiming> embree_sphere_peers(const SphereSet& s, int reps, double
 std::string embree_version();  // empty when not built with Embree
 std::string cgal_version();
 
+// The targets (targets.cpp): a kernel ratio num.ns_per_case / den.ns_per_case (f32 rows), and the
+// tracer's rays/s over Embree's per `isect bench render` row.
+struct RowKey { std::string primitive, method, mode, family; };
+struct KernelTarget {
+  std::string what;
+  RowKey num, den;
+  std::string op;  // ">=" or "<="
+  double value;
+};
+const std::vector<KernelTarget>& kernel_targets();
+extern const double kAchievedLimitTarget;
+struct RenderTarget {
+  std::string row, op;
+  double value;
+};
+const std::vector<RenderTarget>& render_targets();
+bool meets(const std::string& op, double v, double target);
+// "target: WHAT = V (want OP TARGET): met" (or "NOT met").
+std::string target_text(const std::string& what, double v, const std::string& op, double target);
+
 }  // namespace isect::bench

@@ -1,76 +1,171 @@
-// `isect bench render`: our tracer vs Embree 3 on SPD balls' eye rays.
+// `isect bench render` (isect/render_bench.hpp): the tracer as `isect render` runs it beside
+// Embree 3 on the same scenes, cameras, rays and thread count.
+#include "isect/render_bench.hpp"
+
+#if defined(ISECT_HAVE_RENDER)
+
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
-#include <embree3/rtcore.h>
+#include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "internal.hpp"
 #include "isect/render.hpp"
-#include "isect/render_bench.hpp"
 
-namespace isect::render {
+#ifdef ISECT_HAVE_EMBREE
+#include <embree3/rtcore.h>
+#endif
+
+namespace isect {
 namespace {
+using namespace isect::render;
 
-struct EmbreeResult {
-  double build_s = 0, trace_s = 0;
-  std::uint64_t rays = 0, hits = 0;
+struct RowSpec {
+  std::string id;
+  std::string scene;       // a load_scene() spec ("terrain" is the written TOML)
+  bool eye = false;        // --primary-only
+  bool tessellate = false; // --heightfield triangles
 };
 
-// The eye rays of the image, one through each pixel centre (as `--aa none`), in float.
-EmbreeResult run_embree(const Scene& sc, int W, int H, int threads) {
-  EmbreeResult res;
-  RTCDevice dev = rtcNewDevice(("threads=" + std::to_string(threads)).c_str());
-  if (!dev) throw std::runtime_error("embree: rtcNewDevice failed");
-  const auto t0 = std::chrono::steady_clock::now();
-  RTCScene scene = rtcNewScene(dev);
-  std::size_t nsph = 0;
-  for (const Object& o : sc.objects) nsph += o.kind == ShapeKind::sphere;
-  if (nsph) {
-    RTCGeometry g = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_SPHERE_POINT);
-    float* v = static_cast<float*>(
-        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), nsph));
-    std::size_t k = 0;
-    for (const Object& o : sc.objects)
-      if (o.kind == ShapeKind::sphere) {
-        v[4 * k] = float(o.center.x); v[4 * k + 1] = float(o.center.y); v[4 * k + 2] = float(o.center.z);
-        v[4 * k + 3] = float(o.radius);
-        ++k;
+std::vector<RowSpec> row_specs(const RenderBenchOptions& o, const std::string& terrain) {
+  const std::string balls = "builtin:balls:" + std::to_string(o.balls_size);
+  const std::string mount = "builtin:mount:" + std::to_string(o.mount_level);
+  return {{"balls-eye", balls, true, false},      {"terrain-eye", terrain, true, false},
+          {"mount-eye", mount, true, true},       {"balls-full", balls, false, false},
+          {"terrain-full", terrain, false, false}, {"mount-full", mount, false, true}};
+}
+
+// The options `isect render SCENE ...` passes for the row (cli/cmd_render.cpp's defaults: --aa
+// none, rtg6, stratified light sampling, f32, the scene's depth, batched leaves).
+RenderOptions options_of(const RowSpec& r, const RenderBenchOptions& o) {
+  RenderOptions ro;
+  ro.width = o.width;
+  ro.height = o.height;
+  ro.threads = o.threads;
+  ro.primary_only = r.eye;
+  ro.triangle = "watertight";
+  return ro;
+}
+
+std::string command_of(const RowSpec& r, const RenderBenchOptions& o) {
+  std::string c = "isect render " + r.scene + " --width " + std::to_string(o.width) + " --height " +
+                  std::to_string(o.height) + " --threads " + std::to_string(o.threads) + " --triangle watertight";
+  if (r.eye) c += " --primary-only";
+  if (r.tessellate) c += " --heightfield triangles";
+  return c + " --quiet";
+}
+
+Scene load(const RowSpec& r) {
+  Scene s = load_scene(r.scene);
+  if (r.tessellate) tessellate_heightfields(s);
+  return s;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+// ------------------------------------------------------------------------------------ Embree 3
+struct EmbreeRun {
+  double build_s = 0, trace_s = 0;
+  std::uint64_t rays = 0, hits = 0, disagree = 0;
+};
+
+#ifdef ISECT_HAVE_EMBREE
+struct EmbreeScene {
+  RTCDevice dev = nullptr;
+  RTCScene scene = nullptr;
+  double build_s = 0;
+  EmbreeScene(const Scene& sc, int threads) {
+    dev = rtcNewDevice(("threads=" + std::to_string(threads)).c_str());
+    if (!dev) throw std::runtime_error("embree: rtcNewDevice failed");
+    const auto t0 = std::chrono::steady_clock::now();
+    scene = rtcNewScene(dev);
+    std::vector<float> sph, tri;
+    for (const Object& o : sc.objects) {
+      switch (o.kind) {
+        case ShapeKind::sphere:
+          for (double x : {o.center.x, o.center.y, o.center.z, o.radius}) sph.push_back(float(x));
+          break;
+        case ShapeKind::mesh:
+          for (const dvec3& p : o.triangles)
+            for (double x : {p.x, p.y, p.z}) tri.push_back(float(x));
+          break;
+        default:
+          throw std::invalid_argument("embree side: scene '" + sc.name + "' has a shape other than spheres and triangles");
       }
-    rtcCommitGeometry(g);
-    rtcAttachGeometry(scene, g);
-    rtcReleaseGeometry(g);
+      if (o.velocity != dvec3(0.0)) throw std::invalid_argument("embree side: moving objects");
+    }
+    if (!sph.empty()) {
+      RTCGeometry g = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+      auto* v = static_cast<float*>(
+          rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), sph.size() / 4));
+      std::copy(sph.begin(), sph.end(), v);
+      rtcCommitGeometry(g);
+      rtcAttachGeometry(scene, g);
+      rtcReleaseGeometry(g);
+    }
+    if (!tri.empty()) {
+      const std::size_t nv = tri.size() / 3;
+      RTCGeometry g = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_TRIANGLE);
+      auto* v = static_cast<float*>(
+          rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), nv));
+      auto* ix = static_cast<unsigned*>(
+          rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), nv / 3));
+      std::copy(tri.begin(), tri.end(), v);
+      for (std::size_t i = 0; i < nv; ++i) ix[i] = unsigned(i);
+      rtcCommitGeometry(g);
+      rtcAttachGeometry(scene, g);
+      rtcReleaseGeometry(g);
+    }
+    rtcCommitScene(scene);
+    build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
-  std::vector<float> tv;
-  for (const Object& o : sc.objects)
-    if (o.kind == ShapeKind::mesh)
-      for (const dvec3& p : o.triangles) { tv.push_back(float(p.x)); tv.push_back(float(p.y)); tv.push_back(float(p.z)); }
-  if (!tv.empty()) {
-    const std::size_t nv = tv.size() / 3;
-    RTCGeometry g = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_TRIANGLE);
-    float* v = static_cast<float*>(
-        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), nv));
-    unsigned* ix = static_cast<unsigned*>(
-        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), nv / 3));
-    for (std::size_t i = 0; i < tv.size(); ++i) v[i] = tv[i];
-    for (std::size_t i = 0; i < nv; ++i) ix[i] = unsigned(i);
-    rtcCommitGeometry(g);
-    rtcAttachGeometry(scene, g);
-    rtcReleaseGeometry(g);
+  ~EmbreeScene() {
+    rtcReleaseScene(scene);
+    rtcReleaseDevice(dev);
   }
-  rtcCommitScene(scene);
-  const auto t1 = std::chrono::steady_clock::now();
+  EmbreeScene(const EmbreeScene&) = delete;
+  EmbreeScene& operator=(const EmbreeScene&) = delete;
+};
+
+RTCRayHit embree_ray(const float o[3], const float d[3], float tmin, float tmax) {
+  RTCRayHit rh{};
+  rh.ray.org_x = o[0]; rh.ray.org_y = o[1]; rh.ray.org_z = o[2];
+  rh.ray.dir_x = d[0]; rh.ray.dir_y = d[1]; rh.ray.dir_z = d[2];
+  rh.ray.tnear = tmin;
+  rh.ray.tfar = tmax;
+  rh.ray.mask = 0xffffffffu;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  return rh;
+}
+
+// The eye rays of the image through each pixel centre, as `--aa none` (the tracer's primary tiles
+// round the camera's double ray to float the same way).
+EmbreeRun embree_eye(const EmbreeScene& es, const Scene& sc, int W, int H, int threads) {
+  EmbreeRun res;
   const CameraModel cam(sc.camera, W, H);
   std::vector<std::uint64_t> row_hits(std::size_t(H), 0);
-  tbb::global_control gc(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
   tbb::task_arena arena(threads);
-  const auto t2 = std::chrono::steady_clock::now();
+  const auto t0 = std::chrono::steady_clock::now();
   arena.execute([&] {
     tbb::parallel_for(0, H, [&](int y) {
       RTCIntersectContext ctx;
@@ -79,131 +174,266 @@ EmbreeResult run_embree(const Scene& sc, int W, int H, int threads) {
       for (int x = 0; x < W; ++x) {
         dvec3 o, d;
         cam.ray(x + 0.5, y + 0.5, 0, 0, o, d);
-        RTCRayHit rh{};
-        rh.ray.org_x = float(o.x); rh.ray.org_y = float(o.y); rh.ray.org_z = float(o.z);
-        rh.ray.dir_x = float(d.x); rh.ray.dir_y = float(d.y); rh.ray.dir_z = float(d.z);
-        rh.ray.tnear = 0.f;
-        rh.ray.tfar = INFINITY;
-        rh.ray.mask = 0xffffffffu;
-        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-        rtcIntersect1(scene, &ctx, &rh);
+        const float of[3] = {float(o.x), float(o.y), float(o.z)}, df[3] = {float(d.x), float(d.y), float(d.z)};
+        RTCRayHit rh = embree_ray(of, df, 0.f, INFINITY);
+        rtcIntersect1(es.scene, &ctx, &rh);
         hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
       }
       row_hits[std::size_t(y)] = hits;
     });
   });
-  const auto t3 = std::chrono::steady_clock::now();
+  res.trace_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (auto h : row_hits) res.hits += h;
-  res.rays = std::uint64_t(W) * H;
-  res.build_s = std::chrono::duration<double>(t1 - t0).count();
-  res.trace_s = std::chrono::duration<double>(t3 - t2).count();
-  rtcReleaseScene(scene);
-  rtcReleaseDevice(dev);
+  res.rays = std::uint64_t(W) * std::uint64_t(H);
+  res.build_s = es.build_s;
   return res;
 }
 
+// Every recorded ray, closest (rtcIntersect1) or any hit (rtcOccluded1) as the tracer traced it,
+// in blocks of consecutive rays (the tracer's order) spread over the threads.
+EmbreeRun embree_replay(const EmbreeScene& es, const RayLog& log, int threads) {
+  EmbreeRun res;
+  constexpr std::size_t kBlock = 1024;
+  const std::size_t n = log.rays.size(), blocks = (n + kBlock - 1) / kBlock;
+  std::vector<std::uint64_t> hits(blocks, 0), disagree(blocks, 0);
+  tbb::task_arena arena(threads);
+  const auto t0 = std::chrono::steady_clock::now();
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
+      RTCIntersectContext ctx;
+      rtcInitIntersectContext(&ctx);
+      std::uint64_t h = 0, dis = 0;
+      for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
+        const RayRecord& r = log.rays[i];
+        RTCRayHit rh = embree_ray(r.o, r.d, std::max(r.tmin, 0.f), r.tmax);
+        bool hit;
+        if (r.any_hit) {
+          rtcOccluded1(es.scene, &ctx, &rh.ray);
+          hit = rh.ray.tfar < 0;  // Embree's occluded mark: tfar = -inf
+        } else {
+          rtcIntersect1(es.scene, &ctx, &rh);
+          hit = rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+        }
+        h += hit;
+        dis += hit != r.hit;
+      }
+      hits[b] = h;
+      disagree[b] = dis;
+    });
+  });
+  res.trace_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (std::size_t b = 0; b < blocks; ++b) { res.hits += hits[b]; res.disagree += disagree[b]; }
+  res.rays = n;
+  res.build_s = es.build_s;
+  return res;
+}
+#endif
+
+// ------------------------------------------------------------------------- `isect render` itself
+// Runs the row's command (the `isect` program) once into a fresh directory and reads the rays/s it
+// wrote to its statistics JSON; 0 when it could not run.
+double cli_rays_per_second(const std::string& binary, const RowSpec& r, const RenderBenchOptions& o,
+                           const std::string& dir) {
+  const std::string out = dir + "/cli-" + r.id + ".exr", json = dir + "/cli-" + r.id + ".json";
+  std::vector<std::string> args = {binary, "render", r.scene, "--width", std::to_string(o.width), "--height",
+                                   std::to_string(o.height), "--threads", std::to_string(o.threads), "--triangle",
+                                   "watertight", "--quiet", "--out", out};
+  if (r.eye) args.push_back("--primary-only");
+  if (r.tessellate) { args.push_back("--heightfield"); args.push_back("triangles"); }
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) return 0;
+  if (pid == 0) {
+    std::freopen("/dev/null", "w", stdout);
+    execv(binary.c_str(), argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return 0;
+  std::ifstream in(json);
+  if (!in) return 0;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    return j.value("rays_per_second", 0.0);
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
+// ---------------------------------------------------------------------------------------- rows
+struct Row {
+  RowSpec spec;
+  std::string command, methods;
+  std::uint64_t rays = 0, hits = 0, nodes = 0, tests = 0;
+  double ours = 0, embree = 0, cli = 0;  // rays/s (medians)
+  double ours_build = 0, embree_build = 0;
+  std::uint64_t embree_rays = 0, embree_hits = 0, disagree = 0;
+  const bench::RenderTarget* target = nullptr;
+  double ratio() const { return embree > 0 ? ours / embree : 0; }
+};
+
+std::uint64_t primitive_tests(const RenderStats& s) {
+  std::uint64_t n = 0;
+  for (const auto& [k, v] : s.tests)
+    if (k.rfind("bvh-box/", 0) != 0 && k.rfind("patch/", 0) != 0) n += v;  // cells count under both
+  return n;
+}
+
+Row run_row(const RowSpec& spec, const RenderBenchOptions& o, const std::string& dir) {
+  Row row;
+  row.spec = spec;
+  row.command = command_of(spec, o);
+  for (const bench::RenderTarget& t : bench::render_targets())
+    if (t.row == spec.id) row.target = &t;
+  const Scene sc = load(spec);
+  RenderOptions ro = options_of(spec, o);
+#ifdef ISECT_HAVE_EMBREE
+  const EmbreeScene es(sc, o.threads);
+  RayLog log;
+  if (!spec.eye) {  // the rays the render traces, recorded by a run of their own (not timed)
+    RenderOptions rec = ro;
+    rec.ray_log = &log;
+    render::render(sc, rec);
+  }
+#endif
+  std::vector<double> ours, theirs;
+  for (int i = 0; i < o.reps; ++i) {
+    const RenderResult r = render::render(sc, ro);
+    ours.push_back(r.stats.rays_per_second);
+    if (i == 0) {
+      row.methods = r.methods;
+      row.rays = r.stats.total_rays();
+      row.hits = spec.eye ? r.stats.primary_hits : 0;
+      row.nodes = r.stats.bvh_nodes;
+      row.tests = primitive_tests(r.stats);
+      row.ours_build = r.stats.t_build;
+    }
+#ifdef ISECT_HAVE_EMBREE
+    const EmbreeRun e = spec.eye ? embree_eye(es, sc, r.width, r.height, o.threads) : embree_replay(es, log, o.threads);
+    theirs.push_back(e.trace_s > 0 ? double(e.rays) / e.trace_s : 0);
+    row.embree_rays = e.rays;
+    row.embree_hits = e.hits;
+    row.embree_build = e.build_s;
+    row.disagree = spec.eye ? std::uint64_t(std::llabs(std::int64_t(row.hits) - std::int64_t(e.hits))) : e.disagree;
+#endif
+  }
+  row.ours = median(ours);
+  row.embree = median(theirs);
+  if (!o.isect_binary.empty()) row.cli = cli_rays_per_second(o.isect_binary, spec, o, dir);
+  return row;
+}
+
+std::string fmt(const char* f, double x) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, x);
+  return b;
+}
+
 }  // namespace
-}  // namespace isect::render
 
-namespace isect {
-using namespace isect::render;
+std::vector<std::string> render_bench_rows() {
+  std::vector<std::string> ids;
+  for (const RowSpec& r : row_specs(RenderBenchOptions{}, "")) ids.push_back(r.id);
+  return ids;
+}
 
-int run_render_bench(const RenderBenchOptions& bo, std::ostream& out) {
-  const Scene sc = builtin_scene("balls", bo.size_factor);
-  std::size_t nsph = 0;
-  for (const Object& o : sc.objects) nsph += o.kind == ShapeKind::sphere;
-  RenderOptions o;
-  o.width = bo.width;
-  o.height = bo.height;
-  o.threads = bo.threads;
-  o.primary_only = true;
-  o.aa = PixelSampling::none;
-  // Best of five for every side, the sides interleaved (ours, ours with the registry's node test,
-  // Embree, and again): the machine is shared, and a burst of load then hits all three alike. Ours
-  // twice: the renderer's default (in f32 the BVH nodes through the render-internal 4-wide twin
-  // slab_robust_rcp), which is the row compared with Embree, and the registry's slab_robust called
-  // at every node, for reference.
-  constexpr int kReps = 5;
-  RenderResult def, reg;
-  EmbreeResult eb;
-  auto keep = [](RenderResult& best, RenderResult r, int i) {
-    if (i == 0 || r.stats.t_trace < best.stats.t_trace) best = std::move(r);
+int run_render_bench(const RenderBenchOptions& o, std::ostream& out) {
+  if (o.width < 1 || o.height < 1 || o.threads < 1 || o.reps < 1)
+    throw std::invalid_argument("bench render: width, height, threads and reps must be >= 1");
+  const std::vector<std::string> all = render_bench_rows();
+  for (const std::string& id : o.rows)
+    if (std::find(all.begin(), all.end(), id) == all.end())
+      throw std::invalid_argument("bench render: unknown row '" + id + "'");
+  auto wanted = [&](const std::string& id) {
+    return o.rows.empty() || std::find(o.rows.begin(), o.rows.end(), id) != o.rows.end();
   };
-  for (int i = 0; i < kReps; ++i) {
-    o.box = "";
-    keep(def, isect::render::render(sc, o), i);
-    o.box = "slab_robust";
-    keep(reg, isect::render::render(sc, o), i);
-    EmbreeResult e = run_embree(sc, bo.width, bo.height, bo.threads);
-    if (i == 0 || e.trace_s < eb.trace_s) eb = e;
+  std::string dir = o.scene_dir;
+  if (dir.empty()) {
+    char tmpl[] = "/tmp/isect-bench-render-XXXXXX";
+    if (!mkdtemp(tmpl)) throw std::runtime_error("bench render: cannot create a temporary directory");
+    dir = tmpl;
   }
-  const double ours = double(def.stats.primary) / def.stats.t_trace;
-  const double theirs = double(eb.rays) / eb.trace_s;
-  const double ours_reg = double(reg.stats.primary) / reg.stats.t_trace;
-  const double ratio = ours / theirs, ratio_reg = ours_reg / theirs;
-  const double hit_diff = std::max(std::fabs(double(def.stats.primary_hits) - double(eb.hits)),
-                                   std::fabs(double(reg.stats.primary_hits) - double(eb.hits))) /
-                          double(eb.rays);
-  const char* bvh = "4-wide BVH (binned SAH, binary tree collapsed), nearest child first";
-  // Which node test the default row ran: the eye rays per form of slab_robust_rcp (float: four
-  // children per SSE float instruction; double-folded / double-widening: two per SSE double one).
-  auto forms = [](const RenderResult& r) {
-    std::string f;
-    for (const auto& [k, v] : r.stats.node_test_rays) f += (f.empty() ? "" : ", ") + k + " " + std::to_string(v);
-    return f.empty() ? std::string("none (a registry routine at every node)") : f;
-  };
-  const std::string def_forms = forms(def);
-  const std::string def_methods = def.methods + " node_test_rays: " + def_forms;
-  char buf[4096];
-  if (bo.format == "csv") {
-    std::snprintf(buf, sizeof buf,
-                  "tracer,methods,spheres,width,height,threads,rays,hits,build_s,trace_s,rays_per_s\n"
-                  "isect,\"%s\",%zu,%d,%d,%d,%llu,%llu,%.6f,%.6f,%.0f\n"
-                  "embree3,\"bvh+sphere_point\",%zu,%d,%d,%d,%llu,%llu,%.6f,%.6f,%.0f\n"
-                  "isect,\"%s\",%zu,%d,%d,%d,%llu,%llu,%.6f,%.6f,%.0f\n",
-                  def_methods.c_str(), nsph, bo.width, bo.height, bo.threads,
-                  (unsigned long long)def.stats.primary, (unsigned long long)def.stats.primary_hits,
-                  def.stats.t_build, def.stats.t_trace, ours, nsph, bo.width, bo.height, bo.threads,
-                  (unsigned long long)eb.rays, (unsigned long long)eb.hits, eb.build_s, eb.trace_s, theirs,
-                  reg.methods.c_str(), nsph, bo.width, bo.height, bo.threads, (unsigned long long)reg.stats.primary,
-                  (unsigned long long)reg.stats.primary_hits, reg.stats.t_build, reg.stats.t_trace, ours_reg);
-  } else if (bo.format == "json") {
-    std::snprintf(buf, sizeof buf,
-                  "{\"scene\": \"balls:%d\", \"spheres\": %zu, \"width\": %d, \"height\": %d, \"threads\": %d,\n"
-                  " \"bvh\": \"%s\", \"node_test_rays\": \"%s\",\n"
-                  " \"isect\": {\"methods\": \"%s\", \"rays\": %llu, \"hits\": %llu, \"build_s\": %.6f, "
-                  "\"trace_s\": %.6f, \"rays_per_s\": %.0f},\n"
-                  " \"embree3\": {\"rays\": %llu, \"hits\": %llu, \"build_s\": %.6f, \"trace_s\": %.6f, "
-                  "\"rays_per_s\": %.0f},\n \"isect_slab_robust\": {\"methods\": \"%s\", \"hits\": %llu, "
-                  "\"trace_s\": %.6f, \"rays_per_s\": %.0f},\n \"ratio\": %.4f, \"ratio_slab_robust\": %.4f}\n",
-                  bo.size_factor, nsph, bo.width, bo.height, bo.threads, bvh, def_forms.c_str(), def.methods.c_str(),
-                  (unsigned long long)def.stats.primary, (unsigned long long)def.stats.primary_hits,
-                  def.stats.t_build, def.stats.t_trace, ours, (unsigned long long)eb.rays,
-                  (unsigned long long)eb.hits, eb.build_s, eb.trace_s, theirs, reg.methods.c_str(),
-                  (unsigned long long)reg.stats.primary_hits, reg.stats.t_trace, ours_reg, ratio, ratio_reg);
+  std::string terrain;
+  for (const RowSpec& r : row_specs(o, "terrain"))
+    if (wanted(r.id) && r.scene == "terrain") terrain = write_terrain_scene(dir, o.terrain_cells);
+  std::vector<Row> rows;
+  for (const RowSpec& r : row_specs(o, terrain))
+    if (wanted(r.id)) rows.push_back(run_row(r, o, dir));
+
+  int rc = 0;
+  for (const Row& r : rows)
+    if (r.rays && double(r.disagree) > 0.005 * double(r.spec.eye ? r.rays : r.embree_rays)) rc = 1;
+  auto per_ray = [](std::uint64_t n, const Row& r) { return r.rays ? double(n) / double(r.rays) : 0; };
+  const std::string embree = bench::embree_version();
+  if (o.format == "csv") {
+    out << "row,command,methods,rays,rays_per_s,ns_per_ray,nodes_per_ray,tests_per_ray,embree_rays_per_s,ratio,"
+           "target,met,cli_rays_per_s,hit_disagreements\n";
+    for (const Row& r : rows)
+      out << r.spec.id << ",\"" << r.command << "\",\"" << r.methods << "\"," << r.rays << ',' << fmt("%.0f", r.ours)
+          << ',' << fmt("%.2f", r.ours > 0 ? 1e9 / r.ours : 0) << ',' << fmt("%.2f", per_ray(r.nodes, r)) << ','
+          << fmt("%.2f", per_ray(r.tests, r)) << ',' << fmt("%.0f", r.embree) << ',' << fmt("%.3f", r.ratio()) << ','
+          << (r.target ? r.target->op + fmt("%.2f", r.target->value) : "") << ','
+          << (r.target ? (bench::meets(r.target->op, r.ratio(), r.target->value) ? "yes" : "no") : "") << ','
+          << fmt("%.0f", r.cli) << ',' << r.disagree << '\n';
+  } else if (o.format == "json") {
+    nlohmann::ordered_json j;
+    j["width"] = o.width;
+    j["height"] = o.height;
+    j["threads"] = o.threads;
+    j["reps"] = o.reps;
+    j["embree"] = embree;
+    for (const Row& r : rows) {
+      nlohmann::ordered_json x;
+      x["row"] = r.spec.id;
+      x["command"] = r.command;
+      x["methods"] = r.methods;
+      x["rays"] = r.rays;
+      x["rays_per_s"] = r.ours;
+      x["ns_per_ray"] = r.ours > 0 ? 1e9 / r.ours : 0;
+      x["nodes_per_ray"] = per_ray(r.nodes, r);
+      x["tests_per_ray"] = per_ray(r.tests, r);
+      x["build_s"] = r.ours_build;
+      x["embree_rays_per_s"] = r.embree;
+      x["embree_build_s"] = r.embree_build;
+      x["ratio"] = r.ratio();
+      if (r.target) x["target"] = r.target->op + " " + fmt("%.2f", r.target->value);
+      x["cli_rays_per_s"] = r.cli;
+      x["hit_disagreements"] = r.disagree;
+      j["rows"].push_back(x);
+    }
+    out << j.dump(1) << "\n";
   } else {
-    std::snprintf(buf, sizeof buf,
-                  "SPD balls size factor %d (%zu spheres), %dx%d eye rays, %d threads, best of %d (interleaved)\n"
-                  "isect: %s; default row's eye rays by node test form: %s\n\n"
-                  "| tracer | methods | hits | build s | trace s | rays/s |\n"
-                  "|---|---|---|---|---|---|\n"
-                  "| isect (default) | %s | %llu | %.3f | %.3f | %.3g |\n"
-                  "| embree3 | own BVH + sphere_point | %llu | %.3f | %.3f | %.3g |\n"
-                  "| isect | %s | %llu | %.3f | %.3f | %.3g |\n\n"
-                  "isect / embree = %.2f with the default node test (goal >= 0.5; wanted >= 0.6); %.2f with the registry's "
-                  "slab_robust at every node\n",
-                  bo.size_factor, nsph, bo.width, bo.height, bo.threads, kReps, bvh, def_forms.c_str(), def.methods.c_str(),
-                  (unsigned long long)def.stats.primary_hits, def.stats.t_build, def.stats.t_trace, ours,
-                  (unsigned long long)eb.hits, eb.build_s, eb.trace_s, theirs, reg.methods.c_str(),
-                  (unsigned long long)reg.stats.primary_hits, reg.stats.t_build, reg.stats.t_trace, ours_reg, ratio,
-                  ratio_reg);
+    out << "isect bench render: " << o.width << "x" << o.height << ", " << o.threads << " threads, median of " << o.reps
+        << " repetitions per side, the sides in turn; Embree " << (embree.empty() ? "(not built)" : embree)
+        << " with its defaults (RTC_SCENE_FLAG_NONE). Eye rows: pixel-centre eye rays; full rows: every ray the render"
+           " traced, replayed through Embree (rtcIntersect1 / rtcOccluded1 as traced). rays/s = rays / trace time,"
+           " as isect render prints it; ns/ray = 1e9 / (rays/s), wall clock over the threads.\n\n"
+        << "| row | rays | isect rays/s | ns/ray | nodes/ray | tests/ray | embree3 rays/s | isect/embree | target |"
+           " isect render (CLI) rays/s |\n|---|---:|---:|---:|---:|---:|---:|---:|---|---:|\n";
+    for (const Row& r : rows) {
+      out << "| " << r.spec.id << " | " << r.rays << " | " << fmt("%.3g", r.ours) << " | "
+          << fmt("%.1f", r.ours > 0 ? 1e9 / r.ours : 0) << " | " << fmt("%.2f", per_ray(r.nodes, r)) << " | "
+          << fmt("%.2f", per_ray(r.tests, r)) << " | " << fmt("%.3g", r.embree) << " | " << fmt("%.2f", r.ratio())
+          << " | ";
+      if (r.target)
+        out << r.target->op << " " << fmt("%.1f", r.target->value) << ": "
+            << (bench::meets(r.target->op, r.ratio(), r.target->value) ? "met" : "NOT met");
+      out << " | " << (r.cli > 0 ? fmt("%.3g", r.cli) + " (" + fmt("%.0f", 100 * r.cli / r.ours) + "%)" : "-") << " |\n";
+    }
+    out << "\n";
+    for (const Row& r : rows) {
+      out << "- " << r.spec.id << ": `" << r.command << "`; " << r.methods << "; build " << fmt("%.3f", r.ours_build)
+          << " s (embree " << fmt("%.3f", r.embree_build) << " s)";
+      if (r.disagree) out << "; hits differing from Embree's: " << r.disagree;
+      out << "\n";
+    }
   }
-  out << buf;
-  if (hit_diff > 1e-3) {
-    out << "hit counts disagree on " << hit_diff * 100 << "% of the rays\n";
-    return 1;
-  }
-  return 0;
+  if (rc) out << "hit counts disagree with Embree's on more than 0.5% of a row's rays\n";
+  return rc;
 }
 
 }  // namespace isect
+
+#endif  // ISECT_HAVE_RENDER

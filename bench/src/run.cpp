@@ -394,36 +394,17 @@ std::string fmt2(double x) {
   return buf;
 }
 
-// The issue's targets, checked on the numbers of this run (random triangles).
+// The targets (targets.cpp), checked on the numbers of this run.
 void target_notes(BenchResult& r) {
-  const BenchRow* ms = find_row(r, "triangle", "moller_trumbore", "f32", "scalar", "random");
-  const BenchRow* mb = find_row(r, "triangle", "moller_trumbore", "f32", "batch8", "random");
-  const BenchRow* ws = find_row(r, "triangle", "watertight", "f32", "scalar", "random");
-  const BenchRow* wb = find_row(r, "triangle", "watertight", "f32", "batch8", "random");
-  const BenchRow* hw = find_row(r, "triangle", "moller_trumbore_avx2_handwritten", "f32", "peer", "random");
-  const BenchRow* fb = find_row(r, "triangle", "moller_trumbore_fma", "f32", "batch8", "random");
-  const BenchRow* hf = find_row(r, "triangle", "moller_trumbore_fma_avx2_handwritten", "f32", "peer", "random");
-  auto check = [&](const char* what, double v, const char* op, double target, bool ok) {
-    r.notes.push_back(std::string("target: ") + what + " = " + fmt2(v) + " (want " + op + " " + fmt2(target) +
-                      "): " + (ok ? "met" : "NOT met"));
-  };
-  if (ms && mb) check("scalar/batch8 moller_trumbore f32 (random)", ms->ns_per_case / mb->ns_per_case, ">=", 2.5,
-                      ms->ns_per_case / mb->ns_per_case >= 2.5);
-  if (mb && wb) check("batch8 watertight / batch8 moller_trumbore (random)", wb->ns_per_case / mb->ns_per_case, "<=",
-                      1.5, wb->ns_per_case / mb->ns_per_case <= 1.5);
-  // The one-ray layout (random_1x64): watertight's per-ray work done once per ray, as Woop et al.
-  // designed it, against both batched moller_trumbore kernels on the same pairs.
-  const std::string one = kOneRayFamily;
-  const BenchRow* m8 = find_row(r, "triangle", "moller_trumbore", "f32", "batch8", one);
-  const BenchRow* m1 = find_row(r, "triangle", "moller_trumbore_1ray", "f32", "batch8", one);
-  const BenchRow* w1 = find_row(r, "triangle", "watertight_1ray", "f32", "batch8", one);
-  if (m8 && w1) check(("batch8 watertight_1ray / batch8 moller_trumbore (" + one + ")").c_str(),
-                      w1->ns_per_case / m8->ns_per_case, "<=", 1.5, w1->ns_per_case / m8->ns_per_case <= 1.5);
-  if (m1 && w1) check(("batch8 watertight_1ray / batch8 moller_trumbore_1ray (" + one + ")").c_str(),
-                      w1->ns_per_case / m1->ns_per_case, "<=", 1.5, w1->ns_per_case / m1->ns_per_case <= 1.5);
-  // The same with a ray per pack: the preparation (validity; watertight's axes, 1/d[kz] and shear
-  // constants, in scalar code) paid per 8 pairs. Information: not the layout the kernels are for.
-  const std::string one8 = kOneRayFamily8;
+  for (const KernelTarget& t : kernel_targets()) {
+    const BenchRow* num = find_row(r, t.num.primitive, t.num.method, "f32", t.num.mode, t.num.family);
+    const BenchRow* den = find_row(r, t.den.primitive, t.den.method, "f32", t.den.mode, t.den.family);
+    if (num && den && den->ns_per_case > 0) r.notes.push_back(target_text(t.what, num->ns_per_case / den->ns_per_case, t.op, t.value));
+  }
+  // Information, not targets: the one-ray kernels with a ray per pack (each ray's preparation, in
+  // scalar code, paid per 8 pairs: not the layout the kernels are for), and the unfused kernel
+  // against the FMA peer (different arithmetic).
+  const std::string one = kOneRayFamily, one8 = kOneRayFamily8;
   const BenchRow* m8b = find_row(r, "triangle", "moller_trumbore", "f32", "batch8", one8);
   const BenchRow* w1b = find_row(r, "triangle", "watertight_1ray", "f32", "batch8", one8);
   const BenchRow* m1b = find_row(r, "triangle", "moller_trumbore_1ray", "f32", "batch8", one8);
@@ -432,24 +413,8 @@ void target_notes(BenchResult& r) {
                       "moller_trumbore = " + fmt2(w1b->ns_per_case / m8b->ns_per_case) + ", / batch8 "
                       "moller_trumbore_1ray = " + fmt2(w1b->ns_per_case / m1b->ns_per_case) +
                       " (each ray's preparation paid per 8 pairs)");
-  // The accurate rungs (issue 15): the accurate watertight against batched float moller_trumbore,
-  // one ray per 64 triangles (the layout of a BVH traversal) and eight rays per pack.
-  const BenchRow* wa1 = find_row(r, "triangle", "watertight_accurate_1ray", "f32", "batch8", one);
-  const BenchRow* wa8 = find_row(r, "triangle", "watertight_accurate", "f32", "batch8", "random");
-  if (m8 && wa1) check(("batch8 watertight_accurate_1ray / batch8 moller_trumbore (" + one + ")").c_str(),
-                       wa1->ns_per_case / m8->ns_per_case, "<=", 2.5, wa1->ns_per_case / m8->ns_per_case <= 2.5);
-  if (m1 && wa1) check(("batch8 watertight_accurate_1ray / batch8 moller_trumbore_1ray (" + one + ")").c_str(),
-                       wa1->ns_per_case / m1->ns_per_case, "<=", 2.5, wa1->ns_per_case / m1->ns_per_case <= 2.5);
-  if (mb && wa8) check("batch8 watertight_accurate / batch8 moller_trumbore (random)", wa8->ns_per_case / mb->ns_per_case,
-                       "<=", 2.5, wa8->ns_per_case / mb->ns_per_case <= 2.5);
-  if (ms && ws) check("scalar watertight / scalar moller_trumbore f32 (random)", ws->ns_per_case / ms->ns_per_case,
-                      "<=", 1.15, ws->ns_per_case / ms->ns_per_case <= 1.15);
-  // Each batched kernel against the hand-written kernel of the same arithmetic (unfused against
-  // unfused, FMA against FMA); the cross pair is printed as information, not as a target.
-  if (mb && hw) check("batch8 moller_trumbore / hand-written AVX2 unfused (random)", mb->ns_per_case / hw->ns_per_case,
-                      "<=", 1.0, mb->ns_per_case <= hw->ns_per_case);
-  if (fb && hf) check("batch8 moller_trumbore_fma / hand-written AVX2 FMA (random)", fb->ns_per_case / hf->ns_per_case,
-                      "<=", 1.0, fb->ns_per_case <= hf->ns_per_case);
+  const BenchRow* mb = find_row(r, "triangle", "moller_trumbore", "f32", "batch8", "random");
+  const BenchRow* hf = find_row(r, "triangle", "moller_trumbore_fma_avx2_handwritten", "f32", "peer", "random");
   if (mb && hf)
     r.notes.push_back("information: batch8 moller_trumbore (unfused) / hand-written AVX2 FMA (random) = " +
                       fmt2(mb->ns_per_case / hf->ns_per_case) + " (different arithmetic: the FMA kernel computes "
@@ -457,7 +422,7 @@ void target_notes(BenchResult& r) {
   for (const KernelNote& k : r.kernels)
     if (k.family == "random" || (k.family == one && k.method.find("_1ray") != std::string::npos))
       r.notes.push_back("achieved/limit " + k.primitive + "/" + k.method + " (" + k.family + "): " + fmt2(100 * k.achieved) +
-                        "% (want >= 75%)");
+                        "% (want >= " + std::to_string(int(100 * kAchievedLimitTarget + 0.5)) + "%)");
   std::size_t bad = 0, all = 0;
   for (const KernelNote& k : r.kernels) {
     bad += k.mismatches;

@@ -29,6 +29,7 @@ template <class T> struct Frame {
   std::vector<dvec3> vertex_normals;
   std::map<std::string, std::string> method_name;  // "triangle" -> "watertight", ...
   std::string methods;                             // "triangle=watertight ... precision=f32"
+  RayRecorder recorder;                            // the rays traced, when opt.ray_log asks (f32)
 };
 
 inline dvec3 D(const vec3<float>& v) { return dvec3(double(v.x), double(v.y), double(v.z)); }

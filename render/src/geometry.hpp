@@ -18,6 +18,7 @@
 #include <vector>
 
 #include <glm/geometric.hpp>
+#include <tbb/enumerable_thread_specific.h>
 
 #include "isect/batch8.hpp"
 #include "isect/bvh4.hpp"
@@ -101,6 +102,9 @@ struct LeafPacks {
   std::uint32_t ntri = 0, nsph = 0, npat = 0;
 };
 
+// The rays of a run and their answers, per thread (RenderOptions::ray_log).
+using RayRecorder = tbb::enumerable_thread_specific<std::vector<RayRecord>>;
+
 template <class T> struct Geometry {
   using Node4 = bvh4::Node4<T>;
   std::vector<Sphere<T>> spheres;
@@ -125,6 +129,7 @@ template <class T> struct Geometry {
   TriangleKernel tri_kernel = TriangleKernel::none;
   bool sph_kernel = false, pat_kernel = false;
   bool any_moving = true;  // some object moves (set by build())
+  RayRecorder* recorder = nullptr;  // records every closest() and occluded() ray (f32 runs)
 
   // Batched leaves (built by build() when batched): per primitive position, the index in `leaves`
   // of the leaf starting there.
@@ -413,6 +418,7 @@ template <class T> struct Geometry {
     }
     c.nodes += bc.nodes;
     c.box_tests += bc.boxes;
+    if (recorder) record(r, false, leaf.best.hit);
     return leaf.best;
   }
 
@@ -431,7 +437,18 @@ template <class T> struct Geometry {
     }
     c.nodes += bc.nodes;
     c.box_tests += bc.boxes;
+    if (recorder) record(r, true, hit);
     return hit;
+  }
+
+  // The bytes of the primitives, the BVH and the leaf packs (RenderStats::geometry_bytes).
+  std::uint64_t bytes() const {
+    std::uint64_t n = 0;
+    auto add = [&](const auto& v) { n += std::uint64_t(v.size()) * sizeof(v[0]); };
+    add(spheres); add(triangles); add(boxes); add(patches); add(cones); add(prims); add(velocity);
+    for (const HField<T>& f : hfields) n += sizeof(f) + std::uint64_t(f.hf.h.size()) * sizeof(T);
+    add(bvh.nodes); add(leaf_at); add(leaves); add(tri8); add(sph8); add(pat8);
+    return n;
   }
 
   // ------------------------------------------------------------------ build
@@ -505,6 +522,12 @@ template <class T> struct Geometry {
     for (const Node4& n : bvh.nodes)
       for (int i = 0; i < 4; ++i)
         if (n.child[i] != Node4::kEmpty && n.count[i]) f(n.child[i], n.count[i]);
+  }
+
+  void record(const Ray<T>& r, bool any, bool hit) const {
+    recorder->local().push_back({{float(r.o.x), float(r.o.y), float(r.o.z)},
+                                 {float(r.d.x), float(r.d.y), float(r.d.z)},
+                                 float(r.tmin), float(r.tmax), any, hit});
   }
 
   box::RcpForm want_form() const {

@@ -210,6 +210,7 @@ std::string stats_text(const RenderResult& r) {
   o << "tests       ";
   for (const auto& [k, v] : s.tests) o << " " << k << " " << v << ";";
   o << "\nbvh nodes    " << s.bvh_nodes << "\n";
+  o << "geometry     " << s.geometry_bytes << " bytes (primitives, BVH, leaf packs)\n";
   if (!s.node_test_rays.empty()) {
     o << "node test    rays per form:";
     for (const auto& [k, v] : s.node_test_rays) o << " " << k << " " << v << ";";

@@ -188,6 +188,10 @@ template <class T> void build_scene(Frame<T>& fr) {
   g.batched = g.batched && !batched.empty();
   note("leaves", g.batched ? "batched(" + batched + ")" : std::string("scalar"));
   fr.methods += std::string(" precision=") + (sizeof(T) == 8 ? "f64" : "f32");
+  if (opt.ray_log) {
+    if (sizeof(T) != 4) throw std::invalid_argument("the ray log records f32 runs only");
+    g.recorder = &fr.recorder;
+  }
   g.build(bp);
 }
 

@@ -47,4 +47,26 @@ void transform_scene(Scene& sc, double s, const dvec3& t) {
   c.focus_distance *= s;
 }
 
+void tessellate_heightfields(Scene& sc) {
+  for (Object& o : sc.objects) {
+    if (o.kind != ShapeKind::heightfield) continue;
+    const HeightFieldData& h = o.hf;
+    std::vector<dvec3> tris;
+    tris.reserve(std::size_t(h.nx) * std::size_t(h.ny) * 6);
+    const std::size_t w = std::size_t(h.nx) + 1;
+    auto v = [&](int i, int j) {
+      return dvec3(h.x0 + i * h.sx, h.y0 + j * h.sy, h.h[std::size_t(j) * w + std::size_t(i)]);
+    };
+    for (int j = 0; j < h.ny; ++j)
+      for (int i = 0; i < h.nx; ++i) {
+        const dvec3 p00 = v(i, j), p10 = v(i + 1, j), p01 = v(i, j + 1), p11 = v(i + 1, j + 1);
+        for (const dvec3& p : {p00, p10, p11, p00, p11, p01}) tris.push_back(p);
+      }
+    o.kind = ShapeKind::mesh;
+    o.triangles = std::move(tris);
+    o.normals.clear();
+    o.hf = {};
+  }
+}
+
 }  // namespace isect::render

@@ -144,9 +144,18 @@ template <class T> RenderResult render_t(const Scene& sc, const RenderOptions& o
   const auto t2 = std::chrono::steady_clock::now();
   res.stats.t_load = opt.load_seconds;
   res.stats.t_build = std::chrono::duration<double>(t1 - t0).count();
+  res.stats.geometry_bytes = fr.g.bytes();
   res.stats.t_trace = std::chrono::duration<double>(t2 - t1).count();
   res.stats.rays_per_second = res.stats.t_trace > 0 ? double(res.stats.total_rays()) / res.stats.t_trace : 0;
   res.stats.peak_rss_kb = peak_rss_kb();
+  if (opt.ray_log) {
+    opt.ray_log->rays.clear();
+    opt.ray_log->thread_begin.clear();
+    for (const std::vector<RayRecord>& v : fr.recorder) {
+      opt.ray_log->thread_begin.push_back(opt.ray_log->rays.size());
+      opt.ray_log->rays.insert(opt.ray_log->rays.end(), v.begin(), v.end());
+    }
+  }
   return res;
 }
 

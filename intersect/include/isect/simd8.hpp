@@ -124,6 +124,11 @@ inline f8 copysign(f8 mag, f8 sgn) {
   const __m256 s = _mm256_set1_ps(-0.0f);
   return {_mm256_or_ps(_mm256_andnot_ps(s, mag.v), _mm256_and_ps(s, sgn.v))};
 }
+// The bits of a float vector as a mask and back (no instruction), and a barrier that hides a
+// value from the optimiser (machine probes: a loop-invariant operand must stay an operand).
+inline m8 as_mask(f8 a) { return {a.v}; }
+inline f8 as_float(m8 m) { return {m.v}; }
+inline void opaque(f8& a) { __asm__ volatile("" : "+x"(a.v)); }
 inline m8 from_bits(unsigned b) {
   const __m256i sel = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
   const __m256i x = _mm256_and_si256(_mm256_set1_epi32(int(b)), sel);
@@ -330,6 +335,15 @@ template <class T, int N> inline unsigned bits(mask<T, N> m) {
 }
 template <class T, int N> inline bool any(mask<T, N> m) { return bits(m) != 0; }
 inline m8 from_bits(unsigned b) { m8 r; for (int i = 0; i < 8; ++i) r.v[i] = ((b >> i) & 1u) ? ~0u : 0u; return r; }
+inline m8 as_mask(f8 a) { m8 r; std::memcpy(r.v, a.v, sizeof r.v); return r; }
+inline f8 as_float(m8 m) { f8 r; std::memcpy(r.v, m.v, sizeof r.v); return r; }
+inline void opaque(f8& a) {
+#if defined(__GNUC__)
+  __asm__ volatile("" : : "r"(&a) : "memory");
+#else
+  (void)a;
+#endif
+}
 
 inline f4 low(f8 a) { f4 r; std::memcpy(r.v, a.v, sizeof r.v); return r; }
 inline f4 high(f8 a) { f4 r; std::memcpy(r.v, a.v + 4, sizeof r.v); return r; }

@@ -119,6 +119,11 @@ struct SceneError : std::runtime_error {
 // scale or distance from the origin. s must be finite and > 0, t finite (std::invalid_argument).
 void transform_scene(Scene& scene, double s, const dvec3& t);
 
+// Replaces every height field by its 2 nx ny triangles (a mesh of the same material and motion):
+// each cell's corners (x0 + i sx, y0 + j sy, h) split along the diagonal from (i, j) to
+// (i+1, j+1), flat shaded. The same terrain for the BVH instead of the 2D DDA and bilinear cells.
+void tessellate_heightfields(Scene& scene);
+
 // "builtin:NAME" (optionally "builtin:NAME:SIZE"), a .toml file or a .nff file.
 Scene load_scene(const std::string& spec);
 Scene parse_scene_toml(const std::string& text, const std::string& filename);
@@ -127,6 +132,7 @@ Scene builtin_scene(const std::string& name, int size_factor = -1);
 std::vector<std::string> builtin_names();
 
 // ---------------------------------------------------------------- options
+struct RayLog;  // below
 enum class PixelSampling { none, regular, random, stratified, adaptive, corners };
 enum class LightSampling { regular, random, stratified };
 using Offset = ::isect::OffsetStrategy;  // the strategies of isect/offset.hpp
@@ -167,8 +173,22 @@ struct RenderOptions {
   bool progress = false;      // progress on stderr
   int tile = 16;
   const std::atomic<bool>* cancel = nullptr;  // set => stop after the current tiles
+  // Records every ray the run traces (f32 runs) with its answer, per thread in tracing order (the
+  // rays `isect bench render` replays through Embree). Null: nothing recorded.
+  RayLog* ray_log = nullptr;
   int stop_after_tasks = -1;  // >= 0: behave as cancelled once this many tasks (corner rows, tiles) have started (tests)
   double load_seconds = 0;    // reported as the load time (the caller loaded the scene)
+};
+
+// ---------------------------------------------------------------- the rays of a run
+struct RayRecord {
+  float o[3], d[3], tmin, tmax;
+  bool any_hit;  // a shadow ray (any hit in [tmin, tmax]); else a closest-hit ray
+  bool hit;      // the run's answer: hit (closest) or occluded (any)
+};
+struct RayLog {
+  std::vector<RayRecord> rays;              // thread 0's rays in order, then thread 1's, ...
+  std::vector<std::size_t> thread_begin;    // where each thread's rays start
 };
 
 // ---------------------------------------------------------------- results
@@ -222,6 +242,9 @@ struct RenderStats {
   // routine at the nodes.
   std::map<std::string, std::uint64_t> node_test_rays;
   CheckStats check;            // the artifact check (maps)
+  // Bytes of the scene in the run's precision: the primitives (height fields: their heights), the
+  // BVH nodes and the batched leaves' packs.
+  std::uint64_t geometry_bytes = 0;
   double t_load = 0, t_build = 0, t_trace = 0;
   double rays_per_second = 0;
   long peak_rss_kb = 0;
