@@ -23,13 +23,13 @@ endif()
 target_compile_definitions(isect_bench PRIVATE ISECT_BENCH_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}"
                            ISECT_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
-# The batch8 and bvh4 node-kernel tests once more, compiled for AVX2 (test_intersect itself is
+# The batch8 and BVH node-kernel tests once more, compiled for AVX2 (test_intersect itself is
 # built without -mavx2 and tests the portable backend). Registered with ctest as intersect/avx2/...
 if(ISECT_BUILD_TESTS)
   find_package(Catch2 2 CONFIG REQUIRED)
   include(Catch)
   enable_testing()
-  file(GLOB _b8 CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/intersect/batch8*.cpp ${PROJECT_SOURCE_DIR}/tests/intersect/bvh4*.cpp)
+  file(GLOB _b8 CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/intersect/batch8*.cpp ${PROJECT_SOURCE_DIR}/tests/intersect/bvh*.cpp)
   if(_b8)
     add_executable(test_batch8_avx2 ${PROJECT_SOURCE_DIR}/tests/main.cpp ${_b8})
     target_link_libraries(test_batch8_avx2 PRIVATE isect::intersect Catch2::Catch2)

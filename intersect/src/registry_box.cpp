@@ -24,7 +24,7 @@ const BoxMethod kBox[] = {
       "conservative slab test in double (float input), widened by 4 eps of the wider type, exit rounded up",
       kBase | kConservative | kCertifiedT},
      &slab_robust_accurate<float>, &slab_robust_accurate<double>},
-    // The BVH node tests (isect/bvh4_node.hpp runs them four children at a time).
+    // The BVH node tests (isect/bvh_node.hpp runs them on 4 or 8 children at a time).
     {{Primitive::box, "slab_robust_rcp",
       "BVH node test: slab_robust with per-ray reciprocals in the wider type, interval widened by 8 u",
       kBase | kConservative},

@@ -202,10 +202,10 @@ template <class T> class ArtifactChecker {
     if (g_.bvh.nodes.empty()) return;
     std::vector<std::uint32_t> stack{0};
     while (!stack.empty()) {
-      const bvh4::Node4<T>& n = g_.bvh.nodes[stack.back()];
+      const typename Geometry<T>::Node& n = g_.bvh.nodes[stack.back()];
       stack.pop_back();
-      for (int c = 0; c < 4; ++c) {
-        if (n.child[c] == bvh4::Node4<T>::kEmpty) continue;
+      for (int c = 0; c < Geometry<T>::kWidth; ++c) {
+        if (n.child[c] == Geometry<T>::Node::kEmpty) continue;
         const double bl[3] = {n.lo[0][c], n.lo[1][c], n.lo[2][c]}, bh[3] = {n.hi[0][c], n.hi[1][c], n.hi[2][c]};
         if (!may_meet(xl, xh, d, smax(), bl, bh)) continue;
         if (n.count[c] == 0) { stack.push_back(n.child[c]); continue; }

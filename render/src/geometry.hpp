@@ -1,5 +1,6 @@
 // The scene in the precision of the run and how a ray meets it: the primitives per kind, the
-// library's 4-wide BVH over them (isect/bvh4.hpp, node tests isect/box_slab_rcp.hpp), and the
+// library's BVH over them (isect/bvh.hpp: 8-wide for float runs, 4-wide for double; node tests
+// isect/box_slab_rcp.hpp), and the
 // leaf tests. A leaf tests its primitives with the batched one-ray kernels (isect/batch8.hpp:
 // one ray against packs of eight triangles, spheres or patches) where the run's method has a
 // batched twin (float runs), else with the registry's routines one primitive at a time (the
@@ -21,7 +22,7 @@
 #include <tbb/enumerable_thread_specific.h>
 
 #include "isect/batch8.hpp"
-#include "isect/bvh4.hpp"
+#include "isect/bvh.hpp"
 #include "isect/fp.hpp"
 #include "isect/heightfield.hpp"
 #include "isect/render.hpp"
@@ -105,8 +106,13 @@ struct LeafPacks {
 // The rays of a run and their answers, per thread (RenderOptions::ray_log).
 using RayRecorder = tbb::enumerable_thread_specific<std::vector<RayRecord>>;
 
+// The BVH's width per precision: eight float lanes per node test on AVX2; double nodes 4 wide.
+template <class T> constexpr int kBvhWidth = std::is_same_v<T, float> ? 8 : 4;
+
 template <class T> struct Geometry {
-  using Node4 = bvh4::Node4<T>;
+  static constexpr int kWidth = kBvhWidth<T>;
+  using Tree = bvh::Bvh<T, kWidth>;
+  using Node = bvh::Node<T, kWidth>;
   std::vector<Sphere<T>> spheres;
   std::vector<Triangle<T>> triangles;
   std::vector<Box<T>> boxes;
@@ -116,8 +122,8 @@ template <class T> struct Geometry {
   std::vector<PrimRef> prims;        // BVH (leaf) order after build
   std::vector<vec3<T>> velocity;     // per object
   std::vector<bool> moving;          // per object
-  bvh4::Bvh4<T> bvh;                 // nodes over prims (built by build())
-  bvh4::BuildOptions build_options;
+  Tree bvh;                          // nodes over prims (built by build())
+  bvh::BuildOptions build_options;
   Methods<T> m;
   // The height-field cell method (the library's 2D DDA, isect/heightfield.hpp, tests every cell
   // it visits with it; counted under kHeightField and kPatch).
@@ -403,18 +409,18 @@ template <class T> struct Geometry {
   };
 
   // ------------------------------------------------------------------ traversal
-  // The closest hit in [tmin, tmax] (the BVH's front-to-back walk, isect/bvh4.hpp).
+  // The closest hit in [tmin, tmax] (the BVH's front-to-back walk, isect/bvh.hpp).
   PrimHit<T> closest(const Ray<T>& r, T time, Counters& c, const Skip<T>& skip = {}) const {
     if (bvh.empty() || !valid_ray(r)) return {};
     ClosestLeaf leaf{*this, r, time, c, skip, {}};
     T tmax = r.tmax;
-    bvh4::Counters bc;
+    bvh::Counters bc;
     if (node_test == NodeTest::registry) {
-      bvh4::closest(bvh, bvh4::BoxFnNodes<T>(m.box, r), tmax, leaf, bc);
+      bvh::closest(bvh, bvh::BoxFnNodes<T, kWidth>(m.box, r), tmax, leaf, bc);
     } else {
-      const bvh4::RcpNodes<T> nodes(r, bvh, want_form());
+      const bvh::RcpNodes<T, kWidth> nodes(r, bvh, want_form());
       ++c.rcp_form[int(nodes.form)];
-      bvh4::closest(bvh, nodes, tmax, leaf, bc);
+      bvh::closest(bvh, nodes, tmax, leaf, bc);
     }
     c.nodes += bc.nodes;
     c.box_tests += bc.boxes;
@@ -426,14 +432,14 @@ template <class T> struct Geometry {
   bool occluded(const Ray<T>& r, T time, Counters& c, const Skip<T>& skip = {}) const {
     if (bvh.empty() || !valid_ray(r)) return false;
     AnyLeaf leaf{*this, r, time, c, skip};
-    bvh4::Counters bc;
+    bvh::Counters bc;
     bool hit;
     if (node_test == NodeTest::registry) {
-      hit = bvh4::any(bvh, bvh4::BoxFnNodes<T>(m.box, r), r.tmax, leaf, bc);
+      hit = bvh::any(bvh, bvh::BoxFnNodes<T, kWidth>(m.box, r), r.tmax, leaf, bc);
     } else {
-      const bvh4::RcpNodes<T> nodes(r, bvh, want_form());
+      const bvh::RcpNodes<T, kWidth> nodes(r, bvh, want_form());
       ++c.rcp_form[int(nodes.form)];
-      hit = bvh4::any(bvh, nodes, r.tmax, leaf, bc);
+      hit = bvh::any(bvh, nodes, r.tmax, leaf, bc);
     }
     c.nodes += bc.nodes;
     c.box_tests += bc.boxes;
@@ -452,7 +458,7 @@ template <class T> struct Geometry {
   }
 
   // ------------------------------------------------------------------ build
-  using BuildPrim = bvh4::PrimBounds;
+  using BuildPrim = bvh::PrimBounds;
 
   // Builds the BVH over prims (bounds bp, in prims' order), puts prims in leaf order and, within
   // each leaf, static triangles first, then static spheres, static patches and the rest (an
@@ -463,7 +469,11 @@ template <class T> struct Geometry {
     any_moving = std::find(moving.begin(), moving.end(), true) != moving.end();
     if (prims.empty()) return;
     std::vector<std::uint32_t> order;
-    bvh = bvh4::build<T>(bp, order, build_options);
+    // Float trees are shaped for the batched leaves (a pack of 8 per leaf test) whichever leaf
+    // path runs, so both walk the same tree.
+    bvh::BuildOptions bo = build_options;
+    if (std::is_same_v<T, float>) bo.leaf_block = 8;
+    bvh = bvh::build<T, kWidth>(bp, order, bo);
     std::vector<PrimRef> ordered(prims.size());
     for (std::size_t i = 0; i < order.size(); ++i) ordered[i] = prims[order[i]];
     prims.swap(ordered);
@@ -519,9 +529,9 @@ template <class T> struct Geometry {
   }
 
   template <class F> void for_each_leaf(F&& f) const {
-    for (const Node4& n : bvh.nodes)
-      for (int i = 0; i < 4; ++i)
-        if (n.child[i] != Node4::kEmpty && n.count[i]) f(n.child[i], n.count[i]);
+    for (const Node& n : bvh.nodes)
+      for (int i = 0; i < kWidth; ++i)
+        if (n.child[i] != Node::kEmpty && n.count[i]) f(n.child[i], n.count[i]);
   }
 
   void record(const Ray<T>& r, bool any, bool hit) const {

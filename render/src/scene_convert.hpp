@@ -38,7 +38,7 @@ template <class T> void build_scene(Frame<T>& fr) {
   const RenderOptions& opt = fr.opt;
   bool has[kKinds] = {};
   Geometry<T>& g = fr.g;
-  std::vector<bvh4::PrimBounds> bp;
+  std::vector<bvh::PrimBounds> bp;
   const double t0 = sc.shutter_open, t1 = fr.plan.time ? sc.shutter_close : sc.shutter_open;
   auto cv = [](const dvec3& v) { return vec3<T>(T(v.x), T(v.y), T(v.z)); };
   auto back = [](const vec3<T>& v) { return dvec3(double(v.x), double(v.y), double(v.z)); };
@@ -50,7 +50,7 @@ template <class T> void build_scene(Frame<T>& fr) {
     auto add = [&](std::uint8_t kind, std::uint32_t index, dvec3 lo, dvec3 hi) {
       g.prims.push_back({kind, index, oi});
       has[kind] = true;
-      bvh4::PrimBounds b;
+      bvh::PrimBounds b;
       const dvec3 l = glm::min(lo + m0, lo + m1), h = glm::max(hi + m0, hi + m1);
       for (int a = 0; a < 3; ++a) { b.lo[a] = l[a]; b.hi[a] = h[a]; b.c[a] = 0.5 * (l[a] + h[a]); }
       bp.push_back(b);

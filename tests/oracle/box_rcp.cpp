@@ -1,4 +1,4 @@
-// The BVH node tests (isect/box_slab_rcp.hpp, 4-wide in isect/bvh4_node.hpp) against the exact
+// The BVH node tests (isect/box_slab_rcp.hpp, 4 and 8 wide in isect/bvh_node.hpp) against the exact
 // oracle: no form misses a box the ray segment meets, and each reports an entry that is not beyond
 // the exact entry (what lets a BVH skip nodes entered after its best hit).
 #include <catch2/catch.hpp>
@@ -8,7 +8,7 @@
 #include <string>
 
 #include "isect/box_slab_rcp.hpp"
-#include "isect/bvh4_node.hpp"
+#include "isect/bvh_node.hpp"
 #include "isect/oracle.hpp"
 #include "isect/oracle_bench.hpp"
 #include "isect/registry.hpp"
@@ -17,9 +17,9 @@ using namespace isect;
 
 namespace {
 
-bvh4::Node4<float> node_of(const Box<float> (&b)[4]) {
-  bvh4::Node4<float> n{};
-  for (int i = 0; i < 4; ++i) {
+template <int N> bvh::Node<float, N> node_of(const Box<float> (&b)[N]) {
+  bvh::Node<float, N> n{};
+  for (int i = 0; i < N; ++i) {
     for (int a = 0; a < 3; ++a) { n.lo[a][i] = b[i].lo[a]; n.hi[a][i] = b[i].hi[a]; }
     n.child[i] = 0;
     n.count[i] = 1;
@@ -47,20 +47,25 @@ TEST_CASE("slab_robust_rcp, all forms, scalar rows and 4-wide kernels: never mis
         const oracle::Answer a = oracle::box(r, b, oracle::kT32);
         if (!a.hit()) continue;
         ++exact_hits;
-        Box<float> boxes[4];
-        const int lane = int(k % 4);
-        for (int i = 0; i < 4; ++i) boxes[i] = cases[(k + std::size_t(i) + 1) % cases.size()].box;
+        Box<float> boxes[8];
+        const int lane = int(k % 8);
+        for (int i = 0; i < 8; ++i) boxes[i] = cases[(k + std::size_t(i) + 1) % cases.size()].box;
         boxes[lane] = b;
-        const bvh4::Node4<float> n = node_of(boxes);
-        const bvh4::Node4Ray<float> q = bvh4::node4_ray(r);
+        const bvh::Node<float, 8> n = node_of<8>(boxes);
+        const bvh::NodeRay<float, 8> q = bvh::node_ray<float, 8>(r);
+        Box<float> boxes4[4];
+        for (int i = 0; i < 4; ++i) boxes4[i] = boxes[(lane / 4) * 4 + i];
+        const bvh::Node<float, 4> n4 = node_of<4>(boxes4);
+        const bvh::NodeRay<float, 4> q4 = bvh::node_ray<float, 4>(r);
         for (int f = 0; f < 3; ++f) {
           const auto form = box::RcpForm(f);
           if (form == box::RcpForm::narrow && !(q.r.tame && box::rcp_tame_box(b))) continue;
           if (form == box::RcpForm::folded && !q.r.fold) continue;
           ++runs[f];
-          float e[4];
-          const unsigned m = bvh4::node4_test(q, form, n, r.tmax, e);
-          if (!(m >> lane & 1)) {
+          float e[8], e4[4];
+          const unsigned m = bvh::node_test(q, form, n, r.tmax, e);
+          const unsigned m4 = bvh::node_test(q4, form, n4, r.tmax, e4);
+          if (!(m >> lane & 1) || !(m4 >> (lane % 4) & 1)) {
             ++misses;
             UNSCOPED_INFO(fam << " case " << k << " variant " << variant << " form " << box::rcp_form_name(form));
             continue;
@@ -100,18 +105,18 @@ TEST_CASE("slab_robust_rcp in double: the 4-wide kernels never miss what the ora
       if (!a.hit()) continue;
       ++exact_hits;
       const Ray<double> r{vec3<double>(rf.o), vec3<double>(rf.d), double(rf.tmin), double(rf.tmax)};
-      bvh4::Node4<double> n{};
+      bvh::Node<double, 4> n{};
       for (int i = 0; i < 4; ++i) {
         const Box<float>& b = cases[(k + std::size_t(i)) % cases.size()].box;
         for (int ax = 0; ax < 3; ++ax) { n.lo[ax][i] = b.lo[ax]; n.hi[ax][i] = b.hi[ax]; }
       }
-      const bvh4::Node4Ray<double> q = bvh4::node4_ray(r);
+      const bvh::NodeRay<double, 4> q = bvh::node_ray<double, 4>(r);
       for (int f = 0; f < 3; ++f) {
         const auto form = box::RcpForm(f);
         if (form == box::RcpForm::narrow && !(q.r.tame && box::rcp_tame_box(n.box(0)))) continue;
         if (form == box::RcpForm::folded && !q.r.fold) continue;
         double e[4];
-        if (!(bvh4::node4_test(q, form, n, r.tmax, e) & 1u)) ++misses;
+        if (!(bvh::node_test(q, form, n, r.tmax, e) & 1u)) ++misses;
       }
     }
   }

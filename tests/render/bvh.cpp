@@ -1,8 +1,8 @@
-// The tracer's traversal (render/src/geometry.hpp over the library's BVH, isect/bvh4.hpp): the
+// The tracer's traversal (render/src/geometry.hpp over the library's BVH, isect/bvh.hpp): the
 // collapsed tree's structure, closest / any hit against brute force over every primitive in f32
 // (each form of the rcp node test, a registry routine at the nodes, batched and scalar leaves) and
 // f64, the batched leaves' answers against the scalar ones, and the node-test statistics. The node
-// kernels themselves: tests/intersect/bvh4_node.cpp and tests/oracle/box_rcp.cpp.
+// kernels themselves: tests/intersect/bvh_node.cpp and tests/oracle/box_rcp.cpp.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -21,12 +21,12 @@ namespace {
 
 template <class T> struct TestScene {
   Geometry<T> g;
-  std::vector<bvh4::PrimBounds> bp;
+  std::vector<bvh::PrimBounds> bp;
   void add(std::uint8_t kind, std::uint32_t index, const double* lo, const double* hi) {
     g.prims.push_back({kind, index, std::uint32_t(g.moving.size())});
     g.moving.push_back(false);
     g.velocity.push_back(vec3<T>(0));
-    bvh4::PrimBounds b;
+    bvh::PrimBounds b;
     for (int a = 0; a < 3; ++a) { b.lo[a] = lo[a]; b.hi[a] = hi[a]; b.c[a] = 0.5 * (lo[a] + hi[a]); }
     bp.push_back(b);
   }
@@ -193,7 +193,9 @@ TEST_CASE("collapse: every primitive in exactly one leaf, child boxes contain th
     for (std::uint32_t i = 0; i < s.g.prims.size(); ++i)
       order[i] = s.g.prims[i].kind == kSphere ? s.g.prims[i].index
                                               : std::uint32_t(s.g.spheres.size()) + s.g.prims[i].index;
-    auto contains = [&](const bvh4::Node4<T>& n, int slot, const bvh4::PrimBounds& p) {
+    using Node = typename Geometry<T>::Node;
+    constexpr int W = Geometry<T>::kWidth;
+    auto contains = [&](const Node& n, int slot, const bvh::PrimBounds& p) {
       for (int a = 0; a < 3; ++a)
         if (!(double(n.lo[a][slot]) <= p.lo[a] && p.hi[a] <= double(n.hi[a][slot]))) return false;
       return true;
@@ -201,10 +203,10 @@ TEST_CASE("collapse: every primitive in exactly one leaf, child boxes contain th
     int bad = 0, unsorted = 0;
     auto walk = [&](auto& self, std::uint32_t ni, int depth) -> void {
       REQUIRE(depth < 64);
-      const bvh4::Node4<T>& n = n4[ni];
+      const Node& n = n4[ni];
       int kids = 0;
-      for (int i = 0; i < 4; ++i) {
-        if (n.child[i] == bvh4::Node4<T>::kEmpty) continue;
+      for (int i = 0; i < W; ++i) {
+        if (n.child[i] == Node::kEmpty) continue;
         ++kids;
         if (n.count[i]) {
           for (std::uint32_t p = n.child[i]; p < n.child[i] + n.count[i]; ++p) {
@@ -215,9 +217,9 @@ TEST_CASE("collapse: every primitive in exactly one leaf, child boxes contain th
           }
         } else {
           ++inner_children;
-          const bvh4::Node4<T>& c = n4[n.child[i]];
-          for (int j = 0; j < 4; ++j) {  // the child's boxes lie in this slot's box
-            if (c.child[j] == bvh4::Node4<T>::kEmpty) continue;
+          const Node& c = n4[n.child[i]];
+          for (int j = 0; j < W; ++j) {  // the child's boxes lie in this slot's box
+            if (c.child[j] == Node::kEmpty) continue;
             for (int a = 0; a < 3; ++a)
               if (!(n.lo[a][i] <= c.lo[a][j] && c.hi[a][j] <= n.hi[a][i])) ++bad;
           }
@@ -229,7 +231,7 @@ TEST_CASE("collapse: every primitive in exactly one leaf, child boxes contain th
     walk(walk, 0, 0);
     CHECK(bad == 0);
     CHECK(unsorted == 0);
-    CHECK(inner_children + 1 == n4.size());  // every Node4 but the root is one slot's child
+    CHECK(inner_children + 1 == n4.size());  // every node but the root is one slot's child
     for (int v : seen) REQUIRE(v == 1);
     // Wider: fewer than a third as many nodes as the binary tree (inner nodes and leaves).
     CHECK(n4.size() * 3 < s.g.bvh.binary_nodes);

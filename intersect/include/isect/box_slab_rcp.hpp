@@ -30,7 +30,7 @@
 //   clipped to tmax, rounded to T (<= tmax; +inf only for tmax = +inf); t <= t_exit. A zero t is +0.
 //   Not bit-identical to slab_robust (which divides), hence its own names.
 // - Invalid input: NaN/Inf anywhere, zero direction, tmin > tmax: miss. lo_i > hi_i: miss.
-// The 4-wide node kernels (isect/bvh4_node.hpp) are lane-for-lane twins of rcp_test() below.
+// The N-wide node kernels (isect/bvh_node.hpp) are lane-for-lane twins of rcp_test() below.
 #pragma once
 
 #include <cmath>
@@ -146,7 +146,7 @@ template <class T> inline RcpForm rcp_form(const RcpRay<T>& q, bool box_tame) {
 // One box in one form: whether the prepared ray (valid) enters it within [tmin, tmax], and its
 // conservative entry (W; the narrow form's T entry widened exactly). The form's precondition
 // (folded: tmin >= 0; narrow: tame ray and box) is the caller's; the box must be finite with
-// lo <= hi (a BVH's node boxes are). The 4-wide kernels of bvh4_node.hpp compute the same per lane.
+// lo <= hi (a BVH's node boxes are). The N-wide kernels of bvh_node.hpp compute the same per lane.
 template <class T>
 inline bool rcp_test(const RcpRay<T>& r, RcpForm form, const Box<T>& b, T tmax, RcpWide<T>& entry, RcpWide<T>& exit) {
   using W = RcpWide<T>;

@@ -27,4 +27,4 @@
 #include "isect/heightfield.hpp"
 #include "isect/offset.hpp"
 
-#include "isect/bvh4.hpp"  // the BVH (build, collapse, traversal) and its 4-wide node tests
+#include "isect/bvh.hpp"  // the BVH (build, collapse, traversal) and its N-wide node tests

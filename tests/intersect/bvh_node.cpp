@@ -1,6 +1,7 @@
-// Tests of isect/bvh4_node.hpp and isect/bvh4.hpp: every lane of the 4-wide node kernels is the
-// scalar node test rcp_test (the registry rows' definition), in every form and both precisions,
-// and the BVH built and walked on its own (no tracer) finds brute force's closest and any hit.
+// Tests of isect/bvh_node.hpp and isect/bvh.hpp: every lane of the 4- and 8-wide node kernels is
+// the scalar node test rcp_test (the registry rows' definition), in every form and both
+// precisions, and the BVH built and walked on its own (no tracer) finds brute force's closest and
+// any hit.
 // Compiled twice, as batch8.cpp: into test_intersect (portable backend) and test_batch8_avx2 (AVX2).
 // The rows against the exact oracle: tests/oracle/box_rcp.cpp.
 #include <catch2/catch.hpp>
@@ -12,7 +13,7 @@
 
 #include "batch8_cases.hpp"
 #include "isect/box_slab_rcp.hpp"
-#include "isect/bvh4.hpp"
+#include "isect/bvh.hpp"
 #include "isect/registry.hpp"
 #include "isect/sphere_stable.hpp"
 
@@ -27,9 +28,9 @@ template <class T> bool finite_box(const Box<T>& b) {
   return true;
 }
 
-template <class T> bvh4::Node4<T> node_of(const Box<T> (&b)[4]) {
-  bvh4::Node4<T> n{};
-  for (int i = 0; i < 4; ++i) {
+template <class T, int N> bvh::Node<T, N> node_of(const Box<T> (&b)[N]) {
+  bvh::Node<T, N> n{};
+  for (int i = 0; i < N; ++i) {
     for (int a = 0; a < 3; ++a) { n.lo[a][i] = b[i].lo[a]; n.hi[a][i] = b[i].hi[a]; }
     n.child[i] = 0;
     n.count[i] = 1;
@@ -73,14 +74,15 @@ template <class T> struct NodeCases {
   }
 };
 
-template <class T> void lanes_are_rcp_test(std::uint64_t seed) {
+template <class T, int N> void lanes_are_rcp_test(std::uint64_t seed) {
   NodeCases<T> nc(seed);
   int hits = 0, total = 0, per_form[3] = {0, 0, 0};
   for (int k = 0; k < 30000; ++k) {
-    const Box<T> b[4] = {nc.box(), nc.box(), nc.box(), nc.box()};
-    const bvh4::Node4<T> n = node_of(b);
-    const Ray<T> r = nc.ray(b[nc.g.pick(4)]);
-    const bvh4::Node4Ray<T> q = bvh4::node4_ray(r);
+    Box<T> b[N];
+    for (Box<T>& x : b) x = nc.box();
+    const bvh::Node<T, N> n = node_of<T, N>(b);
+    const Ray<T> r = nc.ray(b[nc.g.pick(N)]);
+    const bvh::NodeRay<T, N> q = bvh::node_ray<T, N>(r);
     bool tame = true;
     for (const Box<T>& x : b) tame = tame && box::rcp_tame_box(x);
     for (int f = 0; f < 3; ++f) {
@@ -89,63 +91,66 @@ template <class T> void lanes_are_rcp_test(std::uint64_t seed) {
       if (form == box::RcpForm::folded && !q.r.fold) continue;
       ++per_form[f];
       const T tmax = nc.g.pick(2) ? r.tmax : T(4 * nc.g.unit());
-      T e4[4];
-      const unsigned m = bvh4::node4_test(q, form, n, tmax, e4);
-      for (int i = 0; i < 4; ++i) {
+      T e[N];
+      const unsigned m = bvh::node_test(q, form, n, tmax, e);
+      for (int i = 0; i < N; ++i) {
         box::RcpWide<T> e1 = 0, x1 = 0;
         const bool h = box::rcp_test(q.r, form, b[i], tmax, e1, x1);
         ++total;
         hits += h;
         INFO("form " << box::rcp_form_name(form) << " lane " << i);
         REQUIRE(bool(m >> i & 1) == h);
-        if (h) REQUIRE(e4[i] == T(e1));  // the same value (a zero's sign may differ: the max as a tree)
+        if (h) REQUIRE(e[i] == T(e1));  // the same value (a zero's sign may differ: the max as a tree)
       }
     }
   }
-  CHECK(hits > total / 10);
+  CHECK(hits > total / (5 * N / 2));
   CHECK(hits < total);
-  CHECK(per_form[0] > 5000);  // the narrow form ran on many
+  CHECK(per_form[0] > 2000);  // the narrow form ran on many
   CHECK(per_form[1] > 10000);
   CHECK(per_form[2] == 30000);
 }
 
 }  // namespace
 
-TEST_CASE("bvh4::node4_test: every lane is box::rcp_test (hit and entry), every form, float") {
+TEST_CASE("bvh::node_test: every lane is box::rcp_test (hit and entry), every form, float, 4 and 8 wide") {
   INFO("simd8 backend: " << simd8::backend_name());
-  lanes_are_rcp_test<float>(0xb0c5);
+  lanes_are_rcp_test<float, 4>(0xb0c5);
+  lanes_are_rcp_test<float, 8>(0xb0c4);
 }
 
-TEST_CASE("bvh4::node4_test: every lane is box::rcp_test (hit and entry), every form, double") {
+TEST_CASE("bvh::node_test: every lane is box::rcp_test (hit and entry), every form, double, 4 and 8 wide") {
   INFO("simd8 backend: " << simd8::backend_name());
-  lanes_are_rcp_test<double>(0xb0c6);
+  lanes_are_rcp_test<double, 4>(0xb0c6);
+  lanes_are_rcp_test<double, 8>(0xb0c3);
 }
 
-TEST_CASE("bvh4::Node4: an empty slot (the inverted box) is missed by every form, whatever the ray") {
-  NodeCases<float> nc(0xb0c9);
-  NodeCases<double> nd(0xb0ca);
+template <int N> int empty_slots_miss(std::uint64_t seed) {
+  NodeCases<float> nc(seed);
+  NodeCases<double> nd(seed + 1);
   int runs = 0;
-  for (int k = 0; k < 20000; ++k) {
-    const Box<float> bf = nc.box();
-    bvh4::Node4<float> n{};
-    for (int i = 0; i < 4; ++i) n.empty_slot(i);
-    const Ray<float> r = nc.ray(bf);
-    const Box<double> bd = nd.box();
-    bvh4::Node4<double> m{};
-    for (int i = 0; i < 4; ++i) m.empty_slot(i);
-    const Ray<double> rd = nd.ray(bd);
-    const bvh4::Node4Ray<float> q = bvh4::node4_ray(r);
-    const bvh4::Node4Ray<double> qd = bvh4::node4_ray(rd);
+  for (int k = 0; k < 10000; ++k) {
+    bvh::Node<float, N> n{};
+    bvh::Node<double, N> m{};
+    for (int i = 0; i < N; ++i) { n.empty_slot(i); m.empty_slot(i); }
+    const Ray<float> r = nc.ray(nc.box());
+    const Ray<double> rd = nd.ray(nd.box());
+    const auto q = bvh::node_ray<float, N>(r);
+    const auto qd = bvh::node_ray<double, N>(rd);
     for (int f = 0; f < 3; ++f) {  // the narrow form too: its arithmetic is defined on any box
-      float e[4];
-      double ed[4];
-      if (f == 1 && !q.r.fold) continue;
-      CHECK(bvh4::node4_test(q, box::RcpForm(f), n, std::numeric_limits<float>::infinity(), e) == 0u);
-      if (!(f == 1 && !qd.r.fold)) CHECK(bvh4::node4_test(qd, box::RcpForm(f), m, rd.tmax, ed) == 0u);
+      float e[N];
+      double ed[N];
+      if (!(f == 1 && !q.r.fold)) CHECK(bvh::node_test(q, box::RcpForm(f), n, std::numeric_limits<float>::infinity(), e) == 0u);
+      if (!(f == 1 && !qd.r.fold)) CHECK(bvh::node_test(qd, box::RcpForm(f), m, rd.tmax, ed) == 0u);
       ++runs;
     }
   }
-  CHECK(runs > 40000);
+  return runs;
+}
+
+TEST_CASE("bvh::Node: an empty slot (the inverted box) is missed by every form, whatever the ray") {
+  CHECK(empty_slots_miss<4>(0xb0c9) == 30000);
+  CHECK(empty_slots_miss<8>(0xb0cb) == 30000);
 }
 
 TEST_CASE("box::rcp_ray: the narrow form only for folded rays in range, the folded form only for tmin >= 0") {
@@ -211,22 +216,22 @@ TEST_CASE("box::slab_robust_rcp rows: the node test's answer, t the conservative
   CHECK(hits > 10000);
 }
 
-TEST_CASE("bvh4: built and walked on its own, closest and any hit are brute force's") {
+template <int N> void standalone_bvh(std::uint64_t seed) {
   // Spheres of very different sizes (nested and overlapping); a leaf test through the registry's
   // sphere::stable; rays from inside and outside, some with a zero component or a finite tmax.
-  Gen g(0xb0c8);
+  Gen g(seed);
   std::vector<Sphere<float>> sph;
-  std::vector<bvh4::PrimBounds> bounds;
+  std::vector<bvh::PrimBounds> bounds;
   for (int i = 0; i < 700; ++i) {
     const Sphere<float> s{g.vec(10), float(std::pow(10.0, -3 + 3.3 * g.unit()))};
     sph.push_back(s);
-    bvh4::PrimBounds b;
+    bvh::PrimBounds b;
     const double m = double(s.r) * (1 + 1e-6);
     for (int a = 0; a < 3; ++a) { b.lo[a] = s.c[a] - m; b.hi[a] = s.c[a] + m; b.c[a] = s.c[a]; }
     bounds.push_back(b);
   }
   std::vector<std::uint32_t> order;
-  const bvh4::Bvh4<float> t = bvh4::build<float>(bounds, order);
+  const bvh::Bvh<float, N> t = bvh::build<float, N>(bounds, order);
   REQUIRE(order.size() == sph.size());
   CHECK(t.tame);
   CHECK(t.nodes.size() * 3 < t.binary_nodes);
@@ -260,17 +265,17 @@ TEST_CASE("bvh4: built and walked on its own, closest and any hit are brute forc
           if (sphere::stable(r, sph[order[i]]).hit) return true;
         return false;
       };
-      bvh4::Counters c;
+      bvh::Counters c;
       bool any;
       if (nodes == 0) {
-        const bvh4::RcpNodes<float> nt(r, t);
+        const bvh::RcpNodes<float, N> nt(r, t);
         ++forms[int(nt.form)];
-        bvh4::closest(t, nt, tmax, leaf, c);
-        any = bvh4::any(t, nt, r.tmax, any_leaf, c);
+        bvh::closest(t, nt, tmax, leaf, c);
+        any = bvh::any(t, nt, r.tmax, any_leaf, c);
       } else {  // a registry routine at the nodes
-        const bvh4::BoxFnNodes<float> nt(&box::slab_robust<float>, r);
-        bvh4::closest(t, nt, tmax, leaf, c);
-        any = bvh4::any(t, nt, r.tmax, any_leaf, c);
+        const bvh::BoxFnNodes<float, N> nt(&box::slab_robust<float>, r);
+        bvh::closest(t, nt, tmax, leaf, c);
+        any = bvh::any(t, nt, r.tmax, any_leaf, c);
       }
       if (got != best || (best < INFINITY && got_i != best_i && sphere::stable(r, sph[got_i]).t != best)) ++disagree;
       if (any != (best < INFINITY)) ++disagree;
@@ -284,9 +289,14 @@ TEST_CASE("bvh4: built and walked on its own, closest and any hit are brute forc
   CHECK(forms[2] > 1000);  // widening (tmin < 0)
 }
 
-TEST_CASE("bvh4::build: non-finite bounds are refused; no primitives give an empty tree") {
+TEST_CASE("bvh: built and walked on its own (4 and 8 wide), closest and any hit are brute force's") {
+  standalone_bvh<4>(0xb0c8);
+  standalone_bvh<8>(0xb0cc);
+}
+
+TEST_CASE("bvh::build: non-finite bounds are refused; no primitives give an empty tree") {
   std::vector<std::uint32_t> order;
-  CHECK(bvh4::build<float>({}, order).empty());
-  bvh4::PrimBounds b{{0, 0, 0}, {1, std::numeric_limits<double>::infinity(), 1}, {0, 0, 0}};
-  CHECK_THROWS_AS(bvh4::build<float>({b, b, b}, order), std::invalid_argument);
+  CHECK(bvh::build<float, 8>({}, order).empty());
+  bvh::PrimBounds b{{0, 0, 0}, {1, std::numeric_limits<double>::infinity(), 1}, {0, 0, 0}};
+  CHECK_THROWS_AS((bvh::build<float, 4>({b, b, b}, order)), std::invalid_argument);
 }

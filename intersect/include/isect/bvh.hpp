@@ -1,6 +1,6 @@
-// isect/bvh4.hpp — a 4-wide bounding volume hierarchy over any primitives: binned-SAH build of a
-// binary tree, collapse to 4-wide nodes (isect/bvh4_node.hpp), and closest-hit and any-hit
-// traversal with a conservative node test. The primitives stay the caller's: the tree knows only
+// isect/bvh.hpp — an N-wide bounding volume hierarchy (N = 4 or 8) over any primitives:
+// binned-SAH build of a binary tree, collapse to N-wide nodes (isect/bvh_node.hpp), and
+// closest-hit and any-hit traversal with a conservative node test. The primitives stay the caller's: the tree knows only
 // their bounds, and a traversal hands each leaf (a range of primitives in the tree's order) to the
 // caller's leaf test. Usable by any tracer; isect's own (render/) is one.
 //
@@ -27,11 +27,11 @@
 #include <vector>
 
 #include "isect/box_slab_rcp.hpp"
-#include "isect/bvh4_node.hpp"
+#include "isect/bvh_node.hpp"
 #include "isect/fp.hpp"
 #include "isect/types.hpp"
 
-namespace isect::bvh4 {
+namespace isect::bvh {
 
 // A primitive's bounds (double, any margin the caller wants) and its centroid for the binning.
 struct PrimBounds {
@@ -43,15 +43,22 @@ struct BuildOptions {
   int max_leaf = 8;    // leaves of at most this many primitives when SAH prefers a leaf
   int min_split = 2;   // always a leaf at this many primitives or fewer
   int max_depth = 60;  // a leaf at this depth, whatever its size
+  // Primitives one leaf test covers: 1 for a test per primitive, 8 for batched leaves (one ray
+  // against 8 primitives costs one test); the SAH counts a leaf's tests as ceil(n / leaf_block).
+  int leaf_block = 1;
 };
 
-template <class T> struct Bvh4 {
-  std::vector<Node4<T>> nodes;  // root: nodes[0]; empty when there are no primitives
+template <class T, int N> struct Bvh {
+  using NodeType = Node<T, N>;
+  static constexpr int kWidth = N;
+  std::vector<NodeType> nodes;  // root: nodes[0]; empty when there are no primitives
   // Every node box lies in the narrow form's range (box::RcpRange<T>): rays in range may take it.
   bool tame = false;
   std::size_t binary_nodes = 0;  // nodes of the binary tree it was collapsed from
   bool empty() const { return nodes.empty(); }
 };
+template <class T> using Bvh4 = Bvh<T, 4>;
+template <class T> using Bvh8 = Bvh<T, 8>;
 
 namespace detail {
 
@@ -76,6 +83,10 @@ template <class T> struct Builder {
   const BuildOptions& opt;
   std::vector<BinNode<T>> nodes;
 
+  double tests(int n) const {
+    const int b = std::max(1, opt.leaf_block);
+    return double((n + b - 1) / b);
+  }
   static double area(const double* l, const double* h) {
     const double dx = h[0] - l[0], dy = h[1] - l[1], dz = h[2] - l[2];
     return dx < 0 ? 0.0 : 2 * (dx * dy + dy * dz + dz * dx);
@@ -126,12 +137,12 @@ template <class T> struct Builder {
         lacc.n += bins[k].n;
         for (int q = 0; q < 3; ++q) { lacc.lo[q] = std::min(lacc.lo[q], bins[k].lo[q]); lacc.hi[q] = std::max(lacc.hi[q], bins[k].hi[q]); }
         if (lacc.n == 0 || rcount[k + 1] == 0) continue;
-        const double cost = area(lacc.lo, lacc.hi) * lacc.n + rarea[k + 1] * rcount[k + 1];
+        const double cost = area(lacc.lo, lacc.hi) * tests(lacc.n) + rarea[k + 1] * tests(rcount[k + 1]);
         if (cost < best_cost) { best_cost = cost; best_axis = a; best_split = k; }
       }
     }
-    // SAH with traversal cost 1 and intersection cost 1 per primitive.
-    const double leaf_cost = area(lo, hi) * n;
+    // SAH with traversal cost 1 and intersection cost 1 per leaf test.
+    const double leaf_cost = area(lo, hi) * tests(int(n));
     if (best_axis < 0 || (n <= std::uint32_t(opt.max_leaf) && best_cost + area(lo, hi) >= leaf_cost)) return make_leaf();
     const double ext = chi[best_axis] - clo[best_axis];
     auto mid = std::partition(idx.begin() + b, idx.begin() + e, [&](std::uint32_t i) {
@@ -153,11 +164,11 @@ template <class T> struct Builder {
 }  // namespace detail
 
 // Collapse a binary tree (nodes with `first` = left child, right = first + 1, `count` = 0 for an
-// inner node) into Node4s: an inner node adopts the grandchildren of its largest-area inner child
-// until it has four children or only leaves. The root Node4 is index 0; a binary root that is a
-// leaf becomes a Node4 with that one leaf child. Child boxes are the binary nodes' boxes.
-template <class T, class BinNode> std::vector<Node4<T>> collapse(const std::vector<BinNode>& bin) {
-  std::vector<Node4<T>> out;
+// inner node) into N-wide nodes: an inner node adopts the grandchildren of its largest-area inner
+// child until it has N children or only leaves. The root is index 0; a binary root that is a leaf
+// becomes a node with that one leaf child. Child boxes are the binary nodes' boxes.
+template <class T, int N, class BinNode> std::vector<Node<T, N>> collapse(const std::vector<BinNode>& bin) {
+  std::vector<Node<T, N>> out;
   if (bin.empty()) return out;
   auto area = [&](std::uint32_t i) {
     const Box<T>& b = bin[i].b;
@@ -165,14 +176,14 @@ template <class T, class BinNode> std::vector<Node4<T>> collapse(const std::vect
     return dx * dy + dy * dz + dz * dx;
   };
   auto make = [&](auto& self, std::uint32_t bi) -> std::uint32_t {
-    std::uint32_t kids[4];
+    std::uint32_t kids[N];
     int k = 0;
     if (bin[bi].count) {
       kids[k++] = bi;
     } else {
       kids[k++] = bin[bi].first;
       kids[k++] = bin[bi].first + 1;
-      while (k < 4) {
+      while (k < N) {
         int best = -1;
         for (int i = 0; i < k; ++i)
           if (!bin[kids[i]].count && (best < 0 || area(kids[i]) > area(kids[best]))) best = i;
@@ -184,8 +195,8 @@ template <class T, class BinNode> std::vector<Node4<T>> collapse(const std::vect
     }
     const std::uint32_t me = std::uint32_t(out.size());
     out.emplace_back();
-    for (int i = 0; i < 4; ++i) {
-      Node4<T>& n = out[me];
+    for (int i = 0; i < N; ++i) {
+      Node<T, N>& n = out[me];
       if (i >= k) {  // an empty slot: the inverted box, which every node test misses
         n.empty_slot(i);
         continue;
@@ -210,13 +221,13 @@ template <class T, class BinNode> std::vector<Node4<T>> collapse(const std::vect
 
 // Builds the tree over bounds.size() primitives. order receives the primitives in leaf order:
 // leaf (first, count) holds order[first] .. order[first + count - 1] (indices into bounds).
-template <class T>
-Bvh4<T> build(const std::vector<PrimBounds>& bounds, std::vector<std::uint32_t>& order, const BuildOptions& opt = {}) {
-  Bvh4<T> out;
+template <class T, int N>
+Bvh<T, N> build(const std::vector<PrimBounds>& bounds, std::vector<std::uint32_t>& order, const BuildOptions& opt = {}) {
+  Bvh<T, N> out;
   order.resize(bounds.size());
   for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
   if (bounds.empty()) return out;
-  if (bounds.size() >= std::size_t(Node4<T>::kEmpty)) throw std::invalid_argument("bvh4: too many primitives");
+  if (bounds.size() >= std::size_t(Node<T, N>::kEmpty)) throw std::invalid_argument("bvh: too many primitives");
   for (const PrimBounds& p : bounds)
     for (int a = 0; a < 3; ++a)
       if (!std::isfinite(p.lo[a]) || !std::isfinite(p.hi[a]))
@@ -226,11 +237,11 @@ Bvh4<T> build(const std::vector<PrimBounds>& bounds, std::vector<std::uint32_t>&
   b.nodes.push_back({});
   b.rec(0, 0, std::uint32_t(order.size()), 0);
   out.binary_nodes = b.nodes.size();
-  out.nodes = collapse<T>(b.nodes);
+  out.nodes = collapse<T, N>(b.nodes);
   out.tame = true;
-  for (const Node4<T>& n : out.nodes)
-    for (int i = 0; i < 4; ++i)
-      if (n.child[i] != Node4<T>::kEmpty && !box::rcp_tame_box(n.box(i))) out.tame = false;
+  for (const Node<T, N>& n : out.nodes)
+    for (int i = 0; i < N; ++i)
+      if (n.child[i] != Node<T, N>::kEmpty && !box::rcp_tame_box(n.box(i))) out.tame = false;
   return out;
 }
 
@@ -244,36 +255,36 @@ inline namespace portable {
 // slab_robust_rcp in a form chosen per ray (rcp_form: narrow when the ray and the tree are in
 // range, else folded or widening), or forced to a form (a row of the registry: the folded row
 // still takes the widening form for tmin < 0, and the narrow row the folded one out of range).
-template <class T> struct RcpNodes {
+template <class T, int N> struct RcpNodes {
   static constexpr bool kCull = true;  // entries are lower bounds: skipping by entry is safe
-  Node4Ray<T> q;
+  NodeRay<T, N> q;
   box::RcpForm form;
-  RcpNodes(const Ray<T>& r, const Bvh4<T>& bvh, box::RcpForm want = box::RcpForm::narrow) : q(node4_ray(r)) {
+  RcpNodes(const Ray<T>& r, const Bvh<T, N>& bvh, box::RcpForm want = box::RcpForm::narrow) : q(node_ray<T, N>(r)) {
     form = want == box::RcpForm::widening ? want : box::rcp_form(q.r, bvh.tame && want == box::RcpForm::narrow);
   }
   bool valid() const { return q.r.valid; }
-  // The node's hit children (bit i) and their entries; `boxes` counts the slots tested (four).
-  ISECT_BVH4_INLINE unsigned children(const Node4<T>& n, T tmax, T e[4], std::uint64_t& boxes) const {
-    boxes += 4;
-    return node4_test(q, form, n, tmax, e);
+  // The node's hit children (bit i) and their entries; `boxes` counts the slots tested (all N).
+  ISECT_BVH_INLINE unsigned children(const Node<T, N>& n, T tmax, T e[N], std::uint64_t& boxes) const {
+    boxes += N;
+    return node_test(q, form, n, tmax, e);
   }
 };
 
 }  // inline namespace avx2 / portable
 
 // A registry box method per child (BoxFn<T>), its t as the entry (ordering only).
-template <class T> struct BoxFnNodes {
+template <class T, int N> struct BoxFnNodes {
   static constexpr bool kCull = false;
   BoxFn<T> fn;
   Ray<T> ray;
   BoxFnNodes(BoxFn<T> f, const Ray<T>& r) : fn(f), ray(r) {}
   bool valid() const { return valid_ray(ray); }
-  unsigned children(const Node4<T>& n, T tmax, T e[4], std::uint64_t& boxes) const {
+  unsigned children(const Node<T, N>& n, T tmax, T e[N], std::uint64_t& boxes) const {
     Ray<T> r = ray;
     r.tmax = tmax;
     unsigned hits = 0;
-    for (int i = 0; i < 4; ++i) {
-      if (n.child[i] == Node4<T>::kEmpty) continue;
+    for (int i = 0; i < N; ++i) {
+      if (n.child[i] == Node<T, N>::kEmpty) continue;
       ++boxes;
       const BoxHit<T> h = fn(r, n.box(i));
       if (h.hit) { hits |= 1u << i; e[i] = h.t; }
@@ -291,21 +302,32 @@ struct Counters {
 };
 
 namespace detail {
-// The lowest set bit of a non-zero 4-bit mask (a table: standard C++, no compiler builtin).
-constexpr unsigned char kLow4[16] = {0, 0, 1, 0, 2, 0, 1, 0, 3, 0, 1, 0, 2, 0, 1, 0};
-// Stack entries: a Node4 (count 0) or a leaf (first primitive, count), with the entry its node
-// test reported. Depth: a Node4 level takes at least one binary level (at most 61), and a visit
-// pushes at most three more than it pops: at most 1 + 3 * 61 entries.
+// The lowest set bit of a non-zero 8-bit mask (a table: standard C++, no compiler builtin).
+struct LowBit {
+  unsigned char v[256];
+  constexpr LowBit() : v() {
+    for (int m = 1; m < 256; ++m) {
+      int i = 0;
+      while (!(m >> i & 1)) ++i;
+      v[m] = static_cast<unsigned char>(i);
+    }
+  }
+};
+inline constexpr LowBit kLowBit{};
+inline int lowest(unsigned m) { return kLowBit.v[m]; }
+// Stack entries: a node (count 0) or a leaf (first primitive, count), with the entry its node test
+// reported. Depth: an N-wide level takes at least one binary level (at most 61), and a visit
+// pushes at most N - 1 more than it pops: at most 1 + 7 * 61 entries.
 template <class T> struct Item { std::uint32_t ref, count; T entry; };
-constexpr int kStack = 256;
+constexpr int kStack = 448;
 }  // namespace detail
 
 // Closest hit: front to back, the hit children pushed farthest first so the nearest is visited
 // next, tmax shrinking as the leaf tests find hits. leaf(first, count, tmax) tests the leaf's
 // primitives and lowers tmax to a closer hit's t. With a culling node test (RcpNodes) a popped
 // entry beyond tmax is skipped.
-template <class T, class Nodes, class Leaf>
-inline void closest(const Bvh4<T>& bvh, const Nodes& nt, T& tmax, Leaf&& leaf, Counters& c) {
+template <class T, int N, class Nodes, class Leaf>
+inline void closest(const Bvh<T, N>& bvh, const Nodes& nt, T& tmax, Leaf&& leaf, Counters& c) {
   using Item = detail::Item<T>;
   if (bvh.nodes.empty() || !nt.valid()) return;
   Item stack[detail::kStack];
@@ -317,19 +339,19 @@ inline void closest(const Bvh4<T>& bvh, const Nodes& nt, T& tmax, Leaf&& leaf, C
     if (cur.count) {
       leaf(cur.ref, cur.count, tmax);
     } else {
-      const Node4<T>& n = bvh.nodes[cur.ref];
-      T e[4];
+      const Node<T, N>& n = bvh.nodes[cur.ref];
+      T e[N];
       unsigned msk = nt.children(n, tmax, e, boxes);
       if (msk) {
         // The nearest hit child is visited next without a round trip through the stack; the
         // others are pushed farthest first. Ties go to the lower slot (deterministic).
-        const int i0 = detail::kLow4[msk];
+        const int i0 = detail::lowest(msk);
         msk &= msk - 1;
         if (!msk) {
           cur = {n.child[i0], n.count[i0], e[i0]};
           continue;
         }
-        const int i1 = detail::kLow4[msk];
+        const int i1 = detail::lowest(msk);
         msk &= msk - 1;
         if (!msk) {
           const bool swap = e[i1] < e[i0];
@@ -338,11 +360,11 @@ inline void closest(const Bvh4<T>& bvh, const Nodes& nt, T& tmax, Leaf&& leaf, C
           cur = {n.child[nr], n.count[nr], e[nr]};
           continue;
         }
-        Item h[4];
+        Item h[N];
         h[0] = {n.child[i0], n.count[i0], e[i0]};
         int k = 1;
         for (msk |= 1u << i1; msk; msk &= msk - 1) {
-          const int i = detail::kLow4[msk];
+          const int i = detail::lowest(msk);
           int j = k++;
           for (; j > 0 && h[j - 1].entry > e[i]; --j) h[j] = h[j - 1];  // ascending by entry
           h[j] = {n.child[i], n.count[i], e[i]};
@@ -364,8 +386,8 @@ inline void closest(const Bvh4<T>& bvh, const Nodes& nt, T& tmax, Leaf&& leaf, C
 }
 
 // Any hit in [tmin, tmax]: no ordering; leaf(first, count) returns true when it found a hit.
-template <class T, class Nodes, class Leaf>
-inline bool any(const Bvh4<T>& bvh, const Nodes& nt, T tmax, Leaf&& leaf, Counters& c) {
+template <class T, int N, class Nodes, class Leaf>
+inline bool any(const Bvh<T, N>& bvh, const Nodes& nt, T tmax, Leaf&& leaf, Counters& c) {
   using Item = detail::Item<T>;
   if (bvh.nodes.empty() || !nt.valid()) return false;
   Item stack[detail::kStack];
@@ -380,10 +402,10 @@ inline bool any(const Bvh4<T>& bvh, const Nodes& nt, T tmax, Leaf&& leaf, Counte
       if (leaf(it.ref, it.count)) { hit = true; break; }
       continue;
     }
-    const Node4<T>& n = bvh.nodes[it.ref];
-    T e[4];
+    const Node<T, N>& n = bvh.nodes[it.ref];
+    T e[N];
     for (unsigned msk = nt.children(n, tmax, e, boxes); msk; msk &= msk - 1) {
-      const int i = detail::kLow4[msk];
+      const int i = detail::lowest(msk);
       stack[sp++] = {n.child[i], n.count[i], e[i]};
     }
   }
@@ -392,4 +414,4 @@ inline bool any(const Bvh4<T>& bvh, const Nodes& nt, T tmax, Leaf&& leaf, Counte
   return hit;
 }
 
-}  // namespace isect::bvh4
+}  // namespace isect::bvh
