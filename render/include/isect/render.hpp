@@ -198,7 +198,9 @@ inline constexpr const char* kRayClassNames[kRayClassCount] = {"ok", "self_hit",
                                                                "false_occlusion", "wrong_hit", "undecided"};
 inline constexpr const char* kRayKindNames[4] = {"shadow", "reflection", "refraction", "glossy"};
 inline constexpr const char* kPrimKindNames[6] = {"sphere", "triangle", "box", "patch", "heightfield", "cone"};
-inline constexpr const char* kUndecidedNames[3] = {"parent_false_hit", "parent_tangent", "degenerate"};
+inline constexpr int kUndecidedCount = 4;
+inline constexpr const char* kUndecidedNames[kUndecidedCount] = {"parent_false_hit", "parent_tangent", "degenerate",
+                                                                 "escalation_budget"};
 
 struct ClassCounts {
   std::array<std::uint64_t, kRayClassCount> n{};
@@ -214,7 +216,7 @@ struct CheckStats {
   ClassCounts all;                        // every secondary ray, one class each
   std::array<ClassCounts, 4> by_ray{};    // by kRayKindNames
   std::array<ClassCounts, 6> by_prim{};   // by the kind of the primitive the ray leaves (kPrimKindNames)
-  std::array<std::uint64_t, 3> undecided{};  // by kUndecidedNames (sum: all.n[undecided])
+  std::array<std::uint64_t, kUndecidedCount> undecided{};  // by kUndecidedNames (sum: all.n[undecided])
 };
 // The 95% Wilson score interval of k successes in n trials ([0, 1] when n == 0).
 void wilson95(std::uint64_t k, std::uint64_t n, double& lo, double& hi);
@@ -281,6 +283,11 @@ void validate(const RenderOptions&);
 // The camera of a W x H image: eye ray through image position (px, py) in pixels (y down) with
 // the lens point (lx, ly) in the unit disc (ignored by a pinhole or a zero aperture). The tracer
 // and the benchmark's Embree side use this one definition.
+// Why a camera cannot make rays, or none: the one rule behind the scene parsers' errors (with the
+// key's place) and CameraModel's.
+enum class CameraProblem { none, coincide, up_parallel };
+CameraProblem camera_problem(const Camera&);
+
 struct CameraModel {
   CameraModel(const Camera& c, int width, int height);
   void ray(double px, double py, double lx, double ly, dvec3& o, dvec3& d) const;
