@@ -151,14 +151,17 @@ TEST_CASE("isect bench: --format is checked, and `bench render` takes md, csv an
   }
   CHECK(run("bench triangle --format json").code == 2);  // json is for `bench render` only
   CHECK(run("bench triangle --format xml").code != 0);
-  const Run r = run("bench render --format json");
+  // One small row: the formats' shape, not the speed (tests/bench/render_bench.cpp checks the rows).
+  const std::string small = "bench render --rows balls-eye --width 16 --height 16 --reps 1";
+  const Run r = run(small + " --format json");
   INFO(r.err);
   REQUIRE(r.code == 0);
   CHECK(r.out.front() == '{');
-  CHECK_THAT(r.out, Catch::Contains("\"ratio\":") && Catch::Contains("\"embree3\":"));
-  const Run c = run("bench render --format csv");
+  CHECK_THAT(r.out, Catch::Contains("\"ratio\":") && Catch::Contains("\"embree_rays_per_s\":"));
+  const Run c = run(small + " --format csv");
   REQUIRE(c.code == 0);
-  CHECK(c.out.rfind("tracer,methods,spheres,width,height,threads,rays,hits,build_s,trace_s,rays_per_s\n", 0) == 0);
+  CHECK(c.out.rfind("row,command,methods,rays,rays_per_s,ns_per_ray,nodes_per_ray,tests_per_ray,embree_rays_per_s,ratio,", 0) == 0);
+  CHECK(run("bench render --rows nope").code == 2);
 }
 
 TEST_CASE("isect bench: the CSV holds every triangle method in both precisions, the batched kernels and the peers",
