@@ -1,7 +1,8 @@
 // The sample suites' table (`isect report suites`, the report's first section): every method on
 // the bundled example suites, side by side with the exact answers. Per primitive and family: how
 // many cases each method gets right (hit/miss agrees with the exact class; boundary and degenerate
-// cases accept either), its false misses and false hits, the leaks in edge/vertex groups, and the
+// cases accept either; oracle::verdict decides, as in the campaigns), its false misses and false
+// hits, the leaks in edge/vertex groups (rows with one ray and triangles around a shared vertex), and the
 // worst t error in float32 ULPs.
 #include <cctype>
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include "commands.hpp"
 #include "common.hpp"
 #include "isect/fp.hpp"
+#include "isect/verdict.hpp"
 #include "report.hpp"
 
 namespace isect::cli {
@@ -29,6 +31,34 @@ std::string family_of(const std::string& id) {
     f.pop_back();
   while (!f.empty() && std::isdigit(static_cast<unsigned char>(f.back()))) f.pop_back();
   return f;
+}
+
+// Leak groups come from the cases themselves: rows with the same ray (bit for bit) whose triangles
+// form a small mesh, each sharing a vertex with another member (the samples' edge and vertex groups).
+std::string ray_key(const io::CaseRow& r) {
+  std::string k;
+  for (float x : r.ray) k += std::to_string(float_bits(x)) + ",";
+  return k;
+}
+
+bool is_mesh_group(const std::vector<io::CaseRow>& rows, const std::vector<std::size_t>& members) {
+  if (members.size() < 2) return false;
+  auto shares_vertex = [&](std::size_t a, std::size_t b) {
+    for (int u = 0; u < 3; ++u)
+      for (int v = 0; v < 3; ++v) {
+        bool same = true;
+        for (int c = 0; c < 3; ++c)
+          same = same && float_bits(rows[a].shape[3 * u + c]) == float_bits(rows[b].shape[3 * v + c]);
+        if (same) return true;
+      }
+    return false;
+  };
+  for (std::size_t i : members) {
+    bool linked = false;
+    for (std::size_t j : members) linked = linked || (i != j && shares_vertex(i, j));
+    if (!linked) return false;
+  }
+  return true;
 }
 
 std::string suite_path(Primitive p, const std::string& dir) { return dir + "/" + primitive_name(p) + ".csv"; }
@@ -54,10 +84,7 @@ void report_primitive(Primitive p, const std::string& dir, const std::vector<io:
     const std::string fam = family_of(rows[i].id);
     auto& cells = table[fam];
     cells.resize(nm * 2);
-    const std::string& id = rows[i].id;
-    if (p == Primitive::triangle && id.size() > 1 && std::isalpha(static_cast<unsigned char>(id.back())) &&
-        std::isdigit(static_cast<unsigned char>(id[id.size() - 2])))
-      group_rows[id.substr(0, id.size() - 1)].push_back(i);
+    if (p == Primitive::triangle) group_rows[ray_key(rows[i])].push_back(i);
     for (std::size_t m = 0; m < nm; ++m)
       for (int k = 0; k < 2; ++k) {
         const auto prec = k == 0 ? io::Precision::f32 : io::Precision::f64;
@@ -66,11 +93,15 @@ void report_primitive(Primitive p, const std::string& dir, const std::vector<io:
         Cell& c = cells[m * 2 + k];
         ++c.cases;
         const auto cls = exact[i].cls;
-        const bool either = cls == oracle::Class::boundary || cls == oracle::Class::degenerate;
-        const bool want = cls == oracle::Class::interior;
-        if (either || a.hit == want) ++c.right;
-        if (cls == oracle::Class::interior && !a.hit) ++c.false_miss;
-        if ((cls == oracle::Class::miss || cls == oracle::Class::invalid) && a.hit) ++c.false_hit;
+        // The campaigns' and fuzz targets' rule (isect/verdict.hpp); a conservative method's
+        // missed boundary hit is counted with the false misses.
+        switch (oracle::verdict(a.hit, cls, method_info(p, m).contract)) {
+          case oracle::Verdict::right:
+          case oracle::Verdict::either: ++c.right; break;
+          case oracle::Verdict::false_miss:
+          case oracle::Verdict::boundary_miss: ++c.false_miss; break;
+          case oracle::Verdict::false_hit: ++c.false_hit; break;
+        }
         if (cls == oracle::Class::interior && a.hit) {
           const std::uint64_t u = ulp_distance(float(a.t), exact[i].t32);
           if (u > c.ulp_max) c.ulp_max = u;
@@ -78,16 +109,16 @@ void report_primitive(Primitive p, const std::string& dir, const std::vector<io:
       }
   }
   for (const auto& [key, members] : group_rows) {
-    if (members.size() < 2) continue;
+    if (!is_mesh_group(rows, members)) continue;
     bool union_hit = false;
     for (auto i : members) union_hit |= exact[i].hit();
-    if (!union_hit) continue;
     auto& cells = table[family_of(rows[members[0]].id)];
     for (std::size_t mk = 0; mk < nm * 2; ++mk) {
       bool any = false;
       for (auto i : members) any |= hits[i][mk];
-      ++cells[mk].groups;
-      if (!any) ++cells[mk].leaks;
+      const oracle::GroupVerdict g = oracle::group_verdict(union_hit, any);
+      cells[mk].groups += g.counted;
+      cells[mk].leaks += g.leak;
     }
   }
   std::printf("\n## %s (%zu cases from %s)\n\n", primitive_name(p), rows.size(), path.c_str());

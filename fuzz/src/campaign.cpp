@@ -35,6 +35,7 @@
 #include "isect/hexfloat.hpp"
 #include "isect/numbers.hpp"
 #include "isect/oracle.hpp"
+#include "isect/verdict.hpp"
 
 #ifndef ISECT_VERSION
 #define ISECT_VERSION "0.1.0"
@@ -46,6 +47,10 @@ namespace {
 namespace fs = std::filesystem;
 using oracle::Answer;
 using oracle::Class;
+using oracle::GroupVerdict;
+using oracle::Verdict;
+using oracle::group_verdict;
+using oracle::verdict;
 
 // ---- per-primitive glue: the typed registry functions, called directly ----------------------
 template <class T> Ray<double> widen(const Ray<T>& r) {
@@ -863,11 +868,13 @@ template <class G> class Runner {
         }
       }
     }
-    if (group && union_hit) {
+    if (group) {
       for (std::size_t slot = 0; slot < M_ * 2; ++slot) {
+        const GroupVerdict gv = group_verdict(union_hit, hit_mask[slot] != 0);
+        if (!gv.counted) break;
         CellStats& s = cells[slot];
         ++s.groups;
-        if (hit_mask[slot] == 0) {
+        if (gv.leak) {
           ++s.leaks;
           if (opt_.all_findings) {
             for (int j = 0; j < n; ++j) emit(L, fi, slot, c, fam, k, j, kLeak, cls[j], false, 0, 0, slot % 2 == 0);
@@ -897,12 +904,21 @@ template <class G> class Runner {
         t_ok = false;
       }
     }
-    switch (a.cls) {
-      case Class::interior:
-        if (!o.hit) {
-          ++s.false_miss;
-          emit(L, fi, slot, c, fam, k, member, kFalseMiss, a.cls, false, o.t, 0, f32);
-        } else if (t_ok) {
+    switch (verdict(o.hit, a.cls, contract)) {  // the rule `isect report suites` and the fuzz targets use
+      case Verdict::false_miss:
+        ++s.false_miss;
+        emit(L, fi, slot, c, fam, k, member, kFalseMiss, a.cls, false, o.t, 0, f32);
+        break;
+      case Verdict::false_hit:  // a miss hit, or invalid input hit by a kNoNaN method (class `invalid`)
+        ++s.false_hit;
+        emit(L, fi, slot, c, fam, k, member, kFalseHit, a.cls, true, o.t, 0, f32);
+        break;
+      case Verdict::boundary_miss:
+        ++s.conservative_miss;
+        break;
+      case Verdict::right:
+      case Verdict::either:
+        if (a.cls == Class::interior && o.hit && t_ok) {
           const float t = float(o.t);  // a double t rounded to float first
           const std::uint64_t ulps = ulp_distance(t, a.t32);
           ++s.compared;
@@ -921,25 +937,6 @@ template <class G> class Runner {
             emit(L, fi, slot, c, fam, k, member, kTError, a.cls, true, o.t, ulps, f32);
           }
         }
-        break;
-      case Class::miss:
-        if (o.hit) {
-          ++s.false_hit;
-          emit(L, fi, slot, c, fam, k, member, kFalseHit, a.cls, true, o.t, 0, f32);
-        }
-        break;
-      case Class::invalid:
-        // NaN/Inf input is a defined miss for kNoNaN methods: a hit breaks the contract. It is
-        // written as a false_hit with class `invalid`.
-        if (o.hit && (contract & kNoNaN)) {
-          ++s.false_hit;
-          emit(L, fi, slot, c, fam, k, member, kFalseHit, a.cls, true, o.t, 0, f32);
-        }
-        break;
-      case Class::boundary:
-        if (!o.hit && (contract & kConservative)) ++s.conservative_miss;
-        break;
-      case Class::degenerate:
         break;
     }
   }

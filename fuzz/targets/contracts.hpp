@@ -3,6 +3,7 @@
 //   * a hit has a t that is not NaN, finite, and inside [tmin, tmax] (types.hpp);
 //   * kNoNaN methods miss every input the oracle calls `invalid` (NaN/Inf input, zero direction);
 //   * kConservative methods (box slab_robust) never miss what the oracle hits;
+//   (the last two: oracle::breaks_contract, the verdict the campaigns and the report count by);
 //   * kWatertight methods (triangle watertight) hit at least one of two triangles sharing an edge
 //     when the exact hit is near that edge and well away from the other edges (their header's
 //     guarantee; near a lone pair's vertices or on slivers it does not apply).
@@ -20,6 +21,7 @@
 #include "isect/fp.hpp"
 #include "isect/oracle.hpp"
 #include "isect/registry.hpp"
+#include "isect/verdict.hpp"
 
 namespace isect::fuzz_target {
 
@@ -57,17 +59,22 @@ inline Ray<double> widen(const Ray<float>& r) {
   std::abort();
 }
 
-// The contracts every method of every primitive keeps, for one answer.
+// The contracts every method of every primitive keeps, for one answer: a hit's t, then the
+// verdict's contract rule (isect/verdict.hpp, as the campaigns and `isect report suites` count).
 template <class Hit>
 inline void check_common(const MethodInfo& info, const char* prec, const Hit& h, const Ray<float>& ray,
                          const oracle::Answer& exact, const float* v, int n) {
-  if (!h.hit) return;
-  const double t = double(h.t);
-  if (std::isnan(t)) violation("NaN t on a hit", info.name, prec, v, n);
-  if (!std::isfinite(t)) violation("non-finite t on a hit", info.name, prec, v, n);
-  if (!(t >= double(ray.tmin) && t <= double(ray.tmax))) violation("t outside [tmin, tmax]", info.name, prec, v, n);
-  if ((info.contract & kNoNaN) && exact.cls == oracle::Class::invalid)
+  if (h.hit) {
+    const double t = double(h.t);
+    if (std::isnan(t)) violation("NaN t on a hit", info.name, prec, v, n);
+    if (!std::isfinite(t)) violation("non-finite t on a hit", info.name, prec, v, n);
+    if (!(t >= double(ray.tmin) && t <= double(ray.tmax))) violation("t outside [tmin, tmax]", info.name, prec, v, n);
+  }
+  const oracle::Verdict verdict = oracle::verdict(h.hit, exact.cls, info.contract);
+  if (!oracle::breaks_contract(verdict, exact.cls, info.contract)) return;
+  if (verdict == oracle::Verdict::false_hit)
     violation("a hit on invalid (NaN/Inf/zero-direction) input", info.name, prec, v, n);
+  violation("a conservative method misses an exact hit", info.name, prec, v, n);
 }
 
 }  // namespace isect::fuzz_target

@@ -485,3 +485,22 @@ TEST_CASE("isect fuzz merge and isect table accuracy: the CLI merges shards and 
   run_output(bin + " fuzz box --out " + (root / "bad").string() + " --shard 3/2 2>/dev/null", st);
   REQUIRE(WEXITSTATUS(st) == 2);
 }
+
+TEST_CASE("fuzz::run_campaign: a box campaign holds the BVH node tests, with no false or conservative miss", "[fuzz]") {
+  const fs::path root = scratch("node-tests");
+  auto o = small(Primitive::box, root / "box", 30000);
+  const Campaign c = run_campaign(o);
+  for (const char* m : {"slab_robust_rcp", "slab_robust_rcp_folded", "slab_robust_rcp_narrow"}) {
+    INFO(m);
+    REQUIRE(std::find(c.methods.begin(), c.methods.end(), m) != c.methods.end());
+    std::uint64_t cases = 0;
+    for (const SummaryCell& cell : c.cells) {
+      if (cell.method != m) continue;
+      INFO(cell.precision << " " << cell.family);
+      cases += cell.s.cases;
+      CHECK(cell.s.false_miss == 0);
+      CHECK(cell.s.conservative_miss == 0);
+    }
+    CHECK(cases == 2 * c.cases);
+  }
+}
