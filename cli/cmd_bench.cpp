@@ -144,7 +144,7 @@ void run_to(Args a, std::ostream& os) {
     ro.reps = a.reps_given ? a.reps : 5;
     ro.rows = split(a.rows);
     ro.scene_dir = a.scene_dir;
-    // Each row also runs its own `isect render` command once (this program).
+    // Each repetition also runs the row's own `isect render` command (this program).
     std::error_code ec;
     ro.isect_binary = std::filesystem::read_symlink("/proc/self/exe", ec).string();
     int rc = 0;

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates every figure the README quotes, into docs/figures/, with the machine it ran on.
 # Needs a release build (cmake --preset release && cmake --build --preset release) and taskset.
-# Tens of minutes (the full benchmark, 20 more benchmark runs, the sweep, the report).
+# Tens of minutes (the full benchmark, 20 more benchmark runs, the height-field table, the sweep, the report).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 B=build/release/bin/isect
@@ -29,6 +29,8 @@ for p in triangle box sphere patch; do
   rm -rf "$tmp/camp-$p/findings"
 done
 $B bench render > "$out/render-bench.md"
+# The height field against its 2n^2 triangles, n = 64 ... 2048 (minutes: n = 2048 is 8.4 M triangles).
+scripts/heightfield-figure.sh 6,7,8,9,10,11 "$out/heightfield.md" > /dev/null
 # The full benchmark pinned to the vCPU that is quiet now: on the development VM one vCPU at times
 # shares its core with a neighbour, which slows everything ~1.5x and moves the ratios (README,
 # "the two vCPUs"). A short probe per vCPU (scripts/quiet-cpu.sh) picks the faster one;

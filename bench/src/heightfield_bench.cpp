@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "internal.hpp"
 #include "isect/render.hpp"
 
 namespace isect {
@@ -75,7 +76,7 @@ int run_heightfield_bench(const HeightfieldBenchOptions& o, std::ostream& out) {
     out << "n,triangles,hf_build_s,tri_build_s,hf_bytes,tri_bytes,hf_trace_s,tri_trace_s,hf_rays_per_s,tri_rays_per_s,"
            "rgb_rmse,rgb_max_diff,pixels_differing\n";
   else
-    out << "| n | triangles | build s (height field / triangles) | memory MB (height field / triangles) | trace s "
+    out << machine_line() << "\n\n| n | triangles | build s (height field / triangles) | memory MB (height field / triangles) | trace s "
            "(height field / triangles) | rays/s (height field / triangles) | image RMSE | max difference | pixels "
            "differing |\n|---:|---:|---|---|---|---|---:|---:|---:|\n";
   for (int l : o.levels) {

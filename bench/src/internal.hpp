@@ -109,3 +109,8 @@ bool meets(const std::string& op, double v, double target);
 std::string target_text(const std::string& what, double v, const std::string& op, double target);
 
 }  // namespace isect::bench
+
+namespace isect {
+// "Machine: CPU, N hardware threads; compiler; build (flags)." for the render benches' Markdown.
+std::string machine_line();
+}  // namespace isect

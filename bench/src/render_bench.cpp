@@ -298,7 +298,9 @@ Row run_row(const RowSpec& spec, const RenderBenchOptions& o, const std::string&
     render::render(sc, rec);
   }
 #endif
-  std::vector<double> ours, theirs;
+  // Per repetition: our side, Embree's, then the row's own `isect render` command (a process of
+  // its own, as a user runs it), so that all three see the same machine.
+  std::vector<double> ours, theirs, cli;
   for (int i = 0; i < o.reps; ++i) {
     const RenderResult r = render::render(sc, ro);
     ours.push_back(r.stats.rays_per_second);
@@ -318,10 +320,12 @@ Row run_row(const RowSpec& spec, const RenderBenchOptions& o, const std::string&
     row.embree_build = e.build_s;
     row.disagree = spec.eye ? std::uint64_t(std::llabs(std::int64_t(row.hits) - std::int64_t(e.hits))) : e.disagree;
 #endif
+    if (!o.isect_binary.empty()) cli.push_back(cli_rays_per_second(o.isect_binary, spec, o, dir));
   }
   row.ours = median(ours);
   row.embree = median(theirs);
-  if (!o.isect_binary.empty()) row.cli = cli_rays_per_second(o.isect_binary, spec, o, dir);
+  // A command that failed to run (0) makes the column 0 ("-"), never a median of the others.
+  if (!cli.empty() && std::find(cli.begin(), cli.end(), 0.0) == cli.end()) row.cli = median(cli);
   return row;
 }
 
@@ -332,6 +336,12 @@ std::string fmt(const char* f, double x) {
 }
 
 }  // namespace
+
+std::string machine_line() {
+  const bench::Machine m = bench::describe_machine();
+  return "Machine: " + m.cpu + ", " + std::to_string(m.cores) + " hardware threads; " + m.compiler + "; " +
+         m.build_type + " build (" + m.flags + ").";
+}
 
 std::vector<std::string> render_bench_rows() {
   std::vector<std::string> ids;
@@ -409,7 +419,10 @@ int run_render_bench(const RenderBenchOptions& o, std::ostream& out) {
         << " repetitions per side, the sides in turn; Embree " << (embree.empty() ? "(not built)" : embree)
         << " with its defaults (RTC_SCENE_FLAG_NONE). Eye rows: pixel-centre eye rays; full rows: every ray the render"
            " traced, replayed through Embree (rtcIntersect1 / rtcOccluded1 as traced). rays/s = rays / trace time,"
-           " as isect render prints it; ns/ray = 1e9 / (rays/s), wall clock over the threads.\n\n"
+           " as isect render prints it; ns/ray = 1e9 / (rays/s), wall clock over the threads. isect render (CLI): the"
+           " row's command run as a process of its own in each repetition, its printed rays/s (median; in brackets"
+           " against the bench's).\n\n"
+        << machine_line() << "\n\n"
         << "| row | rays | isect rays/s | ns/ray | nodes/ray | tests/ray | embree3 rays/s | isect/embree | target |"
            " isect render (CLI) rays/s |\n|---|---:|---:|---:|---:|---:|---:|---:|---|---:|\n";
     for (const Row& r : rows) {

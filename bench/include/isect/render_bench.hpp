@@ -29,8 +29,8 @@ struct RenderBenchOptions {
   std::vector<std::string> rows;    // empty: every row
   std::string format = "md";        // md, csv or json
   std::string scene_dir;            // where the terrain scene is written; empty: a fresh temp dir
-  // The `isect` program: when set, each row also runs the row's command once and reports the rays/s
-  // that command printed beside the bench's (they measure the same code path).
+  // The `isect` program: when set, each repetition also runs the row's command, and each row reports
+  // the median rays/s that command printed beside the bench's (they measure the same code path).
   std::string isect_binary;
 };
 
