@@ -400,4 +400,17 @@ TEST_CASE("render: every built-in scene gives the same image, bit for bit, with 
     CHECK(a.stats.primary_hits == b.stats.primary_hits);
   }
   CHECK(batched_runs >= 8);  // every scene with triangles, spheres or patches
+  // The terrain as its 2n^2 triangles (`--heightfield triangles`, the bench's mount rows).
+  render::Scene tri = render::builtin_scene("mount", 5);
+  render::tessellate_heightfields(tri);
+  render::RenderOptions o;
+  o.width = o.height = 40;
+  o.threads = 2;
+  o.triangle = "watertight";
+  const render::RenderResult a = render::render(tri, o);
+  o.scalar_leaves = true;
+  const render::RenderResult b = render::render(tri, o);
+  CHECK(a.methods.find("leaves=batched(triangle") != std::string::npos);
+  CHECK(a.stats.tests.at("triangle/watertight") > 0);
+  CHECK(a.rgb == b.rgb);
 }
