@@ -25,11 +25,6 @@ struct Side {
   std::vector<float> rgb;
 };
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
 Side run_side(const Scene& sc, const HeightfieldBenchOptions& o) {
   RenderOptions ro;  // `isect render builtin:mount:L` with --width/--height/--threads
   ro.width = o.width;
@@ -57,12 +52,6 @@ Side run_side(const Scene& sc, const HeightfieldBenchOptions& o) {
   s.trace_s = median(trace);
   s.rays_per_s = median(rate);
   return s;
-}
-
-std::string fmt(const char* f, double x) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, x);
-  return b;
 }
 
 }  // namespace

@@ -111,6 +111,9 @@ std::string target_text(const std::string& what, double v, const std::string& op
 }  // namespace isect::bench
 
 namespace isect {
-// "Machine: CPU, N hardware threads; compiler; build (flags)." for the render benches' Markdown.
+// The render benches' shared helpers (render_bench.cpp): "Machine: CPU, N hardware threads;
+// compiler; build (flags).", the median (0 for none) and printf of one number.
 std::string machine_line();
+double median(std::vector<double> v);
+std::string fmt(const char* f, double x);
 }  // namespace isect

@@ -77,12 +77,6 @@ Scene load(const RowSpec& r) {
   return s;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
 // ------------------------------------------------------------------------------------ Embree 3
 struct EmbreeRun {
   double build_s = 0, trace_s = 0;
@@ -329,13 +323,19 @@ Row run_row(const RowSpec& spec, const RenderBenchOptions& o, const std::string&
   return row;
 }
 
+}  // namespace
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
 std::string fmt(const char* f, double x) {
   char b[64];
   std::snprintf(b, sizeof b, f, x);
   return b;
 }
-
-}  // namespace
 
 std::string machine_line() {
   const bench::Machine m = bench::describe_machine();
