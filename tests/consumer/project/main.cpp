@@ -3,7 +3,10 @@
 #include <isect/batch8.hpp>  // not in isect.hpp: the batched kernels (here the portable backend)
 #include <isect/isect.hpp>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
+#include <vector>
 
 int main() {
   using namespace isect;
@@ -39,6 +42,32 @@ int main() {
       batch8::triangle::moller_trumbore(batch8::one_ray(ray), tris8).mask != 0xffu) {
     std::printf("batch8 triangle kernels missed (backend %s)\n", simd8::backend_name());
     ++failures;
+  }
+  // The BVH without the tracer: two triangles, the nearer one found through the rcp node test.
+  {
+    const Triangle<float> tris[2] = {{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 0, -0.5f}, {1, 0, -0.5f}, {0, 1, -0.5f}}};
+    std::vector<bvh::PrimBounds> bounds(2);
+    for (int i = 0; i < 2; ++i)
+      for (int a = 0; a < 3; ++a) {
+        const float v[3] = {tris[i].a[a], tris[i].b[a], tris[i].c[a]};
+        bounds[std::size_t(i)].lo[a] = std::min({v[0], v[1], v[2]});
+        bounds[std::size_t(i)].hi[a] = std::max({v[0], v[1], v[2]});
+        bounds[std::size_t(i)].c[a] = 0.5 * (bounds[std::size_t(i)].lo[a] + bounds[std::size_t(i)].hi[a]);
+      }
+    std::vector<std::uint32_t> order;
+    const auto tree = bvh::build<float, 4>(bounds, order);
+    float tmax = ray.tmax;
+    std::uint32_t best = 99;
+    bvh::Counters c;
+    bvh::closest(tree, bvh::RcpNodes<float, 4>(ray, tree), tmax, [&](std::uint32_t first, std::uint32_t count, float& t) {
+      for (std::uint32_t i = first; i < first + count; ++i) {
+        Ray<float> r = ray;
+        r.tmax = t;
+        const auto h = triangle::watertight(r, tris[order[i]]);
+        if (h.hit && h.t < t) { t = h.t; best = order[i]; }
+      }
+    }, c);
+    if (best != 1 || tmax != 0.5f) { std::printf("bvh: closest hit %u at t %g\n", best, double(tmax)); ++failures; }
   }
   const std::size_t n = triangle_methods().size() + box_methods().size() + sphere_methods().size() +
                         patch_methods().size();
