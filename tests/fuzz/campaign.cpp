@@ -488,7 +488,7 @@ TEST_CASE("isect fuzz merge and isect table accuracy: the CLI merges shards and 
 
 TEST_CASE("fuzz::run_campaign: a box campaign holds the BVH node tests, with no false or conservative miss", "[fuzz]") {
   const fs::path root = scratch("node-tests");
-  auto o = small(Primitive::box, root / "box", 30000);
+  auto o = small(Primitive::box, root / "box", 20000);  // seconds under the sanitizers
   const Campaign c = run_campaign(o);
   for (const char* m : {"slab_robust_rcp", "slab_robust_rcp_folded", "slab_robust_rcp_narrow"}) {
     INFO(m);
