@@ -29,6 +29,8 @@ option(ISECT_BUILD_TESTS  "Build the Catch2 tests" ON)
 option(ISECT_BUILD_RENDER "Build the distribution ray tracer (needs OpenImageIO, TBB)" ON)
 option(ISECT_BUILD_BENCH  "Build benchmarks (Google Benchmark, Embree)" ON)
 option(ISECT_LIBFUZZER    "Also build libFuzzer targets when the compiler is clang" ON)
+option(ISECT_AVX2         "Build the tracer and the benchmark for AVX2 + FMA (else the SIMD layer's portable backend)" ON)
+set(ISECT_AVX2_FLAGS -mavx2 -mfma -ffp-contract=off)
 
 # Every ctest entry runs one Catch2 test case by name (catch_discover_tests); a name that selects
 # nothing (a ';' in a test name splits it into CMake list items) fails instead of passing.

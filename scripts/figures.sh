@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Regenerates every figure the README quotes, into docs/figures/, with the machine it ran on.
 # Needs a release build (cmake --preset release && cmake --build --preset release) and taskset.
-# Tens of minutes (the full benchmark, 20 more benchmark runs, the sweep, the report).
+# Tens of minutes (the full benchmark, 20 more benchmark runs, the height-field table, the sweep, the report).
 #   scripts/figures.sh           everything; the machine in docs/figures/machine.txt
 #   scripts/figures.sh --readme  only what the README's blocks and screenshot need (the tracer bench,
-#                                the sweep, the report); ~10 minutes; docs/figures/machine-readme.txt
+#                                the height-field table, the sweep, the report); ~15 minutes;
+#                                docs/figures/machine-readme.txt
 set -euo pipefail
 cd "$(dirname "$0")/.."
 B=build/release/bin/isect
@@ -35,6 +36,8 @@ provenance() { printf '\n_`%s`, commit %s, %s; %s._\n' "$1" "$(git rev-parse --s
 
 readme_figures() {
   { $B bench render; provenance "isect bench render"; } > "$out/render-bench.md"
+  # The height field against its 2n^2 triangles, n = 64 ... 2048 (minutes: n = 2048 is 8.4 M triangles).
+  scripts/heightfield-figure.sh 6,7,8,9,10,11 "$out/heightfield.md" > /dev/null
   # The epsilon lab's default sweep: which offset strategy is clean where, and what each costs.
   $B sweep --out "$tmp/sweep" --quiet
   { cat "$tmp/sweep/summary.md"; provenance "isect sweep"; } > "$out/sweep-summary.md"
