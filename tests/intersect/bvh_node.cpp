@@ -294,7 +294,7 @@ TEST_CASE("bvh: built and walked on its own (4 and 8 wide), closest and any hit 
   standalone_bvh<8>(0xb0cc);
 }
 
-TEST_CASE("bvh::build: non-finite bounds are refused; no primitives give an empty tree") {
+TEST_CASE("bvh::build: non-finite bounds are refused, no primitives give an empty tree") {
   std::vector<std::uint32_t> order;
   CHECK(bvh::build<float, 8>({}, order).empty());
   bvh::PrimBounds b{{0, 0, 0}, {1, std::numeric_limits<double>::infinity(), 1}, {0, 0, 0}};
