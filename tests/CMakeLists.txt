@@ -36,8 +36,8 @@ if(ISECT_BUILD_TOOLS)
       if(TARGET isect_fuzz)
         list(APPEND _deps isect_fuzz)
       endif()
-      if(mod STREQUAL "render")
-        list(APPEND _deps isect_render)
+      if(mod STREQUAL "render")  # the render tests read the images back with OpenImageIO itself
+        list(APPEND _deps isect_render PkgConfig::OIIO)
       endif()
       target_link_libraries(test_${mod} PRIVATE ${_deps})
       if(TARGET isect_bench)  # `isect bench` and `isect table cost` exist

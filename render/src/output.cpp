@@ -1,4 +1,4 @@
-// Images (OpenImageIO), statistics text and JSON.
+// Images (image.hpp), statistics text and JSON.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -6,21 +6,13 @@
 #include <filesystem>
 #include <sstream>
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-#include <OpenImageIO/imageio.h>
 #include <nlohmann/json.hpp>
 
+#include "image.hpp"
 #include "isect/render.hpp"
 
 namespace isect::render {
 namespace {
-
-const char* kFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-
-void write_buf(const OIIO::ImageBuf& b, const std::string& path) {
-  if (!b.write(path)) throw std::runtime_error("cannot write '" + path + "': " + b.geterror());
-}
 
 float srgb(float x) {
   x = std::clamp(x, 0.f, 1.f);
@@ -28,16 +20,16 @@ float srgb(float x) {
 }
 
 // The run's description as metadata (EXR attributes, PNG text chunks).
-void describe(OIIO::ImageSpec& spec, const RenderResult& r, const std::string& scene_spec, const RenderOptions& opt) {
-  spec.attribute("isect:scene", scene_spec);
-  spec.attribute("isect:methods", r.methods);
-  spec.attribute("isect:precision", opt.f64 ? "f64" : "f32");
-  spec.attribute("isect:offset", name_of(opt.offset));
+void describe(image::Attributes& spec, const RenderResult& r, const std::string& scene_spec, const RenderOptions& opt) {
+  spec.set("isect:scene", scene_spec);
+  spec.set("isect:methods", r.methods);
+  spec.set("isect:precision", opt.f64 ? "f64" : "f32");
+  spec.set("isect:offset", name_of(opt.offset));
   // epsilon only where the strategy uses it (never recorded as if it applied)
-  if (offset_uses_epsilon(opt.offset)) spec.attribute("isect:epsilon", float(opt.epsilon));
-  spec.attribute("isect:aa", name_of(opt.aa));
-  spec.attribute("isect:spp", r.plan.pixel_samples);
-  spec.attribute("isect:seed", std::to_string(opt.seed));
+  if (offset_uses_epsilon(opt.offset)) spec.set("isect:epsilon", float(opt.epsilon));
+  spec.set("isect:aa", name_of(opt.aa));
+  spec.set("isect:spp", r.plan.pixel_samples);
+  spec.set("isect:seed", std::to_string(opt.seed));
 }
 
 // A class's rate map on a fixed scale (linear 0 .. 1, or log10 from 1e-4 to 1; 0 is black in
@@ -52,45 +44,36 @@ void write_map_png(const RenderResult& r, const std::vector<float>& rate, const 
     if (scale == MapScale::linear) return std::clamp(v, 0.f, 1.f);
     return std::clamp(float((std::log10(double(v)) + 4.0) / 4.0), 0.f, 1.f);  // 1e-4 .. 1
   };
-  OIIO::ImageBuf gray(OIIO::ImageSpec(W, H + legend, 1, OIIO::TypeDesc::FLOAT));
+  image::Image gray(W, H + legend, 1);
   for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x) {
-      const float v = level(rate[std::size_t(y) * W + x]);
-      gray.setpixel(x, y, &v, 1);
-    }
+    for (int x = 0; x < W; ++x) *gray.at(x, y) = level(rate[std::size_t(y) * W + x]);
   for (int y = H + 4; y < H + 14; ++y)
-    for (int x = 0; x < W; ++x) {
-      const float v = W > 1 ? float(x) / float(W - 1) : 0.f;
-      gray.setpixel(x, y, &v, 1);
-    }
-  OIIO::ImageBuf rgb = OIIO::ImageBufAlgo::color_map(gray, 0, "inferno");
+    for (int x = 0; x < W; ++x) *gray.at(x, y) = W > 1 ? float(x) / float(W - 1) : 0.f;
+  image::Image rgb = image::color_map_inferno(gray);
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
       const std::size_t i = std::size_t(y) * W + x;
       if (rate[i] > 0) continue;
-      float c[3] = {0, 0, 0};
+      float* c = rgb.at(x, y);
+      c[0] = c[1] = c[2] = 0;
       if (overlay) {  // the image in grey, dimmed, where the class does not occur
         const float* p = &r.rgb[3 * i];
-        const float g = 0.5f * srgb(0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2]);
-        c[0] = c[1] = c[2] = g;
+        c[0] = c[1] = c[2] = 0.5f * srgb(0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2]);
       }
-      rgb.setpixel(x, y, c, 3);
     }
-  const float black[3] = {0, 0, 0};
-  OIIO::ImageBufAlgo::fill(rgb, black, OIIO::ROI(0, W, H + 14, H + legend, 0, 1, 0, 3));
-  OIIO::ImageBufAlgo::fill(rgb, black, OIIO::ROI(0, W, H, H + 4, 0, 1, 0, 3));
+  for (int y = H; y < H + legend; ++y)  // black around the gradient strip
+    if (y < H + 4 || y >= H + 14)
+      for (int x = 0; x < W; ++x) std::fill_n(rgb.at(x, y), 3, 0.f);
   char txt[200];
   std::snprintf(txt, sizeof txt, "%s: %s", title.c_str(), scale == MapScale::linear ? "0 .. 1" : "1e-4 .. 1 (log)");
   const float white[3] = {1, 1, 1};
   const int fs = std::clamp(W / 16, 8, 16);
-  if (std::filesystem::exists(kFont)) OIIO::ImageBufAlgo::render_text(rgb, 2, H + legend - 6, txt, fs, kFont, white);
-  OIIO::ImageBuf out;
-  out.copy(rgb, OIIO::TypeDesc::UINT8);
-  OIIO::ImageSpec& spec = out.specmod();
+  image::draw_text(rgb, 2, H + legend - 6, txt, fs, white);
+  image::Attributes spec;
   describe(spec, r, scene_spec, opt);
-  spec.attribute("isect:map", title);
-  spec.attribute("isect:map_scale", scale == MapScale::linear ? "linear 0..1" : "log 1e-4..1");
-  write_buf(out, path);
+  spec.set("isect:map", title);
+  spec.set("isect:map_scale", scale == MapScale::linear ? "linear 0..1" : "log 1e-4..1");
+  image::write(path, rgb, image::Pixel::u8, spec);
 }
 
 void add_counts(nlohmann::ordered_json& j, const ClassCounts& c) {
@@ -109,16 +92,16 @@ void add_counts(nlohmann::ordered_json& j, const ClassCounts& c) {
 
 void write_exr(const RenderResult& r, const std::string& path, const std::string& scene_spec,
                const RenderOptions& opt, bool with_times) {
-  OIIO::ImageSpec spec(r.width, r.height, 3, OIIO::TypeDesc::FLOAT);
-  spec.attribute("compression", "zip");
+  image::Attributes spec;
+  spec.set("compression", "zip");
   describe(spec, r, scene_spec, opt);
-  spec.attribute("isect:interrupted", r.stats.interrupted ? 1 : 0);
+  spec.set("isect:interrupted", r.stats.interrupted ? 1 : 0);
   if (with_times) {
     char t[128];
     std::snprintf(t, sizeof t, "load %.6f s, build %.6f s, trace %.6f s", r.stats.t_load, r.stats.t_build,
                   r.stats.t_trace);
-    spec.attribute("isect:times", t);
-    spec.attribute("DateTime", [] {
+    spec.set("isect:times", t);
+    spec.set("DateTime", [] {
       char d[32];
       const std::time_t now = std::time(nullptr);
       std::strftime(d, sizeof d, "%Y:%m:%d %H:%M:%S", std::localtime(&now));
@@ -128,28 +111,23 @@ void write_exr(const RenderResult& r, const std::string& path, const std::string
   // Without times the file must depend on the pixels and the options only (byte-identical across
   // thread counts): the EXR writer stamps the current DateTime unless one is given, so an empty
   // one is given ("no time recorded").
-  if (!with_times) spec.attribute("DateTime", "");
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out || !out->open(path, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, r.rgb.data()) || !out->close())
-    throw std::runtime_error("cannot write '" + path + "': " + (out ? out->geterror() : OIIO::geterror()));
+  if (!with_times) spec.set("DateTime", "");
+  image::Image img(r.width, r.height, 3);
+  img.px = r.rgb;
+  image::write(path, img, image::Pixel::f32, spec);
 }
 
 void write_png(const RenderResult& r, const std::string& path) {
-  OIIO::ImageBuf b(OIIO::ImageSpec(r.width, r.height, 3, OIIO::TypeDesc::UINT8));
-  for (int y = 0; y < r.height; ++y)
-    for (int x = 0; x < r.width; ++x) {
-      const float* p = &r.rgb[3 * (std::size_t(y) * r.width + x)];
-      const float c[3] = {srgb(p[0]), srgb(p[1]), srgb(p[2])};
-      b.setpixel(x, y, c, 3);
-    }
-  write_buf(b, path);
+  image::Image b(r.width, r.height, 3);
+  for (std::size_t i = 0; i < b.px.size(); ++i) b.px[i] = srgb(r.rgb[i]);
+  image::write(path, b, image::Pixel::u8);
 }
 
 void write_spp_map(const RenderResult& r, const std::string& path) {
-  OIIO::ImageSpec spec(r.width, r.height, 1, OIIO::TypeDesc::FLOAT);
-  spec.channelnames = {"spp"};
-  OIIO::ImageBuf b(spec, const_cast<float*>(r.spp.data()));
-  write_buf(b, path);
+  image::Image b(r.width, r.height, 1);
+  b.px = r.spp;
+  b.channel_names = {"spp"};
+  image::write(path, b, image::Pixel::f32);
 }
 
 void wilson95(std::uint64_t k, std::uint64_t n, double& lo, double& hi) {
@@ -175,21 +153,18 @@ void write_maps(const RenderResult& r, const std::string& dir, const std::string
   ch.push_back({"secondary_rays", &r.secondary});
   ch.push_back({"spp", &r.spp});
   std::sort(ch.begin(), ch.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  OIIO::ImageSpec spec(r.width, r.height, int(ch.size()), OIIO::TypeDesc::FLOAT);
-  spec.channelnames.clear();
-  for (const auto& c : ch) spec.channelnames.push_back(c.first);
-  spec.attribute("compression", "zip");
+  image::Image b(r.width, r.height, int(ch.size()));
+  for (const auto& c : ch) b.channel_names.push_back(c.first);
+  image::Attributes spec;
+  spec.set("compression", "zip");
   describe(spec, r, scene_spec, opt);
-  spec.attribute("isect:channels", "per class: the fraction of the pixel's secondary rays in it; secondary_rays: their count");
-  OIIO::ImageBuf b(spec);
-  std::vector<float> px(ch.size());
+  spec.set("isect:channels", "per class: the fraction of the pixel's secondary rays in it; secondary_rays: their count");
   for (int y = 0; y < r.height; ++y)
     for (int x = 0; x < r.width; ++x) {
       const std::size_t i = std::size_t(y) * r.width + x;
-      for (std::size_t c = 0; c < ch.size(); ++c) px[c] = (*ch[c].second)[i];
-      b.setpixel(x, y, px.data(), int(px.size()));
+      for (std::size_t c = 0; c < ch.size(); ++c) b.at(x, y)[c] = (*ch[c].second)[i];
     }
-  write_buf(b, (std::filesystem::path(dir) / "maps.exr").string());
+  image::write((std::filesystem::path(dir) / "maps.exr").string(), b, image::Pixel::f32, spec);
   for (int k = 1; k < kRayClassCount; ++k)
     write_map_png(r, r.class_rate[std::size_t(k)], std::string(kRayClassNames[k]) + " rate", scale, overlay, scene_spec,
                   opt, (std::filesystem::path(dir) / (std::string(kRayClassNames[k]) + ".png")).string());

@@ -4,12 +4,11 @@
 #include <cstdio>
 #include <sstream>
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imageio.h>
 #include <tiny_obj_loader.h>
 
 #include <glm/geometric.hpp>
 
+#include "image.hpp"
 #include "isect/files.hpp"
 #include "isect/numbers.hpp"
 #include "sampling.hpp"
@@ -168,31 +167,36 @@ HeightFieldData fractal_heightfield(int k, double x0, double y0, double size, do
 
 HeightFieldData image_heightfield(const std::string& path, double x0, double y0, double sx, double sy,
                                   double height, const std::string& scene_file, std::size_t line) {
+  const auto fail = [&](const std::exception& e) {
+    return SceneError(scene_file, line, "image", "cannot read height image '" + path + "': " + e.what());
+  };
   {  // the size from the header first: a small file can describe a huge image
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) throw SceneError(scene_file, line, "image", "cannot read height image '" + path + "': " + OIIO::geterror());
-    const OIIO::ImageSpec& sp = in->spec();
-    if (std::uint64_t(std::max(sp.width, 0)) * std::uint64_t(std::max(sp.height, 0)) > io::kMaxHeightFieldPoints)
+    image::Image head;
+    try {
+      head = image::read_header(path);
+    } catch (const std::runtime_error& e) {
+      throw fail(e);
+    }
+    if (std::uint64_t(std::max(head.width, 0)) * std::uint64_t(std::max(head.height, 0)) > io::kMaxHeightFieldPoints)
       throw SceneError(scene_file, line, "image",
-                       "height image '" + path + "' is " + std::to_string(sp.width) + "x" + std::to_string(sp.height) +
+                       "height image '" + path + "' is " + std::to_string(head.width) + "x" + std::to_string(head.height) +
                            ", more than the limit of " + std::to_string(io::kMaxHeightFieldPoints) + " grid points");
   }
-  OIIO::ImageBuf buf(path);
-  if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT))
-    throw SceneError(scene_file, line, "image", "cannot read height image '" + path + "': " + buf.geterror());
-  const OIIO::ImageSpec& sp = buf.spec();
-  if (sp.width < 2 || sp.height < 2)
+  image::Image img;
+  try {
+    img = image::read(path);
+  } catch (const std::runtime_error& e) {
+    throw fail(e);
+  }
+  if (img.width < 2 || img.height < 2)
     throw SceneError(scene_file, line, "image", "height image '" + path + "' needs at least 2x2 pixels");
   HeightFieldData hf;
-  hf.x0 = x0; hf.y0 = y0; hf.sx = sx; hf.sy = sy; hf.nx = sp.width - 1; hf.ny = sp.height - 1;
-  hf.h.resize(std::size_t(sp.width) * sp.height);
-  for (int j = 0; j < sp.height; ++j)
-    for (int i = 0; i < sp.width; ++i) {
-      float v = 0;
+  hf.x0 = x0; hf.y0 = y0; hf.sx = sx; hf.sy = sy; hf.nx = img.width - 1; hf.ny = img.height - 1;
+  hf.h.resize(std::size_t(img.width) * img.height);
+  for (int j = 0; j < img.height; ++j)
+    for (int i = 0; i < img.width; ++i)
       // Image row 0 is the top: grid row j = image row (height-1-j), so +y points up the image.
-      buf.getpixel(i, sp.height - 1 - j, 0, &v, 1);
-      hf.h[std::size_t(j) * sp.width + i] = height * double(v);
-    }
+      hf.h[std::size_t(j) * img.width + i] = height * double(img.at(i, img.height - 1 - j)[0]);
   return hf;
 }
 

@@ -11,16 +11,14 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 
+#include "image.hpp"
 #include "isect/progress.hpp"
 
 namespace isect::render {
 namespace {
 
 namespace fs = std::filesystem;
-const char* kFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 
 // One column of a contact sheet: a placement of the scene.
 struct Placement {
@@ -63,7 +61,7 @@ float srgb(float x) {
 
 // A sheet tile: the image in grey, failures (every class but ok and undecided) in red,
 // undecided in blue, each by its rate in the pixel.
-void draw_tile(OIIO::ImageBuf& sheet, int x0, int y0, const RenderResult& r) {
+void draw_tile(image::Image& sheet, int x0, int y0, const RenderResult& r) {
   for (int y = 0; y < r.height; ++y)
     for (int x = 0; x < r.width; ++x) {
       const std::size_t i = std::size_t(y) * r.width + x;
@@ -75,25 +73,24 @@ void draw_tile(OIIO::ImageBuf& sheet, int x0, int y0, const RenderResult& r) {
         f = std::max(0.f, 1.f - r.class_rate[0][i] - u);
       }
       const float k = 1 - std::min(1.f, f + u);
-      const float c[3] = {g * k + f, g * k, g * k + u};
-      sheet.setpixel(x0 + x, y0 + y, c, 3);
+      float* c = sheet.at(x0 + x, y0 + y);
+      c[0] = g * k + f;
+      c[1] = g * k;
+      c[2] = g * k + u;
     }
 }
 
-void text(OIIO::ImageBuf& b, int x, int y, const std::string& s, int size) {
-  static const bool have = fs::exists(kFont);
-  if (!have) return;
+void text(image::Image& b, int x, int y, const std::string& s, int size) {
   const float white[3] = {1, 1, 1};
-  OIIO::ImageBufAlgo::render_text(b, x, y, s, size, kFont, white);
+  image::draw_text(b, x, y, s, size, white);
 }
 
 class Sheet {
  public:
   Sheet(int cols, int rows, int tw, int th) : cols_(cols), rows_(rows), tw_(tw), th_(th) {
     const int W = kLabel + cols * (tw + kGap), H = kHeader + rows * (th + kGap) + kFooter;
-    buf_ = OIIO::ImageBuf(OIIO::ImageSpec(W, H, 3, OIIO::TypeDesc::FLOAT));
-    const float bg[3] = {0.08f, 0.08f, 0.08f};
-    OIIO::ImageBufAlgo::fill(buf_, bg);
+    buf_ = image::Image(W, H, 3);
+    std::fill(buf_.px.begin(), buf_.px.end(), 0.08f);
   }
   void tile(int col, int row, const RenderResult& r) { draw_tile(buf_, kLabel + col * (tw_ + kGap), kHeader + row * (th_ + kGap), r); }
   void column_label(int col, const std::string& a, const std::string& b) {
@@ -102,16 +99,12 @@ class Sheet {
   }
   void row_label(int row, const std::string& s) { text(buf_, 4, kHeader + row * (th_ + kGap) + th_ / 2 + 4, s, 11); }
   void footer(const std::string& s) { text(buf_, 4, kHeader + rows_ * (th_ + kGap) + 14, s, 11); }
-  void write(const std::string& path) {
-    OIIO::ImageBuf out;
-    out.copy(buf_, OIIO::TypeDesc::UINT8);
-    if (!out.write(path)) throw std::runtime_error("cannot write '" + path + "': " + out.geterror());
-  }
+  void write(const std::string& path) { image::write(path, buf_, image::Pixel::u8); }
 
  private:
   static constexpr int kLabel = 150, kHeader = 30, kGap = 2, kFooter = 20;
   int cols_, rows_, tw_, th_;
-  OIIO::ImageBuf buf_;
+  image::Image buf_;
 };
 
 void check_list(const char* what, std::size_t n) {
