@@ -69,7 +69,7 @@ TEMPLATE_TEST_CASE("box (all methods): textbook hits, misses and clipping", "[bo
     CHECK(h.t == T(2));
     if (rb) {
       CHECK(h.t_exit >= T(3));
-      CHECK(h.t_exit <= T(3) * (1 + 3 * gamma<T>(3)));
+      CHECK(h.t_exit <= next_up(T(3)));  // widened by 1.5 u of the wide type: at most one ULP of T
     } else {
       CHECK(h.t_exit == T(3));
     }
@@ -285,8 +285,9 @@ TEST_CASE("box (all methods): float and double agree away from boundaries, t wit
       // rounding of a double value (robust); double is ~1e-16 off the exact entry.
       const double tol_t = 2 * gamma<float>(3) * std::fabs(h64.t) + 1e-300;
       REQUIRE(std::fabs(double(h32.t) - h64.t) <= tol_t);
-      // The exit: the robust one is widened by 2 gamma(3) of its own precision, hence 4 gamma_f(3).
-      const double tol_e = 4 * gamma<float>(3) * std::fabs(h64.t_exit) + 1e-300;
+      // The exit likewise; the robust one is also widened, by 1.5 u of its wide type (about 1e-16
+      // relative for float, far inside the tolerance).
+      const double tol_e = 2 * gamma<float>(3) * std::fabs(h64.t_exit) + 1e-300;
       REQUIRE(std::fabs(double(h32.t_exit) - h64.t_exit) <= tol_e);
       REQUIRE(h32.t >= r.tmin);
       REQUIRE(h32.t_exit <= r.tmax);

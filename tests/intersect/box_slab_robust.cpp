@@ -21,6 +21,7 @@
 #include "isect/box_slab_naive.hpp"
 #include "isect/box_slab_robust.hpp"
 #include "isect/fp.hpp"
+#include "intersect/box_widening_cases.hpp"
 #include "intersect/test_rng.hpp"
 
 using namespace isect;
@@ -344,7 +345,7 @@ TEST_CASE("box::slab_robust: never a false miss on random and adversarial famili
         naive_false_misses += !box::slab_naive(c.r, c.b).hit;
       } else if (h32.hit) {
         // A conservative false hit must be a near miss: the exact (long double, ~1e-19) clipped
-        // interval is empty by at most the widening, 2 gamma(3) of |t| on each side.
+        // interval is empty by at most 9 u_W max(|tn|, |tf|) (docs/bounds/box.md), u_W = 2^-53.
         ++false_hits;
         long double tn = c.r.tmin, tf = c.r.tmax;
         for (int i = 0; i < 3; ++i) {
@@ -356,7 +357,7 @@ TEST_CASE("box::slab_robust: never a false miss on random and adversarial famili
           tf = std::min(tf, t1);
         }
         INFO("false hit, family " << fam << " case " << k << " gap " << double(tn - tf));
-        REQUIRE(tn - tf <= 4.0L * gamma<float>(3) * std::max(std::fabs(tn), std::fabs(tf)));
+        REQUIRE(tn - tf <= 9.5L * 0x1p-53L * std::max(std::fabs(tn), std::fabs(tf)));
       }
     }
     INFO("family " << fam << ": " << exact_hits << " exact hits, " << false_hits << " conservative false hits");
@@ -443,4 +444,63 @@ TEST_CASE("box::slab_robust: runs in a wider type for float, and for double on t
   const auto g = box::slab_robust(Ray<double>{{-tiny, 0.5, 0.5}, {tiny, 0, 0}, 0, M}, Box<double>{{0, 0, 0}, {1, 1, 1}});
   REQUIRE(g.hit);
   CHECK(g.t == 1.0);
+}
+
+// The widening of slab_robust is 1.5 u_W (docs/bounds/box.md): enough, and not halvable. On the
+// far-origin edges (exact touching hits where lo - o is rounded in W) the unwidened near t comes out
+// above the far t on a few percent of the rays; every one must still be a hit. With the constant
+// halved, 0.75 u_W leaves ends near the bottom of a binade unmoved and a third of those rays are
+// missed (scripts/mutants.list: "slab_robust widening halved").
+TEST_CASE("box::slab_robust: the widening covers the far-origin edges (f32 and f64) and wide range ends (f64)",
+          "[box][robust][margin]") {
+  {
+    const auto cases = test::far_origin_edges<float>(0x5eed0101, 20000);
+    int raw_misses = 0;
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+      const auto& c = cases[k];
+      INFO("f32 case " << k << std::hexfloat << " o " << c.ray.o.x << ' ' << c.ray.o.y << ' ' << c.ray.o.z << " d "
+                       << c.ray.d.x << ' ' << c.ray.d.y << ' ' << c.ray.d.z << " lo " << c.box.lo.x << ' '
+                       << c.box.lo.y << ' ' << c.box.lo.z << " hi " << c.box.hi.x << ' ' << c.box.hi.y << ' '
+                       << c.box.hi.z);
+      REQUIRE(exact_hit(c.ray, c.box));  // the construction is exact: a touching hit
+      double tn, tf;
+      test::raw_slab_interval(c.ray, c.box, tn, tf);
+      raw_misses += tn > tf;
+      REQUIRE(box::slab_robust(c.ray, c.box).hit);
+      REQUIRE(box::slab_robust(to_double(c.ray), to_double(c.box)).hit);
+    }
+    INFO("f32: " << raw_misses << " of 20000 need the widening");
+    CHECK(raw_misses > 100);
+  }
+  if (box::slab_robust_unconditional<double>()) {
+    using W = long double;
+    const auto cases = test::far_origin_edges<double>(0x5eed0102, 20000);
+    int raw_misses = 0;
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+      const auto& c = cases[k];
+      INFO("f64 case " << k << std::hexfloat << " o " << c.ray.o.x << ' ' << c.ray.o.y << ' ' << c.ray.o.z << " d "
+                       << c.ray.d.x << ' ' << c.ray.d.y << ' ' << c.ray.d.z << " lo " << c.box.lo.x << ' '
+                       << c.box.lo.y << ' ' << c.box.lo.z << " hi " << c.box.hi.x << ' ' << c.box.hi.y << ' '
+                       << c.box.hi.z);
+      W tn, tf;
+      test::raw_slab_interval(c.ray, c.box, tn, tf);
+      raw_misses += tn > tf;
+      REQUIRE(box::slab_robust(c.ray, c.box).hit);
+    }
+    INFO("f64 edges: " << raw_misses << " of 20000 need the widening");
+    if (std::numeric_limits<W>::digits == 64) CHECK(raw_misses > 100);  // the cases are built for x87
+    const auto ends = test::range_end_wide(0x5eed0103, 20000);
+    int above = 0;
+    for (std::size_t k = 0; k < ends.size(); ++k) {
+      const auto& c = ends[k];
+      INFO("f64 range end " << k << std::hexfloat << " o.x " << c.ray.o.x << " d.x " << c.ray.d.x << " tmax "
+                            << c.ray.tmax << " lo.x " << c.box.lo.x << " hi.x " << c.box.hi.x);
+      W tn, tf;
+      test::raw_slab_interval(c.ray, c.box, tn, tf);
+      above += tn > W(c.ray.tmax);
+      REQUIRE(box::slab_robust(c.ray, c.box).hit);
+    }
+    INFO("f64 range ends: " << above << " of 20000 enter above tmax before the widening");
+    if (std::numeric_limits<W>::digits == 64) CHECK(above > 100);
+  }
 }

@@ -509,7 +509,7 @@ ISECT_BATCH8_KERNEL unsigned slab_robust(const Rays8& r, const Boxes8& s, BoxHit
     tn = select(upd, tn, max(a, tn));
     tf = select(upd, tf, min(b, tf));
   }
-  const D widen = B::splatd(double(2.0f * gamma<float>(3)));  // the twin's W(T(2) * gamma<T>(3))
+  const D widen = B::splatd(1.5 * unit_roundoff<double>());  // the twin's W(1.5) * unit_roundoff<W>()
   const D tn_lo = tn - abs(tn) * widen;
   const D tf_hi = tf + abs(tf) * widen;
   const D tmin = to_double(B::load(r.tmin)), tmax = to_double(B::load(r.tmax));

@@ -12,17 +12,23 @@
 // - Method: per axis, d_i == 0 (either sign) is the parallel case, decided exactly by
 //   lo_i <= o_i <= hi_i (Williams: no 0·inf ever formed). Otherwise t0 = (lo_i - o_i) / d_i and
 //   t1 = (hi_i - o_i) / d_i are computed in a wider type W (double for float, long double for
-//   double), where the inputs are exact, nothing can overflow or underflow, and each slab t has
-//   relative error <= gamma_W(2). The pair is ordered by the sign of d_i (Williams), the running
-//   interval updated in the NaN-dropping order t > tnear ? t : tnear (Ize). Then, as Ize does, the
-//   far t is widened by the factor (1 + 2 gamma(3)) (gamma of T), tfar + |tfar|·2gamma(3) so that
-//   it also widens a negative tfar, and the near t is lowered by the same amount: Ize only widens
-//   tfar because he clips against a BVH's running interval; we also clip against [tmin, tmax], and
-//   an entry exactly at tmax must not be lost by one rounding. 2gamma_T(3) exceeds the W rounding
-//   errors by a factor of more than 10^8 (float) / 1000 (double), so both bounds are certain.
+//   double), where the inputs are exact, nothing can overflow or underflow, and each slab t is two
+//   roundings of W from the exact one. The pair is ordered by the sign of d_i (Williams), the
+//   running interval updated in the NaN-dropping order t > tnear ? t : tnear (Ize). Then, as Ize
+//   does, the far t is widened, tfar + |tfar|·c, and the near t lowered, tnear - |tnear|·c, here
+//   with c = 1.5 u_W (u_W the unit roundoff of W, 2^-53 for float), not Ize's 2gamma(3) of T: the
+//   slab ts are computed in W, and the proof (docs/bounds/box.md, "slab_robust") needs only that
+//   each widened end moves by at least one ULP of W. Two roundings keep a computed near t and far t
+//   whose exact values are in order within two W ULPs of each other; c > u_W moves each end by one
+//   ULP or more, and c = 1.5 u_W is the exact W constant that does so with room for the rounding
+//   of |t|·c. Half of it (0.75 u_W) leaves t near the bottom of a binade unmoved, and the test
+//   family "far-origin edges" (tests/intersect/box_widening_cases.hpp) then has false misses.
+//   Against tmin and tmax no widening is needed in float (tmax·d_i is exact in double, so a
+//   monotone rounding never carries a slab t across tmax); in double (W = long double) it is, and
+//   the same one-ULP move covers it.
 // - Hit iff max(tmin, tnear_lowered) <= min(tmax, tfar_widened), decided in W.
-// - Cost of conservativeness: a hit may be reported where the exact distance between the ray and
-//   the box is up to ~2gamma(3)·|t| (a few ULPs at the hit distance); never more.
+// - Cost of conservativeness: a false hit needs the exact clipped interval to be empty by at most
+//   9 u_W·max(|tnear|, |tfar|) (about 1e-15·|t| for float, far below one float ULP).
 // - Output: t_exit = min(tmax, tfar_widened) rounded to T (<= tmax, the widened exit, as Ize);
 //   t = the unwidened entry (the best estimate, one rounding from W to T: within 1 ULP plus
 //   gamma_W(2) of the exact entry), clamped into [tmin, t_exit]. t is finite (an entry beyond the
@@ -84,7 +90,8 @@ template <class T> BoxHit<T> slab_robust(const Ray<T>& ray, const Box<T>& box) {
     tn = t0 > tn ? t0 : tn;
     tf = t1 < tf ? t1 : tf;
   }
-  const W widen = W(T(2) * gamma<T>(3));
+  // 1.5 u_W, exact; the proof (docs/bounds/box.md) needs c > u_W so that each end moves.
+  const W widen = W(1.5) * unit_roundoff<W>();
   const W tn_lo = tn - std::fabs(tn) * widen;  // -inf stays -inf
   const W tf_hi = tf + std::fabs(tf) * widen;  // +inf stays +inf
   const W tmin = W(ray.tmin), tmax = W(ray.tmax);
