@@ -44,16 +44,17 @@ void run_oracle(const Args& a, std::ostream& os) {
   for (std::size_t i = 1; i < a.targets.size(); ++i) o.primitives.push_back(a.targets[i]);
   const auto rows = oracle::run_oracle_bench(o);
   if (a.format == "md") {
-    os << "| primitive | family | engine | cases | ns/case | fallback rate |\n|---|---|---|---:|---:|---:|\n";
+    os << "| primitive | family | engine | cases | ns/case | fallback rate | exact stage rate |\n"
+          "|---|---|---|---:|---:|---:|---:|\n";
     for (const auto& r : rows)
       os << "| " << r.primitive << " | " << r.family << " | " << r.engine << " | " << r.cases << " | "
-         << r.ns_per_case << " | " << r.fallback_rate << " |\n";
+         << r.ns_per_case << " | " << r.fallback_rate << " | " << r.exact_stage_rate << " |\n";
     return;
   }
-  os << "primitive,family,engine,cases,ns_per_case,fallback_rate\n";
+  os << "primitive,family,engine,cases,ns_per_case,fallback_rate,exact_stage_rate\n";
   for (const auto& r : rows)
     os << r.primitive << ',' << r.family << ',' << r.engine << ',' << r.cases << ',' << r.ns_per_case << ','
-       << r.fallback_rate << '\n';
+       << r.fallback_rate << ',' << r.exact_stage_rate << '\n';
 }
 
 void run(Args a) {

@@ -315,13 +315,18 @@ template <class Cases, class Fn> double time_cases(const Cases& cases, int reps,
   return ns[ns.size() / 2];
 }
 
-template <class Cases, class Fn> double fallback_rate(const Cases& cases, Fn fn) {
+// The shares of calls that ran the GMP path and the exact stage, in one untimed pass.
+struct Rates {
+  double fallback = 0, exact_stage = 0;
+};
+template <class Cases, class Fn> Rates path_rates(const Cases& cases, Fn fn) {
   reset_stats();
   std::uint64_t acc = 0;
   for (const auto& c : cases) acc += sink_of(fn(c));
   g_sink = g_sink + acc;
   const Stats s = stats();
-  return s.calls ? double(s.fallbacks) / double(s.calls) : 0.0;
+  if (!s.calls) return {};
+  return {double(s.fallbacks) / double(s.calls), double(s.exact_stage) / double(s.calls)};
 }
 
 bool wanted(const OracleBenchOptions& o, const std::string& p) {
@@ -334,17 +339,17 @@ std::vector<OracleBenchRow> run_oracle_bench(const OracleBenchOptions& opt) {
   std::vector<OracleBenchRow> rows;
   const std::size_t n = std::size_t(std::max<std::uint64_t>(1, opt.cases));
   const unsigned need = opt.need;
-  auto add = [&](const std::string& prim, const std::string& fam, const char* engine, double ns, double fb) {
-    rows.push_back({prim, fam, engine, n, ns, fb});
+  auto add = [&](const std::string& prim, const std::string& fam, const char* engine, double ns, Rates r) {
+    rows.push_back({prim, fam, engine, n, ns, r.fallback, r.exact_stage});
   };
   if (wanted(opt, "triangle")) {
     for (const std::string& fam : bench_families("triangle")) {
       const auto cases = make_triangle_cases(fam, n, opt.seed);
       auto isect_fn = [need](const TriangleCase& c) { return triangle(c.ray, c.tri, need); };
-      add("triangle", fam, "isect", time_cases(cases, opt.repetitions, isect_fn), fallback_rate(cases, isect_fn));
+      add("triangle", fam, "isect", time_cases(cases, opt.repetitions, isect_fn), path_rates(cases, isect_fn));
       if (opt.cgal) {
         auto cgal_fn = [](const TriangleCase& c) { return detail::cgal_epeck_triangle(c.ray, c.tri); };
-        add("triangle", fam, "cgal_epeck", time_cases(cases, opt.repetitions, cgal_fn), 0.0);
+        add("triangle", fam, "cgal_epeck", time_cases(cases, opt.repetitions, cgal_fn), Rates{});
       }
     }
   }
@@ -352,10 +357,10 @@ std::vector<OracleBenchRow> run_oracle_bench(const OracleBenchOptions& opt) {
     for (const std::string& fam : bench_families("box")) {
       const auto cases = make_box_cases(fam, n, opt.seed);
       auto isect_fn = [need](const BoxCase& c) { return box(c.ray, c.box, need); };
-      add("box", fam, "isect", time_cases(cases, opt.repetitions, isect_fn), fallback_rate(cases, isect_fn));
+      add("box", fam, "isect", time_cases(cases, opt.repetitions, isect_fn), path_rates(cases, isect_fn));
       if (opt.cgal) {
         auto cgal_fn = [](const BoxCase& c) { return detail::cgal_epeck_box(c.ray, c.box); };
-        add("box", fam, "cgal_epeck", time_cases(cases, opt.repetitions, cgal_fn), 0.0);
+        add("box", fam, "cgal_epeck", time_cases(cases, opt.repetitions, cgal_fn), Rates{});
       }
     }
   }
@@ -363,14 +368,14 @@ std::vector<OracleBenchRow> run_oracle_bench(const OracleBenchOptions& opt) {
     for (const std::string& fam : bench_families("sphere")) {
       const auto cases = make_sphere_cases(fam, n, opt.seed);
       auto isect_fn = [need](const SphereCase& c) { return sphere(c.ray, c.sphere, need); };
-      add("sphere", fam, "isect", time_cases(cases, opt.repetitions, isect_fn), fallback_rate(cases, isect_fn));
+      add("sphere", fam, "isect", time_cases(cases, opt.repetitions, isect_fn), path_rates(cases, isect_fn));
     }
   }
   if (wanted(opt, "patch")) {
     for (const std::string& fam : bench_families("patch")) {
       const auto cases = make_patch_cases(fam, n, opt.seed);
       auto isect_fn = [need](const PatchCase& c) { return patch(c.ray, c.patch, need); };
-      add("patch", fam, "isect", time_cases(cases, opt.repetitions, isect_fn), fallback_rate(cases, isect_fn));
+      add("patch", fam, "isect", time_cases(cases, opt.repetitions, isect_fn), path_rates(cases, isect_fn));
     }
   }
   return rows;

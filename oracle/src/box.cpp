@@ -14,8 +14,10 @@
 #include <utility>
 
 #include "cgal_engine.hpp"
+#include "expansion.hpp"
 #include "filter.hpp"
 #include "isect/oracle.hpp"
+#include "stages.hpp"
 #include "stats.hpp"
 
 namespace isect::oracle {
@@ -81,27 +83,23 @@ Filtered filter(const Ray<float>& ray, const Box<float>& box) {
   return f;
 }
 
-// The small-grid stage: o, d, lo, hi integer multiples of 2^lo below 2^hi with hi - lo <= 15 (tmin
-// and tmax any floats). Every slab distance is a fraction n / d with n = bound - o (exact, below
-// 2^16 units) and d > 0 (below 2^15 units). Two fractions compare by the sign of
-// fma(n1, d2, -(n2 d1)): n2 d1 is exact (at most 24 + 16 significant bits, or two grid values) and
-// the FMA rounds the exact difference once, which keeps its sign. tmin and tmax are the fractions
-// t / 1. Answers everything, single-point overlaps included; false only for a t beyond FLT_MAX.
-bool small_grid(const Ray<float>& ray, const Box<float>& b, unsigned need, Answer& ans) {
-  detail::BitSpan span;
-  span.add(ray.o);
-  span.add(ray.d);
-  span.add(b.lo);
-  span.add(b.hi);
-  if (!span.within(15)) return false;
+// The exact stage: every slab distance is a fraction n / d with n = bound - o exact as two doubles
+// (expansion.hpp) and d > 0 a float (signs folded); two fractions compare by the exact sign of
+// n1 d2 - n2 d1, and tmin, tmax are the fractions t / 1. t and t_exit are rounded correctly by exact
+// comparisons with the midpoints of their neighbours. Answers everything, single-point overlaps
+// included; false only for a t or t_exit beyond the float range.
+bool exact_stage(const Ray<float>& ray, const Box<float>& b, unsigned need, Answer& ans) {
+  using Ex = detail::Expansion<8>;
   struct Frac {
-    double n, d;
+    Ex n;
+    double d;
   };
   auto cmp = [](const Frac& x, const Frac& y) {
-    const double r = std::fma(x.n, y.d, -(y.n * x.d));
-    return (r > 0) - (r < 0);
+    Ex r = x.n.scaled(y.d);
+    r.sub(y.n.scaled(x.d));
+    return r.sign();  // x.d, y.d > 0
   };
-  Frac enter{ray.tmin, 1}, leave{ray.tmax, 1};
+  Frac enter{Ex(ray.tmin), 1}, leave{Ex(ray.tmax), 1};
   bool bounded = std::isfinite(ray.tmax), in_face_plane = false;
   for (int i = 0; i < 3; ++i) {
     const float o = ray.o[i], d = ray.d[i], lo = b.lo[i], hi = b.hi[i];
@@ -117,11 +115,11 @@ bool small_grid(const Ray<float>& ray, const Box<float>& b, unsigned need, Answe
       if (o == lo || o == hi) in_face_plane = true;
       continue;
     }
-    Frac near{double(lo) - double(o), d}, far{double(hi) - double(o), d};
+    // (lo - o) / d and (hi - o) / d; for d < 0 the near one is hi, folded to (o - hi) / -d.
+    Frac near{Ex::sum(lo, -double(o)), d}, far{Ex::sum(hi, -double(o)), d};
     if (d < 0.0f) {
-      std::swap(near, far);
-      near = {-near.n, -near.d};
-      far = {-far.n, -far.d};
+      near = {Ex::sum(o, -double(hi)), -double(d)};
+      far = {Ex::sum(o, -double(lo)), -double(d)};
     }
     if (cmp(near, enter) > 0) enter = near;
     if (!bounded || cmp(far, leave) < 0) {
@@ -134,19 +132,44 @@ bool small_grid(const Ray<float>& ray, const Box<float>& b, unsigned need, Answe
     ans.cls = Class::miss;
     return true;
   }
-  const double t = enter.n / enter.d, t_exit = leave.n / leave.d;
-  if ((need & kT32) && !(detail::round_quotient_f32(enter.n, enter.d, t, ans.t32) &&
-                         detail::round_quotient_f32(leave.n, leave.d, t_exit, ans.t_exit32)))
+  const Ex enter_d(enter.d), leave_d(leave.d);
+  if ((need & kT32) && !(detail::round_quotient_f32(enter.n, enter_d, ans.t32) &&
+                         detail::round_quotient_f32(leave.n, leave_d, ans.t_exit32)))
     return false;
-  if (need & kF64) {
-    ans.t64 = t + 0.0;
-    ans.t_exit64 = t_exit + 0.0;
-  }
+  if ((need & kF64) && !(detail::round_quotient_f64(enter.n, enter_d, ans.t64) &&
+                         detail::round_quotient_f64(leave.n, leave_d, ans.t_exit64)))
+    return false;
   ans.cls = (c == 0 || in_face_plane) ? Class::boundary : Class::interior;
   return true;
 }
 
 }  // namespace
+
+namespace detail {
+
+bool box_filter_stage(const Ray<float>& ray, const Box<float>& b, unsigned need, Answer& ans) {
+  const Filtered f = filter(ray, b);
+  if (f.verdict == Verdict::certain_miss) {
+    ans.cls = Class::miss;
+    return true;
+  }
+  if (f.verdict != Verdict::certain_overlap) return false;
+  if ((need & kT32) && !(rounds_to_one_float(f.enter, ans.t32) && rounds_to_one_float(f.leave, ans.t_exit32)))
+    return false;
+  if (need & kF64) {
+    // Only a point enclosure (the end is exactly tmin or tmax) gives the double for free.
+    if (!(f.enter.lo == f.enter.hi && f.leave.lo == f.leave.hi)) return false;
+    ans.t64 = f.enter.lo + 0.0;  // an exact zero end (tmin = -0) is +0, as on the exact path
+    ans.t_exit64 = f.leave.lo + 0.0;
+  }
+  ans.cls = f.in_face_plane ? Class::boundary : Class::interior;
+  return true;
+}
+bool box_exact_stage(const Ray<float>& ray, const Box<float>& b, unsigned need, Answer& ans) {
+  return exact_stage(ray, b, need, ans);
+}
+
+}  // namespace detail
 
 Answer box(const Ray<float>& ray, const Box<float>& b, unsigned need) {
   detail::count_call();
@@ -156,28 +179,12 @@ Answer box(const Ray<float>& ray, const Box<float>& b, unsigned need) {
     ans.cls = Class::invalid;
     return ans;
   }
-  const Filtered f = filter(ray, b);
-  if (f.verdict == Verdict::certain_miss) return ans;
-  if (f.verdict == Verdict::certain_overlap) {
-    bool ok = true;
-    if (need & kT32) {
-      ok = detail::rounds_to_one_float(f.enter, ans.t32) && detail::rounds_to_one_float(f.leave, ans.t_exit32);
-    }
-    if (ok && (need & kF64)) {
-      // Only a point enclosure (the end is exactly tmin or tmax) gives the double for free.
-      ok = f.enter.lo == f.enter.hi && f.leave.lo == f.leave.hi;
-      ans.t64 = f.enter.lo + 0.0;  // an exact zero end (tmin = -0) is +0, as on the exact path
-      ans.t_exit64 = f.leave.lo + 0.0;
-    }
-    if (ok) {
-      ans.cls = f.in_face_plane ? Class::boundary : Class::interior;
-      return ans;
-    }
-  }
-  {
-    Answer g;
-    g.filtered = true;
-    if (small_grid(ray, b, need, g)) return g;
+  if (detail::box_filter_stage(ray, b, need, ans)) return ans;
+  ans = Answer{};
+  ans.filtered = true;
+  if (detail::box_exact_stage(ray, b, need, ans)) {
+    detail::count_exact_stage();
+    return ans;
   }
   detail::count_fallback();
   return trim(detail::box_exact_cgal(ray, b, need), need);

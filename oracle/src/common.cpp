@@ -39,6 +39,7 @@ void reset_stats() { g_stats = Stats{}; }
 namespace detail {
 void count_call() { ++g_stats.calls; }
 void count_fallback() { ++g_stats.fallbacks; }
+void count_exact_stage() { ++g_stats.exact_stage; }
 }  // namespace detail
 
 }  // namespace isect::oracle

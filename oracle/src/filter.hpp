@@ -13,11 +13,16 @@
 
 namespace isect::oracle::detail {
 
-// 2 * gamma(k) for double: the factor 2 absorbs the (1 - u)^-m and (1 - gamma(j))^-1 factors of
-// evaluating the magnitude sums from rounded leaves in double, and the rounding of this product.
+// The bound on the error of a quantity whose monomials carry at most k roundings, per unit of its
+// magnitude sum evaluated from the rounded leaves: |x^ - x| <= fl(err_coeff(k) * P^).
+// gamma(k) <= k u (1 + 1.01 k u) bounds the roundings (Higham, Lemma 3.1); P^ is below the exact P
+// by at most (1 - u)^-3 (1 - gamma(7))^-1 <= 1 + 11u (three rounded leaves per monomial, seven
+// roundings in P^ itself), and the final product loses one more u: together below 1 + 24u for
+// k <= 11, which the factor 1 + 2^-20 covers with room (docs/oracle-filter.md). k u (1 + 2^-20) is
+// exact in double (at most 4 + 21 significant bits), so nothing else is rounded.
 constexpr double err_coeff(int k) {
   constexpr double u = std::numeric_limits<double>::epsilon() / 2;
-  return 2.0 * (k * u) / (1.0 - k * u);
+  return k * u * (1 + 0x1p-20);
 }
 
 // One step outward after a round-to-nearest operation gives a safe bound on its exact result.

@@ -1,22 +1,26 @@
 // isect::oracle::triangle — the filtered exact triangle oracle, and triangle_exact.
 //
-// The filter evaluates the exact path's quantities (cgal.cpp) in double, from the leaves
-//   A = a - o, B = b - o, e1 = b - a, e2 = c - a, e3 = c - b (one rounding each) as
-//   wa = d.(B x e3) = d.(B x C), wb = d.(e2 x A) = d.(C x A), wc = d.(A x e1) = d.(A x B),
-//   den = d.(e1 x e2) = wa + wb + wc, T = A.(e1 x e2) = A.(B x C),
-// each with a proven bound on its error: |x^ - x| <= err_coeff(k) * P^, where P^ is the same
-// expression evaluated with absolute values (docs/oracle-filter.md derives k for each quantity).
-// It answers when den's sign is certain and either some weight is certainly of the opposite sign
-// (miss) or every weight and both range tests are certainly strict (interior), and the enclosures
-// of the asked-for quotients round to one float32. Every zero, every sign in doubt (edges,
-// vertices, t == tmin/tmax, parallel rays, zero-area triangles) and every double result goes on to
-// the small-grid stage (exact double arithmetic when the inputs share a narrow grid) and, failing
-// that, to the exact path.
+// Stages, each answering only what it can prove (docs/oracle-filter.md), in order:
+// 1. The bounded-error filter evaluates the exact path's quantities (cgal.cpp) in double, from the
+//    leaves A = a - o, B = b - o, e1 = b - a, e2 = c - a, e3 = c - b (one rounding each), as
+//      wa = d.(B x e3) = d.(B x C), wb = d.(e2 x A) = d.(C x A), wc = d.(A x e1) = d.(A x B),
+//      den = d.(e1 x e2) = wa + wb + wc, T = A.(e1 x e2) = A.(B x C),
+//    each with a proven bound |x^ - x| <= err_coeff(k) P^, P^ the same expression evaluated with
+//    absolute values. It answers a certain miss, a certain interior hit whose asked-for quotients
+//    round to one float32, and the exactly parallel cases whose magnitude sums are exactly zero.
+// 2. The small-grid stage: exact double arithmetic when the inputs share a narrow grid (cheap; the
+//    adversarial edge and vertex cases are built that way).
+// 3. The exact stage: the same quantities as exact expansions of doubles (expansion.hpp): any
+//    input, every zero, correct rounding of t, u, v by exact midpoint comparisons.
+// The GMP path (cgal.cpp) runs only when the exact stage cannot (an expansion outgrew its capacity,
+// or a result lies beyond the float range) and counts a fallback.
 #include <cmath>
 
 #include "cgal_engine.hpp"
+#include "expansion.hpp"
 #include "filter.hpp"
 #include "isect/oracle.hpp"
+#include "stages.hpp"
 #include "stats.hpp"
 
 namespace isect::oracle {
@@ -33,7 +37,7 @@ Answer trim(Answer a, unsigned need) {
   return a;
 }
 
-enum class Verdict { certain_miss, certain_interior, doubt };
+enum class Verdict { certain_miss, certain_interior, certain_degenerate, doubt };
 
 struct Filtered {
   Verdict verdict = Verdict::doubt;
@@ -59,115 +63,55 @@ Filtered filter(const Ray<float>& ray, const Triangle<float>& tri) {
   const double a3x = std::fabs(e3x), a3y = std::fabs(e3y), a3z = std::fabs(e3z);
   const double adx = std::fabs(dx), ady = std::fabs(dy), adz = std::fabs(dz);
 
-  // Cross products and their magnitudes (4 roundings on each monomial so far). With C = A + e2
-  // and B = A + e1: B x C = B x e3, C x A = e2 x A, A x B = A x e1, and the normal e1 x e2.
-  const double bcx = By * e3z - Bz * e3y, bcy = Bz * e3x - Bx * e3z, bcz = Bx * e3y - By * e3x;
-  const double pbcx = aBy * a3z + aBz * a3y, pbcy = aBz * a3x + aBx * a3z, pbcz = aBx * a3y + aBy * a3x;
-  const double cax = e2y * Az - e2z * Ay, cay = e2z * Ax - e2x * Az, caz = e2x * Ay - e2y * Ax;
-  const double pcax = a2y * aAz + a2z * aAy, pcay = a2z * aAx + a2x * aAz, pcaz = a2x * aAy + a2y * aAx;
-  const double abx = Ay * e1z - Az * e1y, aby = Az * e1x - Ax * e1z, abz = Ax * e1y - Ay * e1x;
-  const double pabx = aAy * a1z + aAz * a1y, paby = aAz * a1x + aAx * a1z, pabz = aAx * a1y + aAy * a1x;
+  // The normal n = e1 x e2 and den = d.n (7 roundings per monomial), T = A.n (8).
   const double nx = e1y * e2z - e1z * e2y, ny = e1z * e2x - e1x * e2z, nz = e1x * e2y - e1y * e2x;
   const double pnx = a1y * a2z + a1z * a2y, pny = a1z * a2x + a1x * a2z, pnz = a1x * a2y + a1y * a2x;
-
-  // Weights and den = d.(e1 x e2): d exact, 7 roundings per monomial (den is bounded with 9,
-  // T = A.(e1 x e2) with 8 and the range tests with 11: over-counts are safe).
-  const double wa = dx * bcx + dy * bcy + dz * bcz, pa = adx * pbcx + ady * pbcy + adz * pbcz;
-  const double wb = dx * cax + dy * cay + dz * caz, pb = adx * pcax + ady * pcay + adz * pcaz;
-  const double wc = dx * abx + dy * aby + dz * abz, pc = adx * pabx + ady * paby + adz * pabz;
   const double den = dx * nx + dy * ny + dz * nz, pden = adx * pnx + ady * pny + adz * pnz;
-  const double eden = err_coeff(9) * pden;
+  const double T = Ax * nx + Ay * ny + Az * nz, pT = aAx * pnx + aAy * pny + aAz * pnz;
+  if (pden == 0) {
+    // Every monomial of den is exactly zero (a zero magnitude sum has a zero leaf in each term, and
+    // a leaf rounds to zero only when it is zero): den = 0, the ray is parallel to the plane or the
+    // triangle has no area. Certain when n is certainly non-zero (4 roundings per monomial) and
+    // T = det(a-o, b-o, c-o) certainly zero (o in the plane: degenerate) or not (beside it: miss).
+    const double en = err_coeff(4);
+    if (!(std::fabs(nx) > en * pnx || std::fabs(ny) > en * pny || std::fabs(nz) > en * pnz)) return f;
+    if (pT == 0) f.verdict = Verdict::certain_degenerate;
+    else if (std::fabs(T) > err_coeff(8) * pT) f.verdict = Verdict::certain_miss;
+    return f;
+  }
+  const double eden = err_coeff(7) * pden;
   if (!(std::fabs(den) > eden)) return f;  // parallel, degenerate or too close to tell
   const double s = den > 0 ? 1.0 : -1.0;
 
+  // The weights from cross products with the edges (4 roundings on each monomial there, 7 in the
+  // weight). With C = A + e2 and B = A + e1: B x C = B x e3, C x A = e2 x A, A x B = A x e1.
   const double ew = err_coeff(7);
-  const double ea = ew * pa, eb = ew * pb, ec = ew * pc;
-  const double sa = s * wa, sb = s * wb, sc = s * wc;
-  if (sa < -ea || sb < -eb || sc < -ec) {
+  const double bcx = By * e3z - Bz * e3y, bcy = Bz * e3x - Bx * e3z, bcz = Bx * e3y - By * e3x;
+  const double pbcx = aBy * a3z + aBz * a3y, pbcy = aBz * a3x + aBx * a3z, pbcz = aBx * a3y + aBy * a3x;
+  const double sa = s * (dx * bcx + dy * bcy + dz * bcz), ea = ew * (adx * pbcx + ady * pbcy + adz * pbcz);
+  if (sa < -ea) {
     f.verdict = Verdict::certain_miss;  // the line meets the plane outside the closed triangle
     return f;
   }
-  const bool inside = sa > ea && sb > eb && sc > ec;
-
-  // The range tests can prove a miss even when a weight is in doubt.
-  const double T = Ax * nx + Ay * ny + Az * nz, pT = aAx * pnx + aAy * pny + aAz * pnz;
-  // t > tmin  <=>  s (T - tmin den) > 0; 11 roundings per monomial.
-  const double er = err_coeff(11);
-  const double tmin = ray.tmin;
-  const double r0 = s * (T - tmin * den), e0 = er * (pT + std::fabs(tmin) * pden);
-  if (r0 < -e0) {
+  const double cax = e2y * Az - e2z * Ay, cay = e2z * Ax - e2x * Az, caz = e2x * Ay - e2y * Ax;
+  const double pcax = a2y * aAz + a2z * aAy, pcay = a2z * aAx + a2x * aAz, pcaz = a2x * aAy + a2y * aAx;
+  const double sb = s * (dx * cax + dy * cay + dz * caz), eb = ew * (adx * pcax + ady * pcay + adz * pcaz);
+  if (sb < -eb) {
     f.verdict = Verdict::certain_miss;
     return f;
   }
-  if (!(r0 > e0)) return f;
-  if (std::isfinite(ray.tmax)) {
-    const double tmax = ray.tmax;
-    const double r1 = s * (T - tmax * den), e1 = er * (pT + std::fabs(tmax) * pden);
-    if (r1 > e1) {
-      f.verdict = Verdict::certain_miss;
-      return f;
-    }
-    if (!(r1 < -e1)) return f;
-  }
-  if (!inside) return f;
-  f.verdict = Verdict::certain_interior;
-  f.T = s * T;
-  f.eT = err_coeff(8) * pT;
-  f.den = s * den;
-  f.eden = eden;
-  f.wb = sb;
-  f.ewb = eb;
-  f.wc = sc;
-  f.ewc = ec;
-  return f;
-}
-
-// The same tests from the leaves A, B, C = c - o (the first form of this filter): tighter than
-// filter() for some rays leaving a triangle's surface (selfhit), looser for small far triangles.
-// filter() runs first; this one only when it is in doubt.
-Filtered filter_origin(const Ray<float>& ray, const Triangle<float>& tri) {
-  Filtered f;
-  const double ox = ray.o.x, oy = ray.o.y, oz = ray.o.z;
-  const double dx = ray.d.x, dy = ray.d.y, dz = ray.d.z;
-  // Leaves: differences of two floats, one rounding each (relative error <= u).
-  const double Ax = tri.a.x - ox, Ay = tri.a.y - oy, Az = tri.a.z - oz;
-  const double Bx = tri.b.x - ox, By = tri.b.y - oy, Bz = tri.b.z - oz;
-  const double Cx = tri.c.x - ox, Cy = tri.c.y - oy, Cz = tri.c.z - oz;
-  const double aAx = std::fabs(Ax), aAy = std::fabs(Ay), aAz = std::fabs(Az);
-  const double aBx = std::fabs(Bx), aBy = std::fabs(By), aBz = std::fabs(Bz);
-  const double aCx = std::fabs(Cx), aCy = std::fabs(Cy), aCz = std::fabs(Cz);
-  const double adx = std::fabs(dx), ady = std::fabs(dy), adz = std::fabs(dz);
-
-  // Cross products and their magnitudes (4 roundings on each monomial so far).
-  const double bcx = By * Cz - Bz * Cy, bcy = Bz * Cx - Bx * Cz, bcz = Bx * Cy - By * Cx;
-  const double pbcx = aBy * aCz + aBz * aCy, pbcy = aBz * aCx + aBx * aCz, pbcz = aBx * aCy + aBy * aCx;
-  const double cax = Cy * Az - Cz * Ay, cay = Cz * Ax - Cx * Az, caz = Cx * Ay - Cy * Ax;
-  const double pcax = aCy * aAz + aCz * aAy, pcay = aCz * aAx + aCx * aAz, pcaz = aCx * aAy + aCy * aAx;
-  const double abx = Ay * Bz - Az * By, aby = Az * Bx - Ax * Bz, abz = Ax * By - Ay * Bx;
-  const double pabx = aAy * aBz + aAz * aBy, paby = aAz * aBx + aAx * aBz, pabz = aAx * aBy + aAy * aBx;
-
-  // Weights: d exact, 7 roundings per monomial. den: 9. T: 8.
-  const double wa = dx * bcx + dy * bcy + dz * bcz, pa = adx * pbcx + ady * pbcy + adz * pbcz;
-  const double wb = dx * cax + dy * cay + dz * caz, pb = adx * pcax + ady * pcay + adz * pcaz;
-  const double wc = dx * abx + dy * aby + dz * abz, pc = adx * pabx + ady * paby + adz * pabz;
-  const double den = (wa + wb) + wc, pden = (pa + pb) + pc;
-  const double eden = err_coeff(9) * pden;
-  if (!(std::fabs(den) > eden)) return f;  // parallel, degenerate or too close to tell
-  const double s = den > 0 ? 1.0 : -1.0;
-
-  const double ew = err_coeff(7);
-  const double ea = ew * pa, eb = ew * pb, ec = ew * pc;
-  const double sa = s * wa, sb = s * wb, sc = s * wc;
-  if (sa < -ea || sb < -eb || sc < -ec) {
-    f.verdict = Verdict::certain_miss;  // the line meets the plane outside the closed triangle
+  const double abx = Ay * e1z - Az * e1y, aby = Az * e1x - Ax * e1z, abz = Ax * e1y - Ay * e1x;
+  const double pabx = aAy * a1z + aAz * a1y, paby = aAz * a1x + aAx * a1z, pabz = aAx * a1y + aAy * a1x;
+  const double sc = s * (dx * abx + dy * aby + dz * abz), ec = ew * (adx * pabx + ady * paby + adz * pabz);
+  if (sc < -ec) {
+    f.verdict = Verdict::certain_miss;
     return f;
   }
   const bool inside = sa > ea && sb > eb && sc > ec;
 
   // The range tests can prove a miss even when a weight is in doubt.
-  const double T = Ax * bcx + Ay * bcy + Az * bcz, pT = aAx * pbcx + aAy * pbcy + aAz * pbcz;
-  // t > tmin  <=>  s (T - tmin den) > 0; 11 roundings per monomial.
-  const double er = err_coeff(11);
+  // t > tmin  <=>  s (T - tmin den) > 0; 9 roundings per monomial.
+  const double er = err_coeff(9);
   const double tmin = ray.tmin;
   const double r0 = s * (T - tmin * den), e0 = er * (pT + std::fabs(tmin) * pden);
   if (r0 < -e0) {
@@ -278,7 +222,139 @@ bool small_grid(const Ray<float>& ray, const Triangle<float>& tri, unsigned need
   return true;
 }
 
+// The exact stage: the same quantities as exact expansions of doubles (expansion.hpp), so every
+// sign is exact, zeros included, and t, u, v are rounded correctly by exact comparisons with the
+// midpoints of their neighbours. Any inputs (no grid needed); false only when an expansion outgrew
+// its capacity (inputs very far apart in magnitude) or a result is beyond the float range.
+using Ex = detail::Expansion<40>;
+Ex leaf(float p, float q) { return Ex::sum(p, -double(q)); }  // p - q, exactly
+Ex cross_component(const Ex& p1, const Ex& q2, const Ex& p2, const Ex& q1) {  // p1 q2 - p2 q1
+  Ex r = p1.times(q2);
+  r.sub(p2.times(q1));
+  return r;
+}
+void cross(const Ex p[3], const Ex q[3], Ex r[3]) {
+  r[0] = cross_component(p[1], q[2], p[2], q[1]);
+  r[1] = cross_component(p[2], q[0], p[0], q[2]);
+  r[2] = cross_component(p[0], q[1], p[1], q[0]);
+}
+Ex dot_float(const vec3<float>& d, const Ex x[3]) {  // d.x with float d
+  Ex r = x[0].scaled(d.x);
+  r.add(x[1].scaled(d.y));
+  r.add(x[2].scaled(d.z));
+  return r;
+}
+Ex dot(const Ex a[3], const Ex x[3]) {
+  Ex r = x[0].times(a[0]);
+  r.add(x[1].times(a[1]));
+  r.add(x[2].times(a[2]));
+  return r;
+}
+
+bool exact_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
+  Ex A[3], B[3], C[3];
+  for (int i = 0; i < 3; ++i) {
+    A[i] = leaf(tri.a[i], ray.o[i]);
+    B[i] = leaf(tri.b[i], ray.o[i]);
+    C[i] = leaf(tri.c[i], ray.o[i]);
+  }
+  Ex X[3], Y[3], Z[3];  // B x C, C x A, A x B
+  cross(B, C, X);
+  cross(C, A, Y);
+  cross(A, B, Z);
+  Ex wa = dot_float(ray.d, X), wb = dot_float(ray.d, Y), wc = dot_float(ray.d, Z);
+  Ex den = wa;
+  den.add(wb);
+  den.add(wc);
+  Ex T = dot(A, X);
+  if (den.full || T.full || wb.full || wc.full || wa.full) return false;
+  if (den.zero()) {
+    // Parallel or zero area: (b - a) x (c - a) == 0 is a zero-area triangle, else the ray is
+    // parallel: in the plane (T = det(a-o, b-o, c-o) = 0) or beside it.
+    Ex e1[3], e2[3], n[3];
+    for (int i = 0; i < 3; ++i) {
+      e1[i] = leaf(tri.b[i], tri.a[i]);
+      e2[i] = leaf(tri.c[i], tri.a[i]);
+    }
+    cross(e1, e2, n);
+    if (n[0].full || n[1].full || n[2].full) return false;
+    const bool flat = n[0].zero() && n[1].zero() && n[2].zero();
+    ans.cls = (flat || T.zero()) ? Class::degenerate : Class::miss;
+    return true;
+  }
+  if (den.sign() < 0) {  // fold the sign so that den > 0
+    wa = wa.negated(), wb = wb.negated(), wc = wc.negated(), den = den.negated(), T = T.negated();
+  }
+  if (wa.sign() < 0 || wb.sign() < 0 || wc.sign() < 0) {
+    ans.cls = Class::miss;
+    return true;
+  }
+  // t >= tmin  <=>  T - tmin den >= 0; t <= tmax  <=>  T - tmax den <= 0.
+  Ex r0 = T;
+  r0.sub(den.scaled(ray.tmin));
+  if (r0.full) return false;
+  if (r0.sign() < 0) {
+    ans.cls = Class::miss;
+    return true;
+  }
+  int r1 = -1;
+  if (std::isfinite(ray.tmax)) {
+    Ex e = T;
+    e.sub(den.scaled(ray.tmax));
+    if (e.full) return false;
+    r1 = e.sign();
+    if (r1 > 0) {
+      ans.cls = Class::miss;
+      return true;
+    }
+  }
+  Feature f = Feature::none;
+  if (wa.zero() && wb.zero()) f = Feature::vertex_c;
+  else if (wb.zero() && wc.zero()) f = Feature::vertex_a;
+  else if (wa.zero() && wc.zero()) f = Feature::vertex_b;
+  else if (wa.zero()) f = Feature::edge_bc;
+  else if (wb.zero()) f = Feature::edge_ca;
+  else if (wc.zero()) f = Feature::edge_ab;
+  if ((need & kT32) && !detail::round_quotient_f32(T, den, ans.t32)) return false;
+  if ((need & kUV32) &&
+      !(detail::round_quotient_f32(wb, den, ans.u32) && detail::round_quotient_f32(wc, den, ans.v32)))
+    return false;
+  if ((need & kF64) && !(detail::round_quotient_f64(T, den, ans.t64) && detail::round_quotient_f64(wb, den, ans.u64) &&
+                         detail::round_quotient_f64(wc, den, ans.v64)))
+    return false;
+  ans.feature = f;
+  ans.cls = (f != Feature::none || r0.zero() || r1 == 0) ? Class::boundary : Class::interior;
+  return true;
+}
+
 }  // namespace
+
+namespace detail {
+
+bool triangle_filter_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
+  if (need & kF64) return false;  // its enclosures are several double ulps wide: never one double
+  const Filtered f = filter(ray, tri);
+  switch (f.verdict) {
+    case Verdict::certain_miss: ans.cls = Class::miss; return true;
+    case Verdict::certain_degenerate: ans.cls = Class::degenerate; return true;
+    case Verdict::doubt: return false;
+    case Verdict::certain_interior: break;
+  }
+  if ((need & kT32) && !rounds_to_one_float(quotient(f.T, f.eT, f.den, f.eden), ans.t32)) return false;
+  if ((need & kUV32) && !(rounds_to_one_float(quotient(f.wb, f.ewb, f.den, f.eden), ans.u32) &&
+                          rounds_to_one_float(quotient(f.wc, f.ewc, f.den, f.eden), ans.v32)))
+    return false;
+  ans.cls = Class::interior;
+  return true;
+}
+bool triangle_grid_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
+  return small_grid(ray, tri, need, ans);
+}
+bool triangle_exact_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
+  return exact_stage(ray, tri, need, ans);
+}
+
+}  // namespace detail
 
 Answer triangle(const Ray<float>& ray, const Triangle<float>& tri, unsigned need) {
   detail::count_call();
@@ -289,29 +365,15 @@ Answer triangle(const Ray<float>& ray, const Triangle<float>& tri, unsigned need
     ans.cls = Class::invalid;
     return ans;
   }
-  if (!(need & kF64)) {
-    // Two forms of the same certified tests (edges first, then origin-relative leaves); either
-    // one's certain answer is the exact answer.
-    for (int form = 0; form < 2; ++form) {
-      const Filtered f = form == 0 ? filter(ray, tri) : filter_origin(ray, tri);
-      if (f.verdict == Verdict::certain_miss) return ans;
-      if (f.verdict != Verdict::certain_interior) continue;
-      bool ok = true;
-      if (need & kT32) ok = detail::rounds_to_one_float(detail::quotient(f.T, f.eT, f.den, f.eden), ans.t32);
-      if (ok && (need & kUV32)) {
-        ok = detail::rounds_to_one_float(detail::quotient(f.wb, f.ewb, f.den, f.eden), ans.u32) &&
-             detail::rounds_to_one_float(detail::quotient(f.wc, f.ewc, f.den, f.eden), ans.v32);
-      }
-      if (ok) {
-        ans.cls = Class::interior;
-        return ans;
-      }
-    }
-  }
-  {
-    Answer g;
-    g.filtered = true;
-    if (small_grid(ray, tri, need, g)) return g;
+  if (detail::triangle_filter_stage(ray, tri, need, ans)) return ans;
+  ans = Answer{};
+  ans.filtered = true;
+  if (detail::triangle_grid_stage(ray, tri, need, ans)) return ans;
+  ans = Answer{};
+  ans.filtered = true;
+  if (detail::triangle_exact_stage(ray, tri, need, ans)) {
+    detail::count_exact_stage();
+    return ans;
   }
   detail::count_fallback();
   return trim(detail::triangle_exact_cgal(ray, tri, need), need);

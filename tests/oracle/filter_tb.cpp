@@ -76,6 +76,7 @@ TEST_CASE("oracle::triangle: the filter gives the exact path's answer on random 
     const std::size_t n = fam == "random" ? 4000 : 1500;
     const auto cases = variants(oracle::make_triangle_cases(fam, n, 21), exact, scale);
     Tally tally;
+    oracle::reset_stats();
     for (const auto& c : cases) {
       const Answer e = exact(c);
       for (unsigned need : kNeeds) {
@@ -97,9 +98,10 @@ TEST_CASE("oracle::triangle: the filter gives the exact path's answer on random 
     INFO(fam << ": " << tally.filtered << " of " << tally.cases << " answered by the filter");
     CHECK(tally.cases >= 4 * n);
     CHECK(tally.compared == tally.cases * (sizeof kNeeds / sizeof kNeeds[0]));
-    // The filter must do its job on random cases, and the adversarial ones must reach the exact path.
+    // The filter must do its job on random cases, and the adversarial ones must reach the exact
+    // stage (tests/oracle/stages.cpp checks each stage on its own).
     if (fam == "random") CHECK(tally.filtered > tally.cases * 9 / 10);
-    else CHECK(tally.filtered < tally.cases);
+    else CHECK(oracle::stats().exact_stage > 0);
   }
 }
 
@@ -114,6 +116,7 @@ TEST_CASE("oracle::box: the filter gives the exact path's answer on random and a
     const std::size_t n = fam == "random" ? 4000 : 1500;
     const auto cases = variants(oracle::make_box_cases(fam, n, 23), exact, scale);
     Tally tally;
+    oracle::reset_stats();
     for (const auto& c : cases) {
       const Answer e = exact(c);
       for (unsigned need : kNeeds) {
@@ -136,36 +139,44 @@ TEST_CASE("oracle::box: the filter gives the exact path's answer on random and a
     CHECK(tally.cases >= 4 * n);
     CHECK(tally.compared == tally.cases * (sizeof kNeeds / sizeof kNeeds[0]));
     if (fam == "random") CHECK(tally.filtered > tally.cases * 9 / 10);
-    else CHECK(tally.filtered < tally.cases);
+    else CHECK(oracle::stats().exact_stage > 0);
   }
 }
 
-TEST_CASE("oracle::stats: counts calls and fallbacks of the filtered triangle and box per thread") {
+TEST_CASE("oracle::stats: counts calls, exact-stage answers and fallbacks of the filtered triangle and box per thread") {
   oracle::reset_stats();
   CHECK(oracle::stats().calls == 0);
   const Triangle<float> tri{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   const Answer in = oracle::triangle(ray({0.25f, 0.25f, 1}, {0, 0, -1}), tri, oracle::kT32);
   // Exactly on the edge a-b, with a direction whose 24-bit significand puts the inputs off any
-  // small common grid: only the exact path can say so.
+  // small common grid: the exact stage decides it.
   const Answer edge = oracle::triangle(ray({0.5f, 0, 1}, {0, 0, -0x1.234566p0f}), tri, oracle::kT32);
   CHECK(edge.cls == Class::boundary);
   CHECK(edge.feature == Feature::edge_ab);
-  // Exactly on an edge with small grid inputs: the filter's exact small-grid stage decides it.
+  // Exactly on an edge with small grid inputs: the small-grid stage decides it.
   const Answer grid_edge = oracle::triangle(ray({0.5f, 0, 1}, {0, 0, -1}), tri, oracle::kT32);
   CHECK(grid_edge.filtered);
   CHECK(grid_edge.cls == Class::boundary);
   const Answer box = oracle::box(ray({-1, 0.5f, 0.5f}, {1, 0, 0}), Box<float>{{0, 0, 0}, {1, 1, 1}}, oracle::kT32);
-  CHECK(in.filtered);     // an interior hit with a float t: the filter certifies it
-  CHECK_FALSE(edge.filtered);  // exactly on an edge: only the exact path can say so
+  CHECK(in.filtered);  // an interior hit with a float t: the filter certifies it
+  CHECK(edge.filtered);
   CHECK(box.filtered);
+  // Exactly on the edge again, but at t ~ 2^149 beyond FLT_MAX (t32 = +inf): only the GMP path
+  // rounds that.
+  const Answer far = oracle::triangle(ray({0.5f, 0, -1}, {0, 0, 0x1p-149f}, 0, kInf), tri, oracle::kT32);
+  CHECK_FALSE(far.filtered);
+  CHECK(far.cls == Class::boundary);
+  CHECK(far.t32 == kInf);
   const oracle::Stats s = oracle::stats();
-  CHECK(s.calls == 4);
+  CHECK(s.calls == 5);
+  CHECK(s.exact_stage == 1);
   CHECK(s.fallbacks == 1);
   oracle::triangle_exact(ray({0.5f, 0, 1}, {0, 0, -1}), tri);  // the exact path called directly: not counted
-  CHECK(oracle::stats().calls == 4);
+  CHECK(oracle::stats().calls == 5);
   oracle::reset_stats();
   CHECK(oracle::stats().calls == 0);
   CHECK(oracle::stats().fallbacks == 0);
+  CHECK(oracle::stats().exact_stage == 0);
 }
 
 TEST_CASE("run_oracle_bench: times triangle and box with both engines on every family") {
@@ -181,19 +192,10 @@ TEST_CASE("run_oracle_bench: times triangle and box with both engines on every f
     CHECK(r.cases == 200);
     CHECK(r.ns_per_case > 0);
     CHECK(r.fallback_rate >= 0);
-    CHECK(r.fallback_rate <= 1);
+    CHECK(r.exact_stage_rate >= 0);
+    CHECK(r.fallback_rate + r.exact_stage_rate <= 1);
+    if (r.engine == "cgal_epeck") CHECK(r.fallback_rate + r.exact_stage_rate == 0);
   }
-}
-
-// Not run by ctest (hidden tag): prints the full benchmark, `test_oracle "[.bench]" -s`.
-TEST_CASE("run_oracle_bench: full table", "[.bench]") {
-  oracle::OracleBenchOptions opt;
-  const auto rows = oracle::run_oracle_bench(opt);
-  std::printf("primitive,family,engine,cases,ns_per_case,fallback_rate\n");
-  for (const auto& r : rows)
-    std::printf("%s,%s,%s,%llu,%.1f,%.4f\n", r.primitive.c_str(), r.family.c_str(), r.engine.c_str(),
-                (unsigned long long)r.cases, r.ns_per_case, r.fallback_rate);
-  CHECK(!rows.empty());
 }
 
 TEST_CASE("oracle filter: the outward steps are nextafter towards -inf/+inf, subnormals and zeros included") {

@@ -72,12 +72,14 @@ Answer box_exact(const Ray<float>& ray, const Box<float>& box);
 Answer sphere_exact(const Ray<float>& ray, const Sphere<float>& s);
 Answer patch_exact(const Ray<float>& ray, const Patch<float>& p);
 
-// How often the exact path ran, per calling thread, since the last reset: `calls` counts calls of
-// the filtered functions above, `fallbacks` those of them that ran the exact path. Calling a
-// *_exact function directly counts nothing.
+// How often the exact paths ran, per calling thread, since the last reset: `calls` counts calls of
+// the filtered functions above, `fallbacks` those of them that ran the GMP exact path (the *_exact
+// functions), `exact_stage` those answered by the exact double-expansion stage before it
+// (triangle, box; docs/oracle-filter.md). Calling a *_exact function directly counts nothing.
 struct Stats {
   std::uint64_t calls = 0;
   std::uint64_t fallbacks = 0;
+  std::uint64_t exact_stage = 0;
 };
 Stats stats();
 void reset_stats();

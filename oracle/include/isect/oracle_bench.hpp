@@ -23,12 +23,15 @@ struct OracleBenchOptions {
 // One line of `isect bench oracle`: engine `isect` (the filtered oracle) or `cgal_epeck`
 // (CGAL's Exact_predicates_exact_constructions_kernel, Ray_3 do_intersect + intersection() and t
 // from the point, rounded to float32: the same class + t job). fallback_rate: the share of calls
-// that ran the exact path (isect); 0 for cgal_epeck, which is exact on every call.
+// that ran the GMP exact path (isect); exact_stage_rate: the share answered by the exact
+// double-expansion stage before it (docs/oracle-filter.md); both 0 for cgal_epeck, which is exact
+// on every call.
 struct OracleBenchRow {
   std::string primitive, family, engine;
   std::uint64_t cases = 0;
   double ns_per_case = 0;
   double fallback_rate = 0;
+  double exact_stage_rate = 0;
 };
 std::vector<OracleBenchRow> run_oracle_bench(const OracleBenchOptions& options);
 

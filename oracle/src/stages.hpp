@@ -1,0 +1,21 @@
+// oracle/src/stages.hpp — the stages of the filtered oracle one by one, so that tests can check
+// each against the exact path (tests/oracle/stages.cpp). Private to oracle/src. A stage returns
+// true with the answer (class, feature and the fields `need` asks for; filtered is left to the
+// caller) when it can prove it, false otherwise; the public functions (oracle.hpp) run them in order.
+#pragma once
+
+#include "isect/oracle.hpp"
+
+namespace isect::oracle::detail {
+
+// Triangle (triangle.cpp): the bounded-error double filter, the small-grid exact double stage, the
+// exact expansion stage. Valid input only (the public function checks it first).
+bool triangle_filter_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans);
+bool triangle_grid_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans);
+bool triangle_exact_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans);
+
+// Box (box.cpp): the interval filter and the exact expansion stage.
+bool box_filter_stage(const Ray<float>& ray, const Box<float>& box, unsigned need, Answer& ans);
+bool box_exact_stage(const Ray<float>& ray, const Box<float>& box, unsigned need, Answer& ans);
+
+}  // namespace isect::oracle::detail

@@ -1,0 +1,230 @@
+// Each stage of the filtered triangle and box oracles (oracle/src/stages.hpp) against the GMP exact
+// path: whenever a stage answers, its answer is the exact one, field by field, for every `need`; on
+// the campaigns' and the benchmark's families, and on variants of them (scaled, moved, range ends
+// on the exact t). Also what each stage is for: the filter answers most random cases, the exact
+// stage every case the filter leaves, and the GMP path only inputs beyond the float range.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "../../oracle/src/stages.hpp"
+#include "isect/fuzz/generators.hpp"
+#include "isect/oracle_bench.hpp"
+#include "triangle_box_support.hpp"
+
+using namespace tbtest;
+namespace oracle = isect::oracle;
+namespace od = isect::oracle::detail;
+
+namespace {
+
+const unsigned kNeeds[] = {oracle::kClassOnly, oracle::kT32, oracle::kT32 | oracle::kUV32, oracle::kAll};
+
+struct TriCase {
+  Ray<float> ray;
+  Triangle<float> tri;
+};
+struct BoxCase {
+  Ray<float> ray;
+  Box<float> box;
+};
+
+// The campaign's families (every member of a group) and the benchmark's, n cases each.
+std::vector<std::pair<std::string, std::vector<TriCase>>> triangle_families(std::size_t n) {
+  std::vector<std::pair<std::string, std::vector<TriCase>>> out;
+  const auto& names = isect::fuzz::family_names(isect::Primitive::triangle);
+  for (int f = 0; f < int(names.size()); ++f) {
+    if (isect::fuzz::is_bits_family(isect::Primitive::triangle, f)) continue;  // raw bits: invalid mostly
+    std::vector<TriCase> cs;
+    for (std::uint64_t i = 0; cs.size() < n; ++i) {
+      isect::fuzz::TriangleCase c;
+      isect::fuzz::generate(f, 7, i, c);
+      for (int j = 0; j < c.count && cs.size() < n; ++j) cs.push_back({c.ray, c.tri[j]});
+    }
+    out.push_back({"campaign " + names[std::size_t(f)], cs});
+  }
+  for (const std::string& fam : oracle::bench_families("triangle")) {
+    std::vector<TriCase> cs;
+    for (const auto& c : oracle::make_triangle_cases(fam, n, 7)) cs.push_back({c.ray, c.tri});
+    out.push_back({"bench " + fam, cs});
+  }
+  return out;
+}
+std::vector<std::pair<std::string, std::vector<BoxCase>>> box_families(std::size_t n) {
+  std::vector<std::pair<std::string, std::vector<BoxCase>>> out;
+  const auto& names = isect::fuzz::family_names(isect::Primitive::box);
+  for (int f = 0; f < int(names.size()); ++f) {
+    if (isect::fuzz::is_bits_family(isect::Primitive::box, f)) continue;
+    std::vector<BoxCase> cs;
+    for (std::uint64_t i = 0; i < n; ++i) {
+      isect::fuzz::BoxCase c;
+      isect::fuzz::generate(f, 7, i, c);
+      cs.push_back({c.ray, c.box});
+    }
+    out.push_back({"campaign " + names[std::size_t(f)], cs});
+  }
+  for (const std::string& fam : oracle::bench_families("box")) {
+    std::vector<BoxCase> cs;
+    for (const auto& c : oracle::make_box_cases(fam, n, 7)) cs.push_back({c.ray, c.box});
+    out.push_back({"bench " + fam, cs});
+  }
+  return out;
+}
+
+// tmin or tmax on the exact t (or one ulp beside it), and the case scaled by 2^k: the range ends
+// and the exponent range, which the families alone rarely reach.
+template <class Case, class Exact, class Scale>
+void add_variants(std::vector<Case>& cs, Exact exact, Scale scale, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const std::size_t n = cs.size();
+  for (std::size_t i = 0; i < n; i += 3) {
+    Case s = cs[i];
+    const int k = int(rng() % 200) - 100;
+    scale(s, k);
+    cs.push_back(s);
+    const Answer e = exact(cs[i]);
+    if (!e.hit()) continue;
+    Case r = cs[i];
+    const int w = int(rng() % 3) - 1;
+    const float t = w < 0 ? std::nextafter(e.t32, -kInf) : w > 0 ? std::nextafter(e.t32, kInf) : e.t32;
+    if (rng() % 2) r.ray.tmin = t;
+    else r.ray.tmax = t;
+    if (r.ray.tmin > r.ray.tmax) std::swap(r.ray.tmin, r.ray.tmax);
+    cs.push_back(r);
+  }
+}
+
+template <class F> vec3<float> map(const vec3<float>& v, F f) { return {f(v.x), f(v.y), f(v.z)}; }
+
+struct StageTally {
+  std::size_t cases = 0, filter = 0, grid = 0, exact = 0, none = 0;
+};
+
+}  // namespace
+
+TEST_CASE("oracle::triangle stages: each stage's answer is the exact path's; the exact stage leaves nothing",
+          "[oracle][stages]") {
+  auto exact = [](const TriCase& c) { return oracle::triangle_exact(c.ray, c.tri); };
+  auto scale = [](TriCase& c, int k) {
+    auto f = [k](float x) { return std::ldexp(x, k); };
+    c.tri = {map(c.tri.a, f), map(c.tri.b, f), map(c.tri.c, f)};
+    c.ray.o = map(c.ray.o, f);
+  };
+  for (auto& [name, cases] : triangle_families(600)) {
+    add_variants(cases, exact, scale, 31);
+    StageTally tally;
+    for (const TriCase& c : cases) {
+      const Answer e = exact(c);
+      if (e.cls == Class::invalid) continue;
+      for (unsigned need : kNeeds) {
+        const Answer want = trimmed(e, need, false);
+        bool answered = false;
+        const struct {
+          const char* stage;
+          bool (*fn)(const Ray<float>&, const Triangle<float>&, unsigned, Answer&);
+          std::size_t StageTally::*count;
+        } stages[] = {{"filter", od::triangle_filter_stage, &StageTally::filter},
+                      {"grid", od::triangle_grid_stage, &StageTally::grid},
+                      {"exact", od::triangle_exact_stage, &StageTally::exact}};
+        for (const auto& st : stages) {
+          Answer a;
+          if (!st.fn(c.ray, c.tri, need, a)) continue;
+          if (!same(a, want)) {
+            INFO(name << ", stage " << st.stage << ", need " << need << ": " << describe(c.ray) << " " << describe(c.tri));
+            INFO("exact: " << describe(want));
+            INFO("stage: " << describe(a));
+            REQUIRE(same(a, want));
+          }
+          if (!answered && need == oracle::kT32) ++(tally.*st.count);
+          answered = true;
+        }
+        if (need == oracle::kT32) {
+          ++tally.cases;
+          tally.none += !answered;
+        }
+      }
+    }
+    INFO(name << ": " << tally.cases << " cases; first answered by the filter " << tally.filter << ", the grid "
+              << tally.grid << ", the exact stage " << tally.exact << ", none " << tally.none);
+    CHECK(tally.none == 0);  // nothing in these families needs the GMP path
+    if (name == "campaign random" || name == "bench random") CHECK(tally.filter > tally.cases * 9 / 10);
+  }
+}
+
+TEST_CASE("oracle::box stages: each stage's answer is the exact path's; the exact stage leaves nothing",
+          "[oracle][stages]") {
+  auto exact = [](const BoxCase& c) { return oracle::box_exact(c.ray, c.box); };
+  auto scale = [](BoxCase& c, int k) {
+    auto f = [k](float x) { return std::ldexp(x, k); };
+    c.box = {map(c.box.lo, f), map(c.box.hi, f)};
+    c.ray.o = map(c.ray.o, f);
+  };
+  for (auto& [name, cases] : box_families(1000)) {
+    add_variants(cases, exact, scale, 37);
+    StageTally tally;
+    for (const BoxCase& c : cases) {
+      const Answer e = exact(c);
+      if (e.cls == Class::invalid) continue;
+      for (unsigned need : kNeeds) {
+        const Answer want = trimmed(e, need, true);
+        bool answered = false;
+        const struct {
+          const char* stage;
+          bool (*fn)(const Ray<float>&, const Box<float>&, unsigned, Answer&);
+          std::size_t StageTally::*count;
+        } stages[] = {{"filter", od::box_filter_stage, &StageTally::filter},
+                      {"exact", od::box_exact_stage, &StageTally::exact}};
+        for (const auto& st : stages) {
+          Answer a;
+          if (!st.fn(c.ray, c.box, need, a)) continue;
+          if (!same(a, want)) {
+            INFO(name << ", stage " << st.stage << ", need " << need << ": " << describe(c.ray) << " " << describe(c.box));
+            INFO("exact: " << describe(want));
+            INFO("stage: " << describe(a));
+            REQUIRE(same(a, want));
+          }
+          if (!answered && need == oracle::kT32) ++(tally.*st.count);
+          answered = true;
+        }
+        if (need == oracle::kT32) {
+          ++tally.cases;
+          tally.none += !answered;
+        }
+      }
+    }
+    INFO(name << ": " << tally.cases << " cases; first answered by the filter " << tally.filter
+              << ", the exact stage " << tally.exact << ", none " << tally.none);
+    CHECK(tally.none == 0);
+    if (name == "campaign random" || name == "bench random") CHECK(tally.filter > tally.cases * 9 / 10);
+  }
+}
+
+TEST_CASE("oracle stages: the GMP path is left only t beyond the float range", "[oracle][stages]") {
+  // Rays of direction ~2^-149 touch a unit triangle's edge, or a unit box at a single point, at
+  // t ~ 2^149 > FLT_MAX: t32 is +inf (unbounded rays), which the exact stage does not round (the
+  // bounded-error stages cannot decide these boundary cases); the GMP path does.
+  const float tiny = std::numeric_limits<float>::denorm_min();
+  const Ray<float> rt{{0.5f, 0, -1}, {0, 0, tiny}, 0, kInf};
+  const Triangle<float> tri{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  const Ray<float> rb{{-1, 0.5f, 3}, {tiny, 0, -tiny}, 0, kInf};  // leaves x = 1 as it enters z = 1
+  const Box<float> box{{0, 0, 0}, {1, 1, 1}};
+  Answer a;
+  CHECK_FALSE(od::triangle_exact_stage(rt, tri, oracle::kT32, a));
+  CHECK_FALSE(od::box_exact_stage(rb, box, oracle::kT32, a));
+  oracle::reset_stats();
+  const Answer t = oracle::triangle(rt, tri, oracle::kT32), b = oracle::box(rb, box, oracle::kT32);
+  CHECK(oracle::stats().fallbacks == 2);
+  CHECK(t.cls == Class::boundary);
+  CHECK(t.t32 == kInf);
+  CHECK(b.cls == Class::boundary);
+  CHECK(b.t32 == kInf);
+  // The class alone needs no rounding: the exact stage decides it.
+  CHECK(od::triangle_exact_stage(rt, tri, oracle::kClassOnly, a));
+  CHECK(a.cls == Class::boundary);
+  CHECK(od::box_exact_stage(rb, box, oracle::kClassOnly, a));
+  CHECK(a.cls == Class::boundary);
+}
