@@ -12,15 +12,17 @@ using namespace isect;
 using namespace isect::test;
 
 TEST_CASE("offset_strategy: names round-trip and unknown names are rejected", "[offset]") {
-  const char* names[] = {"none", "eps-ray", "eps-normal", "rtg6"};
+  const char* names[] = {"none", "eps-ray", "eps-normal", "scaled-eps", "rtg6", "error-bound",
+                         "skip-self", "skip-self+rtg6", "skip-self+error-bound"};
   int k = 0;
   for (OffsetStrategy s : kOffsetStrategies) {
+    REQUIRE(k < 9);
     CHECK(std::string(offset_strategy_name(s)) == names[k++]);
     const auto back = parse_offset_strategy(offset_strategy_name(s));
     REQUIRE(back.has_value());
     CHECK(*back == s);
   }
-  CHECK(k == 4);
+  CHECK(k == 9);
   CHECK_FALSE(parse_offset_strategy("eps_ray").has_value());
   CHECK_FALSE(parse_offset_strategy("RTG6").has_value());
   CHECK_FALSE(parse_offset_strategy("").has_value());
