@@ -28,18 +28,7 @@ const char* feature_name(Feature f) {
   return "?";
 }
 
-namespace {
-// Per thread so that campaigns running on several threads need no synchronisation.
-thread_local Stats g_stats;
-}  // namespace
-
-Stats stats() { return g_stats; }
-void reset_stats() { g_stats = Stats{}; }
-
-namespace detail {
-void count_call() { ++g_stats.calls; }
-void count_fallback() { ++g_stats.fallbacks; }
-void count_exact_stage() { ++g_stats.exact_stage; }
-}  // namespace detail
+Stats stats() { return detail::g_stats; }
+void reset_stats() { detail::g_stats = Stats{}; }
 
 }  // namespace isect::oracle

@@ -3,7 +3,7 @@
 // Stages, each answering only what it can prove (docs/oracle-filter.md), in order:
 // 1. The bounded-error filter evaluates the exact path's quantities (cgal.cpp) in double, from the
 //    leaves A = a - o, B = b - o, e1 = b - a, e2 = c - a, e3 = c - b (one rounding each), as
-//      wa = d.(B x e3) = d.(B x C), wb = d.(e2 x A) = d.(C x A), wc = d.(A x e1) = d.(A x B),
+//      wa = (d x B).e3 = d.(B x C), wb = -(d x A).e2 = d.(C x A), wc = (d x A).e1 = d.(A x B),
 //      den = d.(e1 x e2) = wa + wb + wc, T = A.(e1 x e2) = A.(B x C),
 //    each with a proven bound |x^ - x| <= err_coeff(k) P^, P^ the same expression evaluated with
 //    absolute values. It answers a certain miss, a certain interior hit whose asked-for quotients
@@ -83,28 +83,21 @@ Filtered filter(const Ray<float>& ray, const Triangle<float>& tri) {
   if (!(std::fabs(den) > eden)) return f;  // parallel, degenerate or too close to tell
   const double s = den > 0 ? 1.0 : -1.0;
 
-  // The weights from cross products with the edges (4 roundings on each monomial there, 7 in the
-  // weight). With C = A + e2 and B = A + e1: B x C = B x e3, C x A = e2 x A, A x B = A x e1.
+  // The weights from p = d x A and q = d x B (3 roundings on each monomial there, d exact), dotted
+  // with the edges (7 in the weight): with B = A + e1, C = A + e2 and (d x X).X = 0,
+  //   wa = d.(B x C) = q.e3,   wb = d.(C x A) = -p.e2,   wc = d.(A x B) = p.e1,
+  // the same monomials (hence the same magnitude sums) as d.(B x e3), d.(e2 x A), d.(A x e1).
   const double ew = err_coeff(7);
-  const double bcx = By * e3z - Bz * e3y, bcy = Bz * e3x - Bx * e3z, bcz = Bx * e3y - By * e3x;
-  const double pbcx = aBy * a3z + aBz * a3y, pbcy = aBz * a3x + aBx * a3z, pbcz = aBx * a3y + aBy * a3x;
-  const double sa = s * (dx * bcx + dy * bcy + dz * bcz), ea = ew * (adx * pbcx + ady * pbcy + adz * pbcz);
-  if (sa < -ea) {
+  const double px = dy * Az - dz * Ay, py = dz * Ax - dx * Az, pz = dx * Ay - dy * Ax;
+  const double ppx = ady * aAz + adz * aAy, ppy = adz * aAx + adx * aAz, ppz = adx * aAy + ady * aAx;
+  const double qx = dy * Bz - dz * By, qy = dz * Bx - dx * Bz, qz = dx * By - dy * Bx;
+  const double pqx = ady * aBz + adz * aBy, pqy = adz * aBx + adx * aBz, pqz = adx * aBy + ady * aBx;
+  const double sa = s * (qx * e3x + qy * e3y + qz * e3z), ea = ew * (pqx * a3x + pqy * a3y + pqz * a3z);
+  const double sb = -s * (px * e2x + py * e2y + pz * e2z), eb = ew * (ppx * a2x + ppy * a2y + ppz * a2z);
+  const double sc = s * (px * e1x + py * e1y + pz * e1z), ec = ew * (ppx * a1x + ppy * a1y + ppz * a1z);
+  // One branch for the three tests (& of unsigned: which weight fails is unpredictable).
+  if ((unsigned(sa < -ea) | unsigned(sb < -eb) | unsigned(sc < -ec)) != 0) {
     f.verdict = Verdict::certain_miss;  // the line meets the plane outside the closed triangle
-    return f;
-  }
-  const double cax = e2y * Az - e2z * Ay, cay = e2z * Ax - e2x * Az, caz = e2x * Ay - e2y * Ax;
-  const double pcax = a2y * aAz + a2z * aAy, pcay = a2z * aAx + a2x * aAz, pcaz = a2x * aAy + a2y * aAx;
-  const double sb = s * (dx * cax + dy * cay + dz * caz), eb = ew * (adx * pcax + ady * pcay + adz * pcaz);
-  if (sb < -eb) {
-    f.verdict = Verdict::certain_miss;
-    return f;
-  }
-  const double abx = Ay * e1z - Az * e1y, aby = Az * e1x - Ax * e1z, abz = Ax * e1y - Ay * e1x;
-  const double pabx = aAy * a1z + aAz * a1y, paby = aAz * a1x + aAx * a1z, pabz = aAx * a1y + aAy * a1x;
-  const double sc = s * (dx * abx + dy * aby + dz * abz), ec = ew * (adx * pabx + ady * paby + adz * pabz);
-  if (sc < -ec) {
-    f.verdict = Verdict::certain_miss;
     return f;
   }
   const bool inside = sa > ea && sb > eb && sc > ec;
