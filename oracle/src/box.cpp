@@ -1,8 +1,9 @@
 // isect::oracle::box — the filtered exact box oracle, and box_exact.
 //
-// The filter encloses every slab distance (bound - o) / d in a double interval (one outward step
-// after each round-to-nearest operation: the difference of two floats, then the division by the
-// exact d), and the overlap [enter, leave] of [tmin, tmax] with the slabs in intervals of its ends.
+// The filter encloses every slab distance (bound - o) / d in a double interval (the quotient of the
+// rounded difference by the exact d, stepped two ulps outward: two roundings put the exact value
+// within two ulps), and the overlap [enter, leave] of [tmin, tmax] with the slabs in intervals of
+// its ends.
 // It answers when the ends are certainly ordered (enter.hi < leave.lo: positive length, or
 // enter.lo > leave.hi: empty) and, as asked, both enclosures round to one float32. A single-point
 // overlap (a ray through an edge or a corner, t == tmin or tmax at a face) needs equality, and
@@ -61,18 +62,12 @@ Filtered filter(const Ray<float>& ray, const Box<float>& box) {
       if (o == lo || o == hi) f.in_face_plane = true;
       continue;
     }
+    // q = fl(fl(bound - o) / d): two roundings, so the exact distance is within 2 ulps of q
+    // (docs/oracle-filter.md, "Box"); one division per slab end.
     const double dd = d;
-    const double nlo = double(lo) - double(o), nhi = double(hi) - double(o);
-    // Enclosures of the exact differences, then of the quotients by dd (exact, non-zero).
-    const double nlo_l = down(nlo), nlo_h = up(nlo), nhi_l = down(nhi), nhi_h = up(nhi);
-    Interval t_lo, t_hi;
-    if (dd > 0) {
-      t_lo = {down(nlo_l / dd), up(nlo_h / dd)};
-      t_hi = {down(nhi_l / dd), up(nhi_h / dd)};
-    } else {
-      t_lo = {down(nhi_h / dd), up(nhi_l / dd)};  // the near slab bound is hi
-      t_hi = {down(nlo_h / dd), up(nlo_l / dd)};
-    }
+    const double q_lo = (double(lo) - double(o)) / dd, q_hi = (double(hi) - double(o)) / dd;
+    const Interval a{down(down(q_lo)), up(up(q_lo))}, b{down(down(q_hi)), up(up(q_hi))};
+    const Interval t_lo = dd > 0 ? a : b, t_hi = dd > 0 ? b : a;  // for d < 0 the near bound is hi
     f.enter.lo = std::max(f.enter.lo, t_lo.lo);
     f.enter.hi = std::max(f.enter.hi, t_lo.hi);
     f.leave.lo = std::min(f.leave.lo, t_hi.lo);

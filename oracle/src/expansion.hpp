@@ -14,6 +14,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
+
+#include "filter.hpp"
 
 namespace isect::oracle::detail {
 
@@ -196,6 +199,17 @@ int cmp_quotient(const Expansion<N>& num, const Expansion<N>& den, double m, dou
   return r.sign() * den.sign();
 }
 
+// The float neighbours of a finite float (bit steps: std::nextafter is an out-of-line libm call).
+inline float float_up(float x) {
+  if (x == 0.0f) return std::numeric_limits<float>::denorm_min();
+  std::uint32_t b;
+  std::memcpy(&b, &x, 4);
+  b = x > 0 ? b + 1 : b - 1;
+  std::memcpy(&x, &b, 4);
+  return x;
+}
+inline float float_down(float x) { return -float_up(-x); }
+
 // num / den (den != 0) correctly rounded to float32 (ties to even; an exact zero is +0, a tiny
 // negative quotient -0), from the double estimate and exact comparisons with the midpoints of its
 // float neighbours. False when the result would not be a finite float, or an expansion overflowed.
@@ -210,7 +224,7 @@ template <int N> bool round_quotient_f32(const Expansion<N>& num, const Expansio
   float f = static_cast<float>(q);
   bool full = false;
   for (int step = 0; step < 4; ++step) {
-    const float up = std::nextafter(f, INFINITY), dn = std::nextafter(f, -INFINITY);
+    const float up = float_up(f), dn = float_down(f);
     const double mid_up = (double(f) + double(up)) / 2, mid_dn = (double(f) + double(dn)) / 2;  // exact
     const int cu = cmp_quotient(num, den, mid_up, 0.0, full);
     if (cu > 0) {
@@ -250,7 +264,7 @@ template <int N> bool round_quotient_f64(const Expansion<N>& num, const Expansio
   if (!(std::fabs(q) < 0x1p400) || std::fabs(q) < 0x1p-400) return false;
   bool full = false;
   for (int step = 0; step < 4; ++step) {
-    const double up = std::nextafter(q, INFINITY), dn = std::nextafter(q, -INFINITY);
+    const double up = detail::up(q), dn = detail::down(q);
     const int cu = cmp_quotient(num, den, q, (up - q) / 2, full);
     if (cu > 0) {
       q = up;

@@ -29,12 +29,13 @@ constexpr double err_coeff(int k) {
 // The step works on the bits (std::nextafter is an out-of-line libm call, far too slow here); the
 // same results as nextafter towards -inf / +inf for every finite x; infinities and NaN pass through.
 inline double up(double x) {
-  if (!(x < std::numeric_limits<double>::infinity())) return x;  // +inf, NaN
-  if (x == 0) return std::numeric_limits<double>::denorm_min();
   std::uint64_t b;
   std::memcpy(&b, &x, 8);
-  b = x > 0 ? b + 1 : b - 1;
-  std::memcpy(&x, &b, 8);
+  // Selects, not branches (the signs are data): away from zero for x > 0, towards it for x < 0.
+  std::uint64_t n = std::int64_t(b) >= 0 ? b + 1 : b - 1;
+  n = x == 0 ? std::uint64_t(1) : n;                                    // +-0 -> the smallest subnormal
+  n = x < std::numeric_limits<double>::infinity() ? n : b;              // +inf and NaN pass through
+  std::memcpy(&x, &n, 8);
   return x;
 }
 inline double down(double x) { return -up(-x); }

@@ -16,6 +16,7 @@
 #include <cstring>
 #include <limits>
 
+#include "filter.hpp"
 #include "isect/types.hpp"
 
 namespace isect::oracle::detail {
@@ -77,12 +78,11 @@ class Field {
 
 
 // ---- The filters' interval arithmetic -------------------------------------------------------
-// Each operation rounds to nearest and then widens the result by at least one ulp on each side
-// (down(x) <= pred(x), up(x) >= succ(x), subnormals included; see docs/oracle-exact.md), so the
-// interval always contains the exact result of the operation on any values of the operands.
-// Infinite or NaN bounds make every certainty test below fail (the filter then falls back).
-inline double down(double x) { return x - (std::fabs(x) * 0x1p-52 + 0x1p-1074); }
-inline double up(double x) { return x + (std::fabs(x) * 0x1p-52 + 0x1p-1074); }
+// Each operation rounds to nearest and then steps the result one ulp outward on each side
+// (down(x) = pred(x), up(x) = succ(x) of filter.hpp, subnormals included; see
+// docs/oracle-exact.md): a rounded result is within half an ulp of the exact one, so the interval
+// always contains the exact result of the operation on any values of the operands. Infinite or NaN
+// bounds make every certainty test below fail (the filter then falls back).
 
 struct Iv {
   double lo = 0, hi = 0;
