@@ -5,8 +5,10 @@
 // The exact path decides in Q(sqrt D); the filter evaluates the same decisions with intervals.
 #include <cmath>
 
+#include "expansion.hpp"
 #include "isect/oracle.hpp"
 #include "quadratic.hpp"
+#include "stages.hpp"
 #include "stats.hpp"
 
 namespace isect::oracle {
@@ -95,6 +97,156 @@ FilterResult sphere_filter(const Ray<float>& ray, const Sphere<float>& s, unsign
   return FilterResult::hit;
 }
 
+// The exact stage: a, b, cc and D = b^2 - a cc as exact expansions of doubles (expansion.hpp; the
+// inputs are floats, f = o - c is two doubles), and every comparison of a root
+// t = (-b -+ sqrt(D)) / a (a > 0) with a double m reduced to exact signs: with L = -b - m a,
+// t1 - m = (L - sqrt D) / a has the sign of L if L < 0, else of L^2 - D; t2 - m = (L + sqrt D) / a
+// that of L if L >= 0 (and D > 0), else of D - L^2. Tangents (D = 0) have the rational root -b / a.
+// Decides everything, rounding included (midpoint comparisons); false only when an expansion
+// outgrew its capacity or a result lies beyond the float range.
+using Ex = detail::Expansion<64>;
+
+struct SphereExact {
+  Ex a, b, D;
+  bool full() const { return a.full || b.full || D.full; }
+  // The sign of root_k - (m + h) (k = 0: the smaller root, 1: the larger; D > 0), or of -b / a -
+  // (m + h) for a tangent (D = 0); `full` set when an expansion overflowed.
+  int cmp(int k, double m, double h, bool& full_flag) const {
+    Ex L = b.negated();
+    L.sub(a.scaled(m));
+    if (h != 0) L.sub(a.scaled(h));
+    int r;
+    if (D.zero()) {
+      r = L.sign();
+    } else {
+      const int sl = L.sign();
+      if (k == 0 && sl < 0) {
+        r = -1;
+      } else if (k == 1 && sl >= 0) {
+        r = 1;
+      } else {
+        Ex q = L.times(L);
+        q.sub(D);  // L^2 - D
+        r = k == 0 ? q.sign() : -q.sign();
+        full_flag = full_flag || q.full;
+      }
+    }
+    full_flag = full_flag || L.full;
+    return r;
+  }
+};
+
+// The float nearest to a root, by comparisons with the midpoints of the float neighbours of its
+// double estimate (as round_quotient_f32 does for quotients).
+bool round_root_f32(const SphereExact& e, int k, double estimate, float& out) {
+  if (!(std::fabs(estimate) < 0x1p127)) return false;
+  float f = static_cast<float>(estimate);
+  bool full = false;
+  for (int step = 0; step < 6; ++step) {
+    const float up = detail::float_up(f), dn = detail::float_down(f);
+    const int cu = e.cmp(k, (double(f) + double(up)) / 2, 0, full);
+    if (cu > 0) {
+      f = up;
+      continue;
+    }
+    const int cd = e.cmp(k, (double(f) + double(dn)) / 2, 0, full);
+    if (cd < 0) {
+      f = dn;
+      continue;
+    }
+    if (full) return false;
+    std::uint32_t bits;
+    std::memcpy(&bits, &f, 4);
+    const bool even = (bits & 1u) == 0;
+    if (cu == 0 && !even) f = up;
+    if (cd == 0 && !even) f = dn;
+    if (f == 0.0f) {
+      // An exact zero root is +0; a tiny negative one -0 (the GMP path's convention).
+      const int c0 = e.cmp(k, 0, 0, full);
+      if (full) return false;
+      f = c0 < 0 ? -0.0f : 0.0f;
+    }
+    out = f;
+    return std::isfinite(f);
+  }
+  return false;
+}
+bool round_root_f64(const SphereExact& e, int k, double q, double& out) {
+  if (!(std::fabs(q) < 0x1p400) || (q != 0 && std::fabs(q) < 0x1p-400)) return false;
+  bool full = false;
+  for (int step = 0; step < 6; ++step) {
+    const double up = detail::up(q), dn = detail::down(q);
+    const int cu = e.cmp(k, q, (up - q) / 2, full);
+    if (cu > 0) {
+      q = up;
+      continue;
+    }
+    const int cd = e.cmp(k, q, (dn - q) / 2, full);
+    if (cd < 0) {
+      q = dn;
+      continue;
+    }
+    if (full) return false;
+    std::uint64_t bits;
+    std::memcpy(&bits, &q, 8);
+    const bool even = (bits & 1u) == 0;
+    if (cu == 0 && !even) q = up;
+    if (cd == 0 && !even) q = dn;
+    if (q == 0) {
+      const int c0 = e.cmp(k, 0, 0, full);
+      if (full) return false;
+      q = c0 < 0 ? -0.0 : 0.0;
+    }
+    out = q;
+    return true;
+  }
+  return false;
+}
+
+bool exact_stage(const Ray<float>& ray, const Sphere<float>& s, unsigned need, Answer& ans) {
+  SphereExact e;
+  Ex f[3];
+  for (int i = 0; i < 3; ++i) f[i] = Ex::sum(ray.o[i], -double(s.c[i]));
+  Ex cc = Ex::product(s.r, s.r).negated();  // exact: a product of two floats
+  for (int i = 0; i < 3; ++i) {
+    e.a.add(Ex(double(ray.d[i]) * double(ray.d[i])));  // exact: a product of two floats
+    e.b.add(f[i].scaled(ray.d[i]));
+    cc.add(f[i].times(f[i]));
+  }
+  e.D = e.b.times(e.b);
+  e.D.sub(e.a.times(cc));
+  bool full = e.full() || cc.full;
+  if (full) return false;
+  const int sD = e.D.sign();
+  if (sD < 0) {
+    ans.cls = Class::miss;
+    return true;
+  }
+  const double tmin = ray.tmin;
+  const bool unbounded = std::isinf(ray.tmax);
+  const double tmax = unbounded ? 0.0 : double(ray.tmax);
+  const int nroots = sD == 0 ? 1 : 2;
+  const double a_est = e.a.estimate(), b_est = e.b.estimate(), sq = std::sqrt(std::max(0.0, e.D.estimate()));
+  for (int k = 0; k < nroots; ++k) {
+    const int lo = e.cmp(k, tmin, 0, full);
+    const int hi = unbounded ? -1 : e.cmp(k, tmax, 0, full);
+    if (full) return false;
+    if (lo < 0 || hi > 0) continue;
+    // The root's estimate, from the cancellation-free form where the direct one cancels.
+    double est = k == 0 ? (-b_est - sq) / a_est : (-b_est + sq) / a_est;
+    if (sD != 0) {
+      const double qq = -(b_est + std::copysign(sq, b_est));
+      if ((k == 0) == (b_est < 0) && qq != 0) est = (cc.estimate()) / qq;
+    }
+    ans.cls = (sD == 0 || lo == 0 || hi == 0) ? Class::boundary : Class::interior;
+    if ((need & kT32) && !round_root_f32(e, k, est, ans.t32)) return false;
+    if ((need & kF64) && !round_root_f64(e, k, est, ans.t64)) return false;
+    return true;
+  }
+  ans.cls = Class::miss;
+  return true;
+}
+
 }  // namespace
 
 Answer sphere_exact(const Ray<float>& ray, const Sphere<float>& s) {
@@ -158,8 +310,22 @@ Answer sphere(const Ray<float>& ray, const Sphere<float>& s, unsigned need) {
       case FilterResult::unsure: break;
     }
   }
+  {
+    Answer a;
+    a.filtered = true;
+    if (detail::sphere_exact_stage(ray, s, need, a)) {
+      detail::count_exact_stage();
+      return mask(a, need);
+    }
+  }
   detail::count_fallback();
   return mask(sphere_exact(ray, s), need);
 }
+
+namespace detail {
+bool sphere_exact_stage(const Ray<float>& ray, const Sphere<float>& s, unsigned need, Answer& ans) {
+  return exact_stage(ray, s, need, ans);
+}
+}  // namespace detail
 
 }  // namespace isect::oracle

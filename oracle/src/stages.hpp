@@ -18,4 +18,8 @@ bool triangle_exact_stage(const Ray<float>& ray, const Triangle<float>& tri, uns
 bool box_filter_stage(const Ray<float>& ray, const Box<float>& box, unsigned need, Answer& ans);
 bool box_exact_stage(const Ray<float>& ray, const Box<float>& box, unsigned need, Answer& ans);
 
+// Sphere (sphere.cpp): the exact expansion stage after the interval filter. Valid input with
+// tmin <= tmax only.
+bool sphere_exact_stage(const Ray<float>& ray, const Sphere<float>& s, unsigned need, Answer& ans);
+
 }  // namespace isect::oracle::detail

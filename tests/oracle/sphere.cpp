@@ -297,25 +297,26 @@ TEST_CASE("sphere: the filter equals the exact path on random and adversarial ca
         CHECK(e.t32 <= r.tmax);
       }
       CHECK(oracle::sphere(r, s, oracle::kClassOnly).cls == e.cls);
-      // Full answers through the filtered entry point are the exact ones.
+      // Full answers through the filtered entry point are the exact ones (the interval filter
+      // never answers kF64; the exact stage or the GMP path does).
       const Answer g = oracle::sphere(r, s, oracle::kAll);
       check_same(g, e);
       CHECK(same_bits(g.t64, e.t64));
-      CHECK(!g.filtered);
     }
     const oracle::Stats st = oracle::stats();
-    INFO(names[family] << ": " << hits << " hits, " << st.fallbacks << " fallbacks of " << st.calls);
+    INFO(names[family] << ": " << hits << " hits, " << st.exact_stage << " exact-stage answers, "
+                       << st.fallbacks << " fallbacks of " << st.calls);
     CHECK(st.calls == std::uint64_t(3 * cases));
-    CHECK(st.fallbacks >= std::uint64_t(cases));  // every kAll call falls back
-    // (fallbacks - cases: those of the kT32 and kClassOnly calls)
+    CHECK(st.exact_stage >= std::uint64_t(cases) - st.fallbacks);  // every kAll call gets past the filter
     if (family <= 3 || family == 8) CHECK(hits > cases / 10);
     if (family == 9) CHECK(hits > 0);  // subnormal inputs: coarse, but still hits
-    // On plain random cases the filter answers nearly everything itself.
-    if (family == 0 || family == 2 || family == 3) CHECK(st.fallbacks - cases < std::uint64_t(cases / 20));
-    // Exact tangents must exercise the exact path (every one does).
+    // On plain random cases the interval filter answers nearly everything asked without kF64.
+    if (family == 0 || family == 2 || family == 3)
+      CHECK(st.exact_stage + st.fallbacks - cases < std::uint64_t(cases / 20));
     if (family == 6) CHECK(boundary == hits);  // t == tmin or tmax exactly
     if (family == 6) CHECK(hits > cases / 2);
-    if (family == 7) CHECK(st.fallbacks - cases == std::uint64_t(2 * cases));  // kT32 and kClassOnly
+    // Exact tangents get past the interval filter every time (an exact zero discriminant).
+    if (family == 7) CHECK(st.exact_stage + st.fallbacks == std::uint64_t(3 * cases));
     if (family == 7) CHECK(boundary == cases);
   }
 }

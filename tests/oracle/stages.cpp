@@ -228,3 +228,58 @@ TEST_CASE("oracle stages: the GMP path is left only t beyond the float range", "
   CHECK(od::box_exact_stage(rb, box, oracle::kClassOnly, a));
   CHECK(a.cls == Class::boundary);
 }
+
+TEST_CASE("oracle::sphere exact stage: its answer is the exact path's on every family; the GMP path is left nothing",
+          "[oracle][stages]") {
+  struct SphCase {
+    Ray<float> ray;
+    isect::Sphere<float> s;
+  };
+  std::vector<std::pair<std::string, std::vector<SphCase>>> fams;
+  const auto& names = isect::fuzz::family_names(isect::Primitive::sphere);
+  for (int f = 0; f < int(names.size()); ++f) {
+    if (isect::fuzz::is_bits_family(isect::Primitive::sphere, f)) continue;
+    std::vector<SphCase> cs;
+    for (std::uint64_t i = 0; i < 500; ++i) {
+      isect::fuzz::SphereCase c;
+      isect::fuzz::generate(f, 7, i, c);
+      cs.push_back({c.ray, c.sphere});
+    }
+    fams.push_back({"campaign " + names[std::size_t(f)], cs});
+  }
+  for (const std::string& fam : oracle::bench_families("sphere")) {
+    std::vector<SphCase> cs;
+    for (const auto& c : oracle::make_sphere_cases(fam, 500, 7)) cs.push_back({c.ray, c.sphere});
+    fams.push_back({"bench " + fam, cs});
+  }
+  auto exact = [](const SphCase& c) { return oracle::sphere_exact(c.ray, c.s); };
+  auto scale = [](SphCase& c, int k) {
+    auto f = [k](float x) { return std::ldexp(x, k); };
+    c.s = {map(c.s.c, f), f(c.s.r)};
+    c.ray.o = map(c.ray.o, f);
+  };
+  for (auto& [name, cases] : fams) {
+    add_variants(cases, exact, scale, 41);
+    std::size_t n = 0, answered = 0;
+    for (const SphCase& c : cases) {
+      const Answer e = exact(c);
+      if (e.cls == Class::invalid || c.ray.tmin > c.ray.tmax) continue;
+      for (unsigned need : {unsigned(oracle::kClassOnly), unsigned(oracle::kT32), unsigned(oracle::kAll)}) {
+        Answer a;
+        if (!od::sphere_exact_stage(c.ray, c.s, need, a)) continue;
+        Answer want = trimmed(e, need, true);
+        if (!same(a, want)) {
+          INFO(name << ", need " << need << ": " << describe(c.ray) << " c=(" << hexf(c.s.c.x) << "," << hexf(c.s.c.y)
+                    << "," << hexf(c.s.c.z) << ") r=" << hexf(c.s.r));
+          INFO("exact: " << describe(want));
+          INFO("stage: " << describe(a));
+          REQUIRE(same(a, want));
+        }
+        if (need == oracle::kT32) ++answered;
+      }
+      ++n;
+    }
+    INFO(name << ": the exact stage answered " << answered << " of " << n);
+    CHECK(answered == n);
+  }
+}
