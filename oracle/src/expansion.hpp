@@ -199,6 +199,17 @@ int cmp_quotient(const Expansion<N>& num, const Expansion<N>& den, double m, dou
   return r.sign() * den.sign();
 }
 
+inline std::uint32_t float_bits_of(float x) {
+  std::uint32_t b;
+  std::memcpy(&b, &x, 4);
+  return b;
+}
+inline std::uint64_t double_bits_of(double x) {
+  std::uint64_t b;
+  std::memcpy(&b, &x, 8);
+  return b;
+}
+
 // The float neighbours of a finite float (bit steps: std::nextafter is an out-of-line libm call).
 inline float float_up(float x) {
   if (x == 0.0f) return std::numeric_limits<float>::denorm_min();

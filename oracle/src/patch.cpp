@@ -11,9 +11,12 @@
 #include <array>
 #include <cmath>
 #include <optional>
+#include <type_traits>
 
+#include "expansion.hpp"
 #include "isect/oracle.hpp"
 #include "quadratic.hpp"
+#include "stages.hpp"
 #include "stats.hpp"
 
 namespace isect::oracle {
@@ -361,6 +364,208 @@ FilterResult vertical_cell(const Ray<float>& ray, const Patch<float>& p, unsigne
   return FilterResult::hit;
 }
 
+// ---- the exact stage for height-field cells ---------------------------------------------------
+//
+// A cell p00 = (x0, y0, h00), p10 = (x1, y0, h10), p01 = (x0, y1, h01), p11 = (x1, y1, h11) with
+// x0 != x1, y0 != y1 maps (u, v) to (x0 + u sx, y0 + v sy) one to one, so the ray's points on the
+// patch are those with (x, y) in the rectangle and z = h(u, v), u = (o.x + t d.x - x0) / sx,
+// v = (o.y + t d.y - y0) / sy. Multiplied by sx sy that is one quadratic in t,
+//   f(t) = sx sy (oz - h00 + t dz) - g1 sy U(t) - g2 sx V(t) - k U(t) V(t) = A t^2 + B t + C,
+// U(t) = U0 + t dx, V(t) = V0 + t dy, g1 = h10 - h00, g2 = h01 - h00, k = h11 - h10 - h01 + h00,
+// whose coefficients are exact expansions (the inputs are floats). Its roots are the hits solve()
+// finds (u and t are related linearly when dx != 0; otherwise u is constant along the ray and the
+// quadratic in t is linear), a double root is solve()'s tangent. Every decision (roots against
+// tmin, tmax, u and v against 0 and 1, the midpoints for the rounding) is the exact sign of
+// alpha + beta t for expansions alpha, beta, reduced to signs of expansions. f identically zero
+// (the ray along a line of the surface) is left to solve().
+using Ex = detail::Expansion<64>;
+
+// t = (P + s sqrt(D)) / Q with Q > 0 (s = 0 for a rational root).
+struct QuadRoot {
+  Ex P, Q, D;
+  int s = 0;
+  // sign(alpha + beta t) = sign(alpha Q + beta P + s beta sqrt(D)); `full` when an expansion overflowed.
+  int sign_of(const Ex& alpha, const Ex& beta, bool& full) const {
+    Ex L = alpha.times(Q);
+    L.add(beta.times(P));
+    full = full || L.full;
+    const int sl = L.sign(), sm = s * beta.sign();
+    if (s == 0 || sm == 0 || D.zero()) return sl;
+    if (sl >= 0 && sm > 0) return 1;
+    if (sl <= 0 && sm < 0) return -1;
+    Ex L2 = L.times(L), M2D = beta.times(beta).times(D);
+    L2.sub(M2D);
+    full = full || L2.full || M2D.full;
+    return sl * L2.sign();  // |L| against |beta| sqrt(D)
+  }
+};
+
+// The float (or double) nearest to alpha0 + beta0 t, divided by the positive expansion `scale`
+// (1 for t itself, |sx| for u...), by comparisons with the midpoints of the neighbours of `est`.
+// sign(x - m) for x = (alpha0 + beta0 t) / scale is sign(alpha0 - m scale + beta0 t).
+template <class F>
+bool round_linear(const QuadRoot& r, const Ex& alpha0, const Ex& beta0, const Ex& scale, double est, F& out) {
+  constexpr bool is_float = std::is_same<F, float>::value;
+  if (!(std::fabs(est) < (is_float ? 0x1p127 : 0x1p400)) || (!is_float && est != 0 && std::fabs(est) < 0x1p-400))
+    return false;
+  bool full = false;
+  auto cmp = [&](double m, double h) {
+    Ex a = alpha0;
+    a.sub(scale.scaled(m));
+    if (h != 0) a.sub(scale.scaled(h));
+    full = full || a.full;
+    return r.sign_of(a, beta0, full);
+  };
+  F f = static_cast<F>(est);
+  for (int step = 0; step < 6; ++step) {
+    F up, dn;
+    double mu, hu, md, hd;
+    if constexpr (is_float) {
+      up = detail::float_up(f), dn = detail::float_down(f);
+      mu = (double(f) + double(up)) / 2, md = (double(f) + double(dn)) / 2, hu = hd = 0;
+    } else {
+      up = detail::up(f), dn = detail::down(f);
+      mu = md = f, hu = (up - f) / 2, hd = (dn - f) / 2;
+    }
+    const int cu = cmp(mu, hu);
+    if (cu > 0) {
+      f = up;
+      continue;
+    }
+    const int cd = cmp(md, hd);
+    if (cd < 0) {
+      f = dn;
+      continue;
+    }
+    if (full) return false;
+    const bool even = is_float ? (detail::float_bits_of(float(f)) & 1u) == 0 : (detail::double_bits_of(double(f)) & 1u) == 0;
+    if (cu == 0 && !even) f = up;
+    if (cd == 0 && !even) f = dn;
+    if (f == F(0)) {
+      const int c0 = cmp(0, 0);
+      if (full) return false;
+      f = c0 < 0 ? -F(0) : F(0);
+    }
+    out = f;
+    return std::isfinite(f);
+  }
+  return false;
+}
+
+bool cell_exact_stage(const Ray<float>& ray, const Patch<float>& p, unsigned need, Answer& ans) {
+  const float x0 = p.p00.x, x1 = p.p10.x, y0 = p.p00.y, y1 = p.p01.y;
+  if (p.p01.x != x0 || p.p11.x != x1 || p.p10.y != y0 || p.p11.y != y1 || x0 == x1 || y0 == y1) return false;
+  const Ex sx = Ex::sum(x1, -double(x0)), sy = Ex::sum(y1, -double(y0));
+  const Ex U0 = Ex::sum(ray.o.x, -double(x0)), V0 = Ex::sum(ray.o.y, -double(y0));
+  const Ex W0 = Ex::sum(ray.o.z, -double(p.p00.z));
+  const Ex g1 = Ex::sum(p.p10.z, -double(p.p00.z)), g2 = Ex::sum(p.p01.z, -double(p.p00.z));
+  Ex k = Ex::sum(p.p11.z, -double(p.p10.z));
+  k.add(Ex::sum(p.p00.z, -double(p.p01.z)));
+  const Ex dx(ray.d.x), dy(ray.d.y), dz(ray.d.z);
+  const Ex sxsy = sx.times(sy), g1sy = g1.times(sy), g2sx = g2.times(sx);
+  // A = -k dx dy;  B = sx sy dz - g1 sy dx - g2 sx dy - k (U0 dy + V0 dx);
+  // C = sx sy W0 - g1 sy U0 - g2 sx V0 - k U0 V0.
+  Ex A = k.scaled(ray.d.x).scaled(ray.d.y).negated();
+  Ex B = sxsy.scaled(ray.d.z);
+  B.sub(g1sy.scaled(ray.d.x));
+  B.sub(g2sx.scaled(ray.d.y));
+  Ex cross = U0.scaled(ray.d.y);
+  cross.add(V0.scaled(ray.d.x));
+  B.sub(k.times(cross));
+  Ex C = sxsy.times(W0);
+  C.sub(g1sy.times(U0));
+  C.sub(g2sx.times(V0));
+  C.sub(k.times(U0.times(V0)));
+  if (A.full || B.full || C.full) return false;
+  if (A.zero() && B.zero() && C.zero()) {
+    // f == 0: the ray lies on the extended surface. A planar cell (k = 0): in its plane, which
+    // solve() and flat_case() call degenerate whatever the range; a ray along a straight line of
+    // a curved cell is left to solve().
+    if (!k.zero()) return false;
+    ans.cls = Class::degenerate;
+    return true;
+  }
+  QuadRoot roots[2];
+  int nroots = 0;
+  bool tangent = false;
+  if (A.zero()) {
+    if (B.zero()) {  // a non-zero constant: no root
+      ans.cls = Class::miss;
+      return true;
+    }
+    QuadRoot r;  // t = -C / B
+    r.P = B.sign() > 0 ? C.negated() : C;
+    r.Q = B.sign() > 0 ? B : B.negated();
+    roots[nroots++] = r;
+  } else {
+    if (A.sign() < 0) A = A.negated(), B = B.negated(), C = C.negated();
+    Ex D = B.times(B);
+    D.sub(A.times(C).scaled(4));
+    if (D.full) return false;
+    if (D.sign() < 0) {
+      ans.cls = Class::miss;
+      return true;
+    }
+    tangent = D.zero();
+    for (int s : {-1, 1}) {  // t = (-B -+ sqrt(D)) / (2A), the smaller first
+      QuadRoot r;
+      r.P = B.negated();
+      r.Q = A.scaled(2);
+      r.D = D;
+      r.s = tangent ? 0 : s;
+      roots[nroots++] = r;
+      if (tangent) break;
+    }
+  }
+  const double a = A.estimate(), b = B.estimate(), c = C.estimate();
+  const bool unbounded = std::isinf(ray.tmax);
+  const Ex one(1.0), neg_tmin(-double(ray.tmin)), neg_tmax(unbounded ? 0.0 : -double(ray.tmax));
+  const int ssx = sx.sign(), ssy = sy.sign();
+  Ex U0m = U0, V0m = V0;  // U - sx, V - sy: u - 1, v - 1 times sx, sy
+  U0m.sub(sx);
+  V0m.sub(sy);
+  const Ex absx = ssx > 0 ? sx : sx.negated(), absy = ssy > 0 ? sy : sy.negated();
+  for (int i = 0; i < nroots; ++i) {
+    const QuadRoot& r = roots[i];
+    bool full = false;
+    const int lo = r.sign_of(neg_tmin, one, full);
+    const int hi = unbounded ? -1 : r.sign_of(neg_tmax, one, full);
+    const int u0 = ssx * r.sign_of(U0, dx, full), u1 = ssx * r.sign_of(U0m, dx, full);
+    const int v0 = ssy * r.sign_of(V0, dy, full), v1 = ssy * r.sign_of(V0m, dy, full);
+    if (full) return false;
+    if (lo < 0 || hi > 0 || u0 < 0 || u1 > 0 || v0 < 0 || v1 > 0) continue;
+    const bool on_edge = u0 == 0 || u1 == 0 || v0 == 0 || v1 == 0;
+    ans.cls = (tangent || on_edge || lo == 0 || hi == 0) ? Class::boundary : Class::interior;
+    // Estimates for the rounding: the root (cancellation-free form), then u and v from it.
+    double t_est;
+    if (A.zero()) {
+      t_est = -c / b;
+    } else {
+      const double sq = std::sqrt(std::max(0.0, b * b - 4 * a * c));
+      const double q = -(b + std::copysign(sq, b)) / 2;
+      const double r1 = q / a, r2 = q != 0 ? c / q : r1;
+      t_est = (i == 0 || tangent) ? std::min(r1, r2) : std::max(r1, r2);
+    }
+    const double u_est = (U0.estimate() + t_est * ray.d.x) / sx.estimate();
+    const double v_est = (V0.estimate() + t_est * ray.d.y) / sy.estimate();
+    // u = (U0 + t dx) / sx: with |sx| as the positive scale, the signs of sx folded into alpha, beta.
+    const Ex U0s = ssx > 0 ? U0 : U0.negated(), dxs = ssx > 0 ? dx : dx.negated();
+    const Ex V0s = ssy > 0 ? V0 : V0.negated(), dys = ssy > 0 ? dy : dy.negated();
+    const Ex zero{};
+    if ((need & kT32) && !round_linear(r, zero, one, one, t_est, ans.t32)) return false;
+    if ((need & kUV32) &&
+        !(round_linear(r, U0s, dxs, absx, u_est, ans.u32) && round_linear(r, V0s, dys, absy, v_est, ans.v32)))
+      return false;
+    if ((need & kF64) && !(round_linear(r, zero, one, one, t_est, ans.t64) &&
+                           round_linear(r, U0s, dxs, absx, u_est, ans.u64) &&
+                           round_linear(r, V0s, dys, absy, v_est, ans.v64)))
+      return false;
+    return true;
+  }
+  ans.cls = Class::miss;
+  return true;
+}
+
 // Both parametrisations vanish identically: the ray is parallel to the plane of a flat patch, or
 // the patch has no area. Decide which (docs/oracle-exact.md).
 Answer flat_case(const Vq& o, const Vq& d, const Vq& p00, const Vq& p10, const Vq& p01, const Vq& p11) {
@@ -455,6 +660,17 @@ Answer patch(const Ray<float>& ray, const Patch<float>& p, unsigned need) {
       case FilterResult::unsure: break;
     }
   }
+  {
+    Answer a;
+    a.filtered = true;
+    if (detail::patch_cell_stage(ray, p, need, a)) {
+      detail::count_exact_stage();
+      if (!(need & kT32)) a.t32 = 0;
+      if (!(need & kUV32)) a.u32 = a.v32 = 0;
+      if (!(need & kF64)) a.t64 = a.u64 = a.v64 = 0;
+      return a;
+    }
+  }
   detail::count_fallback();
   Answer a = patch_exact(ray, p);
   if (!(need & kT32)) a.t32 = 0;
@@ -462,5 +678,11 @@ Answer patch(const Ray<float>& ray, const Patch<float>& p, unsigned need) {
   if (!(need & kF64)) a.t64 = a.u64 = a.v64 = 0;
   return a;
 }
+
+namespace detail {
+bool patch_cell_stage(const Ray<float>& ray, const Patch<float>& p, unsigned need, Answer& ans) {
+  return cell_exact_stage(ray, p, need, ans);
+}
+}  // namespace detail
 
 }  // namespace isect::oracle

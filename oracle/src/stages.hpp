@@ -22,4 +22,9 @@ bool box_exact_stage(const Ray<float>& ray, const Box<float>& box, unsigned need
 // tmin <= tmax only.
 bool sphere_exact_stage(const Ray<float>& ray, const Sphere<float>& s, unsigned need, Answer& ans);
 
+// Patch (patch.cpp): the exact expansion stage for height-field cells (p00 = (x0, y0, .),
+// p10 = (x1, y0, .), p01 = (x0, y1, .), p11 = (x1, y1, .), x0 != x1, y0 != y1); false for any other
+// patch. Valid input with tmin <= tmax only.
+bool patch_cell_stage(const Ray<float>& ray, const Patch<float>& p, unsigned need, Answer& ans);
+
 }  // namespace isect::oracle::detail

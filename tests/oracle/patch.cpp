@@ -343,13 +343,16 @@ TEST_CASE("patch: the filter equals the exact path on random and adversarial cas
       CHECK(same_bits(g.v64, e.v64));
     }
     const oracle::Stats st = oracle::stats();
-    INFO(names[family] << ": " << hits << " hits, " << boundary << " boundary, " << st.fallbacks
-                       << " fallbacks of " << st.calls);
+    INFO(names[family] << ": " << hits << " hits, " << boundary << " boundary, " << st.exact_stage
+                       << " exact-stage answers, " << st.fallbacks << " fallbacks of " << st.calls);
     CHECK(st.calls == std::uint64_t(3 * cases));
+    // Every kAll call gets past the interval filter (the cell stage or the GMP path answers it).
+    CHECK(st.exact_stage + st.fallbacks >= std::uint64_t(cases));
     if (family == 13) CHECK(hits > 0);
     if (family == 0 || family == 1 || family == 5 || family == 7 || family == 8 || family == 12) {
       CHECK(hits > cases / 10);
-      CHECK(st.fallbacks - cases < std::uint64_t(cases / 10));  // the filter does the work
+      // the interval filter does the work for kT32 and kClassOnly
+      CHECK(st.exact_stage + st.fallbacks - cases < std::uint64_t(cases / 10));
     }
     if (family == 3 || family == 10) CHECK(boundary > cases / 4);  // corners and exact edges
     // t == tmin or tmax exactly (unless the ray crossed the patch elsewhere first, at an

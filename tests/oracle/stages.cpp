@@ -283,3 +283,67 @@ TEST_CASE("oracle::sphere exact stage: its answer is the exact path's on every f
     CHECK(answered == n);
   }
 }
+
+TEST_CASE("oracle::patch cell stage: its answer is the exact path's on every family of height-field cells",
+          "[oracle][stages]") {
+  struct PatCase {
+    Ray<float> ray;
+    isect::Patch<float> p;
+  };
+  std::vector<std::pair<std::string, std::vector<PatCase>>> fams;
+  const auto& names = isect::fuzz::family_names(isect::Primitive::patch);
+  for (int f = 0; f < int(names.size()); ++f) {
+    if (isect::fuzz::is_bits_family(isect::Primitive::patch, f)) continue;
+    std::vector<PatCase> cs;
+    for (std::uint64_t i = 0; i < 400; ++i) {
+      isect::fuzz::PatchCase c;
+      isect::fuzz::generate(f, 7, i, c);
+      cs.push_back({c.ray, c.patch});
+    }
+    fams.push_back({"campaign " + names[std::size_t(f)], cs});
+  }
+  for (const std::string& fam : oracle::bench_families("patch")) {
+    std::vector<PatCase> cs;
+    for (const auto& c : oracle::make_patch_cases(fam, 400, 7)) cs.push_back({c.ray, c.patch});
+    fams.push_back({"bench " + fam, cs});
+  }
+  auto exact = [](const PatCase& c) { return oracle::patch_exact(c.ray, c.p); };
+  auto scale = [](PatCase& c, int k) {
+    auto f = [k](float x) { return std::ldexp(x, k); };
+    c.p = {map(c.p.p00, f), map(c.p.p10, f), map(c.p.p01, f), map(c.p.p11, f)};
+    c.ray.o = map(c.ray.o, f);
+  };
+  for (auto& [name, cases] : fams) {
+    add_variants(cases, exact, scale, 43);
+    std::size_t cells = 0, answered = 0;
+    for (const PatCase& c : cases) {
+      const Answer e = exact(c);
+      if (e.cls == Class::invalid || c.ray.tmin > c.ray.tmax) continue;
+      bool any = false;
+      for (unsigned need : kNeeds) {
+        Answer a;
+        if (!od::patch_cell_stage(c.ray, c.p, need, a)) continue;
+        any = true;
+        Answer want = trimmed(e, need, false);
+        if (!same(a, want)) {
+          INFO(name << ", need " << need << ": " << describe(c.ray) << " p00=(" << hexf(c.p.p00.x) << "," << hexf(c.p.p00.y)
+                    << "," << hexf(c.p.p00.z) << ") p10=(" << hexf(c.p.p10.x) << "," << hexf(c.p.p10.y) << ","
+                    << hexf(c.p.p10.z) << ") p01=(" << hexf(c.p.p01.x) << "," << hexf(c.p.p01.y) << ","
+                    << hexf(c.p.p01.z) << ") p11=(" << hexf(c.p.p11.x) << "," << hexf(c.p.p11.y) << ","
+                    << hexf(c.p.p11.z) << ")");
+          INFO("exact: " << describe(want));
+          INFO("stage: " << describe(a));
+          REQUIRE(same(a, want));
+        }
+        if (need == oracle::kT32) ++answered;
+      }
+      const bool cell = c.p.p01.x == c.p.p00.x && c.p.p11.x == c.p.p10.x && c.p.p10.y == c.p.p00.y &&
+                        c.p.p11.y == c.p.p01.y && c.p.p00.x != c.p.p10.x && c.p.p00.y != c.p.p01.y;
+      cells += cell;
+      if (!cell) CHECK_FALSE(any);
+    }
+    INFO(name << ": the cell stage answered " << answered << " of " << cells << " cells");
+    // Everything but a ray lying along a straight line of a curved cell (f identically zero in t).
+    CHECK(answered + cells / 100 >= cells);
+  }
+}
