@@ -212,32 +212,15 @@ enum class FilterResult { miss, hit, unsure };
 
 // A bilinear patch lies in the convex hull of its corners, so inside their bounding box: a ray
 // segment [tmin, tmax] that certainly misses the closed box misses the patch (and cannot meet it
-// in a segment either). Slab distances (bound - o)/d are enclosed with one outward step after each
-// rounded operation (the difference of two floats, the division by the exact d), as in the box
-// filter (docs/oracle-filter.md); d_i == 0 is an exact comparison. Cheap next to patch_filter.
+// in a segment either). The box oracle's filter decides that (box.cpp); cheap next to patch_filter.
 bool certainly_misses_bounds(const Ray<float>& ray, const Patch<float>& p) {
-  double enter = ray.tmin, leave = ray.tmax;  // +inf when unbounded
+  Box<float> b;
   for (int i = 0; i < 3; ++i) {
-    const float lo = std::min(std::min(p.p00[i], p.p10[i]), std::min(p.p01[i], p.p11[i]));
-    const float hi = std::max(std::max(p.p00[i], p.p10[i]), std::max(p.p01[i], p.p11[i]));
-    const float o = ray.o[i], d = ray.d[i];
-    if (d == 0.0f) {
-      if (o < lo || o > hi) return true;
-      continue;
-    }
-    const double nlo = double(lo) - double(o), nhi = double(hi) - double(o);
-    double near_lo, far_hi;  // a lower bound of the entry distance, an upper bound of the exit
-    if (d > 0) {
-      near_lo = detail::down(detail::down(nlo) / double(d));
-      far_hi = detail::up(detail::up(nhi) / double(d));
-    } else {
-      near_lo = detail::down(detail::up(nhi) / double(d));
-      far_hi = detail::up(detail::down(nlo) / double(d));
-    }
-    enter = std::max(enter, near_lo);
-    leave = std::min(leave, far_hi);
+    b.lo[i] = std::min(std::min(p.p00[i], p.p10[i]), std::min(p.p01[i], p.p11[i]));
+    b.hi[i] = std::max(std::max(p.p00[i], p.p10[i]), std::max(p.p01[i], p.p11[i]));
   }
-  return enter > leave;
+  Answer a;
+  return detail::box_filter_stage(ray, b, kClassOnly, a) && a.cls == Class::miss;
 }
 
 // Mirrors solve() for the non-degenerate case: answers only a miss or an interior hit whose every

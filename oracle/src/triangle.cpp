@@ -71,10 +71,9 @@ Filtered filter(const Ray<float>& ray, const Triangle<float>& tri) {
   if (pden == 0) {
     // Every monomial of den is exactly zero (a zero magnitude sum has a zero leaf in each term, and
     // a leaf rounds to zero only when it is zero): den = 0, the ray is parallel to the plane or the
-    // triangle has no area. Certain when n is certainly non-zero (4 roundings per monomial) and
-    // T = det(a-o, b-o, c-o) certainly zero (o in the plane: degenerate) or not (beside it: miss).
-    const double en = err_coeff(4);
-    if (!(std::fabs(nx) > en * pnx || std::fabs(ny) > en * pny || std::fabs(nz) > en * pnz)) return f;
+    // triangle has no area. T = det(a-o, b-o, c-o) = A.n exactly zero is degenerate either way (no
+    // area, or the ray in the plane); T certainly non-zero needs n != 0, so the triangle has area
+    // and the ray runs beside its plane: a miss.
     if (pT == 0) f.verdict = Verdict::certain_degenerate;
     else if (std::fabs(T) > err_coeff(8) * pT) f.verdict = Verdict::certain_miss;
     return f;
