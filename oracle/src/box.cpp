@@ -1,17 +1,15 @@
 // isect::oracle::box — the filtered exact box oracle, and box_exact.
 //
-// The filter encloses every slab distance (bound - o) / d in a double interval (the quotient of the
-// rounded difference by the exact d, stepped two ulps outward: two roundings put the exact value
-// within two ulps), and the overlap [enter, leave] of [tmin, tmax] with the slabs in intervals of
-// its ends.
-// It answers when the ends are certainly ordered (enter.hi < leave.lo: positive length, or
-// enter.lo > leave.hi: empty) and, as asked, both enclosures round to one float32. A single-point
-// overlap (a ray through an edge or a corner, t == tmin or tmax at a face) needs equality, and
-// double results need an exact end: those go on to the small-grid stage (exact double arithmetic
-// when the inputs share a narrow grid) and, failing that, to the exact path.
-// Whether the ray lies in a face's plane (d_i == 0 and o_i on a bound) is a float comparison, exact.
+// The filter computes every slab distance (bound - o) / d as one quotient of an exact difference
+// (checked by two_sum) and relies on the monotonicity of rounding: the computed ends of the overlap
+// [enter, leave] are the roundings of the exact ones, so a strict order between them is exact, and
+// their float32 conversions are the correctly rounded floats (docs/oracle-filter.md, "Box"). A
+// single-point overlap (a ray through an edge or a corner, t == tmin or tmax at a face), an inexact
+// difference (inputs of far apart magnitudes) and a t beyond the float range go on to the exact
+// stage. Whether the ray lies in a face's plane (d_i == 0 and o_i on a bound) is a float comparison.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "cgal_engine.hpp"
@@ -24,9 +22,6 @@
 namespace isect::oracle {
 namespace {
 
-using detail::down;
-using detail::Interval;
-using detail::up;
 
 Answer trim(Answer a, unsigned need) {
   a.u32 = a.v32 = 0;
@@ -41,13 +36,22 @@ enum class Verdict { certain_miss, certain_overlap, doubt };
 struct Filtered {
   Verdict verdict = Verdict::doubt;
   bool in_face_plane = false;
-  Interval enter{0, 0}, leave{0, 0};
+  double enter = 0, leave = 0;  // the correctly rounded doubles of the exact ends (certain verdicts)
 };
 
+// With every difference bound - o exact in double (two_sum's error is zero), each slab distance is
+// one correctly rounded quotient q = RN((bound - o) / d) of exact values. Rounding is monotone and
+// max, min commute with it, so enter and leave computed from the q's and the exact tmin, tmax are
+// the roundings of the exact ends: a strict order of the computed ends is the exact order, and an
+// exact order never turns around (equal ends, a single-point overlap, stay in doubt). And RN_f of
+// such a q is RN_f of the exact quotient (docs/oracle-filter.md, "Box": a quotient of a double by a
+// float never rounds onto a float midpoint unless it is that midpoint). No outward steps needed;
+// an inexact difference (inputs of far apart magnitudes) is left to the exact stage.
 Filtered filter(const Ray<float>& ray, const Box<float>& box) {
   Filtered f;
-  f.enter = {ray.tmin, ray.tmin};
-  f.leave = {ray.tmax, ray.tmax};  // +inf when unbounded; some d_i != 0 bounds it below
+  f.enter = ray.tmin;
+  f.leave = ray.tmax;  // +inf when unbounded; some d_i != 0 bounds it below
+  unsigned inexact = 0;
   for (int i = 0; i < 3; ++i) {
     const float o = ray.o[i], d = ray.d[i], lo = box.lo[i], hi = box.hi[i];
     if (lo > hi) {
@@ -62,19 +66,18 @@ Filtered filter(const Ray<float>& ray, const Box<float>& box) {
       if (o == lo || o == hi) f.in_face_plane = true;
       continue;
     }
-    // q = fl(fl(bound - o) / d): two roundings, so the exact distance is within 2 ulps of q
-    // (docs/oracle-filter.md, "Box"); one division per slab end.
-    const double dd = d;
-    const double q_lo = (double(lo) - double(o)) / dd, q_hi = (double(hi) - double(o)) / dd;
-    const Interval a{down(down(q_lo)), up(up(q_lo))}, b{down(down(q_hi)), up(up(q_hi))};
-    const Interval t_lo = dd > 0 ? a : b, t_hi = dd > 0 ? b : a;  // for d < 0 the near bound is hi
-    f.enter.lo = std::max(f.enter.lo, t_lo.lo);
-    f.enter.hi = std::max(f.enter.hi, t_lo.hi);
-    f.leave.lo = std::min(f.leave.lo, t_hi.lo);
-    f.leave.hi = std::min(f.leave.hi, t_hi.hi);
+    double nlo, elo, nhi, ehi;
+    detail::two_sum(lo, -double(o), nlo, elo);
+    detail::two_sum(hi, -double(o), nhi, ehi);
+    inexact |= unsigned(elo != 0) | unsigned(ehi != 0);
+    const double q_lo = nlo / double(d), q_hi = nhi / double(d);
+    const double near = d > 0 ? q_lo : q_hi, far = d > 0 ? q_hi : q_lo;  // for d < 0 the near bound is hi
+    f.enter = std::max(f.enter, near);
+    f.leave = std::min(f.leave, far);
   }
-  if (f.enter.lo > f.leave.hi) f.verdict = Verdict::certain_miss;
-  else if (f.enter.hi < f.leave.lo) f.verdict = Verdict::certain_overlap;
+  if (inexact) return f;
+  if (f.enter > f.leave) f.verdict = Verdict::certain_miss;
+  else if (f.enter < f.leave) f.verdict = Verdict::certain_overlap;
   return f;
 }
 
@@ -149,13 +152,19 @@ bool box_filter_stage(const Ray<float>& ray, const Box<float>& b, unsigned need,
     return true;
   }
   if (f.verdict != Verdict::certain_overlap) return false;
-  if ((need & kT32) && !(rounds_to_one_float(f.enter, ans.t32) && rounds_to_one_float(f.leave, ans.t_exit32)))
-    return false;
+  // An exact zero end (tmin = -0, or o on a bound) is +0, as on the exact path; a tiny negative
+  // quotient keeps its sign (it is not zero in double, and rounds to -0 in float).
+  const double enter = f.enter == 0 ? 0.0 : f.enter, leave = f.leave == 0 ? 0.0 : f.leave;
+  if (need & kT32) {
+    if (!(std::fabs(enter) <= double(std::numeric_limits<float>::max()) &&
+          std::fabs(leave) <= double(std::numeric_limits<float>::max())))
+      return false;  // beyond the float range (t32 = +inf): the GMP path
+    ans.t32 = static_cast<float>(enter);
+    ans.t_exit32 = static_cast<float>(leave);
+  }
   if (need & kF64) {
-    // Only a point enclosure (the end is exactly tmin or tmax) gives the double for free.
-    if (!(f.enter.lo == f.enter.hi && f.leave.lo == f.leave.hi)) return false;
-    ans.t64 = f.enter.lo + 0.0;  // an exact zero end (tmin = -0) is +0, as on the exact path
-    ans.t_exit64 = f.leave.lo + 0.0;
+    ans.t64 = enter;
+    ans.t_exit64 = leave;
   }
   ans.cls = f.in_face_plane ? Class::boundary : Class::interior;
   return true;

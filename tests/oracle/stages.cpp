@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "../../oracle/src/stages.hpp"
+#include "intersect/box_widening_cases.hpp"
 #include "isect/fuzz/generators.hpp"
 #include "isect/oracle_bench.hpp"
 #include "triangle_box_support.hpp"
@@ -72,6 +73,12 @@ std::vector<std::pair<std::string, std::vector<BoxCase>>> box_families(std::size
     for (const auto& c : oracle::make_box_cases(fam, n, 7)) cs.push_back({c.ray, c.box});
     out.push_back({"bench " + fam, cs});
   }
+  // Touching rays whose differences bound - o are not exact in double (the box near the world
+  // origin, the ray's origin 2^20..2^80 away): the plain rounded slab distances can come out in
+  // the wrong order, which the filter must not trust.
+  std::vector<BoxCase> far;
+  for (const auto& c : isect::test::far_origin_edges<float>(0x5eed0201, int(n))) far.push_back({c.ray, c.box});
+  out.push_back({"far-origin edges", far});
   return out;
 }
 
