@@ -148,6 +148,50 @@ TEST_CASE("triangle::watertight: an edge function that rounds to 0 is decided ex
   SECTION("double: Kahan's difference of products") { rounding_to_zero_edge<double>(0x1p-52); }
 }
 
+// End to end: a ray along +z from the origin sees the vertices' x, y as its sheared coordinates, so
+// an edge B, C whose two products round to the same double (U = 0 in plain double arithmetic) with
+// both products inexact is decided by the fallback alone; the exact sign of U is that of the
+// products' rounding errors' difference (computed here with std::fma). Kahan's correction term is
+// what gets it right when the two errors have the same sign (without it the fallback keeps one
+// error and the wrong sign half the time).
+TEST_CASE("triangle::watertight (double): edges whose products round alike are decided by their exact sign",
+          "[triangle][watertight]") {
+  std::mt19937_64 g(0xCAFEu);
+  std::uniform_real_distribution<double> uni(0.5, 2.0);
+  int checked = 0, misses = 0, hits = 0;
+  for (int i = 0; i < 200000 && checked < 400; ++i) {
+    // B and C on opposite sides of the origin, nearly on one line through it (U = Cx By - Cy Bx ~ 0).
+    const double bx = uni(g), by = -uni(g), cx = -uni(g);
+    // cy with cx by and cy bx rounding to the same double: cy near cx by / bx, a few ulps either way.
+    double cy = (cx * by) / bx;
+    for (int k = int(g() % 9) - 4; k != 0; k += k > 0 ? -1 : 1) cy = std::nextafter(cy, k > 0 ? 4.0 : -4.0);
+    const double p = cx * by, q = cy * bx;
+    if (p != q) continue;
+    const double ep = std::fma(cx, by, -p), eq = std::fma(cy, bx, -q);
+    if (ep == 0 || eq == 0 || (ep > 0) != (eq > 0) || ep == eq) continue;  // the case Kahan's term decides
+    const int u_sign = (ep - eq) > 0 ? 1 : -1;  // exact: U = (p + ep) - (q + eq), p == q
+    const vec3<double> B{bx, by, 1}, C{cx, cy, 1};
+    // A off the line, perpendicular to B: V = -3 B.C > 0 and W = 3 |B|^2 > 0, far from 0; then the
+    // hit is U's sign against theirs.
+    const vec3<double> A{-3 * by, 3 * bx, 1};
+    const double V = A.x * C.y - A.y * C.x, W = B.x * A.y - B.y * A.x;  // far from 0: signs certain
+    REQUIRE(std::fabs(V) > 0.1);
+    REQUIRE(std::fabs(W) > 0.1);
+    REQUIRE((V > 0) == (W > 0));
+    const bool hit = (u_sign > 0) == (V > 0);
+    const Ray<double> r{{0, 0, 0}, {0, 0, 1}, 0, inf<double>()};
+    INFO(std::hexfloat << "B " << bx << ' ' << by << " C " << cx << ' ' << cy << " ep " << ep << " eq " << eq);
+    CHECK(isect::triangle::watertight(r, Triangle<double>{A, B, C}).hit == hit);
+    CHECK(isect::triangle::watertight(r, Triangle<double>{A, C, B}).hit == hit);  // the other winding
+    ++checked;
+    hits += hit;
+    misses += !hit;
+  }
+  CHECK(checked == 400);
+  CHECK(hits > 50);
+  CHECK(misses > 50);
+}
+
 TEST_CASE("triangle::watertight: the canonical difference of products is antisymmetric and exact in sign",
           "[triangle][watertight]") {
   namespace d = isect::triangle::detail;
