@@ -1,13 +1,11 @@
 // Image properties: determinism across thread counts, the focal plane, adaptive sampling,
-// self-hit maps, and a reference image.
+// self-hit maps. (Images against closed-form references: closed_form.cpp.)
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 
 #include "render/scenes.hpp"
 
@@ -174,42 +172,6 @@ TEST_CASE("render: none offsets show self-hits on a sphere and rtg6 none on the 
     o.f64 = true;
     CHECK(count(render(s, o).stats, "self_hit") > 0);
   }
-}
-
-TEST_CASE("render: the soft-shadow scene matches its reference image within a tolerance") {
-  const Scene s = builtin_scene("softshadow");
-  RenderOptions o = tiny(32, 32);
-  o.aa = PixelSampling::stratified;
-  o.spp = 4;
-  o.light_samples = 4;
-  o.seed = 1;
-  const RenderResult r = render(s, o);
-  const std::string ref = std::string(ISECT_TEST_DATA) + "/render/softshadow_32.exr";
-  OIIO::ImageBuf refbuf(ref);
-  REQUIRE(refbuf.read(0, 0, true, OIIO::TypeDesc::FLOAT));
-  REQUIRE(refbuf.spec().width == 32);
-  OIIO::ImageBuf img(OIIO::ImageSpec(32, 32, 3, OIIO::TypeDesc::FLOAT), const_cast<float*>(r.rgb.data()));
-  const auto cmp = OIIO::ImageBufAlgo::compare(img, refbuf, 0.02f, 0.02f);
-  INFO("max error " << cmp.maxerror << " at " << cmp.maxx << "," << cmp.maxy << "; mean " << cmp.meanerror);
-  CHECK(cmp.nfail == 0);
-  CHECK(cmp.meanerror < 1e-3);
-  // The shadow is there: the plane under the sphere is darker than the plane beside it.
-  CHECK(r.rgb[3 * (22 * 32 + 16)] < r.rgb[3 * (22 * 32 + 2)]);
-}
-
-// Regenerates the reference (run explicitly: test_render "[.generate]"); the renderer's own output
-// at the commit that added it, checked by eye (tests/data/render/README.md).
-TEST_CASE("render: regenerate the soft-shadow reference", "[.generate]") {
-  const Scene s = builtin_scene("softshadow");
-  RenderOptions o = tiny(32, 32);
-  o.aa = PixelSampling::stratified;
-  o.spp = 4;
-  o.light_samples = 4;
-  o.seed = 1;
-  const RenderResult r = render(s, o);
-  write_exr(r, std::string(ISECT_TEST_DATA) + "/render/softshadow_32.exr", "builtin:softshadow", o, false);
-  write_png(r, std::string(ISECT_TEST_DATA) + "/render/softshadow_32.png");
-  SUCCEED();
 }
 
 TEST_CASE("render: primary-only tiles (hits first, colours after) give the per-pixel path's image") {

@@ -1,17 +1,18 @@
-// SPD statistics (Haines' Readme table) and the Embree comparison at full size. Both are tagged
-// hidden: they render 512x512 (run them with test_render "[spd]" / "[bench]").
+// SPD statistics at full size: Haines' Readme table is the independent reference (his program's
+// counts for the same scene and testing rules). Hidden from ctest because it renders 512x512 (about
+// 5 s in the release build on 2 cores, several times that under the sanitizers): run by
+// scripts/slow-tests.sh, before a release (README, "Tests").
 #include <catch2/catch.hpp>
 
 #include <iostream>
-#include <sstream>
 
 #include "isect/render.hpp"
-#include "isect/render_bench.hpp"
 
 using namespace isect::render;
 
-TEST_CASE("render: SPD balls at 512x512 under the SPD testing rules gives the Readme's ray counts within 10%",
-          "[.][spd]") {
+TEST_CASE("render: SPD balls at 512x512 under the SPD testing rules gives the Readme's ray counts within 10% "
+          "(slow: 512x512, scripts/slow-tests.sh)",
+          "[.slow][spd]") {
   const Scene s = builtin_scene("balls", 4);
   RenderOptions o;
   o.aa = PixelSampling::corners;  // rule 6: 513 x 513 eye rays at the pixel corners
@@ -26,10 +27,4 @@ TEST_CASE("render: SPD balls at 512x512 under the SPD testing rules gives the Re
   CHECK(double(r.stats.reflection) == Approx(175095).epsilon(0.10));
   CHECK(r.stats.refraction == 0);
   CHECK(double(r.stats.shadow) == Approx(954368).epsilon(0.10));
-}
-
-TEST_CASE("run_render_bench: SPD balls 512x512, 2 threads, isect vs Embree", "[.][bench]") {
-  std::ostringstream out;
-  CHECK(run_render_bench(RenderBenchOptions{}, out) == 0);
-  std::cout << out.str();
 }
