@@ -73,6 +73,61 @@ TEST_CASE("offset_point_rtg6: integer ULP steps away from 0, fixed steps near 0"
   CHECK(std::isfinite(big.x));
 }
 
+// rtg6's three constants at the edge where each matters: a hit point whose error puts it on the
+// wrong side of the surface by just under the offset (95 %) must come out on the right side. Away
+// from 0 the offset is int(int_scale n_c) ULPs of p_c; below |p_c| = origin it is float_scale n_c;
+// and between origin / 2 and origin the fixed step is far larger than the ULP step would be (256
+// ULPs of 1/40 is 2^-22, the fixed step 2^-16), so halving any of the three leaves such points on
+// the wrong side (scripts/mutants.list).
+TEST_CASE("offset_point_rtg6: errors just under the offset are corrected, in each of its regimes", "[offset]") {
+  using K = Rtg6Constants<float>;
+  Rng rng(8086);
+  int cases[3] = {0, 0, 0};
+  for (int k = 0; k < 3000; ++k) {
+    const int regime = k % 3;  // 0: ULP steps (|p| >= origin), 1: fixed steps (|p| < origin / 2), 2: between
+    glm::dvec3 w;
+    do w = glm::dvec3(rng.uni(-1, 1), rng.uni(-1, 1), rng.uni(-1, 1));
+    while (glm::length(w) < 0.2 || glm::length(w) > 1);
+    const vec3<float> n(glm::normalize(w));
+    vec3<float> x, p;  // the exact surface point and the computed one, off by 95 % of the offset
+    for (int c = 0; c < 3; ++c) {
+      const double sign = rng.uni(-1, 1) < 0 ? -1 : 1;
+      const double mag = regime == 0 ? std::pow(2.0, rng.uni(-5, 10)) : regime == 1 ? rng.uni(0, 1.0 / 64) : rng.uni(1.0 / 63, 1.0 / 33);
+      x[c] = float(sign * mag);
+      if (regime == 0) {
+        const int steps = int(K::int_scale * n[c]);  // rtg6 moves x[c] by `steps` ULPs towards n
+        p[c] = detail::step_ulps(x[c], -std::int64_t(std::trunc(0.95 * steps)));
+      } else {
+        p[c] = float(double(x[c]) - 0.95 * double(K::float_scale) * double(n[c]));
+      }
+    }
+    if (regime != 0) {  // the fixed regime holds only while every component stays below origin
+      bool ok = true;
+      for (int c = 0; c < 3; ++c) ok = ok && std::fabs(p[c]) < K::origin && std::fabs(x[c]) < K::origin;
+      if (!ok) continue;
+    }
+    const vec3<float> q = offset_point_rtg6(p, n);
+    // The offset is per component: each must end on n's side of x (the error and the step are
+    // both along n_c), so the point is on the right side of any surface through x with normal n.
+    // Fixed steps far below an ULP of x are rounding noise in both p and q: not checked.
+    double side = 0;
+    for (int c = 0; c < 3; ++c) {
+      if (regime == 0 && int(K::int_scale * n[c]) == 0) continue;  // no step: nothing to check
+      const double ulp = double(next_up(std::fabs(x[c]))) - std::fabs(x[c]);
+      if (regime != 0 && std::fabs(double(K::float_scale) * n[c]) < 64 * ulp) continue;
+      INFO("regime " << regime << " component " << c << std::hexfloat << " x " << x[c] << " p " << p[c] << " q "
+                     << q[c] << " n " << n[c]);
+      CHECK((double(q[c]) - double(x[c])) * double(n[c]) > 0);
+      side += (double(q[c]) - double(x[c])) * double(n[c]);
+    }
+    CHECK(side > 0);
+    ++cases[regime];
+  }
+  CHECK(cases[0] > 900);
+  CHECK(cases[1] > 500);
+  CHECK(cases[2] > 500);
+}
+
 TEST_CASE("secondary_ray: NaN/Inf inputs never produce a usable-looking ray", "[offset]") {
   const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
   const vec3<float> p(1, 2, 3), n(0, 0, 1), d(0, 0, 1);
