@@ -356,3 +356,42 @@ TEST_CASE("sphere_exact: t agrees with a direct 4000-bit evaluation on random hi
   }
   CHECK(checked > 50);
 }
+
+// The interval filter at the edge where its outward steps and its certainty tests matter: rays
+// along +x past a sphere at the origin with D = r^2 - fy^2 - fz^2 within a few double ulps of zero
+// (either sign, or zero), built from floats r, fz = r - k ulps and fy = the float nearest
+// sqrt(r^2 - fz^2) (fz^2 + fy^2 then needs more than 53 bits: its double sum is rounded, and the
+// computed D can land on either side of zero unless the sum's enclosure is stepped outward).
+TEST_CASE("sphere: near-tangent rays with a discriminant within rounding of zero equal the exact path",
+          "[sphere][margin]") {
+  std::mt19937_64 g(0x7A9u);
+  std::uniform_real_distribution<float> one_two(1.0f, 2.0f);
+  int found_neg = 0, found_pos = 0, found_zero = 0;
+  for (int i = 0; i < 4000000 && (found_neg < 40 || found_pos < 40); ++i) {
+    const float r = one_two(g);
+    std::uint32_t bits;
+    std::memcpy(&bits, &r, 4);
+    bits -= 1 + std::uint32_t(g() % 2000);  // fz: 1..2000 ulps below r
+    float fz;
+    std::memcpy(&fz, &bits, 4);
+    const double target = double(r) * r - double(fz) * fz;  // exact: Sterbenz
+    const float fy = float(std::sqrt(target));
+    const double D = target - double(fy) * fy;  // exact (both near r^2 - fz^2)
+    if (std::fabs(D) > 0x1p-51 * double(r) * r) continue;  // not within a few ulps of zero
+    if (D < 0) ++found_neg;
+    else if (D > 0) ++found_pos;
+    else ++found_zero;
+    const Ray<float> ray{{-10.0f, fy, fz}, {1, 0, 0}, 0.0f, kInf};
+    const Sphere<float> s{{0, 0, 0}, r};
+    const Answer e = oracle::sphere_exact(ray, s);
+    INFO(std::hexfloat << "r " << r << " fy " << fy << " fz " << fz << " D " << D);
+    REQUIRE(e.cls == (D < 0 ? Class::miss : D == 0 ? Class::boundary : Class::interior));
+    for (unsigned need : {unsigned(oracle::kClassOnly), unsigned(oracle::kT32)}) {
+      const Answer f = oracle::sphere(ray, s, need);
+      CHECK(f.cls == e.cls);
+      if (need == oracle::kT32) CHECK(same_bits(f.t32, e.t32));
+    }
+  }
+  CHECK(found_neg >= 40);
+  CHECK(found_pos >= 40);
+}
