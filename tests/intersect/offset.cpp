@@ -80,7 +80,11 @@ TEST_CASE("offset_point_rtg6: integer ULP steps away from 0, fixed steps near 0"
 // ULPs of 1/40 is 2^-22, the fixed step 2^-16), so halving any of the three leaves such points on
 // the wrong side (scripts/mutants.list).
 TEST_CASE("offset_point_rtg6: errors just under the offset are corrected, in each of its regimes", "[offset]") {
-  using K = Rtg6Constants<float>;
+  // The paper's constants as the contract states them (offset.hpp), not read from the header: the
+  // errors are sized by what the offset must cover.
+  struct {
+    double int_scale = 256, float_scale = 0x1p-16, origin = 1.0 / 32;
+  } const K;
   Rng rng(8086);
   int cases[3] = {0, 0, 0};
   for (int k = 0; k < 3000; ++k) {
@@ -95,15 +99,15 @@ TEST_CASE("offset_point_rtg6: errors just under the offset are corrected, in eac
       const double mag = regime == 0 ? std::pow(2.0, rng.uni(-5, 10)) : regime == 1 ? rng.uni(0, 1.0 / 64) : rng.uni(1.0 / 63, 1.0 / 33);
       x[c] = float(sign * mag);
       if (regime == 0) {
-        const int steps = int(K::int_scale * n[c]);  // rtg6 moves x[c] by `steps` ULPs towards n
+        const int steps = int(K.int_scale * n[c]);  // rtg6 moves x[c] by `steps` ULPs towards n
         p[c] = detail::step_ulps(x[c], -std::int64_t(std::trunc(0.95 * steps)));
       } else {
-        p[c] = float(double(x[c]) - 0.95 * double(K::float_scale) * double(n[c]));
+        p[c] = float(double(x[c]) - 0.95 * K.float_scale * double(n[c]));
       }
     }
     if (regime != 0) {  // the fixed regime holds only while every component stays below origin
       bool ok = true;
-      for (int c = 0; c < 3; ++c) ok = ok && std::fabs(p[c]) < K::origin && std::fabs(x[c]) < K::origin;
+      for (int c = 0; c < 3; ++c) ok = ok && std::fabs(p[c]) < K.origin && std::fabs(x[c]) < K.origin;
       if (!ok) continue;
     }
     const vec3<float> q = offset_point_rtg6(p, n);
@@ -112,9 +116,9 @@ TEST_CASE("offset_point_rtg6: errors just under the offset are corrected, in eac
     // Fixed steps far below an ULP of x are rounding noise in both p and q: not checked.
     double side = 0;
     for (int c = 0; c < 3; ++c) {
-      if (regime == 0 && int(K::int_scale * n[c]) == 0) continue;  // no step: nothing to check
+      if (regime == 0 && int(K.int_scale * n[c]) == 0) continue;  // no step: nothing to check
       const double ulp = double(next_up(std::fabs(x[c]))) - std::fabs(x[c]);
-      if (regime != 0 && std::fabs(double(K::float_scale) * n[c]) < 64 * ulp) continue;
+      if (regime != 0 && std::fabs(K.float_scale * n[c]) < 64 * ulp) continue;
       INFO("regime " << regime << " component " << c << std::hexfloat << " x " << x[c] << " p " << p[c] << " q "
                      << q[c] << " n " << n[c]);
       CHECK((double(q[c]) - double(x[c])) * double(n[c]) > 0);
