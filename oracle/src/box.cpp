@@ -31,7 +31,7 @@ Answer trim(Answer a, unsigned need) {
   return a;
 }
 
-enum class Verdict { certain_miss, certain_overlap, doubt };
+enum class Verdict { certain_miss, certain_overlap, certain_point, doubt };
 
 struct Filtered {
   Verdict verdict = Verdict::doubt;
@@ -39,19 +39,35 @@ struct Filtered {
   double enter = 0, leave = 0;  // the correctly rounded doubles of the exact ends (certain verdicts)
 };
 
+// A slab distance s / d exactly (d > 0: a float's magnitude, or 1 for tmin and tmax), and the exact
+// sign of x - y: of s_x d_y - s_y d_x, two products of a double and a float (exact as two doubles each).
+struct Frac {
+  double s, d;
+};
+int cmp_frac(const Frac& x, const Frac& y) {
+  detail::Expansion<4> r = detail::Expansion<4>::product(x.s, y.d);
+  r.sub(detail::Expansion<4>::product(y.s, x.d));
+  return r.sign();
+}
+
 // With every difference bound - o exact in double (two_sum's error is zero), each slab distance is
 // one correctly rounded quotient q = RN((bound - o) / d) of exact values. Rounding is monotone and
 // max, min commute with it, so enter and leave computed from the q's and the exact tmin, tmax are
-// the roundings of the exact ends: a strict order of the computed ends is the exact order, and an
-// exact order never turns around (equal ends, a single-point overlap, stay in doubt). And RN_f of
-// such a q is RN_f of the exact quotient (docs/oracle-filter.md, "Box": a quotient of a double by a
-// float never rounds onto a float midpoint unless it is that midpoint). No outward steps needed;
-// an inexact difference (inputs of far apart magnitudes) is left to the exact stage.
+// the roundings of the exact ends: a strict order of the computed ends is the exact order. Equal
+// computed ends (a single-point overlap is possible) are settled exactly: the exact end is the
+// exact max (min) of the candidates whose q is the computed end (the others are smaller (larger)
+// exactly), one comparison of two fractions each. And RN_f of such a q is RN_f of the exact
+// quotient (docs/oracle-filter.md, "Box": a quotient of a double by a float never rounds onto a
+// float midpoint unless it is that midpoint). No outward steps needed; an inexact difference
+// (inputs of far apart magnitudes) is left to the exact stage.
 Filtered filter(const Ray<float>& ray, const Box<float>& box) {
   Filtered f;
   f.enter = ray.tmin;
   f.leave = ray.tmax;  // +inf when unbounded; some d_i != 0 bounds it below
   unsigned inexact = 0;
+  Frac nf[3], ff[3];
+  double qn[3], qf[3];
+  int k = 0;
   for (int i = 0; i < 3; ++i) {
     const float o = ray.o[i], d = ray.d[i], lo = box.lo[i], hi = box.hi[i];
     if (lo > hi) {
@@ -71,13 +87,34 @@ Filtered filter(const Ray<float>& ray, const Box<float>& box) {
     detail::two_sum(hi, -double(o), nhi, ehi);
     inexact |= unsigned(elo != 0) | unsigned(ehi != 0);
     const double q_lo = nlo / double(d), q_hi = nhi / double(d);
-    const double near = d > 0 ? q_lo : q_hi, far = d > 0 ? q_hi : q_lo;  // for d < 0 the near bound is hi
-    f.enter = std::max(f.enter, near);
-    f.leave = std::min(f.leave, far);
+    // For d < 0 the near bound is hi: (hi - o) / d = (o - hi) / |d|.
+    const double ad = std::fabs(double(d));
+    nf[k] = d > 0 ? Frac{nlo, ad} : Frac{-nhi, ad};
+    ff[k] = d > 0 ? Frac{nhi, ad} : Frac{-nlo, ad};
+    qn[k] = d > 0 ? q_lo : q_hi;
+    qf[k] = d > 0 ? q_hi : q_lo;
+    f.enter = std::max(f.enter, qn[k]);
+    f.leave = std::min(f.leave, qf[k]);
+    ++k;
   }
   if (inexact) return f;
-  if (f.enter > f.leave) f.verdict = Verdict::certain_miss;
-  else if (f.enter < f.leave) f.verdict = Verdict::certain_overlap;
+  if (f.enter > f.leave) {
+    f.verdict = Verdict::certain_miss;
+    return f;
+  }
+  if (f.enter < f.leave) {
+    f.verdict = Verdict::certain_overlap;
+    return f;
+  }
+  // enter == leave as doubles: the exact ends, from the tied candidates.
+  bool have_e = double(ray.tmin) == f.enter, have_l = double(ray.tmax) == f.leave;
+  Frac e{ray.tmin, 1}, l{have_l ? double(ray.tmax) : 0.0, 1};
+  for (int j = 0; j < k; ++j) {
+    if (qn[j] == f.enter && (!have_e || cmp_frac(nf[j], e) > 0)) e = nf[j], have_e = true;
+    if (qf[j] == f.leave && (!have_l || cmp_frac(ff[j], l) < 0)) l = ff[j], have_l = true;
+  }
+  const int c = cmp_frac(e, l);
+  f.verdict = c > 0 ? Verdict::certain_miss : c == 0 ? Verdict::certain_point : Verdict::certain_overlap;
   return f;
 }
 
@@ -151,7 +188,7 @@ bool box_filter_stage(const Ray<float>& ray, const Box<float>& b, unsigned need,
     ans.cls = Class::miss;
     return true;
   }
-  if (f.verdict != Verdict::certain_overlap) return false;
+  if (f.verdict == Verdict::doubt) return false;
   // An exact zero end (tmin = -0, or o on a bound) is +0, as on the exact path; a tiny negative
   // quotient keeps its sign (it is not zero in double, and rounds to -0 in float).
   const double enter = f.enter == 0 ? 0.0 : f.enter, leave = f.leave == 0 ? 0.0 : f.leave;
@@ -166,7 +203,7 @@ bool box_filter_stage(const Ray<float>& ray, const Box<float>& b, unsigned need,
     ans.t64 = enter;
     ans.t_exit64 = leave;
   }
-  ans.cls = f.in_face_plane ? Class::boundary : Class::interior;
+  ans.cls = (f.in_face_plane || f.verdict == Verdict::certain_point) ? Class::boundary : Class::interior;
   return true;
 }
 bool box_exact_stage(const Ray<float>& ray, const Box<float>& b, unsigned need, Answer& ans) {

@@ -108,15 +108,17 @@ template <int N> struct Expansion {
     }
     n = k;
   }
+  // Grow-Expansion keeps the components non-overlapping and in increasing order, so the sign and
+  // the estimate need no compression; it only saves room, so it runs when half the room is used.
   template <int M> void add(const Expansion<M>& f) {
     full = full || f.full;
     for (int i = 0; i < f.n; ++i) grow(f.c[i]);
-    compress();
+    if (n > N / 2) compress();
   }
   template <int M> void sub(const Expansion<M>& f) {
     full = full || f.full;
     for (int i = 0; i < f.n; ++i) grow(-f.c[i]);
-    compress();
+    if (n > N / 2) compress();
   }
 
   // Shewchuk's Scale-Expansion with zero elimination: this * b.
@@ -136,7 +138,7 @@ template <int N> struct Expansion {
       if (hh != 0) h.push(hh);
     }
     if (q != 0) h.push(q);
-    h.compress();
+    if (h.n > M / 2) h.compress();
     return h;
   }
   // this * f, exactly (the sum of this scaled by each component of f).

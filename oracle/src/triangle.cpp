@@ -67,8 +67,11 @@ Filtered filter(const Ray<float>& ray, const Triangle<float>& tri) {
   const double nx = e1y * e2z - e1z * e2y, ny = e1z * e2x - e1x * e2z, nz = e1x * e2y - e1y * e2x;
   const double pnx = a1y * a2z + a1z * a2y, pny = a1z * a2x + a1x * a2z, pnz = a1x * a2y + a1y * a2x;
   const double den = dx * nx + dy * ny + dz * nz, pden = adx * pnx + ady * pny + adz * pnz;
-  const double T = Ax * nx + Ay * ny + Az * nz, pT = aAx * pnx + aAy * pny + aAz * pnz;
+  // T and its magnitude sum are computed where they are needed (most rays miss on a weight first).
+  auto T_of = [&] { return Ax * nx + Ay * ny + Az * nz; };
+  auto pT_of = [&] { return aAx * pnx + aAy * pny + aAz * pnz; };
   if (pden == 0) {
+    const double T = T_of(), pT = pT_of();
     // Every monomial of den is exactly zero (a zero magnitude sum has a zero leaf in each term, and
     // a leaf rounds to zero only when it is zero): den = 0, the ray is parallel to the plane or the
     // triangle has no area. T = det(a-o, b-o, c-o) = A.n exactly zero is degenerate either way (no
@@ -100,6 +103,7 @@ Filtered filter(const Ray<float>& ray, const Triangle<float>& tri) {
     return f;
   }
   const bool inside = sa > ea && sb > eb && sc > ec;
+  const double T = T_of(), pT = pT_of();
 
   // The range tests can prove a miss even when a weight is in doubt.
   // t > tmin  <=>  s (T - tmin den) > 0; 9 roundings per monomial.

@@ -138,8 +138,11 @@ TEST_CASE("oracle::box: the filter gives the exact path's answer on random and a
     INFO(fam << ": " << tally.filtered << " of " << tally.cases << " answered by the filter");
     CHECK(tally.cases >= 4 * n);
     CHECK(tally.compared == tally.cases * (sizeof kNeeds / sizeof kNeeds[0]));
+    // The box filter settles single-point overlaps itself when the differences are exact, so these
+    // families need no exact stage (tests/oracle/stages.cpp reaches it with the far-origin edges);
+    // none may need the GMP path beyond the float range.
     if (fam == "random") CHECK(tally.filtered > tally.cases * 9 / 10);
-    else CHECK(oracle::stats().exact_stage > 0);
+    CHECK(oracle::stats().fallbacks <= tally.cases / 100);
   }
 }
 
