@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates every figure the README quotes, into docs/figures/, with the machine it ran on.
 # Needs a release build (cmake --preset release && cmake --build --preset release) and taskset.
-# ~2-3 minutes.
+# Tens of minutes (the full benchmark, 20 more benchmark runs, the sweep, the report).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 B=build/release/bin/isect
@@ -16,7 +16,7 @@ mkdir -p "$out"
   echo "build: cmake --preset release (-O2 -DNDEBUG -ffp-contract=off -fno-tree-slp-vectorize)"
   echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
 } > "$out/machine.txt"
-$B report > "$out/report.md"
+$B report suites > "$out/report.md"
 $B bench oracle --format csv > "$out/oracle-bench.csv"
 for p in triangle box sphere patch; do
   # The default campaign (1M cases, every family and method, both precisions, all cores), as issue 4 states its rate.
@@ -31,15 +31,9 @@ done
 $B bench render > "$out/render-bench.md"
 # The full benchmark pinned to the vCPU that is quiet now: on the development VM one vCPU at times
 # shares its core with a neighbour, which slows everything ~1.5x and moves the ratios (README,
-# "the two vCPUs"). A short probe per vCPU (scalar moller_trumbore, random) picks the faster one;
+# "the two vCPUs"). A short probe per vCPU (scripts/quiet-cpu.sh) picks the faster one;
 # vcpu-ratios.sh below records both.
-best=0 best_ns=
-for c in $(seq 0 $(($(nproc) - 1))); do
-  ns=$(taskset -c "$c" "$B" bench triangle --family random --no-peers -q |
-    awk -F, '$1 == "triangle" && $2 == "moller_trumbore" && $3 == "f32" && $4 == "scalar" && $5 == "random" { print $7 }')
-  echo "cpu $c: scalar moller_trumbore $ns ns" >> "$out/machine.txt"
-  if [ -z "$best_ns" ] || awk -v a="$ns" -v b="$best_ns" 'BEGIN { exit !(a < b) }'; then best=$c best_ns=$ns; fi
-done
+best=$(scripts/quiet-cpu.sh 2>> "$out/machine.txt")
 echo "full benchmark pinned to cpu $best" >> "$out/machine.txt"
 taskset -c "$best" $B bench --format csv -o "$out/bench.csv" -q
 # The same ratios over 20 more runs of the triangle benchmark: how much one run's ratios move.
@@ -57,5 +51,13 @@ cp "$tmp"/sweep/sheet-*.png "$out/sweep/"
 cp "$tmp"/sweep/plots/scale-*.png "$tmp"/sweep/plots/distance-*.png "$out/sweep/"
 # What the artifact check's counters cost a render with --maps off.
 scripts/check-overhead.sh 5 "$out/check-overhead.md" > /dev/null
+# The main job's report and a screenshot of it for the README (headless Chromium, no network).
+$B report --out "$tmp/report" > /dev/null
+chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking \
+  --disable-component-update --disable-sync --user-data-dir="$tmp/chromium" --window-size=1280,1500 \
+  --screenshot="$out/report.png" "file://$tmp/report/index.html" 2>/dev/null
+# The README's generated tables.
+scripts/headlines.py
+scripts/readme-figures.sh
 rm -rf "$tmp"
 echo "figures written to $out"
