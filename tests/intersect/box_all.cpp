@@ -77,7 +77,10 @@ TEMPLATE_TEST_CASE("box (all methods): textbook hits, misses and clipping", "[bo
     CHECK(h.t == T(2));
     if (rb) {
       CHECK(h.t_exit >= T(3));
-      CHECK(h.t_exit <= next_up(T(3)));  // widened by 1.5 u of the wide type: at most one ULP of T
+      // slab_robust: widened by 1.5 u of the wide type, at most one ULP of T above the exit;
+      // slab_robust_accurate: the exit rounded upwards to T, at most two ULPs (its contract).
+      const bool accurate = std::string(m.info.name) == "slab_robust_accurate";
+      CHECK(h.t_exit <= (accurate ? next_up(next_up(T(3))) : next_up(T(3))));
     } else {
       CHECK(h.t_exit == T(3));
     }
