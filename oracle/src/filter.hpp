@@ -20,6 +20,10 @@ namespace isect::oracle::detail {
 // roundings in P^ itself), and the final product loses one more u: together below 1 + 24u for
 // k <= 11, which the factor 1 + 2^-20 covers with room (docs/oracle-filter.md). k u (1 + 2^-20) is
 // exact in double (at most 4 + 21 significant bits), so nothing else is rounded.
+// Not halvable by proof, and not tested halved: a wrong sign under c_k / 2 needs the roundings near
+// their worst, aligned, on a value whose exact sign is in question; the inputs searched (rays
+// through a vertex, two weights exactly zero) reached 0.31 of the bound, so no test fails when it
+// is halved (docs/mutants.md, "Margins without a killing test").
 constexpr double err_coeff(int k) {
   constexpr double u = std::numeric_limits<double>::epsilon() / 2;
   return k * u * (1 + 0x1p-20);

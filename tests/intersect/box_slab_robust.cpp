@@ -446,6 +446,17 @@ TEST_CASE("box::slab_robust: runs in a wider type for float, and for double on t
   CHECK(g.t == 1.0);
 }
 
+namespace {
+// A case's inputs in hex, for the failure message.
+template <class C> std::string case_text(const C& c) {
+  std::ostringstream s;
+  s << std::hexfloat << "o " << c.ray.o.x << ' ' << c.ray.o.y << ' ' << c.ray.o.z << " d " << c.ray.d.x << ' '
+    << c.ray.d.y << ' ' << c.ray.d.z << " lo " << c.box.lo.x << ' ' << c.box.lo.y << ' ' << c.box.lo.z << " hi "
+    << c.box.hi.x << ' ' << c.box.hi.y << ' ' << c.box.hi.z;
+  return s.str();
+}
+}  // namespace
+
 // The widening of slab_robust is 1.5 u_W (docs/bounds/box.md): enough, and not halvable. On the
 // far-origin edges (exact touching hits where lo - o is rounded in W) the unwidened near t comes out
 // above the far t on a few percent of the rays; every one must still be a hit. With the constant
@@ -458,10 +469,7 @@ TEST_CASE("box::slab_robust: the widening covers the far-origin edges (f32 and f
     int raw_misses = 0;
     for (std::size_t k = 0; k < cases.size(); ++k) {
       const auto& c = cases[k];
-      INFO("f32 case " << k << std::hexfloat << " o " << c.ray.o.x << ' ' << c.ray.o.y << ' ' << c.ray.o.z << " d "
-                       << c.ray.d.x << ' ' << c.ray.d.y << ' ' << c.ray.d.z << " lo " << c.box.lo.x << ' '
-                       << c.box.lo.y << ' ' << c.box.lo.z << " hi " << c.box.hi.x << ' ' << c.box.hi.y << ' '
-                       << c.box.hi.z);
+      INFO("f32 case " << k << ": " << case_text(c));
       REQUIRE(exact_hit(c.ray, c.box));  // the construction is exact: a touching hit
       double tn, tf;
       test::raw_slab_interval(c.ray, c.box, tn, tf);
@@ -478,10 +486,7 @@ TEST_CASE("box::slab_robust: the widening covers the far-origin edges (f32 and f
     int raw_misses = 0;
     for (std::size_t k = 0; k < cases.size(); ++k) {
       const auto& c = cases[k];
-      INFO("f64 case " << k << std::hexfloat << " o " << c.ray.o.x << ' ' << c.ray.o.y << ' ' << c.ray.o.z << " d "
-                       << c.ray.d.x << ' ' << c.ray.d.y << ' ' << c.ray.d.z << " lo " << c.box.lo.x << ' '
-                       << c.box.lo.y << ' ' << c.box.lo.z << " hi " << c.box.hi.x << ' ' << c.box.hi.y << ' '
-                       << c.box.hi.z);
+      INFO("f64 case " << k << ": " << case_text(c));
       W tn, tf;
       test::raw_slab_interval(c.ray, c.box, tn, tf);
       raw_misses += tn > tf;

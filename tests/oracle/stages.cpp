@@ -34,45 +34,66 @@ struct BoxCase {
   Box<float> box;
 };
 
-// The campaign's families (every member of a group) and the benchmark's, n cases each.
-std::vector<std::pair<std::string, std::vector<TriCase>>> triangle_families(std::size_t n) {
-  std::vector<std::pair<std::string, std::vector<TriCase>>> out;
-  const auto& names = isect::fuzz::family_names(isect::Primitive::triangle);
+struct SphCase {
+  Ray<float> ray;
+  isect::Sphere<float> s;
+};
+struct PatCase {
+  Ray<float> ray;
+  isect::Patch<float> p;
+};
+template <class Case> using Families = std::vector<std::pair<std::string, std::vector<Case>>>;
+
+// The campaign's families (every member of a group; the raw-bits family left out: invalid mostly)
+// and the benchmark's, n cases each. `add` appends a campaign case's pairs, `make` and `from` give
+// the benchmark's cases.
+template <class Case, class FuzzCase, class Add, class Make, class From>
+Families<Case> campaign_and_bench(isect::Primitive p, const char* prim, std::size_t n, Add add, Make make, From from) {
+  Families<Case> out;
+  const auto& names = isect::fuzz::family_names(p);
   for (int f = 0; f < int(names.size()); ++f) {
-    if (isect::fuzz::is_bits_family(isect::Primitive::triangle, f)) continue;  // raw bits: invalid mostly
-    std::vector<TriCase> cs;
+    if (isect::fuzz::is_bits_family(p, f)) continue;
+    std::vector<Case> cs;
     for (std::uint64_t i = 0; cs.size() < n; ++i) {
-      isect::fuzz::TriangleCase c;
+      FuzzCase c;
       isect::fuzz::generate(f, 7, i, c);
-      for (int j = 0; j < c.count && cs.size() < n; ++j) cs.push_back({c.ray, c.tri[j]});
+      add(c, cs, n);
     }
     out.push_back({"campaign " + names[std::size_t(f)], cs});
   }
-  for (const std::string& fam : oracle::bench_families("triangle")) {
-    std::vector<TriCase> cs;
-    for (const auto& c : oracle::make_triangle_cases(fam, n, 7)) cs.push_back({c.ray, c.tri});
+  for (const std::string& fam : oracle::bench_families(prim)) {
+    std::vector<Case> cs;
+    for (const auto& c : make(fam, n, 7)) cs.push_back(from(c));
     out.push_back({"bench " + fam, cs});
   }
   return out;
 }
-std::vector<std::pair<std::string, std::vector<BoxCase>>> box_families(std::size_t n) {
-  std::vector<std::pair<std::string, std::vector<BoxCase>>> out;
-  const auto& names = isect::fuzz::family_names(isect::Primitive::box);
-  for (int f = 0; f < int(names.size()); ++f) {
-    if (isect::fuzz::is_bits_family(isect::Primitive::box, f)) continue;
-    std::vector<BoxCase> cs;
-    for (std::uint64_t i = 0; i < n; ++i) {
-      isect::fuzz::BoxCase c;
-      isect::fuzz::generate(f, 7, i, c);
-      cs.push_back({c.ray, c.box});
-    }
-    out.push_back({"campaign " + names[std::size_t(f)], cs});
-  }
-  for (const std::string& fam : oracle::bench_families("box")) {
-    std::vector<BoxCase> cs;
-    for (const auto& c : oracle::make_box_cases(fam, n, 7)) cs.push_back({c.ray, c.box});
-    out.push_back({"bench " + fam, cs});
-  }
+
+Families<TriCase> triangle_families(std::size_t n) {
+  return campaign_and_bench<TriCase, isect::fuzz::TriangleCase>(
+      isect::Primitive::triangle, "triangle", n,
+      [](const isect::fuzz::TriangleCase& c, std::vector<TriCase>& cs, std::size_t m) {
+        for (int j = 0; j < c.count && cs.size() < m; ++j) cs.push_back({c.ray, c.tri[j]});
+      },
+      oracle::make_triangle_cases, [](const oracle::TriangleCase& c) { return TriCase{c.ray, c.tri}; });
+}
+Families<SphCase> sphere_families(std::size_t n) {
+  return campaign_and_bench<SphCase, isect::fuzz::SphereCase>(
+      isect::Primitive::sphere, "sphere", n,
+      [](const isect::fuzz::SphereCase& c, std::vector<SphCase>& cs, std::size_t) { cs.push_back({c.ray, c.sphere}); },
+      oracle::make_sphere_cases, [](const oracle::SphereCase& c) { return SphCase{c.ray, c.sphere}; });
+}
+Families<PatCase> patch_families(std::size_t n) {
+  return campaign_and_bench<PatCase, isect::fuzz::PatchCase>(
+      isect::Primitive::patch, "patch", n,
+      [](const isect::fuzz::PatchCase& c, std::vector<PatCase>& cs, std::size_t) { cs.push_back({c.ray, c.patch}); },
+      oracle::make_patch_cases, [](const oracle::PatchCase& c) { return PatCase{c.ray, c.patch}; });
+}
+Families<BoxCase> box_families(std::size_t n) {
+  Families<BoxCase> out = campaign_and_bench<BoxCase, isect::fuzz::BoxCase>(
+      isect::Primitive::box, "box", n,
+      [](const isect::fuzz::BoxCase& c, std::vector<BoxCase>& cs, std::size_t) { cs.push_back({c.ray, c.box}); },
+      oracle::make_box_cases, [](const oracle::BoxCase& c) { return BoxCase{c.ray, c.box}; });
   // Touching rays whose differences bound - o are not exact in double (the box near the world
   // origin, the ray's origin 2^20..2^80 away): the plain rounded slab distances can come out in
   // the wrong order, which the filter must not trust.
@@ -238,27 +259,7 @@ TEST_CASE("oracle stages: the GMP path is left only t beyond the float range", "
 
 TEST_CASE("oracle::sphere exact stage: its answer is the exact path's on every family; the GMP path is left nothing",
           "[oracle][stages]") {
-  struct SphCase {
-    Ray<float> ray;
-    isect::Sphere<float> s;
-  };
-  std::vector<std::pair<std::string, std::vector<SphCase>>> fams;
-  const auto& names = isect::fuzz::family_names(isect::Primitive::sphere);
-  for (int f = 0; f < int(names.size()); ++f) {
-    if (isect::fuzz::is_bits_family(isect::Primitive::sphere, f)) continue;
-    std::vector<SphCase> cs;
-    for (std::uint64_t i = 0; i < 500; ++i) {
-      isect::fuzz::SphereCase c;
-      isect::fuzz::generate(f, 7, i, c);
-      cs.push_back({c.ray, c.sphere});
-    }
-    fams.push_back({"campaign " + names[std::size_t(f)], cs});
-  }
-  for (const std::string& fam : oracle::bench_families("sphere")) {
-    std::vector<SphCase> cs;
-    for (const auto& c : oracle::make_sphere_cases(fam, 500, 7)) cs.push_back({c.ray, c.sphere});
-    fams.push_back({"bench " + fam, cs});
-  }
+  auto fams = sphere_families(500);
   auto exact = [](const SphCase& c) { return oracle::sphere_exact(c.ray, c.s); };
   auto scale = [](SphCase& c, int k) {
     auto f = [k](float x) { return std::ldexp(x, k); };
@@ -293,27 +294,7 @@ TEST_CASE("oracle::sphere exact stage: its answer is the exact path's on every f
 
 TEST_CASE("oracle::patch cell stage: its answer is the exact path's on every family of height-field cells",
           "[oracle][stages]") {
-  struct PatCase {
-    Ray<float> ray;
-    isect::Patch<float> p;
-  };
-  std::vector<std::pair<std::string, std::vector<PatCase>>> fams;
-  const auto& names = isect::fuzz::family_names(isect::Primitive::patch);
-  for (int f = 0; f < int(names.size()); ++f) {
-    if (isect::fuzz::is_bits_family(isect::Primitive::patch, f)) continue;
-    std::vector<PatCase> cs;
-    for (std::uint64_t i = 0; i < 400; ++i) {
-      isect::fuzz::PatchCase c;
-      isect::fuzz::generate(f, 7, i, c);
-      cs.push_back({c.ray, c.patch});
-    }
-    fams.push_back({"campaign " + names[std::size_t(f)], cs});
-  }
-  for (const std::string& fam : oracle::bench_families("patch")) {
-    std::vector<PatCase> cs;
-    for (const auto& c : oracle::make_patch_cases(fam, 400, 7)) cs.push_back({c.ray, c.patch});
-    fams.push_back({"bench " + fam, cs});
-  }
+  auto fams = patch_families(400);
   auto exact = [](const PatCase& c) { return oracle::patch_exact(c.ray, c.p); };
   auto scale = [](PatCase& c, int k) {
     auto f = [k](float x) { return std::ldexp(x, k); };
