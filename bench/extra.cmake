@@ -23,13 +23,13 @@ endif()
 target_compile_definitions(isect_bench PRIVATE ISECT_BENCH_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}"
                            ISECT_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
-# The batch8 tests once more, compiled for AVX2 (test_intersect itself is built without -mavx2 and
-# tests the portable backend). Registered with ctest as intersect/avx2/...
+# The batch8 and BVH node-kernel tests once more, compiled for AVX2 (test_intersect itself is
+# built without -mavx2 and tests the portable backend). Registered with ctest as intersect/avx2/...
 if(ISECT_BUILD_TESTS)
   find_package(Catch2 2 CONFIG REQUIRED)
   include(Catch)
   enable_testing()
-  file(GLOB _b8 CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/intersect/batch8*.cpp)
+  file(GLOB _b8 CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/intersect/batch8*.cpp ${PROJECT_SOURCE_DIR}/tests/intersect/bvh*.cpp)
   if(_b8)
     add_executable(test_batch8_avx2 ${_b8})
     # isect_test_main (tests/CMakeLists.txt): Catch2's main, compiled once for all test programs.
@@ -37,6 +37,6 @@ if(ISECT_BUILD_TESTS)
     target_include_directories(test_batch8_avx2 PRIVATE ${PROJECT_SOURCE_DIR}/tests)
     target_compile_definitions(test_batch8_avx2 PRIVATE ISECT_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
     target_compile_options(test_batch8_avx2 PRIVATE -mavx2 -mfma -ffp-contract=off)
-    catch_discover_tests(test_batch8_avx2 TEST_PREFIX "intersect/avx2/")
+    catch_discover_tests(test_batch8_avx2 TEST_PREFIX "intersect/avx2/" EXTRA_ARGS ${ISECT_CATCH_ARGS})
   endif()
 endif()

@@ -115,7 +115,7 @@ TEST_CASE("render: regular and random pixel sampling take spp eye rays per pixel
   CHECK(render(s, o).stats.primary == 6 * 4);
 }
 
-TEST_CASE("render: a mirror casts one reflection ray per hit and no shadow ray; glossy rays only with glossy materials") {
+TEST_CASE("render: a mirror casts one reflection ray per hit and no shadow ray, glossy rays only with glossy materials") {
   SECTION("mirror") {
     const RenderResult r = render(wall(MaterialKind::mirror), tiny());
     CHECK(r.stats.reflection == 64);
@@ -169,19 +169,4 @@ TEST_CASE("render: primary-only mode casts eye rays only") {
   const RenderResult r = render(wall(MaterialKind::mirror), o);
   CHECK(r.stats.primary == 64);
   CHECK(r.stats.total_rays() == 64);
-}
-
-#include <sstream>
-
-#include "isect/render_bench.hpp"
-
-TEST_CASE("run_render_bench: our tracer and Embree agree on the eye-ray hits of SPD balls") {
-  RenderBenchOptions b;
-  b.width = b.height = 48;
-  b.size_factor = 2;
-  b.format = "csv";
-  std::ostringstream out;
-  CHECK(run_render_bench(b, out) == 0);
-  INFO(out.str());
-  CHECK(out.str().find("embree3") != std::string::npos);
 }

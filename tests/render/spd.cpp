@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <iostream>
+#include <sstream>
 
 #include "isect/render.hpp"
 

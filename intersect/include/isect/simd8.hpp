@@ -124,6 +124,11 @@ inline f8 copysign(f8 mag, f8 sgn) {
   const __m256 s = _mm256_set1_ps(-0.0f);
   return {_mm256_or_ps(_mm256_andnot_ps(s, mag.v), _mm256_and_ps(s, sgn.v))};
 }
+// The bits of a float vector as a mask and back (no instruction), and a barrier that hides a
+// value from the optimiser (machine probes: a loop-invariant operand must stay an operand).
+inline m8 as_mask(f8 a) { return {a.v}; }
+inline f8 as_float(m8 m) { return {m.v}; }
+inline void opaque(f8& a) { __asm__ volatile("" : "+x"(a.v)); }
 inline m8 from_bits(unsigned b) {
   const __m256i sel = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
   const __m256i x = _mm256_and_si256(_mm256_set1_epi32(int(b)), sel);
@@ -172,6 +177,8 @@ inline m8 combine(m4 lo, m4 hi) { return {_mm256_set_m128(hi.v, lo.v)}; }
 struct d4 { __m256d v; };
 struct md4 { __m256d v; };
 
+inline d4 load4(const double* p) { return {_mm256_loadu_pd(p)}; }
+inline void store(double* p, d4 a) { _mm256_storeu_pd(p, a.v); }
 inline d4 to_double(f4 a) { return {_mm256_cvtps_pd(a.v)}; }
 inline f4 to_float(d4 a) { return {_mm256_cvtpd_ps(a.v)}; }  // round to nearest
 inline d4 splatd4(double x) { return {_mm256_set1_pd(x)}; }
@@ -252,6 +259,7 @@ using md4 = mask<double, 4>;
 template <class T, int N> inline vec<T, N> splat_n(T x) { vec<T, N> r; for (T& e : r.v) e = x; return r; }
 inline f8 load(const float* p) { f8 r; std::memcpy(r.v, p, sizeof r.v); return r; }
 inline f4 load4(const float* p) { f4 r; std::memcpy(r.v, p, sizeof r.v); return r; }
+inline d4 load4(const double* p) { d4 r; std::memcpy(r.v, p, sizeof r.v); return r; }
 template <class T, int N> inline void store(T* p, vec<T, N> a) { std::memcpy(p, a.v, sizeof a.v); }
 inline f8 splat(float x) { return splat_n<float, 8>(x); }
 inline f8 zero() { return splat(0.0f); }
@@ -327,6 +335,15 @@ template <class T, int N> inline unsigned bits(mask<T, N> m) {
 }
 template <class T, int N> inline bool any(mask<T, N> m) { return bits(m) != 0; }
 inline m8 from_bits(unsigned b) { m8 r; for (int i = 0; i < 8; ++i) r.v[i] = ((b >> i) & 1u) ? ~0u : 0u; return r; }
+inline m8 as_mask(f8 a) { m8 r; std::memcpy(r.v, a.v, sizeof r.v); return r; }
+inline f8 as_float(m8 m) { f8 r; std::memcpy(r.v, m.v, sizeof r.v); return r; }
+inline void opaque(f8& a) {
+#if defined(__GNUC__)
+  __asm__ volatile("" : : "r"(&a) : "memory");
+#else
+  (void)a;
+#endif
+}
 
 inline f4 low(f8 a) { f4 r; std::memcpy(r.v, a.v, sizeof r.v); return r; }
 inline f4 high(f8 a) { f4 r; std::memcpy(r.v, a.v + 4, sizeof r.v); return r; }
