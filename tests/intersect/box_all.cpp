@@ -90,9 +90,13 @@ TEMPLATE_TEST_CASE("box (all methods): textbook hits, misses and clipping", "[bo
     if (rb) {
       CHECK(h.t_exit >= T(3));
       // slab_robust: widened by 1.5 u of the wide type, at most one ULP of T above the exit;
-      // slab_robust_accurate: the exit rounded upwards to T, at most two ULPs (its contract).
-      const bool accurate = std::string(m.info.name) == "slab_robust_accurate";
-      CHECK(h.t_exit <= (accurate ? next_up(next_up(T(3))) : next_up(T(3))));
+      // slab_robust_accurate: the exit rounded upwards to T, at most two ULPs (its contract); the
+      // node tests (the narrow form widens in T): within 3 gamma(3).
+      const std::string name = m.info.name;
+      const T cap = name == "slab_robust"            ? next_up(T(3))
+                    : name == "slab_robust_accurate" ? next_up(next_up(T(3)))
+                                                     : T(3) * (1 + 3 * gamma<T>(3));
+      CHECK(h.t_exit <= cap);
     } else {
       CHECK(h.t_exit == T(3));
     }
@@ -309,9 +313,10 @@ TEST_CASE("box (all methods): float and double agree away from boundaries, t wit
       // entry is lowered besides (the narrow form: by 4 u_f and three roundings), hence twice that.
       const double tol_t = (lowered(m) ? 4 : 2) * gamma<float>(3) * std::fabs(h64.t) + 1e-300;
       REQUIRE(std::fabs(double(h32.t) - h64.t) <= tol_t);
-      // The exit likewise; the robust one is also widened, by 1.5 u of its wide type (about 1e-16
-      // relative for float, far inside the tolerance).
-      const double tol_e = 2 * gamma<float>(3) * std::fabs(h64.t_exit) + 1e-300;
+      // The exit likewise; slab_robust's is also widened, by 1.5 u of its wide type (about 1e-16
+      // relative for float, far inside the tolerance); the node tests' is raised besides (the
+      // narrow form: by 4 u_f and three roundings), hence twice that, as for the entry.
+      const double tol_e = (lowered(m) ? 4 : 2) * gamma<float>(3) * std::fabs(h64.t_exit) + 1e-300;
       REQUIRE(std::fabs(double(h32.t_exit) - h64.t_exit) <= tol_e);
       REQUIRE(h32.t >= r.tmin);
       REQUIRE(h32.t_exit <= r.tmax);

@@ -134,7 +134,7 @@ struct StageTally {
 
 }  // namespace
 
-TEST_CASE("oracle::triangle stages: each stage's answer is the exact path's; the exact stage leaves nothing",
+TEST_CASE("oracle::triangle stages: each stage's answer is the exact path's, and the exact stage leaves nothing",
           "[oracle][stages]") {
   auto exact = [](const TriCase& c) { return oracle::triangle_exact(c.ray, c.tri); };
   auto scale = [](TriCase& c, int k) {
@@ -183,7 +183,7 @@ TEST_CASE("oracle::triangle stages: each stage's answer is the exact path's; the
   }
 }
 
-TEST_CASE("oracle::box stages: each stage's answer is the exact path's; the exact stage leaves nothing",
+TEST_CASE("oracle::box stages: each stage's answer is the exact path's, and the exact stage leaves nothing",
           "[oracle][stages]") {
   auto exact = [](const BoxCase& c) { return oracle::box_exact(c.ray, c.box); };
   auto scale = [](BoxCase& c, int k) {
@@ -257,7 +257,7 @@ TEST_CASE("oracle stages: the GMP path is left only t beyond the float range", "
   CHECK(a.cls == Class::boundary);
 }
 
-TEST_CASE("oracle::sphere exact stage: its answer is the exact path's on every family; the GMP path is left nothing",
+TEST_CASE("oracle::sphere exact stage: its answer is the exact path's on every family, and the GMP path is left nothing",
           "[oracle][stages]") {
   auto fams = sphere_families(500);
   auto exact = [](const SphCase& c) { return oracle::sphere_exact(c.ray, c.s); };
