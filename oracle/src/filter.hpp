@@ -13,23 +13,33 @@
 
 namespace isect::oracle::detail {
 
-// 2 * gamma(k) for double: the factor 2 absorbs the (1 - u)^-m and (1 - gamma(j))^-1 factors of
-// evaluating the magnitude sums from rounded leaves in double, and the rounding of this product.
+// The bound on the error of a quantity whose monomials carry at most k roundings, per unit of its
+// magnitude sum evaluated from the rounded leaves: |x^ - x| <= fl(err_coeff(k) * P^).
+// gamma(k) <= k u (1 + 1.01 k u) bounds the roundings (Higham, Lemma 3.1); P^ is below the exact P
+// by at most (1 - u)^-3 (1 - gamma(7))^-1 <= 1 + 11u (three rounded leaves per monomial, seven
+// roundings in P^ itself), and the final product loses one more u: together below 1 + 24u for
+// k <= 11, which the factor 1 + 2^-20 covers with room (docs/oracle-filter.md). k u (1 + 2^-20) is
+// exact in double (at most 4 + 21 significant bits), so nothing else is rounded.
+// Not halvable by proof, and not tested halved: a wrong sign under c_k / 2 needs the roundings near
+// their worst, aligned, on a value whose exact sign is in question; the inputs searched (rays
+// through a vertex, two weights exactly zero) reached 0.31 of the bound, so no test fails when it
+// is halved (docs/mutants.md, "Margins without a killing test").
 constexpr double err_coeff(int k) {
   constexpr double u = std::numeric_limits<double>::epsilon() / 2;
-  return 2.0 * (k * u) / (1.0 - k * u);
+  return k * u * (1 + 0x1p-20);
 }
 
 // One step outward after a round-to-nearest operation gives a safe bound on its exact result.
 // The step works on the bits (std::nextafter is an out-of-line libm call, far too slow here); the
 // same results as nextafter towards -inf / +inf for every finite x; infinities and NaN pass through.
 inline double up(double x) {
-  if (!(x < std::numeric_limits<double>::infinity())) return x;  // +inf, NaN
-  if (x == 0) return std::numeric_limits<double>::denorm_min();
   std::uint64_t b;
   std::memcpy(&b, &x, 8);
-  b = x > 0 ? b + 1 : b - 1;
-  std::memcpy(&x, &b, 8);
+  // Selects, not branches (the signs are data): away from zero for x > 0, towards it for x < 0.
+  std::uint64_t n = std::int64_t(b) >= 0 ? b + 1 : b - 1;
+  n = x == 0 ? std::uint64_t(1) : n;                                    // +-0 -> the smallest subnormal
+  n = x < std::numeric_limits<double>::infinity() ? n : b;              // +inf and NaN pass through
+  std::memcpy(&x, &n, 8);
   return x;
 }
 inline double down(double x) { return -up(-x); }

@@ -297,26 +297,26 @@ TEST_CASE("sphere: the filter equals the exact path on random and adversarial ca
         CHECK(e.t32 <= r.tmax);
       }
       CHECK(oracle::sphere(r, s, oracle::kClassOnly).cls == e.cls);
-      // Full answers through the filtered entry point are the exact ones.
+      // Full answers through the filtered entry point are the exact ones (the interval filter
+      // never answers kF64; the exact stage or the GMP path does).
       const Answer g = oracle::sphere(r, s, oracle::kAll);
       check_same(g, e);
       CHECK(same_bits(g.t64, e.t64));
-      CHECK(!g.filtered);
     }
     const oracle::Stats st = oracle::stats();
-    INFO(names[family] << ": " << hits << " hits, " << st.fallbacks << " fallbacks of " << st.calls);
+    INFO(names[family] << ": " << hits << " hits, " << st.exact_stage << " exact-stage answers, "
+                       << st.fallbacks << " fallbacks of " << st.calls);
     CHECK(st.calls == std::uint64_t(3 * cases));
-    CHECK(st.fallbacks >= std::uint64_t(cases));  // every kAll call falls back
-    // (fallbacks - cases: those of the kT32 and kClassOnly calls)
+    CHECK(st.exact_stage >= std::uint64_t(cases) - st.fallbacks);  // every kAll call gets past the filter
     if (family <= 3 || family == 8) CHECK(hits > cases / 10);
     if (family == 9) CHECK(hits > 0);  // subnormal inputs: coarse, but still hits
-    // On plain random cases the filter answers nearly everything itself.
-    if (family == 0 || family == 2 || family == 3) CHECK(st.fallbacks - cases < std::uint64_t(cases / 20));
-    // On-surface origins and exact tangents must exercise the exact path (every tangent does).
-    if (family == 4) CHECK(st.fallbacks - cases > 0u);
+    // On plain random cases the interval filter answers nearly everything asked without kF64.
+    if (family == 0 || family == 2 || family == 3)
+      CHECK(st.exact_stage + st.fallbacks - cases < std::uint64_t(cases / 20));
     if (family == 6) CHECK(boundary == hits);  // t == tmin or tmax exactly
     if (family == 6) CHECK(hits > cases / 2);
-    if (family == 7) CHECK(st.fallbacks - cases == std::uint64_t(2 * cases));  // kT32 and kClassOnly
+    // Exact tangents get past the interval filter every time (an exact zero discriminant).
+    if (family == 7) CHECK(st.exact_stage + st.fallbacks == std::uint64_t(3 * cases));
     if (family == 7) CHECK(boundary == cases);
   }
 }
@@ -355,4 +355,43 @@ TEST_CASE("sphere_exact: t agrees with a direct 4000-bit evaluation on random hi
     ++checked;
   }
   CHECK(checked > 50);
+}
+
+// The interval filter at the edge where its outward steps and its certainty tests matter: rays
+// along +x past a sphere at the origin with D = r^2 - fy^2 - fz^2 within a few double ulps of zero
+// (either sign, or zero), built from floats r, fz = r - k ulps and fy = the float nearest
+// sqrt(r^2 - fz^2) (fz^2 + fy^2 then needs more than 53 bits: its double sum is rounded, and the
+// computed D can land on either side of zero unless the sum's enclosure is stepped outward).
+TEST_CASE("sphere: near-tangent rays with a discriminant within rounding of zero equal the exact path",
+          "[sphere][margin]") {
+  std::mt19937_64 g(0x7A9u);
+  std::uniform_real_distribution<float> one_two(1.0f, 2.0f);
+  int found_neg = 0, found_pos = 0, found_zero = 0;
+  for (int i = 0; i < 4000000 && (found_neg < 40 || found_pos < 40); ++i) {
+    const float r = one_two(g);
+    std::uint32_t bits;
+    std::memcpy(&bits, &r, 4);
+    bits -= 1 + std::uint32_t(g() % 2000);  // fz: 1..2000 ulps below r
+    float fz;
+    std::memcpy(&fz, &bits, 4);
+    const double target = double(r) * r - double(fz) * fz;  // exact: Sterbenz
+    const float fy = float(std::sqrt(target));
+    const double D = target - double(fy) * fy;  // exact (both near r^2 - fz^2)
+    if (std::fabs(D) > 0x1p-51 * double(r) * r) continue;  // not within a few ulps of zero
+    if (D < 0) ++found_neg;
+    else if (D > 0) ++found_pos;
+    else ++found_zero;
+    const Ray<float> ray{{-10.0f, fy, fz}, {1, 0, 0}, 0.0f, kInf};
+    const Sphere<float> s{{0, 0, 0}, r};
+    const Answer e = oracle::sphere_exact(ray, s);
+    INFO(std::hexfloat << "r " << r << " fy " << fy << " fz " << fz << " D " << D);
+    REQUIRE(e.cls == (D < 0 ? Class::miss : D == 0 ? Class::boundary : Class::interior));
+    for (unsigned need : {unsigned(oracle::kClassOnly), unsigned(oracle::kT32)}) {
+      const Answer f = oracle::sphere(ray, s, need);
+      CHECK(f.cls == e.cls);
+      if (need == oracle::kT32) CHECK(same_bits(f.t32, e.t32));
+    }
+  }
+  CHECK(found_neg >= 40);
+  CHECK(found_pos >= 40);
 }

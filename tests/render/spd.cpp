@@ -1,5 +1,7 @@
-// SPD statistics (Haines' Readme table) at full size, tagged hidden: it renders 512x512 (run it
-// with test_render "[spd]").
+// SPD statistics at full size: Haines' Readme table is the independent reference (his program's
+// counts for the same scene and testing rules). Hidden from ctest because it renders 512x512 (about
+// 5 s in the release build on 2 cores, several times that under the sanitizers): run by
+// scripts/slow-tests.sh, before a release (README, "Tests").
 #include <catch2/catch.hpp>
 
 #include <iostream>
@@ -9,8 +11,9 @@
 
 using namespace isect::render;
 
-TEST_CASE("render: SPD balls at 512x512 under the SPD testing rules gives the Readme's ray counts within 10%",
-          "[.][spd]") {
+TEST_CASE("render: SPD balls at 512x512 under the SPD testing rules gives the Readme's ray counts within 10% "
+          "(slow: 512x512, scripts/slow-tests.sh)",
+          "[.slow][spd]") {
   const Scene s = builtin_scene("balls", 4);
   RenderOptions o;
   o.aa = PixelSampling::corners;  // rule 6: 513 x 513 eye rays at the pixel corners
