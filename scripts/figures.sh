@@ -36,8 +36,6 @@ provenance() { printf '\n_`%s`, commit %s, %s; %s._\n' "$1" "$(git rev-parse --s
 
 readme_figures() {
   { $B bench render; provenance "isect bench render"; } > "$out/render-bench.md"
-  # The height field against its 2n^2 triangles, n = 64 ... 2048 (minutes: n = 2048 is 8.4 M triangles).
-  scripts/heightfield-figure.sh 6,7,8,9,10,11 "$out/heightfield.md" > /dev/null
   # The epsilon lab's default sweep: which offset strategy is clean where, and what each costs.
   $B sweep --out "$tmp/sweep" --quiet
   { cat "$tmp/sweep/summary.md"; provenance "isect sweep"; } > "$out/sweep-summary.md"
@@ -50,6 +48,7 @@ readme_figures() {
   chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking \
     --disable-component-update --disable-sync --user-data-dir="$tmp/chromium" --window-size=1280,1500 \
     --screenshot="$out/report.png" "file://$tmp/report/index.html" 2>/dev/null
+  scripts/headlines.py
   scripts/readme-figures.sh
 }
 if [ "$part" = readme ]; then
@@ -84,7 +83,8 @@ scripts/campaign-cache.sh 6 > "$out/campaign-cache.txt"
 $B table cost --from "$tmp" --bench "$out/bench.csv" -o "$out/cost" > "$out/cost.md"
 # What the artifact check's counters cost a render with --maps off.
 scripts/check-overhead.sh 5 "$out/check-overhead.md" > /dev/null
+# The height field against its 2n^2 triangles, n = 64 ... 2048 (minutes: n = 2048 is 8.4 M triangles).
+scripts/heightfield-figure.sh 6,7,8,9,10,11 "$out/heightfield.md" > /dev/null
 # The README's generated tables.
-scripts/headlines.py
 readme_figures
 echo "figures written to $out"
