@@ -49,10 +49,13 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
-void run_oracle(const Args& a, std::ostream& os) {
+// Returns whether a signal cut the run short (the families timed are written all the same).
+bool run_oracle(const Args& a, std::ostream& os) {
   oracle::OracleBenchOptions o;
   o.seed = a.seed;
   for (std::size_t i = 1; i < a.targets.size(); ++i) o.primitives.push_back(a.targets[i]);
+  StopOnSignal stop;  // SIGINT/SIGTERM: the families timed so far are written, exit 1
+  o.stop = stop.flag();
   const auto rows = oracle::run_oracle_bench(o);
   if (a.format == "md") {
     os << "| primitive | family | engine | cases | ns/case | fallback rate | exact stage rate |\n"
@@ -60,12 +63,13 @@ void run_oracle(const Args& a, std::ostream& os) {
     for (const auto& r : rows)
       os << "| " << r.primitive << " | " << r.family << " | " << r.engine << " | " << r.cases << " | "
          << r.ns_per_case << " | " << r.fallback_rate << " | " << r.exact_stage_rate << " |\n";
-    return;
+    return stop.stopped();
   }
   os << "primitive,family,engine,cases,ns_per_case,fallback_rate,exact_stage_rate\n";
   for (const auto& r : rows)
     os << r.primitive << ',' << r.family << ',' << r.engine << ',' << r.cases << ',' << r.ns_per_case << ','
        << r.fallback_rate << ',' << r.exact_stage_rate << '\n';
+  return stop.stopped();
 }
 
 void run_to(Args a, std::ostream& os);
@@ -106,7 +110,10 @@ void run_to(Args a, std::ostream& os) {
   if (a.format.empty()) a.format = render ? "md" : "csv";
   if (a.format == "json" && !render) throw Exit(2, "--format json is for `isect bench render` only");
   if (a.format != "csv" && a.format != "md" && a.format != "json") throw Exit(2, "--format must be csv or md");
-  if (!a.targets.empty() && a.targets[0] == "oracle") return run_oracle(a, os);
+  if (!a.targets.empty() && a.targets[0] == "oracle") {
+    if (run_oracle(a, os)) throw Exit(1, "bench oracle: interrupted; the families timed were written");
+    return;
+  }
   if (!a.targets.empty() && a.targets[0] == "heightfield") {
 #ifdef ISECT_CLI_RENDER_BENCH
     HeightfieldBenchOptions ho;
@@ -125,11 +132,14 @@ void run_to(Args a, std::ostream& os) {
         }
       }
     }
+    StopOnSignal stop;  // SIGINT/SIGTERM: the whole rows done are written, exit 1
+    ho.stop = stop.flag();
     try {
       run_heightfield_bench(ho, os);
     } catch (const std::invalid_argument& e) {
       throw Exit(2, e.what());
     }
+    if (stop.stopped()) throw Exit(1, "bench heightfield: interrupted; the rows done were written");
     return;
 #else
     throw Exit(2, "`isect bench heightfield` needs the renderer (configure with -DISECT_BUILD_RENDER=ON)");
@@ -148,12 +158,15 @@ void run_to(Args a, std::ostream& os) {
     // Each repetition also runs the row's own `isect render` command (this program).
     std::error_code ec;
     ro.isect_binary = std::filesystem::read_symlink("/proc/self/exe", ec).string();
+    StopOnSignal stop;  // SIGINT/SIGTERM: the rows with a repetition done are written, exit 1
+    ro.stop = stop.flag();
     int rc = 0;
     try {
       rc = run_render_bench(ro, os);
     } catch (const std::invalid_argument& e) {
       throw Exit(2, e.what());
     }
+    if (stop.stopped()) throw Exit(1, "bench render: interrupted; the rows done were written");
     if (rc != 0) throw Exit(rc, "");
     return;
 #else

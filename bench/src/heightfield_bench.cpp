@@ -23,6 +23,7 @@ struct Side {
   std::uint64_t bytes = 0, rays = 0, cells = 0, tris = 0;
   std::string methods;
   std::vector<float> rgb;
+  bool complete = false;  // at least one repetition rendered in full
 };
 
 Side run_side(const Scene& sc, const HeightfieldBenchOptions& o) {
@@ -32,8 +33,12 @@ Side run_side(const Scene& sc, const HeightfieldBenchOptions& o) {
   ro.threads = o.threads;
   Side s;
   std::vector<double> build, trace, rate;
+  ro.cancel = o.stop;
   for (int i = 0; i < o.reps; ++i) {
+    if (o.stop && o.stop->load()) break;
     RenderResult r = render::render(sc, ro);
+    if (r.stats.interrupted) break;  // a cut-short render is not a repetition
+    s.complete = true;
     build.push_back(r.stats.t_build);
     trace.push_back(r.stats.t_trace);
     rate.push_back(r.stats.rays_per_second);
@@ -72,7 +77,9 @@ int run_heightfield_bench(const HeightfieldBenchOptions& o, std::ostream& out) {
     const Scene hf = builtin_scene("mount", l);
     Scene tri = hf;
     tessellate_heightfields(tri);
+    if (o.stop && o.stop->load()) break;
     const Side a = run_side(hf, o), b = run_side(tri, o);
+    if (!a.complete || !b.complete) break;  // interrupted: only whole rows are printed
     // The images' difference, linear RGB: RMSE over every channel, the largest channel
     // difference, and the share of pixels with a channel differing by more than 1/256.
     double se = 0, mx = 0;

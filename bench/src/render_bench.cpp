@@ -295,8 +295,11 @@ Row run_row(const RowSpec& spec, const RenderBenchOptions& o, const std::string&
   // Per repetition: our side, Embree's, then the row's own `isect render` command (a process of
   // its own, as a user runs it), so that all three see the same machine.
   std::vector<double> ours, theirs, cli;
+  ro.cancel = o.stop;
   for (int i = 0; i < o.reps; ++i) {
+    if (o.stop && o.stop->load()) break;
     const RenderResult r = render::render(sc, ro);
+    if (r.stats.interrupted) break;  // a cut-short render is not a repetition
     ours.push_back(r.stats.rays_per_second);
     if (i == 0) {
       row.methods = r.methods;
@@ -314,7 +317,8 @@ Row run_row(const RowSpec& spec, const RenderBenchOptions& o, const std::string&
     row.embree_build = e.build_s;
     row.disagree = spec.eye ? std::uint64_t(std::llabs(std::int64_t(row.hits) - std::int64_t(e.hits))) : e.disagree;
 #endif
-    if (!o.isect_binary.empty()) cli.push_back(cli_rays_per_second(o.isect_binary, spec, o, dir));
+    if (!o.isect_binary.empty() && !(o.stop && o.stop->load()))
+      cli.push_back(cli_rays_per_second(o.isect_binary, spec, o, dir));
   }
   row.ours = median(ours);
   row.embree = median(theirs);
@@ -369,8 +373,12 @@ int run_render_bench(const RenderBenchOptions& o, std::ostream& out) {
   for (const RowSpec& r : row_specs(o, "terrain"))
     if (wanted(r.id) && r.scene == "terrain") terrain = write_terrain_scene(dir, o.terrain_cells);
   std::vector<Row> rows;
-  for (const RowSpec& r : row_specs(o, terrain))
-    if (wanted(r.id)) rows.push_back(run_row(r, o, dir));
+  for (const RowSpec& r : row_specs(o, terrain)) {
+    if (o.stop && o.stop->load()) break;
+    if (!wanted(r.id)) continue;
+    Row row = run_row(r, o, dir);
+    if (row.rays) rows.push_back(std::move(row));  // rays: its first repetition was completed
+  }
 
   int rc = 0;
   for (const Row& r : rows)

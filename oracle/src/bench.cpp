@@ -342,12 +342,14 @@ std::vector<OracleBenchRow> run_oracle_bench(const OracleBenchOptions& opt) {
   auto add = [&](const std::string& prim, const std::string& fam, const char* engine, double ns, Rates r) {
     rows.push_back({prim, fam, engine, n, ns, r.fallback, r.exact_stage});
   };
+  auto stopped = [&] { return opt.stop && opt.stop->load(); };
   if (wanted(opt, "triangle")) {
     for (const std::string& fam : bench_families("triangle")) {
+      if (stopped()) break;
       const auto cases = make_triangle_cases(fam, n, opt.seed);
       auto isect_fn = [need](const TriangleCase& c) { return triangle(c.ray, c.tri, need); };
       add("triangle", fam, "isect", time_cases(cases, opt.repetitions, isect_fn), path_rates(cases, isect_fn));
-      if (opt.cgal) {
+      if (opt.cgal && !stopped()) {
         auto cgal_fn = [](const TriangleCase& c) { return detail::cgal_epeck_triangle(c.ray, c.tri); };
         add("triangle", fam, "cgal_epeck", time_cases(cases, opt.repetitions, cgal_fn), Rates{});
       }
@@ -355,10 +357,11 @@ std::vector<OracleBenchRow> run_oracle_bench(const OracleBenchOptions& opt) {
   }
   if (wanted(opt, "box")) {
     for (const std::string& fam : bench_families("box")) {
+      if (stopped()) break;
       const auto cases = make_box_cases(fam, n, opt.seed);
       auto isect_fn = [need](const BoxCase& c) { return box(c.ray, c.box, need); };
       add("box", fam, "isect", time_cases(cases, opt.repetitions, isect_fn), path_rates(cases, isect_fn));
-      if (opt.cgal) {
+      if (opt.cgal && !stopped()) {
         auto cgal_fn = [](const BoxCase& c) { return detail::cgal_epeck_box(c.ray, c.box); };
         add("box", fam, "cgal_epeck", time_cases(cases, opt.repetitions, cgal_fn), Rates{});
       }
@@ -366,6 +369,7 @@ std::vector<OracleBenchRow> run_oracle_bench(const OracleBenchOptions& opt) {
   }
   if (wanted(opt, "sphere")) {
     for (const std::string& fam : bench_families("sphere")) {
+      if (stopped()) break;
       const auto cases = make_sphere_cases(fam, n, opt.seed);
       auto isect_fn = [need](const SphereCase& c) { return sphere(c.ray, c.sphere, need); };
       add("sphere", fam, "isect", time_cases(cases, opt.repetitions, isect_fn), path_rates(cases, isect_fn));
@@ -373,6 +377,7 @@ std::vector<OracleBenchRow> run_oracle_bench(const OracleBenchOptions& opt) {
   }
   if (wanted(opt, "patch")) {
     for (const std::string& fam : bench_families("patch")) {
+      if (stopped()) break;
       const auto cases = make_patch_cases(fam, n, opt.seed);
       auto isect_fn = [need](const PatchCase& c) { return patch(c.ray, c.patch, need); };
       add("patch", fam, "isect", time_cases(cases, opt.repetitions, isect_fn), path_rates(cases, isect_fn));

@@ -336,6 +336,49 @@ TEST_CASE("hostile: SIGINT stops a benchmark within a second, keeps the rows tim
   CHECK(WEXITSTATUS(status) == 1);
   CHECK_THAT(slurp(d / "b.csv"), Catch::Contains("interrupted"));
 }
+// The other benchmarks: the oracle's (families), the tracer's against Embree (rows) and the height
+// field's (levels) stop at their next check, write what they finished to --output, exit 1.
+TEST_CASE("hostile: SIGINT stops bench oracle, render and heightfield within a second, keeps what was done, exits 1", "[hostile]") {
+  const fs::path d = scratch("bench-others");
+  fs::create_directories(d);
+  const std::string bin = std::string(ISECT_BIN_DIR) + "/isect";
+  struct Cmd { std::vector<std::string> args; std::string header; };
+  const std::vector<Cmd> cmds = {
+      {{"bench", "oracle", "--format", "csv"}, "primitive,family,engine,cases"},
+      {{"bench", "render", "--rows", "balls-eye", "--width", "64", "--height", "64", "--reps", "200", "--format", "csv"},
+       "row,"},
+      // Small levels only: the BVH builds between repetitions do not poll the flag.
+      {{"bench", "heightfield", "--levels", "5,5,5,5,5,5,5,5,5,5,5,5", "--width", "64", "--height", "64", "--reps", "100",
+        "--format", "csv"},
+       "n,triangles"}};
+  for (const Cmd& c : cmds) {
+    INFO(c.args[1]);
+    const fs::path out = d / (c.args[1] + ".csv");
+    std::vector<std::string> args = {bin};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    args.insert(args.end(), {"-o", out.string()});
+    const pid_t pid = ::fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+      std::freopen("/dev/null", "w", stderr);
+      std::vector<char*> argv;
+      for (auto& x : args) argv.push_back(x.data());
+      argv.push_back(nullptr);
+      ::execv(bin.c_str(), argv.data());
+      ::_exit(127);
+    }
+    wait_for_handler(pid, SIGINT);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // into the measurements
+    REQUIRE(::kill(pid, SIGINT) == 0);
+    const auto t0 = std::chrono::steady_clock::now();
+    int status = 0;
+    REQUIRE(::waitpid(pid, &status, 0) == pid);
+    CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(2));
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 1);
+    CHECK(slurp(out).rfind(c.header, 0) == 0);
+  }
+}
 #endif
 
 TEST_CASE("hostile: a campaign's --out is owned by one run: lock, non-empty refusal, replace, resume", "[hostile]") {

@@ -14,6 +14,8 @@
 // BVH nodes and primitive tests per ray, and the ratio against its target (bench/src/targets.cpp).
 #pragma once
 
+#include <atomic>
+
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -32,6 +34,9 @@ struct RenderBenchOptions {
   // The `isect` program: when set, each repetition also runs the row's command, and each row reports
   // the median rays/s that command printed beside the bench's (they measure the same code path).
   std::string isect_binary;
+  // Set => the current repetition ends its render at the next tile and no further one starts; the
+  // rows with at least one repetition are printed. The BVH builds between them do not poll it.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 // The row ids, in order.
@@ -54,6 +59,7 @@ struct HeightfieldBenchOptions {
   std::vector<int> levels = {6, 7, 8, 9, 10, 11};
   int width = 512, height = 512, threads = 2, reps = 3;
   std::string format = "md";  // md or csv
+  const std::atomic<bool>* stop = nullptr;  // as RenderBenchOptions::stop
 };
 int run_heightfield_bench(const HeightfieldBenchOptions&, std::ostream& out);
 

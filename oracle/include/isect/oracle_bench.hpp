@@ -2,6 +2,8 @@
 // (`isect bench oracle`), and the seeded case families it times (tests reuse them).
 #pragma once
 
+#include <atomic>
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -18,6 +20,7 @@ struct OracleBenchOptions {
   unsigned need = kT32;                 // what the isect engine is asked for (a campaign's need)
   std::vector<std::string> primitives;  // empty: every primitive the oracle has
   bool cgal = true;                     // also time the cgal_epeck engine (triangle, box)
+  const std::atomic<bool>* stop = nullptr;  // set => no further family is started (the rows done are kept)
 };
 
 // One line of `isect bench oracle`: engine `isect` (the filtered oracle) or `cgal_epeck`
