@@ -83,6 +83,14 @@ class Field {
 // docs/oracle-exact.md): a rounded result is within half an ulp of the exact one, so the interval
 // always contains the exact result of the operation on any values of the operands. Infinite or NaN
 // bounds make every certainty test below fail (the filter then falls back).
+// One ulp is the least step that encloses (half an ulp is not a double), so no step is looser than
+// the arithmetic needs. The product's step has a killing test (near-tangent rays,
+// tests/oracle/sphere.cpp; scripts/mutants.list). The sum's and sqrt's steps have none, and no
+// input is known that needs them: without the step a rounded sum or root still lies within half an
+// ulp of the exact value, and comparing it with a double keeps its order (rounding is monotone),
+// so only a later product, quotient or rounding to float can turn the missing half ulp into a
+// wrong answer, which needs the exact value within about 2^-53 of its magnitude of a float
+// midpoint or a range end after that operation (docs/oracle-filter.md).
 
 struct Iv {
   double lo = 0, hi = 0;

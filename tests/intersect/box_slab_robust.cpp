@@ -20,6 +20,7 @@
 #include "isect/box_slab.hpp"
 #include "isect/box_slab_naive.hpp"
 #include "isect/box_slab_robust.hpp"
+#include "isect/box_slab_robust_accurate.hpp"
 #include "isect/fp.hpp"
 #include "intersect/box_widening_cases.hpp"
 #include "intersect/test_rng.hpp"
@@ -507,5 +508,24 @@ TEST_CASE("box::slab_robust: the widening covers the far-origin edges (f32 and f
     }
     INFO("f64 range ends: " << above << " of 20000 enter above tmax before the widening");
     if (std::numeric_limits<W>::digits == 64) CHECK(above > 100);
+  }
+}
+
+// slab_robust_accurate widens by slab_robust's 1.5 u_W (the same W computation, docs/bounds/box.md):
+// the same far-origin edges and range ends need it, and halved it misses some of them
+// (scripts/mutants.list: "slab_robust_accurate widening halved").
+TEST_CASE("box::slab_robust_accurate: the widening covers the far-origin edges (f32 and f64) and wide range ends (f64)",
+          "[box][robust][margin]") {
+  int missed = 0;
+  for (const auto& c : test::far_origin_edges<float>(0x5eed0101, 20000)) {
+    const BoxHit<float> h = box::slab_robust_accurate(c.ray, c.box);
+    missed += !h.hit;
+    if (h.hit) CHECK((h.t <= h.t_exit && h.t_exit <= c.ray.tmax));
+  }
+  CHECK(missed == 0);
+  if (box::slab_robust_unconditional<double>()) {
+    for (const auto& c : test::far_origin_edges<double>(0x5eed0102, 20000)) missed += !box::slab_robust_accurate(c.ray, c.box).hit;
+    for (const auto& c : test::range_end_wide(0x5eed0103, 20000)) missed += !box::slab_robust_accurate(c.ray, c.box).hit;
+    CHECK(missed == 0);
   }
 }

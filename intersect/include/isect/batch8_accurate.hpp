@@ -376,7 +376,7 @@ ISECT_BATCH8_KERNEL unsigned stable_accurate(const Rays8& r, const Spheres8& s, 
   return out.mask = mask;
 }
 
-// Twin: box::slab_robust_accurate<float>: batch8's slab_robust with the twin's widening 4 eps of
+// Twin: box::slab_robust_accurate<float>: batch8's slab_robust with the twin's widening 1.5 u of
 // double and its outward rounding of the exit.
 template <class B>
 ISECT_BATCH8_KERNEL unsigned slab_robust_accurate(const Rays8& r, const Boxes8& s, BoxHits8& out) {
@@ -403,7 +403,7 @@ ISECT_BATCH8_KERNEL unsigned slab_robust_accurate(const Rays8& r, const Boxes8& 
     tn = select(upd, tn, max(a, tn));
     tf = select(upd, tf, min(b, tf));
   }
-  const D c = B::splatd(4 * std::numeric_limits<double>::epsilon());
+  const D c = B::splatd(1.5 * unit_roundoff<double>());
   const D tn_lo = tn - abs(tn) * c;
   const D tf_hi = tf + abs(tf) * c;
   const F ftmax = B::load(r.tmax);

@@ -52,6 +52,16 @@ template <class T> using RcpWide = typename detail::RobustWide<T>::type;
 // arithmetic of its form (docs/bounds/box.md): the W forms carry 3 (widening) or 4 (folded)
 // roundings of W, so the factor must exceed about 4 u_W; the narrow form carries three roundings
 // of T and two of W, so about 3 u_T + 2 u_W (5 u_T when W is T itself).
+// Halved, wide = 4 u_W leaves (1 + u)^4 (1 - 4u) = 1 - O(u^2) and its mirror (1 - u)^4 (1 + 4u) =
+// 1 - O(u^2): a computed end can then pass its exact value by O(u_W^2) of it, less than the
+// spacing of W numbers there, so no comparison of two W or T values (the hit decision, the entry
+// against tmin, tmax or a best hit) can change: no input refutes 4 u_W, and no mutant of it is in
+// scripts/mutants.list. 8 u_W keeps every step of the proof first order and the entry a true lower
+// bound; 6 u_W (1 -+ 6u_W exact, |t| c rounded once) would too, 2^-29 of a float ULP apart.
+// Halved, narrow = 2 u_T fails the proof at first order ((1 - 2u)(1 + u)^3 = 1 + u), but no input
+// is known that it misses: on the far-origin edges (tests/intersect/box_widening_cases.hpp) the
+// unwidened narrow form misses 14 % of the rays and 1 u_T none; a touching ray needs its three T
+// roundings near their worst at both ends, against each other (docs/bounds/box.md).
 template <class T> struct RcpWidening {
   using W = RcpWide<T>;
   static constexpr W wide = W(8) * unit_roundoff<W>();

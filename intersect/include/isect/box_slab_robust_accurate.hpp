@@ -9,12 +9,15 @@
 //   where it has at least 64 significand bits and a 15-bit exponent (x86-64 Linux), else double
 //   (then the guarantee holds while no slab t over- or underflows, as slab_robust's).
 // - Method: slab_robust's (Williams' parallel test, the slab t's t0 = (lo_i - o_i) / d_i and t1 in
-//   W, ordered by the sign of d_i, Ize's NaN-dropping updates), but the interval is widened by
-//   c = 4 eps_W (2^-50 for float input) of each end, tn - |tn| c and tf + |tf| c: each slab t has
-//   relative error <= gamma_W(2) < c / 3, so the widened interval contains the exact one.
+//   W, ordered by the sign of d_i, Ize's NaN-dropping updates) and its widening c = 1.5 u_W
+//   (2^-53.4 for float input) of each end, tn - |tn| c and tf + |tf| c: each end moves by at least
+//   one W ULP, and two roundings keep a computed near t within two ULPs above a far t it equals
+//   exactly (docs/bounds/box.md, Lemmas 1-3), so an exact hit stays a hit. Halving c leaves ends at
+//   the bottom of a binade unmoved: the far-origin edges (tests/intersect/box_widening_cases.hpp)
+//   then have false misses. The enclosure of the exit that t_exit promises comes from its outward
+//   rounding to T (eps_T |exit| >> the W errors), not from c.
 // - Cost of conservativeness: a hit may be reported where the exact distance between the ray and
-//   the box is up to ~2c |t| (about 2^-49 |t| for float input: far below a float ULP), against
-//   ~2 gamma_T(3) |t| (a few T ULPs) for slab_robust.
+//   the box is up to ~9 u_W |t| (about 2^-50 |t| for float input: far below a float ULP).
 // - Output: t = the unwidened entry max(tn, tmin) clamped to the exit, rounded to T: within one
 //   ULP of the correctly rounded entry (its W error is gamma_W(2) relative); the largest finite T
 //   if it overflows (tmax = +inf only). t_exit = the widened exit min(tf_hi, tmax) rounded
@@ -62,7 +65,9 @@ template <class T> BoxHit<T> slab_robust_accurate(const Ray<T>& ray, const Box<T
     tn = t0 > tn ? t0 : tn;
     tf = t1 < tf ? t1 : tf;
   }
-  constexpr W c = 4 * std::numeric_limits<W>::epsilon();
+  // slab_robust's widening (docs/bounds/box.md, Lemma 3): what the hit decision needs, and all it
+  // needs; the exit's enclosure comes from the outward rounding to T below (eps_T >> u_W).
+  constexpr W c = W(1.5) * unit_roundoff<W>();
   const W tn_lo = tn - std::fabs(tn) * c;
   const W tf_hi = tf + std::fabs(tf) * c;
   const W tmin = W(ray.tmin), tmax = W(ray.tmax);

@@ -16,6 +16,10 @@
 //   sphere: (X - c) / r; patch: dP/du x dP/dv at (u, v); box: the face's axis, exact).
 // - curvature: a bound k with dist(Y, tangent plane at X) <= k |Y - X|^2 for surface points Y near X
 //   (0 for planes; 1/(2r) for a sphere; for a patch from its twist vector, see the doc).
+// - Each constant below is the least the evaluation in T admits (the argument beside it; the full
+//   derivations in docs/bounds/hit_point.md). tests/oracle/hit_point_edges.cpp pins inputs, found
+//   by scripts/hit-point-edges.cpp, whose exact error exceeds half of each p_error bound and of the
+//   sphere's n_error, so halving any of them fails a test.
 // - The bounds assume no overflow or underflow in the operations (finite inputs of magnitude
 //   within about 2^±60 for float, 2^±500 for double). Non-finite inputs give a non-finite p, so
 //   the ray built from it fails valid_ray.
@@ -42,14 +46,17 @@ template <class T> struct SurfacePoint {
 namespace detail {
 template <class T> vec3<T> vabs(const vec3<T>& v) { return {std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)}; }
 
-// A bound on |fl(a x b) - (A x B)| per component, where |a_c - A_c| <= ea_c and |b_c - B_c| <= eb_c:
-// the rounding of the two products and the difference (gamma(2) of the terms, plus gamma(1) for
-// the evaluation of this bound) and the propagated input errors (first and second order).
+// A bound on |fl(a x b) - (A x B)| per component, where |a_c - A_c| <= ea_c and |b_c - B_c| <= eb_c.
+// The two products and the difference round to at most (2u + u^2) M, M = |a_i b_j| + |a_j b_i|;
+// M's evaluation here (two products, a sum, the product by gamma, gamma's own rounding and the
+// final sum) loses at most (1 - u)^5, so gamma(3) M is the least gamma(n) M that covers it. The
+// propagated input errors P (first and second order) are evaluated with 6 roundings of positive
+// terms: (1 + gamma(7)) P (1 + 8u in float) covers (1 - u)^-6 on its own, whatever P is next to M.
 template <class T> vec3<T> cross_error(const vec3<T>& a, const vec3<T>& ea, const vec3<T>& b, const vec3<T>& eb) {
   const vec3<T> aa = vabs(a), ab = vabs(b);
   auto term = [&](int i, int j) {
-    return gamma<T>(4) * (aa[i] * ab[j] + aa[j] * ab[i]) +
-           (T(1) + gamma<T>(4)) * ((ea[i] * ab[j] + aa[i] * eb[j] + ea[i] * eb[j]) +
+    return gamma<T>(3) * (aa[i] * ab[j] + aa[j] * ab[i]) +
+           (T(1) + gamma<T>(7)) * ((ea[i] * ab[j] + aa[i] * eb[j] + ea[i] * eb[j]) +
                                    (ea[j] * ab[i] + aa[j] * eb[i] + ea[j] * eb[i]));
   };
   return {term(1, 2), term(2, 0), term(0, 1)};
@@ -57,7 +64,12 @@ template <class T> vec3<T> cross_error(const vec3<T>& a, const vec3<T>& ea, cons
 
 // The sine of the angle between n (computed) and the exact N with |n_c - N_c| <= e_c: at most
 // |e| / (|n| - |e|) (the exact normal lies in the ball of radius |e| around n). 1 when the ball
-// reaches the origin (the direction is not known).
+// reaches the origin (the direction is not known). The gamma(4) factors make the T evaluation a
+// bound: |e| is computed with 3.5 roundings ((1 - u)^3.5 at worst), covered by 1 + gamma(4) =
+// 1 + 4u, the least T value above (1 - u)^-3.5 in float (1 + gamma(2) = 1 + 2u is below it);
+// 1 - gamma(4) likewise for |n| and the final 1 + gamma(4) for the difference and the quotient.
+// They correct the bound by a relative O(u) of itself, which no input can tell from half as much:
+// the computed bound takes every component's worst case at once.
 template <class T> T direction_error(const vec3<T>& n, const vec3<T>& e) {
   const T ln = glm::length(n), le = glm::length(e) * (T(1) + gamma<T>(4));
   if (!(ln > le * T(2)) || !std::isfinite(ln)) return T(1);
@@ -67,27 +79,35 @@ template <class T> T direction_error(const vec3<T>& n, const vec3<T>& e) {
 
 // The point a + u (b - a) + v (c - a) of the triangle's plane (barycentrics of b and c).
 // p = fl(fl(a + fl(u e1)) + fl(v e2)) with e1 = fl(b - a), e2 = fl(c - a): |p - X| <=
-// gamma(2)|a| + gamma(4)|u||b - a| + gamma(3)|v||c - a| per component; evaluated in T as
-// gamma(6) (|a| + |u e1| + |v e2|), which covers both |b - a| <= |e1| / (1 - u) and the
-// rounding of the bound's own evaluation (a relative (1 - u)^4 on a positive sum).
+// gamma(2)|a| + gamma(4)|u||b - a| + gamma(3)|v||c - a| per component, and |b - a| <= |e1| (1 + u)
+// (a rounding to nearest is within u of its result): at most 4u (1 + 5u) S, S = |a| + |u e1| +
+// |v e2|. S, its product with gamma and gamma itself round 5 times (a relative (1 - u)^5), so
+// gamma(5) S is the least gamma(n) S that bounds the error (gamma(4) (1 - u)^5 < 4u). Reached:
+// 0.76 of the bound (3.8u S) on the pinned edge cases.
 template <class T> SurfacePoint<T> triangle_point(const Triangle<T>& tri, T u, T v) {
   using detail::vabs;
   SurfacePoint<T> s;
   const vec3<T> e1 = tri.b - tri.a, e2 = tri.c - tri.a;
   s.p = (tri.a + u * e1) + v * e2;
-  s.p_error = gamma<T>(6) * ((vabs(tri.a) + std::fabs(u) * vabs(e1)) + std::fabs(v) * vabs(e2));
+  s.p_error = gamma<T>(5) * ((vabs(tri.a) + std::fabs(u) * vabs(e1)) + std::fabs(v) * vabs(e2));
   s.n = glm::cross(e1, e2);
-  // e1, e2 carry one rounding each: |e - E| <= u |e| (1 + u).
-  const vec3<T> ee1 = gamma<T>(2) * vabs(e1), ee2 = gamma<T>(2) * vabs(e2);
+  // e1, e2 carry one rounding each: |e - E| <= u |e| (exact: a power-of-two scaling). Halving
+  // it, or cross_error's gamma(3), moves n_error by less than a third of itself, while the exact
+  // angle reaches only part of the bound (every component's worst case at once): not refuted by
+  // an input (docs/bounds/hit_point.md).
+  const vec3<T> ee1 = unit_roundoff<T>() * vabs(e1), ee2 = unit_roundoff<T>() * vabs(e2);
   s.n_error = detail::direction_error(s.n, detail::cross_error(e1, ee1, e2, ee2));
   return s;
 }
 
 // The bilinear patch's point P(u, v) = p00 + u e10 + v e01 + u v q (e10 = p10 - p00,
 // e01 = p01 - p00, q = p11 - p10 - p01 + p00, each computed in T). The twist q carries up to
-// gamma(3) m_q (m_q = |p11| + |p10| + |p01| + |p00|), each product up to two roundings (uv q: three),
-// the four-term sum three more: |p - X| <= gamma(5) (|p00| + |u E10| + |v E01| + |uv Q|) +
-// gamma(4) |uv| m_q, evaluated in T as gamma(8) (|p00| + |u e10| + |v e01| + |uv| (|q| + m_q)).
+// gamma(3) m_q (m_q = |p11| + |p10| + |p01| + |p00|). Per term of p: |p00| three sums (3u), u e10
+// its edge's rounding, the product and three sums (5u, with |E10| <= |e10| (1 + u)), v e01 4u,
+// uv q the product uv, the product and one sum (3u) plus |uv| gamma(3) m_q: at most 5u (1 + O(u))
+// of S = |p00| + |u e10| + |v e01| + |uv| (|q| + m_q). The 5u terms' evaluation rounds 6 times
+// (two sums after the product, the product with gamma, gamma's own; m_q's coefficient is only 3u),
+// so gamma(6) S is the least gamma(n) S that bounds the error. Reached: 0.75 of it (4.5u S).
 // The normal is dP/du x dP/dv at (u, v) with dP/du = e10 + v q, dP/dv = e01 + u q.
 template <class T> SurfacePoint<T> patch_point(const Patch<T>& pt, T u, T v) {
   using detail::vabs;
@@ -98,12 +118,15 @@ template <class T> SurfacePoint<T> patch_point(const Patch<T>& pt, T u, T v) {
   s.p = ((pt.p00 + u * e10) + v * e01) + uv * q;
   // |q - Q| <= gamma(3) (|p11| + |p10| + |p01| + |p00|): kept apart from the sum's own rounding.
   const vec3<T> mq = ((vabs(pt.p11) + vabs(pt.p10)) + vabs(pt.p01)) + vabs(pt.p00);
-  s.p_error = gamma<T>(8) * (((vabs(pt.p00) + std::fabs(u) * vabs(e10)) + std::fabs(v) * vabs(e01)) +
+  s.p_error = gamma<T>(6) * (((vabs(pt.p00) + std::fabs(u) * vabs(e10)) + std::fabs(v) * vabs(e01)) +
                               std::fabs(uv) * (vabs(q) + mq));
   const vec3<T> du = e10 + v * q, dv = e01 + u * q;
-  // du, dv: |e10 - E10| <= gamma(1)|e10|-ish, v q with q's error; bounded generously by gamma(6).
-  const vec3<T> edu = gamma<T>(6) * ((vabs(e10) + std::fabs(v) * (vabs(q) + mq)));
-  const vec3<T> edv = gamma<T>(6) * ((vabs(e01) + std::fabs(u) * (vabs(q) + mq)));
+  // du = fl(e10 + fl(v q)): e10's rounding and the sum's (2u |e10|), the product's and the sum's
+  // (2u |v q|), q's error |v| gamma(3) m_q: at most 3u (1 + O(u)) of |e10| + |v| (|q| + m_q), whose
+  // evaluation (m_q's three sums, two more, a product, the product with gamma and gamma's own
+  // rounding) loses (1 - u)^7 at most: gamma(4) (gamma(3) (1 - u)^7 < 3u).
+  const vec3<T> edu = gamma<T>(4) * ((vabs(e10) + std::fabs(v) * (vabs(q) + mq)));
+  const vec3<T> edv = gamma<T>(4) * ((vabs(e01) + std::fabs(u) * (vabs(q) + mq)));
   s.n = glm::cross(du, dv);
   s.n_error = detail::direction_error(s.n, detail::cross_error(du, edu, dv, edv));
   // Curvature: P(u + a, v + b) - (X + a dP/du + b dP/dv) = a b Q, so a surface point Y near X is
@@ -116,9 +139,12 @@ template <class T> SurfacePoint<T> patch_point(const Patch<T>& pt, T u, T v) {
 }
 
 // The radial projection of a point q (near the sphere) onto it: p = c + r (q - c) / |q - c|.
-// With n = fl((q - c) / fl(|q - c|)), each n_c = N_c (1 + eta), |eta| <= gamma(6) (N the exact
-// unit radial direction of q); p_c = fl(c_c + fl(r n_c)): |p_c - X_c| <= gamma(8) (|c_c| + r |N_c|),
-// evaluated as gamma(10) (|c_c| + r |n_c|).
+// With w = fl(q - c) (one rounding per component), |w| = fl(sqrt(fl(w.w))) (the squares' and sums'
+// roundings, with w's, make w.w = |W|^2 (1 +- u)^5; the root halves that and rounds once:
+// (1 +- u)^3.5) and the division, each n_c = N_c (1 + eta), |eta| <= (1 + u)^5.5 - 1 (N the exact
+// unit radial direction of q); p_c = fl(c_c + fl(r n_c)): |p_c - X_c| <= u |c_c| + 7.5u (1 + O(u))
+// r |n_c|. The evaluation of the bound rounds 4 times, so gamma(8) (|c_c| + r |n_c|) is the least
+// gamma(n) that covers it. Reached: 0.72 of it (5.8u) on the pinned edge cases (q near the sphere).
 template <class T> SurfacePoint<T> sphere_point(const Sphere<T>& sp, const vec3<T>& q) {
   using detail::vabs;
   SurfacePoint<T> s;
@@ -126,9 +152,14 @@ template <class T> SurfacePoint<T> sphere_point(const Sphere<T>& sp, const vec3<
   const T len = glm::length(w);
   s.n = w / len;
   s.p = sp.c + sp.r * s.n;
-  s.p_error = gamma<T>(10) * (vabs(sp.c) + sp.r * vabs(s.n));
-  s.n_error = gamma<T>(8);  // |n - N| <= gamma(6) |N| per component: the sine is below sqrt(3) gamma(6)
-  s.curvature = T(1) / (T(2) * sp.r) * (T(1) + gamma<T>(4));
+  s.p_error = gamma<T>(8) * (vabs(sp.c) + sp.r * vabs(s.n));
+  // The direction of n is that of (W_c (1 + e_c)), |e_c| <= 2u + u^2 (w's rounding and the
+  // division's; |w| scales every component alike, so its error does not turn n): the sine is at most
+  // (2u + u^2) / (1 - 2u - u^2) < gamma(3). Reached: 0.53 of it (1.6u).
+  s.n_error = gamma<T>(3);
+  // The surface is exactly |Y - X|^2 / (2r) off X's tangent plane; fl(1 / (2r)) may be half an ULP
+  // below that, its successor is not (the least T value that always bounds it).
+  s.curvature = next_up(T(1) / (T(2) * sp.r));
   return s;
 }
 

@@ -189,8 +189,16 @@ template <class T> vec3<T> offset_point_error_bound(const SurfacePoint<T>& sp, c
     const T proj = glm::dot(vabs(n), e);
     const T d0 = (proj + T(2) * sigma * (le + lu)) / (T(1) - T(2) * sigma * sigma);
     // The surface comes within curvature * rho^2 of X's tangent plane, rho <= |e| + d0 + |ulp|.
+    // The factors make the T evaluation an upper bound of the exact formula (docs/bounds/offset.md,
+    // "Rounding of the offset"): d0 carries at most 7.7 roundings of positive terms (1 - u)^7.7,
+    // rho 9.7, the curvature term 21.3 (covered by 1 + gamma(23) = 1 + 24u in float, the least
+    // such T value), then the sum, the product with 1 + gamma(11) and the offset's product with
+    // n_c: (1 - u)^10.7, covered by 1 + gamma(11) = 1 + 12u. Halving either changes d by about
+    // 10u of itself, far inside the slack of p_error (the pinned edge cases reach 0.76 of it at
+    // most) and of the one-ULP step away below: no input can tell it from half as much.
     const T rho = le + d0 + lu;
-    d = (d0 + T(2) * sp.curvature * rho * rho) * (T(1) + gamma<T>(16));
+    const T bend = T(2) * sp.curvature * rho * rho * (T(1) + gamma<T>(23));
+    d = (d0 + bend) * (T(1) + gamma<T>(11));
   } else {
     d = T(4) * (le + lu);
   }

@@ -1,0 +1,161 @@
+// Searches for hit-point inputs at the edge of isect/hit_point.hpp's p_error bounds: inputs whose
+// exact error |p_c - X_c| exceeds half the bound (so a halved bound fails on them). Hill climbing
+// over the low bits of float inputs, objective |p_c - X_c| / p_error_c with X_c in __float128
+// (exact for the triangle and patch at these magnitudes; 113-bit sqrt for the sphere). The test
+// (tests/oracle/hit_point_edges.cpp) pins the found inputs as hex floats and re-checks them with
+// GMP / MPFR, so this program only finds candidates; it is not part of the build.
+//   g++ -std=c++17 -O2 -ffp-contract=off -Iintersect/include scripts/hit-point-edges.cpp \
+//       -lquadmath -o /tmp/hpe && /tmp/hpe [triangle|patch|sphere|sphere-normal] [restarts]
+#include <quadmath.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "isect/hit_point.hpp"
+
+using namespace isect;
+using Q = __float128;
+
+namespace {
+struct Rng {
+  unsigned long long s;
+  unsigned long long next() {
+    unsigned long long z = (s += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  }
+  double uni() { return double(next() >> 11) * 0x1p-53; }
+  int below(int n) { return int(next() % (unsigned long long)n); }
+};
+
+// A float near a power of two (just above it) or anywhere in its binade, random sign.
+float pick(Rng& g, int emin, int emax) {
+  const int e = emin + g.below(emax - emin + 1);
+  float m = g.below(2) ? float(1 + g.below(64) * 0x1p-23) : float(1 + g.uni());
+  if (g.below(2)) m = -m;
+  return std::ldexp(m, e);
+}
+float nudge(Rng& g, float x) {
+  const int k = g.below(16) - 8;
+  float r = x;
+  for (int i = 0; i < std::abs(k); ++i) r = k > 0 ? std::nextafter(r, HUGE_VALF) : std::nextafter(r, -HUGE_VALF);
+  return r;
+}
+
+// The objective for one candidate: the ratio for component 0 (the others are filled arbitrarily).
+using Vec = std::vector<float>;
+double tri_ratio(const Vec& x) {
+  const Triangle<float> t{{x[0], 1, 2}, {x[1], 3, 1}, {x[2], 2, 5}};
+  const float u = x[3], v = x[4];
+  if (!(u >= 0 && v >= 0 && double(u) + double(v) <= 1)) return 0;
+  const SurfacePoint<float> s = triangle_point(t, u, v);
+  const Q X = Q(x[0]) + Q(u) * (Q(x[1]) - Q(x[0])) + Q(v) * (Q(x[2]) - Q(x[0]));
+  return double(fabsq(Q(s.p.x) - X) / Q(s.p_error.x));
+}
+double patch_ratio(const Vec& x) {
+  const Patch<float> p{{x[0], 0, 0}, {x[1], 1, 0}, {x[2], 0, 1}, {x[3], 1, 1}};
+  const float u = x[4], v = x[5];
+  if (!(u >= 0 && u <= 1 && v >= 0 && v <= 1)) return 0;
+  const SurfacePoint<float> s = patch_point(p, u, v);
+  const Q U = u, V = v;
+  const Q X = (1 - U) * (1 - V) * Q(x[0]) + U * (1 - V) * Q(x[1]) + (1 - U) * V * Q(x[2]) + U * V * Q(x[3]);
+  return double(fabsq(Q(s.p.x) - X) / Q(s.p_error.x));
+}
+int sphere_comp = 0;
+bool sphere_normal = false;
+double sphere_ratio(const Vec& x) {
+  const Sphere<float> sp{{x[0], x[1], x[2]}, x[3]};
+  if (!(x[3] > 0)) return 0;
+  const vec3<float> q{x[4], x[5], x[6]};
+  const SurfacePoint<float> s = sphere_point(sp, q);
+  Q w[3], n2 = 0;
+  for (int c = 0; c < 3; ++c) { w[c] = Q(q[c]) - Q(sp.c[c]); n2 += w[c] * w[c]; }
+  const Q len = sqrtq(n2);
+  if (fabsq(len - Q(sp.r)) > Q(sp.r) * Q(0x1p-10)) return 0;  // q near the sphere
+  if (sphere_normal) {
+    // sin(angle(n, W))^2 = |n x W|^2 / (|n|^2 |W|^2), against n_error^2.
+    const Q n[3] = {s.n.x, s.n.y, s.n.z};
+    const Q x = n[1] * w[2] - n[2] * w[1], y = n[2] * w[0] - n[0] * w[2], z = n[0] * w[1] - n[1] * w[0];
+    const Q s2 = (x * x + y * y + z * z) / ((n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) * n2);
+    return double(sqrtq(s2) / Q(s.n_error));
+  }
+  double best = 0;
+  for (int c = 0; c < 3; ++c) {
+    const Q X = Q(sp.c[c]) + Q(sp.r) * w[c] / len;
+    const double r = double(fabsq(Q(s.p[c]) - X) / Q(s.p_error[c]));
+    if (r > best) { best = r; sphere_comp = c; }
+  }
+  return best;
+}
+
+Vec tri_start(Rng& g) {
+  const int e = g.below(20) - 10;
+  Vec x(5);
+  x[1] = pick(g, e, e);                       // b: sets the scale
+  x[0] = g.below(3) ? pick(g, e - 26, e - 20) : pick(g, e - 8, e);  // a: tiny or comparable
+  x[2] = pick(g, e - 30, e);                   // c
+  x[3] = g.below(2) ? float(0.5 + 0.5 * g.uni()) : pick(g, -3, -1);
+  if (x[3] < 0) x[3] = -x[3];
+  x[4] = std::fabs(pick(g, -30, -4));
+  return x;
+}
+Vec patch_start(Rng& g) {
+  const int e = g.below(20) - 10;
+  Vec x(6);
+  for (int i = 0; i < 4; ++i) x[i] = g.below(3) ? pick(g, e, e) : pick(g, e - 26, e);
+  x[4] = float(g.uni());
+  x[5] = float(g.uni());
+  return x;
+}
+// q = c + r dir (rounded), dir a random unit vector: a point near the sphere.
+void sphere_q(Rng& g, Vec& x) {
+  double d[3], l = 0;
+  for (double& c : d) { c = g.uni() * 2 - 1; l += c * c; }
+  for (int i = 0; i < 3; ++i) x[4 + i] = float(double(x[i]) + double(x[3]) * d[i] / std::sqrt(l));
+}
+Vec sphere_start(Rng& g) {
+  const int e = g.below(16) - 8;
+  Vec x(7);
+  for (int i = 0; i < 3; ++i) x[i] = g.below(2) ? pick(g, e - 28, e - 20) : pick(g, e - 4, e + 4);
+  x[3] = std::fabs(pick(g, e, e));
+  sphere_q(g, x);
+  return x;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string what = argc > 1 ? argv[1] : "triangle";
+  if (what == "sphere-normal") { what = "sphere"; sphere_normal = true; }
+  const int restarts = argc > 2 ? std::atoi(argv[2]) : 200;
+  std::function<double(const Vec&)> f = what == "patch" ? patch_ratio : what == "sphere" ? sphere_ratio : tri_ratio;
+  std::function<Vec(Rng&)> start = what == "patch" ? patch_start : what == "sphere" ? sphere_start : tri_start;
+  Rng g{12345};
+  double best = 0;
+  Vec bx;
+  for (int r = 0; r < restarts; ++r) {
+    Vec x = start(g);
+    double fx = f(x);
+    for (int it = 0; it < 4000; ++it) {
+      Vec y = x;
+      const int i = g.below(int(y.size()));
+      if (g.below(8)) y[i] = nudge(g, y[i]);
+      else if (what != "sphere" || i < 4) y[i] = start(g)[i];
+      else sphere_q(g, y);
+      const double fy = f(y);
+      if (fy >= fx) { x = y; fx = fy; }
+    }
+    if (fx > best) { best = fx; bx = x; }
+    if (fx > 0.5) {
+      std::printf("%.4f", fx);
+      for (float v : x) std::printf(" %a", double(v));
+      if (what == "sphere") { f(x); std::printf(" comp %d", sphere_comp); }
+      std::printf("\n");
+    }
+  }
+  std::printf("best %.4f\n", best);
+}

@@ -1,0 +1,133 @@
+// The hit-point bounds of isect/hit_point.hpp at their edge: inputs (found by
+// scripts/hit-point-edges.cpp, pinned here as hex floats) whose exact error lies inside each bound
+// but beyond half of it, so a halved constant fails here. Exact arithmetic: GMP rationals for the
+// triangle, the patch and the sphere's normal angle, MPFR at 256 bits for the sphere's point.
+#include <catch2/catch.hpp>
+
+#include <gmpxx.h>
+#include <mpfr.h>
+
+#include <cmath>
+
+#include "isect/hit_point.hpp"
+
+using namespace isect;
+
+namespace {
+mpq_class q(float x) { return mpq_class(double(x)); }
+mpq_class qabs(const mpq_class& x) { return x < 0 ? mpq_class(-x) : x; }
+
+// err / bound for one component, as a double, with the two exact checks the test is about.
+void check_edge(const mpq_class& err, float bound) {
+  INFO("error / bound = " << mpq_class(err / q(bound)).get_d());
+  CHECK(err <= q(bound));                   // the bound holds
+  CHECK(err > q(bound) / 2);                // half of it would not
+}
+}  // namespace
+
+TEST_CASE("triangle_point: pinned inputs whose exact error is beyond half of p_error") {
+  // a.x, b.x, c.x, u, v (the other coordinates fixed): error 0.76 of gamma(5) (|a| + |u e1| + |v e2|).
+  const float cases[][5] = {
+      {-0x1.0001p-15f, 0x1.fffe86p-5f, 0x1.fff842p-3f, 0x1.03ad9cp-3f, 0x1.d82b6ap-24f},
+      {-0x1.1d0a3p-25f, -0x1.000004p-1f, -0x1.72dd62p+5f, 0x1.fffffep-4f, 0x1.8289f2p-29f},
+      {0x1.c5dd56p-21f, -0x1.00000ap+4f, -0x1.40a4b4p+4f, 0x1.fffffep-4f, 0x1.0fda7ap-18f},
+  };
+  for (const auto& x : cases) {
+    const Triangle<float> t{{x[0], 1, 2}, {x[1], 3, 1}, {x[2], 2, 5}};
+    const SurfacePoint<float> s = triangle_point(t, x[3], x[4]);
+    const mpq_class X = q(x[0]) + q(x[3]) * (q(x[1]) - q(x[0])) + q(x[4]) * (q(x[2]) - q(x[0]));
+    check_edge(qabs(q(s.p.x) - X), s.p_error.x);
+  }
+}
+
+TEST_CASE("patch_point: pinned inputs whose exact error is beyond half of p_error") {
+  // p00.x, p10.x, p01.x, p11.x, u, v: error 0.75 of gamma(6) S.
+  const float cases[][6] = {
+      {-0x1p-22f, 0x1.1176dcp+2f, 0x1.00008p-6f, 0x1.e52a76p-9f, 0x1.fa05cap-1f, 0x1.413beap-6f},
+      {0x1.ffffcp-6f, 0x1.0da82p+0f, -0x1.ffff1ep-4f, -0x1.fffb2ap-9f, 0x1.fede0ep-1f, 0x1.3a9544p-6f},
+      {-0x1.f289p-5f, -0x1.80a55cp+3f, 0x1.00049cp-21f, -0x1.ffff3ep-33f, 0x1.598f6ep-1f, 0x1.13bd12p-8f},
+  };
+  for (const auto& x : cases) {
+    const Patch<float> p{{x[0], 0, 0}, {x[1], 1, 0}, {x[2], 0, 1}, {x[3], 1, 1}};
+    const SurfacePoint<float> s = patch_point(p, x[4], x[5]);
+    const mpq_class U = q(x[4]), V = q(x[5]), one = 1;
+    const mpq_class X = (one - U) * (one - V) * q(x[0]) + U * (one - V) * q(x[1]) + (one - U) * V * q(x[2]) + U * V * q(x[3]);
+    check_edge(qabs(q(s.p.x) - X), s.p_error.x);
+  }
+}
+
+namespace {
+struct SphereCase {
+  float c[3], r, q[3];
+  int comp;
+};
+}  // namespace
+
+TEST_CASE("sphere_point: pinned points near the sphere whose exact error is beyond half of p_error") {
+  // c, r, q (|q - c| within 2^-10 r of r), the component at the edge: error 0.72 of gamma(8) (|c_c| + r |n_c|).
+  const SphereCase cases[] = {
+      {{-0x1.000068p-2f, -0x1.e424cap-2f, 0x1p-24f}, 0x1.00000cp+2f, {-0x1.28dd3ep+1f, -0x1.d448f8p+1f, 0x1.40c0e4p+0f}, 2},
+      {{0x1.5137p-21f, -0x1.00005p-12f, 0x1.e8a68p-30f}, 0x1.1764bcp-8f, {0x1.0ac2a8p-13f, -0x1.1d589cp-8f, 0x1.27280ep-10f}, 0},
+      {{-0x1.20fa26p-7f, -0x1.4947b6p-30f, 0x1.3f1c4p-20f}, 0x1.00007cp-4f, {-0x1.73a0bp-5f, 0x1.9f59f8p-5f, -0x1.013f8ep-14f}, 2},
+  };
+  mpfr_t s2, t, w[3];
+  mpfr_inits2(256, s2, t, w[0], w[1], w[2], (mpfr_ptr)nullptr);
+  for (const SphereCase& k : cases) {
+    const Sphere<float> sph{{k.c[0], k.c[1], k.c[2]}, k.r};
+    const SurfacePoint<float> sp = sphere_point(sph, vec3<float>{k.q[0], k.q[1], k.q[2]});
+    mpfr_set_zero(s2, 1);
+    for (int c = 0; c < 3; ++c) {
+      mpfr_set_d(w[c], double(k.q[c]), MPFR_RNDN);
+      mpfr_sub_d(w[c], w[c], double(k.c[c]), MPFR_RNDN);  // exact at 256 bits
+      mpfr_sqr(t, w[c], MPFR_RNDN);
+      mpfr_add(s2, s2, t, MPFR_RNDN);
+    }
+    mpfr_sqrt(s2, s2, MPFR_RNDN);
+    for (int c = 0; c < 3; ++c) {
+      mpfr_div(t, w[c], s2, MPFR_RNDN);
+      mpfr_mul_d(t, t, double(k.r), MPFR_RNDN);
+      mpfr_add_d(t, t, double(k.c[c]), MPFR_RNDN);  // X_c (relative error ~2^-250)
+      mpfr_sub_d(t, t, double(sp.p[c]), MPFR_RNDN);
+      mpfr_abs(t, t, MPFR_RNDN);
+      INFO("component " << c << ": error / bound = " << mpfr_get_d(t, MPFR_RNDN) / double(sp.p_error[c]));
+      CHECK(mpfr_cmp_d(t, double(sp.p_error[c]) * (1 - 1e-30)) <= 0);
+      if (c == k.comp) CHECK(mpfr_cmp_d(t, double(sp.p_error[c]) * 0.5 * (1 + 1e-30)) > 0);
+    }
+  }
+  mpfr_clears(s2, t, w[0], w[1], w[2], (mpfr_ptr)nullptr);
+}
+
+TEST_CASE("sphere_point: pinned points whose normal is turned beyond half of n_error") {
+  // c, r, q: sin(angle(n, q - c)) is 0.53 of gamma(3).
+  const SphereCase cases[] = {
+      {{0x1.000002p-17f, 0x1.cccedp+3f, -0x1p-19f}, 0x1.8def4cp+7f, {-0x1.0e4ec4p+7f, 0x1.2d8f72p+7f, 0x1.a163eap+5f}, 0},
+      {{-0x1.e1be5cp+4f, -0x1.8f0ca8p-15f, -0x1.fe5cdap-20f}, 0x1.7dbd5ep+5f, {-0x1.285012p+5f, -0x1.07aa1cp+5f, 0x1.0e71dcp+5f}, 0},
+      {{0x1.6b758p-14f, 0x1.cdd768p+2f, -0x1p-19f}, 0x1.711bc6p+5f, {0x1.905f96p+1f, 0x1.3d399cp+5f, 0x1.054dap+5f}, 0},
+  };
+  for (const SphereCase& k : cases) {
+    const Sphere<float> sph{{k.c[0], k.c[1], k.c[2]}, k.r};
+    const SurfacePoint<float> sp = sphere_point(sph, vec3<float>{k.q[0], k.q[1], k.q[2]});
+    mpq_class W[3], n[3];
+    for (int c = 0; c < 3; ++c) { W[c] = q(k.q[c]) - q(k.c[c]); n[c] = q(sp.n[c]); }
+    const mpq_class x = n[1] * W[2] - n[2] * W[1], y = n[2] * W[0] - n[0] * W[2], z = n[0] * W[1] - n[1] * W[0];
+    // sin^2 = |n x W|^2 / (|n|^2 |W|^2), compared with n_error^2 and (n_error / 2)^2 exactly.
+    const mpq_class lhs = x * x + y * y + z * z;
+    const mpq_class nw = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) * (W[0] * W[0] + W[1] * W[1] + W[2] * W[2]);
+    const mpq_class e2 = q(sp.n_error) * q(sp.n_error);
+    INFO("sin / n_error = " << std::sqrt(mpq_class(lhs / nw).get_d()) / double(sp.n_error));
+    CHECK(lhs <= e2 * nw);
+    CHECK(lhs > e2 / 4 * nw);
+  }
+}
+
+TEST_CASE("sphere_point: the curvature bound is at least 1 / (2r), also where 1 / (2r) rounds down") {
+  int rounded_down = 0;
+  for (int i = 1; i <= 200; ++i) {
+    const float r = float(i) * 0.375f;
+    const SurfacePoint<float> sp = sphere_point(Sphere<float>{{0, 0, 0}, r}, vec3<float>{r, 0, 0});
+    // k (2r) >= 1, exact in double (a product of two floats).
+    CHECK(double(sp.curvature) * (2.0 * double(r)) >= 1.0);
+    if (double(1.0f / (2.0f * r)) * (2.0 * double(r)) < 1.0) ++rounded_down;
+  }
+  CHECK(rounded_down > 20);  // the edge is exercised: without the step up these would fail
+}
