@@ -5,7 +5,7 @@
 // (tests/oracle/hit_point_edges.cpp) pins the found inputs as hex floats and re-checks them with
 // GMP / MPFR, so this program only finds candidates; it is not part of the build.
 //   g++ -std=c++17 -O2 -ffp-contract=off -Iintersect/include scripts/hit-point-edges.cpp \
-//       -lquadmath -o /tmp/hpe && /tmp/hpe [triangle|patch|sphere|sphere-normal] [restarts]
+//       -lquadmath -o /tmp/hpe && /tmp/hpe [triangle|triangle-normal|patch|sphere|sphere-normal] [restarts]
 #include <quadmath.h>
 
 #include <cmath>
@@ -93,6 +93,24 @@ double sphere_ratio(const Vec& x) {
   return best;
 }
 
+// The triangle's normal: sin(angle(n, N)) / n_error, N = (b - a) x (c - a) exactly.
+double trin_ratio(const Vec& x) {
+  const Triangle<float> t{{x[0], x[1], x[2]}, {x[3], x[4], x[5]}, {x[6], x[7], x[8]}};
+  const SurfacePoint<float> s = triangle_point(t, 0.25f, 0.25f);
+  if (!(s.n_error < 1)) return 0;
+  Q e1[3], e2[3], n[3] = {s.n.x, s.n.y, s.n.z};
+  for (int c = 0; c < 3; ++c) { e1[c] = Q(x[3 + c]) - Q(x[c]); e2[c] = Q(x[6 + c]) - Q(x[c]); }
+  const Q N[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+  const Q cx = n[1] * N[2] - n[2] * N[1], cy = n[2] * N[0] - n[0] * N[2], cz = n[0] * N[1] - n[1] * N[0];
+  const Q s2 = (cx * cx + cy * cy + cz * cz) / ((n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) * (N[0] * N[0] + N[1] * N[1] + N[2] * N[2]));
+  return double(sqrtq(s2) / Q(s.n_error));
+}
+Vec trin_start(Rng& g) {
+  const int e = g.below(20) - 10;
+  Vec x(9);
+  for (int i = 0; i < 9; ++i) x[i] = pick(g, e - 6, e);
+  return x;
+}
 Vec tri_start(Rng& g) {
   const int e = g.below(20) - 10;
   Vec x(5);
@@ -132,8 +150,10 @@ int main(int argc, char** argv) {
   std::string what = argc > 1 ? argv[1] : "triangle";
   if (what == "sphere-normal") { what = "sphere"; sphere_normal = true; }
   const int restarts = argc > 2 ? std::atoi(argv[2]) : 200;
-  std::function<double(const Vec&)> f = what == "patch" ? patch_ratio : what == "sphere" ? sphere_ratio : tri_ratio;
-  std::function<Vec(Rng&)> start = what == "patch" ? patch_start : what == "sphere" ? sphere_start : tri_start;
+  std::function<double(const Vec&)> f = what == "patch" ? patch_ratio : what == "sphere" ? sphere_ratio
+                                        : what == "triangle-normal" ? trin_ratio : tri_ratio;
+  std::function<Vec(Rng&)> start = what == "patch" ? patch_start : what == "sphere" ? sphere_start
+                                   : what == "triangle-normal" ? trin_start : tri_start;
   Rng g{12345};
   double best = 0;
   Vec bx;

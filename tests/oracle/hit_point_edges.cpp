@@ -56,6 +56,33 @@ TEST_CASE("patch_point: pinned inputs whose exact error is beyond half of p_erro
   }
 }
 
+TEST_CASE("triangle_point: pinned triangles whose normal is turned beyond half of n_error") {
+  // a, b, c (9 floats) at (u, v) = (1/4, 1/4): sin(angle(n, N)) is 0.70 to 0.75 of n_error, and
+  // above the bound with cross_error's rounding term halved for the last two.
+  const float cases[][9] = {
+      {-0x1.00002p+1f, 0x1.00007cp+7f, 0x1.088924p+3f, 0x1.e70f7cp-10f, -0x1.92462cp+8f, -0x1.000038p+8f,
+       0x1.00005cp+6f, -0x1.480802p-4f, 0x1.00001ap+3f},
+      {-0x1.af1602p-5f, 0x1.00005cp+6f, -0x1.00001ap+0f, 0x1.00006ap+4f, -0x1.4bdp-6f, -0x1.000044p+0f,
+       -0x1.fc2eb2p-9f, -0x1.35bd62p+6f, 0x1.000308p+5f},
+      {-0x1.31302p-10f, -0x1.00018ep+9f, 0x1.93e30ep-12f, 0x1.ffffe4p+5f, 0x1.00006p+4f, 0x1.4ca414p-6f,
+       0x1.00009p-5f, 0x1.fb104p+3f, -0x1.00003ap+6f},
+  };
+  for (const auto& x : cases) {
+    const Triangle<float> t{{x[0], x[1], x[2]}, {x[3], x[4], x[5]}, {x[6], x[7], x[8]}};
+    const SurfacePoint<float> sp = triangle_point(t, 0.25f, 0.25f);
+    mpq_class e1[3], e2[3], n[3];
+    for (int c = 0; c < 3; ++c) { e1[c] = q(x[3 + c]) - q(x[c]); e2[c] = q(x[6 + c]) - q(x[c]); n[c] = q(sp.n[c]); }
+    const mpq_class N[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+    const mpq_class cx = n[1] * N[2] - n[2] * N[1], cy = n[2] * N[0] - n[0] * N[2], cz = n[0] * N[1] - n[1] * N[0];
+    const mpq_class lhs = cx * cx + cy * cy + cz * cz;
+    const mpq_class nn = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) * (N[0] * N[0] + N[1] * N[1] + N[2] * N[2]);
+    const mpq_class e2b = q(sp.n_error) * q(sp.n_error);
+    INFO("sin / n_error = " << std::sqrt(mpq_class(lhs / nn).get_d()) / double(sp.n_error));
+    CHECK(lhs <= e2b * nn);
+    CHECK(lhs > e2b / 4 * nn);
+  }
+}
+
 namespace {
 struct SphereCase {
   float c[3], r, q[3];

@@ -59,9 +59,10 @@ template <class T> using RcpWide = typename detail::RobustWide<T>::type;
 // scripts/mutants.list. 8 u_W keeps every step of the proof first order and the entry a true lower
 // bound; 6 u_W (1 -+ 6u_W exact, |t| c rounded once) would too, 2^-29 of a float ULP apart.
 // Halved, narrow = 2 u_T fails the proof at first order ((1 - 2u)(1 + u)^3 = 1 + u), but no input
-// is known that it misses: on the far-origin edges (tests/intersect/box_widening_cases.hpp) the
-// unwidened narrow form misses 14 % of the rays and 1 u_T none; a touching ray needs its three T
-// roundings near their worst at both ends, against each other (docs/bounds/box.md).
+// is known that it misses: on the far-origin edges (tests/intersect/box_widening_cases.hpp, in the
+// narrow form whatever their range) the unwidened form misses 14 % of the rays and 1 u_T none; a
+// touching ray needs its three T roundings near their worst at both ends, against each other, and
+// a search for one found none (docs/bounds/box.md, "Halved constants").
 template <class T> struct RcpWidening {
   using W = RcpWide<T>;
   static constexpr W wide = W(8) * unit_roundoff<W>();

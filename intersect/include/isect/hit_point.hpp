@@ -18,8 +18,10 @@
 //   (0 for planes; 1/(2r) for a sphere; for a patch from its twist vector, see the doc).
 // - Each constant below is the least the evaluation in T admits (the argument beside it; the full
 //   derivations in docs/bounds/hit_point.md). tests/oracle/hit_point_edges.cpp pins inputs, found
-//   by scripts/hit-point-edges.cpp, whose exact error exceeds half of each p_error bound and of the
-//   sphere's n_error, so halving any of them fails a test.
+//   by scripts/hit-point-edges.cpp, whose exact error exceeds half of each p_error bound and of
+//   the triangle's and the sphere's n_error, so halving any of them fails a test. The parts that
+//   no input is known to reach at half (the triangle's edge errors, the patch's normal and
+//   curvature, direction_error's evaluation factors) say why where they are computed.
 // - The bounds assume no overflow or underflow in the operations (finite inputs of magnitude
 //   within about 2^±60 for float, 2^±500 for double). Non-finite inputs give a non-finite p, so
 //   the ray built from it fails valid_ray.
@@ -91,10 +93,10 @@ template <class T> SurfacePoint<T> triangle_point(const Triangle<T>& tri, T u, T
   s.p = (tri.a + u * e1) + v * e2;
   s.p_error = gamma<T>(5) * ((vabs(tri.a) + std::fabs(u) * vabs(e1)) + std::fabs(v) * vabs(e2));
   s.n = glm::cross(e1, e2);
-  // e1, e2 carry one rounding each: |e - E| <= u |e| (exact: a power-of-two scaling). Halving
-  // it, or cross_error's gamma(3), moves n_error by less than a third of itself, while the exact
-  // angle reaches only part of the bound (every component's worst case at once): not refuted by
-  // an input (docs/bounds/hit_point.md).
+  // e1, e2 carry one rounding each: |e - E| <= u |e| (exact: a power-of-two scaling). The angle
+  // reaches 0.75 of n_error on the pinned edge cases, and 1.07 of it with cross_error's gamma(3)
+  // halved; with this term halved the search reached 0.93 of the smaller bound, so no input is
+  // known that refutes half of it (docs/bounds/hit_point.md).
   const vec3<T> ee1 = unit_roundoff<T>() * vabs(e1), ee2 = unit_roundoff<T>() * vabs(e2);
   s.n_error = detail::direction_error(s.n, detail::cross_error(e1, ee1, e2, ee2));
   return s;
@@ -124,7 +126,8 @@ template <class T> SurfacePoint<T> patch_point(const Patch<T>& pt, T u, T v) {
   // du = fl(e10 + fl(v q)): e10's rounding and the sum's (2u |e10|), the product's and the sum's
   // (2u |v q|), q's error |v| gamma(3) m_q: at most 3u (1 + O(u)) of |e10| + |v| (|q| + m_q), whose
   // evaluation (m_q's three sums, two more, a product, the product with gamma and gamma's own
-  // rounding) loses (1 - u)^7 at most: gamma(4) (gamma(3) (1 - u)^7 < 3u).
+  // rounding) loses (1 - u)^7 at most: gamma(4) (gamma(3) (1 - u)^7 < 3u). No test compares the
+  // patch's normal with the exact one yet, so neither this nor its halving is tested.
   const vec3<T> edu = gamma<T>(4) * ((vabs(e10) + std::fabs(v) * (vabs(q) + mq)));
   const vec3<T> edv = gamma<T>(4) * ((vabs(e01) + std::fabs(u) * (vabs(q) + mq)));
   s.n = glm::cross(du, dv);
@@ -132,7 +135,8 @@ template <class T> SurfacePoint<T> patch_point(const Patch<T>& pt, T u, T v) {
   // Curvature: P(u + a, v + b) - (X + a dP/du + b dP/dv) = a b Q, so a surface point Y near X is
   // |a b| |Q| <= |Q| (a^2 + b^2) / 2 off the tangent plane, and (a^2 + b^2) <= |Y - X|^2 / sigma_min^2
   // to first order, sigma_min of [dP/du dP/dv] >= |du x dv| / (sqrt(2) max(|du|, |dv|)): the
-  // bound |Q| max(|du|,|dv|)^2 / |du x dv|^2, doubled for the first-order step.
+  // bound |Q| max(|du|,|dv|)^2 / |du x dv|^2, doubled for the first-order step. A first-order
+  // bound with a factor 2 of room, not a rounding bound; not tested as a margin.
   const T lq = glm::length(q), ln = glm::length(s.n), lm = std::max(glm::length(du), glm::length(dv));
   s.curvature = ln > T(0) ? T(2) * lq * (lm / ln) * (lm / ln) : std::numeric_limits<T>::infinity();
   return s;
