@@ -51,12 +51,12 @@ std::vector<std::string> split(const std::string& s) {
 
 // Returns whether a signal cut the run short (the families timed are written all the same).
 bool run_oracle(const Args& a, std::ostream& os) {
-  oracle::OracleBenchOptions o;
+  bench::OracleBenchOptions o;
   o.seed = a.seed;
   for (std::size_t i = 1; i < a.targets.size(); ++i) o.primitives.push_back(a.targets[i]);
   StopOnSignal stop;  // SIGINT/SIGTERM: the families timed so far are written, exit 1
   o.stop = stop.flag();
-  const auto rows = oracle::run_oracle_bench(o);
+  const auto rows = bench::run_oracle_bench(o);
   if (a.format == "md") {
     os << "| primitive | family | engine | cases | ns/case | fallback rate | exact stage rate |\n"
           "|---|---|---|---:|---:|---:|---:|\n";

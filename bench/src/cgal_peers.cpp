@@ -5,7 +5,7 @@
 //   The CGAL objects are built before the timed loop; only do_intersect is timed. Inputs CGAL's
 //   preconditions reject (NaN/Inf, zero direction, an empty range, a collinear triangle) are left
 //   out, so `cases` may be below the set's size.
-// - cgal_epeck_intersection: the oracle's cgal_epeck engine (Exact_predicates_exact_constructions
+// - cgal_epeck_intersection: the cgal_epeck engine (cgal_epeck_engine.hpp: the exact-constructions
 //   kernel, do_intersect + intersection() and t from the point, rounded to float32), timed on a
 //   prefix of the set (it takes microseconds per call).
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -16,7 +16,7 @@
 #include <cmath>
 #include <variant>
 
-#include "../../oracle/src/cgal_engine.hpp"
+#include "cgal_epeck_engine.hpp"
 #include "internal.hpp"
 #include "isect/fp.hpp"
 
@@ -87,7 +87,7 @@ std::vector<PeerTiming> cgal_triangle_peers(const TriangleSet& s, int reps, doub
   std::vector<PeerTiming> out;
   if (!q.empty()) out.push_back({"cgal_epick_do_intersect", "exact", q.size(), time_do_intersect(q, t, reps, min_rep_ms)});
   if (slow)
-    out.push_back(epeck_row(s, reps, min_rep_ms, [](auto& r, auto& tr) { return oracle::detail::cgal_epeck_triangle(r, tr); }));
+    out.push_back(epeck_row(s, reps, min_rep_ms, [](auto& r, auto& tr) { return cgal_epeck_triangle(r, tr); }));
   return out;
 }
 
@@ -106,7 +106,7 @@ std::vector<PeerTiming> cgal_box_peers(const BoxSet& s, int reps, double min_rep
   std::vector<PeerTiming> out;
   if (!q.empty()) out.push_back({"cgal_epick_do_intersect", "exact", q.size(), time_do_intersect(q, b, reps, min_rep_ms)});
   if (slow)
-    out.push_back(epeck_row(s, reps, min_rep_ms, [](auto& r, auto& bx) { return oracle::detail::cgal_epeck_box(r, bx); }));
+    out.push_back(epeck_row(s, reps, min_rep_ms, [](auto& r, auto& bx) { return cgal_epeck_box(r, bx); }));
   return out;
 }
 

@@ -27,19 +27,6 @@ inline bool valid_ray_input(const Ray<float>& r) {
 Answer triangle_exact_cgal(const Ray<float>& ray, const Triangle<float>& tri, unsigned need = kAll);
 Answer box_exact_cgal(const Ray<float>& ray, const Box<float>& box, unsigned need = kAll);
 
-// The `cgal_epeck` benchmark engine: CGAL's Exact_predicates_exact_constructions_kernel doing the
-// same job as the oracle with need = kT32: Ray_3 (from o + tmin d) against Triangle_3 /
-// Iso_cuboid_3 with do_intersect + intersection(), t from the intersection point (checked against
-// tmax exactly) and rounded correctly to float32 (the lazy number's interval first, its exact value
-// only when the interval does not round to one float), and the class. One difference from the
-// oracle: a ray in the triangle's plane that misses the triangle is a CGAL miss, not degenerate.
-struct EngineAnswer {
-  Class cls = Class::miss;
-  float t32 = 0;
-};
-EngineAnswer cgal_epeck_triangle(const Ray<float>& ray, const Triangle<float>& tri);
-EngineAnswer cgal_epeck_box(const Ray<float>& ray, const Box<float>& box);
-
 // Test only: CGAL's own do_intersect (EPECK) of the closed segment o + [tmin, tmax] d (a Ray_3 when
 // tmax = +inf) with the closed triangle / box. Valid, non-degenerate input only (a zero-area
 // triangle is a CGAL precondition violation); tmin < tmax.

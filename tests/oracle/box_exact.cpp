@@ -6,7 +6,7 @@
 
 #include "../../oracle/src/cgal_engine.hpp"
 #include "isect/casefile.hpp"
-#include "isect/oracle_bench.hpp"
+#include "isect/oracle_families.hpp"
 #include "triangle_box_support.hpp"
 
 using namespace tbtest;
@@ -156,23 +156,6 @@ TEST_CASE("oracle::box_exact: hit or miss agrees with CGAL's do_intersect on ran
   }
   CHECK(hits > 1000);
   CHECK(compared - hits > 1000);
-}
-
-TEST_CASE("oracle::box: the cgal_epeck bench engine does the same job (class, t32)") {
-  std::size_t compared = 0;
-  for (const std::string fam : {"random", "edges", "vertices", "grazing"}) {
-    for (const auto& c : oracle::make_box_cases(fam, 1000, 13)) {
-      const Answer e = oracle::box_exact(c.ray, c.box);
-      const auto g = isect::oracle::detail::cgal_epeck_box(c.ray, c.box);
-      if (g.cls != e.cls || g.t32 != e.t32) {
-        INFO(fam << ": " << describe(c.ray) << " " << describe(c.box) << " -> " << describe(e));
-        CHECK(g.cls == e.cls);
-        CHECK(g.t32 == e.t32);
-      }
-      ++compared;
-    }
-  }
-  CHECK(compared == 4000);
 }
 
 TEST_CASE("oracle::box: an entry at tmin = -0 is t = +0") {

@@ -10,7 +10,7 @@
 #include "isect/box_slab_rcp.hpp"
 #include "isect/bvh_node.hpp"
 #include "isect/oracle.hpp"
-#include "isect/oracle_bench.hpp"
+#include "isect/oracle_families.hpp"
 #include "isect/registry.hpp"
 
 using namespace isect;
@@ -36,7 +36,7 @@ TEST_CASE("slab_robust_rcp, all forms, scalar rows and 4-wide kernels: never mis
   // float ulp above it (2^-24 relative), never more.
   int exact_hits = 0, misses = 0, runs[3] = {0, 0, 0};
   double excess = 0;
-  for (const std::string fam : oracle::bench_families("box")) {
+  for (const std::string fam : oracle::case_families("box")) {
     const auto cases = oracle::make_box_cases(fam, 3000, 23);
     for (std::size_t k = 0; k < cases.size(); ++k) {
       for (int variant = 0; variant < 2; ++variant) {
@@ -96,7 +96,7 @@ TEST_CASE("slab_robust_rcp, all forms, scalar rows and 4-wide kernels: never mis
 
 TEST_CASE("slab_robust_rcp in double: the 4-wide kernels never miss what the oracle hits (float input)") {
   int exact_hits = 0, misses = 0;
-  for (const std::string fam : oracle::bench_families("box")) {
+  for (const std::string fam : oracle::case_families("box")) {
     const auto cases = oracle::make_box_cases(fam, 1500, 31);
     for (std::size_t k = 0; k < cases.size(); ++k) {
       const Ray<float>& rf = cases[k].ray;

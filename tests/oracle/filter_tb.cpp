@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "../../oracle/src/filter.hpp"
-#include "isect/oracle_bench.hpp"
+#include "isect/oracle_families.hpp"
 #include "triangle_box_support.hpp"
 
 using namespace tbtest;
@@ -72,7 +72,7 @@ TEST_CASE("oracle::triangle: the filter gives the exact path's answer on random 
     c.ray.o = map(c.ray.o, f);
     if (!points_only) c.ray.d = map(c.ray.d, f);
   };
-  for (const std::string fam : oracle::bench_families("triangle")) {
+  for (const std::string fam : oracle::case_families("triangle")) {
     const std::size_t n = fam == "random" ? 4000 : 1500;
     const auto cases = variants(oracle::make_triangle_cases(fam, n, 21), exact, scale);
     Tally tally;
@@ -112,7 +112,7 @@ TEST_CASE("oracle::box: the filter gives the exact path's answer on random and a
     c.ray.o = map(c.ray.o, f);
     if (!points_only) c.ray.d = map(c.ray.d, f);
   };
-  for (const std::string fam : oracle::bench_families("box")) {
+  for (const std::string fam : oracle::case_families("box")) {
     const std::size_t n = fam == "random" ? 4000 : 1500;
     const auto cases = variants(oracle::make_box_cases(fam, n, 23), exact, scale);
     Tally tally;
@@ -180,25 +180,6 @@ TEST_CASE("oracle::stats: counts calls, exact-stage answers and fallbacks of the
   CHECK(oracle::stats().calls == 0);
   CHECK(oracle::stats().fallbacks == 0);
   CHECK(oracle::stats().exact_stage == 0);
-}
-
-TEST_CASE("run_oracle_bench: times triangle and box with both engines on every family") {
-  oracle::OracleBenchOptions opt;
-  opt.cases = 200;
-  opt.repetitions = 1;
-  opt.primitives = {"triangle", "box"};
-  const auto rows = oracle::run_oracle_bench(opt);
-  REQUIRE(rows.size() == 2 * (oracle::bench_families("triangle").size() + oracle::bench_families("box").size()));
-  for (const auto& r : rows) {
-    INFO(r.primitive << "," << r.family << "," << r.engine);
-    CHECK((r.engine == "isect" || r.engine == "cgal_epeck"));
-    CHECK(r.cases == 200);
-    CHECK(r.ns_per_case > 0);
-    CHECK(r.fallback_rate >= 0);
-    CHECK(r.exact_stage_rate >= 0);
-    CHECK(r.fallback_rate + r.exact_stage_rate <= 1);
-    if (r.engine == "cgal_epeck") CHECK(r.fallback_rate + r.exact_stage_rate == 0);
-  }
 }
 
 TEST_CASE("oracle filter: the outward steps are nextafter towards -inf/+inf, subnormals and zeros included") {

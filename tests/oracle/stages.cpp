@@ -14,7 +14,7 @@
 #include "../../oracle/src/stages.hpp"
 #include "intersect/box_widening_cases.hpp"
 #include "isect/fuzz/generators.hpp"
-#include "isect/oracle_bench.hpp"
+#include "isect/oracle_families.hpp"
 #include "triangle_box_support.hpp"
 
 using namespace tbtest;
@@ -61,7 +61,7 @@ Families<Case> campaign_and_bench(isect::Primitive p, const char* prim, std::siz
     }
     out.push_back({"campaign " + names[std::size_t(f)], cs});
   }
-  for (const std::string& fam : oracle::bench_families(prim)) {
+  for (const std::string& fam : oracle::case_families(prim)) {
     std::vector<Case> cs;
     for (const auto& c : make(fam, n, 7)) cs.push_back(from(c));
     out.push_back({"bench " + fam, cs});

@@ -6,7 +6,7 @@
 
 #include "../../oracle/src/cgal_engine.hpp"
 #include "isect/casefile.hpp"
-#include "isect/oracle_bench.hpp"
+#include "isect/oracle_families.hpp"
 #include "triangle_box_support.hpp"
 
 using namespace tbtest;
@@ -195,23 +195,6 @@ TEST_CASE("oracle::triangle_exact: hit or miss agrees with CGAL's do_intersect o
   CHECK(compared > 6000);
   CHECK(hits > 1000);  // both outcomes are exercised
   CHECK(compared - hits > 1000);
-}
-
-TEST_CASE("oracle::triangle: the cgal_epeck bench engine does the same job (class, t32)") {
-  std::size_t compared = 0;
-  for (const std::string fam : {"random", "edges", "vertices"}) {
-    for (const auto& c : oracle::make_triangle_cases(fam, 1000, 11)) {
-      const Answer e = oracle::triangle_exact(c.ray, c.tri);
-      const auto g = isect::oracle::detail::cgal_epeck_triangle(c.ray, c.tri);
-      if (g.cls != e.cls || g.t32 != e.t32) {
-        INFO(fam << ": " << describe(c.ray) << " " << describe(c.tri) << " -> " << describe(e));
-        CHECK(g.cls == e.cls);
-        CHECK(g.t32 == e.t32);
-      }
-      ++compared;
-    }
-  }
-  CHECK(compared == 3000);
 }
 
 TEST_CASE("oracle::triangle: a tiny negative t rounds to -0 in float32, an exact zero t to +0") {

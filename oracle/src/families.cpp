@@ -1,22 +1,19 @@
-// run_oracle_bench and the seeded case families (see isect/oracle_bench.hpp).
+// The seeded case families of the oracle (see isect/oracle_families.hpp).
 //
 // The adversarial families are built on small integer grids (scaled by powers of two), where the
 // point on the edge/vertex, the origin and the direction are all exact float32 values, so the ray
 // goes exactly through the feature at t = 1; half of them are then moved by one ulp.
-#include "isect/oracle_bench.hpp"
+#include "isect/oracle_families.hpp"
 
 #include <glm/common.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
 #include <random>
 #include <stdexcept>
-
-#include "cgal_engine.hpp"
 
 namespace isect::oracle {
 namespace {
@@ -76,7 +73,7 @@ Ray<float> through(Rng& rng, const vec3<float>& p, float scale) {
 
 }  // namespace
 
-std::vector<std::string> bench_families(const std::string& primitive) {
+std::vector<std::string> case_families(const std::string& primitive) {
   if (primitive == "triangle" || primitive == "box" || primitive == "patch")
     return {"random", "edges", "vertices", "grazing"};
   if (primitive == "sphere") return {"random", "grazing", "tangent"};
@@ -280,110 +277,6 @@ std::vector<PatchCase> make_patch_cases(const std::string& family, std::size_t n
     out.push_back(c);
   }
   return out;
-}
-
-// ---- timing ----------------------------------------------------------------------------------------
-
-namespace {
-
-std::uint64_t sink_of(const Answer& a) {
-  std::uint32_t bits;
-  std::memcpy(&bits, &a.t32, 4);
-  return std::uint64_t(a.cls) * 1000003u + bits;
-}
-std::uint64_t sink_of(const detail::EngineAnswer& a) {
-  std::uint32_t bits;
-  std::memcpy(&bits, &a.t32, 4);
-  return std::uint64_t(a.cls) * 1000003u + bits;
-}
-
-volatile std::uint64_t g_sink;  // keeps the timed calls from being optimised away
-
-// One warm-up pass, then `reps` timed passes; the median ns per case.
-template <class Cases, class Fn> double time_cases(const Cases& cases, int reps, Fn fn) {
-  std::uint64_t acc = 0;
-  for (const auto& c : cases) acc += sink_of(fn(c));
-  std::vector<double> ns;
-  for (int r = 0; r < std::max(1, reps); ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
-    for (const auto& c : cases) acc += sink_of(fn(c));
-    const auto t1 = std::chrono::steady_clock::now();
-    ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / double(cases.size()));
-  }
-  g_sink = g_sink + acc;
-  std::sort(ns.begin(), ns.end());
-  return ns[ns.size() / 2];
-}
-
-// The shares of calls that ran the GMP path and the exact stage, in one untimed pass.
-struct Rates {
-  double fallback = 0, exact_stage = 0;
-};
-template <class Cases, class Fn> Rates path_rates(const Cases& cases, Fn fn) {
-  reset_stats();
-  std::uint64_t acc = 0;
-  for (const auto& c : cases) acc += sink_of(fn(c));
-  g_sink = g_sink + acc;
-  const Stats s = stats();
-  if (!s.calls) return {};
-  return {double(s.fallbacks) / double(s.calls), double(s.exact_stage) / double(s.calls)};
-}
-
-bool wanted(const OracleBenchOptions& o, const std::string& p) {
-  return o.primitives.empty() || std::find(o.primitives.begin(), o.primitives.end(), p) != o.primitives.end();
-}
-
-}  // namespace
-
-std::vector<OracleBenchRow> run_oracle_bench(const OracleBenchOptions& opt) {
-  std::vector<OracleBenchRow> rows;
-  const std::size_t n = std::size_t(std::max<std::uint64_t>(1, opt.cases));
-  const unsigned need = opt.need;
-  auto add = [&](const std::string& prim, const std::string& fam, const char* engine, double ns, Rates r) {
-    rows.push_back({prim, fam, engine, n, ns, r.fallback, r.exact_stage});
-  };
-  auto stopped = [&] { return opt.stop && opt.stop->load(); };
-  if (wanted(opt, "triangle")) {
-    for (const std::string& fam : bench_families("triangle")) {
-      if (stopped()) break;
-      const auto cases = make_triangle_cases(fam, n, opt.seed);
-      auto isect_fn = [need](const TriangleCase& c) { return triangle(c.ray, c.tri, need); };
-      add("triangle", fam, "isect", time_cases(cases, opt.repetitions, isect_fn), path_rates(cases, isect_fn));
-      if (opt.cgal && !stopped()) {
-        auto cgal_fn = [](const TriangleCase& c) { return detail::cgal_epeck_triangle(c.ray, c.tri); };
-        add("triangle", fam, "cgal_epeck", time_cases(cases, opt.repetitions, cgal_fn), Rates{});
-      }
-    }
-  }
-  if (wanted(opt, "box")) {
-    for (const std::string& fam : bench_families("box")) {
-      if (stopped()) break;
-      const auto cases = make_box_cases(fam, n, opt.seed);
-      auto isect_fn = [need](const BoxCase& c) { return box(c.ray, c.box, need); };
-      add("box", fam, "isect", time_cases(cases, opt.repetitions, isect_fn), path_rates(cases, isect_fn));
-      if (opt.cgal && !stopped()) {
-        auto cgal_fn = [](const BoxCase& c) { return detail::cgal_epeck_box(c.ray, c.box); };
-        add("box", fam, "cgal_epeck", time_cases(cases, opt.repetitions, cgal_fn), Rates{});
-      }
-    }
-  }
-  if (wanted(opt, "sphere")) {
-    for (const std::string& fam : bench_families("sphere")) {
-      if (stopped()) break;
-      const auto cases = make_sphere_cases(fam, n, opt.seed);
-      auto isect_fn = [need](const SphereCase& c) { return sphere(c.ray, c.sphere, need); };
-      add("sphere", fam, "isect", time_cases(cases, opt.repetitions, isect_fn), path_rates(cases, isect_fn));
-    }
-  }
-  if (wanted(opt, "patch")) {
-    for (const std::string& fam : bench_families("patch")) {
-      if (stopped()) break;
-      const auto cases = make_patch_cases(fam, n, opt.seed);
-      auto isect_fn = [need](const PatchCase& c) { return patch(c.ray, c.patch, need); };
-      add("patch", fam, "isect", time_cases(cases, opt.repetitions, isect_fn), path_rates(cases, isect_fn));
-    }
-  }
-  return rows;
 }
 
 }  // namespace isect::oracle
