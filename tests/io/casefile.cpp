@@ -1,3 +1,8 @@
+// GCC 12 warns on std::string's operator+ with a literal at -O2 (a false positive, GCC PR 105651:
+// it sees the small-string buffer as the destination of the whole copy).
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ == 12
+#pragma GCC diagnostic ignored "-Wstringop-overflow"
+#endif
 #include <catch2/catch.hpp>
 
 #include <algorithm>
