@@ -22,7 +22,7 @@
 #include "isect/fuzz/campaign.hpp"
 #include "isect/fuzz/generators.hpp"
 #include "isect/oracle.hpp"
-#include "wait_for_handler.hpp"
+#include "child_process.hpp"
 
 using namespace isect;
 using namespace isect::fuzz;

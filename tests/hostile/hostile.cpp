@@ -16,7 +16,7 @@
 #include <thread>
 #include <vector>
 
-#include "wait_for_handler.hpp"
+#include "child_process.hpp"
 
 namespace fs = std::filesystem;
 
@@ -285,26 +285,16 @@ TEST_CASE("hostile: SIGTERM and SIGINT stop a render within a second whatever th
   for (int sig : {SIGTERM, SIGINT}) {
     INFO("signal " << sig);
     const fs::path out = d / ("r" + std::to_string(sig) + ".exr");
-    const std::string bin = std::string(ISECT_BIN_DIR) + "/isect";
-    const pid_t pid = ::fork();
-    REQUIRE(pid >= 0);
-    if (pid == 0) {
-      std::freopen("/dev/null", "w", stderr);
-      std::freopen("/dev/null", "w", stdout);
-      // 65536 shadow rays per shading point: one tile takes minutes, so only a check inside the
-      // tile (the tracer's, per light sample) stops it in time.
-      ::execl(bin.c_str(), bin.c_str(), "render", "builtin:softshadow", "--width", "64", "--height", "64",
-              "--light-samples", "65536", "--quiet", "--out", out.c_str(), static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
-    wait_for_handler(pid, sig);
-    std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // into the tiles
-    REQUIRE(::kill(pid, sig) == 0);
-    const auto t0 = std::chrono::steady_clock::now();
-    int status = 0;
-    REQUIRE(::waitpid(pid, &status, 0) == pid);
+    // 65536 shadow rays per shading point: one tile takes minutes, so only a check inside the
+    // tile (the tracer's, per light sample) stops it in time.
+    const pid_t pid = spawn(std::string(ISECT_BIN_DIR) + "/isect",
+                            {"render", "builtin:softshadow", "--width", "64", "--height", "64", "--light-samples",
+                             "65536", "--quiet", "--out", out.string()},
+                            true);
+    const Stopped st = stop_after(pid, sig, std::chrono::milliseconds(1500));  // into the tiles
+    const int status = st.status;
     // A second for the stop, one more for writing the partial image and the JSON on a loaded machine.
-    CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(2));
+    CHECK(st.after < std::chrono::seconds(2));
     REQUIRE(WIFEXITED(status));
     CHECK(WEXITSTATUS(status) == 1);
     CHECK(fs::exists(out));
@@ -316,22 +306,11 @@ TEST_CASE("hostile: SIGTERM and SIGINT stop a render within a second whatever th
 TEST_CASE("hostile: SIGINT stops a benchmark within a second, keeps the rows timed, exits 1", "[hostile]") {
   const fs::path d = scratch("bench");
   fs::create_directories(d);
-  const std::string bin = std::string(ISECT_BIN_DIR) + "/isect";
-  const pid_t pid = ::fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    std::freopen("/dev/null", "w", stderr);
-    ::execl(bin.c_str(), bin.c_str(), "bench", "triangle", "--no-peers", "-q", "-o", (d / "b.csv").c_str(),
-            static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  wait_for_handler(pid, SIGINT);
-  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // into the measurements
-  REQUIRE(::kill(pid, SIGINT) == 0);
-  const auto t0 = std::chrono::steady_clock::now();
-  int status = 0;
-  REQUIRE(::waitpid(pid, &status, 0) == pid);
-  CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(1));
+  const pid_t pid = spawn(std::string(ISECT_BIN_DIR) + "/isect",
+                          {"bench", "triangle", "--no-peers", "-q", "-o", (d / "b.csv").string()});
+  const Stopped st = stop_after(pid, SIGINT, std::chrono::milliseconds(1500));  // into the measurements
+  const int status = st.status;
+  CHECK(st.after < std::chrono::seconds(1));
   REQUIRE(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 1);
   CHECK_THAT(slurp(d / "b.csv"), Catch::Contains("interrupted"));
@@ -354,26 +333,11 @@ TEST_CASE("hostile: SIGINT stops bench oracle, render and heightfield within a s
   for (const Cmd& c : cmds) {
     INFO(c.args[1]);
     const fs::path out = d / (c.args[1] + ".csv");
-    std::vector<std::string> args = {bin};
-    args.insert(args.end(), c.args.begin(), c.args.end());
+    std::vector<std::string> args = c.args;
     args.insert(args.end(), {"-o", out.string()});
-    const pid_t pid = ::fork();
-    REQUIRE(pid >= 0);
-    if (pid == 0) {
-      std::freopen("/dev/null", "w", stderr);
-      std::vector<char*> argv;
-      for (auto& x : args) argv.push_back(x.data());
-      argv.push_back(nullptr);
-      ::execv(bin.c_str(), argv.data());
-      ::_exit(127);
-    }
-    wait_for_handler(pid, SIGINT);
-    std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // into the measurements
-    REQUIRE(::kill(pid, SIGINT) == 0);
-    const auto t0 = std::chrono::steady_clock::now();
-    int status = 0;
-    REQUIRE(::waitpid(pid, &status, 0) == pid);
-    CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(2));
+    const Stopped st = stop_after(spawn(bin, args), SIGINT, std::chrono::milliseconds(1500));  // into the measurements
+    const int status = st.status;
+    CHECK(st.after < std::chrono::seconds(2));
     REQUIRE(WIFEXITED(status));
     CHECK(WEXITSTATUS(status) == 1);
     CHECK(slurp(out).rfind(c.header, 0) == 0);
@@ -385,14 +349,7 @@ TEST_CASE("hostile: a campaign's --out is owned by one run: lock, non-empty refu
   const fs::path d = scratch("owned");
   const std::string bin = std::string(ISECT_BIN_DIR) + "/isect";
   // A second campaign into a directory another one is writing fails at once.
-  const pid_t pid = ::fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    std::freopen("/dev/null", "w", stderr);
-    ::execl(bin.c_str(), bin.c_str(), "fuzz", "box", "--out", (d / "a").c_str(), "--time", "30", "-q",
-            static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
+  const pid_t pid = spawn(bin, {"fuzz", "box", "--out", (d / "a").string(), "--time", "30", "-q"});
   wait_for_handler(pid, SIGINT);
   for (int i = 0; i < 3000 && !fs::exists(d / "a" / "campaign.lock"); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -420,19 +377,10 @@ TEST_CASE("hostile: an interrupted campaign resumed gives the uninterrupted camp
   const fs::path d = scratch("resume");
   const std::string bin = std::string(ISECT_BIN_DIR) + "/isect";
   const std::string args = " --cases 3000000 --seed 7 --findings 50 -q";
-  const pid_t pid = ::fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    std::freopen("/dev/null", "w", stderr);
-    ::execl(bin.c_str(), bin.c_str(), "fuzz", "box", "--out", (d / "r").c_str(), "--cases", "3000000", "--seed", "7",
-            "--findings", "50", "-q", static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  wait_for_handler(pid, SIGINT);
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  ::kill(pid, SIGINT);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
+  const int status = stop_after(spawn(bin, {"fuzz", "box", "--out", (d / "r").string(), "--cases", "3000000", "--seed", "7",
+                                            "--findings", "50", "-q"}),
+                                 SIGINT, std::chrono::milliseconds(500))
+                         .status;
   REQUIRE(WIFEXITED(status));
   REQUIRE(WEXITSTATUS(status) == 1);  // if this fails the machine ran 3M cases in 0.7 s: raise --cases
   CHECK_THAT(slurp(d / "r" / "campaign.json"), Catch::Contains("\"interrupted\": true"));
