@@ -162,22 +162,10 @@ TEST_CASE("batch8::triangle::watertight(WatertightOneRay): NaN/Inf in any input 
 // The cases where the widening matters (box_widening_cases.hpp): every lane hits, as its twin does.
 TEST_CASE("batch8::box::slab_robust: hits every far-origin edge, as its twin") {
   INFO("simd8 backend: " << isect::simd8::backend_name());
-  const auto cases = isect::test::far_origin_edges<float>(0x5eed0101, 20000);
   int missed = 0, differ = 0;
-  for (std::size_t k = 0; k + 8 <= cases.size(); k += 8) {
-    isect::batch8::Rays8 rays;
-    isect::batch8::Boxes8 boxes;
-    for (int i = 0; i < 8; ++i) {
-      isect::batch8::set_lane(rays, i, cases[k + i].ray);
-      isect::batch8::set_lane(boxes, i, cases[k + i].box);
-    }
-    const isect::batch8::BoxHits8 h = isect::batch8::box::slab_robust(rays, boxes);
-    for (int i = 0; i < 8; ++i) {
-      const auto got = isect::batch8::get_lane(h, i);
-      missed += !got.hit;
-      differ += !same_any(got, isect::box::slab_robust<float>(cases[k + i].ray, cases[k + i].box));
-    }
-  }
+  far_origin_edges_batched([](auto& r, auto& b) { return isect::batch8::box::slab_robust(r, b); },
+                           [](const auto& r, const auto& b) { return isect::box::slab_robust<float>(r, b); }, missed,
+                           differ);
   CHECK(missed == 0);
   CHECK(differ == 0);
 }

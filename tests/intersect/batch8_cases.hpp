@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 
+#include "box_widening_cases.hpp"
 #include "isect/batch8.hpp"
 #include "isect/fp.hpp"
 
@@ -433,6 +434,27 @@ template <class Batch, class Twin> void nan_inf_planted_one_ray(Batch batch, Twi
     if (field == 7 && bad == INFINITY) CHECK(h.mask == 0xffu);
     else if (field < 8) CHECK(h.mask == 0u);
     else CHECK(h.mask == (0xffu & ~(1u << lane)));
+  }
+}
+
+// The far-origin edges (box_widening_cases.hpp, where the widening matters) through a batched box
+// kernel, 8 lanes at a time: how many lanes miss, and how many differ from the scalar twin.
+template <class Kernel, class Twin> void far_origin_edges_batched(Kernel kernel, Twin twin, int& missed, int& differ) {
+  const auto cases = isect::test::far_origin_edges<float>(0x5eed0101, 20000);
+  missed = differ = 0;
+  for (std::size_t k = 0; k + 8 <= cases.size(); k += 8) {
+    isect::batch8::Rays8 rays;
+    isect::batch8::Boxes8 boxes;
+    for (int i = 0; i < 8; ++i) {
+      isect::batch8::set_lane(rays, i, cases[k + i].ray);
+      isect::batch8::set_lane(boxes, i, cases[k + i].box);
+    }
+    const isect::batch8::BoxHits8 h = kernel(rays, boxes);
+    for (int i = 0; i < 8; ++i) {
+      const auto got = isect::batch8::get_lane(h, i);
+      missed += !got.hit;
+      differ += !same_any(got, twin(cases[k + i].ray, cases[k + i].box));
+    }
   }
 }
 

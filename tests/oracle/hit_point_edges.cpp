@@ -23,6 +23,20 @@ void check_edge(const mpq_class& err, float bound) {
   CHECK(err <= q(bound));                   // the bound holds
   CHECK(err > q(bound) / 2);                // half of it would not
 }
+
+// The angle between the computed n and the exact direction N, against n_error: sin^2 =
+// |n x N|^2 / (|n|^2 |N|^2), compared with n_error^2 (the bound holds) and (n_error / 2)^2 (half of
+// it would not), exactly.
+void check_angle_edge(const vec3<float>& nf, const mpq_class (&N)[3], float n_error) {
+  const mpq_class n[3] = {q(nf.x), q(nf.y), q(nf.z)};
+  const mpq_class cx = n[1] * N[2] - n[2] * N[1], cy = n[2] * N[0] - n[0] * N[2], cz = n[0] * N[1] - n[1] * N[0];
+  const mpq_class lhs = cx * cx + cy * cy + cz * cz;
+  const mpq_class nn = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) * (N[0] * N[0] + N[1] * N[1] + N[2] * N[2]);
+  const mpq_class e2 = q(n_error) * q(n_error);
+  INFO("sin / n_error = " << std::sqrt(mpq_class(lhs / nn).get_d()) / double(n_error));
+  CHECK(lhs <= e2 * nn);
+  CHECK(lhs > e2 / 4 * nn);
+}
 }  // namespace
 
 TEST_CASE("triangle_point: pinned inputs whose exact error is beyond half of p_error") {
@@ -70,16 +84,10 @@ TEST_CASE("triangle_point: pinned triangles whose normal is turned beyond half o
   for (const auto& x : cases) {
     const Triangle<float> t{{x[0], x[1], x[2]}, {x[3], x[4], x[5]}, {x[6], x[7], x[8]}};
     const SurfacePoint<float> sp = triangle_point(t, 0.25f, 0.25f);
-    mpq_class e1[3], e2[3], n[3];
-    for (int c = 0; c < 3; ++c) { e1[c] = q(x[3 + c]) - q(x[c]); e2[c] = q(x[6 + c]) - q(x[c]); n[c] = q(sp.n[c]); }
+    mpq_class e1[3], e2[3];
+    for (int c = 0; c < 3; ++c) { e1[c] = q(x[3 + c]) - q(x[c]); e2[c] = q(x[6 + c]) - q(x[c]); }
     const mpq_class N[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
-    const mpq_class cx = n[1] * N[2] - n[2] * N[1], cy = n[2] * N[0] - n[0] * N[2], cz = n[0] * N[1] - n[1] * N[0];
-    const mpq_class lhs = cx * cx + cy * cy + cz * cz;
-    const mpq_class nn = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) * (N[0] * N[0] + N[1] * N[1] + N[2] * N[2]);
-    const mpq_class e2b = q(sp.n_error) * q(sp.n_error);
-    INFO("sin / n_error = " << std::sqrt(mpq_class(lhs / nn).get_d()) / double(sp.n_error));
-    CHECK(lhs <= e2b * nn);
-    CHECK(lhs > e2b / 4 * nn);
+    check_angle_edge(sp.n, N, sp.n_error);
   }
 }
 
@@ -134,16 +142,9 @@ TEST_CASE("sphere_point: pinned points whose normal is turned beyond half of n_e
   for (const SphereCase& k : cases) {
     const Sphere<float> sph{{k.c[0], k.c[1], k.c[2]}, k.r};
     const SurfacePoint<float> sp = sphere_point(sph, vec3<float>{k.q[0], k.q[1], k.q[2]});
-    mpq_class W[3], n[3];
-    for (int c = 0; c < 3; ++c) { W[c] = q(k.q[c]) - q(k.c[c]); n[c] = q(sp.n[c]); }
-    const mpq_class x = n[1] * W[2] - n[2] * W[1], y = n[2] * W[0] - n[0] * W[2], z = n[0] * W[1] - n[1] * W[0];
-    // sin^2 = |n x W|^2 / (|n|^2 |W|^2), compared with n_error^2 and (n_error / 2)^2 exactly.
-    const mpq_class lhs = x * x + y * y + z * z;
-    const mpq_class nw = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) * (W[0] * W[0] + W[1] * W[1] + W[2] * W[2]);
-    const mpq_class e2 = q(sp.n_error) * q(sp.n_error);
-    INFO("sin / n_error = " << std::sqrt(mpq_class(lhs / nw).get_d()) / double(sp.n_error));
-    CHECK(lhs <= e2 * nw);
-    CHECK(lhs > e2 / 4 * nw);
+    mpq_class W[3];
+    for (int c = 0; c < 3; ++c) W[c] = q(k.q[c]) - q(k.c[c]);
+    check_angle_edge(sp.n, W, sp.n_error);
   }
 }
 
