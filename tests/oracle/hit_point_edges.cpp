@@ -99,7 +99,8 @@ struct SphereCase {
 }  // namespace
 
 TEST_CASE("sphere_point: pinned points near the sphere whose exact error is beyond half of p_error") {
-  // c, r, q (|q - c| within 2^-10 r of r), the component at the edge: error 0.72 of gamma(8) (|c_c| + r |n_c|).
+  // c, r, q (|q - c| within 2^-10 r of r), the component at the edge: error 0.66 to 0.72 of
+  // gamma(8) (|c_c| + r |n_c|).
   const SphereCase cases[] = {
       {{-0x1.000068p-2f, -0x1.e424cap-2f, 0x1p-24f}, 0x1.00000cp+2f, {-0x1.28dd3ep+1f, -0x1.d448f8p+1f, 0x1.40c0e4p+0f}, 2},
       {{0x1.5137p-21f, -0x1.00005p-12f, 0x1.e8a68p-30f}, 0x1.1764bcp-8f, {0x1.0ac2a8p-13f, -0x1.1d589cp-8f, 0x1.27280ep-10f}, 0},
@@ -133,7 +134,7 @@ TEST_CASE("sphere_point: pinned points near the sphere whose exact error is beyo
 }
 
 TEST_CASE("sphere_point: pinned points whose normal is turned beyond half of n_error") {
-  // c, r, q: sin(angle(n, q - c)) is 0.53 of gamma(3).
+  // c, r, q: sin(angle(n, q - c)) is 0.53 to 0.55 of gamma(3).
   const SphereCase cases[] = {
       {{0x1.000002p-17f, 0x1.cccedp+3f, -0x1p-19f}, 0x1.8def4cp+7f, {-0x1.0e4ec4p+7f, 0x1.2d8f72p+7f, 0x1.a163eap+5f}, 0},
       {{-0x1.e1be5cp+4f, -0x1.8f0ca8p-15f, -0x1.fe5cdap-20f}, 0x1.7dbd5ep+5f, {-0x1.285012p+5f, -0x1.07aa1cp+5f, 0x1.0e71dcp+5f}, 0},

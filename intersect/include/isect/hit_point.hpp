@@ -159,7 +159,7 @@ template <class T> SurfacePoint<T> sphere_point(const Sphere<T>& sp, const vec3<
   s.p_error = gamma<T>(8) * (vabs(sp.c) + sp.r * vabs(s.n));
   // The direction of n is that of (W_c (1 + e_c)), |e_c| <= 2u + u^2 (w's rounding and the
   // division's; |w| scales every component alike, so its error does not turn n): the sine is at most
-  // (2u + u^2) / (1 - 2u - u^2) < gamma(3). Reached: 0.53 of it (1.6u).
+  // (2u + u^2) / (1 - 2u - u^2) < gamma(3). Reached: 0.55 of it (1.6u).
   s.n_error = gamma<T>(3);
   // The surface is exactly |Y - X|^2 / (2r) off X's tangent plane; fl(1 / (2r)) may be half an ULP
   // below that, its successor is not (the least T value that always bounds it).
