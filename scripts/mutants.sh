@@ -32,14 +32,20 @@ src=$work/src
 bld=$work/build
 # A private copy of the tree as it is now (tracked and untracked files, not ignored ones), so that
 # an interrupted run never leaves a mutant in the working tree. Only files whose content differs
-# are written (with a new mtime, so that an interrupted mutant's objects are rebuilt).
+# are written (with a new mtime, so that an interrupted mutant's objects are rebuilt); files the
+# tree no longer has (moved or deleted since the last run) are removed from the copy.
 mkdir -p "$src"
 git ls-files -z --cached --others --exclude-standard | python3 -c '
 import os, sys
 dst = sys.argv[1]
-for f in sys.stdin.buffer.read().decode().split("\0"):
-    if not f or not os.path.isfile(f):
-        continue
+files = [f for f in sys.stdin.buffer.read().decode().split("\0") if f and os.path.isfile(f)]
+keep = set(files)
+for d, _, names in os.walk(dst):
+    for n in names:
+        rel = os.path.relpath(os.path.join(d, n), dst)
+        if rel not in keep:
+            os.remove(os.path.join(d, n))
+for f in files:
     data = open(f, "rb").read()
     out = os.path.join(dst, f)
     if os.path.isfile(out) and open(out, "rb").read() == data:
