@@ -5,7 +5,7 @@
 // (tests/oracle/hit_point_edges.cpp) pins the found inputs as hex floats and re-checks them with
 // GMP / MPFR, so this program only finds candidates; it is not part of the build.
 //   g++ -std=c++17 -O2 -ffp-contract=off -Iintersect/include scripts/hit-point-edges.cpp \
-//       -lquadmath -o /tmp/hpe && /tmp/hpe [triangle|triangle-normal|patch|sphere|sphere-normal] [restarts]
+//       -lquadmath -o /tmp/hpe && /tmp/hpe [triangle|triangle-normal|patch|patch-normal|sphere|sphere-normal] [restarts]
 #include <quadmath.h>
 
 #include <cmath>
@@ -105,6 +105,32 @@ double trin_ratio(const Vec& x) {
   const Q s2 = (cx * cx + cy * cy + cz * cz) / ((n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) * (N[0] * N[0] + N[1] * N[1] + N[2] * N[2]));
   return double(sqrtq(s2) / Q(s.n_error));
 }
+// The patch's normal: sin(angle(n, N)) / n_error, N = dP/du x dP/dv at (u, v) exactly.
+double patchn_ratio(const Vec& x) {
+  const Patch<float> p{{x[0], x[1], x[2]}, {x[3], x[4], x[5]}, {x[6], x[7], x[8]}, {x[9], x[10], x[11]}};
+  const float u = x[12], v = x[13];
+  if (!(u >= 0 && u <= 1 && v >= 0 && v <= 1)) return 0;
+  const SurfacePoint<float> s = patch_point(p, u, v);
+  if (!(s.n_error < 1)) return 0;
+  Q du[3], dv[3], n[3] = {s.n.x, s.n.y, s.n.z};
+  for (int c = 0; c < 3; ++c) {
+    const Q e10 = Q(x[3 + c]) - Q(x[c]), e01 = Q(x[6 + c]) - Q(x[c]), q = Q(x[9 + c]) - Q(x[3 + c]) - Q(x[6 + c]) + Q(x[c]);
+    du[c] = e10 + Q(v) * q;
+    dv[c] = e01 + Q(u) * q;
+  }
+  const Q N[3] = {du[1] * dv[2] - du[2] * dv[1], du[2] * dv[0] - du[0] * dv[2], du[0] * dv[1] - du[1] * dv[0]};
+  const Q cx = n[1] * N[2] - n[2] * N[1], cy = n[2] * N[0] - n[0] * N[2], cz = n[0] * N[1] - n[1] * N[0];
+  const Q s2 = (cx * cx + cy * cy + cz * cz) / ((n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) * (N[0] * N[0] + N[1] * N[1] + N[2] * N[2]));
+  return double(sqrtq(s2) / Q(s.n_error));
+}
+Vec patchn_start(Rng& g) {
+  const int e = g.below(20) - 10;
+  Vec x(14);
+  for (int i = 0; i < 12; ++i) x[i] = pick(g, e - 6, e);
+  x[12] = float(g.uni());
+  x[13] = float(g.uni());
+  return x;
+}
 Vec trin_start(Rng& g) {
   const int e = g.below(20) - 10;
   Vec x(9);
@@ -151,9 +177,11 @@ int main(int argc, char** argv) {
   if (what == "sphere-normal") { what = "sphere"; sphere_normal = true; }
   const int restarts = argc > 2 ? std::atoi(argv[2]) : 200;
   std::function<double(const Vec&)> f = what == "patch" ? patch_ratio : what == "sphere" ? sphere_ratio
-                                        : what == "triangle-normal" ? trin_ratio : tri_ratio;
+                                        : what == "triangle-normal" ? trin_ratio
+                                        : what == "patch-normal" ? patchn_ratio : tri_ratio;
   std::function<Vec(Rng&)> start = what == "patch" ? patch_start : what == "sphere" ? sphere_start
-                                   : what == "triangle-normal" ? trin_start : tri_start;
+                                   : what == "triangle-normal" ? trin_start
+                                   : what == "patch-normal" ? patchn_start : tri_start;
   Rng g{12345};
   double best = 0;
   Vec bx;

@@ -126,8 +126,8 @@ template <class T> SurfacePoint<T> patch_point(const Patch<T>& pt, T u, T v) {
   // du = fl(e10 + fl(v q)): e10's rounding and the sum's (2u |e10|), the product's and the sum's
   // (2u |v q|), q's error |v| gamma(3) m_q: at most 3u (1 + O(u)) of |e10| + |v| (|q| + m_q), whose
   // evaluation (m_q's three sums, two more, a product, the product with gamma and gamma's own
-  // rounding) loses (1 - u)^7 at most: gamma(4) (gamma(3) (1 - u)^7 < 3u). No test compares the
-  // patch's normal with the exact one yet, so neither this nor its halving is tested.
+  // rounding) loses (1 - u)^7 at most: gamma(4) (gamma(3) (1 - u)^7 < 3u). The patch's angle
+  // reached 0.37 of n_error in a search (exact normal): no input is known that refutes half.
   const vec3<T> edu = gamma<T>(4) * ((vabs(e10) + std::fabs(v) * (vabs(q) + mq)));
   const vec3<T> edv = gamma<T>(4) * ((vabs(e01) + std::fabs(u) * (vabs(q) + mq)));
   s.n = glm::cross(du, dv);
