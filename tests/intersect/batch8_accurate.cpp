@@ -201,3 +201,15 @@ TEST_CASE("batch8_accurate: the counting backend gives the native backend's answ
     for (int i = 0; i < 8; ++i) CHECK(same_hit(isect::batch8::get_lane(a, i), isect::batch8::get_lane(k, i)));
   }
 }
+
+// The cases where the widening matters (box_widening_cases.hpp): every lane hits, as its twin does
+// (scripts/mutants.list: "batch8 slab_robust_accurate widening halved").
+TEST_CASE("batch8::box::slab_robust_accurate: hits every far-origin edge, as its twin") {
+  INFO("simd8 backend: " << isect::simd8::backend_name());
+  int missed = 0, differ = 0;
+  far_origin_edges_batched([](auto& r, auto& b) { return isect::batch8::box::slab_robust_accurate(r, b); },
+                           [](const auto& r, const auto& b) { return isect::box::slab_robust_accurate<float>(r, b); },
+                           missed, differ);
+  CHECK(missed == 0);
+  CHECK(differ == 0);
+}
