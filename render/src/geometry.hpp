@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -241,6 +242,19 @@ template <class T> struct Geometry {
   }
 
   // ------------------------------------------------------------------ leaves
+  // Storage for a per-ray preparation of the batched kernels, made at the first leaf that needs
+  // it: nothing is written before (a value-initialised OneRay and WatertightOneRay per ray cost
+  // two `rep stos` of ~270 bytes, more than the traversal of a small tree).
+  template <class X> struct Lazy {
+    union { X x; };
+    bool ready = false;
+    Lazy() {}
+    template <class Make> X& get(Make&& make) {
+      if (!ready) { new (&x) X(make()); ready = true; }
+      return x;
+    }
+  };
+
   // One ray's leaf tests for closest(): `best` the closest hit so far; tmax shrinks with it.
   struct ClosestLeaf {
     const Geometry& g;
@@ -249,19 +263,12 @@ template <class T> struct Geometry {
     Counters& c;
     const Skip<T>& skip;
     PrimHit<T> best;
-    // The per-ray preparation of the batched kernels (float runs; unused otherwise), made at the
-    // first leaf that needs it.
-    batch8::OneRay one{};
-    batch8::WatertightOneRay wt{};
-    bool one_ready = false, wt_ready = false;
-    batch8::OneRay& one_ray() {
-      if (!one_ready) { one = batch8::one_ray(r); one_ready = true; }
-      return one;
-    }
-    batch8::WatertightOneRay& wt_ray() {
-      if (!wt_ready) { wt = batch8::watertight_one_ray(r); wt_ready = true; }
-      return wt;
-    }
+    Lazy<batch8::OneRay> one;
+    Lazy<batch8::WatertightOneRay> wt;
+    ClosestLeaf(const Geometry& g_, const Ray<T>& r_, T time_, Counters& c_, const Skip<T>& skip_)
+        : g(g_), r(r_), time(time_), c(c_), skip(skip_) {}
+    batch8::OneRay& one_ray() { return one.get([&] { return batch8::one_ray(r); }); }
+    batch8::WatertightOneRay& wt_ray() { return wt.get([&] { return batch8::watertight_one_ray(r); }); }
 
     // The scalar order's rule: a hit replaces the best only when strictly closer.
     void take(const PrimHit<T>& h, T& tmax) {
@@ -346,17 +353,12 @@ template <class T> struct Geometry {
     T time;
     Counters& c;
     const Skip<T>& skip;
-    batch8::OneRay one{};
-    batch8::WatertightOneRay wt{};
-    bool one_ready = false, wt_ready = false;
-    const batch8::OneRay& one_ray() {
-      if (!one_ready) { one = batch8::one_ray(r); one_ready = true; }
-      return one;
-    }
-    const batch8::WatertightOneRay& wt_ray() {
-      if (!wt_ready) { wt = batch8::watertight_one_ray(r); wt_ready = true; }
-      return wt;
-    }
+    Lazy<batch8::OneRay> one;
+    Lazy<batch8::WatertightOneRay> wt;
+    AnyLeaf(const Geometry& g_, const Ray<T>& r_, T time_, Counters& c_, const Skip<T>& skip_)
+        : g(g_), r(r_), time(time_), c(c_), skip(skip_) {}
+    const batch8::OneRay& one_ray() { return one.get([&] { return batch8::one_ray(r); }); }
+    const batch8::WatertightOneRay& wt_ray() { return wt.get([&] { return batch8::watertight_one_ray(r); }); }
     bool scalar(std::uint32_t first, std::uint32_t count) {
       for (std::uint32_t i = first; i < first + count; ++i)
         if (g.test_static(i, r, time, c, skip).hit) return true;
@@ -411,14 +413,16 @@ template <class T> struct Geometry {
   // ------------------------------------------------------------------ traversal
   // The closest hit in [tmin, tmax] (the BVH's front-to-back walk, isect/bvh.hpp).
   PrimHit<T> closest(const Ray<T>& r, T time, Counters& c, const Skip<T>& skip = {}) const {
-    if (bvh.empty() || !valid_ray(r)) return {};
-    ClosestLeaf leaf{*this, r, time, c, skip, {}};
+    if (bvh.empty()) return {};
+    ClosestLeaf leaf(*this, r, time, c, skip);
     T tmax = r.tmax;
     bvh::Counters bc;
     if (node_test == NodeTest::registry) {
+      if (!valid_ray(r)) return {};
       bvh::closest(bvh, bvh::BoxFnNodes<T, kWidth>(m.box, r), tmax, leaf, bc);
     } else {
       const bvh::RcpNodes<T, kWidth> nodes(r, bvh, want_form());
+      if (!nodes.valid()) return {};  // valid_ray(r), decided by the ray's preparation
       ++c.rcp_form[int(nodes.form)];
       bvh::closest(bvh, nodes, tmax, leaf, bc);
     }
@@ -430,14 +434,16 @@ template <class T> struct Geometry {
 
   // Any hit in [tmin, tmax] (shadow rays): no ordering.
   bool occluded(const Ray<T>& r, T time, Counters& c, const Skip<T>& skip = {}) const {
-    if (bvh.empty() || !valid_ray(r)) return false;
-    AnyLeaf leaf{*this, r, time, c, skip};
+    if (bvh.empty()) return false;
+    AnyLeaf leaf(*this, r, time, c, skip);
     bvh::Counters bc;
     bool hit;
     if (node_test == NodeTest::registry) {
+      if (!valid_ray(r)) return false;
       hit = bvh::any(bvh, bvh::BoxFnNodes<T, kWidth>(m.box, r), r.tmax, leaf, bc);
     } else {
       const bvh::RcpNodes<T, kWidth> nodes(r, bvh, want_form());
+      if (!nodes.valid()) return false;
       ++c.rcp_form[int(nodes.form)];
       hit = bvh::any(bvh, nodes, r.tmax, leaf, bc);
     }

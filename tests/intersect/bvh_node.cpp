@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -168,6 +169,48 @@ TEST_CASE("box::rcp_ray: the narrow form only for folded rays in range, the fold
   CHECK(box::rcp_form(box::rcp_ray(r), true) == box::RcpForm::widening);
   CHECK(box::rcp_tame_box(Box<float>{{0, -1, 0x1p-60f}, {1, 0x1p40f, 2}}));
   CHECK_FALSE(box::rcp_tame_box(Box<float>{{0, -1, 0x1p-61f}, {1, 2, 2}}));
+}
+
+// rcp_ray_narrow (the traversal's per-ray preparation on a tame tree) against rcp_ray: the same
+// decision (a tame ray) and, when tame, the same narrow fields, on rays of raw bits, specials and
+// ordinary values.
+template <class T> int narrow_prep_matches(std::uint64_t seed) {
+  Gen g(seed);
+  int tame = 0;
+  for (int i = 0; i < 20000; ++i) {
+    Ray<T> r;
+    T* f = &r.o.x;
+    for (int k = 0; k < 8; ++k) {
+      const int kind = g.pick(12);  // mostly ordinary values: most rays tame
+      f[k] = kind == 0 ? T(g.bits_float()) : kind == 1 ? T(g.special()) : T(g.sym() * 8);
+    }
+    if (g.pick(4) == 0) r.tmin = 0;
+    if (g.pick(4) == 0) r.tmax = std::numeric_limits<T>::infinity();
+    if (g.pick(8) == 0) r.d[g.pick(3)] = T(0);
+    const box::RcpRay<T> full = box::rcp_ray(r);
+    box::RcpRay<T> q{};
+    const bool ok = box::rcp_ray_narrow(r, q);
+    REQUIRE(ok == full.tame);
+    if (!ok) continue;
+    ++tame;
+    CHECK(q.valid == full.valid);
+    CHECK(q.fold == full.fold);
+    CHECK(q.any_par == full.any_par);
+    CHECK(float_bits(float(q.tmin)) == float_bits(float(full.tmin)));
+    for (int a = 0; a < 3; ++a) {
+      CHECK(q.par[a] == full.par[a]);
+      CHECK(q.neg[a] == full.neg[a]);
+      CHECK(std::memcmp(&q.no[a], &full.no[a], sizeof(T)) == 0);
+      CHECK(std::memcmp(&q.nin[a], &full.nin[a], sizeof(T)) == 0);
+      CHECK(std::memcmp(&q.nif[a], &full.nif[a], sizeof(T)) == 0);
+    }
+  }
+  return tame;
+}
+
+TEST_CASE("box::rcp_ray_narrow: tame exactly when rcp_ray says so, with rcp_ray's narrow fields") {
+  CHECK(narrow_prep_matches<float>(0x7a3e) > 1000);
+  CHECK(narrow_prep_matches<double>(0x7a3f) > 1000);
 }
 
 TEST_CASE("box::slab_robust_rcp rows: registered as conservative box methods, the three forms") {

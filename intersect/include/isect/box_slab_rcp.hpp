@@ -72,13 +72,14 @@ template <> struct RcpRange<double> {
   static constexpr int coord_lo = -400, coord_hi = 400, dir = 400;
   static constexpr double min_coord = 0x1p-400, max_coord = 0x1p400, min_dir = 0x1p-400, max_dir = 0x1p400;
 };
+// (Bitwise | and &: no branches; false for NaN and +-inf.)
 template <class T> inline bool rcp_tame_coord(T x) {
   const T a = std::fabs(x);
-  return a == T(0) || (a >= RcpRange<T>::min_coord && a <= RcpRange<T>::max_coord);
+  return (a == T(0)) | ((a >= RcpRange<T>::min_coord) & (a <= RcpRange<T>::max_coord));
 }
 template <class T> inline bool rcp_tame_dir(T x) {
   const T a = std::fabs(x);
-  return a == T(0) || (a >= RcpRange<T>::min_dir && a <= RcpRange<T>::max_dir);
+  return (a == T(0)) | ((a >= RcpRange<T>::min_dir) & (a <= RcpRange<T>::max_dir));
 }
 template <class T> inline bool rcp_tame_box(const Box<T>& b) {
   for (int a = 0; a < 3; ++a)
@@ -135,6 +136,39 @@ template <class T> inline RcpRay<T> rcp_ray(const Ray<T>& r) {
   q.fold = r.tmin >= T(0);
   q.tame = q.tame && q.fold && q.valid;
   return q;
+}
+
+// rcp_ray() for a caller that takes the narrow form whenever the ray allows it (a BVH whose boxes
+// are all tame): when the ray is tame (valid_ray, tmin >= 0, origin and direction in RcpRange<T>),
+// sets the fields the narrow form reads (par, neg, any_par, no, nin, nif, tmin; valid, fold and
+// tame true) to rcp_ray's values and returns true; the W fields are left as they were. Otherwise
+// returns false and leaves q alone (take rcp_ray() then). The tests are bitwise and-ed, not
+// short-circuited: this runs once per ray, and rcp_ray's branches cost more than its divisions.
+template <class T> inline bool rcp_ray_narrow(const Ray<T>& r, RcpRay<T>& q) {
+  using W = RcpWide<T>;
+  using C = RcpWidening<T>;
+  // valid_ray and tame together: tame components are finite; a zero direction and a tmin that is
+  // negative, not finite or above tmax (or a NaN tmax) are the rest of valid_ray's tests.
+  const bool ok = (r.tmin >= T(0)) & (r.tmin <= std::numeric_limits<T>::max()) & (r.tmin <= r.tmax) &
+                  ((r.d.x != T(0)) | (r.d.y != T(0)) | (r.d.z != T(0))) & rcp_tame_coord(r.o.x) &
+                  rcp_tame_coord(r.o.y) & rcp_tame_coord(r.o.z) & rcp_tame_dir(r.d.x) & rcp_tame_dir(r.d.y) &
+                  rcp_tame_dir(r.d.z);
+  if (!ok) return false;
+  auto axis = [&](int a) {  // called per axis (a loop here was not unrolled)
+    q.par[a] = r.d[a] == T(0);
+    q.neg[a] = r.d[a] < T(0);
+    const W inv = q.par[a] ? W(0) : W(1) / W(r.d[a]);  // rcp_ray's q.inv[a]
+    q.no[a] = r.o[a];
+    q.nin[a] = T(inv * C::near_narrow);
+    q.nif[a] = T(inv * C::far_narrow);
+  };
+  axis(0);
+  axis(1);
+  axis(2);
+  q.any_par = q.par[0] | q.par[1] | q.par[2];
+  q.valid = q.fold = q.tame = true;
+  q.tmin = r.tmin;
+  return true;
 }
 
 // The form a ray takes: narrow when it and the boxes (box_tame) lie in the narrow range, else

@@ -257,10 +257,12 @@ inline namespace portable {
 // still takes the widening form for tmin < 0, and the narrow row the folded one out of range).
 template <class T, int N> struct RcpNodes {
   static constexpr bool kCull = true;  // entries are lower bounds: skipping by entry is safe
-  NodeRay<T, N> q;
+  NodeRay<T, N> q;  // built in place (a tame ray on a tame tree: the narrow fields only)
   box::RcpForm form;
-  RcpNodes(const Ray<T>& r, const Bvh<T, N>& bvh, box::RcpForm want = box::RcpForm::narrow) : q(node_ray<T, N>(r)) {
-    form = want == box::RcpForm::widening ? want : box::rcp_form(q.r, bvh.tame && want == box::RcpForm::narrow);
+  RcpNodes(const Ray<T>& r, const Bvh<T, N>& bvh, box::RcpForm want = box::RcpForm::narrow) {
+    const bool narrow = bvh.tame && want == box::RcpForm::narrow;
+    node_ray(r, narrow, q);
+    form = want == box::RcpForm::widening ? want : box::rcp_form(q.r, narrow);
   }
   bool valid() const { return q.r.valid; }
   // The node's hit children (bit i) and their entries; `boxes` counts the slots tested (all N).

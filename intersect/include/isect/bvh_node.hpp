@@ -74,16 +74,26 @@ template <class T, int N> struct NodeRay {
   box::RcpRay<T> r;
   std::uint32_t near_off[3], far_off[3];
 };
-template <class T, int N> inline NodeRay<T, N> node_ray(const Ray<T>& ray) {
+// The plane offsets of q (from q.r.neg).
+template <class T, int N> inline void set_plane_offsets(NodeRay<T, N>& q) {
   using NodeType = Node<T, N>;
-  NodeRay<T, N> q;
-  q.r = box::rcp_ray(ray);
   for (int a = 0; a < 3; ++a) {
     const auto lo = std::uint32_t(offsetof(NodeType, lo) + std::size_t(a) * N * sizeof(T));
     const auto hi = std::uint32_t(offsetof(NodeType, hi) + std::size_t(a) * N * sizeof(T));
     q.near_off[a] = q.r.neg[a] ? hi : lo;
     q.far_off[a] = q.r.neg[a] ? lo : hi;
   }
+}
+// The ray prepared for every form. With narrow_tree (every box of the tree is tame, and the
+// caller takes the narrow form where the ray allows it) a tame ray gets only the narrow form's
+// fields (box::rcp_ray_narrow; the W fields are then unset).
+template <class T, int N> inline void node_ray(const Ray<T>& ray, bool narrow_tree, NodeRay<T, N>& q) {
+  if (!(narrow_tree && box::rcp_ray_narrow(ray, q.r))) q.r = box::rcp_ray(ray);
+  set_plane_offsets(q);
+}
+template <class T, int N> inline NodeRay<T, N> node_ray(const Ray<T>& ray) {
+  NodeRay<T, N> q{};
+  node_ray(ray, false, q);
   return q;
 }
 
