@@ -26,6 +26,7 @@
 #include <tbb/task_arena.h>
 
 #include "internal.hpp"
+#include "isect/arena_start.hpp"
 #include "isect/render.hpp"
 
 #ifdef ISECT_HAVE_EMBREE
@@ -159,6 +160,7 @@ EmbreeRun embree_eye(const EmbreeScene& es, const Scene& sc, int W, int H, int t
   const CameraModel cam(sc.camera, W, H);
   std::vector<std::uint64_t> row_hits(std::size_t(H), 0);
   tbb::task_arena arena(threads);
+  start_arena_threads(arena);  // as the tracer's scheduler: timed with its threads running
   const auto t0 = std::chrono::steady_clock::now();
   arena.execute([&] {
     tbb::parallel_for(0, H, [&](int y) {
@@ -191,6 +193,7 @@ EmbreeRun embree_replay(const EmbreeScene& es, const RayLog& log, int threads) {
   const std::size_t n = log.rays.size(), blocks = (n + kBlock - 1) / kBlock;
   std::vector<std::uint64_t> hits(blocks, 0), disagree(blocks, 0);
   tbb::task_arena arena(threads);
+  start_arena_threads(arena);  // as the tracer's scheduler: timed with its threads running
   const auto t0 = std::chrono::steady_clock::now();
   arena.execute([&] {
     tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
@@ -261,11 +264,17 @@ struct Row {
   RowSpec spec;
   std::string command, methods;
   std::uint64_t rays = 0, hits = 0, nodes = 0, tests = 0;
-  double ours = 0, embree = 0, cli = 0;  // rays/s (medians)
+  double ours = 0, embree = 0, cli = 0;  // rays/s (medians): the render, Embree's side, the CLI's render
+  double replay = 0;                     // full rows: rays/s of isect's replay of the recorded rays (median)
+  std::uint64_t replay_disagree = 0;
   double ours_build = 0, embree_build = 0;
   std::uint64_t embree_rays = 0, embree_hits = 0, disagree = 0;
   const bench::RenderTarget* target = nullptr;
-  double ratio() const { return embree > 0 ? ours / embree : 0; }
+  // Against Embree, like with like: eye rows the render (eye rays, their hits and colours) against
+  // Embree's eye rays; full rows isect's replay of the recorded rays against Embree's replay of them.
+  double compared() const { return spec.eye ? ours : replay; }
+  double ratio() const { return embree > 0 ? compared() / embree : 0; }
+  double render_ratio() const { return embree > 0 ? ours / embree : 0; }
 };
 
 std::uint64_t primitive_tests(const RenderStats& s) {
@@ -283,18 +292,18 @@ Row run_row(const RowSpec& spec, const RenderBenchOptions& o, const std::string&
     if (t.row == spec.id) row.target = &t;
   const Scene sc = load(spec);
   RenderOptions ro = options_of(spec, o);
-#ifdef ISECT_HAVE_EMBREE
-  const EmbreeScene es(sc, o.threads);
   RayLog log;
   if (!spec.eye) {  // the rays the render traces, recorded by a run of their own (not timed)
     RenderOptions rec = ro;
     rec.ray_log = &log;
     render::render(sc, rec);
   }
+#ifdef ISECT_HAVE_EMBREE
+  const EmbreeScene es(sc, o.threads);
 #endif
   // Per repetition: our side, Embree's, then the row's own `isect render` command (a process of
   // its own, as a user runs it), so that all three see the same machine.
-  std::vector<double> ours, theirs, cli;
+  std::vector<double> ours, theirs, cli, replays;
   ro.cancel = o.stop;
   for (int i = 0; i < o.reps; ++i) {
     if (o.stop && o.stop->load()) break;
@@ -309,6 +318,11 @@ Row run_row(const RowSpec& spec, const RenderBenchOptions& o, const std::string&
       row.tests = primitive_tests(r.stats);
       row.ours_build = r.stats.t_build;
     }
+    if (!spec.eye) {  // isect's side of the like-with-like replay: the same records, blocks and threads
+      const ReplayResult rp = render::replay(sc, ro, log);
+      replays.push_back(rp.t_trace > 0 ? double(rp.rays) / rp.t_trace : 0);
+      row.replay_disagree = rp.disagree;
+    }
 #ifdef ISECT_HAVE_EMBREE
     const EmbreeRun e = spec.eye ? embree_eye(es, sc, r.width, r.height, o.threads) : embree_replay(es, log, o.threads);
     theirs.push_back(e.trace_s > 0 ? double(e.rays) / e.trace_s : 0);
@@ -322,6 +336,7 @@ Row run_row(const RowSpec& spec, const RenderBenchOptions& o, const std::string&
   }
   row.ours = median(ours);
   row.embree = median(theirs);
+  row.replay = median(replays);
   // A command that failed to run (0) makes the column 0 ("-"), never a median of the others.
   if (!cli.empty() && std::find(cli.begin(), cli.end(), 0.0) == cli.end()) row.cli = median(cli);
   return row;
@@ -386,12 +401,13 @@ int run_render_bench(const RenderBenchOptions& o, std::ostream& out) {
   auto per_ray = [](std::uint64_t n, const Row& r) { return r.rays ? double(n) / double(r.rays) : 0; };
   const std::string embree = bench::embree_version();
   if (o.format == "csv") {
-    out << "row,command,methods,rays,rays_per_s,ns_per_ray,nodes_per_ray,tests_per_ray,embree_rays_per_s,ratio,"
-           "target,met,cli_rays_per_s,hit_disagreements\n";
+    out << "row,command,methods,rays,rays_per_s,ns_per_ray,nodes_per_ray,tests_per_ray,replay_rays_per_s,"
+           "embree_rays_per_s,ratio,render_ratio,target,met,cli_rays_per_s,hit_disagreements\n";
     for (const Row& r : rows)
       out << r.spec.id << ",\"" << r.command << "\",\"" << r.methods << "\"," << r.rays << ',' << fmt("%.0f", r.ours)
           << ',' << fmt("%.2f", r.ours > 0 ? 1e9 / r.ours : 0) << ',' << fmt("%.2f", per_ray(r.nodes, r)) << ','
-          << fmt("%.2f", per_ray(r.tests, r)) << ',' << fmt("%.0f", r.embree) << ',' << fmt("%.3f", r.ratio()) << ','
+          << fmt("%.2f", per_ray(r.tests, r)) << ',' << fmt("%.0f", r.replay) << ',' << fmt("%.0f", r.embree) << ','
+          << fmt("%.3f", r.ratio()) << ',' << fmt("%.3f", r.render_ratio()) << ','
           << (r.target ? r.target->op + fmt("%.2f", r.target->value) : "") << ','
           << (r.target ? (bench::meets(r.target->op, r.ratio(), r.target->value) ? "yes" : "no") : "") << ','
           << fmt("%.0f", r.cli) << ',' << r.disagree << '\n';
@@ -413,9 +429,11 @@ int run_render_bench(const RenderBenchOptions& o, std::ostream& out) {
       x["nodes_per_ray"] = per_ray(r.nodes, r);
       x["tests_per_ray"] = per_ray(r.tests, r);
       x["build_s"] = r.ours_build;
+      if (!r.spec.eye) x["replay_rays_per_s"] = r.replay;
       x["embree_rays_per_s"] = r.embree;
       x["embree_build_s"] = r.embree_build;
       x["ratio"] = r.ratio();
+      x["render_ratio"] = r.render_ratio();
       if (r.target) x["target"] = r.target->op + " " + fmt("%.2f", r.target->value);
       x["cli_rays_per_s"] = r.cli;
       x["hit_disagreements"] = r.disagree;
@@ -425,19 +443,24 @@ int run_render_bench(const RenderBenchOptions& o, std::ostream& out) {
   } else {
     out << "isect bench render: " << o.width << "x" << o.height << ", " << o.threads << " threads, median of " << o.reps
         << " repetitions per side, the sides in turn; Embree " << (embree.empty() ? "(not built)" : embree)
-        << " with its defaults (RTC_SCENE_FLAG_NONE). Eye rows: pixel-centre eye rays; full rows: every ray the render"
-           " traced, replayed through Embree (rtcIntersect1 / rtcOccluded1 as traced). rays/s = rays / trace time,"
-           " as isect render prints it; ns/ray = 1e9 / (rays/s), wall clock over the threads. isect render (CLI): the"
-           " row's command run as a process of its own in each repetition, its printed rays/s (median; in brackets"
-           " against the bench's).\n\n"
+        << " with its defaults (RTC_SCENE_FLAG_NONE). isect render: render::render() with the options of the row's"
+           " command, rays/s = rays / trace time as isect render prints it (ns/ray = 1e9 / (rays/s), wall clock over"
+           " the threads; nodes and tests per ray from its counters). Eye rows: isect's side is that render (pixel-centre"
+           " eye rays, closest hits, normal colours), Embree's the same eye rays through rtcIntersect1 (ray generation"
+           " included, no colours). Full rows: the render records every ray it traces (eye, shadow, reflection) with"
+           " its segment; isect replay (Geometry::closest / occluded) and Embree (rtcIntersect1 / rtcOccluded1) trace"
+           " those records as traced, in blocks of 1024 on the same threads, and isect/embree is replay against"
+           " Embree (the same ray work); the whole render against Embree's replay is in the notes. isect render (CLI):"
+           " the row's command run as a process of its own in each repetition, its printed rays/s (median; in"
+           " brackets against the bench's render).\n\n"
         << machine_line() << "\n\n"
-        << "| row | rays | isect rays/s | ns/ray | nodes/ray | tests/ray | embree3 rays/s | isect/embree | target |"
-           " isect render (CLI) rays/s |\n|---|---:|---:|---:|---:|---:|---:|---:|---|---:|\n";
+        << "| row | rays | isect render rays/s | ns/ray | nodes/ray | tests/ray | isect replay rays/s | embree3 rays/s |"
+           " isect/embree | target | isect render (CLI) rays/s |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|\n";
     for (const Row& r : rows) {
       out << "| " << r.spec.id << " | " << r.rays << " | " << fmt("%.3g", r.ours) << " | "
           << fmt("%.1f", r.ours > 0 ? 1e9 / r.ours : 0) << " | " << fmt("%.2f", per_ray(r.nodes, r)) << " | "
-          << fmt("%.2f", per_ray(r.tests, r)) << " | " << fmt("%.3g", r.embree) << " | " << fmt("%.2f", r.ratio())
-          << " | ";
+          << fmt("%.2f", per_ray(r.tests, r)) << " | " << (r.spec.eye ? std::string("-") : fmt("%.3g", r.replay))
+          << " | " << fmt("%.3g", r.embree) << " | " << fmt("%.2f", r.ratio()) << " | ";
       if (r.target)
         out << r.target->op << " " << fmt("%.1f", r.target->value) << ": "
             << (bench::meets(r.target->op, r.ratio(), r.target->value) ? "met" : "NOT met");
@@ -447,11 +470,19 @@ int run_render_bench(const RenderBenchOptions& o, std::ostream& out) {
     for (const Row& r : rows) {
       out << "- " << r.spec.id << ": `" << r.command << "`; " << r.methods << "; build " << fmt("%.3f", r.ours_build)
           << " s (embree " << fmt("%.3f", r.embree_build) << " s)";
+      if (!r.spec.eye)
+        out << "; the whole render against Embree's replay: " << fmt("%.2f", r.render_ratio())
+            << "; replay answers differing from the render's: " << r.replay_disagree;
       if (r.disagree) out << "; hits differing from Embree's: " << r.disagree;
       out << "\n";
     }
   }
   if (rc) out << "hit counts disagree with Embree's on more than 0.5% of a row's rays\n";
+  for (const Row& r : rows)
+    if (r.replay_disagree) {
+      out << r.spec.id << ": isect's replay answered " << r.replay_disagree << " rays otherwise than the render\n";
+      rc = 1;
+    }
   return rc;
 }
 

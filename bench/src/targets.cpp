@@ -43,7 +43,8 @@ const std::vector<KernelTarget>& kernel_targets() {
 const double kAchievedLimitTarget = 0.75;  // issue 5: a kernel's time against its port-class bound
 
 const std::vector<RenderTarget>& render_targets() {
-  // issue 13: isect render's rays/s over Embree 3's on the same rays, same machine and threads
+  // issue 13: isect's rays/s over Embree 3's on the same rays, same machine and threads (eye rows:
+  // the render; full rows: the replay of the render's recorded rays; render_bench.cpp)
   static const std::vector<RenderTarget> t = {
       {"balls-eye", ">=", 1.0},   {"terrain-eye", ">=", 1.0}, {"mount-eye", ">=", 1.0},
       {"balls-full", ">=", 0.8},  {"terrain-full", ">=", 0.8}, {"mount-full", ">=", 0.8},

@@ -287,7 +287,7 @@ std::string stats_json(const RenderResult& r, const std::string& scene_spec, con
                           {"smallest_object", r.precision.smallest_what},
                           {"resolved", r.precision.resolved},
                           {"warning", r.precision.warning}};
-  j["times"] = {{"load", s.t_load}, {"build", s.t_build}, {"trace", s.t_trace}};
+  j["times"] = {{"load", s.t_load}, {"build", s.t_build}, {"setup", s.t_setup}, {"trace", s.t_trace}};
   j["rays_per_second"] = s.rays_per_second;
   j["peak_memory_kb"] = s.peak_rss_kb;
   j["notes"] = r.notes;

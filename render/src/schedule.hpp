@@ -12,6 +12,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "isect/arena_start.hpp"
 #include "isect/progress.hpp"
 #include "isect/render.hpp"
 #include "stop_flag.hpp"
@@ -25,6 +26,9 @@ class Scheduler {
       : opt_(opt), stop_(opt.cancel), progress_("render", std::uint64_t(std::max(0, total)), opt.progress) {}
 
   const StopFlag& stop() const { return stop_; }
+
+  // Creates the arena and starts its threads (isect/arena_start.hpp), before the trace clock.
+  void start() { start_arena_threads(arena()); }
   bool stopped() const { return stop_(); }
 
   // Runs task(i) for i in [0, n) in parallel; a task that starts after the run was stopped is

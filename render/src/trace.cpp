@@ -29,7 +29,8 @@ long peak_rss_kb() {
   return ru.ru_maxrss;
 }
 
-template <class T> void run(Frame<T>& fr, RenderResult& res) {
+// t_start: when the tracing began (after the buffers and the threads were set up).
+template <class T> void run(Frame<T>& fr, RenderResult& res, std::chrono::steady_clock::time_point& t_start) {
   const RenderOptions& opt = fr.opt;
   const int W = fr.W, H = fr.H;
   res.width = W; res.height = H; res.plan = fr.plan;
@@ -50,6 +51,8 @@ template <class T> void run(Frame<T>& fr, RenderResult& res) {
 
   std::vector<char> corner_row_done(lattice ? std::size_t(H) + 1 : 0, 0);
   std::vector<char> tile_done(std::size_t(tile_tasks), 0);
+  sched.start();
+  t_start = std::chrono::steady_clock::now();
   auto corner_row = [&](int row) {
     ThreadStats& st = tls.local();
     // Rows H-1 and H go to one task: both are credited to pixel row H-1 in the maps.
@@ -143,12 +146,14 @@ template <class T> RenderResult render_t(const Scene& sc, const RenderOptions& o
   res.methods = fr.methods;
   res.precision = precision_check(fr);
   const auto t1 = std::chrono::steady_clock::now();
-  run(fr, res);
+  auto t_start = t1;
+  run(fr, res, t_start);
   const auto t2 = std::chrono::steady_clock::now();
   res.stats.t_load = opt.load_seconds;
   res.stats.t_build = std::chrono::duration<double>(t1 - t0).count();
+  res.stats.t_setup = std::chrono::duration<double>(t_start - t1).count();
   res.stats.geometry_bytes = fr.g.bytes();
-  res.stats.t_trace = std::chrono::duration<double>(t2 - t1).count();
+  res.stats.t_trace = std::chrono::duration<double>(t2 - t_start).count();
   res.stats.rays_per_second = res.stats.t_trace > 0 ? double(res.stats.total_rays()) / res.stats.t_trace : 0;
   res.stats.peak_rss_kb = peak_rss_kb();
   if (opt.ray_log) {

@@ -73,6 +73,12 @@ TEST_CASE("run_render_bench: every row, both tracers on the same rays, the CSV c
     // Eye rows trace exactly the pixels; full rows more (shadow and reflection rays).
     if (ids[i].find("-eye") != std::string::npos) CHECK(std::stoull(col(row, "rays")) == 32u * 32u);
     else CHECK(std::stoull(col(row, "rays")) > 32u * 32u + 100u);
+    // Full rows compare isect's replay of the recorded rays with Embree's (ratio = replay / Embree).
+    if (ids[i].find("-full") != std::string::npos) {
+      CHECK(std::stod(col(row, "replay_rays_per_s")) > 0);
+      CHECK(std::stod(col(row, "ratio")) ==
+            Approx(std::stod(col(row, "replay_rays_per_s")) / std::stod(col(row, "embree_rays_per_s"))).epsilon(0.01));
+    }
     CHECK(col(row, "methods").find("leaves=batched") != std::string::npos);
   }
   CHECK(std::filesystem::exists(dir + "/terrain.obj"));
@@ -91,6 +97,12 @@ TEST_CASE("run_render_bench: unknown rows and bad sizes are refused") {
   b.rows = {};
   b.reps = 0;
   CHECK_THROWS_AS(run_render_bench(b, out), std::invalid_argument);
+}
+
+static std::uint64_t any_hits(const render::RayLog& log) {
+  std::uint64_t n = 0;
+  for (const render::RayRecord& x : log.rays) n += x.hit;
+  return n;
 }
 
 TEST_CASE("render: the ray log holds every traced ray with the run's answer") {
@@ -113,6 +125,16 @@ TEST_CASE("render: the ray log holds every traced ray with the run's answer") {
   CHECK(!log.thread_begin.empty());
   o.ray_log = nullptr;
   CHECK(render::render(sc, o).rgb == r.rgb);  // recording changes nothing
+  // The replay traces the records again through the same geometry: the same answers, ray for ray.
+  const render::ReplayResult rp = render::replay(sc, o, log);
+  CHECK(rp.rays == log.rays.size());
+  CHECK(rp.disagree == 0);
+  CHECK(rp.hits == any_hits(log));
+  CHECK(rp.nodes > 0);
+  CHECK(rp.tests > 0);
+  CHECK(rp.t_trace > 0);
+  o.f64 = true;
+  CHECK_THROWS_AS(render::replay(sc, o, log), std::invalid_argument);
 }
 
 TEST_CASE("run_heightfield_bench: a row per level, the triangles' memory and image beside the height field's") {

@@ -248,6 +248,9 @@ struct RenderStats {
   // BVH nodes and the batched leaves' packs.
   std::uint64_t geometry_bytes = 0;
   double t_load = 0, t_build = 0, t_trace = 0;
+  // Between build and trace: the image buffers allocated and the threads started, so that the
+  // trace time (and rays/s) is the same in a fresh process as in one that rendered before.
+  double t_setup = 0;
   double rays_per_second = 0;
   long peak_rss_kb = 0;
   bool interrupted = false;
@@ -298,6 +301,18 @@ struct CameraModel {
   double tan_half = 1, aspect = 1, focus = 1;
 };
 RenderResult render(const Scene&, const RenderOptions&);
+
+// The rays of a run's RayLog traced again through the run's geometry (the scene built as render()
+// builds it for opt, f32): each record's closest hit or any hit, as it was traced, in blocks of
+// 1024 consecutive records spread over opt.threads threads — the ray work alone, without camera,
+// shading or spawning (`isect bench render` times it beside Embree's replay of the same rays).
+struct ReplayResult {
+  double t_trace = 0;  // seconds, the threads' work only (started before the clock)
+  std::uint64_t rays = 0, hits = 0;
+  std::uint64_t disagree = 0;  // answers other than the record's
+  std::uint64_t nodes = 0, tests = 0;  // BVH nodes visited, primitive tests
+};
+ReplayResult replay(const Scene&, const RenderOptions&, const RayLog&);
 
 // ---------------------------------------------------------------- output
 std::string stats_text(const RenderResult&);
