@@ -171,9 +171,9 @@ TEST_CASE("box::rcp_ray: the narrow form only for folded rays in range, the fold
   CHECK_FALSE(box::rcp_tame_box(Box<float>{{0, -1, 0x1p-61f}, {1, 2, 2}}));
 }
 
-// rcp_ray_narrow (the traversal's per-ray preparation on a tame tree) against rcp_ray: the same
-// decision (a tame ray) and, when tame, the same narrow fields, on rays of raw bits, specials and
-// ordinary values.
+// rcp_ray_narrow and node_ray on a tame tree (the traversal's per-ray preparation; for float rays
+// its SIMD twin) against rcp_ray: the same decision (a tame ray) and, when tame, the same narrow
+// fields, on rays of raw bits, specials and ordinary values.
 template <class T> int narrow_prep_matches(std::uint64_t seed) {
   Gen g(seed);
   int tame = 0;
@@ -191,24 +191,34 @@ template <class T> int narrow_prep_matches(std::uint64_t seed) {
     box::RcpRay<T> q{};
     const bool ok = box::rcp_ray_narrow(r, q);
     REQUIRE(ok == full.tame);
-    if (!ok) continue;
+    // The traversal's preparation on a tame tree (the SIMD twin for float rays).
+    bvh::NodeRay<T, 8> nq{};
+    bvh::node_ray(r, true, nq);
+    REQUIRE(nq.r.tame == full.tame);
+    if (!ok) {
+      CHECK(nq.r.valid == full.valid);  // the full preparation
+      CHECK(nq.r.fold == full.fold);
+      continue;
+    }
     ++tame;
-    CHECK(q.valid == full.valid);
-    CHECK(q.fold == full.fold);
-    CHECK(q.any_par == full.any_par);
-    CHECK(float_bits(float(q.tmin)) == float_bits(float(full.tmin)));
-    for (int a = 0; a < 3; ++a) {
-      CHECK(q.par[a] == full.par[a]);
-      CHECK(q.neg[a] == full.neg[a]);
-      CHECK(std::memcmp(&q.no[a], &full.no[a], sizeof(T)) == 0);
-      CHECK(std::memcmp(&q.nin[a], &full.nin[a], sizeof(T)) == 0);
-      CHECK(std::memcmp(&q.nif[a], &full.nif[a], sizeof(T)) == 0);
+    for (const box::RcpRay<T>* p : {&q, &nq.r}) {
+      CHECK(p->valid == full.valid);
+      CHECK(p->fold == full.fold);
+      CHECK(p->any_par == full.any_par);
+      CHECK(std::memcmp(&p->tmin, &full.tmin, sizeof(T)) == 0);
+      for (int a = 0; a < 3; ++a) {
+        CHECK(p->par[a] == full.par[a]);
+        CHECK(p->neg[a] == full.neg[a]);
+        CHECK(std::memcmp(&p->no[a], &full.no[a], sizeof(T)) == 0);
+        CHECK(std::memcmp(&p->nin[a], &full.nin[a], sizeof(T)) == 0);
+        CHECK(std::memcmp(&p->nif[a], &full.nif[a], sizeof(T)) == 0);
+      }
     }
   }
   return tame;
 }
 
-TEST_CASE("box::rcp_ray_narrow: tame exactly when rcp_ray says so, with rcp_ray's narrow fields") {
+TEST_CASE("box::rcp_ray_narrow and bvh::node_ray: tame exactly when rcp_ray says so, with its narrow fields") {
   CHECK(narrow_prep_matches<float>(0x7a3e) > 1000);
   CHECK(narrow_prep_matches<double>(0x7a3f) > 1000);
 }

@@ -74,29 +74,6 @@ template <class T, int N> struct NodeRay {
   box::RcpRay<T> r;
   std::uint32_t near_off[3], far_off[3];
 };
-// The plane offsets of q (from q.r.neg).
-template <class T, int N> inline void set_plane_offsets(NodeRay<T, N>& q) {
-  using NodeType = Node<T, N>;
-  for (int a = 0; a < 3; ++a) {
-    const auto lo = std::uint32_t(offsetof(NodeType, lo) + std::size_t(a) * N * sizeof(T));
-    const auto hi = std::uint32_t(offsetof(NodeType, hi) + std::size_t(a) * N * sizeof(T));
-    q.near_off[a] = q.r.neg[a] ? hi : lo;
-    q.far_off[a] = q.r.neg[a] ? lo : hi;
-  }
-}
-// The ray prepared for every form. With narrow_tree (every box of the tree is tame, and the
-// caller takes the narrow form where the ray allows it) a tame ray gets only the narrow form's
-// fields (box::rcp_ray_narrow; the W fields are then unset).
-template <class T, int N> inline void node_ray(const Ray<T>& ray, bool narrow_tree, NodeRay<T, N>& q) {
-  if (!(narrow_tree && box::rcp_ray_narrow(ray, q.r))) q.r = box::rcp_ray(ray);
-  set_plane_offsets(q);
-}
-template <class T, int N> inline NodeRay<T, N> node_ray(const Ray<T>& ray) {
-  NodeRay<T, N> q{};
-  node_ray(ray, false, q);
-  return q;
-}
-
 // The kernels per SIMD backend (as simd8.hpp and batch8.hpp): a program that links an AVX2
 // translation unit with a portable one keeps both without ODR clashes.
 #if ISECT_SIMD8_AVX2
@@ -220,7 +197,68 @@ inline unsigned node_wide_lanes(const NodeRay<double, N>& q, box::RcpForm form, 
   return m;
 }
 
+// box::rcp_ray_narrow in the SIMD layer for float rays: the three axes in the lanes of an f4 (lane
+// 3 is ignored), the reciprocals in a d4: the same operations per axis (IEEE division, product and
+// rounding to float are the same in a lane as in a scalar), so the same fields (tested against
+// box::rcp_ray). The scalar twin took ~170 instructions per eye ray, most of them branches.
+inline bool rcp_ray_narrow(const Ray<float>& r, box::RcpRay<float>& q) {
+  using namespace simd8;
+  using R = box::RcpRange<float>;
+  using C = box::RcpWidening<float>;
+  static_assert(sizeof(Ray<float>) == 8 * sizeof(float), "o, d, tmin, tmax: lane 3 of o and d is in the ray");
+  const f4 o = load4(&r.o.x), d = load4(&r.d.x), zero = splat4(0.0f);
+  const f4 ao = abs(o), ad = abs(d);
+  const unsigned tame_o = bits((ao == zero) | ((ao >= splat4(R::min_coord)) & (ao <= splat4(R::max_coord))));
+  const unsigned tame_d = bits((ad == zero) | ((ad >= splat4(R::min_dir)) & (ad <= splat4(R::max_dir))));
+  const m4 nonzero = d != zero;
+  const unsigned par = ~bits(nonzero) & 7u;
+  const bool ok = ((tame_o & tame_d & 7u) == 7u) & (par != 7u) & (r.tmin >= 0.0f) &
+                  (r.tmin <= std::numeric_limits<float>::max()) & (r.tmin <= r.tmax);
+  if (!ok) return false;
+  const unsigned neg = bits(d < zero);
+  const d4 inv = splatd4(1.0) / to_double(d);  // rcp_ray's inv where d != 0 (masked to +0 below)
+  alignas(16) float nin[4], nif[4];
+  store(nin, keep(nonzero, to_float(inv * splatd4(C::near_narrow))));
+  store(nif, keep(nonzero, to_float(inv * splatd4(C::far_narrow))));
+  for (int a = 0; a < 3; ++a) {
+    q.par[a] = (par >> a & 1u) != 0;
+    q.neg[a] = (neg >> a & 1u) != 0;
+    q.no[a] = r.o[a];
+    q.nin[a] = nin[a];
+    q.nif[a] = nif[a];
+  }
+  q.any_par = par != 0;
+  q.valid = q.fold = q.tame = true;
+  q.tmin = r.tmin;
+  return true;
+}
+inline bool rcp_ray_narrow(const Ray<double>& r, box::RcpRay<double>& q) { return box::rcp_ray_narrow(r, q); }
+
 }  // namespace detail
+
+// The plane offsets of q (from q.r.neg).
+template <class T, int N> inline void set_plane_offsets(NodeRay<T, N>& q) {
+  using NodeType = Node<T, N>;
+  for (int a = 0; a < 3; ++a) {
+    const auto lo = std::uint32_t(offsetof(NodeType, lo) + std::size_t(a) * N * sizeof(T));
+    const auto hi = std::uint32_t(offsetof(NodeType, hi) + std::size_t(a) * N * sizeof(T));
+    q.near_off[a] = q.r.neg[a] ? hi : lo;
+    q.far_off[a] = q.r.neg[a] ? lo : hi;
+  }
+}
+// The ray prepared for every form. With narrow_tree (every box of the tree is tame, and the
+// caller takes the narrow form where the ray allows it) a tame ray gets only the narrow form's
+// fields (box::rcp_ray_narrow; the W fields are then unset).
+template <class T, int N> inline void node_ray(const Ray<T>& ray, bool narrow_tree, NodeRay<T, N>& q) {
+  if (!(narrow_tree && detail::rcp_ray_narrow(ray, q.r))) q.r = box::rcp_ray(ray);
+  set_plane_offsets(q);
+}
+template <class T, int N> inline NodeRay<T, N> node_ray(const Ray<T>& ray) {
+  NodeRay<T, N> q{};
+  node_ray(ray, false, q);
+  return q;
+}
+
 
 // The children of n the prepared ray enters within [tmin, tmax] in the given form (bit i), and
 // their conservative entries, in T.
