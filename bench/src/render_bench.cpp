@@ -401,16 +401,16 @@ int run_render_bench(const RenderBenchOptions& o, std::ostream& out) {
   auto per_ray = [](std::uint64_t n, const Row& r) { return r.rays ? double(n) / double(r.rays) : 0; };
   const std::string embree = bench::embree_version();
   if (o.format == "csv") {
-    out << "row,command,methods,rays,rays_per_s,ns_per_ray,nodes_per_ray,tests_per_ray,replay_rays_per_s,"
-           "embree_rays_per_s,ratio,render_ratio,target,met,cli_rays_per_s,hit_disagreements\n";
+    out << "row,command,methods,rays,rays_per_s,ns_per_ray,nodes_per_ray,tests_per_ray,embree_rays_per_s,ratio,"
+           "target,met,cli_rays_per_s,hit_disagreements,replay_rays_per_s,render_ratio,replay_disagreements\n";
     for (const Row& r : rows)
       out << r.spec.id << ",\"" << r.command << "\",\"" << r.methods << "\"," << r.rays << ',' << fmt("%.0f", r.ours)
           << ',' << fmt("%.2f", r.ours > 0 ? 1e9 / r.ours : 0) << ',' << fmt("%.2f", per_ray(r.nodes, r)) << ','
-          << fmt("%.2f", per_ray(r.tests, r)) << ',' << fmt("%.0f", r.replay) << ',' << fmt("%.0f", r.embree) << ','
-          << fmt("%.3f", r.ratio()) << ',' << fmt("%.3f", r.render_ratio()) << ','
+          << fmt("%.2f", per_ray(r.tests, r)) << ',' << fmt("%.0f", r.embree) << ',' << fmt("%.3f", r.ratio()) << ','
           << (r.target ? r.target->op + fmt("%.2f", r.target->value) : "") << ','
           << (r.target ? (bench::meets(r.target->op, r.ratio(), r.target->value) ? "yes" : "no") : "") << ','
-          << fmt("%.0f", r.cli) << ',' << r.disagree << '\n';
+          << fmt("%.0f", r.cli) << ',' << r.disagree << ',' << fmt("%.0f", r.replay) << ','
+          << fmt("%.3f", r.render_ratio()) << ',' << r.replay_disagree << '\n';
   } else if (o.format == "json") {
     nlohmann::ordered_json j;
     j["width"] = o.width;
@@ -437,6 +437,7 @@ int run_render_bench(const RenderBenchOptions& o, std::ostream& out) {
       if (r.target) x["target"] = r.target->op + " " + fmt("%.2f", r.target->value);
       x["cli_rays_per_s"] = r.cli;
       x["hit_disagreements"] = r.disagree;
+      if (!r.spec.eye) x["replay_disagreements"] = r.replay_disagree;
       j["rows"].push_back(x);
     }
     out << j.dump(1) << "\n";
