@@ -243,8 +243,8 @@ template <class T> struct Geometry {
 
   // ------------------------------------------------------------------ leaves
   // Storage for a per-ray preparation of the batched kernels, made at the first leaf that needs
-  // it: nothing is written before (a value-initialised OneRay and WatertightOneRay per ray cost
-  // two `rep stos` of ~270 bytes, more than the traversal of a small tree).
+  // it: nothing is written before (value-initialising both per ray cost two `rep stos`, a
+  // sizeable part of a short traversal).
   template <class X> struct Lazy {
     union { X x; };
     bool ready = false;

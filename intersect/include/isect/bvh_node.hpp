@@ -200,7 +200,7 @@ inline unsigned node_wide_lanes(const NodeRay<double, N>& q, box::RcpForm form, 
 // box::rcp_ray_narrow in the SIMD layer for float rays: the three axes in the lanes of an f4 (lane
 // 3 is ignored), the reciprocals in a d4: the same operations per axis (IEEE division, product and
 // rounding to float are the same in a lane as in a scalar), so the same fields (tested against
-// box::rcp_ray). The scalar twin took ~170 instructions per eye ray, most of them branches.
+// box::rcp_ray). The scalar twin's per-axis compares and branches cost more than its divisions.
 inline bool rcp_ray_narrow(const Ray<float>& r, box::RcpRay<float>& q) {
   using namespace simd8;
   using R = box::RcpRange<float>;

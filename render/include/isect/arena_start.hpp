@@ -1,8 +1,8 @@
 // isect/arena_start.hpp — start a TBB arena's threads before a timed run: each of the arena's
 // max_concurrency() tasks waits until all have begun (or the time limit, for all of them
 // together, has passed). TBB starts workers lazily and lets idle ones sleep; without this, the
-// first milliseconds of a timed parallel loop run on fewer threads (a fresh process: ~2 ms of a
-// 30 ms trace on the 2-core VM), and a side that was not started pays for it. The tracer's
+// first milliseconds of a timed parallel loop run on fewer threads, and a side that was not
+// started pays for it. The tracer's
 // scheduler, its replay and the bench's Embree side all call this, so each side is timed with its
 // threads running.
 #pragma once
