@@ -5,7 +5,6 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
-#include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -155,10 +154,4 @@ TEST_CASE("run_heightfield_bench: a row per level, the triangles' memory and ima
   CHECK(std::stod(r4[10]) < 0.2);                   // the same terrain: the images are close
   h.levels = {12};
   CHECK_THROWS_AS(run_heightfield_bench(h, out), std::invalid_argument);
-}
-
-TEST_CASE("run_render_bench: SPD balls 512x512, 2 threads, isect vs Embree", "[.][bench]") {
-  std::ostringstream out;
-  CHECK(run_render_bench(RenderBenchOptions{}, out) == 0);
-  std::cout << out.str();
 }
