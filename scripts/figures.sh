@@ -35,7 +35,9 @@ flags="cmake --preset release (-O2 -DNDEBUG -ffp-contract=off -fno-tree-slp-vect
 provenance() { printf '\n_`%s`, commit %s, %s; %s._\n' "$1" "$(git rev-parse --short HEAD)" "$cpu" "$flags"; }
 
 readme_figures() {
-  { $B bench render; provenance "isect bench render"; } > "$out/render-bench.md"
+  # The OBJ terrain in a fixed place, so that the rows' commands can be run again as printed.
+  mkdir -p build/bench-scenes
+  { $B bench render --scene-dir build/bench-scenes; provenance "isect bench render --scene-dir build/bench-scenes"; } > "$out/render-bench.md"
   # The epsilon lab's default sweep: which offset strategy is clean where, and what each costs.
   $B sweep --out "$tmp/sweep" --quiet
   { cat "$tmp/sweep/summary.md"; provenance "isect sweep"; } > "$out/sweep-summary.md"
