@@ -13,10 +13,12 @@
 
 #include <cerrno>
 #include <cstring>
+#include <exception>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
@@ -375,49 +377,129 @@ struct Priority {  // the sample's hash: (seed, cell, kind, case, member)
   }
 };
 
+// io::write_file_atomic for a file given in pieces (no copy into one string): written beside
+// its name, flushed to disk, then renamed over it; on failure the temporary is removed.
+void write_pieces_atomic(const std::string& path, const std::vector<std::string>& pieces) {
+  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) throw io::FileError("cannot write " + path + ": " + io::errno_text(errno));
+  int err = 0;
+  for (const auto& p : pieces)
+    if (!err) err = write_all(fd, p.data(), p.size());
+  if (!err && ::fsync(fd) != 0) err = errno;
+  if (::close(fd) != 0 && !err) err = errno;
+  if (err) {
+    ::unlink(tmp.c_str());
+    throw io::FileError("cannot write " + path + ": " + io::errno_text(err));
+  }
+  io::commit_temp(tmp, path);
+}
+
 // Writes the representatives, one file per (method, precision), rows sorted by case, member and
-// kind; each file beside its name, then renamed.
+// kind; each file beside its name, then renamed. The items of every file are sorted together, so
+// that a case is regenerated, its numbers formatted and (for a leak) its members' classes asked
+// once for all the files that hold it; `threads` workers format contiguous ranges of cases into
+// per-file fragments, then write the files (each fragment in case order: the same bytes whatever
+// the number of threads).
 template <class G>
 void write_representatives(const std::string& dir, const Campaign& c, const std::vector<int>& fam_index,
-                           const FindingsSet& fs_) {
+                           const FindingsSet& fs_, int threads) {
   using Case = typename G::Case;
   const fs::path fdir = fs::path(dir) / "findings";
   fs::create_directories(fdir);
+  const std::size_t nfiles = c.methods.size() * 2;
+  struct Item { Rep r; std::uint32_t file; std::uint16_t fi; std::uint8_t kind; };
+  std::vector<Item> items;
   for (std::size_t mi = 0; mi < c.methods.size(); ++mi)
     for (int p = 0; p < 2; ++p) {
-      struct Item { Rep r; int kind; std::size_t fi; };
-      std::vector<Item> items;
+      const auto file = std::uint32_t(mi * 2 + std::size_t(p));
       for (std::size_t fi = 0; fi < c.families.size(); ++fi) {
         const CellFindings& cf = fs_.cells[(fi * fs_.M + mi) * 2 + std::size_t(p)];
         for (int kind = 0; kind < kKinds; ++kind) {
-          for (const Rep& r : cf.kinds[kind].first) items.push_back({r, kind, fi});
-          for (const Rep& r : cf.kinds[kind].sample) items.push_back({r, kind, fi});
+          for (const Rep& r : cf.kinds[kind].first) items.push_back({r, file, std::uint16_t(fi), std::uint8_t(kind)});
+          for (const Rep& r : cf.kinds[kind].sample) items.push_back({r, file, std::uint16_t(fi), std::uint8_t(kind)});
         }
-        if (cf.has_worst) items.push_back({cf.worst, kWorstT, fi});
+        if (cf.has_worst) items.push_back({cf.worst, file, std::uint16_t(fi), std::uint8_t(kWorstT)});
       }
-      std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
-        if (a.r.k != b.r.k) return a.r.k < b.r.k;
-        if (a.r.member != b.r.member) return a.r.member < b.r.member;
-        return a.kind < b.kind;
-      });
-      std::string text = header_line(G::kP);
+    }
+  // By case, member and kind (each file's row order), then file.
+  std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
+    if (a.r.k != b.r.k) return a.r.k < b.r.k;
+    if (a.r.member != b.r.member) return a.r.member < b.r.member;
+    if (a.kind != b.kind) return a.kind < b.kind;
+    return a.file < b.file;
+  });
+  const std::size_t T = std::size_t(std::max(1, threads));
+  // Range t of the items ends at a change of case, so that each case is regenerated once.
+  std::vector<std::size_t> cut(T + 1, items.size());
+  cut[0] = 0;
+  for (std::size_t t = 1; t < T; ++t) {
+    std::size_t i = std::max(cut[t - 1], items.size() * t / T);
+    while (i > cut[t - 1] && i < items.size() && items[i].r.k == items[i - 1].r.k) ++i;
+    cut[t] = i;
+  }
+  std::vector<std::vector<std::string>> part(T, std::vector<std::string>(nfiles));
+  std::mutex err_mu;
+  std::exception_ptr err;
+  auto keep_error = [&] {
+    std::lock_guard<std::mutex> lock(err_mu);
+    if (!err) err = std::current_exception();
+  };
+  auto format_range = [&](std::size_t t) {
+    try {
       auto fmt = std::make_unique<RowFormatter<G>>();
       auto c_ = std::make_unique<Case>();
       char buf[kMaxRow + io::kHexScratch];
-      for (const Item& it : items) {
+      Class cls[kMaxGroup] = {};
+      std::uint64_t have = ~std::uint64_t(0), have_cls = ~std::uint64_t(0);
+      for (std::size_t i = cut[t]; i < cut[t + 1]; ++i) {
+        const Item& it = items[i];
         const int fam = fam_index[it.fi];
-        generate(fam, c.seed, it.r.k, *c_);
+        const bool f32 = it.file % 2 == 0;
+        std::string& text = part[t][it.file];
+        if (it.r.k != have) {
+          generate(fam, c.seed, it.r.k, *c_);
+          have = it.r.k;
+        }
         if (it.kind == kLeak) {  // a row per member, each with its exact class
-          for (int j = 0; j < G::count(*c_); ++j) {
-            const Class cls = G::ask(*c_, j).cls;
-            text.append(buf, fmt->row(buf, *c_, fam, it.r.k, j, kLeak, cls, false, 0, 0, p == 0));
+          if (have_cls != it.r.k) {
+            for (int j = 0; j < G::count(*c_); ++j) cls[j] = G::ask(*c_, j).cls;
+            have_cls = it.r.k;
           }
+          for (int j = 0; j < G::count(*c_); ++j)
+            text.append(buf, fmt->row(buf, *c_, fam, it.r.k, j, kLeak, cls[j], false, 0, 0, f32));
         } else {
-          text.append(buf, fmt->row(buf, *c_, fam, it.r.k, it.r.member, it.kind, it.r.cls, it.r.hit, it.r.t, it.r.ulps, p == 0));
+          text.append(buf, fmt->row(buf, *c_, fam, it.r.k, it.r.member, it.kind, it.r.cls, it.r.hit, it.r.t, it.r.ulps, f32));
         }
       }
-      io::write_file_atomic((fdir / findings_name(c.methods[mi], p)).string(), text);
+    } catch (...) {
+      keep_error();
     }
+  };
+  std::atomic<std::size_t> next_file{0};
+  auto write_files = [&] {
+    for (std::size_t f; (f = next_file.fetch_add(1)) < nfiles;) {
+      std::vector<std::string> pieces(T + 1);
+      pieces[0] = header_line(G::kP);
+      for (std::size_t t = 0; t < T; ++t) pieces[t + 1].swap(part[t][f]);
+      try {
+        write_pieces_atomic((fdir / findings_name(c.methods[f / 2], int(f % 2))).string(), pieces);
+      } catch (...) {
+        keep_error();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < T; ++t) pool.emplace_back(format_range, t);
+  format_range(0);
+  for (auto& th : pool) th.join();
+  pool.clear();
+  std::vector<Item>().swap(items);  // the fragments hold everything now
+  if (err) std::rethrow_exception(err);
+  for (std::size_t t = 1; t < T; ++t) pool.emplace_back(write_files);
+  write_files();
+  for (auto& th : pool) th.join();
+  if (err) std::rethrow_exception(err);
 }
 
 // ---- reading findings files back (merge, resume) -------------------------------------------------
@@ -615,7 +697,10 @@ template <class G> class Runner {
     bool interrupted = false;
     auto last_report = t0;
     while (finished_.load() < T) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      {  // woken by the last worker to finish, so the run's time does not end on a poll tick
+        std::unique_lock<std::mutex> lock(done_mu_);
+        done_cv_.wait_for(lock, std::chrono::milliseconds(20), [&] { return finished_.load() >= T; });
+      }
       const auto now = std::chrono::steady_clock::now();
       const double elapsed = std::chrono::duration<double>(now - t0).count();
       if (opt_.stop && opt_.stop->load() && !stop_.load()) {
@@ -687,7 +772,7 @@ template <class G> class Runner {
       }
       out.mark_incomplete(interrupted ? "an interrupted campaign is writing its files (or was killed while it did)"
                                       : "a campaign is writing its files (or was killed while it did)");
-      write_representatives<G>(opt_.out_dir, c, fams_, reps_);
+      write_representatives<G>(opt_.out_dir, c, fams_, reps_, T);
       // The run's time includes writing its findings (what a user waits for), as the streamed
       // writes of --all-findings are inside it.
       c.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() +
@@ -797,7 +882,11 @@ template <class G> class Runner {
     const auto st = oracle::stats();
     oracle_calls_ += st.calls;
     oracle_fallbacks_ += st.fallbacks;
-    finished_.fetch_add(1);
+    {
+      std::lock_guard<std::mutex> lock(done_mu_);
+      finished_.fetch_add(1);
+    }
+    done_cv_.notify_all();
   }
 
   void write_out(RowBuffer& b, std::size_t file) {
@@ -965,6 +1054,8 @@ template <class G> class Runner {
   std::atomic<bool> stop_{false};
   std::atomic<int> write_errno_{0};
   std::atomic<int> finished_{0};
+  std::mutex done_mu_;
+  std::condition_variable done_cv_;
   std::atomic<std::uint64_t> findings_{0}, oracle_calls_{0}, oracle_fallbacks_{0};
   std::unique_ptr<Uint64Counter[]> done_, checks_;
   std::vector<std::unique_ptr<FindingsFile>> files_;
@@ -1076,7 +1167,7 @@ Campaign merge_with(const std::vector<Campaign>& in, const std::vector<std::stri
     reps.resize(fams.size(), m.methods.size());
     for (std::size_t i = 0; i < in.size(); ++i) collect<G>(dirs[i], in[i], fams, reps, m.findings_per_cell, prio);
     out.mark_incomplete("a merge is writing its files (or was killed while it did)");
-    write_representatives<G>(out_dir, m, fams, reps);
+    write_representatives<G>(out_dir, m, fams, reps, std::max(1, int(std::thread::hardware_concurrency())));
   } else {
     for (std::size_t i = 0; i < in.size(); ++i)  // every row checked before anything is written
       read_findings<G>(dirs[i], in[i], fams, [](std::size_t, std::size_t, int, int, const Rep&) {});

@@ -215,12 +215,19 @@ TEST_CASE("fuzz::run_campaign: reruns and thread counts give the same statistics
   a.threads = 1;
   auto b = small(Primitive::triangle, root / "b", 5000);
   b.threads = 2;
+  // Four threads also write the files in four ranges of cases (write_representatives).
+  auto e4 = small(Primitive::triangle, root / "e", 5000);
+  e4.threads = 4;
   run_campaign(a);
   run_campaign(b);
+  run_campaign(e4);
   REQUIRE(slurp(root / "a" / "summary.csv") == slurp(root / "b" / "summary.csv"));
+  REQUIRE(slurp(root / "a" / "summary.csv") == slurp(root / "e" / "summary.csv"));
   // The representatives are the same files byte for byte (sorted, selected by case alone).
-  for (const auto& e : fs::directory_iterator(root / "a" / "findings"))
+  for (const auto& e : fs::directory_iterator(root / "a" / "findings")) {
     REQUIRE(slurp(e.path()) == slurp(root / "b" / "findings" / e.path().filename()));
+    REQUIRE(slurp(e.path()) == slurp(root / "e" / "findings" / e.path().filename()));
+  }
   // --all-findings: every finding, the same set in any thread count.
   auto c = small(Primitive::triangle, root / "c", 5000);
   c.threads = 1;
