@@ -377,30 +377,12 @@ struct Priority {  // the sample's hash: (seed, cell, kind, case, member)
   }
 };
 
-// io::write_file_atomic for a file given in pieces (no copy into one string): written beside
-// its name, flushed to disk, then renamed over it; on failure the temporary is removed.
-void write_pieces_atomic(const std::string& path, const std::vector<std::string>& pieces) {
-  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (fd < 0) throw io::FileError("cannot write " + path + ": " + io::errno_text(errno));
-  int err = 0;
-  for (const auto& p : pieces)
-    if (!err) err = write_all(fd, p.data(), p.size());
-  if (!err && ::fsync(fd) != 0) err = errno;
-  if (::close(fd) != 0 && !err) err = errno;
-  if (err) {
-    ::unlink(tmp.c_str());
-    throw io::FileError("cannot write " + path + ": " + io::errno_text(err));
-  }
-  io::commit_temp(tmp, path);
-}
-
 // Writes the representatives, one file per (method, precision), rows sorted by case, member and
 // kind; each file beside its name, then renamed. The items of every file are sorted together, so
 // that a case is regenerated, its numbers formatted and (for a leak) its members' classes asked
 // once for all the files that hold it; `threads` workers format contiguous ranges of cases into
-// per-file fragments, then write the files (each fragment in case order: the same bytes whatever
-// the number of threads).
+// per-file fragments, appended to the files in case order (the same bytes whatever the number of
+// threads).
 template <class G>
 void write_representatives(const std::string& dir, const Campaign& c, const std::vector<int>& fam_index,
                            const FindingsSet& fs_, int threads) {
@@ -430,14 +412,17 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
     return a.file < b.file;
   });
   const std::size_t T = std::size_t(std::max(1, threads));
-  // Range t of the items ends at a change of case, so that each case is regenerated once.
-  std::vector<std::size_t> cut(T + 1, items.size());
-  cut[0] = 0;
-  for (std::size_t t = 1; t < T; ++t) {
-    std::size_t i = std::max(cut[t - 1], items.size() * t / T);
-    while (i > cut[t - 1] && i < items.size() && items[i].r.k == items[i - 1].r.k) ++i;
-    cut[t] = i;
+  // Rounds of T ranges of about kRange items, each range ending at a change of case (so a case is
+  // regenerated once); a round's fragments are appended to the files before the next round, so
+  // the text in memory is a round's, not the whole output's.
+  constexpr std::size_t kRange = 4096;
+  std::vector<std::size_t> cut{0};
+  while (cut.back() < items.size()) {
+    std::size_t i = std::min(items.size(), cut.back() + kRange);
+    while (i < items.size() && items[i].r.k == items[i - 1].r.k) ++i;
+    cut.push_back(i);
   }
+  const std::size_t ranges = cut.size() - 1;
   std::vector<std::vector<std::string>> part(T, std::vector<std::string>(nfiles));
   std::mutex err_mu;
   std::exception_ptr err;
@@ -445,14 +430,14 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
     std::lock_guard<std::mutex> lock(err_mu);
     if (!err) err = std::current_exception();
   };
-  auto format_range = [&](std::size_t t) {
+  auto format_range = [&](std::size_t t, std::size_t range) {
     try {
       auto fmt = std::make_unique<RowFormatter<G>>();
       auto c_ = std::make_unique<Case>();
       char buf[kMaxRow + io::kHexScratch];
       Class cls[kMaxGroup] = {};
       std::uint64_t have = ~std::uint64_t(0), have_cls = ~std::uint64_t(0);
-      for (std::size_t i = cut[t]; i < cut[t + 1]; ++i) {
+      for (std::size_t i = cut[range]; i < cut[range + 1]; ++i) {
         const Item& it = items[i];
         const int fam = fam_index[it.fi];
         const bool f32 = it.file % 2 == 0;
@@ -476,30 +461,75 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
       keep_error();
     }
   };
-  std::atomic<std::size_t> next_file{0};
-  auto write_files = [&] {
-    for (std::size_t f; (f = next_file.fetch_add(1)) < nfiles;) {
-      std::vector<std::string> pieces(T + 1);
-      pieces[0] = header_line(G::kP);
-      for (std::size_t t = 0; t < T; ++t) pieces[t + 1].swap(part[t][f]);
-      try {
-        write_pieces_atomic((fdir / findings_name(c.methods[f / 2], int(f % 2))).string(), pieces);
-      } catch (...) {
-        keep_error();
+  // Each file is written beside its name, flushed to disk and renamed over it at the end; on any
+  // failure every temporary is removed and the old files stay.
+  std::vector<std::string> path(nfiles), tmp(nfiles);
+  std::vector<int> fd(nfiles, -1);
+  auto discard = [&] {
+    for (std::size_t f = 0; f < nfiles; ++f)
+      if (fd[f] >= 0) {
+        ::close(fd[f]);
+        ::unlink(tmp[f].c_str());
+        fd[f] = -1;
       }
-    }
   };
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < T; ++t) pool.emplace_back(format_range, t);
-  format_range(0);
-  for (auto& th : pool) th.join();
-  pool.clear();
-  std::vector<Item>().swap(items);  // the fragments hold everything now
-  if (err) std::rethrow_exception(err);
-  for (std::size_t t = 1; t < T; ++t) pool.emplace_back(write_files);
-  write_files();
-  for (auto& th : pool) th.join();
-  if (err) std::rethrow_exception(err);
+  const std::string head = header_line(G::kP);
+  for (std::size_t f = 0; f < nfiles; ++f) {
+    path[f] = (fdir / findings_name(c.methods[f / 2], int(f % 2))).string();
+    tmp[f] = path[f] + ".tmp-" + std::to_string(::getpid());
+    fd[f] = ::open(tmp[f].c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    const int e = fd[f] < 0 ? errno : write_all(fd[f], head.data(), head.size());
+    if (e) {
+      discard();
+      throw io::FileError("cannot write " + path[f] + ": " + io::errno_text(e));
+    }
+  }
+  std::vector<int> file_err(nfiles, 0);
+  auto parallel = [&](auto&& fn) {  // fn(t) on T threads
+    std::vector<std::thread> pool;
+    for (std::size_t t = 1; t < T; ++t) pool.emplace_back(fn, t);
+    fn(std::size_t(0));
+    for (auto& th : pool) th.join();
+  };
+  for (std::size_t r0 = 0; r0 < ranges && !err; r0 += T) {
+    parallel([&](std::size_t t) {
+      if (r0 + t < ranges) format_range(t, r0 + t);
+    });
+    std::atomic<std::size_t> next{0};
+    parallel([&](std::size_t) {
+      for (std::size_t f; (f = next.fetch_add(1)) < nfiles;)
+        for (std::size_t t = 0; t < T; ++t) {
+          if (!file_err[f]) file_err[f] = write_all(fd[f], part[t][f].data(), part[t][f].size());
+          part[t][f].clear();
+        }
+    });
+  }
+  std::atomic<std::size_t> next{0};
+  parallel([&](std::size_t) {
+    for (std::size_t f; (f = next.fetch_add(1)) < nfiles;)
+      if (!file_err[f] && ::fsync(fd[f]) != 0) file_err[f] = errno;
+  });
+  for (std::size_t f = 0; f < nfiles; ++f) {
+    if (err) break;
+    if (file_err[f]) {
+      discard();
+      throw io::FileError("cannot write " + path[f] + ": " + io::errno_text(file_err[f]));
+    }
+  }
+  if (err) {
+    discard();
+    std::rethrow_exception(err);
+  }
+  for (std::size_t f = 0; f < nfiles; ++f) {
+    const int e = ::close(fd[f]) != 0 ? errno : 0;
+    fd[f] = -1;
+    if (e) {
+      ::unlink(tmp[f].c_str());
+      discard();
+      throw io::FileError("cannot write " + path[f] + ": " + io::errno_text(e));
+    }
+  }
+  for (std::size_t f = 0; f < nfiles; ++f) io::commit_temp(tmp[f], path[f]);
 }
 
 // ---- reading findings files back (merge, resume) -------------------------------------------------
