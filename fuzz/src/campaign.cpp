@@ -165,54 +165,113 @@ int kind_of(std::string_view name) {
 }
 
 // One representative: a case (and group member, -1 for a whole leak group) with what the method
-// answered. prio orders the deterministic sample.
+// answered; 24 bytes (the representatives are most of a campaign's memory). Its sample priority is
+// a hash of (seed, cell, kind, case, member), computed when needed (PrioKey), not stored.
 struct Rep {
   std::uint64_t k = 0;
-  std::int32_t member = -1;
+  double t = 0;
+  std::uint32_t ulps = 0;  // a float32 ULP distance: below 2^32
+  std::int8_t member = -1;
   Class cls = Class::miss;
   bool hit = false;
-  double t = 0;
-  std::uint64_t ulps = 0;
-  std::uint64_t prio = 0;
 };
-bool key_less(const Rep& a, const Rep& b) { return a.k != b.k ? a.k < b.k : a.member < b.member; }
-bool prio_less(const Rep& a, const Rep& b) { return a.prio != b.prio ? a.prio < b.prio : key_less(a, b); }
+static_assert(sizeof(Rep) == 24, "a compact record");
+inline bool key_less(const Rep& a, const Rep& b) { return a.k != b.k ? a.k < b.k : a.member < b.member; }
 
-// The first `nf` representatives by case index, and the `ns` smallest priorities among the rest.
-// Offering the same set in any order (threads, shards, files read back) gives the same selection.
-struct Selection {
-  std::vector<Rep> first;   // max-heap by key
-  std::vector<Rep> sample;  // max-heap by priority
-  void offer(const Rep& r, std::size_t nf, std::size_t ns) {
-    if (nf > 0) {
-      if (first.size() < nf) {
-        first.push_back(r);
-        std::push_heap(first.begin(), first.end(), key_less);
-        return;
-      }
-      if (key_less(r, first.front())) {
-        std::pop_heap(first.begin(), first.end(), key_less);
-        const Rep evicted = first.back();
-        first.back() = r;
-        std::push_heap(first.begin(), first.end(), key_less);
-        offer_sample(evicted, ns);
-        return;
-      }
-    }
-    offer_sample(r, ns);
+struct PrioKey {  // the sample's hash of one (seed, cell, kind)
+  std::uint64_t seed = 0, cell = 0;
+  std::uint64_t of(const Rep& r) const {
+    return splitmix64(seed ^ splitmix64(cell ^ splitmix64(r.k * 64 + std::uint64_t(r.member + 1))));
   }
-  void offer_sample(const Rep& r, std::size_t ns) {
-    if (ns == 0) return;
-    if (sample.size() < ns) {
-      sample.push_back(r);
-      std::push_heap(sample.begin(), sample.end(), prio_less);
-    } else if (prio_less(r, sample.front())) {
-      std::pop_heap(sample.begin(), sample.end(), prio_less);
-      sample.back() = r;
-      std::push_heap(sample.begin(), sample.end(), prio_less);
+};
+
+// The first `nf` representatives by case index, and the `ns` smallest priorities (ties by case)
+// among the rest. Offering the same set in any order (threads, shards, files read back) gives the
+// same selection once finalize()d. Each part is a buffer with a bound: once a part has held its
+// quota, the quota's largest key (priority) is a bound that every later member must beat, so
+// nearly every offer is one comparison; the buffer takes up to a quarter more than the quota
+// before it is cut back to the quota (nth_element), so insertions cost O(1) amortized and touch
+// memory in order (a heap's sift touched ~10 scattered cache lines per replacement).
+struct Selection {
+  std::vector<Rep> first;   // unordered; the nf smallest keys once finalized
+  std::vector<Rep> sample;  // unordered; the ns smallest priorities once finalized
+  Rep first_bound;          // valid when has_first_bound: no key above it is among the first nf
+  std::uint64_t sample_bound_prio = 0;
+  Rep sample_bound;
+  bool has_first_bound = false, has_sample_bound = false;
+
+  static std::size_t slack(std::size_t n) { return n / 4 + 1; }
+  static void push(std::vector<Rep>& v, const Rep& r, std::size_t most) {
+    if (v.size() == v.capacity()) v.reserve(std::min(most, std::max<std::size_t>(16, 2 * v.capacity())));
+    v.push_back(r);
+  }
+
+  void offer(const Rep& r, std::size_t nf, std::size_t ns, const PrioKey& pk) {
+    if (nf > 0 && !(has_first_bound && key_less(first_bound, r))) {
+      push(first, r, nf + slack(nf));
+      if (!has_first_bound && first.size() == nf) {
+        first_bound = *std::max_element(first.begin(), first.end(), key_less);
+        has_first_bound = true;
+      } else if (first.size() >= nf + slack(nf)) {
+        cut_first(nf, ns, pk);
+      }
+      return;
     }
+    offer_sample(r, pk.of(r), ns, pk);
+  }
+  void offer_sample(const Rep& r, std::uint64_t prio, std::size_t ns, const PrioKey& pk) {
+    if (ns == 0) return;
+    if (has_sample_bound && !(prio < sample_bound_prio || (prio == sample_bound_prio && key_less(r, sample_bound)))) return;
+    push(sample, r, ns + slack(ns));
+    if (!has_sample_bound && sample.size() == ns) {
+      set_sample_bound(pk);
+    } else if (sample.size() >= ns + slack(ns)) {
+      cut_sample(ns, pk);
+    }
+  }
+  void finalize(std::size_t nf, std::size_t ns, const PrioKey& pk) {
+    if (first.size() > nf) cut_first(nf, ns, pk);
+    if (sample.size() > ns) cut_sample(ns, pk);
   }
   std::size_t size() const { return first.size() + sample.size(); }
+
+ private:
+  void cut_first(std::size_t nf, std::size_t ns, const PrioKey& pk) {
+    std::nth_element(first.begin(), first.begin() + std::ptrdiff_t(nf - 1), first.end(), key_less);
+    first_bound = first[nf - 1];
+    has_first_bound = true;
+    std::vector<Rep> out(first.begin() + std::ptrdiff_t(nf), first.end());
+    first.resize(nf);
+    for (const Rep& e : out) offer_sample(e, pk.of(e), ns, pk);
+  }
+  struct Ranked { std::uint64_t prio; std::uint32_t i; };
+  std::vector<Ranked> ranked(const PrioKey& pk) const {
+    std::vector<Ranked> v(sample.size());
+    for (std::size_t i = 0; i < sample.size(); ++i) v[i] = {pk.of(sample[i]), std::uint32_t(i)};
+    return v;
+  }
+  bool ranked_less(const Ranked& a, const Ranked& b) const {
+    return a.prio != b.prio ? a.prio < b.prio : key_less(sample[a.i], sample[b.i]);
+  }
+  void set_sample_bound(const PrioKey& pk) {
+    const auto v = ranked(pk);
+    const Ranked m = *std::max_element(v.begin(), v.end(), [&](const Ranked& a, const Ranked& b) { return ranked_less(a, b); });
+    sample_bound_prio = m.prio;
+    sample_bound = sample[m.i];
+    has_sample_bound = true;
+  }
+  void cut_sample(std::size_t ns, const PrioKey& pk) {
+    auto v = ranked(pk);
+    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(ns - 1), v.end(),
+                     [&](const Ranked& a, const Ranked& b) { return ranked_less(a, b); });
+    sample_bound_prio = v[ns - 1].prio;
+    sample_bound = sample[v[ns - 1].i];
+    has_sample_bound = true;
+    std::vector<Rep> kept;
+    kept.reserve(ns + slack(ns));
+    for (std::size_t i = 0; i < ns; ++i) kept.push_back(sample[v[i].i]);
+    sample.swap(kept);
+  }
 };
 
 std::size_t first_share(std::uint64_t per_cell) { return std::size_t((per_cell + 1) / 2); }
@@ -371,11 +430,19 @@ struct Priority {  // the sample's hash: (seed, cell, kind, case, member)
         for (const char* p : {"f32", "f64"})
           for (int k = 0; k < kKinds; ++k) cell.push_back(hash_text(f + "/" + m + "/" + p + "/" + kKindNames[k]));
   }
-  std::uint64_t of(std::size_t fi, std::size_t mi, int p, int kind, std::uint64_t k, int member) const {
-    const std::uint64_t c = cell[((fi * M + mi) * 2 + std::size_t(p)) * kKinds + std::size_t(kind)];
-    return splitmix64(seed ^ splitmix64(c ^ splitmix64(k * 64 + std::uint64_t(member + 1))));
+  PrioKey key(std::size_t fi, std::size_t mi, int p, int kind) const {
+    return {seed, cell[((fi * M + mi) * 2 + std::size_t(p)) * kKinds + std::size_t(kind)]};
   }
 };
+
+// Cuts every selection of the set to its quota (before the set is written).
+void finalize(FindingsSet& set, std::uint64_t per_cell, const Priority& prio) {
+  const std::size_t nf = first_share(per_cell), ns = std::size_t(per_cell) - nf;
+  for (std::size_t fi = 0; fi < set.F; ++fi)
+    for (std::size_t mi = 0; mi < set.M; ++mi)
+      for (int p = 0; p < 2; ++p)
+        for (int kind = 0; kind < kKinds; ++kind) set.at(fi, mi, p).kinds[kind].finalize(nf, ns, prio.key(fi, mi, p, kind));
+}
 
 // Writes the representatives, one file per (method, precision), rows sorted by case, member and
 // kind; each file beside its name, then renamed. The items of every file are sorted together, so
@@ -616,7 +683,7 @@ void read_findings(const std::string& dir, const Campaign& c, const std::vector<
           if (kind < 0) bad("unknown kind '" + row.extra[0] + "'");
           Rep r;
           r.k = k;
-          r.member = kind == kLeak ? -1 : member;
+          r.member = std::int8_t(kind == kLeak ? -1 : member);
           bool cls_ok = false;
           for (Class cl : {Class::interior, Class::boundary, Class::miss, Class::degenerate, Class::invalid})
             if (row.extra[1] == oracle::class_name(cl)) { r.cls = cl; cls_ok = true; }
@@ -636,7 +703,7 @@ void read_findings(const std::string& dir, const Campaign& c, const std::vector<
           }
           if (kind == kTError || kind == kWorstT) {
             try {
-              r.ulps = io::parse_unsigned(row.extra[4], 0, ~std::uint64_t(0));
+              r.ulps = std::uint32_t(io::parse_unsigned(row.extra[4], 0, 0xffffffffu));
             } catch (const std::invalid_argument& ex) {
               bad(std::string("ulps: ") + ex.what());
             }
@@ -802,6 +869,7 @@ template <class G> class Runner {
       }
       out.mark_incomplete(interrupted ? "an interrupted campaign is writing its files (or was killed while it did)"
                                       : "a campaign is writing its files (or was killed while it did)");
+      finalize(reps_, opt_.findings_per_cell, *prio_);
       write_representatives<G>(opt_.out_dir, c, fams_, reps_, T);
       // The run's time includes writing its findings (what a user waits for), as the streamed
       // writes of --all-findings are inside it.
@@ -815,9 +883,11 @@ template <class G> class Runner {
 
   void merge_into(FindingsSet& into, const FindingsSet& from) {
     for (std::size_t i = 0; i < from.cells.size(); ++i) {
+      const std::size_t fi = i / (2 * M_), mi = i / 2 % M_;
       for (int kind = 0; kind < kKinds; ++kind) {
-        for (const Rep& r : from.cells[i].kinds[kind].first) into.cells[i].kinds[kind].offer(r, nf_, ns_);
-        for (const Rep& r : from.cells[i].kinds[kind].sample) into.cells[i].kinds[kind].offer(r, nf_, ns_);
+        const PrioKey pk = prio_->key(fi, mi, int(i % 2), kind);
+        for (const Rep& r : from.cells[i].kinds[kind].first) into.cells[i].kinds[kind].offer(r, nf_, ns_, pk);
+        for (const Rep& r : from.cells[i].kinds[kind].sample) into.cells[i].kinds[kind].offer(r, nf_, ns_, pk);
       }
       if (from.cells[i].has_worst) into.cells[i].offer_worst(from.cells[i].worst);
     }
@@ -945,13 +1015,12 @@ template <class G> class Runner {
       CellFindings& cf = L.found->at(fi, slot / 2, int(slot % 2));
       Rep r;
       r.k = k;
-      r.member = member;
+      r.member = std::int8_t(member);
       r.cls = cls;
       r.hit = hit;
       r.t = t;
-      r.ulps = ulps;
-      if (ns_ > 0) r.prio = prio_->of(fi, slot / 2, int(slot % 2), kind, k, member);
-      cf.kinds[kind].offer(r, nf_, ns_);
+      r.ulps = std::uint32_t(ulps);
+      cf.kinds[kind].offer(r, nf_, ns_, prio_->key(fi, slot / 2, int(slot % 2), kind));
       return;
     }
     RowBuffer& out = L.buf[slot];
@@ -1047,7 +1116,7 @@ template <class G> class Runner {
             s.ulp_max = std::max(s.ulp_max, ulps);
             if (!opt_.all_findings) {
               Rep r;
-              r.k = k; r.member = member; r.cls = a.cls; r.hit = true; r.t = o.t; r.ulps = ulps;
+              r.k = k; r.member = std::int8_t(member); r.cls = a.cls; r.hit = true; r.t = o.t; r.ulps = std::uint32_t(ulps);
               L.found->at(fi, slot / 2, int(slot % 2)).offer_worst(r);
             }
           }
@@ -1136,8 +1205,7 @@ void collect(const std::string& dir, const Campaign& c, const std::vector<int>& 
       cf.offer_worst(r);
       return;
     }
-    r.prio = prio.of(fi, mi, p, kind, r.k, r.member);
-    cf.kinds[kind].offer(r, nf, ns);
+    cf.kinds[kind].offer(r, nf, ns, prio.key(fi, mi, p, kind));
   });
 }
 
@@ -1196,6 +1264,7 @@ Campaign merge_with(const std::vector<Campaign>& in, const std::vector<std::stri
     FindingsSet reps;
     reps.resize(fams.size(), m.methods.size());
     for (std::size_t i = 0; i < in.size(); ++i) collect<G>(dirs[i], in[i], fams, reps, m.findings_per_cell, prio);
+    finalize(reps, m.findings_per_cell, prio);
     out.mark_incomplete("a merge is writing its files (or was killed while it did)");
     write_representatives<G>(out_dir, m, fams, reps, std::max(1, int(std::thread::hardware_concurrency())));
   } else {
