@@ -28,7 +28,9 @@
 #include <set>
 #include <stdexcept>
 #include <thread>
+#include <type_traits>
 
+#include "group_packs.hpp"
 #include "isect/casefile.hpp"
 #include "isect/files.hpp"
 #include "isect/fp.hpp"
@@ -67,15 +69,17 @@ struct TriangleGlue {
   using Case = TriangleCase;
   using Method = TriangleMethod;
   static MethodList<Method> methods() { return triangle_methods(); }
+  static TrianglePackFn pack_f32(const Method& m) { return triangle_pack_f32(m.info.name); }
   static int count(const Case& c) { return c.count; }
   static Answer ask(const Case& c, int j) { return oracle::triangle(c.ray, c.tri[j], oracle::kT32); }
   static Outcome f32(const Method& m, const Case& c, const Ray<double>&, int j) {
     const auto h = m.f32(c.ray, c.tri[j]);
     return {h.hit, double(h.t)};
   }
-  static Outcome f64(const Method& m, const Case& c, const Ray<double>& r, int j) {
-    const Triangle<double> t{W(c.tri[j].a), W(c.tri[j].b), W(c.tri[j].c)};
-    const auto h = m.f64(r, t);
+  using Shape64 = Triangle<double>;  // member j widened once for every double method
+  static Shape64 wide(const Case& c, int j) { return {W(c.tri[j].a), W(c.tri[j].b), W(c.tri[j].c)}; }
+  static Outcome f64(const Method& m, const Shape64& s, const Ray<double>& r) {
+    const auto h = m.f64(r, s);
     return {h.hit, h.t};
   }
   static int shape(const Case& c, int j, float* s) {
@@ -90,6 +94,7 @@ struct BoxGlue {
   static constexpr Primitive kP = Primitive::box;
   using Case = BoxCase;
   using Method = BoxMethod;
+  static TrianglePackFn pack_f32(const Method&) { return nullptr; }  // single-shape cases: no packs
   static MethodList<Method> methods() { return box_methods(); }
   static int count(const Case&) { return 1; }
   static Answer ask(const Case& c, int) { return oracle::box(c.ray, c.box, oracle::kT32); }
@@ -97,8 +102,10 @@ struct BoxGlue {
     const auto h = m.f32(c.ray, c.box);
     return {h.hit, double(h.t)};
   }
-  static Outcome f64(const Method& m, const Case& c, const Ray<double>& r, int) {
-    const auto h = m.f64(r, Box<double>{W(c.box.lo), W(c.box.hi)});
+  using Shape64 = Box<double>;
+  static Shape64 wide(const Case& c, int) { return {W(c.box.lo), W(c.box.hi)}; }
+  static Outcome f64(const Method& m, const Shape64& s, const Ray<double>& r) {
+    const auto h = m.f64(r, s);
     return {h.hit, h.t};
   }
   static int shape(const Case& c, int, float* s) {
@@ -112,6 +119,7 @@ struct SphereGlue {
   static constexpr Primitive kP = Primitive::sphere;
   using Case = SphereCase;
   using Method = SphereMethod;
+  static TrianglePackFn pack_f32(const Method&) { return nullptr; }  // single-shape cases: no packs
   static MethodList<Method> methods() { return sphere_methods(); }
   static int count(const Case&) { return 1; }
   static Answer ask(const Case& c, int) { return oracle::sphere(c.ray, c.sphere, oracle::kT32); }
@@ -119,8 +127,10 @@ struct SphereGlue {
     const auto h = m.f32(c.ray, c.sphere);
     return {h.hit, double(h.t)};
   }
-  static Outcome f64(const Method& m, const Case& c, const Ray<double>& r, int) {
-    const auto h = m.f64(r, Sphere<double>{W(c.sphere.c), double(c.sphere.r)});
+  using Shape64 = Sphere<double>;
+  static Shape64 wide(const Case& c, int) { return {W(c.sphere.c), double(c.sphere.r)}; }
+  static Outcome f64(const Method& m, const Shape64& s, const Ray<double>& r) {
+    const auto h = m.f64(r, s);
     return {h.hit, h.t};
   }
   static int shape(const Case& c, int, float* s) {
@@ -133,6 +143,7 @@ struct PatchGlue {
   static constexpr Primitive kP = Primitive::patch;
   using Case = PatchCase;
   using Method = PatchMethod;
+  static TrianglePackFn pack_f32(const Method&) { return nullptr; }  // single-shape cases: no packs
   static MethodList<Method> methods() { return patch_methods(); }
   static int count(const Case&) { return 1; }
   static Answer ask(const Case& c, int) { return oracle::patch(c.ray, c.patch, oracle::kT32); }
@@ -140,9 +151,13 @@ struct PatchGlue {
     const auto h = m.f32(c.ray, c.patch);
     return {h.hit, double(h.t)};
   }
-  static Outcome f64(const Method& m, const Case& c, const Ray<double>& r, int) {
+  using Shape64 = Patch<double>;
+  static Shape64 wide(const Case& c, int) {
     const auto& p = c.patch;
-    const auto h = m.f64(r, Patch<double>{W(p.p00), W(p.p10), W(p.p01), W(p.p11)});
+    return {W(p.p00), W(p.p10), W(p.p01), W(p.p11)};
+  }
+  static Outcome f64(const Method& m, const Shape64& s, const Ray<double>& r) {
+    const auto h = m.f64(r, s);
     return {h.hit, h.t};
   }
   static int shape(const Case& c, int, float* s) {
@@ -189,7 +204,7 @@ struct PrioKey {  // the sample's hash of one (seed, cell, kind)
 // among the rest. Offering the same set in any order (threads, shards, files read back) gives the
 // same selection once finalize()d. Each part is a buffer with a bound: once a part has held its
 // quota, the quota's largest key (priority) is a bound that every later member must beat, so
-// nearly every offer is one comparison; the buffer takes up to a quarter more than the quota
+// nearly every offer is one comparison; the buffer takes up to half again the quota
 // before it is cut back to the quota (nth_element), so insertions cost O(1) amortized and touch
 // memory in order (a heap's sift touched ~10 scattered cache lines per replacement).
 struct Selection {
@@ -200,7 +215,7 @@ struct Selection {
   Rep sample_bound;
   bool has_first_bound = false, has_sample_bound = false;
 
-  static std::size_t slack(std::size_t n) { return n / 4 + 1; }
+  static std::size_t slack(std::size_t n) { return n / 2 + 1; }
   static void push(std::vector<Rep>& v, const Rep& r, std::size_t most) {
     if (v.size() == v.capacity()) v.reserve(std::min(most, std::max<std::size_t>(16, 2 * v.capacity())));
     v.push_back(r);
@@ -571,11 +586,14 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
         }
     });
   }
-  std::atomic<std::size_t> next{0};
-  parallel([&](std::size_t) {
-    for (std::size_t f; (f = next.fetch_add(1)) < nfiles;)
-      if (!file_err[f] && ::fsync(fd[f]) != 0) file_err[f] = errno;
-  });
+  {  // a thread per file: fsync mostly waits for the disk, and the waits overlap
+    std::vector<std::thread> syncs;
+    for (std::size_t f = 0; f < nfiles; ++f)
+      syncs.emplace_back([&, f] {
+        if (!file_err[f] && ::fsync(fd[f]) != 0) file_err[f] = errno;
+      });
+    for (auto& th : syncs) th.join();
+  }
   for (std::size_t f = 0; f < nfiles; ++f) {
     if (err) break;
     if (file_err[f]) {
@@ -596,7 +614,18 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
       throw io::FileError("cannot write " + path[f] + ": " + io::errno_text(e));
     }
   }
-  for (std::size_t f = 0; f < nfiles; ++f) io::commit_temp(tmp[f], path[f]);
+  // The files are on disk; renamed, then the directory flushed once (io::commit_temp flushes it
+  // per file). The caller's INCOMPLETE marker covers the renames until it is removed.
+  for (std::size_t f = 0; f < nfiles; ++f)
+    if (::rename(tmp[f].c_str(), path[f].c_str()) != 0) {
+      const int e = errno;
+      for (std::size_t g = f; g < nfiles; ++g) ::unlink(tmp[g].c_str());
+      throw io::FileError("cannot write " + path[f] + ": " + io::errno_text(e));
+    }
+  const int dfd = ::open(fdir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  const int e = dfd < 0 ? errno : (::fsync(dfd) != 0 ? errno : 0);
+  if (dfd >= 0) ::close(dfd);
+  if (e) throw io::FileError("cannot write " + fdir.string() + ": " + io::errno_text(e));
 }
 
 // ---- reading findings files back (merge, resume) -------------------------------------------------
@@ -763,6 +792,7 @@ template <class G> class Runner {
   Runner(const CampaignOptions& opt, std::vector<int> fams, std::vector<const Method*> methods)
       : opt_(opt), fams_(std::move(fams)), methods_(std::move(methods)) {
     M_ = methods_.size();
+    for (auto* m : methods_) packs_.push_back(G::pack_f32(*m));
     ncells_ = fams_.size() * M_ * 2;
     nf_ = first_share(opt_.findings_per_cell);
     ns_ = std::size_t(opt_.findings_per_cell) - nf_;
@@ -1042,14 +1072,25 @@ template <class G> class Runner {
     std::uint32_t hit_mask[64] = {};  // per (method, precision): which members it hit
     Class cls[kMaxGroup];
     bool union_hit = false;
+    // A group's float answers of the methods with a pack twin, all members at once.
+    bool pack_hit[32][kMaxGroup];
+    float pack_t[32][kMaxGroup];
+    const bool packed = n >= kPackMin;
+    if constexpr (std::is_same_v<G, TriangleGlue>)
+      if (packed)
+        for (std::size_t mi = 0; mi < M_; ++mi)
+          if (packs_[mi]) packs_[mi](c.ray, c.tri, n, pack_hit[mi], pack_t[mi]);
     for (int j = 0; j < n; ++j) {
       const Answer a = G::ask(c, j);
       cls[j] = a.cls;
       union_hit = union_hit || a.hit();
+      const typename G::Shape64 s64 = G::wide(c, j);
       for (std::size_t mi = 0; mi < M_; ++mi) {
         const Method& m = *methods_[mi];
         for (int p = 0; p < 2; ++p) {
-          const Outcome o = p == 0 ? G::f32(m, c, r64, j) : G::f64(m, c, r64, j);
+          const Outcome o = p == 1                     ? G::f64(m, s64, r64)
+                            : packed && packs_[mi] ? Outcome{pack_hit[mi][j], double(pack_t[mi][j])}
+                                                   : G::f32(m, c, r64, j);
           const std::size_t slot = mi * 2 + std::size_t(p);
           if (o.hit && slot < 64) hit_mask[slot] |= 1u << j;
           check(cells[slot], L, fi, slot, m.info.contract, a, o, c, fam, k, group ? j : -1, p == 0);
@@ -1147,6 +1188,8 @@ template <class G> class Runner {
   const CampaignOptions& opt_;
   std::vector<int> fams_;
   std::vector<const Method*> methods_;
+  std::vector<TrianglePackFn> packs_;  // per method: its float pack twin for groups, or nullptr
+  static constexpr int kPackMin = 3;   // members from which a group goes through the packs
   std::size_t M_ = 0, ncells_ = 0, nf_ = 0, ns_ = 0;
   std::uint64_t limit_ = 0;
   std::atomic<std::uint64_t> next_slot_{0}, slots_done_{0};
