@@ -260,8 +260,9 @@ struct Selection {
     for (const Rep& e : out) offer_sample(e, pk.of(e), ns, pk);
   }
   struct Ranked { std::uint64_t prio; std::uint32_t i; };
-  std::vector<Ranked> ranked(const PrioKey& pk) const {
-    std::vector<Ranked> v(sample.size());
+  std::vector<Ranked>& ranked(const PrioKey& pk) const {  // the thread's scratch, reused
+    static thread_local std::vector<Ranked> v;
+    v.resize(sample.size());
     for (std::size_t i = 0; i < sample.size(); ++i) v[i] = {pk.of(sample[i]), std::uint32_t(i)};
     return v;
   }
@@ -269,23 +270,23 @@ struct Selection {
     return a.prio != b.prio ? a.prio < b.prio : key_less(sample[a.i], sample[b.i]);
   }
   void set_sample_bound(const PrioKey& pk) {
-    const auto v = ranked(pk);
+    const auto& v = ranked(pk);
     const Ranked m = *std::max_element(v.begin(), v.end(), [&](const Ranked& a, const Ranked& b) { return ranked_less(a, b); });
     sample_bound_prio = m.prio;
     sample_bound = sample[m.i];
     has_sample_bound = true;
   }
   void cut_sample(std::size_t ns, const PrioKey& pk) {
-    auto v = ranked(pk);
+    auto& v = ranked(pk);
     std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(ns - 1), v.end(),
                      [&](const Ranked& a, const Ranked& b) { return ranked_less(a, b); });
     sample_bound_prio = v[ns - 1].prio;
     sample_bound = sample[v[ns - 1].i];
     has_sample_bound = true;
-    std::vector<Rep> kept;
-    kept.reserve(ns + slack(ns));
-    for (std::size_t i = 0; i < ns; ++i) kept.push_back(sample[v[i].i]);
-    sample.swap(kept);
+    // In place (no new buffer per cut): the kept indices in order, each moved down.
+    std::sort(v.begin(), v.begin() + std::ptrdiff_t(ns), [](const Ranked& a, const Ranked& b) { return a.i < b.i; });
+    for (std::size_t i = 0; i < ns; ++i) sample[i] = sample[v[i].i];
+    sample.resize(ns);
   }
 };
 
@@ -464,10 +465,10 @@ void finalize(FindingsSet& set, std::uint64_t per_cell, const Priority& prio) {
 // that a case is regenerated, its numbers formatted and (for a leak) its members' classes asked
 // once for all the files that hold it; `threads` workers format contiguous ranges of cases into
 // per-file fragments, appended to the files in case order (the same bytes whatever the number of
-// threads).
+// threads). The set is consumed (emptied once its items are listed).
 template <class G>
 void write_representatives(const std::string& dir, const Campaign& c, const std::vector<int>& fam_index,
-                           const FindingsSet& fs_, int threads) {
+                           FindingsSet& fs_, int threads) {
   using Case = typename G::Case;
   const fs::path fdir = fs::path(dir) / "findings";
   fs::create_directories(fdir);
@@ -486,6 +487,7 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
         if (cf.has_worst) items.push_back({cf.worst, file, std::uint16_t(fi), std::uint8_t(kWorstT)});
       }
     }
+  std::vector<CellFindings>().swap(fs_.cells);  // consumed: the items hold every representative now
   // By case, member and kind (each file's row order), then file.
   std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
     if (a.r.k != b.r.k) return a.r.k < b.r.k;
