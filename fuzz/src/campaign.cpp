@@ -9,6 +9,9 @@
 #include "isect/fuzz/campaign.hpp"
 
 #include <fcntl.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <unistd.h>
 
 #include <cerrno>
@@ -899,6 +902,11 @@ template <class G> class Runner {
         merge_into(reps_, found[w]);
         found[w] = FindingsSet{};
       }
+#ifdef __GLIBC__
+      // The other workers' sets were in their own malloc arenas: give those pages back before the
+      // files' items are listed, so the peak is not every copy at once.
+      malloc_trim(0);
+#endif
       out.mark_incomplete(interrupted ? "an interrupted campaign is writing its files (or was killed while it did)"
                                       : "a campaign is writing its files (or was killed while it did)");
       finalize(reps_, opt_.findings_per_cell, *prio_);

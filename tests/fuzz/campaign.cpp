@@ -252,6 +252,27 @@ TEST_CASE("fuzz::run_campaign: representatives are bounded per cell, every findi
   for (const auto& [name, r] : findings_of(root / "b")) rows += r.size();
   INFO("counted " << counted << ", rows " << rows);
   CHECK(counted > 10 * rows / 10);  // more findings counted than any file could hold at this cap
+  // At this cap the selections are cut back to their quota many times (each part a buffer of
+  // half again its quota): other thread counts, and shards merged, cut in other places and
+  // orders and must still select the same rows.
+  for (int threads : {1, 3}) {
+    auto t = o;
+    t.out_dir = (root / ("t" + std::to_string(threads))).string();
+    t.threads = threads;
+    run_campaign(t);
+    REQUIRE(findings_of(root / ("t" + std::to_string(threads))) == findings_of(root / "b"));
+  }
+  std::vector<std::string> shard_dirs;
+  for (int k = 1; k <= 2; ++k) {
+    auto sh = o;
+    sh.out_dir = (root / ("s" + std::to_string(k))).string();
+    sh.shard = k;
+    sh.shards = 2;
+    run_campaign(sh);
+    shard_dirs.push_back(sh.out_dir);
+  }
+  merge_campaigns(shard_dirs, (root / "merged").string());
+  REQUIRE(findings_of(root / "merged") == findings_of(root / "b"));
   // The first half of a full cell are the smallest case indices found.
   auto all = o;
   all.out_dir = (root / "all").string();
