@@ -4,8 +4,10 @@
 # Tens of minutes (the full benchmark, 20 more benchmark runs, the height-field table, the sweep, the report).
 #   scripts/figures.sh           everything; the machine in docs/figures/machine.txt
 #   scripts/figures.sh --readme  only what the README's blocks and screenshot need (the tracer bench,
-#                                the height-field table, the sweep, the report); ~15 minutes;
-#                                docs/figures/machine-readme.txt
+#                                the sweep, the report); a few minutes; docs/figures/machine-readme.txt
+#   scripts/figures.sh --cost    only the cost table and what it is made of (the oracle bench, the four
+#                                default campaigns, the full benchmark); a few minutes;
+#                                docs/figures/machine-cost.txt
 set -euo pipefail
 cd "$(dirname "$0")/.."
 B=build/release/bin/isect
@@ -14,13 +16,15 @@ part=full
 case "${1:-}" in
   "") ;;
   --readme) part=readme ;;
-  *) echo "usage: scripts/figures.sh [--readme]" >&2; exit 2 ;;
+  --cost) part=cost ;;
+  *) echo "usage: scripts/figures.sh [--readme | --cost]" >&2; exit 2 ;;
 esac
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 mkdir -p "$out"
 machine=$out/machine.txt
 [ "$part" = readme ] && machine=$out/machine-readme.txt
+[ "$part" = cost ] && machine=$out/machine-cost.txt
 cpu="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) cores"
 flags="cmake --preset release (-O2 -DNDEBUG -ffp-contract=off -fno-tree-slp-vectorize)"
 {
@@ -53,36 +57,48 @@ readme_figures() {
   scripts/headlines.py
   scripts/readme-figures.sh
 }
+cost_figures() {
+  # The cost table's own record of commit and machine (the README's cost block names it).
+  cost_machine=$out/machine-cost.txt
+  [ "$machine" = "$cost_machine" ] || cp "$machine" "$cost_machine"
+  $B bench oracle --format csv > "$out/oracle-bench.csv"
+  for p in triangle box sphere patch; do
+    # The default campaign (1M cases, every family and method, both precisions, all cores).
+    $B fuzz "$p" --out "$tmp/camp-$p" --seed 1 -q || true
+    cp "$tmp/camp-$p/campaign.json" "$out/campaign-$p.json"
+    cp "$tmp/camp-$p/summary.md" "$out/accuracy-$p.md"
+    # The findings are not quoted. Removed now, so that the next campaign's rate is its own and
+    # not slowed by the page cache an earlier campaign's files fill (scripts/campaign-cache.sh).
+    rm -rf "$tmp/camp-$p/findings"
+  done
+  # The full benchmark pinned to the vCPU that is quiet now: on the development VM one vCPU at times
+  # shares its core with a neighbour, which slows everything ~1.5x and moves the ratios (README,
+  # "the two vCPUs"). A short probe per vCPU (scripts/quiet-cpu.sh) picks the faster one;
+  # vcpu-ratios.sh below records both.
+  best=$(scripts/quiet-cpu.sh 2>> "$cost_machine")
+  echo "full benchmark pinned to cpu $best" >> "$cost_machine"
+  taskset -c "$best" $B bench --format csv -o "$out/bench.csv" -q
+  $B table cost --from "$tmp" --bench "$out/bench.csv" -o "$out/cost" > "$out/cost.md"
+  scripts/headlines.py
+  scripts/readme-figures.sh
+}
 if [ "$part" = readme ]; then
   readme_figures
   echo "figures written to $out (README part)"
   exit 0
 fi
+if [ "$part" = cost ]; then
+  cost_figures
+  echo "figures written to $out (cost part)"
+  exit 0
+fi
 $B report suites > "$out/report.md"
-$B bench oracle --format csv > "$out/oracle-bench.csv"
-for p in triangle box sphere patch; do
-  # The default campaign (1M cases, every family and method, both precisions, all cores), as issue 4 states its rate.
-  $B fuzz "$p" --out "$tmp/camp-$p" --seed 1 -q || true
-  cp "$tmp/camp-$p/campaign.json" "$out/campaign-$p.json"
-  cp "$tmp/camp-$p/summary.md" "$out/accuracy-$p.md"
-  # The findings (~0.6 GB per campaign) are not quoted. Removed now, so that the next campaign's
-  # rate is its own: on the development VM, page cache grown by earlier campaigns' kept outputs
-  # (~3 GB) made later campaigns up to 2x slower (see README, "Fuzz campaigns").
-  rm -rf "$tmp/camp-$p/findings"
-done
-# The full benchmark pinned to the vCPU that is quiet now: on the development VM one vCPU at times
-# shares its core with a neighbour, which slows everything ~1.5x and moves the ratios (README,
-# "the two vCPUs"). A short probe per vCPU (scripts/quiet-cpu.sh) picks the faster one;
-# vcpu-ratios.sh below records both.
-best=$(scripts/quiet-cpu.sh 2>> "$out/machine.txt")
-echo "full benchmark pinned to cpu $best" >> "$out/machine.txt"
-taskset -c "$best" $B bench --format csv -o "$out/bench.csv" -q
+cost_figures
 # The same ratios over 20 more runs of the triangle benchmark: how much one run's ratios move.
 scripts/bench-ratios.sh 20 > "$out/bench-ratios.txt" 2>/dev/null
 # The same benchmark pinned to each vCPU in turn, and back-to-back campaigns with kept/deleted outputs.
 scripts/vcpu-ratios.sh 3 > "$out/vcpu-ratios.txt"
 scripts/campaign-cache.sh 6 > "$out/campaign-cache.txt"
-$B table cost --from "$tmp" --bench "$out/bench.csv" -o "$out/cost" > "$out/cost.md"
 # What the artifact check's counters cost a render with --maps off.
 scripts/check-overhead.sh 5 "$out/check-overhead.md" > /dev/null
 # The height field against its 2n^2 triangles, n = 64 ... 2048 (minutes: n = 2048 is 8.4 M triangles).

@@ -3,7 +3,8 @@
 
 docs/figures/headline-cost.md: the triangle rows of the cost table (docs/figures/cost/cost.csv)
 that are on a Pareto frontier (error or bits) or are a method's scalar f32 or f64 row, sorted by
-ns per pair. The source line names the commit and machine of docs/figures/machine.txt.
+ns per pair. The source line names the commit and machine of docs/figures/machine-cost.txt (written by
+scripts/figures.sh with the cost table).
 docs/figures/headline-sweep.md: the offset strategies clean at the most placements, per precision
 and scene, from the sweep's summary (docs/figures/sweep-summary.md).
 """
@@ -12,7 +13,7 @@ import pathlib
 
 fig = pathlib.Path(__file__).resolve().parent.parent / "docs" / "figures"
 machine = {}
-for line in (fig / "machine.txt").read_text().splitlines():
+for line in (fig / "machine-cost.txt").read_text().splitlines():
     if ":" in line:
         k, v = line.split(":", 1)
         machine.setdefault(k.strip(), v.strip())
