@@ -20,16 +20,12 @@ namespace isect::oracle::detail {
 // roundings in P^ itself), and the final product loses one more u: together below 1 + 24u for
 // k <= 11, which the factor 1 + 2^-20 covers with room (docs/oracle-filter.md). k u (1 + 2^-20) is
 // exact in double (at most 4 + 21 significant bits), so nothing else is rounded.
-// Not halvable by proof, and no input is known that refutes c_k / 2: a wrong sign needs the
-// computed value on the wrong side of zero by more than half the bound, i.e. every rounding of the
-// leaves, products and sums near its worst and aligned while the exact value is zero or tiny. On
-// the inputs where the sign is in question (rays exactly through a vertex: two weights exactly 0,
-// the other vertices spread over 2^+-30) a simulated-annealing search over the low bits reached
-// 0.31 of the bound for the weights and the range tests; without that constraint the error
-// reaches 0.9 of it, but only on values far from zero, whose sign no bound decides. T and den
-// enter t = T/den together, so a halved bound there needs the same near-cancellation
-// (docs/oracle-filter.md, "The error lemma used for every quantity"). Hence no mutant of it is in
-// scripts/mutants.list.
+// Not halvable by proof. A wrong sign needs the computed value on the wrong side of zero by more
+// than the divided bound: every rounding of the leaves, products and sums near its worst and
+// aligned while the exact value is zero. Rays through a vertex with the origin 2^30 and more away
+// (scripts/triangle-filter-edges.cpp) reach 0.501 of c_7 P^ for the triangle's weights and 0.357
+// of c_9 for its range test; tests/oracle/triangle_filter_edges.cpp pins them, so a halved weight
+// bound or a quartered range bound fails there (docs/oracle-filter.md, "Why not less").
 constexpr double err_coeff(int k) {
   constexpr double u = std::numeric_limits<double>::epsilon() / 2;
   return k * u * (1 + 0x1p-20);

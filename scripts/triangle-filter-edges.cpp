@@ -1,0 +1,181 @@
+// Searches for rays through a triangle's vertex on which the triangle oracle's double filter
+// (oracle/src/triangle.cpp, `filter`) comes closest to certifying a wrong answer: the exact values
+// of two weights (and, with tmin on the vertex's t, of the range test t > tmin) are zero by
+// construction, so a computed value on the wrong side of zero by more than err / m is a case that
+// a filter bound divided by m would get wrong. The test (tests/oracle/triangle_filter_edges.cpp)
+// pins the found inputs as hex floats and checks the oracle against the exact path on them; this
+// program only finds candidates and is not part of the build.
+//
+// Construction: b = o + s d exactly (s a power of two, checked in __float128), so B = b - o = s d
+// and wa = d.(B x C) = 0, wc = d.(A x B) = 0 exactly, and the ray reaches b at t = s. The leaves
+// A = a - o, e1, e2, e3 round in double when the coordinates' exponents are spread by more than 29.
+// The filter's arithmetic is repeated here operation by operation (the objective needs the values
+// it compares); keep it in step with oracle/src/triangle.cpp.
+//   g++ -std=c++17 -O2 -ffp-contract=off scripts/triangle-filter-edges.cpp -o /tmp/tfe &&
+//     /tmp/tfe [weights|range] [restarts] [seed] [low bits flipped (default 8)] [steps per restart (default 40000)]
+// Output: the best case per restart above 0.2, as `ratio o d a b c tmin` in C99 hex floats.
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <string>
+
+namespace {
+
+constexpr double err_coeff(int k) {
+  constexpr double u = std::numeric_limits<double>::epsilon() / 2;
+  return k * u * (1 + 0x1p-20);
+}
+
+struct Rng {
+  unsigned long long s;
+  unsigned long long next() {
+    unsigned long long z = (s += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  }
+  double uni() { return double(next() >> 11) * 0x1p-53; }
+  int below(int n) { return int(next() % (unsigned long long)n); }
+};
+
+struct V3 {
+  float x, y, z;
+  float& operator[](int i) { return i == 0 ? x : i == 1 ? y : z; }
+};
+
+struct Case {
+  V3 o, d, a, c;
+  float s;    // b = o + s d
+  V3 b;
+  bool range; // tmin = s (the range test's exact value is 0) instead of 0
+};
+
+float random_float(Rng& g, int emin, int emax, int bits) {
+  const int e = emin + g.below(emax - emin + 1);
+  const double m = 1 + std::floor(g.uni() * std::ldexp(1.0, bits)) * std::ldexp(1.0, -bits);
+  return float((g.below(2) ? -1 : 1) * std::ldexp(m, e));
+}
+
+// b = o + s d, exactly, or false.
+bool make_b(Case& k) {
+  for (int i = 0; i < 3; ++i) {
+    const __float128 v = (__float128)k.o[i] + (__float128)k.s * (__float128)k.d[i];
+    const float f = float(v);
+    if ((__float128)f != v || !std::isfinite(f)) return false;
+    k.b[i] = f;
+  }
+  return true;
+}
+
+// The filter's quantities on the case, and the objective: how far a value whose exact value is 0
+// lies on the wrong side, per unit of its bound (> 1/m: a bound divided by m certifies wrongly).
+double objective(const Case& k, bool print = false) {
+  const double ox = k.o.x, oy = k.o.y, oz = k.o.z;
+  const double dx = k.d.x, dy = k.d.y, dz = k.d.z;
+  const V3 a = k.a, b = k.b, c = k.c;
+  const double Ax = a.x - ox, Ay = a.y - oy, Az = a.z - oz;
+  const double Bx = b.x - ox, By = b.y - oy, Bz = b.z - oz;
+  const double e1x = double(b.x) - a.x, e1y = double(b.y) - a.y, e1z = double(b.z) - a.z;
+  const double e2x = double(c.x) - a.x, e2y = double(c.y) - a.y, e2z = double(c.z) - a.z;
+  const double e3x = double(c.x) - b.x, e3y = double(c.y) - b.y, e3z = double(c.z) - b.z;
+  const double aAx = std::fabs(Ax), aAy = std::fabs(Ay), aAz = std::fabs(Az);
+  const double aBx = std::fabs(Bx), aBy = std::fabs(By), aBz = std::fabs(Bz);
+  const double a1x = std::fabs(e1x), a1y = std::fabs(e1y), a1z = std::fabs(e1z);
+  const double a2x = std::fabs(e2x), a2y = std::fabs(e2y), a2z = std::fabs(e2z);
+  const double a3x = std::fabs(e3x), a3y = std::fabs(e3y), a3z = std::fabs(e3z);
+  const double adx = std::fabs(dx), ady = std::fabs(dy), adz = std::fabs(dz);
+  const double nx = e1y * e2z - e1z * e2y, ny = e1z * e2x - e1x * e2z, nz = e1x * e2y - e1y * e2x;
+  const double pnx = a1y * a2z + a1z * a2y, pny = a1z * a2x + a1x * a2z, pnz = a1x * a2y + a1y * a2x;
+  const double den = dx * nx + dy * ny + dz * nz, pden = adx * pnx + ady * pny + adz * pnz;
+  const double eden = err_coeff(7) * pden;
+  if (!(std::fabs(den) > 64 * eden)) return 0;  // keep den clearly away from 0
+  const double s = den > 0 ? 1.0 : -1.0;
+  const double ew = err_coeff(7);
+  const double px = dy * Az - dz * Ay, py = dz * Ax - dx * Az, pz = dx * Ay - dy * Ax;
+  const double ppx = ady * aAz + adz * aAy, ppy = adz * aAx + adx * aAz, ppz = adx * aAy + ady * aAx;
+  const double qx = dy * Bz - dz * By, qy = dz * Bx - dx * Bz, qz = dx * By - dy * Bx;
+  const double pqx = ady * aBz + adz * aBy, pqy = adz * aBx + adx * aBz, pqz = adx * aBy + ady * aBx;
+  const double sa = s * (qx * e3x + qy * e3y + qz * e3z), ea = ew * (pqx * a3x + pqy * a3y + pqz * a3z);
+  const double sb = -s * (px * e2x + py * e2y + pz * e2z), eb = ew * (ppx * a2x + ppy * a2y + ppz * a2z);
+  const double sc = s * (px * e1x + py * e1y + pz * e1z), ec = ew * (ppx * a1x + ppy * a1y + ppz * a1z);
+  if (!(sb > 64 * eb) || !(ea > 0) || !(ec > 0)) return 0;  // b's own weight clearly positive
+  const double T = Ax * nx + Ay * ny + Az * nz, pT = aAx * pnx + aAy * pny + aAz * pnz;
+  double v;
+  if (!k.range) {
+    // tmin = 0: the vertex must be clearly ahead, so that only the weights are in question.
+    if (!(s * T > 64 * err_coeff(9) * pT)) return 0;
+    const double miss = std::fmax(-sa / ea, -sc / ec);     // a bound / m certifies a miss
+    const double interior = std::fmin(sa / ea, sc / ec);   // ... or an interior hit
+    v = std::fmax(miss, interior);
+  } else {
+    const double tmin = k.s;
+    const double r0 = s * (T - tmin * den), e0 = err_coeff(9) * (pT + std::fabs(tmin) * pden);
+    if (sa < -ea || sc < -ec) return 0;  // the real filter would already say miss (wrongly!)
+    v = -r0 / e0;                         // a bound / m certifies t < tmin: a miss
+  }
+  if (print)
+    std::printf("%.4f o %a %a %a d %a %a %a a %a %a %a b %a %a %a c %a %a %a tmin %a\n", v, k.o.x, k.o.y,
+                k.o.z, k.d.x, k.d.y, k.d.z, a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, k.range ? k.s : 0.0f);
+  return v;
+}
+
+int bits_flipped = 8;
+float flip_low_bit(Rng& g, float x) {
+  std::uint32_t u;
+  std::memcpy(&u, &x, 4);
+  u ^= 1u << g.below(bits_flipped);
+  float y;
+  std::memcpy(&y, &u, 4);
+  return std::isfinite(y) && y != 0 ? y : x;
+}
+
+bool random_case(Rng& g, Case& k, bool range) {
+  k.range = range;
+  // The origin and the triangle at scales apart by 2^30..2^45 on some coordinates, so the leaves round.
+  const int eo = -10 + g.below(50), ea = eo - 30 - g.below(16);
+  for (int i = 0; i < 3; ++i) {
+    k.o[i] = random_float(g, eo - 4, eo, 6 + g.below(10));
+    k.a[i] = random_float(g, ea - 4, ea + 4, 23);
+    k.c[i] = random_float(g, ea - 4, ea + 4, 23);
+    k.d[i] = random_float(g, -2, 2, 6 + g.below(12));
+  }
+  k.s = std::ldexp(1.0f, eo - 2 + g.below(4));
+  // Aim b near the triangle's scale on some axes: d ~ -o / s there.
+  for (int i = 0; i < 3; ++i)
+    if (g.below(2)) k.d[i] = float(-double(k.o[i]) / k.s) + random_float(g, -20, -8, 4);
+  return make_b(k);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const bool range = argc > 1 && std::string(argv[1]) == "range";
+  const int restarts = argc > 2 ? std::atoi(argv[2]) : 200;
+  if (argc > 4) bits_flipped = std::atoi(argv[4]);
+  const int iterations = argc > 5 ? std::atoi(argv[5]) : 40000;
+  Rng g{argc > 3 ? std::strtoull(argv[3], nullptr, 10) : 1};
+  double best_all = 0;
+  for (int r = 0; r < restarts; ++r) {
+    Case k{};
+    int tries = 0;
+    while ((!random_case(g, k, range) || objective(k) <= 0) && ++tries < 100000) {
+    }
+    if (tries >= 100000) continue;
+    double best = objective(k);
+    for (int it = 0; it < iterations; ++it) {
+      Case m = k;
+      const int what = g.below(4), i = g.below(3);
+      if (what == 0) m.a[i] = flip_low_bit(g, m.a[i]);
+      else if (what == 1) m.c[i] = flip_low_bit(g, m.c[i]);
+      else if (what == 2) m.d[i] = flip_low_bit(g, m.d[i]);
+      else m.o[i] = flip_low_bit(g, m.o[i]);
+      if (!make_b(m)) continue;
+      const double v = objective(m);
+      if (v >= best) best = v, k = m;
+    }
+    if (best > 0.2) objective(k, true);
+    if (best > best_all) best_all = best;
+  }
+  std::fprintf(stderr, "best %.4f\n", best_all);
+}
