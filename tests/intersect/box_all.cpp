@@ -310,12 +310,12 @@ TEST_CASE("box (all methods): float and double agree away from boundaries, t wit
       if (!exact_hit) continue;
       // |t32 - t64| <= 2 gamma_f(3) |t64|: float carries <= gamma(3) (naive), gamma(2) (slab) or one
       // rounding of a double value (robust); double is ~1e-16 off the exact entry. The node tests'
-      // entry is lowered besides (the narrow form: by 4 u_f and three roundings), hence twice that.
+      // entry is lowered besides (the narrow form: by 2 u_f and three roundings), hence twice that.
       const double tol_t = (lowered(m) ? 4 : 2) * gamma<float>(3) * std::fabs(h64.t) + 1e-300;
       REQUIRE(std::fabs(double(h32.t) - h64.t) <= tol_t);
       // The exit likewise; slab_robust's is also widened, by 1.5 u of its wide type (about 1e-16
       // relative for float, far inside the tolerance); the node tests' is raised besides (the
-      // narrow form: by 4 u_f and three roundings), hence twice that, as for the entry.
+      // narrow form: by 2 u_f and three roundings), hence twice that, as for the entry.
       const double tol_e = (lowered(m) ? 4 : 2) * gamma<float>(3) * std::fabs(h64.t_exit) + 1e-300;
       REQUIRE(std::fabs(double(h32.t_exit) - h64.t_exit) <= tol_e);
       REQUIRE(h32.t >= r.tmin);

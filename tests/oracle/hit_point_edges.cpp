@@ -71,8 +71,8 @@ TEST_CASE("patch_point: pinned inputs whose exact error is beyond half of p_erro
 }
 
 TEST_CASE("triangle_point: pinned triangles whose normal is turned beyond half of n_error") {
-  // a, b, c (9 floats) at (u, v) = (1/4, 1/4): sin(angle(n, N)) is 0.70 to 0.75 of n_error, and
-  // above the bound with cross_error's rounding term halved for the last two.
+  // a, b, c (9 floats) at (u, v) = (1/4, 1/4): sin(angle(n, N)) is 0.87 to 0.93 of n_error, and
+  // above the bound with cross_error's rounding term or the edges' errors halved (1.16 to 1.25).
   const float cases[][9] = {
       {-0x1.00002p+1f, 0x1.00007cp+7f, 0x1.088924p+3f, 0x1.e70f7cp-10f, -0x1.92462cp+8f, -0x1.000038p+8f,
        0x1.00005cp+6f, -0x1.480802p-4f, 0x1.00001ap+3f},
@@ -87,6 +87,31 @@ TEST_CASE("triangle_point: pinned triangles whose normal is turned beyond half o
     mpq_class e1[3], e2[3];
     for (int c = 0; c < 3; ++c) { e1[c] = q(x[3 + c]) - q(x[c]); e2[c] = q(x[6 + c]) - q(x[c]); }
     const mpq_class N[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+    check_angle_edge(sp.n, N, sp.n_error);
+  }
+}
+
+TEST_CASE("patch_point: pinned patches whose normal is turned beyond half of n_error") {
+  // p00, p10, p01, p11 (12 floats) and (u, v): sin(angle(n, N)) is 0.59 of n_error (N = dP/du x
+  // dP/dv at (u, v), exact), and above the bound (1.15, 1.18) with du's and dv's errors halved.
+  const float cases[][14] = {
+      {-0x1.f704dp-2f, -0x1.ba356p-2f, -0x1.a4124p-5f, 0x1.954aap-6f, 0x1.000024p+3f, 0x1.00008p-9f, 0x1.000394p-12f,
+       0x1.8e7f3ep-3f, 0x1.bf5c26p+1f, 0x1.91f0e8p-1f, -0x1.2933bep-3f, 0x1.000044p-1f, 0x1.0eefb8p-3f, 0x1.e664bep-1f},
+      {-0x1.f704eap-2f, -0x1.ba356p-2f, -0x1.69f676p+6f, 0x1.954abap-6f, 0x1.000024p+3f, 0x1.00006p-9f, 0x1.000326p-12f,
+       0x1.8e7f3ep-3f, 0x1.bf5c26p+1f, 0x1.91f0dap-1f, -0x1.2933bep-3f, 0x1.00001ep-1f, 0x1.0eefb8p-3f, 0x1.e664bep-1f},
+  };
+  for (const auto& x : cases) {
+    const Patch<float> p{{x[0], x[1], x[2]}, {x[3], x[4], x[5]}, {x[6], x[7], x[8]}, {x[9], x[10], x[11]}};
+    const SurfacePoint<float> sp = patch_point(p, x[12], x[13]);
+    const mpq_class U = q(x[12]), V = q(x[13]);
+    mpq_class du[3], dv[3];
+    for (int c = 0; c < 3; ++c) {
+      const mpq_class e10 = q(x[3 + c]) - q(x[c]), e01 = q(x[6 + c]) - q(x[c]);
+      const mpq_class tw = q(x[9 + c]) - q(x[3 + c]) - q(x[6 + c]) + q(x[c]);
+      du[c] = e10 + V * tw;
+      dv[c] = e01 + U * tw;
+    }
+    const mpq_class N[3] = {du[1] * dv[2] - du[2] * dv[1], du[2] * dv[0] - du[0] * dv[2], du[0] * dv[1] - du[1] * dv[0]};
     check_angle_edge(sp.n, N, sp.n_error);
   }
 }

@@ -4,8 +4,8 @@
 // Precision contract (flag kConservative; proofs in docs/bounds/box.md, "slab_robust_rcp")
 // - Guarantee: never a false miss. For every valid ray and finite box with lo <= hi, if the closed
 //   box meets the segment {o + t d : tmin <= t <= tmax} in exact arithmetic, the result is a hit;
-//   and the reported entry is a lower bound of the exact entry max(tmin, tnear*), so a BVH may
-//   skip a node whose entry lies beyond its best hit. Float: unconditional. Double: unconditional
+//   and the reported entry is at most the exact entry max(tmin, tnear*) rounded up to W (below it
+//   where it is >= 0), so a BVH may skip a node whose entry lies beyond its best hit. Float: unconditional. Double: unconditional
 //   where long double is wider than double (x86-64 and AArch64 Linux), as slab_robust.
 // - Method (Williams et al. 2005, Ize 2013, as slab_robust): per axis, d_i == 0 (either sign) is
 //   the parallel case, decided exactly by lo_i <= o_i <= hi_i; otherwise the per-ray reciprocal
@@ -14,14 +14,14 @@
 //   clipped to [tmin, tmax]. Hit iff enter <= exit. The forms differ in where the widening goes:
 //   * widening (`slab_robust_rcp`, any valid ray): in W, each slab t is three roundings from the
 //     exact one; the interval is widened after the max/min, tnear - |tnear| c_W and
-//     tfar + |tfar| c_W with c_W = RcpWidening<T>::wide = 8 u_W (a power of two: |t| c_W is exact).
+//     tfar + |tfar| c_W with c_W = RcpWidening<T>::wide = 4 u_W (a power of two: |t| c_W is exact).
 //   * folded (`slab_robust_rcp_folded`, rays with tmin >= 0): in W, the widening folded into the
 //     reciprocals, inv_n = inv (1 - c_W) for near planes and inv_f = inv (1 + c_W) for far planes:
 //     four roundings, nothing after the max/min. For tmin < 0 (a negative exact tnear would move
 //     up) the row runs the widening form.
 //   * narrow (`slab_robust_rcp_narrow`, the BVH's common case): the folded form computed in T
 //     itself, t = fl(fl(lo - o) * fin) with fin = T(inv (1 - c_T)), fif = T(inv (1 + c_T)),
-//     c_T = RcpWidening<T>::narrow (4 u_T), on rays with tmin >= 0 whose origin and direction lie
+//     c_T = RcpWidening<T>::narrow (about 2 u_T), on rays with tmin >= 0 whose origin and direction lie
 //     in T's tame range (RcpRange<T>) against boxes in that range, where no T operation
 //     overflows or underflows; outside it the row runs the folded (or widening) form.
 //   All widenings live in RcpWidening<T>; the ranges in RcpRange<T>.
@@ -48,25 +48,31 @@ namespace isect::box {
 // double where it is wider, else T).
 template <class T> using RcpWide = typename detail::RobustWide<T>::type;
 
-// The widenings, in one place. Each is the smallest power of two the proof admits for the
-// arithmetic of its form (docs/bounds/box.md): the W forms carry 3 (widening) or 4 (folded)
-// roundings of W, so the factor must exceed about 4 u_W; the narrow form carries three roundings
-// of T and two of W, so about 3 u_T + 2 u_W (5 u_T when W is T itself).
-// Halved, wide = 4 u_W leaves (1 + u)^4 (1 - 4u) = 1 - O(u^2) and its mirror (1 - u)^4 (1 + 4u) =
-// 1 - O(u^2): a computed end can then pass its exact value by O(u_W^2) of it, less than the
-// spacing of W numbers there, so no comparison of two W or T values (the hit decision, the entry
-// against tmin, tmax or a best hit) can change: no input refutes 4 u_W, and no mutant of it is in
-// scripts/mutants.list. 8 u_W keeps every step of the proof first order and the entry a true lower
-// bound; 6 u_W (1 -+ 6u_W exact, |t| c rounded once) would too, 2^-29 of a float ULP apart.
-// Halved, narrow = 2 u_T fails the proof at first order ((1 - 2u)(1 + u)^3 = 1 + u), but no input
-// is known that it misses: on the far-origin edges (tests/intersect/box_widening_cases.hpp, in the
-// narrow form whatever their range) the unwidened form misses 14 % of the rays and 1 u_T none; a
-// touching ray needs its three T roundings near their worst at both ends, against each other, and
-// a search for one found none (docs/bounds/box.md, "Halved constants").
+// The widenings, in one place: each is the least constant the proof admits for the arithmetic of
+// its form (docs/bounds/box.md, "slab_robust_rcp"); tests/intersect/box_rcp_widening.cpp pins exact
+// touching rays that each form misses with its constant halved.
+// - wide = 4 u_W: a W form's slab t carries three roundings of W before its widening (the widening
+//   form rounds once more after it, the folded form once more inside it), so a near end over a far
+//   end is at most (1 + 2u_W)^3 (1 - c) / (1 + c) of their exact ratio, below 1 for c > 3 u_W; 4 u_W
+//   is the least power of two above (|t| c and 1 -+ c stay exact). Halved (2 u_W) the widening form
+//   misses touching rays.
+// - narrow = 2 u_T (float): the narrow form's t = RN_T(RN_T(p - o) fin) has two T and two W roundings
+//   before the product's: the ratio is at most (1 - c) / (1 + c) (1 + 2u)^2 (1 + 2u_W)^2, below 1
+//   for c = 2u_T because float's (2u)^2 = 2^-46 exceeds the W terms (4 u_W = 2^-51); the product's
+//   rounding to nearest cannot then reverse the order. For double (W = long double, 4 u_W = 2^-62
+//   over u^2 = 2^-106) c = 2u_T + 2u_W is the least, 2u_T + 4u_W keeps a first-order margin; with W
+//   = T itself the ratio has (1 + 2u)^3, hence 4 u_T. Halved, the float and the double constant
+//   each miss touching rays (W = T does not occur on x86-64 or AArch64 Linux).
+// - The entry: each form's computed near end is below its exact value where that is >= 0; in the
+//   widening form a negative one (tmin < 0) can be above it by O(u_W^2) of it, less than the spacing
+//   of W numbers there, so the entry is at most the exact entry rounded up to W: no W or T value (a
+//   best hit, tmin, tmax) lies between them, and every comparison the BVH makes is the exact one's.
 template <class T> struct RcpWidening {
   using W = RcpWide<T>;
-  static constexpr W wide = W(8) * unit_roundoff<W>();
-  static constexpr T narrow = (std::is_same_v<W, T> ? T(8) : T(4)) * unit_roundoff<T>();
+  static constexpr W wide = W(4) * unit_roundoff<W>();
+  static constexpr T narrow = std::is_same_v<W, T>       ? T(4) * unit_roundoff<T>()
+                              : std::is_same_v<T, float> ? T(2) * unit_roundoff<T>()
+                                                         : T(2) * unit_roundoff<T>() + T(4) * unit_roundoff<W>();
   static constexpr W near_wide = W(1) - wide, far_wide = W(1) + wide;  // exact
   static constexpr W near_narrow = W(1) - W(narrow), far_narrow = W(1) + W(narrow);  // exact
 };

@@ -19,8 +19,8 @@
 // - Each constant below is the least the evaluation in T admits (the argument beside it; the full
 //   derivations in docs/bounds/hit_point.md). tests/oracle/hit_point_edges.cpp pins inputs, found
 //   by scripts/hit-point-edges.cpp, whose exact error exceeds half of each p_error bound and of
-//   the triangle's and the sphere's n_error, so halving any of them fails a test. The parts that
-//   no input is known to reach at half (the triangle's edge errors, the patch's normal and
+//   the triangle's and the sphere's n_error (with its edge and rounding terms), so halving any of
+//   them fails a test. The parts that no input is known to reach at half (the patch's normal and
 //   curvature, direction_error's evaluation factors) say why where they are computed.
 // - The bounds assume no overflow or underflow in the operations (finite inputs of magnitude
 //   within about 2^±60 for float, 2^±500 for double). Non-finite inputs give a non-finite p, so
@@ -49,15 +49,18 @@ namespace detail {
 template <class T> vec3<T> vabs(const vec3<T>& v) { return {std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)}; }
 
 // A bound on |fl(a x b) - (A x B)| per component, where |a_c - A_c| <= ea_c and |b_c - B_c| <= eb_c.
-// The two products and the difference round to at most (2u + u^2) M, M = |a_i b_j| + |a_j b_i|;
-// M's evaluation here (two products, a sum, the product by gamma, gamma's own rounding and the
-// final sum) loses at most (1 - u)^5, so gamma(3) M is the least gamma(n) M that covers it. The
-// propagated input errors P (first and second order) are evaluated with 6 roundings of positive
-// terms: (1 + gamma(7)) P (1 + 8u in float) covers (1 - u)^-6 on its own, whatever P is next to M.
+// The two products and the difference round to at most (2u + u^2) M, M = |a_i b_j| + |a_j b_i|
+// (the difference's rounding is within u of its result, itself at most (1 + u) M). M's evaluation
+// here (two products, a sum, the product by the constant and the final sum) loses at most
+// (1 - u)^4, so the constant 2u (1 + 8u) (exact in T) covers it: 2u (1 + 8u) (1 - u)^4 > 2u + u^2;
+// 2u alone does not. The propagated input errors P (first and second order) are evaluated with 6
+// roundings of positive terms: (1 + gamma(7)) P covers (1 - u)^-6 on its own, whatever P is next
+// to M.
 template <class T> vec3<T> cross_error(const vec3<T>& a, const vec3<T>& ea, const vec3<T>& b, const vec3<T>& eb) {
   const vec3<T> aa = vabs(a), ab = vabs(b);
+  constexpr T rounding = T(2) * unit_roundoff<T>() * (T(1) + T(8) * unit_roundoff<T>());
   auto term = [&](int i, int j) {
-    return gamma<T>(3) * (aa[i] * ab[j] + aa[j] * ab[i]) +
+    return rounding * (aa[i] * ab[j] + aa[j] * ab[i]) +
            (T(1) + gamma<T>(7)) * ((ea[i] * ab[j] + aa[i] * eb[j] + ea[i] * eb[j]) +
                                    (ea[j] * ab[i] + aa[j] * eb[i] + ea[j] * eb[i]));
   };
@@ -93,10 +96,9 @@ template <class T> SurfacePoint<T> triangle_point(const Triangle<T>& tri, T u, T
   s.p = (tri.a + u * e1) + v * e2;
   s.p_error = gamma<T>(5) * ((vabs(tri.a) + std::fabs(u) * vabs(e1)) + std::fabs(v) * vabs(e2));
   s.n = glm::cross(e1, e2);
-  // e1, e2 carry one rounding each: |e - E| <= u |e| (exact: a power-of-two scaling). The angle
-  // reaches 0.75 of n_error on the pinned edge cases, and 1.07 of it with cross_error's gamma(3)
-  // halved; with this term halved the search reached 0.93 of the smaller bound, so no input is
-  // known that refutes half of it (docs/bounds/hit_point.md).
+  // e1, e2 carry one rounding each: |e - E| <= u |e| (exact: a power-of-two scaling). The pinned
+  // triangles reach 0.87 to 0.93 of n_error, beyond it with this term or cross_error's rounding
+  // term halved (tests/oracle/hit_point_edges.cpp).
   const vec3<T> ee1 = unit_roundoff<T>() * vabs(e1), ee2 = unit_roundoff<T>() * vabs(e2);
   s.n_error = detail::direction_error(s.n, detail::cross_error(e1, ee1, e2, ee2));
   return s;
@@ -123,13 +125,17 @@ template <class T> SurfacePoint<T> patch_point(const Patch<T>& pt, T u, T v) {
   s.p_error = gamma<T>(6) * (((vabs(pt.p00) + std::fabs(u) * vabs(e10)) + std::fabs(v) * vabs(e01)) +
                               std::fabs(uv) * (vabs(q) + mq));
   const vec3<T> du = e10 + v * q, dv = e01 + u * q;
-  // du = fl(e10 + fl(v q)): e10's rounding and the sum's (2u |e10|), the product's and the sum's
-  // (2u |v q|), q's error |v| gamma(3) m_q: at most 3u (1 + O(u)) of |e10| + |v| (|q| + m_q), whose
-  // evaluation (m_q's three sums, two more, a product, the product with gamma and gamma's own
-  // rounding) loses (1 - u)^7 at most: gamma(4) (gamma(3) (1 - u)^7 < 3u). The patch's angle
-  // reached 0.37 of n_error in a search (exact normal): no input is known that refutes half.
-  const vec3<T> edu = gamma<T>(4) * ((vabs(e10) + std::fabs(v) * (vabs(q) + mq)));
-  const vec3<T> edv = gamma<T>(4) * ((vabs(e01) + std::fabs(u) * (vabs(q) + mq)));
+  // du = fl(e10 + fl(v q)) errs by at most 2u (1 + u) (|e10| + |v| |q|) (e10's rounding, within u of
+  // its result; the product's; the sum's, within u of |du|) plus q's error |v| gamma(3) m_q. The
+  // first part's evaluation (a product, a sum, the product by the constant and the last sum) loses
+  // (1 - u)^4, covered by 2u (1 + 8u); the second's (m_q's three sums, two products, the last sum)
+  // (1 - u)^6, covered by 3u (1 + 16u) >= gamma(3) (1 - u)^-6. Both constants are exact in T.
+  constexpr T c2 = T(2) * unit_roundoff<T>() * (T(1) + T(8) * unit_roundoff<T>());
+  constexpr T c3 = T(3) * unit_roundoff<T>() * (T(1) + T(16) * unit_roundoff<T>());
+  auto derivative_error = [&](const vec3<T>& e, T w) {
+    return c2 * (vabs(e) + std::fabs(w) * vabs(q)) + c3 * (std::fabs(w) * mq);
+  };
+  const vec3<T> edu = derivative_error(e10, v), edv = derivative_error(e01, u);
   s.n = glm::cross(du, dv);
   s.n_error = detail::direction_error(s.n, detail::cross_error(du, edu, dv, edv));
   // Curvature: P(u + a, v + b) - (X + a dP/du + b dP/dv) = a b Q, so a surface point Y near X is
