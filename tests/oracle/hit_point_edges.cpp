@@ -116,6 +116,57 @@ TEST_CASE("patch_point: pinned patches whose normal is turned beyond half of n_e
   }
 }
 
+TEST_CASE("patch_point: the curvature bound holds near X and is within 2.2x of the exact supremum") {
+  // Saddles (square, stretched, skewed; twist mostly along the normal) and a general patch (twist
+  // mostly tangential): at Y = P(u + a, v + b), (a, b) = h (cos t, sin t) for 360 directions t, the exact
+  // ratio dist(Y, X's tangent plane) / |Y - X|^2 (squared, rational) is at most curvature^2, and
+  // its maximum, the supremum |Q.N| (|Pu||Pv| + |Pu.Pv|) / (2 |Pu x Pv|^2) up to O(h), is above
+  // (0.45 curvature)^2: the bound is the supremum with a factor 2 of room, not looser (the ratio
+  // reaches 0.498 to 0.49999 of it).
+  struct P {
+    float c[12], u, v;
+  };
+  const P cases[] = {
+      {{0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0.5f}, 0.25f, 0.25f},
+      {{0, 0, 0, 8, 0, 0, 0, 0.5f, 0, 8, 0.5f, 0.25f}, 0.5f, 0.375f},
+      {{0, 0, 0, 1, 0, 0, 0.625f, 1, 0, 1.625f, 1, 0.375f}, 0.75f, 0.125f},
+      {{0x1.8p-1f, -0x1p-3f, 2, 0x1.2p+1f, 0x1p-2f, 2.25f, 0x1p-1f, 0x1.4p+1f, 1.75f, 0x1.1p+2f, 0x1.3p+1f, 0x1.2p+1f},
+       0x1.4p-2f, 0x1.8p-1f},
+  };
+  for (const P& c : cases) {
+    const float* x = c.c;
+    const Patch<float> p{{x[0], x[1], x[2]}, {x[3], x[4], x[5]}, {x[6], x[7], x[8]}, {x[9], x[10], x[11]}};
+    const SurfacePoint<float> sp = patch_point(p, c.u, c.v);
+    REQUIRE(std::isfinite(sp.curvature));
+    const mpq_class U = q(c.u), V = q(c.v);
+    mpq_class du[3], dv[3], tw[3];
+    for (int k = 0; k < 3; ++k) {
+      tw[k] = q(x[9 + k]) - q(x[3 + k]) - q(x[6 + k]) + q(x[k]);
+      du[k] = q(x[3 + k]) - q(x[k]) + V * tw[k];
+      dv[k] = q(x[6 + k]) - q(x[k]) + U * tw[k];
+    }
+    const mpq_class N[3] = {du[1] * dv[2] - du[2] * dv[1], du[2] * dv[0] - du[0] * dv[2], du[0] * dv[1] - du[1] * dv[0]};
+    const mpq_class NN = N[0] * N[0] + N[1] * N[1] + N[2] * N[2];
+    const mpq_class k2 = q(sp.curvature) * q(sp.curvature);
+    mpq_class best = 0;
+    for (int t = 0; t < 360; ++t) {
+      const double h = 0x1p-16, th = t * 3.14159265358979323846 / 180;
+      const mpq_class a(h * std::cos(th)), b(h * std::sin(th));
+      mpq_class d[3], dn = 0, dd = 0;
+      for (int k = 0; k < 3; ++k) {
+        d[k] = a * du[k] + b * dv[k] + a * b * tw[k];
+        dn += d[k] * N[k];
+        dd += d[k] * d[k];
+      }
+      const mpq_class r2 = dn * dn / (NN * dd * dd);
+      CHECK(r2 <= k2);
+      if (r2 > best) best = r2;
+    }
+    INFO("max ratio / curvature = " << std::sqrt(mpq_class(best / k2).get_d()));
+    CHECK(best > k2 * mpq_class(0.45 * 0.45));
+  }
+}
+
 namespace {
 struct SphereCase {
   float c[3], r, q[3];

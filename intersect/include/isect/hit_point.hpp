@@ -138,13 +138,26 @@ template <class T> SurfacePoint<T> patch_point(const Patch<T>& pt, T u, T v) {
   const vec3<T> edu = derivative_error(e10, v), edv = derivative_error(e01, u);
   s.n = glm::cross(du, dv);
   s.n_error = detail::direction_error(s.n, detail::cross_error(du, edu, dv, edv));
-  // Curvature: P(u + a, v + b) - (X + a dP/du + b dP/dv) = a b Q, so a surface point Y near X is
-  // |a b| |Q| <= |Q| (a^2 + b^2) / 2 off the tangent plane, and (a^2 + b^2) <= |Y - X|^2 / sigma_min^2
-  // to first order, sigma_min of [dP/du dP/dv] >= |du x dv| / (sqrt(2) max(|du|, |dv|)): the
-  // bound |Q| max(|du|,|dv|)^2 / |du x dv|^2, doubled for the first-order step. A first-order
-  // bound with a factor 2 of room, not a rounding bound; not tested as a margin.
-  const T lq = glm::length(q), ln = glm::length(s.n), lm = std::max(glm::length(du), glm::length(dv));
-  s.curvature = ln > T(0) ? T(2) * lq * (lm / ln) * (lm / ln) : std::numeric_limits<T>::infinity();
+  // Curvature: P(u + a, v + b) = X + a Pu + b Pv + a b Q exactly, so a surface point Y is |a b| |Q.N|
+  // off X's tangent plane (N the unit normal), and near X, where |Y - X|^2 = |a Pu + b Pv|^2
+  // (1 + O(|a| + |b|)), the ratio of the two is at most its supremum over the directions b / a:
+  // |Q.N| / (2 (|Pu| |Pv| - |Pu.Pv|)) = |Q.N| (|Pu| |Pv| + |Pu.Pv|) / (2 |Pu x Pv|^2). Each exact
+  // quantity is bounded from the computed ones: |Q.N| <= |q.n| / |n| + 2 n_error |q| + |gamma(3) m_q|
+  // (|n/|n| -+ N| <= 2 n_error below 30 degrees; q's own error), |Pu| <= |(|du| + edu)|, |Pu.Pv| <=
+  // |du.dv| + sum (edu |dv| + |du| edv + edu edv), |Pu x Pv| >= |n| / (1 + n_error) (the error ball
+  // of direction_error). The 1/2 is dropped: a factor 2 of room for the O(|a| + |b|) terms near X
+  // and the evaluation's roundings. Infinite when the normal's direction is not known (n_error >=
+  // 1/2; the offset then does not use it). In the offset it enters as 2 k rho^2 with rho about
+  // p_error, O(u) of the offset itself, so no input resolves the factor 2;
+  // tests/oracle/hit_point_edges.cpp checks the bound against the exact ratio near X, both ways.
+  const T ln = glm::length(s.n), lq = glm::length(q);
+  const vec3<T> adu = vabs(du), adv = vabs(dv);
+  const T twist = std::fabs(glm::dot(q, s.n)) / ln + T(2) * s.n_error * lq + glm::length(gamma<T>(3) * mq);
+  const T shape = glm::length(adu + edu) * glm::length(adv + edv) + std::fabs(glm::dot(du, dv)) +
+                  glm::dot(edu, adv + edv) + glm::dot(adu, edv);
+  const T grow = T(1) + s.n_error;
+  s.curvature = ln > T(0) && s.n_error < T(0.5) ? twist * (shape / ln) / ln * (grow * grow)
+                                                : std::numeric_limits<T>::infinity();
   return s;
 }
 
