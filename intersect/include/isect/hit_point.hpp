@@ -97,8 +97,8 @@ template <class T> SurfacePoint<T> triangle_point(const Triangle<T>& tri, T u, T
   s.p_error = gamma<T>(5) * ((vabs(tri.a) + std::fabs(u) * vabs(e1)) + std::fabs(v) * vabs(e2));
   s.n = glm::cross(e1, e2);
   // e1, e2 carry one rounding each: |e - E| <= u |e| (exact: a power-of-two scaling). The pinned
-  // triangles reach 0.87 to 0.93 of n_error, beyond it with this term or cross_error's rounding
-  // term halved (tests/oracle/hit_point_edges.cpp).
+  // triangles of tests/oracle/hit_point_edges.cpp turn n beyond n_error with this term or
+  // cross_error's rounding term halved.
   const vec3<T> ee1 = unit_roundoff<T>() * vabs(e1), ee2 = unit_roundoff<T>() * vabs(e2);
   s.n_error = detail::direction_error(s.n, detail::cross_error(e1, ee1, e2, ee2));
   return s;
