@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 #include "isect/box_slab_rcp.hpp"
@@ -45,16 +46,21 @@ template <class T> TouchCase<T> build(const Touch& c) {
   return k;
 }
 
-// The node test (in the form named) hits, with an entry at most K (entry - M is exact: the entry
-// is within a factor 2 of M), and so does the registry row.
-template <class T> void check_touch(const TouchCase<T>& k, box::RcpForm form, BoxHit<T> row) {
+// Each case built in T: the node test (in the form named) hits, with an entry at most K (entry - M
+// is exact: the entry is within a factor 2 of M), and so does the registry row of that form.
+template <class T, std::size_t N> void check_touches(const Touch (&cases)[N], box::RcpForm form) {
   using W = box::RcpWide<T>;
-  const box::RcpRay<T> q = box::rcp_ray(k.ray);
-  if (form == box::RcpForm::narrow) REQUIRE(box::rcp_form(q, box::rcp_tame_box(k.box)) == form);  // not its fallback
-  W entry, exit;
-  REQUIRE(box::rcp_test(q, form, k.box, k.ray.tmax, entry, exit));
-  CHECK(entry - W(k.M) <= W(k.S));
-  CHECK(row.hit);
+  for (const Touch& c : cases) {
+    const TouchCase<T> k = build<T>(c);
+    const box::RcpRay<T> q = box::rcp_ray(k.ray);
+    if (form == box::RcpForm::narrow) REQUIRE(box::rcp_form(q, box::rcp_tame_box(k.box)) == form);  // not its fallback
+    W entry, exit;
+    REQUIRE(box::rcp_test(q, form, k.box, k.ray.tmax, entry, exit));
+    CHECK(entry - W(k.M) <= W(k.S));
+    const BoxHit<T> row = form == box::RcpForm::narrow ? box::slab_robust_rcp_narrow(k.ray, k.box)
+                                                       : box::slab_robust_rcp(k.ray, k.box);
+    CHECK(row.hit);
+  }
 }
 
 }  // namespace
@@ -68,14 +74,8 @@ TEST_CASE("box::slab_robust_rcp_narrow: touching rays that half the narrow widen
                        {255, 61, 11130291711728, 10899206943051, 40},
                        {15, 463, 13008490291286, -11448950430584, 45},
                        {117, 505, 10732498508328, 13890475530882, 49}};
-  for (const Touch& c : f32) {
-    const auto k = build<float>(c);
-    check_touch(k, box::RcpForm::narrow, box::slab_robust_rcp_narrow(k.ray, k.box));
-  }
-  for (const Touch& c : f64) {
-    const auto k = build<double>(c);
-    check_touch(k, box::RcpForm::narrow, box::slab_robust_rcp_narrow(k.ray, k.box));
-  }
+  check_touches<float>(f32, box::RcpForm::narrow);
+  check_touches<double>(f64, box::RcpForm::narrow);
 }
 
 TEST_CASE("box::slab_robust_rcp: touching rays that half the wide widening misses (f32 and f64)",
@@ -89,12 +89,6 @@ TEST_CASE("box::slab_robust_rcp: touching rays that half the wide widening misse
                        {439, 425, 12444961274045, -12429188562160, 54},
                        {255, 217, 12717835994912, 9731576977247, 64},
                        {241, 253, 11912817897361, -11168256707258, 62}};
-  for (const Touch& c : f32) {
-    const auto k = build<float>(c);
-    check_touch(k, box::RcpForm::widening, box::slab_robust_rcp(k.ray, k.box));
-  }
-  for (const Touch& c : f64) {
-    const auto k = build<double>(c);
-    check_touch(k, box::RcpForm::widening, box::slab_robust_rcp(k.ray, k.box));
-  }
+  check_touches<float>(f32, box::RcpForm::widening);
+  check_touches<double>(f64, box::RcpForm::widening);
 }
