@@ -46,8 +46,9 @@ template <class T> TouchCase<T> build(const Touch& c) {
   return k;
 }
 
-// Each case built in T: the node test (in the form named) hits, with an entry at most K (entry - M
-// is exact: the entry is within a factor 2 of M), and so does the registry row of that form.
+// Each case built in T: the node test (in the form named) hits, with an entry at most K rounded up
+// to T (the narrow form) or W (entry - M is exact: the entry is within a factor 2 of M), and so
+// does the registry row of that form.
 template <class T, std::size_t N> void check_touches(const Touch (&cases)[N], box::RcpForm form) {
   using W = box::RcpWide<T>;
   for (const Touch& c : cases) {
@@ -56,7 +57,9 @@ template <class T, std::size_t N> void check_touches(const Touch (&cases)[N], bo
     if (form == box::RcpForm::narrow) REQUIRE(box::rcp_form(q, box::rcp_tame_box(k.box)) == form);  // not its fallback
     W entry, exit;
     REQUIRE(box::rcp_test(q, form, k.box, k.ray.tmax, entry, exit));
-    CHECK(entry - W(k.M) <= W(k.S));
+    // entry <= K, or the value below the entry (in T for the narrow form, else in W) is below K.
+    const W below = form == box::RcpForm::narrow ? W(next_down(T(entry))) : std::nextafter(entry, W(0));
+    CHECK((entry - W(k.M) <= W(k.S) || below - W(k.M) < W(k.S)));
     const BoxHit<T> row = form == box::RcpForm::narrow ? box::slab_robust_rcp_narrow(k.ray, k.box)
                                                        : box::slab_robust_rcp(k.ray, k.box);
     CHECK(row.hit);

@@ -4,8 +4,8 @@
 // Precision contract (flag kConservative; proofs in docs/bounds/box.md, "slab_robust_rcp")
 // - Guarantee: never a false miss. For every valid ray and finite box with lo <= hi, if the closed
 //   box meets the segment {o + t d : tmin <= t <= tmax} in exact arithmetic, the result is a hit;
-//   and the reported entry is at most the exact entry max(tmin, tnear*) rounded up to W (below it
-//   where it is >= 0), so a BVH may skip a node whose entry lies beyond its best hit. Float: unconditional. Double: unconditional
+//   and the reported entry is at most the exact entry max(tmin, tnear*) rounded up to W (the
+//   narrow form: to T), so a BVH may skip a node whose entry lies beyond its best hit. Float: unconditional. Double: unconditional
 //   where long double is wider than double (x86-64 and AArch64 Linux), as slab_robust.
 // - Method (Williams et al. 2005, Ize 2013, as slab_robust): per axis, d_i == 0 (either sign) is
 //   the parallel case, decided exactly by lo_i <= o_i <= hi_i; otherwise the per-ray reciprocal
@@ -63,10 +63,12 @@ template <class T> using RcpWide = typename detail::RobustWide<T>::type;
 //   over u^2 = 2^-106) c = 2u_T + 2u_W is the least, 2u_T + 4u_W keeps a first-order margin; with W
 //   = T itself the ratio has (1 + 2u)^3, hence 4 u_T. Halved, the float and the double constant
 //   each miss touching rays (W = T does not occur on x86-64 or AArch64 Linux).
-// - The entry: each form's computed near end is below its exact value where that is >= 0; in the
-//   widening form a negative one (tmin < 0) can be above it by O(u_W^2) of it, less than the spacing
-//   of W numbers there, so the entry is at most the exact entry rounded up to W: no W or T value (a
-//   best hit, tmin, tmax) lies between them, and every comparison the BVH makes is the exact one's.
+// - The entry: the W forms' near end is below its exact value where that is >= 0; in the widening
+//   form a negative one (tmin < 0) can be above it by O(u_W^2) of it, less than the spacing of W
+//   numbers there; the narrow form's is its value before the product's rounding (below the exact
+//   one) rounded to nearest T. So the entry is at most the exact entry rounded up to W (narrow: to
+//   T): no T value (a best hit, tmin, tmax) lies between them, and every comparison the BVH makes
+//   is the exact one's.
 template <class T> struct RcpWidening {
   using W = RcpWide<T>;
   static constexpr W wide = W(4) * unit_roundoff<W>();
