@@ -9,8 +9,9 @@
 //   in sequence there: max and min are exact, so nothing else can differ). Each lane does
 //   rcp_test's operations in its order; SIMD max(a, b) is a > b ? a : b and min(a, b)
 //   a < b ? a : b, its selections. So the node test keeps the registry rows' guarantee: never a
-//   false miss, and an entry at most the exact one rounded up to W (narrow: T). tests/intersect/bvh_node.cpp
-//   checks the lanes against rcp_test on both backends, tests/oracle/box_rcp.cpp against the oracle.
+//   false miss, and an entry at most the exact one rounded up to W (narrow: T).
+//   tests/intersect/bvh_node.cpp checks the lanes against rcp_test on both backends,
+//   tests/oracle/box_rcp.cpp against the oracle.
 // - The form's precondition is the caller's (rcp_form: folded needs tmin >= 0; narrow a tame ray
 //   and a tree of tame boxes, Bvh::tame). An empty slot (child == kEmpty) holds the inverted box
 //   lo = +max, hi = -max of T (empty_slot()), which every form misses: its near t is positive and
