@@ -4,8 +4,10 @@
 // y = hi_y, t* = K = M + S exactly (d = (a, b, 0), o = (-a M, -b M, 0), lo_x = a S, hi_y = b S, with
 // a, b odd: (lo_x - o_x) / a = (hi_y - o_y) / b = K). a and b were chosen for reciprocals that
 // round the widening's way back (a near end rounded up, a far end down), M and S so that a K and
-// b K round against each other: a search (exact rational arithmetic, the kernel's operations with
-// the constant halved) found them among the first few thousand such constructions.
+// b K round against each other: scripts/rcp-widening-search.py (exact rational arithmetic, the
+// kernel's operations with the constant halved) found them among the first few thousand such
+// constructions (seed 11: narrow 24 53 1 24, narrow 53 64 2050 64, widening 24 53 2 53,
+// widening 53 64 2 64; a few from earlier seeds).
 #include <catch2/catch.hpp>
 
 #include <cmath>
