@@ -9,6 +9,9 @@
 #include "isect/fuzz/campaign.hpp"
 
 #include <fcntl.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <unistd.h>
 
 #include <cerrno>
@@ -28,7 +31,9 @@
 #include <set>
 #include <stdexcept>
 #include <thread>
+#include <type_traits>
 
+#include "group_packs.hpp"
 #include "isect/casefile.hpp"
 #include "isect/files.hpp"
 #include "isect/fp.hpp"
@@ -67,15 +72,17 @@ struct TriangleGlue {
   using Case = TriangleCase;
   using Method = TriangleMethod;
   static MethodList<Method> methods() { return triangle_methods(); }
+  static TrianglePackFn pack_f32(const Method& m) { return triangle_pack_f32(m.info.name); }
   static int count(const Case& c) { return c.count; }
   static Answer ask(const Case& c, int j) { return oracle::triangle(c.ray, c.tri[j], oracle::kT32); }
   static Outcome f32(const Method& m, const Case& c, const Ray<double>&, int j) {
     const auto h = m.f32(c.ray, c.tri[j]);
     return {h.hit, double(h.t)};
   }
-  static Outcome f64(const Method& m, const Case& c, const Ray<double>& r, int j) {
-    const Triangle<double> t{W(c.tri[j].a), W(c.tri[j].b), W(c.tri[j].c)};
-    const auto h = m.f64(r, t);
+  using Shape64 = Triangle<double>;  // member j widened once for every double method
+  static Shape64 wide(const Case& c, int j) { return {W(c.tri[j].a), W(c.tri[j].b), W(c.tri[j].c)}; }
+  static Outcome f64(const Method& m, const Shape64& s, const Ray<double>& r) {
+    const auto h = m.f64(r, s);
     return {h.hit, h.t};
   }
   static int shape(const Case& c, int j, float* s) {
@@ -90,6 +97,7 @@ struct BoxGlue {
   static constexpr Primitive kP = Primitive::box;
   using Case = BoxCase;
   using Method = BoxMethod;
+  static TrianglePackFn pack_f32(const Method&) { return nullptr; }  // single-shape cases: no packs
   static MethodList<Method> methods() { return box_methods(); }
   static int count(const Case&) { return 1; }
   static Answer ask(const Case& c, int) { return oracle::box(c.ray, c.box, oracle::kT32); }
@@ -97,8 +105,10 @@ struct BoxGlue {
     const auto h = m.f32(c.ray, c.box);
     return {h.hit, double(h.t)};
   }
-  static Outcome f64(const Method& m, const Case& c, const Ray<double>& r, int) {
-    const auto h = m.f64(r, Box<double>{W(c.box.lo), W(c.box.hi)});
+  using Shape64 = Box<double>;
+  static Shape64 wide(const Case& c, int) { return {W(c.box.lo), W(c.box.hi)}; }
+  static Outcome f64(const Method& m, const Shape64& s, const Ray<double>& r) {
+    const auto h = m.f64(r, s);
     return {h.hit, h.t};
   }
   static int shape(const Case& c, int, float* s) {
@@ -112,6 +122,7 @@ struct SphereGlue {
   static constexpr Primitive kP = Primitive::sphere;
   using Case = SphereCase;
   using Method = SphereMethod;
+  static TrianglePackFn pack_f32(const Method&) { return nullptr; }  // single-shape cases: no packs
   static MethodList<Method> methods() { return sphere_methods(); }
   static int count(const Case&) { return 1; }
   static Answer ask(const Case& c, int) { return oracle::sphere(c.ray, c.sphere, oracle::kT32); }
@@ -119,8 +130,10 @@ struct SphereGlue {
     const auto h = m.f32(c.ray, c.sphere);
     return {h.hit, double(h.t)};
   }
-  static Outcome f64(const Method& m, const Case& c, const Ray<double>& r, int) {
-    const auto h = m.f64(r, Sphere<double>{W(c.sphere.c), double(c.sphere.r)});
+  using Shape64 = Sphere<double>;
+  static Shape64 wide(const Case& c, int) { return {W(c.sphere.c), double(c.sphere.r)}; }
+  static Outcome f64(const Method& m, const Shape64& s, const Ray<double>& r) {
+    const auto h = m.f64(r, s);
     return {h.hit, h.t};
   }
   static int shape(const Case& c, int, float* s) {
@@ -133,6 +146,7 @@ struct PatchGlue {
   static constexpr Primitive kP = Primitive::patch;
   using Case = PatchCase;
   using Method = PatchMethod;
+  static TrianglePackFn pack_f32(const Method&) { return nullptr; }  // single-shape cases: no packs
   static MethodList<Method> methods() { return patch_methods(); }
   static int count(const Case&) { return 1; }
   static Answer ask(const Case& c, int) { return oracle::patch(c.ray, c.patch, oracle::kT32); }
@@ -140,9 +154,13 @@ struct PatchGlue {
     const auto h = m.f32(c.ray, c.patch);
     return {h.hit, double(h.t)};
   }
-  static Outcome f64(const Method& m, const Case& c, const Ray<double>& r, int) {
+  using Shape64 = Patch<double>;
+  static Shape64 wide(const Case& c, int) {
     const auto& p = c.patch;
-    const auto h = m.f64(r, Patch<double>{W(p.p00), W(p.p10), W(p.p01), W(p.p11)});
+    return {W(p.p00), W(p.p10), W(p.p01), W(p.p11)};
+  }
+  static Outcome f64(const Method& m, const Shape64& s, const Ray<double>& r) {
+    const auto h = m.f64(r, s);
     return {h.hit, h.t};
   }
   static int shape(const Case& c, int, float* s) {
@@ -165,54 +183,114 @@ int kind_of(std::string_view name) {
 }
 
 // One representative: a case (and group member, -1 for a whole leak group) with what the method
-// answered. prio orders the deterministic sample.
+// answered; 24 bytes (the representatives are most of a campaign's memory). Its sample priority is
+// a hash of (seed, cell, kind, case, member), computed when needed (PrioKey), not stored.
 struct Rep {
   std::uint64_t k = 0;
-  std::int32_t member = -1;
+  double t = 0;
+  std::uint32_t ulps = 0;  // a float32 ULP distance: below 2^32
+  std::int8_t member = -1;
   Class cls = Class::miss;
   bool hit = false;
-  double t = 0;
-  std::uint64_t ulps = 0;
-  std::uint64_t prio = 0;
 };
-bool key_less(const Rep& a, const Rep& b) { return a.k != b.k ? a.k < b.k : a.member < b.member; }
-bool prio_less(const Rep& a, const Rep& b) { return a.prio != b.prio ? a.prio < b.prio : key_less(a, b); }
+static_assert(sizeof(Rep) == 24, "a compact record");
+inline bool key_less(const Rep& a, const Rep& b) { return a.k != b.k ? a.k < b.k : a.member < b.member; }
 
-// The first `nf` representatives by case index, and the `ns` smallest priorities among the rest.
-// Offering the same set in any order (threads, shards, files read back) gives the same selection.
-struct Selection {
-  std::vector<Rep> first;   // max-heap by key
-  std::vector<Rep> sample;  // max-heap by priority
-  void offer(const Rep& r, std::size_t nf, std::size_t ns) {
-    if (nf > 0) {
-      if (first.size() < nf) {
-        first.push_back(r);
-        std::push_heap(first.begin(), first.end(), key_less);
-        return;
-      }
-      if (key_less(r, first.front())) {
-        std::pop_heap(first.begin(), first.end(), key_less);
-        const Rep evicted = first.back();
-        first.back() = r;
-        std::push_heap(first.begin(), first.end(), key_less);
-        offer_sample(evicted, ns);
-        return;
-      }
-    }
-    offer_sample(r, ns);
+struct PrioKey {  // the sample's hash of one (seed, cell, kind)
+  std::uint64_t seed = 0, cell = 0;
+  std::uint64_t of(const Rep& r) const {
+    return splitmix64(seed ^ splitmix64(cell ^ splitmix64(r.k * 64 + std::uint64_t(r.member + 1))));
   }
-  void offer_sample(const Rep& r, std::size_t ns) {
-    if (ns == 0) return;
-    if (sample.size() < ns) {
-      sample.push_back(r);
-      std::push_heap(sample.begin(), sample.end(), prio_less);
-    } else if (prio_less(r, sample.front())) {
-      std::pop_heap(sample.begin(), sample.end(), prio_less);
-      sample.back() = r;
-      std::push_heap(sample.begin(), sample.end(), prio_less);
+};
+
+// The first `nf` representatives by case index, and the `ns` smallest priorities (ties by case)
+// among the rest. Offering the same set in any order (threads, shards, files read back) gives the
+// same selection once finalize()d. Each part is a buffer with a bound: once a part has held its
+// quota, the quota's largest key (priority) is a bound that every later member must beat, so
+// nearly every offer is one comparison; the buffer takes up to half again the quota
+// before it is cut back to the quota (nth_element), so insertions cost O(1) amortized and touch
+// memory in order (a heap's sift touched ~10 scattered cache lines per replacement).
+struct Selection {
+  std::vector<Rep> first;   // unordered; the nf smallest keys once finalized
+  std::vector<Rep> sample;  // unordered; the ns smallest priorities once finalized
+  Rep first_bound;          // valid when has_first_bound: no key above it is among the first nf
+  std::uint64_t sample_bound_prio = 0;
+  Rep sample_bound;
+  bool has_first_bound = false, has_sample_bound = false;
+
+  static std::size_t slack(std::size_t n) { return n / 2 + 1; }
+  static void push(std::vector<Rep>& v, const Rep& r, std::size_t most) {
+    if (v.size() == v.capacity()) v.reserve(std::min(most, std::max<std::size_t>(16, 2 * v.capacity())));
+    v.push_back(r);
+  }
+
+  void offer(const Rep& r, std::size_t nf, std::size_t ns, const PrioKey& pk) {
+    if (nf > 0 && !(has_first_bound && key_less(first_bound, r))) {
+      push(first, r, nf + slack(nf));
+      if (!has_first_bound && first.size() == nf) {
+        first_bound = *std::max_element(first.begin(), first.end(), key_less);
+        has_first_bound = true;
+      } else if (first.size() >= nf + slack(nf)) {
+        cut_first(nf, ns, pk);
+      }
+      return;
     }
+    offer_sample(r, pk.of(r), ns, pk);
+  }
+  void offer_sample(const Rep& r, std::uint64_t prio, std::size_t ns, const PrioKey& pk) {
+    if (ns == 0) return;
+    if (has_sample_bound && !(prio < sample_bound_prio || (prio == sample_bound_prio && key_less(r, sample_bound)))) return;
+    push(sample, r, ns + slack(ns));
+    if (!has_sample_bound && sample.size() == ns) {
+      set_sample_bound(pk);
+    } else if (sample.size() >= ns + slack(ns)) {
+      cut_sample(ns, pk);
+    }
+  }
+  void finalize(std::size_t nf, std::size_t ns, const PrioKey& pk) {
+    if (first.size() > nf) cut_first(nf, ns, pk);
+    if (sample.size() > ns) cut_sample(ns, pk);
   }
   std::size_t size() const { return first.size() + sample.size(); }
+
+ private:
+  void cut_first(std::size_t nf, std::size_t ns, const PrioKey& pk) {
+    std::nth_element(first.begin(), first.begin() + std::ptrdiff_t(nf - 1), first.end(), key_less);
+    first_bound = first[nf - 1];
+    has_first_bound = true;
+    std::vector<Rep> out(first.begin() + std::ptrdiff_t(nf), first.end());
+    first.resize(nf);
+    for (const Rep& e : out) offer_sample(e, pk.of(e), ns, pk);
+  }
+  struct Ranked { std::uint64_t prio; std::uint32_t i; };
+  std::vector<Ranked>& ranked(const PrioKey& pk) const {  // the thread's scratch, reused
+    static thread_local std::vector<Ranked> v;
+    v.resize(sample.size());
+    for (std::size_t i = 0; i < sample.size(); ++i) v[i] = {pk.of(sample[i]), std::uint32_t(i)};
+    return v;
+  }
+  bool ranked_less(const Ranked& a, const Ranked& b) const {
+    return a.prio != b.prio ? a.prio < b.prio : key_less(sample[a.i], sample[b.i]);
+  }
+  void set_sample_bound(const PrioKey& pk) {
+    const auto& v = ranked(pk);
+    const Ranked m = *std::max_element(v.begin(), v.end(), [&](const Ranked& a, const Ranked& b) { return ranked_less(a, b); });
+    sample_bound_prio = m.prio;
+    sample_bound = sample[m.i];
+    has_sample_bound = true;
+  }
+  void cut_sample(std::size_t ns, const PrioKey& pk) {
+    auto& v = ranked(pk);
+    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(ns - 1), v.end(),
+                     [&](const Ranked& a, const Ranked& b) { return ranked_less(a, b); });
+    sample_bound_prio = v[ns - 1].prio;
+    sample_bound = sample[v[ns - 1].i];
+    has_sample_bound = true;
+    // In place (no new buffer per cut): the kept indices in order, each moved down.
+    std::sort(v.begin(), v.begin() + std::ptrdiff_t(ns), [](const Ranked& a, const Ranked& b) { return a.i < b.i; });
+    for (std::size_t i = 0; i < ns; ++i) sample[i] = sample[v[i].i];
+    sample.resize(ns);
+  }
 };
 
 std::size_t first_share(std::uint64_t per_cell) { return std::size_t((per_cell + 1) / 2); }
@@ -371,21 +449,29 @@ struct Priority {  // the sample's hash: (seed, cell, kind, case, member)
         for (const char* p : {"f32", "f64"})
           for (int k = 0; k < kKinds; ++k) cell.push_back(hash_text(f + "/" + m + "/" + p + "/" + kKindNames[k]));
   }
-  std::uint64_t of(std::size_t fi, std::size_t mi, int p, int kind, std::uint64_t k, int member) const {
-    const std::uint64_t c = cell[((fi * M + mi) * 2 + std::size_t(p)) * kKinds + std::size_t(kind)];
-    return splitmix64(seed ^ splitmix64(c ^ splitmix64(k * 64 + std::uint64_t(member + 1))));
+  PrioKey key(std::size_t fi, std::size_t mi, int p, int kind) const {
+    return {seed, cell[((fi * M + mi) * 2 + std::size_t(p)) * kKinds + std::size_t(kind)]};
   }
 };
+
+// Cuts every selection of the set to its quota (before the set is written).
+void finalize(FindingsSet& set, std::uint64_t per_cell, const Priority& prio) {
+  const std::size_t nf = first_share(per_cell), ns = std::size_t(per_cell) - nf;
+  for (std::size_t fi = 0; fi < set.F; ++fi)
+    for (std::size_t mi = 0; mi < set.M; ++mi)
+      for (int p = 0; p < 2; ++p)
+        for (int kind = 0; kind < kKinds; ++kind) set.at(fi, mi, p).kinds[kind].finalize(nf, ns, prio.key(fi, mi, p, kind));
+}
 
 // Writes the representatives, one file per (method, precision), rows sorted by case, member and
 // kind; each file beside its name, then renamed. The items of every file are sorted together, so
 // that a case is regenerated, its numbers formatted and (for a leak) its members' classes asked
 // once for all the files that hold it; `threads` workers format contiguous ranges of cases into
 // per-file fragments, appended to the files in case order (the same bytes whatever the number of
-// threads).
+// threads). The set is consumed (emptied once its items are listed).
 template <class G>
 void write_representatives(const std::string& dir, const Campaign& c, const std::vector<int>& fam_index,
-                           const FindingsSet& fs_, int threads) {
+                           FindingsSet& fs_, int threads) {
   using Case = typename G::Case;
   const fs::path fdir = fs::path(dir) / "findings";
   fs::create_directories(fdir);
@@ -404,6 +490,7 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
         if (cf.has_worst) items.push_back({cf.worst, file, std::uint16_t(fi), std::uint8_t(kWorstT)});
       }
     }
+  std::vector<CellFindings>().swap(fs_.cells);  // consumed: the items hold every representative now
   // By case, member and kind (each file's row order), then file.
   std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
     if (a.r.k != b.r.k) return a.r.k < b.r.k;
@@ -504,11 +591,14 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
         }
     });
   }
-  std::atomic<std::size_t> next{0};
-  parallel([&](std::size_t) {
-    for (std::size_t f; (f = next.fetch_add(1)) < nfiles;)
-      if (!file_err[f] && ::fsync(fd[f]) != 0) file_err[f] = errno;
-  });
+  {  // a thread per file: fsync mostly waits for the disk, and the waits overlap
+    std::vector<std::thread> syncs;
+    for (std::size_t f = 0; f < nfiles; ++f)
+      syncs.emplace_back([&, f] {
+        if (!file_err[f] && ::fsync(fd[f]) != 0) file_err[f] = errno;
+      });
+    for (auto& th : syncs) th.join();
+  }
   for (std::size_t f = 0; f < nfiles; ++f) {
     if (err) break;
     if (file_err[f]) {
@@ -529,7 +619,18 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
       throw io::FileError("cannot write " + path[f] + ": " + io::errno_text(e));
     }
   }
-  for (std::size_t f = 0; f < nfiles; ++f) io::commit_temp(tmp[f], path[f]);
+  // The files are on disk; renamed, then the directory flushed once (io::commit_temp flushes it
+  // per file). The caller's INCOMPLETE marker covers the renames until it is removed.
+  for (std::size_t f = 0; f < nfiles; ++f)
+    if (::rename(tmp[f].c_str(), path[f].c_str()) != 0) {
+      const int e = errno;
+      for (std::size_t g = f; g < nfiles; ++g) ::unlink(tmp[g].c_str());
+      throw io::FileError("cannot write " + path[f] + ": " + io::errno_text(e));
+    }
+  const int dfd = ::open(fdir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  const int e = dfd < 0 ? errno : (::fsync(dfd) != 0 ? errno : 0);
+  if (dfd >= 0) ::close(dfd);
+  if (e) throw io::FileError("cannot write " + fdir.string() + ": " + io::errno_text(e));
 }
 
 // ---- reading findings files back (merge, resume) -------------------------------------------------
@@ -616,7 +717,7 @@ void read_findings(const std::string& dir, const Campaign& c, const std::vector<
           if (kind < 0) bad("unknown kind '" + row.extra[0] + "'");
           Rep r;
           r.k = k;
-          r.member = kind == kLeak ? -1 : member;
+          r.member = std::int8_t(kind == kLeak ? -1 : member);
           bool cls_ok = false;
           for (Class cl : {Class::interior, Class::boundary, Class::miss, Class::degenerate, Class::invalid})
             if (row.extra[1] == oracle::class_name(cl)) { r.cls = cl; cls_ok = true; }
@@ -636,7 +737,7 @@ void read_findings(const std::string& dir, const Campaign& c, const std::vector<
           }
           if (kind == kTError || kind == kWorstT) {
             try {
-              r.ulps = io::parse_unsigned(row.extra[4], 0, ~std::uint64_t(0));
+              r.ulps = std::uint32_t(io::parse_unsigned(row.extra[4], 0, 0xffffffffu));
             } catch (const std::invalid_argument& ex) {
               bad(std::string("ulps: ") + ex.what());
             }
@@ -696,6 +797,7 @@ template <class G> class Runner {
   Runner(const CampaignOptions& opt, std::vector<int> fams, std::vector<const Method*> methods)
       : opt_(opt), fams_(std::move(fams)), methods_(std::move(methods)) {
     M_ = methods_.size();
+    for (auto* m : methods_) packs_.push_back(G::pack_f32(*m));
     ncells_ = fams_.size() * M_ * 2;
     nf_ = first_share(opt_.findings_per_cell);
     ns_ = std::size_t(opt_.findings_per_cell) - nf_;
@@ -800,8 +902,14 @@ template <class G> class Runner {
         merge_into(reps_, found[w]);
         found[w] = FindingsSet{};
       }
+#ifdef __GLIBC__
+      // The other workers' sets were in their own malloc arenas: give those pages back before the
+      // files' items are listed, so the peak is not every copy at once.
+      malloc_trim(0);
+#endif
       out.mark_incomplete(interrupted ? "an interrupted campaign is writing its files (or was killed while it did)"
                                       : "a campaign is writing its files (or was killed while it did)");
+      finalize(reps_, opt_.findings_per_cell, *prio_);
       write_representatives<G>(opt_.out_dir, c, fams_, reps_, T);
       // The run's time includes writing its findings (what a user waits for), as the streamed
       // writes of --all-findings are inside it.
@@ -815,9 +923,11 @@ template <class G> class Runner {
 
   void merge_into(FindingsSet& into, const FindingsSet& from) {
     for (std::size_t i = 0; i < from.cells.size(); ++i) {
+      const std::size_t fi = i / (2 * M_), mi = i / 2 % M_;
       for (int kind = 0; kind < kKinds; ++kind) {
-        for (const Rep& r : from.cells[i].kinds[kind].first) into.cells[i].kinds[kind].offer(r, nf_, ns_);
-        for (const Rep& r : from.cells[i].kinds[kind].sample) into.cells[i].kinds[kind].offer(r, nf_, ns_);
+        const PrioKey pk = prio_->key(fi, mi, int(i % 2), kind);
+        for (const Rep& r : from.cells[i].kinds[kind].first) into.cells[i].kinds[kind].offer(r, nf_, ns_, pk);
+        for (const Rep& r : from.cells[i].kinds[kind].sample) into.cells[i].kinds[kind].offer(r, nf_, ns_, pk);
       }
       if (from.cells[i].has_worst) into.cells[i].offer_worst(from.cells[i].worst);
     }
@@ -945,13 +1055,12 @@ template <class G> class Runner {
       CellFindings& cf = L.found->at(fi, slot / 2, int(slot % 2));
       Rep r;
       r.k = k;
-      r.member = member;
+      r.member = std::int8_t(member);
       r.cls = cls;
       r.hit = hit;
       r.t = t;
-      r.ulps = ulps;
-      if (ns_ > 0) r.prio = prio_->of(fi, slot / 2, int(slot % 2), kind, k, member);
-      cf.kinds[kind].offer(r, nf_, ns_);
+      r.ulps = std::uint32_t(ulps);
+      cf.kinds[kind].offer(r, nf_, ns_, prio_->key(fi, slot / 2, int(slot % 2), kind));
       return;
     }
     RowBuffer& out = L.buf[slot];
@@ -973,14 +1082,25 @@ template <class G> class Runner {
     std::uint32_t hit_mask[64] = {};  // per (method, precision): which members it hit
     Class cls[kMaxGroup];
     bool union_hit = false;
+    // A group's float answers of the methods with a pack twin, all members at once.
+    bool pack_hit[32][kMaxGroup];
+    float pack_t[32][kMaxGroup];
+    const bool packed = n >= kPackMin;
+    if constexpr (std::is_same_v<G, TriangleGlue>)
+      if (packed)
+        for (std::size_t mi = 0; mi < M_; ++mi)
+          if (packs_[mi]) packs_[mi](c.ray, c.tri, n, pack_hit[mi], pack_t[mi]);
     for (int j = 0; j < n; ++j) {
       const Answer a = G::ask(c, j);
       cls[j] = a.cls;
       union_hit = union_hit || a.hit();
+      const typename G::Shape64 s64 = G::wide(c, j);
       for (std::size_t mi = 0; mi < M_; ++mi) {
         const Method& m = *methods_[mi];
         for (int p = 0; p < 2; ++p) {
-          const Outcome o = p == 0 ? G::f32(m, c, r64, j) : G::f64(m, c, r64, j);
+          const Outcome o = p == 1                     ? G::f64(m, s64, r64)
+                            : packed && packs_[mi] ? Outcome{pack_hit[mi][j], double(pack_t[mi][j])}
+                                                   : G::f32(m, c, r64, j);
           const std::size_t slot = mi * 2 + std::size_t(p);
           if (o.hit && slot < 64) hit_mask[slot] |= 1u << j;
           check(cells[slot], L, fi, slot, m.info.contract, a, o, c, fam, k, group ? j : -1, p == 0);
@@ -1047,7 +1167,7 @@ template <class G> class Runner {
             s.ulp_max = std::max(s.ulp_max, ulps);
             if (!opt_.all_findings) {
               Rep r;
-              r.k = k; r.member = member; r.cls = a.cls; r.hit = true; r.t = o.t; r.ulps = ulps;
+              r.k = k; r.member = std::int8_t(member); r.cls = a.cls; r.hit = true; r.t = o.t; r.ulps = std::uint32_t(ulps);
               L.found->at(fi, slot / 2, int(slot % 2)).offer_worst(r);
             }
           }
@@ -1078,6 +1198,8 @@ template <class G> class Runner {
   const CampaignOptions& opt_;
   std::vector<int> fams_;
   std::vector<const Method*> methods_;
+  std::vector<TrianglePackFn> packs_;  // per method: its float pack twin for groups, or nullptr
+  static constexpr int kPackMin = 3;   // members from which a group goes through the packs
   std::size_t M_ = 0, ncells_ = 0, nf_ = 0, ns_ = 0;
   std::uint64_t limit_ = 0;
   std::atomic<std::uint64_t> next_slot_{0}, slots_done_{0};
@@ -1136,8 +1258,7 @@ void collect(const std::string& dir, const Campaign& c, const std::vector<int>& 
       cf.offer_worst(r);
       return;
     }
-    r.prio = prio.of(fi, mi, p, kind, r.k, r.member);
-    cf.kinds[kind].offer(r, nf, ns);
+    cf.kinds[kind].offer(r, nf, ns, prio.key(fi, mi, p, kind));
   });
 }
 
@@ -1196,6 +1317,7 @@ Campaign merge_with(const std::vector<Campaign>& in, const std::vector<std::stri
     FindingsSet reps;
     reps.resize(fams.size(), m.methods.size());
     for (std::size_t i = 0; i < in.size(); ++i) collect<G>(dirs[i], in[i], fams, reps, m.findings_per_cell, prio);
+    finalize(reps, m.findings_per_cell, prio);
     out.mark_incomplete("a merge is writing its files (or was killed while it did)");
     write_representatives<G>(out_dir, m, fams, reps, std::max(1, int(std::thread::hardware_concurrency())));
   } else {
