@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include <tbb/concurrent_hash_map.h>
@@ -60,11 +61,18 @@ template <class T> class PixelSampler {
           ++st.primary;
           hits[k] = fr_.g.closest(rays[k], tau, st.c);
         }
+        dvec3 colour[kRow];
+        if constexpr (std::is_same_v<T, float>) {
+          for (int k = 0; k < n; k += 8) normal_colours8(fr_.g, rays + k, hits + k, std::min(8, n - k), tau, colour + k);
+        } else {
+          for (int k = 0; k < n; ++k)
+            if (hits[k].hit) colour[k] = normal_colour(fr_.g, rays[k], hits[k], glm::normalize(D(rays[k].d)), tau);
+        }
         for (int k = 0; k < n; ++k) {
           dvec3 c = sc_.background;
           if (hits[k].hit) {
             ++st.primary_hits;
-            c = normal_colour(fr_.g, rays[k], hits[k], glm::normalize(D(rays[k].d)), tau);
+            c = colour[k];
           }
           const std::size_t pi = std::size_t(y) * W_ + std::size_t(xs + k);
           res.rgb[3 * pi] = float(c.x); res.rgb[3 * pi + 1] = float(c.y); res.rgb[3 * pi + 2] = float(c.z);

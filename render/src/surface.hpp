@@ -13,6 +13,7 @@
 #include "frame.hpp"
 #include "isect/hit_point.hpp"
 #include "isect/offset.hpp"
+#include "isect/simd8.hpp"
 
 namespace isect::render::detail {
 
@@ -92,6 +93,61 @@ template <class T> dvec3 normal_colour(const Geometry<T>& g, const Ray<T>& r, co
   const vec3<T> n = pr.kind == kSphere ? glm::normalize(lo - g.spheres[pr.index].c) : raw_normal(g, pr, h, lo);
   const dvec3 ng = D(unit_normal(n));
   return 0.5 * ((glm::dot(ng, dn) < 0 ? ng : -ng) + dvec3(1.0));
+}
+
+// normal_colour() of the hits among n <= 8 (ray, hit) pairs, in out[k] where hits[k].hit (float
+// runs): each lane's raw normal as normal_colour() takes it (a sphere's lo - c, before its
+// normalisation; raw_normal() for the other kinds), then both normalisations, the facing test and
+// the colour in the SIMD layer's lanes with glm's operations in glm's order (dot: (x x + y y) + z z;
+// normalize: v * (1 / sqrt(dot)); length: sqrt(dot); v / len per component), each one IEEE
+// operation per lane: the same bits as normal_colour(), lane by lane (tests/render/bvh.cpp). The
+// square roots and divisions of eight pixels then share their instructions.
+inline void normal_colours8(const Geometry<float>& g, const Ray<float>* rays, const PrimHit<float>* hits, int n,
+                            float time, dvec3* out) {
+  using namespace simd8;
+  alignas(32) float vx[8], vy[8], vz[8], dx[8], dy[8], dz[8];
+  unsigned sph = 0;
+  for (int k = 0; k < 8; ++k) {
+    vec3<float> v(0, 0, 1), d(0, 0, 1);
+    if (k < n && hits[k].hit) {
+      const Ray<float>& r = rays[k];
+      const PrimRef& pr = g.prims[hits[k].prim];
+      const vec3<float> lo = (r.o - shift_of(g, pr, time)) + hits[k].t * r.d;
+      if (pr.kind == kSphere) {
+        v = lo - g.spheres[pr.index].c;
+        sph |= 1u << k;
+      } else {
+        v = raw_normal(g, pr, hits[k], lo);
+      }
+      d = r.d;
+    }
+    vx[k] = v.x; vy[k] = v.y; vz[k] = v.z;
+    dx[k] = d.x; dy[k] = d.y; dz[k] = d.z;
+  }
+  auto dot = [](auto x, auto y, auto z) { return (x * x + y * y) + z * z; };
+  f8 x = load(vx), y = load(vy), z = load(vz);
+  const f8 one = splat(1.0f);
+  const f8 inv = one / sqrt(dot(x, y, z));  // a sphere's glm::normalize(lo - c)
+  const m8 s = from_bits(sph);
+  x = select(s, x, x * inv); y = select(s, y, y * inv); z = select(s, z, z * inv);
+  const f8 len = sqrt(dot(x, y, z));  // unit_normal
+  const m8 ok = len > splat(0.0f);
+  x = select(ok, splat(0.0f), x / len); y = select(ok, splat(0.0f), y / len); z = select(ok, one, z / len);
+  const d8 nx = to_double(x), ny = to_double(y), nz = to_double(z);
+  d8 ex = to_double(load(dx)), ey = to_double(load(dy)), ez = to_double(load(dz));
+  const d8 dinv = splatd(1.0) / sqrt(dot(ex, ey, ez));  // glm::normalize(D(r.d))
+  ex = ex * dinv; ey = ey * dinv; ez = ez * dinv;
+  const md8 front = ((nx * ex + ny * ey) + nz * ez) < splatd(0.0);
+  const d8 half = splatd(0.5), done = splatd(1.0);
+  alignas(32) double cx[8], cy[8], cz[8];
+  auto put = [&](double* c, d8 a) {
+    const d8 v = half * (select(front, -a, a) + done);
+    store(c, v.lo);
+    store(c + 4, v.hi);
+  };
+  put(cx, nx); put(cy, ny); put(cz, nz);
+  for (int k = 0; k < n; ++k)
+    if (hits[k].hit) out[k] = dvec3(cx[k], cy[k], cz[k]);
 }
 
 // error-bound's hit point with its bound (isect/hit_point.hpp), in the world frame: a moving

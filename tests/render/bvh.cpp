@@ -6,10 +6,12 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <vector>
 
 #include "../../render/src/geometry.hpp"
+#include "../../render/src/surface.hpp"
 #include "intersect/test_rng.hpp"
 #include "isect/registry.hpp"
 
@@ -331,6 +333,36 @@ TEST_CASE("Geometry::closest: SPD balls eye rays find brute force's closest hit 
   CHECK(b.any_disagree == 0);
   CHECK(b.hits_both > 48 * 48 * 9 / 10);  // balls: eye rays hit a ball or the ground
   CHECK(c.rcp_form[0] == 2 * 48 * 48);   // eye rays (closest and any) take the narrow form
+}
+
+TEST_CASE("normal_colours8: normal_colour's bits, lane by lane (spheres, triangles, misses, short groups)") {
+  TestScene<float> s = random_scene<float>(3, 400, 200);
+  s.methods(NodeTest::rcp, true);
+  s.g.build(s.bp);
+  SplitMix rng{5};
+  Counters c;
+  int compared = 0, spheres = 0;
+  for (int group = 0; group < 3000; ++group) {
+    const int n = 1 + int(rng.below(8));
+    Ray<float> rays[8];
+    PrimHit<float> hits[8];
+    for (int k = 0; k < n; ++k) {
+      rays[k] = random_ray<float>(rng);
+      hits[k] = s.g.closest(rays[k], 0.f, c);
+    }
+    render::dvec3 out[8];
+    normal_colours8(s.g, rays, hits, n, 0.f, out);
+    for (int k = 0; k < n; ++k) {
+      if (!hits[k].hit) continue;
+      const render::dvec3 want = normal_colour(s.g, rays[k], hits[k], glm::normalize(D(rays[k].d)), 0.f);
+      CHECK(std::memcmp(&want, &out[k], sizeof want) == 0);
+      ++compared;
+      spheres += s.g.prims[hits[k].prim].kind == kSphere;
+    }
+  }
+  CHECK(compared > 5000);  // not vacuous: both kinds, many lanes
+  CHECK(spheres > 1000);
+  CHECK(compared - spheres > 1000);
 }
 
 TEST_CASE("Geometry::closest: NaN and Inf rays are a miss, never a crash") {
