@@ -41,6 +41,32 @@ template <class T> class PixelSampler {
             std::numeric_limits<T>::infinity()};
   }
 
+  // camera_ray(px0 + k, py, 0, 0) for k < n (no lens), four rays at a time in the SIMD layer's
+  // double lanes: CameraModel::ray's operations in its order (sx = ((2 px / W - 1) tan_half)
+  // aspect, dir = (fwd + sx right) + sy up), one IEEE operation per lane, so the same rays.
+  void camera_row(double px0, double py, int n, Ray<T>* rays) const {
+    using namespace simd8;
+    const CameraModel& c = fr_.cam;
+    if (c.lens) {
+      for (int k = 0; k < n; ++k) rays[k] = camera_ray(px0 + k, py, 0, 0);
+      return;
+    }
+    const double sy = (1 - 2 * py / c.H) * c.tan_half;
+    const d4 two = splatd4(2.0), w = splatd4(double(c.W)), one = splatd4(1.0);
+    const d4 th = splatd4(c.tan_half), as = splatd4(c.aspect);
+    const double uy[3] = {sy * c.up.x, sy * c.up.y, sy * c.up.z};
+    const T o[3] = {T(c.cam.from.x), T(c.cam.from.y), T(c.cam.from.z)};
+    for (int k = 0; k < n; k += 4) {
+      alignas(32) double px[4], d[3][4];
+      for (int i = 0; i < 4; ++i) px[i] = px0 + (k + i);
+      const d4 sx = (((two * load4(px)) / w - one) * th) * as;
+      for (int a = 0; a < 3; ++a) store(d[a], (splatd4(c.fwd[a]) + sx * splatd4(c.right[a])) + splatd4(uy[a]));
+      for (int i = 0; i < 4 && k + i < n; ++i)
+        rays[k + i] = {vec3<T>(o[0], o[1], o[2]), vec3<T>(T(d[0][i]), T(d[1][i]), T(d[2][i])), T(0),
+                       std::numeric_limits<T>::infinity()};
+    }
+  }
+
   // A tile of eye_sample(x + 0.5, y + 0.5, ...) with primary_only and no lens or time samples (the
   // same rays, counts and colours), in two passes: all closest hits of a row of the tile, then
   // their normal colours. The colour's chain of square roots and divisions then overlaps between
@@ -55,7 +81,7 @@ template <class T> class PixelSampler {
         const int n = std::min(kRow, x1 - xs);
         // The rays first: written well before closest() copies them, so the copy's wide loads
         // find them in the cache rather than waiting on the narrow stores.
-        for (int k = 0; k < n; ++k) rays[k] = camera_ray(xs + k + 0.5, y + 0.5, 0, 0);
+        camera_row(xs + 0.5, y + 0.5, n, rays);
         for (int k = 0; k < n; ++k) {
           ++st.pixel_samples;
           ++st.primary;

@@ -116,6 +116,9 @@ inline void normal_colours8(const Geometry<float>& g, const Ray<float>* rays, co
       if (pr.kind == kSphere) {
         v = lo - g.spheres[pr.index].c;
         sph |= 1u << k;
+      } else if (pr.kind == kTriangle) {  // raw_normal's triangle expression, without the call
+        const Triangle<float>& t = g.triangles[pr.index];
+        v = glm::cross(t.b - t.a, t.c - t.a);
       } else {
         v = raw_normal(g, pr, hits[k], lo);
       }
