@@ -5,6 +5,7 @@
 // kernels themselves: tests/intersect/bvh_node.cpp and tests/oracle/box_rcp.cpp.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -333,6 +334,32 @@ TEST_CASE("Geometry::closest: SPD balls eye rays find brute force's closest hit 
   CHECK(b.any_disagree == 0);
   CHECK(b.hits_both > 48 * 48 * 9 / 10);  // balls: eye rays hit a ball or the ground
   CHECK(c.rcp_form[0] == 2 * 48 * 48);   // eye rays (closest and any) take the narrow form
+}
+
+TEST_CASE("bvh::order: the hit children by entry, ties to the lower slot (SIMD and scalar forms)") {
+  TestScene<float> s = random_scene<float>(2, 20, 10);
+  s.methods(NodeTest::rcp);
+  s.g.build(s.bp);
+  const bvh::RcpNodes<float, 8> rcp(Ray<float>{{0, 0, 0}, {1, 1, 1}, 0, 1}, s.g.bvh);
+  const bvh::BoxFnNodes<float, 8> fn(s.g.m.box, Ray<float>{{0, 0, 0}, {1, 1, 1}, 0, 1});
+  SplitMix rng{11};
+  const float pool[] = {-0.0f, 0.0f, 1.0f, 1.0f, 2.5f, -3.0f, std::numeric_limits<float>::infinity(), 7.0f};
+  for (int rep = 0; rep < 20000; ++rep) {
+    float e[8];
+    for (float& x : e) x = rng.coin() ? pool[rng.below(8)] : float(rng.f(-2, 2));
+    const unsigned msk = unsigned(rng.below(256));
+    std::vector<int> want;
+    for (int i = 0; i < 8; ++i)
+      if (msk >> i & 1u) want.push_back(i);
+    std::stable_sort(want.begin(), want.end(), [&](int a, int b) { return e[a] < e[b]; });
+    int a[8], b[8];
+    REQUIRE(bvh::order(rcp, e, msk, a) == int(want.size()));
+    REQUIRE(bvh::order(fn, e, msk, b) == int(want.size()));
+    for (std::size_t r = 0; r < want.size(); ++r) {
+      CHECK(a[r] == want[r]);
+      CHECK(b[r] == want[r]);
+    }
+  }
 }
 
 TEST_CASE("normal_colours8: normal_colour's bits, lane by lane (spheres, triangles, misses, short groups)") {

@@ -317,12 +317,64 @@ struct LowBit {
 };
 inline constexpr LowBit kLowBit{};
 inline int lowest(unsigned m) { return kLowBit.v[m]; }
+// The number of set bits of an 8-bit mask (a table, as LowBit).
+struct PopCount {
+  unsigned char v[256];
+  constexpr PopCount() : v() {
+    for (int m = 1; m < 256; ++m) v[m] = static_cast<unsigned char>(v[m >> 1] + (m & 1));
+  }
+};
+inline constexpr PopCount kPopCount{};
+// A hit child's place among the hit children msk when they are ordered by entry, ties to the lower
+// slot: the children entered before it, and those entered with it from a lower slot. `lt` and `eq`:
+// the slots whose entry is below / equal to child i's (bit j).
+inline int rank(unsigned lt, unsigned eq, int i, unsigned msk) {
+  return kPopCount.v[(lt | (eq & ((1u << i) - 1))) & msk];
+}
 // Stack entries: a node (count 0) or a leaf (first primitive, count), with the entry its node test
 // reported. Depth: an N-wide level takes at least one binary level (at most 61), and a visit
 // pushes at most N - 1 more than it pops: at most 1 + 7 * 61 entries.
 template <class T> struct Item { std::uint32_t ref, count; T entry; };
 constexpr int kStack = 448;
 }  // namespace detail
+
+// The hit children msk in visiting order (by entry, ties to the lower slot): out[r] is the slot
+// of rank r; returns their number. Any node test (its entries are set for the hit children only):
+// the hit children's entries compared one by one.
+template <class Nodes, class T, int N> inline int order(const Nodes&, const T (&e)[N], unsigned msk, int (&out)[N]) {
+  int k = 0;
+  for (unsigned m = msk; m; m &= m - 1, ++k) {
+    const int i = detail::lowest(m);
+    unsigned lt = 0, eq = 0;
+    for (unsigned m2 = msk; m2; m2 &= m2 - 1) {
+      const int j = detail::lowest(m2);
+      lt |= unsigned(e[j] < e[i]) << j;
+      eq |= unsigned(e[j] == e[i]) << j;
+    }
+    out[detail::rank(lt, eq, i, msk)] = i;
+  }
+  return k;
+}
+
+#if ISECT_SIMD8_AVX2
+inline namespace avx2 {
+#else
+inline namespace portable {
+#endif
+// The same for the rcp node tests (which write every slot's entry), each child against all N
+// entries at once in the SIMD layer's lanes.
+template <class T, int N> ISECT_BVH_INLINE int order(const RcpNodes<T, N>&, const T (&e)[N], unsigned msk, int (&out)[N]) {
+  using L = detail::Lanes<T, N>;
+  const typename L::V all = L::load(e);
+  int k = 0;
+  for (unsigned m = msk; m; m &= m - 1, ++k) {
+    const int i = detail::lowest(m);
+    const typename L::V x = L::splat(e[i]);
+    out[detail::rank(simd8::bits(all < x), simd8::bits(all == x), i, msk)] = i;
+  }
+  return k;
+}
+}  // inline namespace avx2 / portable
 
 // Closest hit: front to back, the hit children pushed farthest first so the nearest is visited
 // next, tmax shrinking as the leaf tests find hits. leaf(first, count, tmax) tests the leaf's
@@ -345,6 +397,7 @@ inline void closest(const Bvh<T, N>& bvh, const Nodes& nt, T& tmax, Leaf&& leaf,
       T e[N];
       unsigned msk = nt.children(n, tmax, e, boxes);
       if (msk) {
+        const unsigned hits = msk;
         // The nearest hit child is visited next without a round trip through the stack; the
         // others are pushed farthest first. Ties go to the lower slot (deterministic).
         const int i0 = detail::lowest(msk);
@@ -362,17 +415,10 @@ inline void closest(const Bvh<T, N>& bvh, const Nodes& nt, T& tmax, Leaf&& leaf,
           cur = {n.child[nr], n.count[nr], e[nr]};
           continue;
         }
-        Item h[N];
-        h[0] = {n.child[i0], n.count[i0], e[i0]};
-        int k = 1;
-        for (msk |= 1u << i1; msk; msk &= msk - 1) {
-          const int i = detail::lowest(msk);
-          int j = k++;
-          for (; j > 0 && h[j - 1].entry > e[i]; --j) h[j] = h[j - 1];  // ascending by entry
-          h[j] = {n.child[i], n.count[i], e[i]};
-        }
-        for (int j = k - 1; j > 0; --j) stack[sp++] = h[j];
-        cur = h[0];
+        int ord[N];
+        const int k = order(nt, e, hits, ord);
+        for (int j = k - 1; j > 0; --j) stack[sp++] = {n.child[ord[j]], n.count[ord[j]], e[ord[j]]};
+        cur = {n.child[ord[0]], n.count[ord[0]], e[ord[0]]};
         continue;
       }
     }
