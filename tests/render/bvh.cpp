@@ -392,6 +392,30 @@ TEST_CASE("normal_colours8: normal_colour's bits, lane by lane (spheres, triangl
   CHECK(compared - spheres > 1000);
 }
 
+TEST_CASE("render: primary-only rows (camera_row, normal_colours8) give the per-pixel path's image, bit for bit") {
+  // --aa none traces rows of pixel centres in passes; --aa regular with one sample takes the same
+  // pixel centres one pixel at a time (CameraModel::ray, normal_colour).
+  int rows = 0;
+  for (const std::string& name : render::builtin_names()) {
+    const render::Scene sc = render::builtin_scene(name, name == "balls" ? 2 : name == "mount" ? 5 : -1);
+    render::RenderOptions o;
+    o.width = 70;  // not a multiple of 8 or of 4, not square
+    o.height = 33;
+    o.threads = 2;
+    o.primary_only = true;
+    o.aa = render::PixelSampling::none;
+    const render::RenderResult a = render::render(sc, o);
+    o.aa = render::PixelSampling::regular;
+    o.spp = 1;
+    const render::RenderResult b = render::render(sc, o);
+    INFO(name);
+    CHECK(a.rgb == b.rgb);
+    CHECK(a.stats.primary_hits == b.stats.primary_hits);
+    rows += a.stats.primary_hits > 0;
+  }
+  CHECK(rows >= 8);
+}
+
 TEST_CASE("Geometry::closest: NaN and Inf rays are a miss, never a crash") {
   for (int batched = 0; batched < 2; ++batched) {
     TestScene<float> s = random_scene<float>(1, 50, 20);
