@@ -220,13 +220,12 @@ inline bool rcp_ray_narrow(const Ray<float>& r, box::RcpRay<float>& q) {
   alignas(16) float nin[4], nif[4];
   store(nin, keep(nonzero, to_float(inv * splatd4(C::near_narrow))));
   store(nif, keep(nonzero, to_float(inv * splatd4(C::far_narrow))));
-  for (int a = 0; a < 3; ++a) {
-    q.par[a] = (par >> a & 1u) != 0;
-    q.neg[a] = (neg >> a & 1u) != 0;
-    q.no[a] = r.o[a];
-    q.nin[a] = nin[a];
-    q.nif[a] = nif[a];
-  }
+  // Written out per axis: as a loop GCC 12 kept the counter and a branch per axis.
+  q.par[0] = (par & 1u) != 0; q.par[1] = (par & 2u) != 0; q.par[2] = (par & 4u) != 0;
+  q.neg[0] = (neg & 1u) != 0; q.neg[1] = (neg & 2u) != 0; q.neg[2] = (neg & 4u) != 0;
+  q.no[0] = r.o.x; q.no[1] = r.o.y; q.no[2] = r.o.z;
+  q.nin[0] = nin[0]; q.nin[1] = nin[1]; q.nin[2] = nin[2];
+  q.nif[0] = nif[0]; q.nif[1] = nif[1]; q.nif[2] = nif[2];
   q.any_par = par != 0;
   q.valid = q.fold = q.tame = true;
   q.tmin = r.tmin;
