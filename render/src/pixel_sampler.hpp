@@ -24,6 +24,13 @@ template <class T> class PixelSampler {
     G_ = opt_.aa == PixelSampling::adaptive ? 1 << std::clamp(opt_.adaptive_depth, 0, 8) : 1;
     const bool lattice = opt_.aa == PixelSampling::corners || opt_.aa == PixelSampling::adaptive;
     corner_grid_.assign(lattice ? std::size_t(W_ + 1) * (H_ + 1) : 0, dvec3(0.0));
+    // CameraModel::ray's sx of each column's pixel centre, its expression as written there.
+    const CameraModel& c = fr_.cam;
+    column_sx_.resize(std::size_t(std::max(W_, 0)));
+    for (int x = 0; x < W_; ++x) {
+      const double px = x + 0.5;
+      column_sx_[std::size_t(x)] = (2 * px / c.W - 1) * c.tan_half * c.aspect;
+    }
   }
 
   void set_maps(PixelMaps* maps) { maps_ = maps; }
@@ -41,28 +48,34 @@ template <class T> class PixelSampler {
             std::numeric_limits<T>::infinity()};
   }
 
-  // camera_ray(px0 + k, py, 0, 0) for k < n (no lens), four rays at a time in the SIMD layer's
-  // double lanes: CameraModel::ray's operations in its order (sx = ((2 px / W - 1) tan_half)
-  // aspect, dir = (fwd + sx right) + sy up), one IEEE operation per lane, so the same rays.
-  void camera_row(double px0, double py, int n, Ray<T>* rays) const {
+  // camera_ray(x0 + k + 0.5, y + 0.5, 0, 0) for k < n (no lens): CameraModel::ray's operations in
+  // its order (sx = ((2 px / W - 1) tan_half) aspect, the column's, computed once; dir = (fwd +
+  // sx right) + sy up), four rays at a time in the SIMD layer's double lanes, one IEEE operation
+  // per lane: the same rays.
+  void camera_row(int x0, int y, int n, Ray<T>* rays) const {
     using namespace simd8;
     const CameraModel& c = fr_.cam;
-    if (c.lens) {
-      for (int k = 0; k < n; ++k) rays[k] = camera_ray(px0 + k, py, 0, 0);
+    if (c.lens || !std::is_same_v<T, float>) {
+      for (int k = 0; k < n; ++k) rays[k] = camera_ray(x0 + k + 0.5, y + 0.5, 0, 0);
       return;
     }
+    const double py = y + 0.5;
     const double sy = (1 - 2 * py / c.H) * c.tan_half;
-    const d4 two = splatd4(2.0), w = splatd4(double(c.W)), one = splatd4(1.0);
-    const d4 th = splatd4(c.tan_half), as = splatd4(c.aspect);
-    const double uy[3] = {sy * c.up.x, sy * c.up.y, sy * c.up.z};
+    const d4 fx = splatd4(c.fwd.x), fy = splatd4(c.fwd.y), fz = splatd4(c.fwd.z);
+    const d4 rx = splatd4(c.right.x), ry = splatd4(c.right.y), rz = splatd4(c.right.z);
+    const d4 ux = splatd4(sy * c.up.x), uy = splatd4(sy * c.up.y), uz = splatd4(sy * c.up.z);
     const T o[3] = {T(c.cam.from.x), T(c.cam.from.y), T(c.cam.from.z)};
+    const double* col = column_sx_.data() + x0;
     for (int k = 0; k < n; k += 4) {
-      alignas(32) double px[4], d[3][4];
-      for (int i = 0; i < 4; ++i) px[i] = px0 + (k + i);
-      const d4 sx = (((two * load4(px)) / w - one) * th) * as;
-      for (int a = 0; a < 3; ++a) store(d[a], (splatd4(c.fwd[a]) + sx * splatd4(c.right[a])) + splatd4(uy[a]));
+      alignas(32) double sx4[4];
+      for (int i = 0; i < 4; ++i) sx4[i] = col[std::min(k + i, n - 1)];
+      const d4 sx = load4(sx4);
+      alignas(16) float dx[4], dy[4], dz[4];
+      store(dx, to_float((fx + sx * rx) + ux));  // rounded to nearest: T(double), as camera_ray
+      store(dy, to_float((fy + sx * ry) + uy));
+      store(dz, to_float((fz + sx * rz) + uz));
       for (int i = 0; i < 4 && k + i < n; ++i)
-        rays[k + i] = {vec3<T>(o[0], o[1], o[2]), vec3<T>(T(d[0][i]), T(d[1][i]), T(d[2][i])), T(0),
+        rays[k + i] = {vec3<T>(o[0], o[1], o[2]), vec3<T>(T(dx[i]), T(dy[i]), T(dz[i])), T(0),
                        std::numeric_limits<T>::infinity()};
     }
   }
@@ -81,7 +94,7 @@ template <class T> class PixelSampler {
         const int n = std::min(kRow, x1 - xs);
         // The rays first: written well before closest() copies them, so the copy's wide loads
         // find them in the cache rather than waiting on the narrow stores.
-        camera_row(xs + 0.5, y + 0.5, n, rays);
+        camera_row(xs, y, n, rays);
         for (int k = 0; k < n; ++k) {
           ++st.pixel_samples;
           ++st.primary;
@@ -250,6 +263,7 @@ template <class T> class PixelSampler {
   const StopFlag* stop_;
   int G_ = 1;                       // adaptive lattice points per pixel side
   std::vector<dvec3> corner_grid_;  // corners/adaptive: the (W+1)(H+1) pixel-corner samples
+  std::vector<double> column_sx_;   // CameraModel::ray's sx of each pixel-centre column (primary_tile)
   SharedMap shared_;                // adaptive: refinements on pixel edges
   PixelMaps* maps_ = nullptr;       // per-pixel map counters of the run (maps on)
 };
