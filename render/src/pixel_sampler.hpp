@@ -26,8 +26,8 @@ template <class T> class PixelSampler {
     corner_grid_.assign(lattice ? std::size_t(W_ + 1) * (H_ + 1) : 0, dvec3(0.0));
     // CameraModel::ray's sx of each column's pixel centre, its expression as written there.
     const CameraModel& c = fr_.cam;
-    column_sx_.resize(std::size_t(std::max(W_, 0)));
-    for (int x = 0; x < W_; ++x) {
+    column_sx_.resize(std::size_t(std::max(W_, 0)) + 3);  // + 3: a row's last four lanes load in bounds
+    for (int x = 0; x < int(column_sx_.size()); ++x) {
       const double px = x + 0.5;
       column_sx_[std::size_t(x)] = (2 * px / c.W - 1) * c.tan_half * c.aspect;
     }
@@ -67,9 +67,7 @@ template <class T> class PixelSampler {
     const T o[3] = {T(c.cam.from.x), T(c.cam.from.y), T(c.cam.from.z)};
     const double* col = column_sx_.data() + x0;
     for (int k = 0; k < n; k += 4) {
-      alignas(32) double sx4[4];
-      for (int i = 0; i < 4; ++i) sx4[i] = col[std::min(k + i, n - 1)];
-      const d4 sx = load4(sx4);
+      const d4 sx = load4(col + k);  // lanes past n: unused
       alignas(16) float dx[4], dy[4], dz[4];
       store(dx, to_float((fx + sx * rx) + ux));  // rounded to nearest: T(double), as camera_ray
       store(dy, to_float((fy + sx * ry) + uy));
