@@ -112,7 +112,9 @@ inline void normal_colours8(const Geometry<float>& g, const Ray<float>* rays, co
     if (k < n && hits[k].hit) {
       const Ray<float>& r = rays[k];
       const PrimRef& pr = g.prims[hits[k].prim];
-      const vec3<float> lo = (r.o - shift_of(g, pr, time)) + hits[k].t * r.d;
+      // shift_of's zero without its per-object lookup when nothing moves (the same subtraction).
+      const vec3<float> shift = g.any_moving ? shift_of(g, pr, time) : vec3<float>(0.0f);
+      const vec3<float> lo = (r.o - shift) + hits[k].t * r.d;
       if (pr.kind == kSphere) {
         v = lo - g.spheres[pr.index].c;
         sph |= 1u << k;
