@@ -71,8 +71,8 @@ TEST_CASE("patch_point: pinned inputs whose exact error is beyond half of p_erro
 }
 
 TEST_CASE("triangle_point: pinned triangles whose normal is turned beyond half of n_error") {
-  // a, b, c (9 floats) at (u, v) = (1/4, 1/4): sin(angle(n, N)) is 0.70 to 0.75 of n_error, and
-  // above the bound with cross_error's rounding term halved for the last two.
+  // a, b, c (9 floats) at (u, v) = (1/4, 1/4): sin(angle(n, N)) is 0.87 to 0.93 of n_error, and
+  // above the bound with cross_error's rounding term or the edges' errors halved (1.16 to 1.25).
   const float cases[][9] = {
       {-0x1.00002p+1f, 0x1.00007cp+7f, 0x1.088924p+3f, 0x1.e70f7cp-10f, -0x1.92462cp+8f, -0x1.000038p+8f,
        0x1.00005cp+6f, -0x1.480802p-4f, 0x1.00001ap+3f},
@@ -88,6 +88,82 @@ TEST_CASE("triangle_point: pinned triangles whose normal is turned beyond half o
     for (int c = 0; c < 3; ++c) { e1[c] = q(x[3 + c]) - q(x[c]); e2[c] = q(x[6 + c]) - q(x[c]); }
     const mpq_class N[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
     check_angle_edge(sp.n, N, sp.n_error);
+  }
+}
+
+TEST_CASE("patch_point: pinned patches whose normal is turned beyond half of n_error") {
+  // p00, p10, p01, p11 (12 floats) and (u, v): sin(angle(n, N)) is 0.59 of n_error (N = dP/du x
+  // dP/dv at (u, v), exact), and above the bound (1.15, 1.18) with du's and dv's errors halved.
+  const float cases[][14] = {
+      {-0x1.f704dp-2f, -0x1.ba356p-2f, -0x1.a4124p-5f, 0x1.954aap-6f, 0x1.000024p+3f, 0x1.00008p-9f, 0x1.000394p-12f,
+       0x1.8e7f3ep-3f, 0x1.bf5c26p+1f, 0x1.91f0e8p-1f, -0x1.2933bep-3f, 0x1.000044p-1f, 0x1.0eefb8p-3f, 0x1.e664bep-1f},
+      {-0x1.f704eap-2f, -0x1.ba356p-2f, -0x1.69f676p+6f, 0x1.954abap-6f, 0x1.000024p+3f, 0x1.00006p-9f, 0x1.000326p-12f,
+       0x1.8e7f3ep-3f, 0x1.bf5c26p+1f, 0x1.91f0dap-1f, -0x1.2933bep-3f, 0x1.00001ep-1f, 0x1.0eefb8p-3f, 0x1.e664bep-1f},
+  };
+  for (const auto& x : cases) {
+    const Patch<float> p{{x[0], x[1], x[2]}, {x[3], x[4], x[5]}, {x[6], x[7], x[8]}, {x[9], x[10], x[11]}};
+    const SurfacePoint<float> sp = patch_point(p, x[12], x[13]);
+    const mpq_class U = q(x[12]), V = q(x[13]);
+    mpq_class du[3], dv[3];
+    for (int c = 0; c < 3; ++c) {
+      const mpq_class e10 = q(x[3 + c]) - q(x[c]), e01 = q(x[6 + c]) - q(x[c]);
+      const mpq_class tw = q(x[9 + c]) - q(x[3 + c]) - q(x[6 + c]) + q(x[c]);
+      du[c] = e10 + V * tw;
+      dv[c] = e01 + U * tw;
+    }
+    const mpq_class N[3] = {du[1] * dv[2] - du[2] * dv[1], du[2] * dv[0] - du[0] * dv[2], du[0] * dv[1] - du[1] * dv[0]};
+    check_angle_edge(sp.n, N, sp.n_error);
+  }
+}
+
+TEST_CASE("patch_point: the curvature bound holds near X and is within 2.2x of the exact supremum") {
+  // Saddles (square, stretched, skewed; twist mostly along the normal) and a general patch (twist
+  // mostly tangential): at Y = P(u + a, v + b), (a, b) = h (cos t, sin t) for 360 directions t, the exact
+  // ratio dist(Y, X's tangent plane) / |Y - X|^2 (squared, rational) is at most curvature^2, and
+  // its maximum, the supremum |Q.N| (|Pu||Pv| + |Pu.Pv|) / (2 |Pu x Pv|^2) up to O(h), is above
+  // (0.45 curvature)^2: the bound is the supremum with a factor 2 of room, not looser (the ratio
+  // reaches 0.498 to 0.49999 of it).
+  struct P {
+    float c[12], u, v;
+  };
+  const P cases[] = {
+      {{0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0.5f}, 0.25f, 0.25f},
+      {{0, 0, 0, 8, 0, 0, 0, 0.5f, 0, 8, 0.5f, 0.25f}, 0.5f, 0.375f},
+      {{0, 0, 0, 1, 0, 0, 0.625f, 1, 0, 1.625f, 1, 0.375f}, 0.75f, 0.125f},
+      {{0x1.8p-1f, -0x1p-3f, 2, 0x1.2p+1f, 0x1p-2f, 2.25f, 0x1p-1f, 0x1.4p+1f, 1.75f, 0x1.1p+2f, 0x1.3p+1f, 0x1.2p+1f},
+       0x1.4p-2f, 0x1.8p-1f},
+  };
+  for (const P& c : cases) {
+    const float* x = c.c;
+    const Patch<float> p{{x[0], x[1], x[2]}, {x[3], x[4], x[5]}, {x[6], x[7], x[8]}, {x[9], x[10], x[11]}};
+    const SurfacePoint<float> sp = patch_point(p, c.u, c.v);
+    REQUIRE(std::isfinite(sp.curvature));
+    const mpq_class U = q(c.u), V = q(c.v);
+    mpq_class du[3], dv[3], tw[3];
+    for (int k = 0; k < 3; ++k) {
+      tw[k] = q(x[9 + k]) - q(x[3 + k]) - q(x[6 + k]) + q(x[k]);
+      du[k] = q(x[3 + k]) - q(x[k]) + V * tw[k];
+      dv[k] = q(x[6 + k]) - q(x[k]) + U * tw[k];
+    }
+    const mpq_class N[3] = {du[1] * dv[2] - du[2] * dv[1], du[2] * dv[0] - du[0] * dv[2], du[0] * dv[1] - du[1] * dv[0]};
+    const mpq_class NN = N[0] * N[0] + N[1] * N[1] + N[2] * N[2];
+    const mpq_class k2 = q(sp.curvature) * q(sp.curvature);
+    mpq_class best = 0;
+    for (int t = 0; t < 360; ++t) {
+      const double h = 0x1p-16, th = t * 3.14159265358979323846 / 180;
+      const mpq_class a(h * std::cos(th)), b(h * std::sin(th));
+      mpq_class d[3], dn = 0, dd = 0;
+      for (int k = 0; k < 3; ++k) {
+        d[k] = a * du[k] + b * dv[k] + a * b * tw[k];
+        dn += d[k] * N[k];
+        dd += d[k] * d[k];
+      }
+      const mpq_class r2 = dn * dn / (NN * dd * dd);
+      CHECK(r2 <= k2);
+      if (r2 > best) best = r2;
+    }
+    INFO("max ratio / curvature = " << std::sqrt(mpq_class(best / k2).get_d()));
+    CHECK(best > k2 * mpq_class(0.45 * 0.45));
   }
 }
 
