@@ -5,11 +5,14 @@
 // kernels themselves: tests/intersect/bvh_node.cpp and tests/oracle/box_rcp.cpp.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <vector>
 
 #include "../../render/src/geometry.hpp"
+#include "../../render/src/surface.hpp"
 #include "intersect/test_rng.hpp"
 #include "isect/registry.hpp"
 
@@ -331,6 +334,86 @@ TEST_CASE("Geometry::closest: SPD balls eye rays find brute force's closest hit 
   CHECK(b.any_disagree == 0);
   CHECK(b.hits_both > 48 * 48 * 9 / 10);  // balls: eye rays hit a ball or the ground
   CHECK(c.rcp_form[0] == 2 * 48 * 48);   // eye rays (closest and any) take the narrow form
+}
+
+TEST_CASE("bvh::order: the hit children by entry, ties to the lower slot (SIMD and scalar forms)") {
+  TestScene<float> s = random_scene<float>(2, 20, 10);
+  s.methods(NodeTest::rcp);
+  s.g.build(s.bp);
+  const bvh::RcpNodes<float, 8> rcp(Ray<float>{{0, 0, 0}, {1, 1, 1}, 0, 1}, s.g.bvh);
+  const bvh::BoxFnNodes<float, 8> fn(s.g.m.box, Ray<float>{{0, 0, 0}, {1, 1, 1}, 0, 1});
+  SplitMix rng{11};
+  const float pool[] = {-0.0f, 0.0f, 1.0f, 1.0f, 2.5f, -3.0f, std::numeric_limits<float>::infinity(), 7.0f};
+  for (int rep = 0; rep < 20000; ++rep) {
+    float e[8];
+    for (float& x : e) x = rng.coin() ? pool[rng.below(8)] : float(rng.f(-2, 2));
+    const unsigned msk = unsigned(rng.below(256));
+    std::vector<int> want;
+    for (int i = 0; i < 8; ++i)
+      if (msk >> i & 1u) want.push_back(i);
+    std::stable_sort(want.begin(), want.end(), [&](int a, int b) { return e[a] < e[b]; });
+    int a[8], b[8];
+    REQUIRE(bvh::order(rcp, e, msk, a) == int(want.size()));
+    REQUIRE(bvh::order(fn, e, msk, b) == int(want.size()));
+    for (std::size_t r = 0; r < want.size(); ++r) {
+      CHECK(a[r] == want[r]);
+      CHECK(b[r] == want[r]);
+    }
+  }
+}
+
+TEST_CASE("normal_colours8: normal_colour's bits, lane by lane (spheres, triangles, misses, short groups)") {
+  TestScene<float> s = random_scene<float>(3, 400, 200);
+  s.methods(NodeTest::rcp, true);
+  s.g.build(s.bp);
+  SplitMix rng{5};
+  Counters c;
+  int compared = 0, spheres = 0;
+  for (int group = 0; group < 3000; ++group) {
+    const int n = 1 + int(rng.below(8));
+    Ray<float> rays[8];
+    PrimHit<float> hits[8];
+    for (int k = 0; k < n; ++k) {
+      rays[k] = random_ray<float>(rng);
+      hits[k] = s.g.closest(rays[k], 0.f, c);
+    }
+    render::dvec3 out[8];
+    normal_colours8(s.g, rays, hits, n, 0.f, out);
+    for (int k = 0; k < n; ++k) {
+      if (!hits[k].hit) continue;
+      const render::dvec3 want = normal_colour(s.g, rays[k], hits[k], glm::normalize(D(rays[k].d)), 0.f);
+      CHECK(std::memcmp(&want, &out[k], sizeof want) == 0);
+      ++compared;
+      spheres += s.g.prims[hits[k].prim].kind == kSphere;
+    }
+  }
+  CHECK(compared > 5000);  // not vacuous: both kinds, many lanes
+  CHECK(spheres > 1000);
+  CHECK(compared - spheres > 1000);
+}
+
+TEST_CASE("render: primary-only rows (camera_row, normal_colours8) give the per-pixel path's image, bit for bit") {
+  // --aa none traces rows of pixel centres in passes; --aa regular with one sample takes the same
+  // pixel centres one pixel at a time (CameraModel::ray, normal_colour).
+  int rows = 0;
+  for (const std::string& name : render::builtin_names()) {
+    const render::Scene sc = render::builtin_scene(name, name == "balls" ? 2 : name == "mount" ? 5 : -1);
+    render::RenderOptions o;
+    o.width = 70;  // not a multiple of 8 or of 4, not square
+    o.height = 33;
+    o.threads = 2;
+    o.primary_only = true;
+    o.aa = render::PixelSampling::none;
+    const render::RenderResult a = render::render(sc, o);
+    o.aa = render::PixelSampling::regular;
+    o.spp = 1;
+    const render::RenderResult b = render::render(sc, o);
+    INFO(name);
+    CHECK(a.rgb == b.rgb);
+    CHECK(a.stats.primary_hits == b.stats.primary_hits);
+    rows += a.stats.primary_hits > 0;
+  }
+  CHECK(rows >= 8);
 }
 
 TEST_CASE("Geometry::closest: NaN and Inf rays are a miss, never a crash") {
