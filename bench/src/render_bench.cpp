@@ -153,11 +153,13 @@ RTCRayHit embree_ray(const float o[3], const float d[3], float tmin, float tmax)
   return rh;
 }
 
-// The eye rays of the image through each pixel centre, as `--aa none` (the tracer's primary tiles
-// round the camera's double ray to float the same way).
+// The eye rays of the image through each pixel centre, as `--aa none`: the tracer's primary tiles
+// make the same rays with the same function (CameraModel::centre_dirs_f32; the lens is never on in
+// the bench's scenes, as the tracer's eye rows require).
 EmbreeRun embree_eye(const EmbreeScene& es, const Scene& sc, int W, int H, int threads) {
   EmbreeRun res;
   const CameraModel cam(sc.camera, W, H);
+  if (cam.lens) throw std::invalid_argument("bench render: the eye rows take a pinhole camera");
   std::vector<std::uint64_t> row_hits(std::size_t(H), 0);
   tbb::task_arena arena(threads);
   start_arena_threads(arena);  // as the tracer's scheduler: timed with its threads running
@@ -167,13 +169,18 @@ EmbreeRun embree_eye(const EmbreeScene& es, const Scene& sc, int W, int H, int t
       RTCIntersectContext ctx;
       rtcInitIntersectContext(&ctx);
       std::uint64_t hits = 0;
-      for (int x = 0; x < W; ++x) {
-        dvec3 o, d;
-        cam.ray(x + 0.5, y + 0.5, 0, 0, o, d);
-        const float of[3] = {float(o.x), float(o.y), float(o.z)}, df[3] = {float(d.x), float(d.y), float(d.z)};
-        RTCRayHit rh = embree_ray(of, df, 0.f, INFINITY);
-        rtcIntersect1(es.scene, &ctx, &rh);
-        hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+      const float of[3] = {float(cam.cam.from.x), float(cam.cam.from.y), float(cam.cam.from.z)};
+      constexpr int kRow = 64;
+      float dx[kRow], dy[kRow], dz[kRow];
+      for (int x0 = 0; x0 < W; x0 += kRow) {
+        const int n = std::min(kRow, W - x0);
+        cam.centre_dirs_f32(x0, y, n, dx, dy, dz);  // the tracer's eye rows make them so too
+        for (int k = 0; k < n; ++k) {
+          const float df[3] = {dx[k], dy[k], dz[k]};
+          RTCRayHit rh = embree_ray(of, df, 0.f, INFINITY);
+          rtcIntersect1(es.scene, &ctx, &rh);
+          hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+        }
       }
       row_hits[std::size_t(y)] = hits;
     });

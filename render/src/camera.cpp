@@ -1,10 +1,12 @@
 // The pinhole / thin-lens camera: eye rays through image positions.
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include <glm/geometric.hpp>
 
 #include "isect/render.hpp"
+#include "isect/simd8.hpp"
 
 namespace isect::render {
 
@@ -36,6 +38,30 @@ CameraModel::CameraModel(const Camera& c, int width, int height) : cam(c), W(wid
   aspect = double(W) / double(H);
   focus = c.focus_distance > 0 ? c.focus_distance : flen;
   lens = c.thin_lens && c.aperture > 0;
+  column_sx.resize(std::size_t(std::max(W, 0)) + 3);
+  for (int x = 0; x < int(column_sx.size()); ++x) {
+    const double px = x + 0.5;
+    column_sx[std::size_t(x)] = (2 * px / W - 1) * tan_half * aspect;  // ray()'s expression
+  }
+}
+
+void CameraModel::centre_dirs_f32(int x0, int y, int n, float* dx, float* dy, float* dz) const {
+  using namespace simd8;
+  const double py = y + 0.5;
+  const double sy = (1 - 2 * py / H) * tan_half;
+  // dir = (fwd + sx right) + sy up, as ray() adds them; sy up is one product per component there too.
+  const d4 fx = splatd4(fwd.x), fy = splatd4(fwd.y), fz = splatd4(fwd.z);
+  const d4 rx = splatd4(right.x), ry = splatd4(right.y), rz = splatd4(right.z);
+  const d4 ux = splatd4(sy * up.x), uy = splatd4(sy * up.y), uz = splatd4(sy * up.z);
+  const double* col = column_sx.data() + x0;
+  for (int k = 0; k < n; k += 4) {
+    const d4 sx = load4(col + k);  // lanes past n: unused
+    alignas(16) float lx[4], ly[4], lz[4];
+    store(lx, to_float((fx + sx * rx) + ux));  // rounded to nearest, as float(double)
+    store(ly, to_float((fy + sx * ry) + uy));
+    store(lz, to_float((fz + sx * rz) + uz));
+    for (int i = 0; i < 4 && k + i < n; ++i) dx[k + i] = lx[i], dy[k + i] = ly[i], dz[k + i] = lz[i];
+  }
 }
 
 void CameraModel::ray(double px, double py, double lx, double ly, dvec3& o, dvec3& d) const {

@@ -24,13 +24,6 @@ template <class T> class PixelSampler {
     G_ = opt_.aa == PixelSampling::adaptive ? 1 << std::clamp(opt_.adaptive_depth, 0, 8) : 1;
     const bool lattice = opt_.aa == PixelSampling::corners || opt_.aa == PixelSampling::adaptive;
     corner_grid_.assign(lattice ? std::size_t(W_ + 1) * (H_ + 1) : 0, dvec3(0.0));
-    // CameraModel::ray's sx of each column's pixel centre, its expression as written there.
-    const CameraModel& c = fr_.cam;
-    column_sx_.resize(std::size_t(std::max(W_, 0)) + 3);  // + 3: a row's last four lanes load in bounds
-    for (int x = 0; x < int(column_sx_.size()); ++x) {
-      const double px = x + 0.5;
-      column_sx_[std::size_t(x)] = (2 * px / c.W - 1) * c.tan_half * c.aspect;
-    }
   }
 
   void set_maps(PixelMaps* maps) { maps_ = maps; }
@@ -48,33 +41,23 @@ template <class T> class PixelSampler {
             std::numeric_limits<T>::infinity()};
   }
 
-  // camera_ray(x0 + k + 0.5, y + 0.5, 0, 0) for k < n (no lens): CameraModel::ray's operations in
-  // its order (sx = ((2 px / W - 1) tan_half) aspect, the column's, computed once; dir = (fwd +
-  // sx right) + sy up), four rays at a time in the SIMD layer's double lanes, one IEEE operation
-  // per lane: the same rays.
+  // camera_ray(x0 + k + 0.5, y + 0.5, 0, 0) for k < n: the same rays, from the camera's row of
+  // directions (CameraModel::centre_dirs_f32) for a float pinhole.
   void camera_row(int x0, int y, int n, Ray<T>* rays) const {
-    using namespace simd8;
     const CameraModel& c = fr_.cam;
     if (c.lens || !std::is_same_v<T, float>) {
       for (int k = 0; k < n; ++k) rays[k] = camera_ray(x0 + k + 0.5, y + 0.5, 0, 0);
       return;
     }
-    const double py = y + 0.5;
-    const double sy = (1 - 2 * py / c.H) * c.tan_half;
-    const d4 fx = splatd4(c.fwd.x), fy = splatd4(c.fwd.y), fz = splatd4(c.fwd.z);
-    const d4 rx = splatd4(c.right.x), ry = splatd4(c.right.y), rz = splatd4(c.right.z);
-    const d4 ux = splatd4(sy * c.up.x), uy = splatd4(sy * c.up.y), uz = splatd4(sy * c.up.z);
+    constexpr int kMax = 64;
+    float dx[kMax], dy[kMax], dz[kMax];
     const T o[3] = {T(c.cam.from.x), T(c.cam.from.y), T(c.cam.from.z)};
-    const double* col = column_sx_.data() + x0;
-    for (int k = 0; k < n; k += 4) {
-      const d4 sx = load4(col + k);  // lanes past n: unused
-      alignas(16) float dx[4], dy[4], dz[4];
-      store(dx, to_float((fx + sx * rx) + ux));  // rounded to nearest: T(double), as camera_ray
-      store(dy, to_float((fy + sx * ry) + uy));
-      store(dz, to_float((fz + sx * rz) + uz));
-      for (int i = 0; i < 4 && k + i < n; ++i)
-        rays[k + i] = {vec3<T>(o[0], o[1], o[2]), vec3<T>(T(dx[i]), T(dy[i]), T(dz[i])), T(0),
-                       std::numeric_limits<T>::infinity()};
+    for (int k0 = 0; k0 < n; k0 += kMax) {
+      const int m = std::min(kMax, n - k0);
+      c.centre_dirs_f32(x0 + k0, y, m, dx, dy, dz);
+      for (int i = 0; i < m; ++i)
+        rays[k0 + i] = {vec3<T>(o[0], o[1], o[2]), vec3<T>(T(dx[i]), T(dy[i]), T(dz[i])), T(0),
+                        std::numeric_limits<T>::infinity()};
     }
   }
 
@@ -261,7 +244,6 @@ template <class T> class PixelSampler {
   const StopFlag* stop_;
   int G_ = 1;                       // adaptive lattice points per pixel side
   std::vector<dvec3> corner_grid_;  // corners/adaptive: the (W+1)(H+1) pixel-corner samples
-  std::vector<double> column_sx_;   // CameraModel::ray's sx of each pixel-centre column (primary_tile)
   SharedMap shared_;                // adaptive: refinements on pixel edges
   PixelMaps* maps_ = nullptr;       // per-pixel map counters of the run (maps on)
 };

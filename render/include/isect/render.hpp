@@ -294,11 +294,17 @@ CameraProblem camera_problem(const Camera&);
 struct CameraModel {
   CameraModel(const Camera& c, int width, int height);
   void ray(double px, double py, double lx, double ly, dvec3& o, dvec3& d) const;
+  // float(d) of ray(x0 + k + 0.5, y + 0.5, 0, 0) for k < n (0 <= x0, x0 + n <= W; no lens): ray()'s
+  // operations in its order, each column's sx computed once (column_sx), four directions at a time
+  // in the SIMD layer's double lanes, so the same bits. The tracer's eye rows and the benchmark's
+  // Embree side make their eye rays with it.
+  void centre_dirs_f32(int x0, int y, int n, float* dx, float* dy, float* dz) const;
   Camera cam;
   int W = 0, H = 0;
   bool lens = false;
   dvec3 fwd{0.0}, right{0.0}, up{0.0};
   double tan_half = 1, aspect = 1, focus = 1;
+  std::vector<double> column_sx;  // ray()'s sx at each column's pixel centre, + 3 for the last lanes
 };
 RenderResult render(const Scene&, const RenderOptions&);
 
