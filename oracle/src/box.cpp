@@ -40,14 +40,18 @@ struct Filtered {
 };
 
 // A slab distance s / d exactly (d > 0: a float's magnitude, or 1 for tmin and tmax), and the exact
-// sign of x - y: of s_x d_y - s_y d_x, two products of a double and a float (exact as two doubles each).
+// sign of x - y: of s_x d_y - s_y d_x, two products of a double and a float, each exact as p + e by
+// two_prod. Rounding is monotone, so p_x > p_y already means s_x d_y > s_y d_x (equal exact values
+// round alike); for p_x == p_y the difference is e_x - e_y exactly, whose rounding keeps its sign.
 struct Frac {
   double s, d;
 };
 int cmp_frac(const Frac& x, const Frac& y) {
-  detail::Expansion<4> r = detail::Expansion<4>::product(x.s, y.d);
-  r.sub(detail::Expansion<4>::product(y.s, x.d));
-  return r.sign();
+  double px, ex, py, ey;
+  detail::two_prod(x.s, y.d, px, ex);
+  detail::two_prod(y.s, x.d, py, ey);
+  const double diff = px != py ? px - py : ex - ey;
+  return (diff > 0) - (diff < 0);
 }
 
 // With every difference bound - o exact in double (two_sum's error is zero), each slab distance is
@@ -61,57 +65,80 @@ int cmp_frac(const Frac& x, const Frac& y) {
 // float midpoint unless it is that midpoint). No outward steps needed; an inexact difference
 // (inputs of far apart magnitudes) is left to the exact stage.
 Filtered filter(const Ray<float>& ray, const Box<float>& box) {
+  // Every axis is computed without a branch (which axis decides is data, and a mispredicted branch
+  // per axis cost as much as the arithmetic); the decisions come after the loop.
+  constexpr double inf = std::numeric_limits<double>::infinity();
   Filtered f;
-  f.enter = ray.tmin;
-  f.leave = ray.tmax;  // +inf when unbounded; some d_i != 0 bounds it below
-  unsigned inexact = 0;
-  Frac nf[3], ff[3];
-  double qn[3], qf[3];
-  int k = 0;
+  double enter = ray.tmin, leave = ray.tmax;  // leave: +inf when unbounded; some d_i != 0 bounds it
+  unsigned miss = 0, inexact = 0, face = 0;
+  double num_lo[3], num_hi[3], q_lo[3], q_hi[3];  // kept for the tie-break below
   for (int i = 0; i < 3; ++i) {
-    const float o = ray.o[i], d = ray.d[i], lo = box.lo[i], hi = box.hi[i];
-    if (lo > hi) {
-      f.verdict = Verdict::certain_miss;  // an empty box
-      return f;
-    }
-    if (d == 0.0f) {
-      if (o < lo || o > hi) {
-        f.verdict = Verdict::certain_miss;
-        return f;
-      }
-      if (o == lo || o == hi) f.in_face_plane = true;
-      continue;
-    }
+    const double o = ray.o[i], d = ray.d[i], lo = box.lo[i], hi = box.hi[i];
+    const unsigned flat = unsigned(d == 0);
+    // An empty box, or a slab parallel to the ray with the origin outside it: a miss. The origin
+    // on a bound of such a slab: the ray lies in a face's plane. Exact float comparisons.
+    miss |= unsigned(lo > hi) | (flat & (unsigned(o < lo) | unsigned(o > hi)));
+    face |= flat & (unsigned(o == lo) | unsigned(o == hi));
     double nlo, elo, nhi, ehi;
-    detail::two_sum(lo, -double(o), nlo, elo);
-    detail::two_sum(hi, -double(o), nhi, ehi);
-    inexact |= unsigned(elo != 0) | unsigned(ehi != 0);
-    const double q_lo = nlo / double(d), q_hi = nhi / double(d);
-    // For d < 0 the near bound is hi: (hi - o) / d = (o - hi) / |d|.
-    const double ad = std::fabs(double(d));
-    nf[k] = d > 0 ? Frac{nlo, ad} : Frac{-nhi, ad};
-    ff[k] = d > 0 ? Frac{nhi, ad} : Frac{-nlo, ad};
-    qn[k] = d > 0 ? q_lo : q_hi;
-    qf[k] = d > 0 ? q_hi : q_lo;
-    f.enter = std::max(f.enter, qn[k]);
-    f.leave = std::min(f.leave, qf[k]);
-    ++k;
+    detail::two_sum(lo, -o, nlo, elo);
+    detail::two_sum(hi, -o, nhi, ehi);
+    inexact |= (flat ^ 1u) & (unsigned(elo != 0) | unsigned(ehi != 0));
+    // The near distance is the smaller quotient (d > 0: lo's, d < 0: hi's), the far one the
+    // larger; a slab with d == 0 (an infinity or NaN here) does not bound the overlap.
+    const double a = nlo / d, b = nhi / d;
+    num_lo[i] = nlo, num_hi[i] = nhi, q_lo[i] = a, q_hi[i] = b;
+    enter = std::max(enter, flat ? -inf : std::min(a, b));
+    leave = std::min(leave, flat ? inf : std::max(a, b));
   }
-  if (inexact) return f;
-  if (f.enter > f.leave) {
+  if (miss) {
     f.verdict = Verdict::certain_miss;
     return f;
   }
-  if (f.enter < f.leave) {
+  if (inexact) return f;
+  f.in_face_plane = face != 0;
+  f.enter = enter;
+  f.leave = leave;
+  if (enter > leave) {
+    f.verdict = Verdict::certain_miss;
+    return f;
+  }
+  if (enter < leave) {
     f.verdict = Verdict::certain_overlap;
     return f;
   }
-  // enter == leave as doubles: the exact ends, from the tied candidates.
-  bool have_e = double(ray.tmin) == f.enter, have_l = double(ray.tmax) == f.leave;
+  // enter == leave as doubles. Usually every tied slab distance is exactly that double (a ray
+  // through an edge or a corner of a grid box at t = 1): q d == s with q d exact proves q = s / d,
+  // and q d is exact when q has at most 29 significant bits (the low 24 bits of its significand
+  // zero; d is a float: 24 bits). Then the exact ends are equal: a single point. (A subnormal q
+  // passes the bit test, but its product with a float is below 2^-894, never a non-zero s, and
+  // q = 0 is exact for s = 0.)
+  {
+    unsigned inexact_tie = 0;
+    for (int j = 0; j < 3; ++j) {
+      const double d = ray.d[j];
+      auto exact = [d](double q, double s) {
+        return unsigned((detail::double_bits_of(q) & 0xffffffu) == 0) & unsigned(q * d == s);
+      };
+      const unsigned live = unsigned(d != 0);
+      inexact_tie |= live & unsigned(q_lo[j] == enter) & (exact(q_lo[j], num_lo[j]) ^ 1u);
+      inexact_tie |= live & unsigned(q_hi[j] == enter) & (exact(q_hi[j], num_hi[j]) ^ 1u);
+    }
+    if (!inexact_tie) {
+      f.verdict = Verdict::certain_point;
+      return f;
+    }
+  }
+  // Otherwise the exact ends from the tied candidates (slabs with d_i != 0; a slab distance
+  // s / |d| with the sign of d folded into s).
+  bool have_e = double(ray.tmin) == enter, have_l = double(ray.tmax) == leave;
   Frac e{ray.tmin, 1}, l{have_l ? double(ray.tmax) : 0.0, 1};
-  for (int j = 0; j < k; ++j) {
-    if (qn[j] == f.enter && (!have_e || cmp_frac(nf[j], e) > 0)) e = nf[j], have_e = true;
-    if (qf[j] == f.leave && (!have_l || cmp_frac(ff[j], l) < 0)) l = ff[j], have_l = true;
+  for (int j = 0; j < 3; ++j) {
+    const double d = ray.d[j], nlo = num_lo[j], nhi = num_hi[j];
+    if (d == 0) continue;
+    const double qn = std::min(q_lo[j], q_hi[j]), qf = std::max(q_lo[j], q_hi[j]);
+    const Frac nf = d > 0 ? Frac{nlo, d} : Frac{-nhi, -d}, ff = d > 0 ? Frac{nhi, d} : Frac{-nlo, -d};
+    if (qn == enter && (!have_e || cmp_frac(nf, e) > 0)) e = nf, have_e = true;
+    if (qf == leave && (!have_l || cmp_frac(ff, l) < 0)) l = ff, have_l = true;
   }
   const int c = cmp_frac(e, l);
   f.verdict = c > 0 ? Verdict::certain_miss : c == 0 ? Verdict::certain_point : Verdict::certain_overlap;
@@ -191,7 +218,7 @@ bool box_filter_stage(const Ray<float>& ray, const Box<float>& b, unsigned need,
   if (f.verdict == Verdict::doubt) return false;
   // An exact zero end (tmin = -0, or o on a bound) is +0, as on the exact path; a tiny negative
   // quotient keeps its sign (it is not zero in double, and rounds to -0 in float).
-  const double enter = f.enter == 0 ? 0.0 : f.enter, leave = f.leave == 0 ? 0.0 : f.leave;
+  const double enter = f.enter + 0.0, leave = f.leave + 0.0;  // -0 + 0 = +0; any other x + 0 = x
   if (need & kT32) {
     if (!(std::fabs(enter) <= double(std::numeric_limits<float>::max()) &&
           std::fabs(leave) <= double(std::numeric_limits<float>::max())))
@@ -228,7 +255,8 @@ Answer box(const Ray<float>& ray, const Box<float>& b, unsigned need) {
     return ans;
   }
   detail::count_fallback();
-  return trim(detail::box_exact_cgal(ray, b, need), need);
+  ans = trim(detail::box_exact_cgal(ray, b, need), need);
+  return ans;  // one named result on every path: constructed in place (NRVO), never copied
 }
 
 Answer box_exact(const Ray<float>& ray, const Box<float>& b) { return detail::box_exact_cgal(ray, b); }

@@ -372,7 +372,8 @@ Answer triangle(const Ray<float>& ray, const Triangle<float>& tri, unsigned need
     return ans;
   }
   detail::count_fallback();
-  return trim(detail::triangle_exact_cgal(ray, tri, need), need);
+  ans = trim(detail::triangle_exact_cgal(ray, tri, need), need);
+  return ans;  // one named result on every path: constructed in place (NRVO), never copied
 }
 
 Answer triangle_exact(const Ray<float>& ray, const Triangle<float>& tri) {
