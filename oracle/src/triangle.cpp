@@ -28,6 +28,8 @@ namespace {
 
 using detail::err_coeff;
 using detail::Interval;
+using detail::quotient;
+using detail::rounds_to_one_float;
 
 // Keep only the asked-for fields, so that the answer does not depend on which path produced it.
 Answer trim(Answer a, unsigned need) {
@@ -125,6 +127,69 @@ Filtered filter(const Ray<float>& ray, const Triangle<float>& tri) {
     if (!(r1 < -e1)) return f;
   }
   if (!inside) return f;
+  f.verdict = Verdict::certain_interior;
+  f.T = s * T;
+  f.eT = err_coeff(8) * pT;
+  f.den = s * den;
+  f.eden = eden;
+  f.wb = sb;
+  f.ewb = eb;
+  f.wc = sc;
+  f.ewc = ec;
+  return f;
+}
+
+// The first, cheaper form of the filter (docs/oracle-filter.md, "Triangle: the quick form"): two
+// weights wb = -(d x A).e2, wc = (d x A).e1 from one cross product, den = d.(e1 x e2) and
+// wa = (den - wb) - wc, with the magnitude sums bounded from above by max and sum norms instead of
+// evaluated term by term. Certain misses and certain interior hits only; any doubt goes on to
+// filter(), whose bounds are tighter, so the two together decide exactly what filter() decides.
+Filtered quick(const Ray<float>& ray, const Triangle<float>& tri) {
+  Filtered f;
+  const double ox = ray.o.x, oy = ray.o.y, oz = ray.o.z;
+  const double dx = ray.d.x, dy = ray.d.y, dz = ray.d.z;
+  const double Ax = tri.a.x - ox, Ay = tri.a.y - oy, Az = tri.a.z - oz;
+  const double e1x = double(tri.b.x) - tri.a.x, e1y = double(tri.b.y) - tri.a.y, e1z = double(tri.b.z) - tri.a.z;
+  const double e2x = double(tri.c.x) - tri.a.x, e2y = double(tri.c.y) - tri.a.y, e2z = double(tri.c.z) - tri.a.z;
+  // Norms of the rounded leaves: max |d_i|, max |A_i|, |e1|_1, |e2|_1.
+  const double md = std::max(std::max(std::fabs(dx), std::fabs(dy)), std::fabs(dz));
+  const double mA = std::max(std::max(std::fabs(Ax), std::fabs(Ay)), std::fabs(Az));
+  const double n1 = (std::fabs(e1x) + std::fabs(e1y)) + std::fabs(e1z);
+  const double n2 = (std::fabs(e2x) + std::fabs(e2y)) + std::fabs(e2z);
+  const double nx = e1y * e2z - e1z * e2y, ny = e1z * e2x - e1x * e2z, nz = e1x * e2y - e1y * e2x;
+  const double den = dx * nx + dy * ny + dz * nz;  // 7 roundings; P(den) <= md n1 n2
+  const double n12 = n1 * n2, pden = md * n12;
+  const double eden = err_coeff(7) * pden;
+  if (!(std::fabs(den) > eden)) return f;
+  const double s = den > 0 ? 1.0 : -1.0;
+  const double px = dy * Az - dz * Ay, py = dz * Ax - dx * Az, pz = dx * Ay - dy * Ax;
+  const double wb = -(px * e2x + py * e2y + pz * e2z), wc = px * e1x + py * e1y + pz * e1z;  // 7 each
+  const double wa = (den - wb) - wc;  // 9 roundings on every monomial of den, wb, wc
+  const double pp = 2 * (md * mA), pb = pp * n2, pc = pp * n1;  // P(wb) <= 2 md mA |e2|_1, etc.
+  const double ea = err_coeff(9) * ((pden + pb) + pc), eb = err_coeff(7) * pb, ec = err_coeff(7) * pc;
+  const double sa = s * wa, sb = s * wb, sc = s * wc;
+  if ((unsigned(sa < -ea) | unsigned(sb < -eb) | unsigned(sc < -ec)) != 0) {
+    f.verdict = Verdict::certain_miss;
+    return f;
+  }
+  if (!(sa > ea && sb > eb && sc > ec)) return f;
+  const double T = Ax * nx + Ay * ny + Az * nz, pT = mA * n12;  // 8 roundings; P(T) <= mA n1 n2
+  const double er = err_coeff(9), tmin = ray.tmin;
+  const double r0 = s * (T - tmin * den), e0 = er * (pT + std::fabs(tmin) * pden);
+  if (r0 < -e0) {
+    f.verdict = Verdict::certain_miss;
+    return f;
+  }
+  if (!(r0 > e0)) return f;
+  if (std::isfinite(ray.tmax)) {
+    const double tmax = ray.tmax;
+    const double r1 = s * (T - tmax * den), e1 = er * (pT + std::fabs(tmax) * pden);
+    if (r1 > e1) {
+      f.verdict = Verdict::certain_miss;
+      return f;
+    }
+    if (!(r1 < -e1)) return f;
+  }
   f.verdict = Verdict::certain_interior;
   f.T = s * T;
   f.eT = err_coeff(8) * pT;
@@ -323,13 +388,9 @@ bool exact_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned nee
   return true;
 }
 
-}  // namespace
-
-namespace detail {
-
-bool triangle_filter_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
-  if (need & kF64) return false;  // its enclosures are several double ulps wide: never one double
-  const Filtered f = filter(ray, tri);
+// The answer of a filter verdict: a certain miss or degenerate as it is, a certain interior hit
+// when the asked-for quotients' enclosures round to one float32 each.
+bool answer_from(const Filtered& f, unsigned need, Answer& ans) {
   switch (f.verdict) {
     case Verdict::certain_miss: ans.cls = Class::miss; return true;
     case Verdict::certain_degenerate: ans.cls = Class::degenerate; return true;
@@ -342,6 +403,23 @@ bool triangle_filter_stage(const Ray<float>& ray, const Triangle<float>& tri, un
     return false;
   ans.cls = Class::interior;
   return true;
+}
+
+}  // namespace
+
+namespace detail {
+
+bool triangle_filter_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
+  if (need & kF64) return false;  // its enclosures are several double ulps wide: never one double
+  Filtered f = quick(ray, tri);
+  if (f.verdict == Verdict::doubt) f = filter(ray, tri);
+  return answer_from(f, need, ans);
+}
+bool triangle_quick_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
+  return !(need & kF64) && answer_from(quick(ray, tri), need, ans);
+}
+bool triangle_tight_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
+  return !(need & kF64) && answer_from(filter(ray, tri), need, ans);
 }
 bool triangle_grid_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
   return small_grid(ray, tri, need, ans);
@@ -361,10 +439,16 @@ Answer triangle(const Ray<float>& ray, const Triangle<float>& tri, unsigned need
     ans.cls = Class::invalid;
     return ans;
   }
-  if (detail::triangle_filter_stage(ray, tri, need, ans)) return ans;
+  // The quick filter, then the small-grid stage (exact, so it may run before the tighter filter:
+  // rays through the edges and vertices of grid triangles end there without paying for filter()),
+  // then the tighter filter. Each answers only what it proves, so the order changes no answer.
+  if (detail::triangle_quick_stage(ray, tri, need, ans)) return ans;
   ans = Answer{};
   ans.filtered = true;
   if (detail::triangle_grid_stage(ray, tri, need, ans)) return ans;
+  ans = Answer{};
+  ans.filtered = true;
+  if (detail::triangle_tight_stage(ray, tri, need, ans)) return ans;
   ans = Answer{};
   ans.filtered = true;
   if (detail::triangle_exact_stage(ray, tri, need, ans)) {
