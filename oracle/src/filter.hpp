@@ -83,33 +83,26 @@ inline bool rounds_to_one_float(const Interval& i, float& out) {
 // fewer than 53 significant bits), so the signs are exact, zeros included, and the filter can
 // decide edges, vertices, parallel and coplanar rays itself. docs/oracle-filter.md gives the bounds.
 
-struct BitSpan {
-  int lo = INT_MAX, hi = INT_MIN;  // every added x is a multiple of 2^lo with |x| < 2^hi
-  void add(float x) {
-    if (x == 0.0f) return;
-    std::uint32_t b;
-    std::memcpy(&b, &x, 4);
-    const int e = int((b >> 23) & 0xffu);
-    std::uint32_t m = b & 0x7fffffu;
-    int l, h;
-    if (e == 0) {  // subnormal: m 2^-149
-      l = -149 + __builtin_ctz(m);
-      h = -149 + (32 - __builtin_clz(m));
-    } else {  // (m + 2^23) 2^(e - 150)
-      m |= 0x800000u;
-      l = e - 150 + __builtin_ctz(m);
-      h = e - 150 + 24;
-    }
-    lo = std::min(lo, l);
-    hi = std::max(hi, h);
-  }
-  void add(const vec3<float>& v) {
-    add(v.x);
-    add(v.y);
-    add(v.z);
-  }
-  bool within(int bits) const { return lo == INT_MAX || hi - lo <= bits; }
-};
+// Whether n values (floats, widened) are integer multiples of 2^lo with every |x| < 2^hi for some
+// hi - lo <= bits: the largest magnitude gives hi (its exponent plus one), and x is a multiple of
+// 2^lo = 2^(hi - bits) exactly when adding and subtracting C = 1.5 2^(52 + lo) returns x (C's ulp is
+// 2^lo, |x| < 2^(lo + bits) keeps x + C in C's binade, and the subtraction is exact). No bit of any
+// input needs reading (an earlier form took each input's lowest and highest set bit, a third of the
+// grid stage's time). Zeros are multiples of everything; all zero is on every grid.
+inline bool on_grid(const double* x, int n, int bits) {
+  double m = 0;
+  for (int i = 0; i < n; ++i) m = std::max(m, std::fabs(x[i]));
+  if (m == 0) return true;
+  std::uint64_t b;
+  std::memcpy(&b, &m, 8);
+  const int hi = int((b >> 52) & 0x7ff) - 1022;  // m in [2^(hi-1), 2^hi): m is a float, a normal double
+  const std::uint64_t cb = (std::uint64_t(52 + hi - bits + 1023) << 52) | (std::uint64_t(1) << 51);
+  double c;
+  std::memcpy(&c, &cb, 8);
+  bool on = true;
+  for (int i = 0; i < n; ++i) on = on & ((x[i] + c) - c == x[i]);
+  return on;
+}
 
 // The float32 nearest to n / d (ties to even), given q = fl(n / d) with n, d exact doubles and no
 // underflow. q is within half a double ulp of n / d, so only when q is exactly halfway between two

@@ -209,13 +209,9 @@ Filtered quick(const Ray<float>& ray, const Triangle<float>& tri) {
 // FMA (T and den exact, one rounding of an exact value keeps its sign; no underflow, see the doc).
 // Answers everything, zeros included; false only when a t or barycentric beyond FLT_MAX is asked.
 bool small_grid(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
-  detail::BitSpan span;
-  span.add(ray.o);
-  span.add(ray.d);
-  span.add(tri.a);
-  span.add(tri.b);
-  span.add(tri.c);
-  if (!span.within(15)) return false;
+  const double grid[15] = {ray.o.x, ray.o.y, ray.o.z, ray.d.x, ray.d.y, ray.d.z, tri.a.x, tri.a.y,
+                           tri.a.z, tri.b.x, tri.b.y, tri.b.z, tri.c.x, tri.c.y, tri.c.z};
+  if (!detail::on_grid(grid, 15, 15)) return false;
   const double ox = ray.o.x, oy = ray.o.y, oz = ray.o.z;
   const double dx = ray.d.x, dy = ray.d.y, dz = ray.d.z;
   const double Ax = tri.a.x - ox, Ay = tri.a.y - oy, Az = tri.a.z - oz;
@@ -287,37 +283,37 @@ bool small_grid(const Ray<float>& ray, const Triangle<float>& tri, unsigned need
 // sign is exact, zeros included, and t, u, v are rounded correctly by exact comparisons with the
 // midpoints of their neighbours. Any inputs (no grid needed); false only when an expansion outgrew
 // its capacity (inputs very far apart in magnitude) or a result is beyond the float range.
-using Ex = detail::Expansion<40>;
-Ex leaf(float p, float q) { return Ex::sum(p, -double(q)); }  // p - q, exactly
-Ex cross_component(const Ex& p1, const Ex& q2, const Ex& p2, const Ex& q1) {  // p1 q2 - p2 q1
+template <class Ex> Ex leaf(float p, float q) { return Ex::sum(p, -double(q)); }  // p - q, exactly
+template <class Ex> Ex cross_component(const Ex& p1, const Ex& q2, const Ex& p2, const Ex& q1) {  // p1 q2 - p2 q1
   Ex r = p1.times(q2);
   r.sub(p2.times(q1));
   return r;
 }
-void cross(const Ex p[3], const Ex q[3], Ex r[3]) {
+template <class Ex> void cross(const Ex p[3], const Ex q[3], Ex r[3]) {
   r[0] = cross_component(p[1], q[2], p[2], q[1]);
   r[1] = cross_component(p[2], q[0], p[0], q[2]);
   r[2] = cross_component(p[0], q[1], p[1], q[0]);
 }
-Ex dot_float(const vec3<float>& d, const Ex x[3]) {  // d.x with float d
+template <class Ex> Ex dot_float(const vec3<float>& d, const Ex x[3]) {  // d.x with float d
   Ex r = x[0].scaled(d.x);
   r.add(x[1].scaled(d.y));
   r.add(x[2].scaled(d.z));
   return r;
 }
-Ex dot(const Ex a[3], const Ex x[3]) {
+template <class Ex> Ex dot(const Ex a[3], const Ex x[3]) {
   Ex r = x[0].times(a[0]);
   r.add(x[1].times(a[1]));
   r.add(x[2].times(a[2]));
   return r;
 }
 
-bool exact_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
+template <int N> bool exact_stage_n(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
+  using Ex = detail::Expansion<N>;
   Ex A[3], B[3], C[3];
   for (int i = 0; i < 3; ++i) {
-    A[i] = leaf(tri.a[i], ray.o[i]);
-    B[i] = leaf(tri.b[i], ray.o[i]);
-    C[i] = leaf(tri.c[i], ray.o[i]);
+    A[i] = leaf<Ex>(tri.a[i], ray.o[i]);
+    B[i] = leaf<Ex>(tri.b[i], ray.o[i]);
+    C[i] = leaf<Ex>(tri.c[i], ray.o[i]);
   }
   Ex X[3], Y[3], Z[3];  // B x C, C x A, A x B
   cross(B, C, X);
@@ -334,8 +330,8 @@ bool exact_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned nee
     // parallel: in the plane (T = det(a-o, b-o, c-o) = 0) or beside it.
     Ex e1[3], e2[3], n[3];
     for (int i = 0; i < 3; ++i) {
-      e1[i] = leaf(tri.b[i], tri.a[i]);
-      e2[i] = leaf(tri.c[i], tri.a[i]);
+      e1[i] = leaf<Ex>(tri.b[i], tri.a[i]);
+      e2[i] = leaf<Ex>(tri.c[i], tri.a[i]);
     }
     cross(e1, e2, n);
     if (n[0].full || n[1].full || n[2].full) return false;
@@ -388,6 +384,17 @@ bool exact_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned nee
   return true;
 }
 
+// Capacity 12 first: the stage copies its expansions by value, and most inputs need a few
+// components; an expansion that outgrows 12 reruns the stage with 40 (same answers, same reach).
+bool exact_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
+  Answer a = ans;
+  if (exact_stage_n<12>(ray, tri, need, a)) {
+    ans = a;
+    return true;
+  }
+  return exact_stage_n<40>(ray, tri, need, ans);
+}
+
 // The answer of a filter verdict: a certain miss or degenerate as it is, a certain interior hit
 // when the asked-for quotients' enclosures round to one float32 each.
 bool answer_from(const Filtered& f, unsigned need, Answer& ans) {
@@ -411,9 +418,7 @@ namespace detail {
 
 bool triangle_filter_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
   if (need & kF64) return false;  // its enclosures are several double ulps wide: never one double
-  Filtered f = quick(ray, tri);
-  if (f.verdict == Verdict::doubt) f = filter(ray, tri);
-  return answer_from(f, need, ans);
+  return answer_from(quick(ray, tri), need, ans) || answer_from(filter(ray, tri), need, ans);
 }
 bool triangle_quick_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
   return !(need & kF64) && answer_from(quick(ray, tri), need, ans);
