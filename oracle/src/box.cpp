@@ -3,10 +3,10 @@
 // The filter computes every slab distance (bound - o) / d as one quotient of an exact difference
 // (checked by two_sum) and relies on the monotonicity of rounding: the computed ends of the overlap
 // [enter, leave] are the roundings of the exact ones, so a strict order between them is exact, and
-// their float32 conversions are the correctly rounded floats (docs/oracle-filter.md, "Box"). A
-// single-point overlap (a ray through an edge or a corner, t == tmin or tmax at a face), an inexact
-// difference (inputs of far apart magnitudes) and a t beyond the float range go on to the exact
-// stage. Whether the ray lies in a face's plane (d_i == 0 and o_i on a bound) is a float comparison.
+// their float32 conversions are the correctly rounded floats (docs/oracle-filter.md, "Box"). Equal
+// computed ends (a possible single-point overlap) are settled exactly, at once when the tied
+// quotients are exact, else by comparing fractions. An inexact difference (inputs of far apart
+// magnitudes) and a t beyond the float range go on to the exact stage. Whether the ray lies in a face's plane (d_i == 0 and o_i on a bound) is a float comparison.
 #include <algorithm>
 #include <cmath>
 #include <limits>

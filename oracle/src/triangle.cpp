@@ -8,6 +8,8 @@
 //    each with a proven bound |x^ - x| <= err_coeff(k) P^, P^ the same expression evaluated with
 //    absolute values. It answers a certain miss, a certain interior hit whose asked-for quotients
 //    round to one float32, and the exactly parallel cases whose magnitude sums are exactly zero.
+//    It runs in two forms: quick() (one cross product fewer and norm bounds on the magnitude sums)
+//    first, and this tight filter() only when the quick form and the small-grid stage are in doubt.
 // 2. The small-grid stage: exact double arithmetic when the inputs share a narrow grid (cheap; the
 //    adversarial edge and vertex cases are built that way).
 // 3. The exact stage: the same quantities as exact expansions of doubles (expansion.hpp): any
