@@ -311,32 +311,32 @@ template <class Ex> Ex dot(const Ex a[3], const Ex x[3]) {
 
 template <int N> bool exact_stage_n(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
   using Ex = detail::Expansion<N>;
-  Ex A[3], B[3], C[3];
+  // The quick filter's form, exactly: n = e1 x e2, p = d x A (d is float: scalings only),
+  // den = d.n, wb = -p.e2, wc = p.e1, wa = den - wb - wc, T = A.n (the identities of
+  // docs/oracle-filter.md, "Triangle"): one product of two expansions per component of n instead
+  // of the three cross products B x C, C x A, A x B.
+  Ex A[3], e1[3], e2[3];
   for (int i = 0; i < 3; ++i) {
     A[i] = leaf<Ex>(tri.a[i], ray.o[i]);
-    B[i] = leaf<Ex>(tri.b[i], ray.o[i]);
-    C[i] = leaf<Ex>(tri.c[i], ray.o[i]);
+    e1[i] = leaf<Ex>(tri.b[i], tri.a[i]);
+    e2[i] = leaf<Ex>(tri.c[i], tri.a[i]);
   }
-  Ex X[3], Y[3], Z[3];  // B x C, C x A, A x B
-  cross(B, C, X);
-  cross(C, A, Y);
-  cross(A, B, Z);
-  Ex wa = dot_float(ray.d, X), wb = dot_float(ray.d, Y), wc = dot_float(ray.d, Z);
-  Ex den = wa;
-  den.add(wb);
-  den.add(wc);
-  Ex T = dot(A, X);
+  Ex n[3];
+  cross(e1, e2, n);
+  const vec3<float>& d = ray.d;
+  Ex p[3] = {A[2].scaled(d.y), A[0].scaled(d.z), A[1].scaled(d.x)};
+  p[0].sub(A[1].scaled(d.z));
+  p[1].sub(A[2].scaled(d.x));
+  p[2].sub(A[0].scaled(d.y));
+  Ex den = dot_float(d, n), T = dot(A, n);
+  Ex wb = dot(e2, p).negated(), wc = dot(e1, p);
+  Ex wa = den;
+  wa.sub(wb);
+  wa.sub(wc);
   if (den.full || T.full || wb.full || wc.full || wa.full) return false;
   if (den.zero()) {
     // Parallel or zero area: (b - a) x (c - a) == 0 is a zero-area triangle, else the ray is
-    // parallel: in the plane (T = det(a-o, b-o, c-o) = 0) or beside it.
-    Ex e1[3], e2[3], n[3];
-    for (int i = 0; i < 3; ++i) {
-      e1[i] = leaf<Ex>(tri.b[i], tri.a[i]);
-      e2[i] = leaf<Ex>(tri.c[i], tri.a[i]);
-    }
-    cross(e1, e2, n);
-    if (n[0].full || n[1].full || n[2].full) return false;
+    // parallel: in the plane (T = det(a-o, b-o, c-o) = A.n = 0) or beside it.
     const bool flat = n[0].zero() && n[1].zero() && n[2].zero();
     ans.cls = (flat || T.zero()) ? Class::degenerate : Class::miss;
     return true;
