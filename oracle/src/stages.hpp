@@ -16,6 +16,9 @@ bool triangle_tight_stage(const Ray<float>& ray, const Triangle<float>& tri, uns
 bool triangle_filter_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans);
 bool triangle_grid_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans);
 bool triangle_exact_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans);
+// The exact stage's rounding of t alone, after a filter form proved an interior hit (need without
+// kUV32 and kF64); counted as an exact-stage answer.
+bool triangle_exact_t_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans);
 
 // Box (box.cpp): the interval filter and the exact expansion stage.
 bool box_filter_stage(const Ray<float>& ray, const Box<float>& box, unsigned need, Answer& ans);

@@ -386,6 +386,22 @@ template <int N> bool exact_stage_n(const Ray<float>& ray, const Triangle<float>
   return true;
 }
 
+// The exact rounding of t alone, for the hits that a filter form proved interior but whose t
+// enclosure straddles a float32 rounding boundary (nearly parallel rays: den tiny next to its
+// magnitude sum). T = A.(e1 x e2) and den = d.(e1 x e2) as exact expansions, t rounded by the
+// midpoint comparisons of the exact stage; a quarter of the exact stage's work.
+template <int N> bool exact_t32(const Ray<float>& ray, const Triangle<float>& tri, float& t32) {
+  using Ex = detail::Expansion<N>;
+  Ex A[3], e1[3], e2[3], n[3];
+  for (int i = 0; i < 3; ++i) {
+    A[i] = leaf<Ex>(tri.a[i], ray.o[i]);
+    e1[i] = leaf<Ex>(tri.b[i], tri.a[i]);
+    e2[i] = leaf<Ex>(tri.c[i], tri.a[i]);
+  }
+  cross(e1, e2, n);
+  return detail::round_quotient_f32(dot(A, n), dot_float(ray.d, n), t32);
+}
+
 // Capacity 12 first: the stage copies its expansions by value, and most inputs need a few
 // components; an expansion that outgrows 12 reruns the stage with 40 (same answers, same reach).
 bool exact_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
@@ -428,6 +444,14 @@ bool triangle_quick_stage(const Ray<float>& ray, const Triangle<float>& tri, uns
 bool triangle_tight_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
   return !(need & kF64) && answer_from(filter(ray, tri), need, ans);
 }
+bool triangle_exact_t_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
+  if (need & (kUV32 | kF64)) return false;
+  if (quick(ray, tri).verdict != Verdict::certain_interior && filter(ray, tri).verdict != Verdict::certain_interior)
+    return false;
+  if ((need & kT32) && !(exact_t32<12>(ray, tri, ans.t32) || exact_t32<40>(ray, tri, ans.t32))) return false;
+  ans.cls = Class::interior;
+  return true;
+}
 bool triangle_grid_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
   return small_grid(ray, tri, need, ans);
 }
@@ -458,7 +482,7 @@ Answer triangle(const Ray<float>& ray, const Triangle<float>& tri, unsigned need
   if (detail::triangle_tight_stage(ray, tri, need, ans)) return ans;
   ans = Answer{};
   ans.filtered = true;
-  if (detail::triangle_exact_stage(ray, tri, need, ans)) {
+  if (detail::triangle_exact_t_stage(ray, tri, need, ans) || detail::triangle_exact_stage(ray, tri, need, ans)) {
     detail::count_exact_stage();
     return ans;
   }

@@ -159,6 +159,7 @@ TEST_CASE("oracle::triangle stages: each stage's answer is the exact path's, and
                       {"filter", od::triangle_filter_stage, &StageTally::filter},
                       {"tight filter", od::triangle_tight_stage, &StageTally::filter},
                       {"grid", od::triangle_grid_stage, &StageTally::grid},
+                      {"exact t", od::triangle_exact_t_stage, &StageTally::exact},
                       {"exact", od::triangle_exact_stage, &StageTally::exact}};
         for (const auto& st : stages) {
           Answer a;
