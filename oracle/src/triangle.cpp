@@ -48,6 +48,42 @@ struct Filtered {
   double T = 0, eT = 0, den = 0, eden = 0, wb = 0, ewb = 0, wc = 0, ewc = 0;
 };
 
+// The range tests of both filter forms, t > tmin <=> s (T - tmin den) > 0 and t < tmax likewise
+// (9 roundings per monomial; P = P(T) + |t| P(den)), then, when every weight is certainly inside
+// (`inside`), the certain interior hit with the enclosures' inputs (signs folded in).
+Filtered range_verdict(const Ray<float>& ray, bool inside, double s, double T, double pT, double den, double pden,
+                       double eden, double sb, double eb, double sc, double ec) {
+  Filtered f;
+  const double er = err_coeff(9);
+  const double tmin = ray.tmin;
+  const double r0 = s * (T - tmin * den), e0 = er * (pT + std::fabs(tmin) * pden);
+  if (r0 < -e0) {
+    f.verdict = Verdict::certain_miss;
+    return f;
+  }
+  if (!(r0 > e0)) return f;
+  if (std::isfinite(ray.tmax)) {
+    const double tmax = ray.tmax;
+    const double r1 = s * (T - tmax * den), e1 = er * (pT + std::fabs(tmax) * pden);
+    if (r1 > e1) {
+      f.verdict = Verdict::certain_miss;
+      return f;
+    }
+    if (!(r1 < -e1)) return f;
+  }
+  if (!inside) return f;
+  f.verdict = Verdict::certain_interior;
+  f.T = s * T;
+  f.eT = err_coeff(8) * pT;
+  f.den = s * den;
+  f.eden = eden;
+  f.wb = sb;
+  f.ewb = eb;
+  f.wc = sc;
+  f.ewc = ec;
+  return f;
+}
+
 Filtered filter(const Ray<float>& ray, const Triangle<float>& tri) {
   Filtered f;
   const double ox = ray.o.x, oy = ray.o.y, oz = ray.o.z;
@@ -107,38 +143,8 @@ Filtered filter(const Ray<float>& ray, const Triangle<float>& tri) {
     return f;
   }
   const bool inside = sa > ea && sb > eb && sc > ec;
-  const double T = T_of(), pT = pT_of();
-
   // The range tests can prove a miss even when a weight is in doubt.
-  // t > tmin  <=>  s (T - tmin den) > 0; 9 roundings per monomial.
-  const double er = err_coeff(9);
-  const double tmin = ray.tmin;
-  const double r0 = s * (T - tmin * den), e0 = er * (pT + std::fabs(tmin) * pden);
-  if (r0 < -e0) {
-    f.verdict = Verdict::certain_miss;
-    return f;
-  }
-  if (!(r0 > e0)) return f;
-  if (std::isfinite(ray.tmax)) {
-    const double tmax = ray.tmax;
-    const double r1 = s * (T - tmax * den), e1 = er * (pT + std::fabs(tmax) * pden);
-    if (r1 > e1) {
-      f.verdict = Verdict::certain_miss;
-      return f;
-    }
-    if (!(r1 < -e1)) return f;
-  }
-  if (!inside) return f;
-  f.verdict = Verdict::certain_interior;
-  f.T = s * T;
-  f.eT = err_coeff(8) * pT;
-  f.den = s * den;
-  f.eden = eden;
-  f.wb = sb;
-  f.ewb = eb;
-  f.wc = sc;
-  f.ewc = ec;
-  return f;
+  return range_verdict(ray, inside, s, T_of(), pT_of(), den, pden, eden, sb, eb, sc, ec);
 }
 
 // The first, cheaper form of the filter (docs/oracle-filter.md, "Triangle: the quick form"): two
@@ -176,32 +182,7 @@ Filtered quick(const Ray<float>& ray, const Triangle<float>& tri) {
   }
   if (!(sa > ea && sb > eb && sc > ec)) return f;
   const double T = Ax * nx + Ay * ny + Az * nz, pT = mA * n12;  // 8 roundings; P(T) <= mA n1 n2
-  const double er = err_coeff(9), tmin = ray.tmin;
-  const double r0 = s * (T - tmin * den), e0 = er * (pT + std::fabs(tmin) * pden);
-  if (r0 < -e0) {
-    f.verdict = Verdict::certain_miss;
-    return f;
-  }
-  if (!(r0 > e0)) return f;
-  if (std::isfinite(ray.tmax)) {
-    const double tmax = ray.tmax;
-    const double r1 = s * (T - tmax * den), e1 = er * (pT + std::fabs(tmax) * pden);
-    if (r1 > e1) {
-      f.verdict = Verdict::certain_miss;
-      return f;
-    }
-    if (!(r1 < -e1)) return f;
-  }
-  f.verdict = Verdict::certain_interior;
-  f.T = s * T;
-  f.eT = err_coeff(8) * pT;
-  f.den = s * den;
-  f.eden = eden;
-  f.wb = sb;
-  f.ewb = eb;
-  f.wc = sc;
-  f.ewc = ec;
-  return f;
+  return range_verdict(ray, true, s, T, pT, den, pden, eden, sb, eb, sc, ec);
 }
 
 // The small-grid stage: o, d, a, b, c integer multiples of 2^lo below 2^hi with hi - lo <= 15
