@@ -8,6 +8,8 @@
 //    each with a proven bound |x^ - x| <= err_coeff(k) P^, P^ the same expression evaluated with
 //    absolute values. It answers a certain miss, a certain interior hit whose asked-for quotients
 //    round to one float32, and the exactly parallel cases whose magnitude sums are exactly zero.
+//    It runs in two forms: quick() (one cross product fewer and norm bounds on the magnitude sums)
+//    first, and this tight filter() only when the quick form and the small-grid stage are in doubt.
 // 2. The small-grid stage: exact double arithmetic when the inputs share a narrow grid (cheap; the
 //    adversarial edge and vertex cases are built that way).
 // 3. The exact stage: the same quantities as exact expansions of doubles (expansion.hpp): any
@@ -28,6 +30,8 @@ namespace {
 
 using detail::err_coeff;
 using detail::Interval;
+using detail::quotient;
+using detail::rounds_to_one_float;
 
 // Keep only the asked-for fields, so that the answer does not depend on which path produced it.
 Answer trim(Answer a, unsigned need) {
@@ -43,6 +47,42 @@ struct Filtered {
   Verdict verdict = Verdict::doubt;
   double T = 0, eT = 0, den = 0, eden = 0, wb = 0, ewb = 0, wc = 0, ewc = 0;
 };
+
+// The range tests of both filter forms, t > tmin <=> s (T - tmin den) > 0 and t < tmax likewise
+// (9 roundings per monomial; P = P(T) + |t| P(den)), then, when every weight is certainly inside
+// (`inside`), the certain interior hit with the enclosures' inputs (signs folded in).
+Filtered range_verdict(const Ray<float>& ray, bool inside, double s, double T, double pT, double den, double pden,
+                       double eden, double sb, double eb, double sc, double ec) {
+  Filtered f;
+  const double er = err_coeff(9);
+  const double tmin = ray.tmin;
+  const double r0 = s * (T - tmin * den), e0 = er * (pT + std::fabs(tmin) * pden);
+  if (r0 < -e0) {
+    f.verdict = Verdict::certain_miss;
+    return f;
+  }
+  if (!(r0 > e0)) return f;
+  if (std::isfinite(ray.tmax)) {
+    const double tmax = ray.tmax;
+    const double r1 = s * (T - tmax * den), e1 = er * (pT + std::fabs(tmax) * pden);
+    if (r1 > e1) {
+      f.verdict = Verdict::certain_miss;
+      return f;
+    }
+    if (!(r1 < -e1)) return f;
+  }
+  if (!inside) return f;
+  f.verdict = Verdict::certain_interior;
+  f.T = s * T;
+  f.eT = err_coeff(8) * pT;
+  f.den = s * den;
+  f.eden = eden;
+  f.wb = sb;
+  f.ewb = eb;
+  f.wc = sc;
+  f.ewc = ec;
+  return f;
+}
 
 Filtered filter(const Ray<float>& ray, const Triangle<float>& tri) {
   Filtered f;
@@ -103,38 +143,46 @@ Filtered filter(const Ray<float>& ray, const Triangle<float>& tri) {
     return f;
   }
   const bool inside = sa > ea && sb > eb && sc > ec;
-  const double T = T_of(), pT = pT_of();
-
   // The range tests can prove a miss even when a weight is in doubt.
-  // t > tmin  <=>  s (T - tmin den) > 0; 9 roundings per monomial.
-  const double er = err_coeff(9);
-  const double tmin = ray.tmin;
-  const double r0 = s * (T - tmin * den), e0 = er * (pT + std::fabs(tmin) * pden);
-  if (r0 < -e0) {
+  return range_verdict(ray, inside, s, T_of(), pT_of(), den, pden, eden, sb, eb, sc, ec);
+}
+
+// The first, cheaper form of the filter (docs/oracle-filter.md, "Triangle: the quick form"): two
+// weights wb = -(d x A).e2, wc = (d x A).e1 from one cross product, den = d.(e1 x e2) and
+// wa = (den - wb) - wc, with the magnitude sums bounded from above by max and sum norms instead of
+// evaluated term by term. Certain misses and certain interior hits only; any doubt goes on to
+// filter(), whose bounds are tighter, so the two together decide exactly what filter() decides.
+Filtered quick(const Ray<float>& ray, const Triangle<float>& tri) {
+  Filtered f;
+  const double ox = ray.o.x, oy = ray.o.y, oz = ray.o.z;
+  const double dx = ray.d.x, dy = ray.d.y, dz = ray.d.z;
+  const double Ax = tri.a.x - ox, Ay = tri.a.y - oy, Az = tri.a.z - oz;
+  const double e1x = double(tri.b.x) - tri.a.x, e1y = double(tri.b.y) - tri.a.y, e1z = double(tri.b.z) - tri.a.z;
+  const double e2x = double(tri.c.x) - tri.a.x, e2y = double(tri.c.y) - tri.a.y, e2z = double(tri.c.z) - tri.a.z;
+  // Norms of the rounded leaves: max |d_i|, max |A_i|, |e1|_1, |e2|_1.
+  const double md = std::max(std::max(std::fabs(dx), std::fabs(dy)), std::fabs(dz));
+  const double mA = std::max(std::max(std::fabs(Ax), std::fabs(Ay)), std::fabs(Az));
+  const double n1 = (std::fabs(e1x) + std::fabs(e1y)) + std::fabs(e1z);
+  const double n2 = (std::fabs(e2x) + std::fabs(e2y)) + std::fabs(e2z);
+  const double nx = e1y * e2z - e1z * e2y, ny = e1z * e2x - e1x * e2z, nz = e1x * e2y - e1y * e2x;
+  const double den = dx * nx + dy * ny + dz * nz;  // 7 roundings; P(den) <= md n1 n2
+  const double n12 = n1 * n2, pden = md * n12;
+  const double eden = err_coeff(7) * pden;
+  if (!(std::fabs(den) > eden)) return f;
+  const double s = den > 0 ? 1.0 : -1.0;
+  const double px = dy * Az - dz * Ay, py = dz * Ax - dx * Az, pz = dx * Ay - dy * Ax;
+  const double wb = -(px * e2x + py * e2y + pz * e2z), wc = px * e1x + py * e1y + pz * e1z;  // 7 each
+  const double wa = (den - wb) - wc;  // 9 roundings on every monomial of den, wb, wc
+  const double pp = 2 * (md * mA), pb = pp * n2, pc = pp * n1;  // P(wb) <= 2 md mA |e2|_1, etc.
+  const double ea = err_coeff(9) * ((pden + pb) + pc), eb = err_coeff(7) * pb, ec = err_coeff(7) * pc;
+  const double sa = s * wa, sb = s * wb, sc = s * wc;
+  if ((unsigned(sa < -ea) | unsigned(sb < -eb) | unsigned(sc < -ec)) != 0) {
     f.verdict = Verdict::certain_miss;
     return f;
   }
-  if (!(r0 > e0)) return f;
-  if (std::isfinite(ray.tmax)) {
-    const double tmax = ray.tmax;
-    const double r1 = s * (T - tmax * den), e1 = er * (pT + std::fabs(tmax) * pden);
-    if (r1 > e1) {
-      f.verdict = Verdict::certain_miss;
-      return f;
-    }
-    if (!(r1 < -e1)) return f;
-  }
-  if (!inside) return f;
-  f.verdict = Verdict::certain_interior;
-  f.T = s * T;
-  f.eT = err_coeff(8) * pT;
-  f.den = s * den;
-  f.eden = eden;
-  f.wb = sb;
-  f.ewb = eb;
-  f.wc = sc;
-  f.ewc = ec;
-  return f;
+  if (!(sa > ea && sb > eb && sc > ec)) return f;
+  const double T = Ax * nx + Ay * ny + Az * nz, pT = mA * n12;  // 8 roundings; P(T) <= mA n1 n2
+  return range_verdict(ray, true, s, T, pT, den, pden, eden, sb, eb, sc, ec);
 }
 
 // The small-grid stage: o, d, a, b, c integer multiples of 2^lo below 2^hi with hi - lo <= 15
@@ -144,13 +192,9 @@ Filtered filter(const Ray<float>& ray, const Triangle<float>& tri) {
 // FMA (T and den exact, one rounding of an exact value keeps its sign; no underflow, see the doc).
 // Answers everything, zeros included; false only when a t or barycentric beyond FLT_MAX is asked.
 bool small_grid(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
-  detail::BitSpan span;
-  span.add(ray.o);
-  span.add(ray.d);
-  span.add(tri.a);
-  span.add(tri.b);
-  span.add(tri.c);
-  if (!span.within(15)) return false;
+  const double grid[15] = {ray.o.x, ray.o.y, ray.o.z, ray.d.x, ray.d.y, ray.d.z, tri.a.x, tri.a.y,
+                           tri.a.z, tri.b.x, tri.b.y, tri.b.z, tri.c.x, tri.c.y, tri.c.z};
+  if (!detail::on_grid(grid, 15, 15)) return false;
   const double ox = ray.o.x, oy = ray.o.y, oz = ray.o.z;
   const double dx = ray.d.x, dy = ray.d.y, dz = ray.d.z;
   const double Ax = tri.a.x - ox, Ay = tri.a.y - oy, Az = tri.a.z - oz;
@@ -222,58 +266,58 @@ bool small_grid(const Ray<float>& ray, const Triangle<float>& tri, unsigned need
 // sign is exact, zeros included, and t, u, v are rounded correctly by exact comparisons with the
 // midpoints of their neighbours. Any inputs (no grid needed); false only when an expansion outgrew
 // its capacity (inputs very far apart in magnitude) or a result is beyond the float range.
-using Ex = detail::Expansion<40>;
-Ex leaf(float p, float q) { return Ex::sum(p, -double(q)); }  // p - q, exactly
-Ex cross_component(const Ex& p1, const Ex& q2, const Ex& p2, const Ex& q1) {  // p1 q2 - p2 q1
+template <class Ex> Ex leaf(float p, float q) { return Ex::sum(p, -double(q)); }  // p - q, exactly
+template <class Ex> Ex cross_component(const Ex& p1, const Ex& q2, const Ex& p2, const Ex& q1) {  // p1 q2 - p2 q1
   Ex r = p1.times(q2);
   r.sub(p2.times(q1));
   return r;
 }
-void cross(const Ex p[3], const Ex q[3], Ex r[3]) {
+template <class Ex> void cross(const Ex p[3], const Ex q[3], Ex r[3]) {
   r[0] = cross_component(p[1], q[2], p[2], q[1]);
   r[1] = cross_component(p[2], q[0], p[0], q[2]);
   r[2] = cross_component(p[0], q[1], p[1], q[0]);
 }
-Ex dot_float(const vec3<float>& d, const Ex x[3]) {  // d.x with float d
+template <class Ex> Ex dot_float(const vec3<float>& d, const Ex x[3]) {  // d.x with float d
   Ex r = x[0].scaled(d.x);
   r.add(x[1].scaled(d.y));
   r.add(x[2].scaled(d.z));
   return r;
 }
-Ex dot(const Ex a[3], const Ex x[3]) {
+template <class Ex> Ex dot(const Ex a[3], const Ex x[3]) {
   Ex r = x[0].times(a[0]);
   r.add(x[1].times(a[1]));
   r.add(x[2].times(a[2]));
   return r;
 }
 
-bool exact_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
-  Ex A[3], B[3], C[3];
+template <int N> bool exact_stage_n(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
+  using Ex = detail::Expansion<N>;
+  // The quick filter's form, exactly: n = e1 x e2, p = d x A (d is float: scalings only),
+  // den = d.n, wb = -p.e2, wc = p.e1, wa = den - wb - wc, T = A.n (the identities of
+  // docs/oracle-filter.md, "Triangle"): one product of two expansions per component of n instead
+  // of the three cross products B x C, C x A, A x B.
+  Ex A[3], e1[3], e2[3];
   for (int i = 0; i < 3; ++i) {
-    A[i] = leaf(tri.a[i], ray.o[i]);
-    B[i] = leaf(tri.b[i], ray.o[i]);
-    C[i] = leaf(tri.c[i], ray.o[i]);
+    A[i] = leaf<Ex>(tri.a[i], ray.o[i]);
+    e1[i] = leaf<Ex>(tri.b[i], tri.a[i]);
+    e2[i] = leaf<Ex>(tri.c[i], tri.a[i]);
   }
-  Ex X[3], Y[3], Z[3];  // B x C, C x A, A x B
-  cross(B, C, X);
-  cross(C, A, Y);
-  cross(A, B, Z);
-  Ex wa = dot_float(ray.d, X), wb = dot_float(ray.d, Y), wc = dot_float(ray.d, Z);
-  Ex den = wa;
-  den.add(wb);
-  den.add(wc);
-  Ex T = dot(A, X);
+  Ex n[3];
+  cross(e1, e2, n);
+  const vec3<float>& d = ray.d;
+  Ex p[3] = {A[2].scaled(d.y), A[0].scaled(d.z), A[1].scaled(d.x)};
+  p[0].sub(A[1].scaled(d.z));
+  p[1].sub(A[2].scaled(d.x));
+  p[2].sub(A[0].scaled(d.y));
+  Ex den = dot_float(d, n), T = dot(A, n);
+  Ex wb = dot(e2, p).negated(), wc = dot(e1, p);
+  Ex wa = den;
+  wa.sub(wb);
+  wa.sub(wc);
   if (den.full || T.full || wb.full || wc.full || wa.full) return false;
   if (den.zero()) {
     // Parallel or zero area: (b - a) x (c - a) == 0 is a zero-area triangle, else the ray is
-    // parallel: in the plane (T = det(a-o, b-o, c-o) = 0) or beside it.
-    Ex e1[3], e2[3], n[3];
-    for (int i = 0; i < 3; ++i) {
-      e1[i] = leaf(tri.b[i], tri.a[i]);
-      e2[i] = leaf(tri.c[i], tri.a[i]);
-    }
-    cross(e1, e2, n);
-    if (n[0].full || n[1].full || n[2].full) return false;
+    // parallel: in the plane (T = det(a-o, b-o, c-o) = A.n = 0) or beside it.
     const bool flat = n[0].zero() && n[1].zero() && n[2].zero();
     ans.cls = (flat || T.zero()) ? Class::degenerate : Class::miss;
     return true;
@@ -323,13 +367,36 @@ bool exact_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned nee
   return true;
 }
 
-}  // namespace
+// The exact rounding of t alone, for the hits that a filter form proved interior but whose t
+// enclosure straddles a float32 rounding boundary (nearly parallel rays: den tiny next to its
+// magnitude sum). T = A.(e1 x e2) and den = d.(e1 x e2) as exact expansions, t rounded by the
+// midpoint comparisons of the exact stage; a quarter of the exact stage's work.
+template <int N> bool exact_t32(const Ray<float>& ray, const Triangle<float>& tri, float& t32) {
+  using Ex = detail::Expansion<N>;
+  Ex A[3], e1[3], e2[3], n[3];
+  for (int i = 0; i < 3; ++i) {
+    A[i] = leaf<Ex>(tri.a[i], ray.o[i]);
+    e1[i] = leaf<Ex>(tri.b[i], tri.a[i]);
+    e2[i] = leaf<Ex>(tri.c[i], tri.a[i]);
+  }
+  cross(e1, e2, n);
+  return detail::round_quotient_f32(dot(A, n), dot_float(ray.d, n), t32);
+}
 
-namespace detail {
+// Capacity 12 first: the stage copies its expansions by value, and most inputs need a few
+// components; an expansion that outgrows 12 reruns the stage with 40 (same answers, same reach).
+bool exact_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
+  Answer a = ans;
+  if (exact_stage_n<12>(ray, tri, need, a)) {
+    ans = a;
+    return true;
+  }
+  return exact_stage_n<40>(ray, tri, need, ans);
+}
 
-bool triangle_filter_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
-  if (need & kF64) return false;  // its enclosures are several double ulps wide: never one double
-  const Filtered f = filter(ray, tri);
+// The answer of a filter verdict: a certain miss or degenerate as it is, a certain interior hit
+// when the asked-for quotients' enclosures round to one float32 each.
+bool answer_from(const Filtered& f, unsigned need, Answer& ans) {
   switch (f.verdict) {
     case Verdict::certain_miss: ans.cls = Class::miss; return true;
     case Verdict::certain_degenerate: ans.cls = Class::degenerate; return true;
@@ -340,6 +407,29 @@ bool triangle_filter_stage(const Ray<float>& ray, const Triangle<float>& tri, un
   if ((need & kUV32) && !(rounds_to_one_float(quotient(f.wb, f.ewb, f.den, f.eden), ans.u32) &&
                           rounds_to_one_float(quotient(f.wc, f.ewc, f.den, f.eden), ans.v32)))
     return false;
+  ans.cls = Class::interior;
+  return true;
+}
+
+}  // namespace
+
+namespace detail {
+
+bool triangle_filter_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
+  if (need & kF64) return false;  // its enclosures are several double ulps wide: never one double
+  return answer_from(quick(ray, tri), need, ans) || answer_from(filter(ray, tri), need, ans);
+}
+bool triangle_quick_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
+  return !(need & kF64) && answer_from(quick(ray, tri), need, ans);
+}
+bool triangle_tight_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
+  return !(need & kF64) && answer_from(filter(ray, tri), need, ans);
+}
+bool triangle_exact_t_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
+  if (need & (kUV32 | kF64)) return false;
+  if (quick(ray, tri).verdict != Verdict::certain_interior && filter(ray, tri).verdict != Verdict::certain_interior)
+    return false;
+  if ((need & kT32) && !(exact_t32<12>(ray, tri, ans.t32) || exact_t32<40>(ray, tri, ans.t32))) return false;
   ans.cls = Class::interior;
   return true;
 }
@@ -361,18 +451,25 @@ Answer triangle(const Ray<float>& ray, const Triangle<float>& tri, unsigned need
     ans.cls = Class::invalid;
     return ans;
   }
-  if (detail::triangle_filter_stage(ray, tri, need, ans)) return ans;
+  // The quick filter, then the small-grid stage (exact, so it may run before the tighter filter:
+  // rays through the edges and vertices of grid triangles end there without paying for filter()),
+  // then the tighter filter. Each answers only what it proves, so the order changes no answer.
+  if (detail::triangle_quick_stage(ray, tri, need, ans)) return ans;
   ans = Answer{};
   ans.filtered = true;
   if (detail::triangle_grid_stage(ray, tri, need, ans)) return ans;
   ans = Answer{};
   ans.filtered = true;
-  if (detail::triangle_exact_stage(ray, tri, need, ans)) {
+  if (detail::triangle_tight_stage(ray, tri, need, ans)) return ans;
+  ans = Answer{};
+  ans.filtered = true;
+  if (detail::triangle_exact_t_stage(ray, tri, need, ans) || detail::triangle_exact_stage(ray, tri, need, ans)) {
     detail::count_exact_stage();
     return ans;
   }
   detail::count_fallback();
-  return trim(detail::triangle_exact_cgal(ray, tri, need), need);
+  ans = trim(detail::triangle_exact_cgal(ray, tri, need), need);
+  return ans;  // one named result on every path: constructed in place (NRVO), never copied
 }
 
 Answer triangle_exact(const Ray<float>& ray, const Triangle<float>& tri) {
