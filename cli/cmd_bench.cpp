@@ -53,6 +53,7 @@ std::vector<std::string> split(const std::string& s) {
 bool run_oracle(const Args& a, std::ostream& os) {
   bench::OracleBenchOptions o;
   o.seed = a.seed;
+  if (a.reps_given) o.repetitions = a.reps;
   for (std::size_t i = 1; i < a.targets.size(); ++i) o.primitives.push_back(a.targets[i]);
   StopOnSignal stop;  // SIGINT/SIGTERM: the families timed so far are written, exit 1
   o.stop = stop.flag();
@@ -210,7 +211,7 @@ void add(CLI::App& root) {
                   "comma-separated families (default: all of the fuzz generators', and for triangles\n"
                   "random_1x64 and random_1x8: the random triangles 64 or 8 to a ray, for the one-ray kernels)");
   add_size(cmd, "--cases", a.cases, 8, io::kMaxBenchCases, "pairs per case set (default 2048, in cache)");
-  add_int(cmd, "--reps", a.reps, 1, io::kMaxBenchReps, "timed repetitions per measurement (default 31; `bench render`: 5)")
+  add_int(cmd, "--reps", a.reps, 1, io::kMaxBenchReps, "timed repetitions per measurement (default 31; `bench render` and `bench oracle`: 5; `bench heightfield`: 3)")
       ->each([](const std::string&) { a.reps_given = true; });
   add_real(cmd, "--min-rep-ms", a.min_rep_ms, 1e-3, io::kMaxBenchRepMs,
            "minimum length of one repetition in ms (default 0.5: short repetitions, so the median skips the ones another process shared)");
