@@ -134,7 +134,7 @@ ISECT_BATCH8_KERNEL unsigned wt_acc_tail(const WtAccSheared<typename B::D4>& A, 
   const D4 dm = to_double(wt_acc_diam4<B>(s, h));
   const D4 q = dm + at * cz;
   const D4 p = asz * dm + at;
-  const auto cert = (p * (q * q)) < (at * abs(det)) * B::splatd4(0x1p16);
+  const auto cert = (p * (q * q)) < (at * abs(det)) * B::splatd4(0x1p17);
   const auto done = fast & cert;
   // accurate::in_range on t: tmin <= t <= tmax and RN_f(t) finite, as t <= thi.
   const auto hit = to_float(done & (t >= tmin) & (t <= thi));

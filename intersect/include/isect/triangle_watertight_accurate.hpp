@@ -12,7 +12,7 @@
 // - t: within one ULP (of T) of the correctly rounded t of the exact ray-plane intersection (flag
 //   kCertifiedT). For T = float the double t (t = T' (Sz r), as in watertight) is kept when the
 //   test of docs/bounds/accurate.md ("watertight_accurate") proves it within one float ULP:
-//       (|Sz| diam + |t|) (diam + |t| |d_kz| 2^-23)^2 < 2^16 |t| |det|,
+//       (|Sz| diam + |t|) (diam + |t| |d_kz| 2^-23)^2 < 2^17 |t| |det|,
 //   diam the triangle's extent (the largest over the axes of max - min of its vertices'
 //   coordinates, in float). It fails for rays grazing the plane (|det| small against diam^2),
 //   origins close to the plane (t small against the triangle's size: self-intersection) and
@@ -55,11 +55,14 @@ template <class T> inline T wt_acc_diam(const Triangle<T>& t) {
 
 // The one-float-ULP test of the double t (docs/bounds/accurate.md, "watertight_accurate"). The
 // per-ray factors: asz = |Sz|, cz = |d_kz| 2^-23 (exact). Strict: false for an infinite or NaN t.
+// 2^17 is the largest power of two the proof supports (it bounds the error by 2^-26.27 |t|, under
+// the one-ULP tolerance K ~ 2^-26; 2^18 would allow 2^-25.2): no input is known that a larger
+// constant would certify wrongly, the proof's worst case needs every rounding at its bound at once.
 inline bool wt_acc_certified(double t, double det, double asz, double cz, double diam) {
   const double at = std::fabs(t);
   const double q = diam + at * cz;
   const double p = asz * diam + at;
-  return p * (q * q) < (at * std::fabs(det)) * 0x1p16;
+  return p * (q * q) < (at * std::fabs(det)) * 0x1p17;
 }
 
 // A hit when x (the unrounded t) passes the range test (accurate::in_range); t is RN_T(x).

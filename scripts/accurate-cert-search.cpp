@@ -1,0 +1,157 @@
+// Searches for inputs at the edge of the accurate triangle rungs' one-ULP certificates
+// (docs/bounds/accurate.md): rays grazing the plane, origins near the plane, tiny triangles far
+// away. For each case it evaluates the rung's double t̂ and the certificate's ratio
+// R = lhs / (|t̂| |det|) (the test is R < C), and the error of t̂ against the plane t in __float128.
+// It prints, per rung, the largest err / R seen (err relative to |t̂|): a constant C' can certify a
+// t̂ off by more than one float ULP (err >= ~2^-26) only on an input with err / R >= 2^-26 / C',
+// so 2^-26 / max(err / R) is the least constant at which the searched inputs could kill a mutant;
+// and it counts the cases certified by 2C that round more than one ULP off. Candidates only (quad
+// is not exact on the most ill-conditioned cases); not part of the build.
+//   g++ -std=c++17 -O2 -ffp-contract=off -Iintersect/include scripts/accurate-cert-search.cpp \
+//       -lquadmath -o /tmp/acs && /tmp/acs [cases]
+#include <quadmath.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "isect/triangle_segura_feito_accurate.hpp"
+#include "isect/triangle_watertight_accurate.hpp"
+
+using namespace isect;
+using Q = __float128;
+
+namespace {
+struct Rng {
+  unsigned long long s;
+  unsigned long long next() {
+    unsigned long long z = (s += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  }
+  double uni() { return double(next() >> 11) * 0x1p-53; }
+  double sym() { return 2 * uni() - 1; }
+};
+
+vec3<double> rvec(Rng& g) { return {g.sym(), g.sym(), g.sym()}; }
+vec3<float> tof(const vec3<double>& v) { return {float(v.x), float(v.y), float(v.z)}; }
+
+// The exact plane t in quad: float inputs, differences exact in quad at these exponent gaps.
+Q plane_t(const Ray<float>& r, const Triangle<float>& t) {
+  const Q ax = t.a.x, ay = t.a.y, az = t.a.z;
+  const Q e1x = Q(t.b.x) - ax, e1y = Q(t.b.y) - ay, e1z = Q(t.b.z) - az;
+  const Q e2x = Q(t.c.x) - ax, e2y = Q(t.c.y) - ay, e2z = Q(t.c.z) - az;
+  const Q nx = e1y * e2z - e1z * e2y, ny = e1z * e2x - e1x * e2z, nz = e1x * e2y - e1y * e2x;
+  const Q fx = ax - r.o.x, fy = ay - r.o.y, fz = az - r.o.z;
+  return (fx * nx + fy * ny + fz * nz) / (Q(r.d.x) * nx + Q(r.d.y) * ny + Q(r.d.z) * nz);
+}
+
+// One ULP: RN_f(x) and RN_f(t) at most one float apart.
+bool within_one(double x, Q t) {
+  const float a = float(x), b = float(double(t));
+  return a == b || std::nextafter(a, b) == b;
+}
+
+struct Stat {
+  double worst = 0;  // max err / R
+  long near = 0, bad2 = 0;
+  Ray<float> wr;
+  Triangle<float> wt;
+  void add(double err, double R, double C, bool ok, const Ray<float>& r, const Triangle<float>& t) {
+    if (!(R > 0) || !std::isfinite(R)) return;
+    if (R < 4 * C) ++near;
+    if (R < 2 * C && !ok) ++bad2;
+    if (err / R > worst) worst = err / R, wr = r, wt = t;
+  }
+  void print(const char* name, double C) const {
+    std::printf("%s: C = 2^%g, cases with R < 4C: %ld, certified by 2C and > 1 ulp off: %ld, max err/R = 2^%.2f "
+                "(a kill needs a constant >= 2^%.2f)\n",
+                name, std::log2(C), near, bad2, std::log2(worst), -26 - std::log2(worst));
+    std::printf("  worst: o %a %a %a d %a %a %a a %a %a %a b %a %a %a c %a %a %a\n", wr.o.x, wr.o.y, wr.o.z, wr.d.x,
+                wr.d.y, wr.d.z, wt.a.x, wt.a.y, wt.a.z, wt.b.x, wt.b.y, wt.b.z, wt.c.x, wt.c.y, wt.c.z);
+  }
+};
+
+void watertight_case(const Ray<float>& ray, const Triangle<float>& tri, Q tq, Stat& st) {
+  using namespace triangle::detail;
+  const Ray<double> r = wt_acc_widen(ray);
+  const WtEdges<double> e = wt_edges(r, wt_acc_widen(tri));
+  const double U = e.U, V = e.V, W = e.W;
+  const double g = wt_max(wt_min(wt_min(U, V), W), -wt_max(wt_max(U, V), W));
+  if (!(g > 0)) return;
+  const Sheared<double>& s = e.s;
+  const double det = (U + V) + W;
+  const double tn = (U * s.az + V * s.bz) + W * s.cz;
+  const double t = tn * (e.sz * (1 / det));
+  const double dkz = wt_at(r.d, wt_axes(r.d).z);
+  const double at = std::fabs(t), diam = double(wt_acc_diam(tri));
+  const double q = diam + at * (std::fabs(dkz) * 0x1p-23), p = std::fabs(e.sz) * diam + at;
+  const double R = p * (q * q) / (at * std::fabs(det));
+  const double err = double(fabsq(Q(t) - tq)) / at;
+  st.add(err, R, 0x1p17, within_one(t, tq), ray, tri);
+}
+
+void segura_case(const Ray<float>& ray, const Triangle<float>& tri, Q tq, Stat& st) {
+  const vec3<double> o(ray.o), d(ray.d);
+  const vec3<double> A = vec3<double>(tri.a) - o, B = vec3<double>(tri.b) - o, C = vec3<double>(tri.c) - o;
+  const vec3<double> BC = glm::cross(B, C);
+  const double wa = glm::dot(d, BC), wb = glm::dot(d, glm::cross(C, A)), wc = glm::dot(d, glm::cross(A, B));
+  if ((wa < 0 || wb < 0 || wc < 0) && (wa > 0 || wb > 0 || wc > 0)) return;
+  const double S = wa + wb + wc;
+  if (S == 0 || !std::isfinite(S)) return;
+  const double t = glm::dot(A, BC) / S;
+  using triangle::detail::sf_acc_max;
+  using triangle::detail::sf_acc_norm_inf;
+  const double M = sf_acc_max(sf_acc_max(sf_acc_norm_inf(A), sf_acc_norm_inf(B)), sf_acc_norm_inf(C));
+  const double d1 = (std::fabs(d.x) + std::fabs(d.y)) + std::fabs(d.z);
+  const double at = std::fabs(t);
+  const double R = (M * M) * (M + at * d1) / (at * std::fabs(S));
+  const double err = double(fabsq(Q(t) - tq)) / at;
+  st.add(err, R, 0x1p21, within_one(t, tq), ray, tri);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  const long n = argc > 1 ? std::atol(argv[1]) : 300000;
+  Rng g{12345};
+  Stat wt, sf;
+  for (long i = 0; i < n; ++i) {
+    const int kind = int(i % 3);
+    // A triangle of size s centred at distance D; s / D from 2^-2 to 2^-40.
+    const double D = std::ldexp(1.0, int(g.uni() * 40) - 10);
+    const double s = D * std::ldexp(1.0, -2 - int(g.uni() * 38));
+    const vec3<double> cen = D * glm::normalize(rvec(g));
+    Triangle<float> tri{tof(cen + s * rvec(g)), tof(cen + s * rvec(g)), tof(cen + s * rvec(g))};
+    const vec3<double> a(tri.a), b(tri.b), c(tri.c);
+    vec3<double> nrm = glm::cross(b - a, c - a);
+    if (!(glm::length(nrm) > 0)) continue;
+    nrm = glm::normalize(nrm);
+    // A target point inside the triangle.
+    double w1 = g.uni(), w2 = g.uni();
+    if (w1 + w2 > 1) w1 = 1 - w1, w2 = 1 - w2;
+    const vec3<double> target = a + w1 * (b - a) + w2 * (c - a);
+    vec3<double> o, d;
+    if (kind == 0) {  // far: origin near 0
+      o = 0.01 * rvec(g);
+      d = target - o;
+    } else if (kind == 1) {  // grazing: the direction nearly in the plane
+      const vec3<double> inplane = glm::normalize(glm::cross(nrm, rvec(g)));
+      const double eps = std::ldexp(1.0, -int(g.uni() * 30));
+      d = inplane + eps * nrm;
+      o = target - s * (1 + 8 * g.uni()) * d;
+    } else {  // origin near the plane, ray to the target
+      const double h = s * std::ldexp(1.0, -int(g.uni() * 30));
+      o = target + s * 4 * rvec(g);
+      o = o - glm::dot(o - a, nrm) * nrm + h * (g.uni() < 0.5 ? 1 : -1) * nrm;
+      d = target - o;
+    }
+    const Ray<float> ray{tof(o), tof(d), 0.0f, INFINITY};
+    const Q tq = plane_t(ray, tri);
+    if (!(fabsq(tq) > 0)) continue;
+    watertight_case(ray, tri, tq, wt);
+    segura_case(ray, tri, tq, sf);
+  }
+  wt.print("watertight_accurate", 0x1p17);
+  sf.print("segura_feito_accurate", 0x1p21);
+}
