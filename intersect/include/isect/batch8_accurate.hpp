@@ -279,7 +279,7 @@ ISECT_BATCH8_KERNEL unsigned segura_feito_accurate(const Rays8& r, const Triangl
   const D m = max(max(max(max(abs(Ax), abs(Ay)), abs(Az)), max(max(abs(Bx), abs(By)), abs(Bz))),
                   max(max(abs(Cx), abs(Cy)), abs(Cz)));
   const D d1 = (abs(dx) + abs(dy)) + abs(dz);
-  const auto cert = ((m * m) * (m + at * d1)) < (at * abs(S)) * B::splatd(0x1p19);
+  const auto cert = ((m * m) * (m + at * d1)) < (at * abs(S)) * B::splatd(0x1p21);
   const auto done = ok & cert;
   // accurate::in_range on t (tmin = -inf, an invalid ray, becomes NaN: it fails).
   const D tmin_d = to_double(select(tmin > B::splat(-INFINITY), B::splat(NAN), tmin));

@@ -9,7 +9,7 @@
 // - t: within one ULP (of T) of the correctly rounded t of the exact ray-plane intersection
 //   (flag kCertifiedT). For T = float the double t = V / S is kept when the test of
 //   docs/bounds/accurate.md ("segura_feito_accurate") proves it within one float ULP:
-//       M^2 (M + |t| |d|_1) < 2^19 |t| |S|,   M = the largest |component| of A, B, C,
+//       M^2 (M + |t| |d|_1) < 2^21 |t| |S|,   M = the largest |component| of A, B, C,
 //   which fails where V / S is ill-conditioned: far from the origin against the triangle's size
 //   (V's terms grow like M^3), grazing rays, origins near the plane. Then, and always for
 //   T = double, t is recomputed by triangle::plane_t_dw (see triangle_plane_t.hpp for its rare
@@ -40,10 +40,12 @@ inline double sf_acc_norm_inf(const vec3<double>& v) {
   return sf_acc_max(sf_acc_max(std::fabs(v.x), std::fabs(v.y)), std::fabs(v.z));
 }
 // The one-float-ULP test of V / S (docs/bounds/accurate.md, "segura_feito_accurate"). Strict:
-// false for an infinite or NaN t.
+// false for an infinite or NaN t. 2^21 is the largest power of two the proof supports (error below
+// 2^-26.24 |t| < K ~ 2^-26; 2^22 would allow 2^-25.24); no input is known that the constant doubled
+// certifies wrongly (the bound adds every rounding's worst case at once).
 inline bool sf_acc_certified(double t, double S, double M, double d1) {
   const double at = std::fabs(t);
-  return (M * M) * (M + at * d1) < (at * std::fabs(S)) * 0x1p19;
+  return (M * M) * (M + at * d1) < (at * std::fabs(S)) * 0x1p21;
 }
 }  // namespace detail
 
