@@ -353,7 +353,7 @@ ISECT_BATCH8_KERNEL unsigned stable_accurate(const Rays8& r, const Spheres8& s, 
                    B::splatd(u);
   const D e_q = ((fd * B::splatd(5 * u)) * sq + e_disc) + (aq * sq) * B::splatd(3 * u);
   const D e_c = (ff + rr) * B::splatd(7 * u);
-  const D k = B::splatd(0x1p-27 - 0x1p-49);
+  const D k = B::splatd(0x1p-26 - 0x1p-44);
   const D qs = aq * sq;
   auto c_near = (e_c * qs + e_q * ac) < (k * ac) * qs;
   auto c_far = e_q < k * qs;
