@@ -3,9 +3,9 @@
 // Precision contract
 // - within_one_ulp<T>(x, e): given x (the value the routine rounds to T, a double) and e >= |t - x|
 //   (a proven bound on its distance from the exact t), true only if RN_T(x) is within one T ULP of
-//   RN_T(t). The test is e <= |x| 2^-(p+2) (1 - 2^-20), p = 24 (float) or 53 (double) significand
-//   bits: then t lies between the two neighbours of RN_T(x), which are at least |x| 2^-(p+1)
-//   away from x on either side (docs/bounds/accurate.md, "The one-ULP test"). For x = 0 it needs
+//   RN_T(t). The test is e <= |x| 2^-(p+2) (1 - 2^-52), p = 24 (float) or 53 (double) significand
+//   bits: then t lies strictly between the two neighbours of f = RN_T(x), which are more than
+//   |x| 2^-(p+2) away from x (docs/bounds/accurate.md, "The one-ULP test"). For x = 0 it needs
 //   e = 0 (then t = 0 exactly). NaN or infinite e or x: false.
 // - in_range<T>(x, tmin, tmax): the rungs' range test, on x rather than on its rounding.
 // - The accurate rungs (triangle watertight_accurate / segura_feito_accurate, sphere
@@ -19,10 +19,12 @@
 
 namespace isect::accurate {
 
-// 2^-(p+2) (1 - 2^-20) for T's p significand bits.
+// 2^-(p+2) (1 - 2^-52) for T's p significand bits: |x| < 2^(k+1) when 2^k <= |RN_T(x)|, so
+// e < 2^(k-p-1), Lemma U's hypothesis; 1 - 2^-52 absorbs the rounding of |x| one_ulp_rel. One ULP
+// alone would allow 2^-p; 2^-(p+2) is also the range contract's 2^-26 (docs/bounds/accurate.md).
 template <class T> constexpr double one_ulp_rel() {
   static_assert(std::is_same_v<T, float> || std::is_same_v<T, double>, "float or double");
-  return (std::is_same_v<T, float> ? 0x1p-26 : 0x1p-55) * (1 - 0x1p-20);
+  return (std::is_same_v<T, float> ? 0x1p-26 : 0x1p-55) * (1 - 0x1p-52);
 }
 
 template <class T> inline bool within_one_ulp(double x, double e) {

@@ -23,7 +23,11 @@
 namespace isect::dw {
 
 constexpr double kU = 0x1p-53;             // unit roundoff of double
-constexpr double kRelErr = 16 * kU * kU;   // bound on every double-word operation's relative error
+// The bound on every double-word operation's relative error: the least power of two above the
+// largest published bound (the division's 15u^2 + 56u^3), so that gamma_dw stays exact to evaluate;
+// halved it would be below the division's and the sum's bounds. No input kills it halved: it sizes
+// only the double-word certificates, whose actual errors are far below the bounds they feed.
+constexpr double kRelErr = 16 * kU * kU;
 // gamma'(n) = n kRelErr / (1 - n kRelErr): n double-word roundings, as gamma(n) for n roundings.
 constexpr double gamma_dw(int n) { return (n * kRelErr) / (1 - n * kRelErr); }
 

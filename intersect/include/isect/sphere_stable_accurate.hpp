@@ -56,8 +56,8 @@ inline StAccCert st_acc_certified(double a, double ff, double ll, double rr, dou
   const double e_disc = ((a * ((32 * lf + 8 * ll) + 0x1p-42 * ff)) + 5 * disc) * u;
   const double e_q = ((fd * (5 * u)) * sq + e_disc) + (aq * sq) * (3 * u);  // (error of q) * sqrt(disc)
   const double e_c = (ff + rr) * (7 * u);
-  // Lemma U's 2^-26 (1 - 2^-20) less the final roundings: a root whose two relative errors sum
-  // below k is within (k + 3u) (1 + 2^-25) < 2^-26 (1 - 2^-20) of its double value (docs/bounds/
+  // Lemma U's 2^-26 (1 - 2^-52) less the final roundings: a root whose two relative errors sum
+  // below k is within (k + 3u) (1 + 2^-25) < 2^-26 (1 - 2^-52) of its double value (docs/bounds/
   // accurate.md, "Why k"); k doubled would exceed it.
   constexpr double k = 0x1p-26 - 0x1p-44;
   const double qs = aq * sq;
