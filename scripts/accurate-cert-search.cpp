@@ -8,12 +8,13 @@
 // and it counts the cases certified by 2C that round more than one ULP off. Candidates only (quad
 // is not exact on the most ill-conditioned cases); not part of the build.
 //   g++ -std=c++17 -O2 -ffp-contract=off -Iintersect/include scripts/accurate-cert-search.cpp \
-//       -lquadmath -o /tmp/acs && /tmp/acs [cases]
+//       -lquadmath -o /tmp/acs && /tmp/acs [cases]   (docs quote 10000000)
 #include <quadmath.h>
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <random>
 
 #include "isect/triangle_segura_feito_accurate.hpp"
 #include "isect/triangle_watertight_accurate.hpp"
@@ -23,14 +24,8 @@ using Q = __float128;
 
 namespace {
 struct Rng {
-  unsigned long long s;
-  unsigned long long next() {
-    unsigned long long z = (s += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  double uni() { return double(next() >> 11) * 0x1p-53; }
+  std::mt19937_64 e;
+  double uni() { return std::uniform_real_distribution<double>(0, 1)(e); }
   double sym() { return 2 * uni() - 1; }
 };
 
@@ -114,7 +109,7 @@ void segura_case(const Ray<float>& ray, const Triangle<float>& tri, Q tq, Stat& 
 
 int main(int argc, char** argv) {
   const long n = argc > 1 ? std::atol(argv[1]) : 300000;
-  Rng g{12345};
+  Rng g{std::mt19937_64(12345)};
   Stat wt, sf;
   for (long i = 0; i < n; ++i) {
     const int kind = int(i % 3);
