@@ -1,6 +1,7 @@
 // Searches for inputs at the edge of the accurate triangle rungs' one-ULP certificates
 // (docs/bounds/accurate.md): rays grazing the plane, origins near the plane, tiny triangles far
-// away. For each case it evaluates the rung's double t̂ and the certificate's ratio
+// away; for stable_accurate, ground spheres seen from near their surface, small far spheres and
+// near-tangent rays. For each case it evaluates the rung's double t̂ and the certificate's ratio
 // R = lhs / (|t̂| |det|) (the test is R < C), and the error of t̂ against the plane t in __float128.
 // It prints, per rung, the largest err / R seen (err relative to |t̂|): a constant C' can certify a
 // t̂ off by more than one float ULP (err >= ~2^-26) only on an input with err / R >= 2^-26 / C',
@@ -16,6 +17,7 @@
 #include <cstdlib>
 #include <random>
 
+#include "isect/sphere_stable_accurate.hpp"
 #include "isect/triangle_segura_feito_accurate.hpp"
 #include "isect/triangle_watertight_accurate.hpp"
 
@@ -53,11 +55,15 @@ struct Stat {
   long near = 0, bad2 = 0;
   Ray<float> wr;
   Triangle<float> wt;
-  void add(double err, double R, double C, bool ok, const Ray<float>& r, const Triangle<float>& t) {
+  template <class Shape> void add(double err, double R, double C, bool ok, const Ray<float>& r, const Shape& t) {
     if (!(R > 0) || !std::isfinite(R)) return;
     if (R < 4 * C) ++near;
     if (R < 2 * C && !ok) ++bad2;
-    if (err / R > worst) worst = err / R, wr = r, wt = t;
+    if (err / R > worst) {
+      worst = err / R;
+      wr = r;
+      if constexpr (std::is_same_v<Shape, Triangle<float>>) wt = t;
+    }
   }
   void print(const char* name, double C) const {
     std::printf("%s: C = 2^%g, cases with R < 4C: %ld, certified by 2C and > 1 ulp off: %ld, max err/R = 2^%.2f "
@@ -105,6 +111,43 @@ void segura_case(const Ray<float>& ray, const Triangle<float>& tri, Q tq, Stat& 
   const double err = double(fabsq(Q(t) - tq)) / at;
   st.add(err, R, 0x1p21, within_one(t, tq), ray, tri);
 }
+// The double roots of stable_accurate and their test's ratios (left side over k, near and far),
+// against the roots in quad.
+void sphere_case(const Ray<float>& ray, const Sphere<float>& sp, Stat& st) {
+  const vec3<double> d(ray.d);
+  const vec3<double> f = vec3<double>(ray.o) - vec3<double>(sp.c);
+  const double a = glm::dot(d, d), b = glm::dot(f, d);
+  const vec3<double> l = f - (b / a) * d;
+  const double ll = glm::dot(l, l), rr = double(sp.r) * double(sp.r);
+  const double disc = a * (rr - ll);
+  if (!(disc > 0)) return;
+  const double ff = glm::dot(f, f), c = ff - rr, sq = std::sqrt(disc);
+  const double q = -(b + std::copysign(sq, b));
+  if (q == 0) return;
+  const double tn = c / q, tf = q / a;
+  // The test's ratios, recomputed from st_acc_certified's quantities (near: (e_c qs + e_q |c|) / (|c| qs)).
+  constexpr double u = 0x1p-53;
+  const double aq = std::fabs(q), ac = std::fabs(c), fd = std::sqrt(ff * a), lf = std::sqrt(ll * ff);
+  const double e_disc = ((a * ((32 * lf + 8 * ll) + 0x1p-42 * ff)) + 5 * disc) * u;
+  const double e_q = ((fd * (5 * u)) * sq + e_disc) + (aq * sq) * (3 * u);
+  const double e_c = (ff + rr) * (7 * u);
+  const double qs = aq * sq;
+  const double k = 0x1p-26 - 0x1p-44;
+  const double Rn = (e_c * qs + e_q * ac) / (ac * qs) / k, Rf = e_q / qs / k;
+  // Quad roots.
+  const Q fx = Q(ray.o.x) - Q(sp.c.x), fy = Q(ray.o.y) - Q(sp.c.y), fz = Q(ray.o.z) - Q(sp.c.z);
+  const Q A = Q(ray.d.x) * ray.d.x + Q(ray.d.y) * ray.d.y + Q(ray.d.z) * ray.d.z;
+  const Q Bq = fx * ray.d.x + fy * ray.d.y + fz * ray.d.z;
+  const Q Cq = (fx * fx + fy * fy + fz * fz) - Q(sp.r) * Q(sp.r);
+  const Q D = Bq * Bq - A * Cq;
+  if (!(D > 0)) return;
+  const Q qq = -(Bq + (Bq < 0 ? -sqrtq(D) : sqrtq(D)));
+  const Q qn = Cq / qq, qf = qq / A;
+  // Match each double root to the quad root of the same formula (c/q near, q/a far).
+  const double en = double(fabsq(Q(tn) - qn)) / std::fabs(tn), ef = double(fabsq(Q(tf) - qf)) / std::fabs(tf);
+  if (c != 0) st.add(en, Rn, 1.0, within_one(tn, qn), ray, sp);
+  st.add(ef, Rf, 1.0, within_one(tf, qf), ray, sp);
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -147,6 +190,34 @@ int main(int argc, char** argv) {
     watertight_case(ray, tri, tq, wt);
     segura_case(ray, tri, tq, sf);
   }
+  Stat sph;  // R in units of k: certified when R < 1
+  for (long i = 0; i < n; ++i) {
+    const int kind = int(i % 3);
+    Sphere<float> sp;
+    vec3<double> o, d;
+    if (kind == 0) {  // ground: radius 2^10..2^30, origin at height R 2^-(0..40)
+      const double R = std::ldexp(1.0, 10 + int(g.uni() * 20));
+      sp = {vec3<float>(0.0f, float(-R), 0.0f), float(R)};
+      const double h = R * std::ldexp(1.0, -int(g.uni() * 40));
+      o = {g.sym() * 10, h, g.sym() * 10};
+      d = glm::normalize(vec3<double>(g.sym(), -g.uni(), g.sym()));
+    } else if (kind == 1) {  // small and far: r / D from 2^-2 to 2^-30
+      const double D = std::ldexp(1.0, int(g.uni() * 40) - 10);
+      const double r = D * std::ldexp(1.0, -2 - int(g.uni() * 28));
+      const vec3<double> cen = D * glm::normalize(rvec(g));
+      sp = {tof(cen), float(r)};
+      o = 0.01 * rvec(g);
+      d = cen + r * g.uni() * glm::normalize(rvec(g)) - o;
+    } else {  // near-tangent: aimed at a point at distance r (1 - 2^-(0..30)) from the centre
+      const double r = std::ldexp(1.0, int(g.uni() * 20) - 10);
+      sp = {tof(r * rvec(g)), float(r)};
+      o = vec3<double>(sp.c) + 8 * r * glm::normalize(rvec(g));
+      vec3<double> side = glm::normalize(glm::cross(o - vec3<double>(sp.c), rvec(g)));
+      d = vec3<double>(sp.c) + r * (1 - std::ldexp(1.0, -int(g.uni() * 30))) * side - o;
+    }
+    sphere_case(Ray<float>{tof(o), tof(d), 0.0f, INFINITY}, sp, sph);
+  }
   wt.print("watertight_accurate", 0x1p17);
   sf.print("segura_feito_accurate", 0x1p21);
+  sph.print("stable_accurate (R in units of k)", 1.0);
 }
