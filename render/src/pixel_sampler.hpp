@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include <tbb/concurrent_hash_map.h>
@@ -23,6 +24,13 @@ template <class T> class PixelSampler {
     G_ = opt_.aa == PixelSampling::adaptive ? 1 << std::clamp(opt_.adaptive_depth, 0, 8) : 1;
     const bool lattice = opt_.aa == PixelSampling::corners || opt_.aa == PixelSampling::adaptive;
     corner_grid_.assign(lattice ? std::size_t(W_ + 1) * (H_ + 1) : 0, dvec3(0.0));
+    // CameraModel::ray's sx of each column's pixel centre, its expression as written there.
+    const CameraModel& c = fr_.cam;
+    column_sx_.resize(std::size_t(std::max(W_, 0)) + 3);  // + 3: a row's last four lanes load in bounds
+    for (int x = 0; x < int(column_sx_.size()); ++x) {
+      const double px = x + 0.5;
+      column_sx_[std::size_t(x)] = (2 * px / c.W - 1) * c.tan_half * c.aspect;
+    }
   }
 
   void set_maps(PixelMaps* maps) { maps_ = maps; }
@@ -40,6 +48,36 @@ template <class T> class PixelSampler {
             std::numeric_limits<T>::infinity()};
   }
 
+  // camera_ray(x0 + k + 0.5, y + 0.5, 0, 0) for k < n (no lens): CameraModel::ray's operations in
+  // its order (sx = ((2 px / W - 1) tan_half) aspect, the column's, computed once; dir = (fwd +
+  // sx right) + sy up), four rays at a time in the SIMD layer's double lanes, one IEEE operation
+  // per lane: the same rays.
+  void camera_row(int x0, int y, int n, Ray<T>* rays) const {
+    using namespace simd8;
+    const CameraModel& c = fr_.cam;
+    if (c.lens || !std::is_same_v<T, float>) {
+      for (int k = 0; k < n; ++k) rays[k] = camera_ray(x0 + k + 0.5, y + 0.5, 0, 0);
+      return;
+    }
+    const double py = y + 0.5;
+    const double sy = (1 - 2 * py / c.H) * c.tan_half;
+    const d4 fx = splatd4(c.fwd.x), fy = splatd4(c.fwd.y), fz = splatd4(c.fwd.z);
+    const d4 rx = splatd4(c.right.x), ry = splatd4(c.right.y), rz = splatd4(c.right.z);
+    const d4 ux = splatd4(sy * c.up.x), uy = splatd4(sy * c.up.y), uz = splatd4(sy * c.up.z);
+    const T o[3] = {T(c.cam.from.x), T(c.cam.from.y), T(c.cam.from.z)};
+    const double* col = column_sx_.data() + x0;
+    for (int k = 0; k < n; k += 4) {
+      const d4 sx = load4(col + k);  // lanes past n: unused
+      alignas(16) float dx[4], dy[4], dz[4];
+      store(dx, to_float((fx + sx * rx) + ux));  // rounded to nearest: T(double), as camera_ray
+      store(dy, to_float((fy + sx * ry) + uy));
+      store(dz, to_float((fz + sx * rz) + uz));
+      for (int i = 0; i < 4 && k + i < n; ++i)
+        rays[k + i] = {vec3<T>(o[0], o[1], o[2]), vec3<T>(T(dx[i]), T(dy[i]), T(dz[i])), T(0),
+                       std::numeric_limits<T>::infinity()};
+    }
+  }
+
   // A tile of eye_sample(x + 0.5, y + 0.5, ...) with primary_only and no lens or time samples (the
   // same rays, counts and colours), in two passes: all closest hits of a row of the tile, then
   // their normal colours. The colour's chain of square roots and divisions then overlaps between
@@ -54,17 +92,24 @@ template <class T> class PixelSampler {
         const int n = std::min(kRow, x1 - xs);
         // The rays first: written well before closest() copies them, so the copy's wide loads
         // find them in the cache rather than waiting on the narrow stores.
-        for (int k = 0; k < n; ++k) rays[k] = camera_ray(xs + k + 0.5, y + 0.5, 0, 0);
+        camera_row(xs, y, n, rays);
         for (int k = 0; k < n; ++k) {
           ++st.pixel_samples;
           ++st.primary;
           hits[k] = fr_.g.closest(rays[k], tau, st.c);
         }
+        dvec3 colour[kRow];
+        if constexpr (std::is_same_v<T, float>) {
+          for (int k = 0; k < n; k += 8) normal_colours8(fr_.g, rays + k, hits + k, std::min(8, n - k), tau, colour + k);
+        } else {
+          for (int k = 0; k < n; ++k)
+            if (hits[k].hit) colour[k] = normal_colour(fr_.g, rays[k], hits[k], glm::normalize(D(rays[k].d)), tau);
+        }
         for (int k = 0; k < n; ++k) {
           dvec3 c = sc_.background;
           if (hits[k].hit) {
             ++st.primary_hits;
-            c = normal_colour(fr_.g, rays[k], hits[k], glm::normalize(D(rays[k].d)), tau);
+            c = colour[k];
           }
           const std::size_t pi = std::size_t(y) * W_ + std::size_t(xs + k);
           res.rgb[3 * pi] = float(c.x); res.rgb[3 * pi + 1] = float(c.y); res.rgb[3 * pi + 2] = float(c.z);
@@ -216,6 +261,7 @@ template <class T> class PixelSampler {
   const StopFlag* stop_;
   int G_ = 1;                       // adaptive lattice points per pixel side
   std::vector<dvec3> corner_grid_;  // corners/adaptive: the (W+1)(H+1) pixel-corner samples
+  std::vector<double> column_sx_;   // CameraModel::ray's sx of each pixel-centre column (primary_tile)
   SharedMap shared_;                // adaptive: refinements on pixel edges
   PixelMaps* maps_ = nullptr;       // per-pixel map counters of the run (maps on)
 };
