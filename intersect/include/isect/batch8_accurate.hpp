@@ -134,7 +134,7 @@ ISECT_BATCH8_KERNEL unsigned wt_acc_tail(const WtAccSheared<typename B::D4>& A, 
   const D4 dm = to_double(wt_acc_diam4<B>(s, h));
   const D4 q = dm + at * cz;
   const D4 p = asz * dm + at;
-  const auto cert = (p * (q * q)) < (at * abs(det)) * B::splatd4(0x1p16);
+  const auto cert = (p * (q * q)) < (at * abs(det)) * B::splatd4(0x1p17);
   const auto done = fast & cert;
   // accurate::in_range on t: tmin <= t <= tmax and RN_f(t) finite, as t <= thi.
   const auto hit = to_float(done & (t >= tmin) & (t <= thi));
@@ -279,7 +279,7 @@ ISECT_BATCH8_KERNEL unsigned segura_feito_accurate(const Rays8& r, const Triangl
   const D m = max(max(max(max(abs(Ax), abs(Ay)), abs(Az)), max(max(abs(Bx), abs(By)), abs(Bz))),
                   max(max(abs(Cx), abs(Cy)), abs(Cz)));
   const D d1 = (abs(dx) + abs(dy)) + abs(dz);
-  const auto cert = ((m * m) * (m + at * d1)) < (at * abs(S)) * B::splatd(0x1p19);
+  const auto cert = ((m * m) * (m + at * d1)) < (at * abs(S)) * B::splatd(0x1p21);
   const auto done = ok & cert;
   // accurate::in_range on t (tmin = -inf, an invalid ray, becomes NaN: it fails).
   const D tmin_d = to_double(select(tmin > B::splat(-INFINITY), B::splat(NAN), tmin));
@@ -353,7 +353,7 @@ ISECT_BATCH8_KERNEL unsigned stable_accurate(const Rays8& r, const Spheres8& s, 
                    B::splatd(u);
   const D e_q = ((fd * B::splatd(5 * u)) * sq + e_disc) + (aq * sq) * B::splatd(3 * u);
   const D e_c = (ff + rr) * B::splatd(7 * u);
-  const D k = B::splatd(0x1p-27 - 0x1p-49);
+  const D k = B::splatd(0x1p-26 - 0x1p-44);
   const D qs = aq * sq;
   auto c_near = (e_c * qs + e_q * ac) < (k * ac) * qs;
   auto c_far = e_q < k * qs;
