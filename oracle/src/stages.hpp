@@ -8,11 +8,8 @@
 
 namespace isect::oracle::detail {
 
-// Triangle (triangle.cpp): the bounded-error double filter (its quick form, its tight form, and
-// the two in turn), the small-grid exact double stage, the exact expansion stage. Valid input only
-// (the public function checks it first).
-bool triangle_quick_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans);
-bool triangle_tight_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans);
+// Triangle (triangle.cpp): the bounded-error double filter, the small-grid exact double stage, the
+// exact expansion stage. Valid input only (the public function checks it first).
 bool triangle_filter_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans);
 bool triangle_grid_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans);
 bool triangle_exact_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans);

@@ -8,8 +8,6 @@
 //    each with a proven bound |x^ - x| <= err_coeff(k) P^, P^ the same expression evaluated with
 //    absolute values. It answers a certain miss, a certain interior hit whose asked-for quotients
 //    round to one float32, and the exactly parallel cases whose magnitude sums are exactly zero.
-//    It runs in two forms: quick() (one cross product fewer and norm bounds on the magnitude sums)
-//    first, and this tight filter() only when the quick form and the small-grid stage are in doubt.
 // 2. The small-grid stage: exact double arithmetic when the inputs share a narrow grid (cheap; the
 //    adversarial edge and vertex cases are built that way).
 // 3. The exact stage: the same quantities as exact expansions of doubles (expansion.hpp): any
@@ -147,44 +145,6 @@ Filtered filter(const Ray<float>& ray, const Triangle<float>& tri) {
   return range_verdict(ray, inside, s, T_of(), pT_of(), den, pden, eden, sb, eb, sc, ec);
 }
 
-// The first, cheaper form of the filter (docs/oracle-filter.md, "Triangle: the quick form"): two
-// weights wb = -(d x A).e2, wc = (d x A).e1 from one cross product, den = d.(e1 x e2) and
-// wa = (den - wb) - wc, with the magnitude sums bounded from above by max and sum norms instead of
-// evaluated term by term. Certain misses and certain interior hits only; any doubt goes on to
-// filter(), whose bounds are tighter, so the two together decide exactly what filter() decides.
-Filtered quick(const Ray<float>& ray, const Triangle<float>& tri) {
-  Filtered f;
-  const double ox = ray.o.x, oy = ray.o.y, oz = ray.o.z;
-  const double dx = ray.d.x, dy = ray.d.y, dz = ray.d.z;
-  const double Ax = tri.a.x - ox, Ay = tri.a.y - oy, Az = tri.a.z - oz;
-  const double e1x = double(tri.b.x) - tri.a.x, e1y = double(tri.b.y) - tri.a.y, e1z = double(tri.b.z) - tri.a.z;
-  const double e2x = double(tri.c.x) - tri.a.x, e2y = double(tri.c.y) - tri.a.y, e2z = double(tri.c.z) - tri.a.z;
-  // Norms of the rounded leaves: max |d_i|, max |A_i|, |e1|_1, |e2|_1.
-  const double md = std::max(std::max(std::fabs(dx), std::fabs(dy)), std::fabs(dz));
-  const double mA = std::max(std::max(std::fabs(Ax), std::fabs(Ay)), std::fabs(Az));
-  const double n1 = (std::fabs(e1x) + std::fabs(e1y)) + std::fabs(e1z);
-  const double n2 = (std::fabs(e2x) + std::fabs(e2y)) + std::fabs(e2z);
-  const double nx = e1y * e2z - e1z * e2y, ny = e1z * e2x - e1x * e2z, nz = e1x * e2y - e1y * e2x;
-  const double den = dx * nx + dy * ny + dz * nz;  // 7 roundings; P(den) <= md n1 n2
-  const double n12 = n1 * n2, pden = md * n12;
-  const double eden = err_coeff(7) * pden;
-  if (!(std::fabs(den) > eden)) return f;
-  const double s = den > 0 ? 1.0 : -1.0;
-  const double px = dy * Az - dz * Ay, py = dz * Ax - dx * Az, pz = dx * Ay - dy * Ax;
-  const double wb = -(px * e2x + py * e2y + pz * e2z), wc = px * e1x + py * e1y + pz * e1z;  // 7 each
-  const double wa = (den - wb) - wc;  // 9 roundings on every monomial of den, wb, wc
-  const double pp = 2 * (md * mA), pb = pp * n2, pc = pp * n1;  // P(wb) <= 2 md mA |e2|_1, etc.
-  const double ea = err_coeff(9) * ((pden + pb) + pc), eb = err_coeff(7) * pb, ec = err_coeff(7) * pc;
-  const double sa = s * wa, sb = s * wb, sc = s * wc;
-  if ((unsigned(sa < -ea) | unsigned(sb < -eb) | unsigned(sc < -ec)) != 0) {
-    f.verdict = Verdict::certain_miss;
-    return f;
-  }
-  if (!(sa > ea && sb > eb && sc > ec)) return f;
-  const double T = Ax * nx + Ay * ny + Az * nz, pT = mA * n12;  // 8 roundings; P(T) <= mA n1 n2
-  return range_verdict(ray, true, s, T, pT, den, pden, eden, sb, eb, sc, ec);
-}
-
 // The small-grid stage: o, d, a, b, c integer multiples of 2^lo below 2^hi with hi - lo <= 15
 // (tmin and tmax may be any floats). In units of 2^lo the leaves are below 2^16, cross-product
 // components below 2^33, weights below 2^50 and den below 2^52: every product and sum above is
@@ -292,7 +252,7 @@ template <class Ex> Ex dot(const Ex a[3], const Ex x[3]) {
 
 template <int N> bool exact_stage_n(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
   using Ex = detail::Expansion<N>;
-  // The quick filter's form, exactly: n = e1 x e2, p = d x A (d is float: scalings only),
+  // The quantities in the form n = e1 x e2, p = d x A, exactly (d is float: scalings only),
   // den = d.n, wb = -p.e2, wc = p.e1, wa = den - wb - wc, T = A.n (the identities of
   // docs/oracle-filter.md, "Triangle"): one product of two expansions per component of n instead
   // of the three cross products B x C, C x A, A x B.
@@ -417,18 +377,11 @@ namespace detail {
 
 bool triangle_filter_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
   if (need & kF64) return false;  // its enclosures are several double ulps wide: never one double
-  return answer_from(quick(ray, tri), need, ans) || answer_from(filter(ray, tri), need, ans);
-}
-bool triangle_quick_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
-  return !(need & kF64) && answer_from(quick(ray, tri), need, ans);
-}
-bool triangle_tight_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
-  return !(need & kF64) && answer_from(filter(ray, tri), need, ans);
+  return answer_from(filter(ray, tri), need, ans);
 }
 bool triangle_exact_t_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
   if (need & (kUV32 | kF64)) return false;
-  if (quick(ray, tri).verdict != Verdict::certain_interior && filter(ray, tri).verdict != Verdict::certain_interior)
-    return false;
+  if (filter(ray, tri).verdict != Verdict::certain_interior) return false;
   if ((need & kT32) && !(exact_t32<12>(ray, tri, ans.t32) || exact_t32<40>(ray, tri, ans.t32))) return false;
   ans.cls = Class::interior;
   return true;
@@ -451,16 +404,13 @@ Answer triangle(const Ray<float>& ray, const Triangle<float>& tri, unsigned need
     ans.cls = Class::invalid;
     return ans;
   }
-  // The quick filter, then the small-grid stage (exact, so it may run before the tighter filter:
-  // rays through the edges and vertices of grid triangles end there without paying for filter()),
-  // then the tighter filter. Each answers only what it proves, so the order changes no answer.
-  if (detail::triangle_quick_stage(ray, tri, need, ans)) return ans;
+  // The filter, then the small-grid stage, then the exact stages: each answers only what it
+  // proves, so the order changes no answer. (The grid test first would cost a random triangle
+  // about half again its time.)
+  if (detail::triangle_filter_stage(ray, tri, need, ans)) return ans;
   ans = Answer{};
   ans.filtered = true;
   if (detail::triangle_grid_stage(ray, tri, need, ans)) return ans;
-  ans = Answer{};
-  ans.filtered = true;
-  if (detail::triangle_tight_stage(ray, tri, need, ans)) return ans;
   ans = Answer{};
   ans.filtered = true;
   if (detail::triangle_exact_t_stage(ray, tri, need, ans) || detail::triangle_exact_stage(ray, tri, need, ans)) {

@@ -155,9 +155,7 @@ TEST_CASE("oracle::triangle stages: each stage's answer is the exact path's, and
           const char* stage;
           bool (*fn)(const Ray<float>&, const Triangle<float>&, unsigned, Answer&);
           std::size_t StageTally::*count;
-        } stages[] = {{"quick filter", od::triangle_quick_stage, &StageTally::filter},
-                      {"filter", od::triangle_filter_stage, &StageTally::filter},
-                      {"tight filter", od::triangle_tight_stage, &StageTally::filter},
+        } stages[] = {{"filter", od::triangle_filter_stage, &StageTally::filter},
                       {"grid", od::triangle_grid_stage, &StageTally::grid},
                       {"exact t", od::triangle_exact_t_stage, &StageTally::exact},
                       {"exact", od::triangle_exact_stage, &StageTally::exact}};
