@@ -4,23 +4,26 @@ set grid
 set key top right opaque box
 set format y '%.0e'
 set xlabel 'ns per (ray, shape) pair (log)'
-set ylabel 'false-miss + false-hit rate (log; 0 drawn at 3.2e-06)'
+set ylabel 'false-miss + false-hit rate (log; 0 drawn at 4e-07)'
 set title 'sphere: what accuracy costs in time (filled: Pareto frontier)'
 set lmargin at screen 0.08
 set rmargin at screen 0.98
 set bmargin at screen 0.08
 set tmargin at screen 0.93
 set xrange [1:39810.7]
-set yrange [1e-06:10]
-set label 1 'stable f32 batch8' at first 2.26089, first 0.05015 left font ',8'
-set label 2 'algebraic f32 scalar' at first 9.1007, first 0.116266 left font ',8'
-set label 3 'geometric f32 scalar' at first 2.96223, first 0.115773 left font ',8'
-set label 4 'algebraic f64 scalar' at first 9.69246, first 0.004918 left font ',8'
-set label 5 'geometric f64 scalar' at first 3.15517, first 0.004918 left font ',8'
-set label 6 'stable f32 scalar' at first 12.5494, first 0.05015 left font ',8'
-set label 7 'stable f64 scalar' at first 13.8667, first 3.2e-05 left font ',8'
-set label 8 'exact_filtered exact peer' at first 140.379, first 3.2e-06 left font ',8'
-set label 9 'exact_unfiltered exact peer' at first 6330.97, first 3.2e-06 left font ',8'
+set yrange [1e-07:10]
+set label 1 'stable f32 batch8' at first 2.16316, first 0.05015 left font ',8'
+set label 2 'stable_accurate f32 batch8' at first 6.48343, first 9e-06 left font ',8'
+set label 3 'algebraic f32 scalar' at first 8.67269, first 0.116266 left font ',8'
+set label 4 'geometric f32 scalar' at first 2.8292, first 0.115773 left font ',8'
+set label 5 'algebraic f64 scalar' at first 9.19788, first 0.004918 left font ',8'
+set label 6 'geometric f64 scalar' at first 3.02424, first 0.004918 left font ',8'
+set label 7 'stable f32 scalar' at first 12.0262, first 0.05015 left font ',8'
+set label 8 'stable f64 scalar' at first 13.2009, first 3.2e-05 left font ',8'
+set label 9 'stable_accurate f32 scalar' at first 26.8955, first 9e-06 left font ',8'
+set label 10 'stable_accurate f64 scalar' at first 67.8639, first 4e-06 left font ',8'
+set label 11 'exact_filtered exact peer' at first 150.141, first 4e-07 left font ',8'
+set label 12 'exact_unfiltered exact peer' at first 4953.29, first 4e-07 left font ',8'
 set terminal pngcairo noenhanced size 1400,900 font ',10'
 set output 'cost-sphere-error.png'
 plot 'cost-sphere-error.dat' index 0 using 1:($3==0?$2:1/0) with points pt 6 ps 1.2 lc rgb '#777777' title 'dominated', \
