@@ -16,22 +16,12 @@
 #include <vector>
 
 #include "isect/hit_point.hpp"
+#include "search_rng.hpp"
 
 using namespace isect;
 using Q = __float128;
 
 namespace {
-struct Rng {
-  unsigned long long s;
-  unsigned long long next() {
-    unsigned long long z = (s += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  double uni() { return double(next() >> 11) * 0x1p-53; }
-  int below(int n) { return int(next() % (unsigned long long)n); }
-};
 
 // A float near a power of two (just above it) or anywhere in its binade, random sign.
 float pick(Rng& g, int emin, int emax) {

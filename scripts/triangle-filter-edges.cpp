@@ -15,10 +15,14 @@
 //     /tmp/tfe [weights|range] [restarts] [seed] [low bits flipped (default 8)] [steps per restart (default 40000)]
 // Output: the best case per restart above 0.2, as `ratio o d a b c tmin` in C99 hex floats.
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <string>
+
+#include "search_rng.hpp"
 
 namespace {
 
@@ -27,17 +31,6 @@ constexpr double err_coeff(int k) {
   return k * u * (1 + 0x1p-20);
 }
 
-struct Rng {
-  unsigned long long s;
-  unsigned long long next() {
-    unsigned long long z = (s += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  double uni() { return double(next() >> 11) * 0x1p-53; }
-  int below(int n) { return int(next() % (unsigned long long)n); }
-};
 
 struct V3 {
   float x, y, z;
