@@ -432,6 +432,32 @@ template <class T> struct Geometry {
     return leaf.best;
   }
 
+  // closest() of two rays, their traversals interleaved (bvh::closest2): the same hits, counters
+  // and records as closest(r0) then closest(r1).
+  void closest2(const Ray<T>& r0, const Ray<T>& r1, T time, Counters& c, PrimHit<T>& h0, PrimHit<T>& h1) const {
+    if (bvh.empty() || node_test == NodeTest::registry) {
+      h0 = closest(r0, time, c);
+      h1 = closest(r1, time, c);
+      return;
+    }
+    const Skip<T> none{};
+    ClosestLeaf l0(*this, r0, time, c, none), l1(*this, r1, time, c, none);
+    T t0 = r0.tmax, t1 = r1.tmax;
+    const bvh::RcpNodes<T, kWidth> n0(r0, bvh, want_form()), n1(r1, bvh, want_form());
+    if (n0.valid()) ++c.rcp_form[int(n0.form)];
+    if (n1.valid()) ++c.rcp_form[int(n1.form)];
+    bvh::Counters bc;
+    bvh::closest2(bvh, n0, t0, l0, bc, n1, t1, l1, bc);
+    c.nodes += bc.nodes;
+    c.box_tests += bc.boxes;
+    h0 = l0.best;  // an invalid ray's walk does not start: no hit
+    h1 = l1.best;
+    if (recorder) {
+      record(r0, false, h0.hit);
+      record(r1, false, h1.hit);
+    }
+  }
+
   // Any hit in [tmin, tmax] (shadow rays): no ordering.
   bool occluded(const Ray<T>& r, T time, Counters& c, const Skip<T>& skip = {}) const {
     if (bvh.empty()) return false;

@@ -76,11 +76,11 @@ template <class T> class PixelSampler {
         // The rays first: written well before closest() copies them, so the copy's wide loads
         // find them in the cache rather than waiting on the narrow stores.
         camera_row(xs, y, n, rays);
-        for (int k = 0; k < n; ++k) {
-          ++st.pixel_samples;
-          ++st.primary;
-          hits[k] = fr_.g.closest(rays[k], tau, st.c);
-        }
+        st.pixel_samples += std::uint64_t(n);
+        st.primary += std::uint64_t(n);
+        int k = 0;
+        for (; k + 1 < n; k += 2) fr_.g.closest2(rays[k], rays[k + 1], tau, st.c, hits[k], hits[k + 1]);
+        if (k < n) hits[k] = fr_.g.closest(rays[k], tau, st.c);
         dvec3 colour[kRow];
         if constexpr (std::is_same_v<T, float>) {
           for (int k = 0; k < n; k += 8) normal_colours8(fr_.g, rays + k, hits + k, std::min(8, n - k), tau, colour + k);

@@ -353,3 +353,78 @@ TEST_CASE("bvh::build: non-finite bounds are refused, no primitives give an empt
   bvh::PrimBounds b{{0, 0, 0}, {1, std::numeric_limits<double>::infinity(), 1}, {0, 0, 0}};
   CHECK_THROWS_AS((bvh::build<float, 4>({b, b, b}, order)), std::invalid_argument);
 }
+
+template <int N> void closest2_as_closest(std::uint64_t seed) {
+  // Two rays' interleaved walks against each ray's own walk: the same leaf calls in the same
+  // order per ray (first, count and the tmax each saw), the same hits, the same counters. Pairs
+  // include invalid rays (NaN direction: no walk) and rays of different node-test forms.
+  Gen g(seed);
+  std::vector<Sphere<float>> sph;
+  std::vector<bvh::PrimBounds> bounds;
+  for (int i = 0; i < 500; ++i) {
+    const Sphere<float> s{g.vec(10), float(std::pow(10.0, -2 + 2.5 * g.unit()))};
+    sph.push_back(s);
+    bvh::PrimBounds b;
+    const double m = double(s.r) * (1 + 1e-6);
+    for (int a = 0; a < 3; ++a) { b.lo[a] = s.c[a] - m; b.hi[a] = s.c[a] + m; b.c[a] = s.c[a]; }
+    bounds.push_back(b);
+  }
+  std::vector<std::uint32_t> order;
+  const bvh::Bvh<float, N> t = bvh::build<float, N>(bounds, order);
+  struct Call { std::uint32_t first, count; float tmax; };
+  auto make_leaf = [&](const Ray<float>& r, std::vector<Call>& calls, float& got) {
+    return [&, r](std::uint32_t first, std::uint32_t count, float& tm) {
+      calls.push_back({first, count, tm});
+      for (std::uint32_t i = first; i < first + count; ++i) {
+        Ray<float> q = r;
+        q.tmax = tm;
+        const SphereHit<float> h = sphere::stable(q, sph[order[i]]);
+        if (h.hit && h.t < got) { got = h.t; tm = h.t; }
+      }
+    };
+  };
+  auto ray = [&] {
+    Ray<float> r{g.vec(g.pick(2) ? 10 : 40), {}, 0, INFINITY};
+    r.d = g.vec(10) - r.o;
+    if (g.pick(8) == 0) r.tmin = -float(g.unit());   // the widening form
+    if (g.pick(10) == 0) r.d.y = std::nanf("");       // invalid: no walk
+    return r;
+  };
+  int pairs = 0, both_hit = 0, invalid = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const Ray<float> r0 = ray(), r1 = ray();
+    std::vector<Call> a0, a1, b0, b1;
+    float g0 = INFINITY, g1 = INFINITY, h0 = INFINITY, h1 = INFINITY;
+    float t0 = r0.tmax, t1 = r1.tmax, u0 = r0.tmax, u1 = r1.tmax;
+    const bvh::RcpNodes<float, N> n0(r0, t), n1(r1, t);
+    bvh::Counters c0, c1, c2;
+    bvh::closest(t, n0, t0, make_leaf(r0, a0, g0), c0);
+    bvh::closest(t, n1, t1, make_leaf(r1, a1, g1), c0);
+    bvh::closest2(t, n0, u0, make_leaf(r0, b0, h0), c1, n1, u1, make_leaf(r1, b1, h1), c2);
+    auto same = [](const std::vector<Call>& x, const std::vector<Call>& y) {
+      if (x.size() != y.size()) return false;
+      for (std::size_t i = 0; i < x.size(); ++i)
+        if (x[i].first != y[i].first || x[i].count != y[i].count || !(x[i].tmax == y[i].tmax)) return false;
+      return true;
+    };
+    CHECK(same(a0, b0));
+    CHECK(same(a1, b1));
+    CHECK(float_bits(g0) == float_bits(h0));
+    CHECK(float_bits(g1) == float_bits(h1));
+    CHECK(float_bits(t0) == float_bits(u0));
+    CHECK(float_bits(t1) == float_bits(u1));
+    CHECK(c0.nodes == c1.nodes + c2.nodes);
+    CHECK(c0.boxes == c1.boxes + c2.boxes);
+    ++pairs;
+    both_hit += g0 < INFINITY && g1 < INFINITY;
+    invalid += !n0.valid() || !n1.valid();
+  }
+  CHECK(pairs == 3000);
+  CHECK(both_hit > 100);
+  CHECK(invalid > 100);
+}
+
+TEST_CASE("bvh::closest2: two interleaved walks are each ray's own closest() walk (4 and 8 wide)") {
+  closest2_as_closest<4>(11);
+  closest2_as_closest<8>(12);
+}

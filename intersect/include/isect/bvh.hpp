@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include "isect/box_slab_rcp.hpp"
@@ -379,16 +380,23 @@ template <class T, int N> ISECT_BVH_INLINE int order(const RcpNodes<T, N>&, cons
 // Closest hit: front to back, the hit children pushed farthest first so the nearest is visited
 // next, tmax shrinking as the leaf tests find hits. leaf(first, count, tmax) tests the leaf's
 // primitives and lowers tmax to a closer hit's t. With a culling node test (RcpNodes) a popped
-// entry beyond tmax is skipped.
-template <class T, int N, class Nodes, class Leaf>
-inline void closest(const Bvh<T, N>& bvh, const Nodes& nt, T& tmax, Leaf&& leaf, Counters& c) {
+// entry beyond tmax is skipped. One walk, a visit per step(): closest() takes the steps of one
+// ray, closest2() interleaves two rays' steps (each ray's visits are its own, in its own order).
+template <class T, int N, class Nodes, class Leaf> struct ClosestWalk {
   using Item = detail::Item<T>;
-  if (bvh.nodes.empty() || !nt.valid()) return;
+  const Bvh<T, N>& bvh;
+  const Nodes& nt;
+  T& tmax;
+  Leaf& leaf;
   Item stack[detail::kStack];
   int sp = 0;
   Item cur{0, 0, -std::numeric_limits<T>::infinity()};
   std::uint64_t visited = 0, boxes = 0;
-  for (;;) {
+  ClosestWalk(const Bvh<T, N>& b, const Nodes& n, T& t, Leaf& l) : bvh(b), nt(n), tmax(t), leaf(l) {}
+  // Whether there is anything to walk (call step() only then).
+  bool start() const { return !bvh.nodes.empty() && nt.valid(); }
+  // Visits cur and moves to the next node or leaf; false when the walk is over.
+  ISECT_BVH_INLINE bool step() {
     ++visited;
     if (cur.count) {
       leaf(cur.ref, cur.count, tmax);
@@ -404,7 +412,7 @@ inline void closest(const Bvh<T, N>& bvh, const Nodes& nt, T& tmax, Leaf&& leaf,
         msk &= msk - 1;
         if (!msk) {
           cur = {n.child[i0], n.count[i0], e[i0]};
-          continue;
+          return true;
         }
         const int i1 = detail::lowest(msk);
         msk &= msk - 1;
@@ -413,24 +421,54 @@ inline void closest(const Bvh<T, N>& bvh, const Nodes& nt, T& tmax, Leaf&& leaf,
           const int nr = swap ? i1 : i0, fr = swap ? i0 : i1;
           stack[sp++] = {n.child[fr], n.count[fr], e[fr]};
           cur = {n.child[nr], n.count[nr], e[nr]};
-          continue;
+          return true;
         }
         int ord[N];
         const int k = order(nt, e, hits, ord);
         for (int j = k - 1; j > 0; --j) stack[sp++] = {n.child[ord[j]], n.count[ord[j]], e[ord[j]]};
         cur = {n.child[ord[0]], n.count[ord[0]], e[ord[0]]};
-        continue;
+        return true;
       }
     }
     do {
-      if (!sp) {
-        c.nodes += visited;
-        c.boxes += boxes;
-        return;
-      }
+      if (!sp) return false;
       cur = stack[--sp];
     } while (Nodes::kCull && cur.entry > tmax);
+    return true;
   }
+  void finish(Counters& c) const {
+    c.nodes += visited;
+    c.boxes += boxes;
+  }
+};
+
+template <class T, int N, class Nodes, class Leaf>
+inline void closest(const Bvh<T, N>& bvh, const Nodes& nt, T& tmax, Leaf&& leaf, Counters& c) {
+  ClosestWalk<T, N, Nodes, std::remove_reference_t<Leaf>> w(bvh, nt, tmax, leaf);
+  if (!w.start()) return;
+  while (w.step()) {
+  }
+  w.finish(c);
+}
+
+// closest() for two rays at once, their steps interleaved: the same visits, leaf calls and
+// results per ray as two closest() calls, in a different order across the two rays. Two
+// independent walks give the core two dependency chains to overlap.
+template <class T, int N, class Nodes, class Leaf0, class Leaf1>
+inline void closest2(const Bvh<T, N>& bvh, const Nodes& nt0, T& tmax0, Leaf0&& leaf0, Counters& c0, const Nodes& nt1,
+                     T& tmax1, Leaf1&& leaf1, Counters& c1) {
+  ClosestWalk<T, N, Nodes, std::remove_reference_t<Leaf0>> w0(bvh, nt0, tmax0, leaf0);
+  ClosestWalk<T, N, Nodes, std::remove_reference_t<Leaf1>> w1(bvh, nt1, tmax1, leaf1);
+  bool r0 = w0.start(), r1 = w1.start();
+  const bool s0 = r0, s1 = r1;
+  while (r0 && r1) {
+    r0 = w0.step();
+    r1 = w1.step();
+  }
+  while (r0) r0 = w0.step();
+  while (r1) r1 = w1.step();
+  if (s0) w0.finish(c0);
+  if (s1) w1.finish(c1);
 }
 
 // Any hit in [tmin, tmax]: no ordering; leaf(first, count) returns true when it found a hit.
