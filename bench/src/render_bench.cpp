@@ -192,6 +192,59 @@ EmbreeRun embree_eye(const EmbreeScene& es, const Scene& sc, int W, int H, int t
   return res;
 }
 
+// The same eye rays as embree_eye, eight consecutive ones of a row at a time through Embree's packet
+// API (rtcIntersect8, a row's last packet with its unused lanes invalid): Embree at its best on
+// coherent rays, a second yardstick beside rtcIntersect1.
+EmbreeRun embree_eye_packets(const EmbreeScene& es, const Scene& sc, int W, int H, int threads) {
+  EmbreeRun res;
+  const CameraModel cam(sc.camera, W, H);
+  if (cam.lens) throw std::invalid_argument("bench render: the eye rows take a pinhole camera");
+  std::vector<std::uint64_t> row_hits(std::size_t(H), 0);
+  tbb::task_arena arena(threads);
+  start_arena_threads(arena);
+  const auto t0 = std::chrono::steady_clock::now();
+  arena.execute([&] {
+    tbb::parallel_for(0, H, [&](int y) {
+      RTCIntersectContext ctx;
+      rtcInitIntersectContext(&ctx);
+      std::uint64_t hits = 0;
+      const float of[3] = {float(cam.cam.from.x), float(cam.cam.from.y), float(cam.cam.from.z)};
+      constexpr int kRow = 64;
+      float dx[kRow], dy[kRow], dz[kRow];
+      for (int x0 = 0; x0 < W; x0 += kRow) {
+        const int n = std::min(kRow, W - x0);
+        cam.centre_dirs_f32(x0, y, n, dx, dy, dz);
+        for (int k0 = 0; k0 < n; k0 += 8) {
+          alignas(32) RTCRayHit8 p;
+          alignas(32) int valid[8];
+          for (int i = 0; i < 8; ++i) {
+            const int k = std::min(k0 + i, n - 1);
+            valid[i] = k0 + i < n ? -1 : 0;
+            p.ray.org_x[i] = of[0]; p.ray.org_y[i] = of[1]; p.ray.org_z[i] = of[2];
+            p.ray.dir_x[i] = dx[k]; p.ray.dir_y[i] = dy[k]; p.ray.dir_z[i] = dz[k];
+            p.ray.tnear[i] = 0.f;
+            p.ray.tfar[i] = INFINITY;
+            p.ray.time[i] = 0.f;
+            p.ray.mask[i] = 0xffffffffu;
+            p.ray.id[i] = 0;
+            p.ray.flags[i] = 0;
+            p.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+            p.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+          }
+          rtcIntersect8(valid, es.scene, &ctx, &p);
+          for (int i = 0; i < 8 && k0 + i < n; ++i) hits += p.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+        }
+      }
+      row_hits[std::size_t(y)] = hits;
+    });
+  });
+  res.trace_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (auto h : row_hits) res.hits += h;
+  res.rays = std::uint64_t(W) * std::uint64_t(H);
+  res.build_s = es.build_s;
+  return res;
+}
+
 // Every recorded ray, closest (rtcIntersect1) or any hit (rtcOccluded1) as the tracer traced it,
 // in blocks of consecutive rays (the tracer's order) spread over the threads.
 EmbreeRun embree_replay(const EmbreeScene& es, const RayLog& log, int threads) {
@@ -273,6 +326,8 @@ struct Row {
   std::uint64_t rays = 0, hits = 0, nodes = 0, tests = 0;
   double ours = 0, embree = 0, cli = 0;  // rays/s (medians): the render, Embree's side, the CLI's render
   double replay = 0;                     // full rows: rays/s of isect's replay of the recorded rays (median)
+  double embree8 = 0;                    // eye rows: Embree's rays/s through rtcIntersect8 packets (median)
+  std::uint64_t embree8_disagree = 0;    // eye rows: |isect's hits - the packets' hits|
   std::uint64_t replay_disagree = 0;
   double ours_build = 0, embree_build = 0;
   std::uint64_t embree_rays = 0, embree_hits = 0, disagree = 0;
@@ -310,7 +365,7 @@ Row run_row(const RowSpec& spec, const RenderBenchOptions& o, const std::string&
 #endif
   // Per repetition: our side, Embree's, then the row's own `isect render` command (a process of
   // its own, as a user runs it), so that all three see the same machine.
-  std::vector<double> ours, theirs, cli, replays;
+  std::vector<double> ours, theirs, theirs8, cli, replays;
   ro.cancel = o.stop;
   for (int i = 0; i < o.reps; ++i) {
     if (o.stop && o.stop->load()) break;
@@ -337,6 +392,11 @@ Row run_row(const RowSpec& spec, const RenderBenchOptions& o, const std::string&
     row.embree_hits = e.hits;
     row.embree_build = e.build_s;
     row.disagree = spec.eye ? std::uint64_t(std::llabs(std::int64_t(row.hits) - std::int64_t(e.hits))) : e.disagree;
+    if (spec.eye) {
+      const EmbreeRun e8 = embree_eye_packets(es, sc, r.width, r.height, o.threads);
+      theirs8.push_back(e8.trace_s > 0 ? double(e8.rays) / e8.trace_s : 0);
+      row.embree8_disagree = std::uint64_t(std::llabs(std::int64_t(row.hits) - std::int64_t(e8.hits)));
+    }
 #endif
     if (!o.isect_binary.empty() && !(o.stop && o.stop->load()))
       cli.push_back(cli_rays_per_second(o.isect_binary, spec, o, dir));
@@ -344,6 +404,7 @@ Row run_row(const RowSpec& spec, const RenderBenchOptions& o, const std::string&
   row.ours = median(ours);
   row.embree = median(theirs);
   row.replay = median(replays);
+  row.embree8 = median(theirs8);
   // A command that failed to run (0) makes the column 0 ("-"), never a median of the others.
   if (!cli.empty() && std::find(cli.begin(), cli.end(), 0.0) == cli.end()) row.cli = median(cli);
   return row;
@@ -404,12 +465,15 @@ int run_render_bench(const RenderBenchOptions& o, std::ostream& out) {
 
   int rc = 0;
   for (const Row& r : rows)
-    if (r.rays && double(r.disagree) > 0.005 * double(r.spec.eye ? r.rays : r.embree_rays)) rc = 1;
+    if (r.rays && (double(r.disagree) > 0.005 * double(r.spec.eye ? r.rays : r.embree_rays) ||
+                   double(r.embree8_disagree) > 0.005 * double(r.rays)))
+      rc = 1;
   auto per_ray = [](std::uint64_t n, const Row& r) { return r.rays ? double(n) / double(r.rays) : 0; };
   const std::string embree = bench::embree_version();
   if (o.format == "csv") {
     out << "row,command,methods,rays,rays_per_s,ns_per_ray,nodes_per_ray,tests_per_ray,embree_rays_per_s,ratio,"
-           "target,met,cli_rays_per_s,hit_disagreements,replay_rays_per_s,render_ratio,replay_disagreements\n";
+           "target,met,cli_rays_per_s,hit_disagreements,replay_rays_per_s,render_ratio,replay_disagreements,"
+           "embree_rtcintersect8_rays_per_s,ratio_rtcintersect8\n";
     for (const Row& r : rows)
       out << r.spec.id << ",\"" << r.command << "\",\"" << r.methods << "\"," << r.rays << ',' << fmt("%.0f", r.ours)
           << ',' << fmt("%.2f", r.ours > 0 ? 1e9 / r.ours : 0) << ',' << fmt("%.2f", per_ray(r.nodes, r)) << ','
@@ -417,7 +481,8 @@ int run_render_bench(const RenderBenchOptions& o, std::ostream& out) {
           << (r.target ? r.target->op + fmt("%.2f", r.target->value) : "") << ','
           << (r.target ? (bench::meets(r.target->op, r.ratio(), r.target->value) ? "yes" : "no") : "") << ','
           << fmt("%.0f", r.cli) << ',' << r.disagree << ',' << fmt("%.0f", r.replay) << ','
-          << fmt("%.3f", r.render_ratio()) << ',' << r.replay_disagree << '\n';
+          << fmt("%.3f", r.render_ratio()) << ',' << r.replay_disagree << ',' << fmt("%.0f", r.embree8) << ','
+          << fmt("%.3f", r.embree8 > 0 ? r.ours / r.embree8 : 0) << '\n';
   } else if (o.format == "json") {
     nlohmann::ordered_json j;
     j["width"] = o.width;
@@ -445,6 +510,10 @@ int run_render_bench(const RenderBenchOptions& o, std::ostream& out) {
       x["cli_rays_per_s"] = r.cli;
       x["hit_disagreements"] = r.disagree;
       if (!r.spec.eye) x["replay_disagreements"] = r.replay_disagree;
+      if (r.spec.eye) {
+        x["embree_rtcintersect8_rays_per_s"] = r.embree8;
+        x["ratio_rtcintersect8"] = r.embree8 > 0 ? r.ours / r.embree8 : 0;
+      }
       j["rows"].push_back(x);
     }
     out << j.dump(1) << "\n";
@@ -454,8 +523,9 @@ int run_render_bench(const RenderBenchOptions& o, std::ostream& out) {
         << " with its defaults (RTC_SCENE_FLAG_NONE). isect render: render::render() with the options of the row's"
            " command, rays/s = rays / trace time as isect render prints it (ns/ray = 1e9 / (rays/s), wall clock over"
            " the threads; nodes and tests per ray from its counters). Eye rows: isect's side is that render (pixel-centre"
-           " eye rays, closest hits, normal colours), Embree's the same eye rays through rtcIntersect1 (ray generation"
-           " included, no colours). Full rows: the render records every ray it traces (eye, shadow, reflection) with"
+           " eye rays, closest hits, normal colours; two rays' traversals interleaved), Embree's the same eye rays through"
+           " rtcIntersect1, one at a time (ray generation included, no colours); the notes give Embree's rtcIntersect8"
+           " packets of eight consecutive eye rays too. Full rows: the render records every ray it traces (eye, shadow, reflection) with"
            " its segment; isect replay (Geometry::closest / occluded) and Embree (rtcIntersect1 / rtcOccluded1) trace"
            " those records as traced, in blocks of 1024 on the same threads, and isect/embree is replay against"
            " Embree (the same ray work); the whole render against Embree's replay is in the notes. isect render (CLI):"
@@ -481,11 +551,15 @@ int run_render_bench(const RenderBenchOptions& o, std::ostream& out) {
       if (!r.spec.eye)
         out << "; the whole render against Embree's replay: " << fmt("%.2f", r.render_ratio())
             << "; replay answers differing from the render's: " << r.replay_disagree;
+      if (r.spec.eye && r.embree8 > 0)
+        out << "; Embree rtcIntersect8 packets: " << fmt("%.3g", r.embree8) << " rays/s, isect against them "
+            << fmt("%.2f", r.ours / r.embree8);
       if (r.disagree) out << "; hits differing from Embree's: " << r.disagree;
+      if (r.embree8_disagree) out << "; hits differing from Embree's packets: " << r.embree8_disagree;
       out << "\n";
     }
   }
-  if (rc) out << "hit counts disagree with Embree's on more than 0.5% of a row's rays\n";
+  if (rc) out << "hit counts disagree with Embree's (rtcIntersect1 or rtcIntersect8) on more than 0.5% of a row's rays\n";
   for (const Row& r : rows)
     if (r.replay_disagree) {
       out << r.spec.id << ": isect's replay answered " << r.replay_disagree << " rays otherwise than the render\n";
