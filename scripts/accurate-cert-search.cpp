@@ -52,25 +52,34 @@ bool within_one(double x, Q t) {
 
 struct Stat {
   double worst = 0;  // max err / R
-  long near = 0, bad2 = 0;
+  long cases = 0, certified = 0, near = 0, bad2 = 0;
   Ray<float> wr;
   Triangle<float> wt;
+  Sphere<float> ws;
+  bool tri = false;
   template <class Shape> void add(double err, double R, double C, bool ok, const Ray<float>& r, const Shape& t) {
     if (!(R > 0) || !std::isfinite(R)) return;
+    ++cases;
+    if (R < C) ++certified;
     if (R < 4 * C) ++near;
     if (R < 2 * C && !ok) ++bad2;
     if (err / R > worst) {
       worst = err / R;
       wr = r;
-      if constexpr (std::is_same_v<Shape, Triangle<float>>) wt = t;
+      if constexpr (std::is_same_v<Shape, Triangle<float>>) wt = t, tri = true;
+      else ws = t;
     }
   }
   void print(const char* name, double C) const {
-    std::printf("%s: C = 2^%g, cases with R < 4C: %ld, certified by 2C and > 1 ulp off: %ld, max err/R = 2^%.2f "
-                "(a kill needs a constant >= 2^%.2f)\n",
-                name, std::log2(C), near, bad2, std::log2(worst), -26 - std::log2(worst));
-    std::printf("  worst: o %a %a %a d %a %a %a a %a %a %a b %a %a %a c %a %a %a\n", wr.o.x, wr.o.y, wr.o.z, wr.d.x,
-                wr.d.y, wr.d.z, wt.a.x, wt.a.y, wt.a.z, wt.b.x, wt.b.y, wt.b.z, wt.c.x, wt.c.y, wt.c.z);
+    std::printf("%s: C = 2^%g, certified %ld of %ld, cases with R < 4C: %ld, certified by 2C and > 1 ulp off: %ld, "
+                "max err/R = 2^%.2f (a kill needs a constant >= 2^%.2f)\n",
+                name, std::log2(C), certified, cases, near, bad2, std::log2(worst), -26 - std::log2(worst));
+    std::printf("  worst: o %a %a %a d %a %a %a", wr.o.x, wr.o.y, wr.o.z, wr.d.x, wr.d.y, wr.d.z);
+    if (tri)
+      std::printf(" a %a %a %a b %a %a %a c %a %a %a\n", wt.a.x, wt.a.y, wt.a.z, wt.b.x, wt.b.y, wt.b.z, wt.c.x, wt.c.y,
+                  wt.c.z);
+    else
+      std::printf(" centre %a %a %a r %a\n", ws.c.x, ws.c.y, ws.c.z, ws.r);
   }
 };
 
@@ -125,14 +134,10 @@ void sphere_case(const Ray<float>& ray, const Sphere<float>& sp, Stat& st) {
   const double q = -(b + std::copysign(sq, b));
   if (q == 0) return;
   const double tn = c / q, tf = q / a;
-  // The test's ratios, recomputed from st_acc_certified's quantities (near: (e_c qs + e_q |c|) / (|c| qs)).
-  constexpr double u = 0x1p-53;
-  const double aq = std::fabs(q), ac = std::fabs(c), fd = std::sqrt(ff * a), lf = std::sqrt(ll * ff);
-  const double e_disc = ((a * ((32 * lf + 8 * ll) + 0x1p-42 * ff)) + 5 * disc) * u;
-  const double e_q = ((fd * (5 * u)) * sq + e_disc) + (aq * sq) * (3 * u);
-  const double e_c = (ff + rr) * (7 * u);
-  const double qs = aq * sq;
-  const double k = 0x1p-26 - 0x1p-44;
+  // The test's ratios from st_acc_certified's own bounds (near: (e_c qs + e_q |c|) / (|c| qs)).
+  const sphere::detail::StAccBounds e = sphere::detail::st_acc_bounds(a, ff, ll, disc, sq, q, c);
+  const double ac = std::fabs(c), qs = e.qs, e_c = e.e_c, e_q = e.e_q;
+  const double k = sphere::detail::StAccConst::k;
   const double Rn = (e_c * qs + e_q * ac) / (ac * qs) / k, Rf = e_q / qs / k;
   // Quad roots.
   const Q fx = Q(ray.o.x) - Q(sp.c.x), fy = Q(ray.o.y) - Q(sp.c.y), fz = Q(ray.o.z) - Q(sp.c.z);

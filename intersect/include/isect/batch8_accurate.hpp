@@ -316,7 +316,6 @@ ISECT_BATCH8_KERNEL unsigned stable_accurate(const Rays8& r, const Spheres8& s, 
   using F = typename B::F;
   using M = typename B::M;
   using D = typename B::D;
-  constexpr double u = 0x1p-53;
   const F zero = B::splat(0.0f);
   const D dz0 = B::splatd(0.0);
   const F fcx = B::load(s.cx), fcy = B::load(s.cy), fcz = B::load(s.cz), frad = B::load(s.r);
@@ -345,16 +344,19 @@ ISECT_BATCH8_KERNEL unsigned stable_accurate(const Rays8& r, const Spheres8& s, 
   const D q = -(b + copysign(sq, b));
   const auto qnz = q != dz0;
   D t0 = c / q, t1 = q / a;
-  // The twin's root test (sphere::detail::st_acc_certified), operation for operation.
+  // The twin's root test (sphere::detail::st_acc_bounds and st_acc_certified, with its constants),
+  // operation for operation.
+  using KC = isect::sphere::detail::StAccConst;
   const D aq = abs(q), ac = abs(c);
   const D fd = sqrt(ff * a);
   const D lf = sqrt(ll * ff);
-  const D e_disc = ((a * ((B::splatd(32) * lf + B::splatd(8) * ll) + B::splatd(0x1p-42) * ff)) + B::splatd(5) * disc) *
-                   B::splatd(u);
-  const D e_q = ((fd * B::splatd(5 * u)) * sq + e_disc) + (aq * sq) * B::splatd(3 * u);
-  const D e_c = (ff + rr) * B::splatd(7 * u);
-  const D k = B::splatd(0x1p-26 - 0x1p-44);
+  const D e_disc = ((a * ((B::splatd(KC::disc_lf) * lf + B::splatd(KC::disc_ll) * ll) + B::splatd(KC::disc_ff) * ff)) +
+                    B::splatd(KC::disc_disc) * disc) *
+                   B::splatd(KC::u);
   const D qs = aq * sq;
+  const D e_q = ((fd * B::splatd(KC::q_fd)) * sq + e_disc) + qs * B::splatd(KC::q_qs);
+  const D e_c = ff * B::splatd(KC::c_ff) + ac * B::splatd(KC::c_c);
+  const D k = B::splatd(KC::k);
   auto c_near = (e_c * qs + e_q * ac) < (k * ac) * qs;
   auto c_far = e_q < k * qs;
   const auto sw = t0 > t1;

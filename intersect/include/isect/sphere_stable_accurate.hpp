@@ -42,26 +42,45 @@ namespace isect::sphere {
 namespace detail {
 
 // The double roots' test (docs/bounds/accurate.md, "stable_accurate"): from the computed a, f.f,
-// l.l, disc, sqrt(disc), q and c, whether the near root c/q and the far root q/a are each within
-// one float ULP. Strict comparisons: false for NaN or infinite values (and for sqrt(disc) = 0).
+// l.l, disc, sqrt(disc), q and c, the bounds e_c >= |c - c_exact| and e_q >= |q - q_exact| sqrt(disc)
+// and whether the near root c/q and the far root q/a are each within one float ULP. Strict
+// comparisons: false for NaN or infinite values (and for sqrt(disc) = 0).
+// The constants, in units of u = 2^-53, are the derived first-order coefficients (18, 5, 243 u and
+// 4 for e_disc, 4 and 2 for e_q, 5 and 1 for e_c) plus 1/4 (2^-45 = 256 u for the 243 u), which
+// covers their higher-order terms and the roundings of this evaluation. Shared with the batched
+// twin (batch8_accurate.hpp), so both perform the same operations.
+// No input makes a halved constant (or k doubled) certify a root more than one ULP off: the test
+// then passes errors below 2^-25 at most, and two ULPs need 2^-24 (the tolerance 2^-26 is kept
+// for the range contract, docs/bounds/accurate.md "Why k").
+struct StAccConst {
+  static constexpr double u = 0x1p-53;
+  static constexpr double disc_lf = 18.25, disc_ll = 5.25, disc_ff = 0x1p-45, disc_disc = 4.25;
+  static constexpr double q_fd = 4.25 * u, q_qs = 2.25 * u;
+  static constexpr double c_ff = 5.25 * u, c_c = 1.25 * u;
+  // Lemma U's 2^-26 (1 - 2^-52) less the final roundings: a root whose two relative errors sum
+  // below k is within (k + 3u) (1 + 2^-25) < 2^-26 (1 - 2^-52) of its double value.
+  static constexpr double k = 0x1p-26 - 0x1p-44;
+};
+struct StAccBounds {
+  double e_c, e_q, qs;  // qs = |q| sqrt(disc): the near test is e_c qs + e_q |c| < k |c| qs
+};
+inline StAccBounds st_acc_bounds(double a, double ff, double ll, double disc, double sq, double q, double c) {
+  using K = StAccConst;
+  const double fd = std::sqrt(ff * a);  // >= |f||d| (1 - 5u): inside the 1/4
+  const double lf = std::sqrt(ll * ff);
+  const double e_disc = ((a * ((K::disc_lf * lf + K::disc_ll * ll) + K::disc_ff * ff)) + K::disc_disc * disc) * K::u;
+  const double qs = std::fabs(q) * sq;
+  const double e_q = ((fd * K::q_fd) * sq + e_disc) + qs * K::q_qs;  // (error of q) * sqrt(disc)
+  const double e_c = ff * K::c_ff + std::fabs(c) * K::c_c;
+  return {e_c, e_q, qs};
+}
 struct StAccCert {
   bool near_ok, far_ok;
 };
-inline StAccCert st_acc_certified(double a, double ff, double ll, double rr, double disc, double sq, double q,
-                                  double c) {
-  constexpr double u = 0x1p-53;
-  const double aq = std::fabs(q), ac = std::fabs(c);
-  const double fd = std::sqrt(ff * a);  // >= |f||d|, up to rounding (inside the constants)
-  const double lf = std::sqrt(ll * ff);
-  const double e_disc = ((a * ((32 * lf + 8 * ll) + 0x1p-42 * ff)) + 5 * disc) * u;
-  const double e_q = ((fd * (5 * u)) * sq + e_disc) + (aq * sq) * (3 * u);  // (error of q) * sqrt(disc)
-  const double e_c = (ff + rr) * (7 * u);
-  // Lemma U's 2^-26 (1 - 2^-52) less the final roundings: a root whose two relative errors sum
-  // below k is within (k + 3u) (1 + 2^-25) < 2^-26 (1 - 2^-52) of its double value (docs/bounds/
-  // accurate.md, "Why k"); k doubled would exceed it.
-  constexpr double k = 0x1p-26 - 0x1p-44;
-  const double qs = aq * sq;
-  return {(e_c * qs + e_q * ac) < (k * ac) * qs, e_q < k * qs};
+inline StAccCert st_acc_certified(double a, double ff, double ll, double disc, double sq, double q, double c) {
+  const StAccBounds e = st_acc_bounds(a, ff, ll, disc, sq, q, c);
+  const double ac = std::fabs(c), k = StAccConst::k;
+  return {(e.e_c * e.qs + e.e_q * ac) < (k * ac) * e.qs, e.e_q < k * e.qs};
 }
 
 // Both roots in double-word arithmetic, ordered, each certified.
@@ -150,7 +169,7 @@ template <class T> SphereHit<T> stable_accurate(const Ray<T>& ray, const Sphere<
     t0 = c / q;
     t1 = q / a;
     if constexpr (std::is_same_v<T, float>) {
-      const detail::StAccCert k = detail::st_acc_certified(a, ff, ll, rr, disc, sq, q, c);
+      const detail::StAccCert k = detail::st_acc_certified(a, ff, ll, disc, sq, q, c);
       c0 = k.near_ok;
       c1 = k.far_ok;
     }
