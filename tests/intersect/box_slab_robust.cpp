@@ -529,3 +529,33 @@ TEST_CASE("box::slab_robust_accurate: the widening covers the far-origin edges (
     CHECK(missed == 0);
   }
 }
+
+// t_exit is never below the exact exit: exits just above a T value (box_widening_cases.hpp,
+// exits_above_a_value), where the exit rounded to nearest falls below the exact one, need the
+// outward step s = u_T (1 + 2 u_T) + 8 u_W, and half of it, or the subnormal term dropped, leaves
+// some below (scripts/mutants.list: "slab_robust_accurate exit step halved", "... subnormal").
+// t_exit d_x - hi has the exact sign of t_exit - exit: exact in double for float, one fma for double.
+TEMPLATE_TEST_CASE("box::slab_robust_accurate: t_exit encloses exits just above a T value (f32 and f64)",
+                   "[box][robust][margin]", float, double) {
+  using T = TestType;
+  const auto cases = test::exits_above_a_value<T>(2000);
+  int below = 0, needs = 0;
+  for (const auto& c : cases) {
+    const BoxHit<T> h = box::slab_robust_accurate(c.ray, c.box);
+    REQUIRE(h.hit);
+    const T d = std::fabs(c.ray.d.x);
+    auto above_exit = [&](T t) { return std::fma(double(t), double(d), -double(c.exit_hi)) >= 0; };
+    if constexpr (std::is_same_v<T, double>)
+      needs += !(std::fma(T(c.exit_hi / d), d, -c.exit_hi) >= 0);  // to nearest: below the exit
+    else
+      needs += !above_exit(T(double(c.exit_hi) / double(d)));
+    INFO(std::hexfloat << "hi " << c.exit_hi << " d " << c.ray.d.x << " t_exit " << h.t_exit);
+    const bool ok = std::is_same_v<T, double> ? std::fma(h.t_exit, d, -c.exit_hi) >= 0 : above_exit(h.t_exit);
+    below += !ok;
+    CHECK(ok);
+    // and at most two ULPs above the exit rounded to nearest
+    CHECK(h.t_exit <= next_up(next_up(T(c.exit_hi / d))));
+  }
+  CHECK(below == 0);
+  CHECK(needs > int(cases.size()) / 4);
+}

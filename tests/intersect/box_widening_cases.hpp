@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <limits>
 #include <random>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -115,6 +116,37 @@ inline std::vector<WideningCase<double>> range_end_wide(std::uint64_t seed, int 
     }
     out.push_back(c);
   }
+  return out;
+}
+
+// exits_above_a_value: slab_robust_accurate's t_exit step (box_slab_robust_accurate.hpp,
+// detail::exit_step). A ray from 0 along +x or -x leaves the box [-1, 1]^3, stretched to hi along
+// its direction, at the exit hi / |d_x|, with |d_x| = 1 + j ulp(1) and hi = 3 + k ulp(3): quotients
+// just below 3 that often lie just above a T value, so that the exit rounded to nearest is below
+// the exact one and t_exit needs nearly the whole step of half a spacing. In float, also subnormal
+// exits, hi = (1 + j) 2^-140 over d_x = 1 - 2^-24, where only the added smallest subnormal lifts
+// the rounded exit above the exact one. The exit's position along x: exit_hi (a T value).
+template <class T> struct ExitCase {
+  Ray<T> ray;
+  Box<T> box;
+  T exit_hi;  // the exact exit is exit_hi / |d_x|
+};
+template <class T> std::vector<ExitCase<T>> exits_above_a_value(int n) {
+  constexpr T eps = std::numeric_limits<T>::epsilon();
+  std::vector<ExitCase<T>> out;
+  auto add = [&](T hi, T d, bool backwards) {
+    ExitCase<T> c;
+    c.ray = {{0, 0, 0}, {backwards ? -d : d, 0, 0}, 0, std::numeric_limits<T>::infinity()};
+    c.box = {{-1, -1, -1}, {1, 1, 1}};
+    if (backwards) c.box.lo.x = -hi;
+    else c.box.hi.x = hi;
+    c.exit_hi = hi;
+    out.push_back(c);
+  };
+  for (int j = 1; int(out.size()) < n; ++j)
+    for (int k = 0; k < 4; ++k) add(T(3) + T(k) * T(2) * eps, T(1) + T(j) * eps, (j + k) % 2 == 1);
+  if constexpr (std::is_same_v<T, float>)
+    for (int j = 0; j < 64; ++j) add(float(1 + j) * 0x1p-140f, 1.0f - 0x1p-24f, j % 2 == 1);
   return out;
 }
 

@@ -418,7 +418,7 @@ ISECT_BATCH8_KERNEL unsigned slab_robust_accurate(const Rays8& r, const Boxes8& 
   F t = to_float(best);
   const F fmax = B::splat(std::numeric_limits<float>::max());
   t = select(t <= fmax, fmax, t);
-  const D up = exit + (abs(exit) * B::splatd(double(std::numeric_limits<float>::epsilon())) +
+  const D up = exit + (abs(exit) * B::splatd(isect::box::detail::exit_step<float, double>()) +
                        B::splatd(double(std::numeric_limits<float>::denorm_min())));
   F te = to_float(up);
   te = select(te > ftmax, te, ftmax);  // if (t_exit > tmax) t_exit = tmax
