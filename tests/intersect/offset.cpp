@@ -78,14 +78,23 @@ TEST_CASE("offset_point_rtg6: integer ULP steps away from 0, fixed steps near 0"
 // wrong side of the surface by just under the offset (95 %) must come out on the right side. Away
 // from 0 the offset is int(int_scale n_c) ULPs of p_c; below |p_c| = origin it is float_scale n_c;
 // and between origin / 2 and origin the fixed step is far larger than the ULP step would be (256
-// ULPs of 1/40 is 2^-22, the fixed step 2^-16), so halving any of the three leaves such points on
-// the wrong side (scripts/mutants.list).
-TEST_CASE("offset_point_rtg6: errors just under the offset are corrected, in each of its regimes", "[offset]") {
-  // The paper's constants as the contract states them (offset.hpp), not read from the header: the
-  // errors are sized by what the offset must cover.
-  struct {
-    double int_scale = 256, float_scale = 0x1p-16, origin = 1.0 / 32;
-  } const K;
+// ULPs of 1/40 is 2^-22 in float, 2^-50 in double; the fixed step 2^-16, 2^-45), so halving any of
+// the three, in float or in double, leaves such points on the wrong side (scripts/mutants.list).
+namespace {
+// The paper's constants as the contract states them (offset.hpp), not read from the header: the
+// errors are sized by what the offset must cover.
+template <class T> struct Rtg6Paper;
+template <> struct Rtg6Paper<float> {
+  static constexpr double int_scale = 256, float_scale = 0x1p-16, origin = 1.0 / 32;
+};
+template <> struct Rtg6Paper<double> {
+  static constexpr double int_scale = 256, float_scale = 0x1p-45, origin = 1.0 / 32;
+};
+}  // namespace
+TEMPLATE_TEST_CASE("offset_point_rtg6: errors just under the offset are corrected, in each of its regimes",
+                   "[offset]", float, double) {
+  using T = TestType;
+  using K = Rtg6Paper<T>;
   Rng rng(8086);
   int cases[3] = {0, 0, 0};
   for (int k = 0; k < 3000; ++k) {
@@ -93,33 +102,34 @@ TEST_CASE("offset_point_rtg6: errors just under the offset are corrected, in eac
     glm::dvec3 w;
     do w = glm::dvec3(rng.uni(-1, 1), rng.uni(-1, 1), rng.uni(-1, 1));
     while (glm::length(w) < 0.2 || glm::length(w) > 1);
-    const vec3<float> n(glm::normalize(w));
-    vec3<float> x, p;  // the exact surface point and the computed one, off by 95 % of the offset
+    const vec3<T> n(glm::normalize(w));
+    vec3<T> x, p;  // the exact surface point and the computed one, off by 95 % of the offset
     for (int c = 0; c < 3; ++c) {
       const double sign = rng.uni(-1, 1) < 0 ? -1 : 1;
       const double mag = regime == 0 ? std::pow(2.0, rng.uni(-5, 10)) : regime == 1 ? rng.uni(0, 1.0 / 64) : rng.uni(1.0 / 63, 1.0 / 33);
-      x[c] = float(sign * mag);
+      x[c] = T(sign * mag);
       if (regime == 0) {
-        const int steps = int(K.int_scale * n[c]);  // rtg6 moves x[c] by `steps` ULPs towards n
+        const int steps = int(K::int_scale * n[c]);  // rtg6 moves x[c] by `steps` ULPs towards n
         p[c] = detail::step_ulps(x[c], -std::int64_t(std::trunc(0.95 * steps)));
       } else {
-        p[c] = float(double(x[c]) - 0.95 * K.float_scale * double(n[c]));
+        p[c] = T(double(x[c]) - 0.95 * K::float_scale * double(n[c]));
       }
     }
     if (regime != 0) {  // the fixed regime holds only while every component stays below origin
       bool ok = true;
-      for (int c = 0; c < 3; ++c) ok = ok && std::fabs(p[c]) < K.origin && std::fabs(x[c]) < K.origin;
+      for (int c = 0; c < 3; ++c) ok = ok && std::fabs(p[c]) < K::origin && std::fabs(x[c]) < K::origin;
       if (!ok) continue;
     }
-    const vec3<float> q = offset_point_rtg6(p, n);
+    const vec3<T> q = offset_point_rtg6(p, n);
     // The offset is per component: each must end on n's side of x (the error and the step are
     // both along n_c), so the point is on the right side of any surface through x with normal n.
-    // Fixed steps far below an ULP of x are rounding noise in both p and q: not checked.
+    // Fixed steps far below an ULP of x are rounding noise in both p and q: not checked. (The
+    // sign of a rounded difference or product is exact, so the checks are exact in double too.)
     double side = 0;
     for (int c = 0; c < 3; ++c) {
-      if (regime == 0 && int(K.int_scale * n[c]) == 0) continue;  // no step: nothing to check
+      if (regime == 0 && int(K::int_scale * n[c]) == 0) continue;  // no step: nothing to check
       const double ulp = double(next_up(std::fabs(x[c]))) - std::fabs(x[c]);
-      if (regime != 0 && std::fabs(K.float_scale * n[c]) < 64 * ulp) continue;
+      if (regime != 0 && std::fabs(K::float_scale * n[c]) < 64 * ulp) continue;
       INFO("regime " << regime << " component " << c << std::hexfloat << " x " << x[c] << " p " << p[c] << " q "
                      << q[c] << " n " << n[c]);
       CHECK((double(q[c]) - double(x[c])) * double(n[c]) > 0);

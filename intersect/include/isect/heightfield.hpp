@@ -23,7 +23,7 @@
 //   of the inputs, evaluated exactly with error-free transformations (TwoSum; TwoProduct via
 //   std::fma — the FMA is used only to get the exact rounding error of a product) and a
 //   Shewchuk-style expansion, all in double, behind a floating-point filter that answers only
-//   when the rounded value is farther from 0 than 16u times its terms' magnitude. Exact for every finite float input (float products
+//   when the rounded value is farther from 0 than 8u times its terms' magnitude. Exact for every finite float input (float products
 //   and their error terms stay far inside double's range); for double input exact as long as no
 //   partial product overflows or underflows (magnitudes roughly within 1e-140 .. 1e140).
 // - No division by a zero direction component: dx == 0 or dy == 0 are separate branches.
@@ -172,12 +172,17 @@ struct SymTime {
   double value;
 };
 
-// A floating-point filter in front of every exact sign: the double evaluation's error is at most
-// gamma(6) of the magnitude sum of its terms (three roundings for a line offset X_i - o, two more
-// for a product and a difference); 2^-49 = 16u is a safe margin above that. When the value is
-// within the margin (ties, near-ties, or magnitudes near underflow) the exact expansion decides.
+// A floating-point filter in front of every exact sign. The double evaluation's error is at most
+// gamma(k) times the exact magnitude sum of its terms: k = 3 for a line offset X_i - o
+// ((base + RN(i step)) - o), 4 for an offset against a time (one more product and difference), 5
+// for the cross test ax dy - ay dx (a product and the difference); the magnitude itself is
+// computed with at most 5 roundings of non-negative terms, (1 - u)^5. 2^-50 = 8u covers
+// 5u (1 + 5u) (1 - u)^-5 with room, and is exact to apply. Halved (4u) it would fail only where
+// the cross test's five roundings reach over 4/5 of their summed worst case at once: no such input
+// is known, so no test kills it (docs/mutants.md). When the value is within the bound (ties,
+// near-ties, or magnitudes near underflow) the exact expansion decides.
 inline int filtered_sign(double value, double magnitude) {
-  const double bound = magnitude * 0x1p-49;
+  const double bound = magnitude * 0x1p-50;
   if (!(bound > 0x1p-900) || !std::isfinite(bound) || !std::isfinite(value)) return 2;  // undecided
   if (value > bound) return 1;
   if (value < -bound) return -1;
