@@ -96,10 +96,10 @@ void watertight_case(const Ray<float>& ray, const Triangle<float>& tri, Q tq, St
   const double t = tn * (e.sz * (1 / det));
   const double dkz = wt_at(r.d, wt_axes(r.d).z);
   const double at = std::fabs(t), diam = double(wt_acc_diam(tri));
-  const double q = diam + at * (std::fabs(dkz) * 0x1p-23), p = std::fabs(e.sz) * diam + at;
+  const double q = diam + at * (std::fabs(dkz) * kWtAccFar), p = std::fabs(e.sz) * diam + at;
   const double R = p * (q * q) / (at * std::fabs(det));
   const double err = double(fabsq(Q(t) - tq)) / at;
-  st.add(err, R, 0x1p17, within_one(t, tq), ray, tri);
+  st.add(err, R, kWtAccCert, within_one(t, tq), ray, tri);
 }
 
 void segura_case(const Ray<float>& ray, const Triangle<float>& tri, Q tq, Stat& st) {
@@ -118,7 +118,7 @@ void segura_case(const Ray<float>& ray, const Triangle<float>& tri, Q tq, Stat& 
   const double at = std::fabs(t);
   const double R = (M * M) * (M + at * d1) / (at * std::fabs(S));
   const double err = double(fabsq(Q(t) - tq)) / at;
-  st.add(err, R, 0x1p21, within_one(t, tq), ray, tri);
+  st.add(err, R, triangle::detail::kSfAccCert, within_one(t, tq), ray, tri);
 }
 // The double roots of stable_accurate and their test's ratios (left side over k, near and far),
 // against the roots in quad.
@@ -222,7 +222,7 @@ int main(int argc, char** argv) {
     }
     sphere_case(Ray<float>{tof(o), tof(d), 0.0f, INFINITY}, sp, sph);
   }
-  wt.print("watertight_accurate", 0x1p17);
-  sf.print("segura_feito_accurate", 0x1p21);
+  wt.print("watertight_accurate", triangle::detail::kWtAccCert);
+  sf.print("segura_feito_accurate", triangle::detail::kSfAccCert);
   sph.print("stable_accurate (R in units of k)", 1.0);
 }

@@ -66,7 +66,7 @@ struct WatertightAccurateOneRay {
     sx = w.sx; sy = w.sy; sz = w.sz;
     ox = w.ox; oy = w.oy; oz = w.oz;
     asz = std::fabs(w.sz);
-    cz = std::fabs(td::wt_at(rd.d, w.k.z)) * 0x1p-23;
+    cz = std::fabs(td::wt_at(rd.d, w.k.z)) * td::kWtAccFar;
     bx = a * w.k.x; by = a * w.k.y; bz = a * w.k.z;
     thi = kBelowFloatOverflow < double(r.tmax) ? kBelowFloatOverflow : double(r.tmax);
     valid = valid_ray_bitwise(r);
@@ -134,7 +134,7 @@ ISECT_BATCH8_KERNEL unsigned wt_acc_tail(const WtAccSheared<typename B::D4>& A, 
   const D4 dm = to_double(wt_acc_diam4<B>(s, h));
   const D4 q = dm + at * cz;
   const D4 p = asz * dm + at;
-  const auto cert = (p * (q * q)) < (at * abs(det)) * B::splatd4(0x1p17);
+  const auto cert = (p * (q * q)) < (at * abs(det)) * B::splatd4(isect::triangle::detail::kWtAccCert);
   const auto done = fast & cert;
   // accurate::in_range on t: tmin <= t <= tmax and RN_f(t) finite, as t <= thi.
   const auto hit = to_float(done & (t >= tmin) & (t <= thi));
@@ -179,7 +179,7 @@ ISECT_BATCH8_KERNEL unsigned watertight_accurate(const Rays8& r, const Triangles
   const D pax = to_double(cx(ax, ay)), pay = to_double(cy(ay, az)), paz = to_double(cz(ax, ay, az));
   const D pbx = to_double(cx(bx, by)), pby = to_double(cy(by, bz)), pbz = to_double(cz(bx, by, bz));
   const D pcx = to_double(cx(cx_, cy_)), pcy = to_double(cy(cy_, cz_)), pcz = to_double(cz(cx_, cy_, cz_));
-  const D acz = abs(dkz) * B::splatd(0x1p-23);
+  const D acz = abs(dkz) * B::splatd(isect::triangle::detail::kWtAccFar);
   // tmin = -inf would pass t >= tmin: such lanes get tmin = NaN, which fails it (the twin misses).
   const D tmin_d = to_double(select(tmin > B::splat(-INFINITY), B::splat(NAN), tmin));
   const D thi = min(B::splatd(kBelowFloatOverflow), to_double(tmax));  // NaN tmax stays NaN
@@ -279,7 +279,7 @@ ISECT_BATCH8_KERNEL unsigned segura_feito_accurate(const Rays8& r, const Triangl
   const D m = max(max(max(max(abs(Ax), abs(Ay)), abs(Az)), max(max(abs(Bx), abs(By)), abs(Bz))),
                   max(max(abs(Cx), abs(Cy)), abs(Cz)));
   const D d1 = (abs(dx) + abs(dy)) + abs(dz);
-  const auto cert = ((m * m) * (m + at * d1)) < (at * abs(S)) * B::splatd(0x1p21);
+  const auto cert = ((m * m) * (m + at * d1)) < (at * abs(S)) * B::splatd(isect::triangle::detail::kSfAccCert);
   const auto done = ok & cert;
   // accurate::in_range on t (tmin = -inf, an invalid ray, becomes NaN: it fails).
   const D tmin_d = to_double(select(tmin > B::splat(-INFINITY), B::splat(NAN), tmin));

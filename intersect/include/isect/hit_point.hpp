@@ -130,6 +130,8 @@ template <class T> SurfacePoint<T> patch_point(const Patch<T>& pt, T u, T v) {
   // first part's evaluation (a product, a sum, the product by the constant and the last sum) loses
   // (1 - u)^4, covered by 2u (1 + 8u); the second's (m_q's three sums, two products, the last sum)
   // (1 - u)^6, covered by 3u (1 + 16u) >= gamma(3) (1 - u)^-6. Both constants are exact in T.
+  // Both halved, pinned patches are turned beyond the bound (tests/oracle/hit_point_edges.cpp);
+  // either one halved alone, no known input is (docs/mutants.md).
   constexpr T c2 = T(2) * unit_roundoff<T>() * (T(1) + T(8) * unit_roundoff<T>());
   constexpr T c3 = T(3) * unit_roundoff<T>() * (T(1) + T(16) * unit_roundoff<T>());
   auto derivative_error = [&](const vec3<T>& e, T w) {

@@ -185,7 +185,9 @@ template <class T> vec3<T> offset_point_error_bound(const SurfacePoint<T>& sp, c
   if (sigma < T(0.25)) {
     // The exact normal N is within 2 sigma of n: (po - X).N >= d n.N - sum |N_c| e_c, with
     // n.N >= 1 - 2 sigma^2 and sum |N_c| e_c <= sum |n_c| e_c + 2 sigma |e|; the extra ULP of the
-    // rounding away moves po by at most |ulp| in a direction within 2 sigma of n.
+    // rounding away moves po by at most |ulp| in a direction within 2 sigma of n. (2 sigma is
+    // room: |n - N| <= 2 sin(theta / 2) <= 1.0081 sigma for sigma < 1/4, plus |n|'s own rounding;
+    // halved, the term is short only by O(u) of d, inside p_error's slack: no input tells.)
     const T proj = glm::dot(vabs(n), e);
     const T d0 = (proj + T(2) * sigma * (le + lu)) / (T(1) - T(2) * sigma * sigma);
     // The surface comes within curvature * rho^2 of X's tangent plane, rho <= |e| + d0 + |ulp|.
@@ -206,6 +208,8 @@ template <class T> vec3<T> offset_point_error_bound(const SurfacePoint<T>& sp, c
   vec3<T> r;
   for (int c = 0; c < 3; ++c) {
     const T m = p[c] + d * n[c];
+    // Away from p: covers the rounding of m (half an ULP; without it no known input lands short,
+    // p_error's slack covers it in practice, docs/mutants.md).
     r[c] = n[c] > T(0) ? next_up(m) : n[c] < T(0) ? next_down(m) : m;
     if (!std::isfinite(r[c])) r[c] = p[c];
   }

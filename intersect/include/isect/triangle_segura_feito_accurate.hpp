@@ -42,10 +42,13 @@ inline double sf_acc_norm_inf(const vec3<double>& v) {
 // The one-float-ULP test of V / S (docs/bounds/accurate.md, "segura_feito_accurate"). Strict:
 // false for an infinite or NaN t. 2^21 is the largest power of two the proof supports (error below
 // 2^-26.24 |t| < K ~ 2^-26; 2^22 would allow 2^-25.24); no input is known that the constant doubled
-// certifies wrongly (the bound adds every rounding's worst case at once).
+// certifies wrongly (the bound adds every rounding's worst case at once), and none could: doubled,
+// the proven error stays below 2^-25, and a t rounded more than one ULP off is 2^-24 away. Read
+// by the batched twin too.
+constexpr double kSfAccCert = 0x1p21;
 inline bool sf_acc_certified(double t, double S, double M, double d1) {
   const double at = std::fabs(t);
-  return (M * M) * (M + at * d1) < (at * std::fabs(S)) * 0x1p21;
+  return (M * M) * (M + at * d1) < (at * std::fabs(S)) * kSfAccCert;
 }
 }  // namespace detail
 

@@ -58,11 +58,16 @@ template <class T> inline T wt_acc_diam(const Triangle<T>& t) {
 // 2^17 is the largest power of two the proof supports (it bounds the error by 2^-26.27 |t|, under
 // the one-ULP tolerance K ~ 2^-26; 2^18 would allow 2^-25.2): no input is known that a larger
 // constant would certify wrongly, the proof's worst case needs every rounding at its bound at once.
+// And none could: doubled, the proven error stays below 2^-25 and a t rounded more than one ULP off
+// is 2^-24 away (docs/bounds/accurate.md, "The one-ULP test"). kWtAccFar = 2^-23 is q's weight
+// of |t| |d_kz|, the shear's share of M; halved, the implied bounds on ŵ^2 and ε double at most, and
+// the error bound with them. Both constants are read by the batched twin too.
+constexpr double kWtAccCert = 0x1p17, kWtAccFar = 0x1p-23;
 inline bool wt_acc_certified(double t, double det, double asz, double cz, double diam) {
   const double at = std::fabs(t);
   const double q = diam + at * cz;
   const double p = asz * diam + at;
-  return p * (q * q) < (at * std::fabs(det)) * 0x1p17;
+  return p * (q * q) < (at * std::fabs(det)) * kWtAccCert;
 }
 
 // A hit when x (the unrounded t) passes the range test (accurate::in_range); t is RN_T(x).
@@ -114,7 +119,7 @@ template <class T> TriangleHit<T> watertight_accurate(const Ray<T>& ray, const T
   if (!finite) return detail::wt_acc_slow(ray, tri);
   if constexpr (std::is_same_v<T, float>) {
     const double dkz = detail::wt_at(r.d, detail::wt_axes(r.d).z);
-    if (detail::wt_acc_certified(t, det, std::fabs(e.sz), std::fabs(dkz) * 0x1p-23, double(detail::wt_acc_diam(tri))))
+    if (detail::wt_acc_certified(t, det, std::fabs(e.sz), std::fabs(dkz) * detail::kWtAccFar, double(detail::wt_acc_diam(tri))))
       return detail::wt_acc_result(ray, t, T(t), V * inv, W * inv);
   }
   const PlaneT<T> p = detail::wt_acc_refined_t(ray, tri, t);
