@@ -215,27 +215,19 @@ TEST_CASE("batch8::box::slab_robust_accurate: hits every far-origin edge, as its
 }
 
 // The exits just above a float (box_widening_cases.hpp): every lane's t_exit encloses the exact exit,
-// as its twin's (scripts/mutants.list: "batch8 slab_robust_accurate exit step dropped").
+// as its twin's (scripts/mutants.list: "batch8 slab_robust_accurate exit step halved", "... without its
+// subnormal term").
 TEST_CASE("batch8::box::slab_robust_accurate: t_exit encloses exits just above a float, as its twin") {
   INFO("simd8 backend: " << isect::simd8::backend_name());
-  const auto cases = isect::test::exits_above_a_value<float>(2000);
   int below = 0, differ = 0;
-  for (std::size_t k = 0; k + 8 <= cases.size(); k += 8) {
-    isect::batch8::Rays8 rays;
-    isect::batch8::Boxes8 boxes;
-    for (int i = 0; i < 8; ++i) {
-      isect::batch8::set_lane(rays, i, cases[k + i].ray);
-      isect::batch8::set_lane(boxes, i, cases[k + i].box);
-    }
-    const isect::batch8::BoxHits8 h = isect::batch8::box::slab_robust_accurate(rays, boxes);
-    for (int i = 0; i < 8; ++i) {
-      const auto& c = cases[k + i];
-      const auto got = isect::batch8::get_lane(h, i);
-      // exact in double: t_exit |d_x| - hi has the sign of t_exit - exit
-      below += !(got.hit && double(got.t_exit) * std::fabs(double(c.ray.d.x)) - double(c.exit_hi) >= 0);
-      differ += !same_any(got, isect::box::slab_robust_accurate<float>(c.ray, c.box));
-    }
-  }
+  boxes_batched(
+      isect::test::exits_above_a_value<float>(2000),
+      [](auto& r, auto& b) { return isect::batch8::box::slab_robust_accurate(r, b); },
+      [&](const auto& c, const auto& got) {
+        // exact in double: t_exit |d_x| - hi has the sign of t_exit - exit
+        below += !(got.hit && double(got.t_exit) * std::fabs(double(c.ray.d.x)) - double(c.exit_hi) >= 0);
+        differ += !same_any(got, isect::box::slab_robust_accurate<float>(c.ray, c.box));
+      });
   CHECK(below == 0);
   CHECK(differ == 0);
 }

@@ -13,6 +13,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "box_widening_cases.hpp"
 #include "isect/batch8.hpp"
@@ -437,11 +438,10 @@ template <class Batch, class Twin> void nan_inf_planted_one_ray(Batch batch, Twi
   }
 }
 
-// The far-origin edges (box_widening_cases.hpp, where the widening matters) through a batched box
-// kernel, 8 lanes at a time: how many lanes miss, and how many differ from the scalar twin.
-template <class Kernel, class Twin> void far_origin_edges_batched(Kernel kernel, Twin twin, int& missed, int& differ) {
-  const auto cases = isect::test::far_origin_edges<float>(0x5eed0101, 20000);
-  missed = differ = 0;
+// Box cases (anything with .ray and .box) through a batched box kernel, 8 lanes at a time (a tail
+// of fewer than 8 is left out): visit(case, lane result) for each lane.
+template <class Case, class Kernel, class Visit>
+void boxes_batched(const std::vector<Case>& cases, Kernel kernel, Visit visit) {
   for (std::size_t k = 0; k + 8 <= cases.size(); k += 8) {
     isect::batch8::Rays8 rays;
     isect::batch8::Boxes8 boxes;
@@ -450,12 +450,18 @@ template <class Kernel, class Twin> void far_origin_edges_batched(Kernel kernel,
       isect::batch8::set_lane(boxes, i, cases[k + i].box);
     }
     const isect::batch8::BoxHits8 h = kernel(rays, boxes);
-    for (int i = 0; i < 8; ++i) {
-      const auto got = isect::batch8::get_lane(h, i);
-      missed += !got.hit;
-      differ += !same_any(got, twin(cases[k + i].ray, cases[k + i].box));
-    }
+    for (int i = 0; i < 8; ++i) visit(cases[k + i], isect::batch8::get_lane(h, i));
   }
+}
+
+// The far-origin edges (box_widening_cases.hpp, where the widening matters) through a batched box
+// kernel: how many lanes miss, and how many differ from the scalar twin.
+template <class Kernel, class Twin> void far_origin_edges_batched(Kernel kernel, Twin twin, int& missed, int& differ) {
+  missed = differ = 0;
+  boxes_batched(isect::test::far_origin_edges<float>(0x5eed0101, 20000), kernel, [&](const auto& c, const auto& got) {
+    missed += !got.hit;
+    differ += !same_any(got, twin(c.ray, c.box));
+  });
 }
 
 }  // namespace batch8_test
