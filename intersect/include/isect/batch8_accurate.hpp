@@ -66,7 +66,7 @@ struct WatertightAccurateOneRay {
     sx = w.sx; sy = w.sy; sz = w.sz;
     ox = w.ox; oy = w.oy; oz = w.oz;
     asz = std::fabs(w.sz);
-    cz = std::fabs(td::wt_at(rd.d, w.k.z)) * 0x1p-23;
+    cz = std::fabs(td::wt_at(rd.d, w.k.z)) * td::kWtAccFar;
     bx = a * w.k.x; by = a * w.k.y; bz = a * w.k.z;
     thi = kBelowFloatOverflow < double(r.tmax) ? kBelowFloatOverflow : double(r.tmax);
     valid = valid_ray_bitwise(r);
@@ -134,7 +134,7 @@ ISECT_BATCH8_KERNEL unsigned wt_acc_tail(const WtAccSheared<typename B::D4>& A, 
   const D4 dm = to_double(wt_acc_diam4<B>(s, h));
   const D4 q = dm + at * cz;
   const D4 p = asz * dm + at;
-  const auto cert = (p * (q * q)) < (at * abs(det)) * B::splatd4(0x1p17);
+  const auto cert = (p * (q * q)) < (at * abs(det)) * B::splatd4(isect::triangle::detail::kWtAccCert);
   const auto done = fast & cert;
   // accurate::in_range on t: tmin <= t <= tmax and RN_f(t) finite, as t <= thi.
   const auto hit = to_float(done & (t >= tmin) & (t <= thi));
@@ -179,7 +179,7 @@ ISECT_BATCH8_KERNEL unsigned watertight_accurate(const Rays8& r, const Triangles
   const D pax = to_double(cx(ax, ay)), pay = to_double(cy(ay, az)), paz = to_double(cz(ax, ay, az));
   const D pbx = to_double(cx(bx, by)), pby = to_double(cy(by, bz)), pbz = to_double(cz(bx, by, bz));
   const D pcx = to_double(cx(cx_, cy_)), pcy = to_double(cy(cy_, cz_)), pcz = to_double(cz(cx_, cy_, cz_));
-  const D acz = abs(dkz) * B::splatd(0x1p-23);
+  const D acz = abs(dkz) * B::splatd(isect::triangle::detail::kWtAccFar);
   // tmin = -inf would pass t >= tmin: such lanes get tmin = NaN, which fails it (the twin misses).
   const D tmin_d = to_double(select(tmin > B::splat(-INFINITY), B::splat(NAN), tmin));
   const D thi = min(B::splatd(kBelowFloatOverflow), to_double(tmax));  // NaN tmax stays NaN
@@ -279,7 +279,7 @@ ISECT_BATCH8_KERNEL unsigned segura_feito_accurate(const Rays8& r, const Triangl
   const D m = max(max(max(max(abs(Ax), abs(Ay)), abs(Az)), max(max(abs(Bx), abs(By)), abs(Bz))),
                   max(max(abs(Cx), abs(Cy)), abs(Cz)));
   const D d1 = (abs(dx) + abs(dy)) + abs(dz);
-  const auto cert = ((m * m) * (m + at * d1)) < (at * abs(S)) * B::splatd(0x1p21);
+  const auto cert = ((m * m) * (m + at * d1)) < (at * abs(S)) * B::splatd(isect::triangle::detail::kSfAccCert);
   const auto done = ok & cert;
   // accurate::in_range on t (tmin = -inf, an invalid ray, becomes NaN: it fails).
   const D tmin_d = to_double(select(tmin > B::splat(-INFINITY), B::splat(NAN), tmin));
@@ -316,7 +316,6 @@ ISECT_BATCH8_KERNEL unsigned stable_accurate(const Rays8& r, const Spheres8& s, 
   using F = typename B::F;
   using M = typename B::M;
   using D = typename B::D;
-  constexpr double u = 0x1p-53;
   const F zero = B::splat(0.0f);
   const D dz0 = B::splatd(0.0);
   const F fcx = B::load(s.cx), fcy = B::load(s.cy), fcz = B::load(s.cz), frad = B::load(s.r);
@@ -345,16 +344,19 @@ ISECT_BATCH8_KERNEL unsigned stable_accurate(const Rays8& r, const Spheres8& s, 
   const D q = -(b + copysign(sq, b));
   const auto qnz = q != dz0;
   D t0 = c / q, t1 = q / a;
-  // The twin's root test (sphere::detail::st_acc_certified), operation for operation.
+  // The twin's root test (sphere::detail::st_acc_bounds and st_acc_certified, with its constants),
+  // operation for operation.
+  using KC = isect::sphere::detail::StAccConst;
   const D aq = abs(q), ac = abs(c);
   const D fd = sqrt(ff * a);
   const D lf = sqrt(ll * ff);
-  const D e_disc = ((a * ((B::splatd(32) * lf + B::splatd(8) * ll) + B::splatd(0x1p-42) * ff)) + B::splatd(5) * disc) *
-                   B::splatd(u);
-  const D e_q = ((fd * B::splatd(5 * u)) * sq + e_disc) + (aq * sq) * B::splatd(3 * u);
-  const D e_c = (ff + rr) * B::splatd(7 * u);
-  const D k = B::splatd(0x1p-26 - 0x1p-44);
+  const D e_disc = ((a * ((B::splatd(KC::disc_lf) * lf + B::splatd(KC::disc_ll) * ll) + B::splatd(KC::disc_ff) * ff)) +
+                    B::splatd(KC::disc_disc) * disc) *
+                   B::splatd(KC::u);
   const D qs = aq * sq;
+  const D e_q = ((fd * B::splatd(KC::q_fd)) * sq + e_disc) + qs * B::splatd(KC::q_qs);
+  const D e_c = ff * B::splatd(KC::c_ff) + ac * B::splatd(KC::c_c);
+  const D k = B::splatd(KC::k);
   auto c_near = (e_c * qs + e_q * ac) < (k * ac) * qs;
   auto c_far = e_q < k * qs;
   const auto sw = t0 > t1;
@@ -416,7 +418,7 @@ ISECT_BATCH8_KERNEL unsigned slab_robust_accurate(const Rays8& r, const Boxes8& 
   F t = to_float(best);
   const F fmax = B::splat(std::numeric_limits<float>::max());
   t = select(t <= fmax, fmax, t);
-  const D up = exit + (abs(exit) * B::splatd(double(std::numeric_limits<float>::epsilon())) +
+  const D up = exit + (abs(exit) * B::splatd(isect::box::detail::exit_step<float, double>()) +
                        B::splatd(double(std::numeric_limits<float>::denorm_min())));
   F te = to_float(up);
   te = select(te > ftmax, te, ftmax);  // if (t_exit > tmax) t_exit = tmax
