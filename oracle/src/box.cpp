@@ -107,17 +107,20 @@ Filtered filter(const Ray<float>& ray, const Box<float>& box) {
     return f;
   }
   // enter == leave as doubles. Usually every tied slab distance is exactly that double (a ray
-  // through an edge or a corner of a grid box at t = 1): q d == s with q d exact proves q = s / d,
-  // and q d is exact when q has at most 29 significant bits (the low 24 bits of its significand
-  // zero; d is a float: 24 bits). Then the exact ends are equal: a single point. (A subnormal q
-  // passes the bit test, but its product with a float is below 2^-894, never a non-zero s, and
-  // q = 0 is exact for s = 0.)
+  // through an edge or a corner of a grid box at t = 1): fl(q d) == s proves q = s / d when q has
+  // at most 30 significant bits (the low 23 bits of its significand zero; d is a float: 24 bits).
+  // q d has at most 54 bits; with 53 it is exact, with 54 it is half an ulp of s from s, which
+  // puts s / d more than half an ulp of q from q, so q = RN(s / d) rules it out (the proof in
+  // docs/oracle-filter.md, "Ties at an exact quotient"; a 31-bit q can pass the test with
+  // q != s / d, tests/oracle/box_tie_bits.cpp). Then the exact ends are equal: a single point.
+  // (A subnormal q passes the bit test, but its product with a float is below 2^-894, never a
+  // non-zero s, and q = 0 is exact for s = 0.)
   {
     unsigned inexact_tie = 0;
     for (int j = 0; j < 3; ++j) {
       const double d = ray.d[j];
       auto exact = [d](double q, double s) {
-        return unsigned((detail::double_bits_of(q) & 0xffffffu) == 0) & unsigned(q * d == s);
+        return unsigned((detail::double_bits_of(q) & 0x7fffffu) == 0) & unsigned(q * d == s);
       };
       const unsigned live = unsigned(d != 0);
       inexact_tie |= live & unsigned(q_lo[j] == enter) & (exact(q_lo[j], num_lo[j]) ^ 1u);

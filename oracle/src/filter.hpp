@@ -20,12 +20,16 @@ namespace isect::oracle::detail {
 // roundings in P^ itself), and the final product loses one more u: together below 1 + 24u for
 // k <= 11, which the factor 1 + 2^-20 covers with room (docs/oracle-filter.md). k u (1 + 2^-20) is
 // exact in double (at most 4 + 21 significant bits), so nothing else is rounded.
+// A sign test needs one rounding fewer: the last operation's rounding cannot carry a value across
+// a double bound (monotone rounding), so the triangle filter tests signs with c_(k-1) and encloses
+// values with c_k (docs/oracle-filter.md, "The last rounding of a sign test").
 // Not halvable by proof. A wrong sign needs the computed value on the wrong side of zero by more
 // than the divided bound: every rounding of the leaves, products and sums near its worst and
-// aligned while the exact value is zero. Rays through a vertex with the origin 2^30 and more away
-// (scripts/triangle-filter-edges.cpp) reach 0.501 of c_7 P^ for the triangle's weights and 0.357
-// of c_9 for its range test; tests/oracle/triangle_filter_edges.cpp pins them, so a halved weight
-// bound or a quartered range bound fails there (docs/oracle-filter.md, "Why not less").
+// aligned while the exact value is zero. Rays through a vertex with the leaves rounding
+// (scripts/triangle-filter-edges.cpp) reach 0.585 of c_6 P^ for the triangle's weights and 0.411
+// of c_8 for its range test; tests/oracle/triangle_filter_edges.cpp pins them, so a halved weight
+// bound or a quartered range bound fails there. The other bounds (den, T, the enclosures) have no
+// known killing input; why, in docs/oracle-filter.md, "Why not less".
 constexpr double err_coeff(int k) {
   constexpr double u = std::numeric_limits<double>::epsilon() / 2;
   return k * u * (1 + 0x1p-20);
@@ -51,10 +55,17 @@ struct Interval {
   double lo, hi;
 };
 
-// Enclosure of n / m for n in [nv - ne, nv + ne] and m in [mv - me, mv + me] with mv - me > 0.
+// The outward steps are what the proof needs (ne and me exceed the proven error bounds by 2^-21
+// of themselves, less than half an ulp of the ends); no test kills them: a kill needs the exact
+// quotient within a few ulps of an end, i.e. the errors of n and m at their whole bound at once
+// (docs/oracle-filter.md, "Why not less").
+// Enclosure of n / m for n in [nv - ne, nv + ne] and m in [mv - me, mv + me], mv > 0; the whole
+// line when m's enclosure reaches 0 (the triangle filter certifies den's sign with a smaller bound
+// than its enclosure's, so mv - me <= 0 can happen).
 inline Interval quotient(double nv, double ne, double mv, double me) {
   const double n_lo = down(nv - ne), n_hi = up(nv + ne);
   const double m_lo = down(mv - me), m_hi = up(mv + me);
+  if (!(m_lo > 0)) return {-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   return {down(n_lo / (n_lo >= 0 ? m_hi : m_lo)), up(n_hi / (n_hi >= 0 ? m_lo : m_hi))};
 }
 

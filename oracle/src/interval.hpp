@@ -17,6 +17,13 @@
 namespace isect::oracle::detail {
 
 // ------------------------------------------------------------------ DI: double intervals
+// Every operation steps both ends one ulp outward (the least step that encloses). No test fails
+// with a step removed (scripts/mutants.list has none for DI): round to nearest is monotone, so a
+// rounded end never crosses a double, and the tests compare with doubles (0, a float coordinate,
+// a range end); an end that lost its step breaks an enclosure only when it is carried into a
+// later product or quotient at a value within half an ulp of the exact one and the result then
+// compared at a boundary within that error. No input of the segment tests is known to do so (none
+// was searched for); the steps stay because the enclosure proof of each operation needs them.
 struct DI {
   double lo = 0, hi = 0;
   DI() = default;

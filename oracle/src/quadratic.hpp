@@ -84,13 +84,16 @@ class Field {
 // always contains the exact result of the operation on any values of the operands. Infinite or NaN
 // bounds make every certainty test below fail (the filter then falls back).
 // One ulp is the least step that encloses (half an ulp is not a double), so no step is looser than
-// the arithmetic needs. The product's step has a killing test (near-tangent rays,
-// tests/oracle/sphere.cpp; scripts/mutants.list). The sum's and sqrt's steps have none, and no
-// input is known that needs them: without the step a rounded sum or root still lies within half an
-// ulp of the exact value, and comparing it with a double keeps its order (rounding is monotone),
-// so only a later product, quotient or rounding to float can turn the missing half ulp into a
-// wrong answer, which needs the exact value within about 2^-53 of its magnitude of a float
-// midpoint or a range end after that operation (docs/oracle-filter.md).
+// the arithmetic needs. Killing tests (scripts/mutants.list): the product's step (near-tangent
+// rays, tests/oracle/sphere.cpp), the quotient's upper step (tests/oracle/sphere.cpp), the sum's
+// step and its exactness check, the product's 53-bit exactness check and the square root's steps
+// (tests/oracle/interval_steps.cpp: inputs where one operation rounds, everything around it is
+// exact, and the exact t is a float32 rounding boundary plus or minus that rounding). sqr's steps
+// have none, and cannot matter where it is called: its operands (differences, sums and products
+// of the filters) are either points, which take the product's path, or the result of a stepped
+// operation, whose ends lie at least half an ulp beyond the exact value; squaring moves such an
+// end by at least |x| ulp(x) >= ulp(x^2) / 2, which covers the rounding of the square (and an end
+// at 0 is exact). A kill would need an operand with an exact end, which no caller makes.
 
 struct Iv {
   double lo = 0, hi = 0;

@@ -6,7 +6,9 @@
 //      wa = (d x B).e3 = d.(B x C), wb = -(d x A).e2 = d.(C x A), wc = (d x A).e1 = d.(A x B),
 //      den = d.(e1 x e2) = wa + wb + wc, T = A.(e1 x e2) = A.(B x C),
 //    each with a proven bound |x^ - x| <= err_coeff(k) P^, P^ the same expression evaluated with
-//    absolute values. It answers a certain miss, a certain interior hit whose asked-for quotients
+//    absolute values (a sign test: err_coeff(k - 1), its last rounding being free). Which bounds
+//    have a test that fails when they are halved, and why the others have none: filter.hpp,
+//    err_coeff, and docs/oracle-filter.md, "Why not less". It answers a certain miss, a certain interior hit whose asked-for quotients
 //    round to one float32, and the exactly parallel cases whose magnitude sums are exactly zero.
 // 2. The small-grid stage: exact double arithmetic when the inputs share a narrow grid (cheap; the
 //    adversarial edge and vertex cases are built that way).
@@ -46,13 +48,19 @@ struct Filtered {
   double T = 0, eT = 0, den = 0, eden = 0, wb = 0, ewb = 0, wc = 0, ewc = 0;
 };
 
-// The range tests of both filter forms, t > tmin <=> s (T - tmin den) > 0 and t < tmax likewise
-// (9 roundings per monomial; P = P(T) + |t| P(den)), then, when every weight is certainly inside
-// (`inside`), the certain interior hit with the enclosures' inputs (signs folded in).
+// Sign tests and enclosures take different bounds (docs/oracle-filter.md, "The last rounding"): a
+// sign test compares the computed value with a double bound, and rounding is monotone and fixes
+// doubles, so the last operation's rounding can never carry a value across the bound: a sign test
+// counts the roundings before it (k - 1). An enclosure of the value itself needs all k.
+
+// The range tests, t > tmin <=> s (T - tmin den) > 0 and t < tmax likewise (9 roundings per
+// monomial, the last one free: c_8; P = P(T) + |t| P(den)), then, when every weight is certainly
+// inside (`inside`), the certain interior hit with the enclosures' inputs (signs folded in; the
+// enclosures of T, den and the weights take all their roundings, 8, 7 and 7).
 Filtered range_verdict(const Ray<float>& ray, bool inside, double s, double T, double pT, double den, double pden,
-                       double eden, double sb, double eb, double sc, double ec) {
+                       double sb, double pb, double sc, double pc) {
   Filtered f;
-  const double er = err_coeff(9);
+  const double er = err_coeff(8);
   const double tmin = ray.tmin;
   const double r0 = s * (T - tmin * den), e0 = er * (pT + std::fabs(tmin) * pden);
   if (r0 < -e0) {
@@ -74,11 +82,11 @@ Filtered range_verdict(const Ray<float>& ray, bool inside, double s, double T, d
   f.T = s * T;
   f.eT = err_coeff(8) * pT;
   f.den = s * den;
-  f.eden = eden;
+  f.eden = err_coeff(7) * pden;
   f.wb = sb;
-  f.ewb = eb;
+  f.ewb = err_coeff(7) * pb;
   f.wc = sc;
-  f.ewc = ec;
+  f.ewc = err_coeff(7) * pc;
   return f;
 }
 
@@ -101,7 +109,7 @@ Filtered filter(const Ray<float>& ray, const Triangle<float>& tri) {
   const double a3x = std::fabs(e3x), a3y = std::fabs(e3y), a3z = std::fabs(e3z);
   const double adx = std::fabs(dx), ady = std::fabs(dy), adz = std::fabs(dz);
 
-  // The normal n = e1 x e2 and den = d.n (7 roundings per monomial), T = A.n (8).
+  // The normal n = e1 x e2 and den = d.n (7 roundings per monomial, its sign test c_6), T = A.n (8).
   const double nx = e1y * e2z - e1z * e2y, ny = e1z * e2x - e1x * e2z, nz = e1x * e2y - e1y * e2x;
   const double pnx = a1y * a2z + a1z * a2y, pny = a1z * a2x + a1x * a2z, pnz = a1x * a2y + a1y * a2x;
   const double den = dx * nx + dy * ny + dz * nz, pden = adx * pnx + ady * pny + adz * pnz;
@@ -114,27 +122,28 @@ Filtered filter(const Ray<float>& ray, const Triangle<float>& tri) {
     // a leaf rounds to zero only when it is zero): den = 0, the ray is parallel to the plane or the
     // triangle has no area. T = det(a-o, b-o, c-o) = A.n exactly zero is degenerate either way (no
     // area, or the ray in the plane); T certainly non-zero needs n != 0, so the triangle has area
-    // and the ray runs beside its plane: a miss.
+    // and the ray runs beside its plane: a miss. (A sign test: T's last rounding is free, c_7.)
     if (pT == 0) f.verdict = Verdict::certain_degenerate;
-    else if (std::fabs(T) > err_coeff(8) * pT) f.verdict = Verdict::certain_miss;
+    else if (std::fabs(T) > err_coeff(7) * pT) f.verdict = Verdict::certain_miss;
     return f;
   }
-  const double eden = err_coeff(7) * pden;
-  if (!(std::fabs(den) > eden)) return f;  // parallel, degenerate or too close to tell
+  if (!(std::fabs(den) > err_coeff(6) * pden)) return f;  // parallel, degenerate or too close to tell
   const double s = den > 0 ? 1.0 : -1.0;
 
   // The weights from p = d x A and q = d x B (3 roundings on each monomial there, d exact), dotted
-  // with the edges (7 in the weight): with B = A + e1, C = A + e2 and (d x X).X = 0,
+  // with the edges (7 in the weight, 6 before its last: the sign tests' c_6): with B = A + e1,
+  // C = A + e2 and (d x X).X = 0,
   //   wa = d.(B x C) = q.e3,   wb = d.(C x A) = -p.e2,   wc = d.(A x B) = p.e1,
   // the same monomials (hence the same magnitude sums) as d.(B x e3), d.(e2 x A), d.(A x e1).
-  const double ew = err_coeff(7);
+  const double ew = err_coeff(6);
   const double px = dy * Az - dz * Ay, py = dz * Ax - dx * Az, pz = dx * Ay - dy * Ax;
   const double ppx = ady * aAz + adz * aAy, ppy = adz * aAx + adx * aAz, ppz = adx * aAy + ady * aAx;
   const double qx = dy * Bz - dz * By, qy = dz * Bx - dx * Bz, qz = dx * By - dy * Bx;
   const double pqx = ady * aBz + adz * aBy, pqy = adz * aBx + adx * aBz, pqz = adx * aBy + ady * aBx;
+  const double pb = ppx * a2x + ppy * a2y + ppz * a2z, pc = ppx * a1x + ppy * a1y + ppz * a1z;
   const double sa = s * (qx * e3x + qy * e3y + qz * e3z), ea = ew * (pqx * a3x + pqy * a3y + pqz * a3z);
-  const double sb = -s * (px * e2x + py * e2y + pz * e2z), eb = ew * (ppx * a2x + ppy * a2y + ppz * a2z);
-  const double sc = s * (px * e1x + py * e1y + pz * e1z), ec = ew * (ppx * a1x + ppy * a1y + ppz * a1z);
+  const double sb = -s * (px * e2x + py * e2y + pz * e2z), eb = ew * pb;
+  const double sc = s * (px * e1x + py * e1y + pz * e1z), ec = ew * pc;
   // One branch for the three tests (& of unsigned: which weight fails is unpredictable).
   if ((unsigned(sa < -ea) | unsigned(sb < -eb) | unsigned(sc < -ec)) != 0) {
     f.verdict = Verdict::certain_miss;  // the line meets the plane outside the closed triangle
@@ -142,7 +151,7 @@ Filtered filter(const Ray<float>& ray, const Triangle<float>& tri) {
   }
   const bool inside = sa > ea && sb > eb && sc > ec;
   // The range tests can prove a miss even when a weight is in doubt.
-  return range_verdict(ray, inside, s, T_of(), pT_of(), den, pden, eden, sb, eb, sc, ec);
+  return range_verdict(ray, inside, s, T_of(), pT_of(), den, pden, sb, pb, sc, pc);
 }
 
 // The small-grid stage: o, d, a, b, c integer multiples of 2^lo below 2^hi with hi - lo <= 15
