@@ -30,7 +30,7 @@ namespace {
 
 constexpr double err_coeff(int k) {
   constexpr double u = std::numeric_limits<double>::epsilon() / 2;
-  return k * u * (1 + 0x1p-20);
+  return k * u * (1 + 0x1p-48);
 }
 
 

@@ -18,8 +18,9 @@ namespace isect::oracle::detail {
 // gamma(k) <= k u (1 + 1.01 k u) bounds the roundings (Higham, Lemma 3.1); P^ is below the exact P
 // by at most (1 - u)^-3 (1 - gamma(7))^-1 <= 1 + 11u (three rounded leaves per monomial, seven
 // roundings in P^ itself), and the final product loses one more u: together below 1 + 24u for
-// k <= 11, which the factor 1 + 2^-20 covers with room (docs/oracle-filter.md). k u (1 + 2^-20) is
-// exact in double (at most 4 + 21 significant bits), so nothing else is rounded.
+// k <= 11 (1 + 23.2u), which the factor 1 + 2^-48 covers, the least power of two above 24u: a
+// larger one only loosens the bound, by a part of itself no input can tell (docs/oracle-filter.md).
+// k u (1 + 2^-48) is exact in double (at most 4 + 48 significant bits), so nothing else is rounded.
 // A sign test needs one rounding fewer: the last operation's rounding cannot carry a value across
 // a double bound (monotone rounding), so the triangle filter tests signs with c_(k-1) and encloses
 // values with c_k (docs/oracle-filter.md, "The last rounding of a sign test").
@@ -32,7 +33,7 @@ namespace isect::oracle::detail {
 // known killing input; why, in docs/oracle-filter.md, "Why not less".
 constexpr double err_coeff(int k) {
   constexpr double u = std::numeric_limits<double>::epsilon() / 2;
-  return k * u * (1 + 0x1p-20);
+  return k * u * (1 + 0x1p-48);
 }
 
 // One step outward after a round-to-nearest operation gives a safe bound on its exact result.
@@ -55,8 +56,8 @@ struct Interval {
   double lo, hi;
 };
 
-// The outward steps are what the proof needs (ne and me exceed the proven error bounds by 2^-21
-// of themselves, less than half an ulp of the ends); no test kills them: a kill needs the exact
+// The outward steps are what the proof needs (ne and me exceed the proven error bounds by about
+// 2^-51 of themselves, less than half an ulp of the ends); no test kills them: a kill needs the exact
 // quotient within a few ulps of an end, i.e. the errors of n and m at their whole bound at once
 // (docs/oracle-filter.md, "Why not less").
 // Enclosure of n / m for n in [nv - ne, nv + ne] and m in [mv - me, mv + me], mv > 0; the whole
