@@ -47,10 +47,11 @@ bool gt_tmax(Iv t, double tmax) { return !std::isinf(tmax) && t.lo > tmax; }
 
 Iv intersect(Iv a, Iv b) { return Iv{a.lo > b.lo ? a.lo : b.lo, a.hi < b.hi ? a.hi : b.hi}; }
 
-enum class FilterResult { miss, hit, unsure };
+enum class FilterResult { miss, hit, tangent, unsure };
 
-// The double-interval filter: certain only for `miss` or an `interior` hit whose t rounds to one
-// float32; every equality (tangent, t == tmin/tmax) is left to the exact path.
+// The double-interval filter: certain only for `miss`, an `interior` hit whose t rounds to one
+// float32, and an exact tangent (`tangent`: a boundary hit) strictly inside the range whose t does;
+// every other equality (t == tmin/tmax, a tangent not known exactly) is left to the exact path.
 FilterResult sphere_filter(const Ray<float>& ray, const Sphere<float>& s, unsigned need, float* t32) {
   const Iv ox = Iv::point(ray.o.x), oy = Iv::point(ray.o.y), oz = Iv::point(ray.o.z);
   const Iv dx = Iv::point(ray.d.x), dy = Iv::point(ray.d.y), dz = Iv::point(ray.d.z);
@@ -62,6 +63,19 @@ FilterResult sphere_filter(const Ray<float>& ray, const Sphere<float>& s, unsign
   const Iv D = a * sqr(r) - (sqr(cx) + sqr(cy) + sqr(cz));
   if (!D.finite() || !a.certainly_pos()) return FilterResult::unsure;
   if (D.certainly_neg()) return FilterResult::miss;
+  if (D.is_zero()) {
+    // [0, 0] only comes from exact operations (a stepped end is never 0), so D = 0 exactly: a
+    // tangent, the one root -b / a, a boundary hit when in [tmin, tmax] (as on the exact path).
+    const Iv t = -b / a;
+    if (!t.finite()) return FilterResult::unsure;
+    if (t.hi < ray.tmin || gt_tmax(t, ray.tmax)) return FilterResult::miss;
+    if (!(t.lo > ray.tmin && lt_tmax(t, ray.tmax))) return FilterResult::unsure;
+    if (need & kT32) {
+      if (!detail::one_f32(t)) return FilterResult::unsure;
+      *t32 = static_cast<float>(t.lo);
+    }
+    return FilterResult::tangent;
+  }
   if (!D.certainly_pos()) return FilterResult::unsure;
   const Iv cc = sqr(fx) + sqr(fy) + sqr(fz) - sqr(r);
   const Iv sq = detail::sqrt_iv(D);
@@ -295,14 +309,16 @@ Answer sphere(const Ray<float>& ray, const Sphere<float>& s, unsigned need) {
   }
   if (!(need & kF64)) {
     float t32 = 0;
-    switch (sphere_filter(ray, s, need, &t32)) {
+    const FilterResult r = sphere_filter(ray, s, need, &t32);
+    switch (r) {
       case FilterResult::miss: {
         Answer a = make(Class::miss);
         a.filtered = true;
         return a;
       }
-      case FilterResult::hit: {
-        Answer a = make(Class::interior);
+      case FilterResult::hit:
+      case FilterResult::tangent: {
+        Answer a = make(r == FilterResult::hit ? Class::interior : Class::boundary);
         a.filtered = true;
         a.t32 = t32;
         return a;

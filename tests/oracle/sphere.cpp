@@ -315,8 +315,10 @@ TEST_CASE("sphere: the filter equals the exact path on random and adversarial ca
       CHECK(st.exact_stage + st.fallbacks - cases < std::uint64_t(cases / 20));
     if (family == 6) CHECK(boundary == hits);  // t == tmin or tmax exactly
     if (family == 6) CHECK(hits > cases / 2);
-    // Exact tangents get past the interval filter every time (an exact zero discriminant).
-    if (family == 7) CHECK(st.exact_stage + st.fallbacks == std::uint64_t(3 * cases));
+    // Exact tangents (an exact zero discriminant, the interval filter's point [0, 0]) are decided
+    // by the filter, as boundary hits equal to the exact path's (check_same above); only the kAll
+    // calls go on.
+    if (family == 7) CHECK(st.exact_stage + st.fallbacks == std::uint64_t(cases));
     if (family == 7) CHECK(boundary == cases);
   }
 }
