@@ -5,7 +5,8 @@
 // (tests/oracle/hit_point_edges.cpp) pins the found inputs as hex floats and re-checks them with
 // GMP / MPFR, so this program only finds candidates; it is not part of the build.
 //   g++ -std=c++17 -O2 -ffp-contract=off -Iintersect/include scripts/hit-point-edges.cpp \
-//       -lquadmath -o /tmp/hpe && /tmp/hpe [triangle|triangle-normal|patch|patch-normal|sphere|sphere-normal] [restarts]
+//       -lquadmath -o /tmp/hpe && /tmp/hpe [triangle|triangle-normal|patch|patch-normal|patch-normal-c2|
+//       patch-normal-c3|sphere|sphere-normal] [restarts]
 #include <quadmath.h>
 
 #include <cmath>
@@ -113,6 +114,56 @@ double patchn_ratio(const Vec& x) {
   const Q s2 = (cx * cx + cy * cy + cz * cz) / ((n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) * (N[0] * N[0] + N[1] * N[1] + N[2] * N[2]));
   return double(sqrtq(s2) / Q(s.n_error));
 }
+// The same angle against n_error recomputed with patch_point's c2 or c3 (derivative_error's two
+// terms) scaled by half: an input above 1 here is one on which that constant alone halved fails.
+double patch_c2_scale = 1, patch_c3_scale = 1;
+double patchn_mut_ratio(const Vec& x) {
+  const double r = patchn_ratio(x);
+  if (r == 0) return 0;
+  const Patch<float> p{{x[0], x[1], x[2]}, {x[3], x[4], x[5]}, {x[6], x[7], x[8]}, {x[9], x[10], x[11]}};
+  const float u = x[12], v = x[13];
+  const SurfacePoint<float> s = patch_point(p, u, v);
+  using detail::vabs;
+  const vec3<float> e10 = p.p10 - p.p00, e01 = p.p01 - p.p00, q = ((p.p11 - p.p10) - p.p01) + p.p00;
+  const vec3<float> mq = ((vabs(p.p11) + vabs(p.p10)) + vabs(p.p01)) + vabs(p.p00);
+  const float c2 = float(patch_c2_scale) * 2 * 0x1p-24f * (1 + 8 * 0x1p-24f);
+  const float c3 = float(patch_c3_scale) * 3 * 0x1p-24f * (1 + 16 * 0x1p-24f);
+  auto de = [&](const vec3<float>& e, float w) { return c2 * (vabs(e) + std::fabs(w) * vabs(q)) + c3 * (std::fabs(w) * mq); };
+  const vec3<float> du = e10 + v * q, dv = e01 + u * q;
+  const float ne = detail::direction_error(s.n, detail::cross_error(du, de(e10, v), dv, de(e01, u)));
+  return r * double(s.n_error) / double(ne);
+}
+// c2's share: tiny u and v make the c3 term (|w| m_q) vanish while fl(e + fl(w q)) still rounds.
+Vec patchn_c2_start(Rng& g) {
+  const int e = g.below(20) - 10;
+  Vec x(14);
+  for (int i = 0; i < 12; ++i) x[i] = pick(g, e - 6, e);
+  x[12] = std::fabs(pick(g, -30, -10));
+  x[13] = std::fabs(pick(g, -30, -10));
+  if (g.below(2)) x[12] = float(g.uni());
+  return x;
+}
+// c3's share: q's three sums all rounding near u of m_q needs partial sums near m_q: per
+// component either comparable corners, or p11 and p10 of opposite signs (no cancellation) with
+// p01 and p00 about half an ULP of their sum (each later sum rounds too); u and v anywhere, or
+// one of them tiny (only one derivative then carries a c3 term).
+Vec patchn_c3_start(Rng& g) {
+  const int e = g.below(20) - 10;
+  Vec x(14);
+  for (int c = 0; c < 3; ++c) {
+    for (int k = 0; k < 4; ++k) x[3 * k + c] = pick(g, e - 3, e);
+    if (g.below(2)) {
+      x[9 + c] = std::fabs(x[9 + c]);
+      x[3 + c] = -std::fabs(x[3 + c]);
+      x[6 + c] = pick(g, e - 24, e - 22);
+      x[c] = pick(g, e - 24, e - 22);
+    }
+  }
+  x[12] = float(g.uni());
+  x[13] = float(g.uni());
+  if (g.below(2)) x[12 + g.below(2)] = std::fabs(pick(g, -30, -14));
+  return x;
+}
 Vec patchn_start(Rng& g) {
   const int e = g.below(20) - 10;
   Vec x(14);
@@ -172,6 +223,11 @@ int main(int argc, char** argv) {
   std::function<Vec(Rng&)> start = what == "patch" ? patch_start : what == "sphere" ? sphere_start
                                    : what == "triangle-normal" ? trin_start
                                    : what == "patch-normal" ? patchn_start : tri_start;
+  if (what == "patch-normal-c2" || what == "patch-normal-c3") {
+    (what == "patch-normal-c2" ? patch_c2_scale : patch_c3_scale) = 0.5;
+    f = patchn_mut_ratio;
+    start = what == "patch-normal-c2" ? patchn_c2_start : patchn_c3_start;
+  }
   Rng g{12345};
   double best = 0;
   Vec bx;

@@ -37,6 +37,23 @@ void check_angle_edge(const vec3<float>& nf, const mpq_class (&N)[3], float n_er
   CHECK(lhs <= e2 * nn);
   CHECK(lhs > e2 / 4 * nn);
 }
+
+// A patch p00, p10, p01, p11 (12 floats) and (u, v): its computed normal against N = dP/du x dP/dv
+// at (u, v), exact, with check_angle_edge.
+void check_patch_normal_edge(const float (&x)[14]) {
+  const Patch<float> p{{x[0], x[1], x[2]}, {x[3], x[4], x[5]}, {x[6], x[7], x[8]}, {x[9], x[10], x[11]}};
+  const SurfacePoint<float> sp = patch_point(p, x[12], x[13]);
+  const mpq_class U = q(x[12]), V = q(x[13]);
+  mpq_class du[3], dv[3];
+  for (int c = 0; c < 3; ++c) {
+    const mpq_class e10 = q(x[3 + c]) - q(x[c]), e01 = q(x[6 + c]) - q(x[c]);
+    const mpq_class tw = q(x[9 + c]) - q(x[3 + c]) - q(x[6 + c]) + q(x[c]);
+    du[c] = e10 + V * tw;
+    dv[c] = e01 + U * tw;
+  }
+  const mpq_class N[3] = {du[1] * dv[2] - du[2] * dv[1], du[2] * dv[0] - du[0] * dv[2], du[0] * dv[1] - du[1] * dv[0]};
+  check_angle_edge(sp.n, N, sp.n_error);
+}
 }  // namespace
 
 TEST_CASE("triangle_point: pinned inputs whose exact error is beyond half of p_error") {
@@ -100,20 +117,24 @@ TEST_CASE("patch_point: pinned patches whose normal is turned beyond half of n_e
       {-0x1.f704eap-2f, -0x1.ba356p-2f, -0x1.69f676p+6f, 0x1.954abap-6f, 0x1.000024p+3f, 0x1.00006p-9f, 0x1.000326p-12f,
        0x1.8e7f3ep-3f, 0x1.bf5c26p+1f, 0x1.91f0dap-1f, -0x1.2933bep-3f, 0x1.00001ep-1f, 0x1.0eefb8p-3f, 0x1.e664bep-1f},
   };
-  for (const auto& x : cases) {
-    const Patch<float> p{{x[0], x[1], x[2]}, {x[3], x[4], x[5]}, {x[6], x[7], x[8]}, {x[9], x[10], x[11]}};
-    const SurfacePoint<float> sp = patch_point(p, x[12], x[13]);
-    const mpq_class U = q(x[12]), V = q(x[13]);
-    mpq_class du[3], dv[3];
-    for (int c = 0; c < 3; ++c) {
-      const mpq_class e10 = q(x[3 + c]) - q(x[c]), e01 = q(x[6 + c]) - q(x[c]);
-      const mpq_class tw = q(x[9 + c]) - q(x[3 + c]) - q(x[6 + c]) + q(x[c]);
-      du[c] = e10 + V * tw;
-      dv[c] = e01 + U * tw;
-    }
-    const mpq_class N[3] = {du[1] * dv[2] - du[2] * dv[1], du[2] * dv[0] - du[0] * dv[2], du[0] * dv[1] - du[1] * dv[0]};
-    check_angle_edge(sp.n, N, sp.n_error);
-  }
+  for (const auto& x : cases) check_patch_normal_edge(x);
+}
+
+TEST_CASE("patch_point: pinned patches at tiny (u, v) whose normal needs c2 in full") {
+  // Found by scripts/hit-point-edges.cpp patch-normal-c2: u and v below 2^-14 make the c3 term
+  // (|w| m_q) of du's and dv's errors vanish, while fl(e + fl(w q)) can still round by up to u |du| on
+  // top of e's own rounding, so c2's 2u |e| is nearly the whole derivative bound. sin(angle(n, N)) is
+  // 0.74 of n_error, and 1.10 to 1.11 of it with c2 alone halved (c3 kept; mutant `patch_point c2
+  // halved (c3 kept)`).
+  const float cases[][14] = {
+      {-0x1.950b9ap+6f, 0x1.000054p-9f, -0x1.00008p-13f, 0x1.66c7fep-5f, 0x1.00003ap-9f, 0x1.000052p-6f, 0x1.000038p+5f,
+       -0x1.3075b4p-6f, -0x1.43c00ap-10f, -0x1.0002c6p-4f, -0x1.000074p+1f, 0x1.0001cap-12f, 0x1.f576e4p-15f, 0x1.99de5cp-25f},
+      {0x1.00006ap-3f, 0x1.2c3b8p-4f, 0x1.0857fcp+4f, 0x1.cfe256p-6f, -0x1.f053a6p+0f, 0x1.f3cc82p-3f, -0x1.0a9e5ap+1f,
+       0x1.3ed5cep-5f, 0x1.c50a8p-3f, 0x1.3b20dap-1f, 0x1.000376p+2f, -0x1.6d411ep+5f, 0x1.c515fep-25f, 0x1.00037ep-26f},
+      {0x1.000034p-9f, -0x1.7abc4p-14f, 0x1.552036p-4f, -0x1.000092p-9f, 0x1.05fcb8p-13f, -0x1.57e5bp-8f, 0x1.05261ap-9f,
+       0x1.000038p-8f, 0x1.0001fep-13f, 0x1.357c08p-9f, -0x1.536134p-10f, -0x1.00028ap-7f, 0x1.23d1bcp-23f, 0x1.7993e6p-21f},
+  };
+  for (const auto& x : cases) check_patch_normal_edge(x);
 }
 
 TEST_CASE("patch_point: the curvature bound holds near X and is within 2.2x of the exact supremum") {

@@ -20,8 +20,8 @@
 //   derivations in docs/bounds/hit_point.md). tests/oracle/hit_point_edges.cpp pins inputs, found
 //   by scripts/hit-point-edges.cpp, whose exact error exceeds half of each p_error bound and of
 //   the triangle's and the sphere's n_error (with its edge and rounding terms), so halving any of
-//   them fails a test. The parts that no input is known to reach at half (the patch's normal and
-//   curvature, direction_error's evaluation factors) say why where they are computed.
+//   them fails a test. The parts that no input is known to reach at half (the patch normal's c3 alone,
+//   its curvature, direction_error's evaluation factors) say why where they are computed.
 // - The bounds assume no overflow or underflow in the operations (finite inputs of magnitude
 //   within about 2^±60 for float, 2^±500 for double). Non-finite inputs give a non-finite p, so
 //   the ray built from it fails valid_ray.
@@ -130,8 +130,15 @@ template <class T> SurfacePoint<T> patch_point(const Patch<T>& pt, T u, T v) {
   // first part's evaluation (a product, a sum, the product by the constant and the last sum) loses
   // (1 - u)^4, covered by 2u (1 + 8u); the second's (m_q's three sums, two products, the last sum)
   // (1 - u)^6, covered by 3u (1 + 16u) >= gamma(3) (1 - u)^-6. Both constants are exact in T.
-  // Both halved, pinned patches are turned beyond the bound (tests/oracle/hit_point_edges.cpp);
-  // either one halved alone, no known input is (docs/mutants.md).
+  // Both halved, pinned patches are turned beyond the bound (tests/oracle/hit_point_edges.cpp), and
+  // so are patches at tiny (u, v) with c2 alone halved (the c3 term vanishes there; 1.10 to 1.11).
+  // c3 alone halved: no input is known to turn n beyond it (scripts/hit-point-edges.cpp
+  // patch-normal-c3 reached 0.80 of it), and none is proven not to. Why it is hard (first order in u,
+  // s1, s2 q's partial sums): q's error u (|s1| + |s2| + |q|) is at most u (m_q + 2 |q|), since
+  // |s2| <= |q| + |p00|, so reaching c3's 3u |w| m_q needs |q| near m_q, where c2's 2u |w| |q| is as
+  // large: du's error then exceeds its c3-halved bound by at most 5/3.5 (at e = 0), and not at all
+  // when e + w q cancels. In the angle it also competes with cross_error's 2u M and the other
+  // derivative's c2 term, which c3 does not scale.
   constexpr T c2 = T(2) * unit_roundoff<T>() * (T(1) + T(8) * unit_roundoff<T>());
   constexpr T c3 = T(3) * unit_roundoff<T>() * (T(1) + T(16) * unit_roundoff<T>());
   auto derivative_error = [&](const vec3<T>& e, T w) {
