@@ -34,7 +34,7 @@ struct Args {
   double min_rep_ms = 0.5;
   std::uint64_t seed = 1;
   bool no_peers = false, no_slow = false, quiet = false;
-  bool reps_given = false;
+  bool reps_given = false, cases_given = false;
   // bench render
   std::string rows, scene_dir, levels;
   int width = 512, height = 512, threads = 2;
@@ -55,9 +55,17 @@ bool run_oracle(const Args& a, std::ostream& os) {
   o.seed = a.seed;
   if (a.reps_given) o.repetitions = a.reps;
   for (std::size_t i = 1; i < a.targets.size(); ++i) o.primitives.push_back(a.targets[i]);
+  o.families = split(a.families);
+  if (a.cases_given) o.cases = a.cases;
+  o.cgal = !a.no_slow && !a.no_peers;
   StopOnSignal stop;  // SIGINT/SIGTERM: the families timed so far are written, exit 1
   o.stop = stop.flag();
-  const auto rows = bench::run_oracle_bench(o);
+  std::vector<bench::OracleBenchRow> rows;
+  try {
+    rows = bench::run_oracle_bench(o);
+  } catch (const std::invalid_argument& e) {
+    throw Exit(2, e.what());
+  }
   if (a.format == "md") {
     os << "| primitive | family | engine | cases | ns/case | fallback rate | exact stage rate |\n"
           "|---|---|---|---:|---:|---:|---:|\n";
@@ -210,7 +218,8 @@ void add(CLI::App& root) {
   cmd->add_option("--family", a.families,
                   "comma-separated families (default: all of the fuzz generators', and for triangles\n"
                   "random_1x64 and random_1x8: the random triangles 64 or 8 to a ray, for the one-ray kernels)");
-  add_size(cmd, "--cases", a.cases, 8, io::kMaxBenchCases, "pairs per case set (default 2048, in cache)");
+  add_size(cmd, "--cases", a.cases, 8, io::kMaxBenchCases, "pairs per case set (default 2048, in cache; `bench oracle`: 20000)")
+      ->each([](const std::string&) { a.cases_given = true; });
   add_int(cmd, "--reps", a.reps, 1, io::kMaxBenchReps, "timed repetitions per measurement (default 31; `bench render` and `bench oracle`: 5; `bench heightfield`: 3)")
       ->each([](const std::string&) { a.reps_given = true; });
   add_real(cmd, "--min-rep-ms", a.min_rep_ms, 1e-3, io::kMaxBenchRepMs,

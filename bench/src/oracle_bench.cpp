@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <iterator>
+#include <stdexcept>
 
 #include "cgal_epeck_engine.hpp"
 #include "isect/oracle_families.hpp"
@@ -57,10 +59,33 @@ template <class Cases, class Fn> Rates path_rates(const Cases& cases, Fn fn) {
 bool wanted(const OracleBenchOptions& o, const std::string& p) {
   return o.primitives.empty() || std::find(o.primitives.begin(), o.primitives.end(), p) != o.primitives.end();
 }
+// The primitive's families the run times (opt.families, or all).
+std::vector<std::string> families_of(const OracleBenchOptions& o, const std::string& p) {
+  std::vector<std::string> out;
+  for (const std::string& f : oracle::case_families(p))
+    if (o.families.empty() || std::find(o.families.begin(), o.families.end(), f) != o.families.end()) out.push_back(f);
+  return out;
+}
 
 }  // namespace
 
 std::vector<OracleBenchRow> run_oracle_bench(const OracleBenchOptions& opt) {
+  static const char* const kPrimitives[] = {"triangle", "box", "sphere", "patch"};
+  for (const std::string& p : opt.primitives)
+    if (std::find(std::begin(kPrimitives), std::end(kPrimitives), p) == std::end(kPrimitives))
+      throw std::invalid_argument("bench oracle: unknown primitive '" + p + "' (triangle, box, sphere or patch)");
+  for (const std::string& f : opt.families) {
+    bool known = false;
+    std::string all;
+    for (const char* p : kPrimitives) {
+      if (!wanted(opt, p)) continue;
+      for (const std::string& g : oracle::case_families(p)) {
+        known = known || g == f;
+        all += (all.empty() ? "" : ", ") + g;
+      }
+    }
+    if (!known) throw std::invalid_argument("--family: '" + f + "' is not a family of the primitives timed (" + all + ")");
+  }
   std::vector<OracleBenchRow> rows;
   const std::size_t n = std::size_t(std::max<std::uint64_t>(1, opt.cases));
   const unsigned need = opt.need;
@@ -69,7 +94,7 @@ std::vector<OracleBenchRow> run_oracle_bench(const OracleBenchOptions& opt) {
   };
   auto stopped = [&] { return opt.stop && opt.stop->load(); };
   if (wanted(opt, "triangle")) {
-    for (const std::string& fam : oracle::case_families("triangle")) {
+    for (const std::string& fam : families_of(opt, "triangle")) {
       if (stopped()) break;
       const auto cases = oracle::make_triangle_cases(fam, n, opt.seed);
       auto isect_fn = [need](const oracle::TriangleCase& c) { return oracle::triangle(c.ray, c.tri, need); };
@@ -81,7 +106,7 @@ std::vector<OracleBenchRow> run_oracle_bench(const OracleBenchOptions& opt) {
     }
   }
   if (wanted(opt, "box")) {
-    for (const std::string& fam : oracle::case_families("box")) {
+    for (const std::string& fam : families_of(opt, "box")) {
       if (stopped()) break;
       const auto cases = oracle::make_box_cases(fam, n, opt.seed);
       auto isect_fn = [need](const oracle::BoxCase& c) { return oracle::box(c.ray, c.box, need); };
@@ -93,7 +118,7 @@ std::vector<OracleBenchRow> run_oracle_bench(const OracleBenchOptions& opt) {
     }
   }
   if (wanted(opt, "sphere")) {
-    for (const std::string& fam : oracle::case_families("sphere")) {
+    for (const std::string& fam : families_of(opt, "sphere")) {
       if (stopped()) break;
       const auto cases = oracle::make_sphere_cases(fam, n, opt.seed);
       auto isect_fn = [need](const oracle::SphereCase& c) { return oracle::sphere(c.ray, c.sphere, need); };
@@ -101,7 +126,7 @@ std::vector<OracleBenchRow> run_oracle_bench(const OracleBenchOptions& opt) {
     }
   }
   if (wanted(opt, "patch")) {
-    for (const std::string& fam : oracle::case_families("patch")) {
+    for (const std::string& fam : families_of(opt, "patch")) {
       if (stopped()) break;
       const auto cases = oracle::make_patch_cases(fam, n, opt.seed);
       auto isect_fn = [need](const oracle::PatchCase& c) { return oracle::patch(c.ray, c.patch, need); };

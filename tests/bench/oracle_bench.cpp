@@ -67,3 +67,24 @@ TEST_CASE("bench oracle: times triangle and box with both engines on every famil
     if (r.engine == "cgal_epeck") CHECK(r.fallback_rate + r.exact_stage_rate == 0);
   }
 }
+
+TEST_CASE("bench oracle: --family and --no-slow-peers select rows, unknown names are errors") {
+  bench::OracleBenchOptions opt;
+  opt.cases = 100;
+  opt.repetitions = 1;
+  opt.primitives = {"box"};
+  const std::string fam = oracle::case_families("box").front();
+  opt.families = {fam};
+  opt.cgal = false;
+  const auto rows = bench::run_oracle_bench(opt);
+  REQUIRE(rows.size() == 1);
+  CHECK(rows[0].primitive == "box");
+  CHECK(rows[0].family == fam);
+  CHECK(rows[0].engine == "isect");
+  CHECK(rows[0].cases == 100);
+  opt.families = {"no_such_family"};
+  CHECK_THROWS_WITH(bench::run_oracle_bench(opt), Catch::Contains("no_such_family") && Catch::Contains(fam));
+  opt.families = {};
+  opt.primitives = {"cone"};
+  CHECK_THROWS_WITH(bench::run_oracle_bench(opt), Catch::Contains("unknown primitive 'cone'"));
+}

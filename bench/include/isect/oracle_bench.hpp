@@ -18,6 +18,7 @@ struct OracleBenchOptions {
   std::uint64_t seed = 1;
   unsigned need = oracle::kT32;         // what the isect engine is asked for (a campaign's need)
   std::vector<std::string> primitives;  // empty: every primitive the oracle has
+  std::vector<std::string> families;    // empty: every family of each primitive
   bool cgal = true;                     // also time the cgal_epeck engine (triangle, box)
   const std::atomic<bool>* stop = nullptr;  // set => no further family is started (the rows done are kept)
 };
