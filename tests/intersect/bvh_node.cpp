@@ -428,3 +428,38 @@ TEST_CASE("bvh::closest2: two interleaved walks are each ray's own closest() wal
   closest2_as_closest<4>(11);
   closest2_as_closest<8>(12);
 }
+
+TEST_CASE("bvh::build: node boxes are rounded outward from the double bounds, never inward") {
+  // Bounds whose nearest floats lie inside them: 1 + 0.75 * 2^-23 rounds to nearest up to
+  // 1 + 2^-23, 1 - 0.75 * 2^-24 down to 1 - 2^-24. The boxes must hold the bounds (a ray through
+  // the sliver between would otherwise miss a primitive that lies there).
+  const double lo = 1 + 0.75 * 0x1p-23, hi = 1 - 0.75 * 0x1p-24;
+  std::vector<bvh::PrimBounds> bounds;
+  for (int i = 0; i < 40; ++i) {
+    bvh::PrimBounds b;
+    const double s = i;  // a row of boxes along z, each [lo, 2] x [0, hi] x [s, s + hi]
+    b.lo[0] = lo; b.hi[0] = 2;
+    b.lo[1] = -hi; b.hi[1] = hi;
+    b.lo[2] = s + lo - 1; b.hi[2] = s + 1 + hi;
+    for (int a = 0; a < 3; ++a) b.c[a] = 0.5 * (b.lo[a] + b.hi[a]);
+    bounds.push_back(b);
+  }
+  std::vector<std::uint32_t> order;
+  const bvh::Bvh<float, 4> t = bvh::build<float, 4>(bounds, order);
+  int leaves = 0;
+  for (const auto& n : t.nodes)
+    for (int i = 0; i < 4; ++i) {
+      if (n.child[i] == bvh::Node<float, 4>::kEmpty || !n.count[i]) continue;
+      for (std::uint32_t k = n.child[i]; k < n.child[i] + n.count[i]; ++k) {
+        const bvh::PrimBounds& b = bounds[order[k]];
+        for (int a = 0; a < 3; ++a) {
+          CHECK(double(n.lo[a][i]) <= b.lo[a]);
+          CHECK(double(n.hi[a][i]) >= b.hi[a]);
+        }
+      }
+      ++leaves;
+    }
+  CHECK(leaves > 1);
+  CHECK(float(lo) > lo);  // the cases are the ones nearest rounding gets wrong
+  CHECK(float(hi) < hi);
+}
