@@ -10,7 +10,8 @@
 // - Bound (docs/bounds/accurate.md, "The double-word plane t"): with g = gamma'(5) (double-word
 //   roundoff) and the magnitudes Ñ = Σ|f_i| (|e1|x|e2|)_i, D̃ = Σ|d_i| (|e1|x|e2|)_i,
 //       |t_dw - t| <= (g Ñ + |t| g D̃) / (|D| - g D̃) + gamma'(1) |t_dw|,
-//   evaluated with a factor 2 of margin from the computed hi parts. `certified` says that this
+//   evaluated from the computed hi parts times 1 + 2^-24 (float) or 1 + 2^-48 (double), which cover
+//   the hi parts' magnitudes, |t_dw| for |t| and the evaluation's roundings. `certified` says that this
 //   bound (plus, for float, the rounding of the double word to its high part) passes
 //   accurate::within_one_ulp<T>: then `t` is within one ULP of the correctly rounded t.
 // - Not certified when D is 0 or too small for its sign to be known (the ray parallel to the
@@ -74,11 +75,15 @@ template <class T> PlaneT<T> plane_t_dw(const Ray<T>& ray, const Triangle<T>& tr
   const double g5 = dw::gamma_dw(5), g1 = dw::gamma_dw(1);
   const double den = std::fabs(D.hi) - 2 * g5 * Dm;
   if (!(den > 0)) return out;
-  double e = 2 * ((g5 * (Nm + std::fabs(q.hi) * Dm)) / den + g1 * std::fabs(q.hi));
+  double e = (g5 * (Nm + std::fabs(q.hi) * Dm)) / den + g1 * std::fabs(q.hi);
   if constexpr (std::is_same_v<T, float>) e += std::fabs(q.lo);  // float rounds q.hi, not q
+  // What the evaluation from high parts and |q| for |t| needs (docs/bounds/accurate.md, "Plane t"):
+  // 1 + 1.03 * 2^-26 for float (the certified |t| / |q| <= 1 + 2^-26), 1 + 18u for double.
+  constexpr double margin = std::is_same_v<T, float> ? 1 + 0x1p-24 : 1 + 0x1p-48;
+  e *= margin;
   // Every non-zero high part within 2^-300 .. 2^300 (always, for float input): then no product of
   // up to three of them over- or underflows, and the low parts' products that underflow change
-  // each result by less than 2^-400 relative, inside the factor 2 above.
+  // each result by less than 2^-400 relative, inside the margin above.
   auto in_range = [](double x) { return x == 0 || (std::fabs(x) >= 0x1p-300 && std::fabs(x) <= 0x1p300); };
   bool ranges = std::isfinite(q.hi) && std::isfinite(e);
   for (int i = 0; i < 3; ++i)
