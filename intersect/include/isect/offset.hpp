@@ -183,19 +183,21 @@ template <class T> vec3<T> offset_point_error_bound(const SurfacePoint<T>& sp, c
   const T sigma = sp.n_error;
   T d;
   if (sigma < T(0.25)) {
-    // The exact normal N is within 2 sigma of n: (po - X).N >= d n.N - sum |N_c| e_c, with
-    // n.N >= 1 - 2 sigma^2 and sum |N_c| e_c <= sum |n_c| e_c + 2 sigma |e|; the extra ULP of the
-    // rounding away moves po by at most |ulp| in a direction within 2 sigma of n. (2 sigma is
-    // room: |n - N| <= 2 sin(theta / 2) <= 1.0081 sigma for sigma < 1/4, plus |n|'s own rounding;
-    // halved, the term is short only by O(u) of d, inside p_error's slack: no input tells.)
+    // |n - N| <= delta (docs/bounds/offset.md, "The tilt"): 2 sin(theta / 2) <= 1.0081 sigma for
+    // sigma < 1/4, plus 3.6u for n = fl(n' / fl(|n'|)) (each component rounded, the length off by
+    // 2.5u); 1.01 and 4u cover both and delta's own two roundings. Then
+    // (po - X).N >= d n.N - sum |N_c| e_c, with n.N >= 1 - delta^2 / 2 - 3.6u (|n| >= 1 - 3.6u) and
+    // sum |N_c| e_c <= sum |n_c| e_c + delta |e|; the extra ULP of the rounding away moves po by at
+    // most |ulp| in a direction whose N-component is >= -delta |ulp|.
+    const T delta = T(1.01) * sigma + T(4) * unit_roundoff<T>();
     const T proj = glm::dot(vabs(n), e);
-    const T d0 = (proj + T(2) * sigma * (le + lu)) / (T(1) - T(2) * sigma * sigma);
+    const T d0 = (proj + delta * (le + lu)) / ((T(1) - T(4) * unit_roundoff<T>()) - delta * delta * T(0.5));
     // The surface comes within curvature * rho^2 of X's tangent plane, rho <= |e| + d0 + |ulp|.
     // The factors make the T evaluation an upper bound of the exact formula (docs/bounds/offset.md,
-    // "Rounding of the offset"): d0 carries at most 7.7 roundings of positive terms (1 - u)^7.7,
-    // rho 9.7, the curvature term 21.3 (covered by 1 + gamma(23) = 1 + 24u in float, the least
+    // "Rounding of the offset"): d0 carries at most 7.6 roundings of positive terms (1 - u)^7.6,
+    // rho 9.6, the curvature term 21.2 (covered by 1 + gamma(23) = 1 + 24u in float, the least
     // such T value), then the sum, the product with 1 + gamma(11) and the offset's product with
-    // n_c: (1 - u)^10.7, covered by 1 + gamma(11) = 1 + 12u. Halving either changes d by about
+    // n_c: (1 - u)^10.6, covered by 1 + gamma(11) = 1 + 12u. Halving either changes d by about
     // 10u of itself, far inside the slack of p_error (the pinned edge cases reach 0.76 of it at
     // most) and of the one-ULP step away below: no input can tell it from half as much.
     const T rho = le + d0 + lu;
