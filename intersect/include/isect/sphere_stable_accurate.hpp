@@ -109,7 +109,7 @@ template <class T> StAccRoots<T> st_acc_roots_dw(const Ray<T>& ray, const Sphere
   StAccRoots<T> out;
   if (q.hi == 0) return out;  // b == 0 and disc == 0: the double root 0, uncertified
   DW tn = dw::div(c, q), tf = dw::div(q, a);
-  // Bounds with gamma'(k) (double_word.hpp), from the high parts, with a factor 2 of margin.
+  // Bounds with gamma'(k) (double_word.hpp), from the high parts, times the margin below.
   const double bm = (std::fabs(f[0].hi * d[0]) + std::fabs(f[1].hi * d[1])) + std::fabs(f[2].hi * d[2]);
   const double e_b = dw::gamma_dw(3) * bm;
   const double e_c = dw::gamma_dw(4) * (ff.hi + rr.hi);
@@ -117,11 +117,15 @@ template <class T> StAccRoots<T> st_acc_roots_dw(const Ray<T>& ray, const Sphere
   const double e_sq = sq.hi > 0 ? e_disc / sq.hi + dw::gamma_dw(1) * sq.hi : INFINITY;
   const double e_q = e_b + e_sq + dw::gamma_dw(1) * std::fabs(q.hi);
   const double rel_q = e_q / std::fabs(q.hi);
-  const double rel_n = 2 * (e_c / std::fabs(c.hi) + rel_q + dw::gamma_dw(1));
-  const double rel_f = 2 * (rel_q + dw::gamma_dw(3));
+  const double rel_n = e_c / std::fabs(c.hi) + rel_q + dw::gamma_dw(1);
+  const double rel_f = rel_q + dw::gamma_dw(3);
+  // What the evaluation from high parts and the quotients' second-order terms need
+  // (docs/bounds/accurate.md, "Sphere roots"): 1 + 3.01 * 2^-26 + 25u for float, 1 + 26u for double.
+  constexpr double margin = std::is_same_v<T, float> ? 1 + 0x1p-22 : 1 + 0x1p-46;
   auto cert = [](const DW& t, double rel) {
     double e = rel * std::fabs(t.hi);
-    if constexpr (std::is_same_v<T, float>) e += std::fabs(t.lo);
+    if constexpr (std::is_same_v<T, float>) e += std::fabs(t.lo);  // inside the margin: its rounding
+    e *= margin;
     return std::isfinite(t.hi) && std::isfinite(e) && accurate::within_one_ulp<T>(t.hi, e);
   };
   bool cn = cert(tn, rel_n), cf = cert(tf, rel_f);
