@@ -4,29 +4,29 @@ set grid
 set key top right opaque box
 set format y '%.0e'
 set xlabel 'ns per (ray, shape) pair (log)'
-set ylabel 'mean bits of error (log; 0 drawn at 9.2e-06)'
+set ylabel 'mean bits of error (log; 0 drawn at 3.4e-05)'
 set title 'sphere: what accuracy costs in time (filled: Pareto frontier)'
 set lmargin at screen 0.08
 set rmargin at screen 0.98
 set bmargin at screen 0.08
 set tmargin at screen 0.93
 set xrange [1:39810.7]
-set yrange [1e-06:100]
-set label 1 'stable f32 batch8' at first 2.16316, first 6.44446 left font ',8'
-set label 2 'stable_accurate f32 batch8' at first 6.48343, first 9.23091e-05 left font ',8'
-set label 3 'algebraic f32 scalar' at first 4.938, first 12.151 left font ',8'
-set arrow from first 7.9067, first 8.06925 to first 12.8748, first 12.151 nohead lw 0.5 lc rgb '#aaaaaa'
-set label 4 'geometric f32 scalar' at first 4.96897, first 17.0068 left font ',8'
-set arrow from first 7.9563, first 8.06195 to first 12.9556, first 17.0068 nohead lw 0.5 lc rgb '#aaaaaa'
-set label 5 'algebraic f64 scalar' at first 2.98182, first 0.018167 left font ',8'
-set label 6 'geometric f64 scalar' at first 5.31153, first 0.0273565 left font ',8'
-set arrow from first 8.5048, first 0.018167 to first 13.8487, first 0.0273565 nohead lw 0.5 lc rgb '#aaaaaa'
-set label 7 'stable f32 scalar' at first 12.0262, first 6.44446 left font ',8'
-set label 8 'stable f64 scalar' at first 13.2009, first 0.0150139 left font ',8'
-set label 9 'stable_accurate f32 scalar' at first 26.8955, first 9.23091e-05 left font ',8'
-set label 10 'stable_accurate f64 scalar' at first 16.5869, first 9.23091e-06 left font ',8'
-set label 11 'exact_filtered exact peer' at first 150.141, first 9.23091e-06 left font ',8'
-set label 12 'exact_unfiltered exact peer' at first 4953.29, first 9.23091e-06 left font ',8'
+set yrange [1e-05:100]
+set label 1 'stable f32 batch8' at first 2.1252, first 6.44446 left font ',8'
+set label 2 'stable_accurate f32 batch8' at first 6.37912, first 0.000342313 left font ',8'
+set label 3 'algebraic f32 scalar' at first 4.81184, first 11.5449 left font ',8'
+set arrow from first 7.7047, first 8.06925 to first 12.5459, first 11.5449 nohead lw 0.5 lc rgb '#aaaaaa'
+set label 4 'geometric f32 scalar' at first 4.85581, first 15.4917 left font ',8'
+set arrow from first 7.7751, first 8.06195 to first 12.6605, first 15.4917 nohead lw 0.5 lc rgb '#aaaaaa'
+set label 5 'algebraic f64 scalar' at first 2.92581, first 0.018167 left font ',8'
+set label 6 'geometric f64 scalar' at first 5.16895, first 0.0259919 left font ',8'
+set arrow from first 8.2765, first 0.018167 to first 13.477, first 0.0259919 nohead lw 0.5 lc rgb '#aaaaaa'
+set label 7 'stable f32 scalar' at first 11.7212, first 6.44446 left font ',8'
+set label 8 'stable f64 scalar' at first 12.9421, first 0.0150139 left font ',8'
+set label 9 'stable_accurate f32 scalar' at first 26.2011, first 0.000342313 left font ',8'
+set label 10 'stable_accurate f64 scalar' at first 16.3588, first 3.42313e-05 left font ',8'
+set label 11 'exact_filtered exact peer' at first 145.984, first 3.42313e-05 left font ',8'
+set label 12 'exact_unfiltered exact peer' at first 4860.82, first 3.42313e-05 left font ',8'
 set terminal pngcairo noenhanced size 1400,900 font ',10'
 set output 'cost-sphere-bits.png'
 plot 'cost-sphere-bits.dat' index 0 using 1:($3==0?$2:1/0) with points pt 6 ps 1.2 lc rgb '#777777' title 'dominated', \
