@@ -155,8 +155,10 @@ RTCRayHit embree_ray(const float o[3], const float d[3], float tmin, float tmax)
 
 // The eye rays of the image through each pixel centre, as `--aa none`: the tracer's primary tiles
 // make the same rays with the same function (CameraModel::centre_dirs_f32; the lens is never on in
-// the bench's scenes, as the tracer's eye rows require).
-EmbreeRun embree_eye(const EmbreeScene& es, const Scene& sc, int W, int H, int threads) {
+// the bench's scenes, as the tracer's eye rows require). trace(ctx, origin, dx, dy, dz, n) traces
+// n <= 64 consecutive rays of a row and returns their hits.
+template <class Trace>
+EmbreeRun embree_eye_rows(const EmbreeScene& es, const Scene& sc, int W, int H, int threads, Trace&& trace) {
   EmbreeRun res;
   const CameraModel cam(sc.camera, W, H);
   if (cam.lens) throw std::invalid_argument("bench render: the eye rows take a pinhole camera");
@@ -175,12 +177,7 @@ EmbreeRun embree_eye(const EmbreeScene& es, const Scene& sc, int W, int H, int t
       for (int x0 = 0; x0 < W; x0 += kRow) {
         const int n = std::min(kRow, W - x0);
         cam.centre_dirs_f32(x0, y, n, dx, dy, dz);  // the tracer's eye rows make them so too
-        for (int k = 0; k < n; ++k) {
-          const float df[3] = {dx[k], dy[k], dz[k]};
-          RTCRayHit rh = embree_ray(of, df, 0.f, INFINITY);
-          rtcIntersect1(es.scene, &ctx, &rh);
-          hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
-        }
+        hits += trace(ctx, of, dx, dy, dz, n);
       }
       row_hits[std::size_t(y)] = hits;
     });
@@ -192,57 +189,52 @@ EmbreeRun embree_eye(const EmbreeScene& es, const Scene& sc, int W, int H, int t
   return res;
 }
 
-// The same eye rays as embree_eye, eight consecutive ones of a row at a time through Embree's packet
-// API (rtcIntersect8, a row's last packet with its unused lanes invalid): Embree at its best on
+// The eye rays one at a time (rtcIntersect1).
+EmbreeRun embree_eye(const EmbreeScene& es, const Scene& sc, int W, int H, int threads) {
+  return embree_eye_rows(es, sc, W, H, threads,
+                         [&](RTCIntersectContext& ctx, const float* of, const float* dx, const float* dy,
+                             const float* dz, int n) {
+                           std::uint64_t hits = 0;
+                           for (int k = 0; k < n; ++k) {
+                             const float df[3] = {dx[k], dy[k], dz[k]};
+                             RTCRayHit rh = embree_ray(of, df, 0.f, INFINITY);
+                             rtcIntersect1(es.scene, &ctx, &rh);
+                             hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+                           }
+                           return hits;
+                         });
+}
+
+// The same eye rays eight consecutive ones of a row at a time through Embree's packet API
+// (rtcIntersect8, a row's last packet with its unused lanes invalid): Embree at its best on
 // coherent rays, a second yardstick beside rtcIntersect1.
 EmbreeRun embree_eye_packets(const EmbreeScene& es, const Scene& sc, int W, int H, int threads) {
-  EmbreeRun res;
-  const CameraModel cam(sc.camera, W, H);
-  if (cam.lens) throw std::invalid_argument("bench render: the eye rows take a pinhole camera");
-  std::vector<std::uint64_t> row_hits(std::size_t(H), 0);
-  tbb::task_arena arena(threads);
-  start_arena_threads(arena);
-  const auto t0 = std::chrono::steady_clock::now();
-  arena.execute([&] {
-    tbb::parallel_for(0, H, [&](int y) {
-      RTCIntersectContext ctx;
-      rtcInitIntersectContext(&ctx);
-      std::uint64_t hits = 0;
-      const float of[3] = {float(cam.cam.from.x), float(cam.cam.from.y), float(cam.cam.from.z)};
-      constexpr int kRow = 64;
-      float dx[kRow], dy[kRow], dz[kRow];
-      for (int x0 = 0; x0 < W; x0 += kRow) {
-        const int n = std::min(kRow, W - x0);
-        cam.centre_dirs_f32(x0, y, n, dx, dy, dz);
-        for (int k0 = 0; k0 < n; k0 += 8) {
-          alignas(32) RTCRayHit8 p;
-          alignas(32) int valid[8];
-          for (int i = 0; i < 8; ++i) {
-            const int k = std::min(k0 + i, n - 1);
-            valid[i] = k0 + i < n ? -1 : 0;
-            p.ray.org_x[i] = of[0]; p.ray.org_y[i] = of[1]; p.ray.org_z[i] = of[2];
-            p.ray.dir_x[i] = dx[k]; p.ray.dir_y[i] = dy[k]; p.ray.dir_z[i] = dz[k];
-            p.ray.tnear[i] = 0.f;
-            p.ray.tfar[i] = INFINITY;
-            p.ray.time[i] = 0.f;
-            p.ray.mask[i] = 0xffffffffu;
-            p.ray.id[i] = 0;
-            p.ray.flags[i] = 0;
-            p.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-            p.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
-          }
-          rtcIntersect8(valid, es.scene, &ctx, &p);
-          for (int i = 0; i < 8 && k0 + i < n; ++i) hits += p.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
-        }
-      }
-      row_hits[std::size_t(y)] = hits;
-    });
-  });
-  res.trace_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  for (auto h : row_hits) res.hits += h;
-  res.rays = std::uint64_t(W) * std::uint64_t(H);
-  res.build_s = es.build_s;
-  return res;
+  return embree_eye_rows(es, sc, W, H, threads,
+                         [&](RTCIntersectContext& ctx, const float* of, const float* dx, const float* dy,
+                             const float* dz, int n) {
+                           std::uint64_t hits = 0;
+                           for (int k0 = 0; k0 < n; k0 += 8) {
+                             alignas(32) RTCRayHit8 p;
+                             alignas(32) int valid[8];
+                             for (int i = 0; i < 8; ++i) {
+                               const int k = std::min(k0 + i, n - 1);
+                               valid[i] = k0 + i < n ? -1 : 0;
+                               p.ray.org_x[i] = of[0]; p.ray.org_y[i] = of[1]; p.ray.org_z[i] = of[2];
+                               p.ray.dir_x[i] = dx[k]; p.ray.dir_y[i] = dy[k]; p.ray.dir_z[i] = dz[k];
+                               p.ray.tnear[i] = 0.f;
+                               p.ray.tfar[i] = INFINITY;
+                               p.ray.time[i] = 0.f;
+                               p.ray.mask[i] = 0xffffffffu;
+                               p.ray.id[i] = 0;
+                               p.ray.flags[i] = 0;
+                               p.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+                               p.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+                             }
+                             rtcIntersect8(valid, es.scene, &ctx, &p);
+                             for (int i = 0; i < 8 && k0 + i < n; ++i) hits += p.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+                           }
+                           return hits;
+                         });
 }
 
 // Every recorded ray, closest (rtcIntersect1) or any hit (rtcOccluded1) as the tracer traced it,

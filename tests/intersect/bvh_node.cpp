@@ -269,20 +269,27 @@ TEST_CASE("box::slab_robust_rcp rows: the node test's answer, t the conservative
   CHECK(hits > 10000);
 }
 
-template <int N> void standalone_bvh(std::uint64_t seed) {
-  // Spheres of very different sizes (nested and overlapping); a leaf test through the registry's
-  // sphere::stable; rays from inside and outside, some with a zero component or a finite tmax.
-  Gen g(seed);
-  std::vector<Sphere<float>> sph;
-  std::vector<bvh::PrimBounds> bounds;
-  for (int i = 0; i < 700; ++i) {
-    const Sphere<float> s{g.vec(10), float(std::pow(10.0, -3 + 3.3 * g.unit()))};
+// n spheres of radii 10^(e0 + span * unit) around centres in [-10, 10]^3, and their bounds (a
+// relative margin of 1e-6) for bvh::build.
+static void random_spheres(Gen& g, int n, double e0, double span, std::vector<Sphere<float>>& sph,
+                    std::vector<bvh::PrimBounds>& bounds) {
+  for (int i = 0; i < n; ++i) {
+    const Sphere<float> s{g.vec(10), float(std::pow(10.0, e0 + span * g.unit()))};
     sph.push_back(s);
     bvh::PrimBounds b;
     const double m = double(s.r) * (1 + 1e-6);
     for (int a = 0; a < 3; ++a) { b.lo[a] = s.c[a] - m; b.hi[a] = s.c[a] + m; b.c[a] = s.c[a]; }
     bounds.push_back(b);
   }
+}
+
+template <int N> void standalone_bvh(std::uint64_t seed) {
+  // Spheres of very different sizes (nested and overlapping); a leaf test through the registry's
+  // sphere::stable; rays from inside and outside, some with a zero component or a finite tmax.
+  Gen g(seed);
+  std::vector<Sphere<float>> sph;
+  std::vector<bvh::PrimBounds> bounds;
+  random_spheres(g, 700, -3, 3.3, sph, bounds);
   std::vector<std::uint32_t> order;
   const bvh::Bvh<float, N> t = bvh::build<float, N>(bounds, order);
   REQUIRE(order.size() == sph.size());
@@ -361,14 +368,7 @@ template <int N> void closest2_as_closest(std::uint64_t seed) {
   Gen g(seed);
   std::vector<Sphere<float>> sph;
   std::vector<bvh::PrimBounds> bounds;
-  for (int i = 0; i < 500; ++i) {
-    const Sphere<float> s{g.vec(10), float(std::pow(10.0, -2 + 2.5 * g.unit()))};
-    sph.push_back(s);
-    bvh::PrimBounds b;
-    const double m = double(s.r) * (1 + 1e-6);
-    for (int a = 0; a < 3; ++a) { b.lo[a] = s.c[a] - m; b.hi[a] = s.c[a] + m; b.c[a] = s.c[a]; }
-    bounds.push_back(b);
-  }
+  random_spheres(g, 500, -2, 2.5, sph, bounds);
   std::vector<std::uint32_t> order;
   const bvh::Bvh<float, N> t = bvh::build<float, N>(bounds, order);
   struct Call { std::uint32_t first, count; float tmax; };
