@@ -399,7 +399,7 @@ TEST_CASE("render: primary-only rows (camera_row, normal_colours8) give the per-
   for (const std::string& name : render::builtin_names()) {
     const render::Scene sc = render::builtin_scene(name, name == "balls" ? 2 : name == "mount" ? 5 : -1);
     render::RenderOptions o;
-    o.width = 70;  // not a multiple of 8 or of 4, not square
+    o.width = 71;  // not a multiple of 8 or of 4, not square; odd: a tile row ends on an unpaired ray
     o.height = 33;
     o.threads = 2;
     o.primary_only = true;
