@@ -146,6 +146,17 @@ template <class T> struct Geometry {
   std::vector<batch8::Spheres8> sph8;
   std::vector<batch8::Patches8> pat8;
 
+  // The tree and the sphere packs seen from the camera's eye (set_eye(), float runs with batched
+  // leaves and the rcp node test): rays from the eye walk them, with the same hits, counters and
+  // order as on the tree itself (bvh::RelNodes, batch8::SpheresRel8), and a node's or a sphere's
+  // difference from the eye is computed once per render instead of once per ray.
+  struct Eye {
+    bool on = false;
+    bvh::RelativeTree<T, kWidth> rel;
+    std::vector<batch8::SpheresRel8> sph8;
+  };
+  Eye eye;
+
   // ------------------------------------------------------------------ per-primitive test
   PrimHit<T> test(std::uint32_t pi, Ray<T> r, T time, Counters& c, const Skip<T>& skip = {}) const {
     const PrimRef& p = prims[pi];
@@ -265,6 +276,7 @@ template <class T> struct Geometry {
     PrimHit<T> best;
     Lazy<batch8::OneRay> one;
     Lazy<batch8::WatertightOneRay> wt;
+    bool from_eye = false;  // r starts at the eye: the spheres' relative packs (Eye) apply
     ClosestLeaf(const Geometry& g_, const Ray<T>& r_, T time_, Counters& c_, const Skip<T>& skip_)
         : g(g_), r(r_), time(time_), c(c_), skip(skip_) {}
     batch8::OneRay& one_ray() { return one.get([&] { return batch8::one_ray(r); }); }
@@ -323,7 +335,8 @@ template <class T> struct Geometry {
             batch8::SphereHits8 h;
             batch8::OneRay& o = one_ray();
             o.ray.tmax = tmax;
-            const unsigned mask = batch8::detail::stable_1ray<simd8::Native>(o, g.sph8[L.sph + k], h);
+            const unsigned mask = from_eye ? batch8::detail::stable_rel_1ray<simd8::Native>(o, g.eye.sph8[L.sph + k], h)
+                                           : batch8::detail::stable_1ray<simd8::Native>(o, g.sph8[L.sph + k], h);
             const std::uint32_t n = std::min<std::uint32_t>(8, L.nsph - k * 8);
             c.tests[kSphere] += n;
             lanes(mask & ((1u << n) - 1), h, first + L.ntri + 8 * k, tmax, false);
@@ -417,6 +430,18 @@ template <class T> struct Geometry {
     ClosestLeaf leaf(*this, r, time, c, skip);
     T tmax = r.tmax;
     bvh::Counters bc;
+    if (eye.on) {
+      const bvh::RelNodes<T, kWidth> rn(r, eye.rel);
+      if (rn.usable()) {
+        ++c.rcp_form[int(box::RcpForm::narrow)];
+        leaf.from_eye = true;
+        bvh::closest(eye.rel.tree, rn, tmax, leaf, bc);
+        c.nodes += bc.nodes;
+        c.box_tests += bc.boxes;
+        if (recorder) record(r, false, leaf.best.hit);
+        return leaf.best;
+      }
+    }
     if (node_test == NodeTest::registry) {
       if (!valid_ray(r)) return {};
       bvh::closest(bvh, bvh::BoxFnNodes<T, kWidth>(m.box, r), tmax, leaf, bc);
@@ -443,11 +468,23 @@ template <class T> struct Geometry {
     const Skip<T> none{};
     ClosestLeaf l0(*this, r0, time, c, none), l1(*this, r1, time, c, none);
     T t0 = r0.tmax, t1 = r1.tmax;
-    const bvh::RcpNodes<T, kWidth> n0(r0, bvh, want_form()), n1(r1, bvh, want_form());
-    if (n0.valid()) ++c.rcp_form[int(n0.form)];
-    if (n1.valid()) ++c.rcp_form[int(n1.form)];
     bvh::Counters bc;
-    bvh::closest2(bvh, n0, t0, l0, bc, n1, t1, l1, bc);
+    if (eye.on) {
+      const bvh::RelNodes<T, kWidth> e0(r0, eye.rel), e1(r1, eye.rel);
+      if (!e0.usable() || !e1.usable()) {
+        h0 = closest(r0, time, c);
+        h1 = closest(r1, time, c);
+        return;
+      }
+      c.rcp_form[int(box::RcpForm::narrow)] += 2;
+      l0.from_eye = l1.from_eye = true;
+      bvh::closest2(eye.rel.tree, e0, t0, l0, bc, e1, t1, l1, bc);
+    } else {
+      const bvh::RcpNodes<T, kWidth> n0(r0, bvh, want_form()), n1(r1, bvh, want_form());
+      if (n0.valid()) ++c.rcp_form[int(n0.form)];
+      if (n1.valid()) ++c.rcp_form[int(n1.form)];
+      bvh::closest2(bvh, n0, t0, l0, bc, n1, t1, l1, bc);
+    }
     c.nodes += bc.nodes;
     c.box_tests += bc.boxes;
     h0 = l0.best;  // an invalid ray's walk does not start: no hit
@@ -479,6 +516,21 @@ template <class T> struct Geometry {
     return hit;
   }
 
+  // The eye's relative tree and sphere packs (Eye), after build(): float runs with batched leaves
+  // and the rcp node test on a tame tree; otherwise nothing (every ray walks the tree itself).
+  void set_eye(const vec3<T>& o) {
+    eye = {};
+    if constexpr (std::is_same_v<T, float>) {
+      if (!batched || node_test != NodeTest::rcp || !bvh.tame || bvh.empty()) return;
+      eye.rel = bvh::relative_tree(bvh, o);
+      eye.sph8.reserve(sph8.size());
+      for (const batch8::Spheres8& s : sph8) eye.sph8.push_back(batch8::sphere::relative(s, o));
+      eye.on = true;
+    } else {
+      (void)o;
+    }
+  }
+
   // The bytes of the primitives, the BVH and the leaf packs (RenderStats::geometry_bytes).
   std::uint64_t bytes() const {
     std::uint64_t n = 0;
@@ -486,6 +538,7 @@ template <class T> struct Geometry {
     add(spheres); add(triangles); add(boxes); add(patches); add(cones); add(prims); add(velocity);
     for (const HField<T>& f : hfields) n += sizeof(f) + std::uint64_t(f.hf.h.size()) * sizeof(T);
     add(bvh.nodes); add(leaf_at); add(leaves); add(tri8); add(sph8); add(pat8);
+    add(eye.rel.tree.nodes); add(eye.sph8);
     return n;
   }
 

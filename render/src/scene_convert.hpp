@@ -193,6 +193,8 @@ template <class T> void build_scene(Frame<T>& fr) {
     g.recorder = &fr.recorder;
   }
   g.build(bp);
+  // A pinhole's eye rays all start at the camera's position (PixelSampler::camera_ray).
+  if (!fr.cam.lens) g.set_eye(vec3<T>(T(fr.cam.cam.from.x), T(fr.cam.cam.from.y), T(fr.cam.cam.from.z)));
 }
 
 }  // namespace isect::render::detail

@@ -257,6 +257,19 @@ TEST_CASE("batch8::patch::bilinear(OneRay): bit-identical to patch::bilinear<flo
   CHECK(hits > 12000);  // ~18000 of 320000 lanes: mostly the pair's own patch
 }
 
+TEST_CASE("batch8::sphere::stable(OneRay, SpheresRel8): a pack seen from the ray's origin gives stable's bits") {
+  // The pack made relative to the ray's own origin (sphere::relative), the adversarial pairs of
+  // the test above (specials and raw bits included): every lane is the scalar twin's answer.
+  INFO("simd8 backend: " << isect::simd8::backend_name());
+  int hits = 0;
+  const int bad = compare_one_ray_all<isect::Sphere<float>, isect::batch8::Spheres8>(
+      0x5eed0015, 40000, sphere_case,
+      [](auto r, auto& s) { return isect::batch8::sphere::stable(r, isect::batch8::sphere::relative(s, r.ray.o)); },
+      [](auto& r, auto& s) { return isect::sphere::stable<float>(r, s); }, hits);
+  CHECK(bad == 0);
+  CHECK(hits > 12000);
+}
+
 TEST_CASE("batch8::sphere::stable and patch::bilinear(OneRay): an invalid ray is a miss with zeros in every lane") {
   isect::batch8::Spheres8 sp;
   isect::batch8::Patches8 pa;

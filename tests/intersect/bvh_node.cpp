@@ -463,3 +463,123 @@ TEST_CASE("bvh::build: node boxes are rounded outward from the double bounds, ne
   CHECK(float(lo) > lo);  // the cases are the ones nearest rounding gets wrong
   CHECK(float(hi) < hi);
 }
+
+template <int N> void relative_lanes(std::uint64_t seed) {
+  // node_test_relative on a node minus the ray's origin against node_test's narrow form on the
+  // node: the same bits and entries, lane by lane (empty slots, parallel axes, origins on a plane).
+  NodeCases<float> nc(seed);
+  int runs = 0, par = 0, on_plane = 0, hits = 0;
+  for (int k = 0; k < 20000; ++k) {
+    Box<float> b[N];
+    for (Box<float>& x : b) x = nc.box();
+    bvh::Node<float, N> n = node_of<float, N>(b);
+    if (nc.g.pick(4) == 0) n.empty_slot(nc.g.pick(N));
+    Ray<float> r = nc.ray(b[nc.g.pick(N)]);
+    r.tmin = std::max(r.tmin, 0.0f);
+    if (nc.g.pick(6) == 0) {  // the origin on a slot's plane: plane - o is an exact zero
+      const int a = nc.g.pick(3), i = nc.g.pick(N);
+      if (n.child[i] != bvh::Node<float, N>::kEmpty) r.o[a] = nc.g.pick(2) ? n.lo[a][i] : n.hi[a][i];
+    }
+    bool tame = true;
+    for (int i = 0; i < N; ++i) tame = tame && box::rcp_tame_box(n.box(i));
+    bvh::NodeRay<float, N> q{};
+    if (!tame || !bvh::detail::rcp_ray_narrow(r, q.r)) continue;
+    bvh::set_plane_offsets(q);
+    bvh::Bvh<float, N> t;
+    t.nodes = {n};
+    t.tame = true;
+    const bvh::RelativeTree<float, N> rt = bvh::relative_tree(t, r.o);
+    const bvh::RelNodes<float, N> rn(r, rt);
+    REQUIRE(rn.usable());
+    const float tmax = nc.g.pick(2) ? r.tmax : float(4 * nc.g.unit());
+    float e0[N], e1[N];
+    const unsigned m0 = bvh::node_test(q, box::RcpForm::narrow, n, tmax, e0);
+    std::uint64_t boxes = 0;
+    const unsigned m1 = rn.children(rt.tree.nodes[0], tmax, e1, boxes);
+    REQUIRE(m0 == m1);
+    for (int i = 0; i < N; ++i) REQUIRE(float_bits(e0[i]) == float_bits(e1[i]));
+    ++runs;
+    par += q.r.any_par;
+    hits += m0 != 0;
+    for (int a = 0; a < 3; ++a)
+      for (int i = 0; i < N; ++i) on_plane += rt.tree.nodes[0].lo[a][i] == 0.0f || rt.tree.nodes[0].hi[a][i] == 0.0f;
+  }
+  CHECK(runs > 2000);
+  CHECK(par > 200);
+  CHECK(on_plane > 100);
+  CHECK(hits > runs / 4);
+}
+
+template <int N> void relative_walks(std::uint64_t seed) {
+  // Rays from one origin walk the relative tree with RelNodes exactly as the tree with RcpNodes:
+  // the same leaf calls (first, count, the tmax each saw), hits and counters. A ray from another
+  // point, or one that cannot take the narrow form, is not usable on it.
+  Gen g(seed);
+  std::vector<Sphere<float>> sph;
+  std::vector<bvh::PrimBounds> bounds;
+  random_spheres(g, 600, -2, 2.5, sph, bounds);
+  std::vector<std::uint32_t> order;
+  const bvh::Bvh<float, N> t = bvh::build<float, N>(bounds, order);
+  REQUIRE(t.tame);
+  struct Call { std::uint32_t first, count; float tmax; };
+  auto walk = [&](const auto& tree, const auto& nodes, const Ray<float>& r, std::vector<Call>& calls, bvh::Counters& c) {
+    float tmax = r.tmax, got = INFINITY;
+    bvh::closest(tree, nodes, tmax, [&](std::uint32_t first, std::uint32_t count, float& tm) {
+      calls.push_back({first, count, tm});
+      for (std::uint32_t i = first; i < first + count; ++i) {
+        Ray<float> q = r;
+        q.tmax = tm;
+        const SphereHit<float> h = sphere::stable(q, sph[order[i]]);
+        if (h.hit && h.t < got) { got = h.t; tm = h.t; }
+      }
+    }, c);
+    return got;
+  };
+  int rays = 0, hits = 0, not_usable = 0;
+  for (int o = 0; o < 6; ++o) {
+    // Origins outside, inside the tree, and on a node plane of the root.
+    vec3<float> eye = g.vec(o < 3 ? 40 : 8);
+    if (o == 5) eye.x = t.nodes[0].lo[0][0];
+    const bvh::RelativeTree<float, N> rt = bvh::relative_tree(t, eye);
+    for (int k = 0; k < 1500; ++k) {
+      Ray<float> r{eye, g.vec(10) - eye, 0, INFINITY};
+      if (g.pick(6) == 0) r.d[g.pick(3)] = 0;
+      if (g.pick(5) == 0) r.tmax = float(g.unit() * 20);
+      const bvh::RelNodes<float, N> rn(r, rt);
+      const bvh::RcpNodes<float, N> nt(r, t);
+      REQUIRE(rn.usable() == (nt.valid() && nt.form == box::RcpForm::narrow));
+      if (!rn.usable()) { ++not_usable; continue; }
+      std::vector<Call> a, b;
+      bvh::Counters ca, cb;
+      const float ga = walk(t, nt, r, a, ca), gb = walk(rt.tree, rn, r, b, cb);
+      REQUIRE(a.size() == b.size());
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        CHECK(a[i].first == b[i].first);
+        CHECK(a[i].count == b[i].count);
+        CHECK(float_bits(a[i].tmax) == float_bits(b[i].tmax));
+      }
+      CHECK(float_bits(ga) == float_bits(gb));
+      CHECK(ca.nodes == cb.nodes);
+      CHECK(ca.boxes == cb.boxes);
+      ++rays;
+      hits += ga < INFINITY;
+      // One ULP away from the eye, or a negative tmin (the widening form): not for the relative tree.
+      Ray<float> off = r;
+      off.o.y = next_up(off.o.y);
+      CHECK_FALSE(bvh::RelNodes<float, N>(off, rt).usable());
+      off = r;
+      off.tmin = -1;
+      CHECK_FALSE(bvh::RelNodes<float, N>(off, rt).usable());
+    }
+  }
+  CHECK(rays > 8000);
+  CHECK(hits > 2000);
+}
+
+TEST_CASE("bvh::relative_tree: node tests and walks of rays from its origin are the tree's own (4 and 8 wide)") {
+  INFO("simd8 backend: " << simd8::backend_name());
+  relative_lanes<4>(0xe7e1);
+  relative_lanes<8>(0xe7e2);
+  relative_walks<4>(0xe7e3);
+  relative_walks<8>(0xe7e4);
+}

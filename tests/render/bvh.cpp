@@ -300,9 +300,8 @@ TEST_CASE("Geometry: batched leaves give the scalar leaves' closest hit bit for 
   CHECK(ca.nodes == cb.nodes);
 }
 
-TEST_CASE("Geometry::closest: SPD balls eye rays find brute force's closest hit (narrow form, batched leaves)") {
-  const render::Scene sc = render::builtin_scene("balls", 3);
-  TestScene<float> s;
+// A scene's spheres and triangles (the other kinds left out) as a TestScene.
+void add_objects(TestScene<float>& s, const render::Scene& sc) {
   for (const render::Object& o : sc.objects) {
     if (o.kind == render::ShapeKind::sphere) {
       s.sphere(vec3<float>(float(o.center.x), float(o.center.y), float(o.center.z)), float(o.radius));
@@ -315,6 +314,12 @@ TEST_CASE("Geometry::closest: SPD balls eye rays find brute force's closest hit 
       }
     }
   }
+}
+
+TEST_CASE("Geometry::closest: SPD balls eye rays find brute force's closest hit (narrow form, batched leaves)") {
+  const render::Scene sc = render::builtin_scene("balls", 3);
+  TestScene<float> s;
+  add_objects(s, sc);
   REQUIRE(s.g.spheres.size() == 820);
   s.methods(NodeTest::rcp, true);
   s.g.build(s.bp);
@@ -496,4 +501,70 @@ TEST_CASE("render: every built-in scene gives the same image, bit for bit, with 
   CHECK(a.methods.find("leaves=batched(triangle") != std::string::npos);
   CHECK(a.stats.tests.at("triangle/watertight") > 0);
   CHECK(a.rgb == b.rgb);
+}
+
+TEST_CASE("Geometry: rays from the eye walk its relative tree and packs with the tree's hits and counters") {
+  // SPD balls (spheres and the ground's triangles), the eye set as the tracer sets it: every eye
+  // ray, alone and in pairs, and rays from points near the eye (not from it: the tree itself),
+  // with the eye on and off; hits (t, primitive) and every counter the same.
+  const render::Scene sc = render::builtin_scene("balls", 2);
+  TestScene<float> s;
+  add_objects(s, sc);
+  s.methods(NodeTest::rcp, true);
+  s.g.build(s.bp);
+  const render::CameraModel cam(sc.camera, 40, 30);
+  const vec3<float> eye(float(cam.cam.from.x), float(cam.cam.from.y), float(cam.cam.from.z));
+  s.g.set_eye(eye);
+  REQUIRE(s.g.eye.on);
+  REQUIRE(s.g.eye.sph8.size() == s.g.sph8.size());
+  std::vector<Ray<float>> rays;
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 40; ++x) {
+      render::dvec3 o, d;
+      cam.ray(x + 0.5, y + 0.5, 0, 0, o, d);
+      Ray<float> r{eye, {float(d.x), float(d.y), float(d.z)}, 0.f, std::numeric_limits<float>::infinity()};
+      REQUIRE(bvh::RelNodes<float, 8>::same_bits(r.o, vec3<float>(float(o.x), float(o.y), float(o.z))));
+      if (x % 7 == 3) r.o.z = next_up(r.o.z);  // near the eye, not from it
+      if (x % 11 == 5) r.tmax = 3.f;
+      rays.push_back(r);
+    }
+  Counters on, off, on2, off2;
+  int hits = 0, from_eye = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    from_eye += bvh::RelNodes<float, 8>(rays[i], s.g.eye.rel).usable();
+    s.g.eye.on = true;
+    const PrimHit<float> a = s.g.closest(rays[i], 0.f, on);
+    PrimHit<float> a0, a1;
+    if (i % 2) s.g.closest2(rays[i - 1], rays[i], 0.f, on2, a0, a1);
+    s.g.eye.on = false;
+    const PrimHit<float> b = s.g.closest(rays[i], 0.f, off);
+    PrimHit<float> b0, b1;
+    if (i % 2) s.g.closest2(rays[i - 1], rays[i], 0.f, off2, b0, b1);
+    INFO("ray " << i);
+    CHECK(a.hit == b.hit);
+    CHECK(float_bits(a.t) == float_bits(b.t));
+    CHECK(a.prim == b.prim);
+    if (i % 2) {
+      CHECK((a0.hit == b0.hit && float_bits(a0.t) == float_bits(b0.t) && a0.prim == b0.prim));
+      CHECK((a1.hit == b1.hit && float_bits(a1.t) == float_bits(b1.t) && a1.prim == b1.prim));
+    }
+    hits += a.hit;
+  }
+  for (const auto& [x, y] : {std::pair{&on, &off}, std::pair{&on2, &off2}}) {
+    CHECK(x->nodes == y->nodes);
+    CHECK(x->box_tests == y->box_tests);
+    CHECK(x->tests[kSphere] == y->tests[kSphere]);
+    CHECK(x->tests[kTriangle] == y->tests[kTriangle]);
+    CHECK(x->rcp_form[0] == y->rcp_form[0]);
+  }
+  CHECK(hits > 1000);
+  CHECK(from_eye > 900);
+  CHECK(from_eye < 1100);
+  // Only where the batched leaves and the rcp node test run.
+  TestScene<float> scalar;
+  add_objects(scalar, sc);
+  scalar.methods(NodeTest::rcp, false);
+  scalar.g.build(scalar.bp);
+  scalar.g.set_eye(eye);
+  CHECK_FALSE(scalar.g.eye.on);
 }

@@ -71,6 +71,14 @@ struct alignas(32) SphereHits8 {
   float t[8];
   unsigned mask = 0;
 };
+// Eight spheres seen from one origin o (rays from o: a pinhole camera's eye rays): the terms of
+// stable's kernel that depend on the spheres and o alone, computed once by the kernel's own
+// operations (f = o - c, r r, f.f - r r) and the lanes it keeps before it looks at a direction.
+// Made by sphere::relative(); stable_rel_1ray reads them.
+struct alignas(32) SpheresRel8 {
+  float fx[8], fy[8], fz[8], rr[8], c[8];
+  unsigned ok = 0;
+};
 struct alignas(32) Patches8 {
   float p00x[8], p00y[8], p00z[8], p10x[8], p10y[8], p10z[8];
   float p01x[8], p01y[8], p01z[8], p11x[8], p11y[8], p11z[8];
@@ -532,32 +540,45 @@ ISECT_BATCH8_KERNEL unsigned slab_robust(const Rays8& r, const Boxes8& s, BoxHit
 }
 
 // Twin: sphere::stable<float> (sphere_stable.hpp), every check explicit (the twin's order of
-// tests does not matter to the answer: each failing test is a miss with zeros). The rays come
-// from src (eight rays, or one valid ray broadcast); ray_ok: the lanes whose ray is valid.
-template <class B, class Src>
-ISECT_BATCH8_KERNEL unsigned stable_kernel(const Src& r, typename B::M ray_ok, const Spheres8& s, SphereHits8& out) {
+// tests does not matter to the answer: each failing test is a miss with zeros). Two parts: the
+// terms of a sphere and an origin alone (sphere_terms), and the rest (stable_from_terms), so
+// that rays from one origin can take the first part from a pack made once (SpheresRel8).
+template <class B> struct SphereTerms {
+  typename B::F fx, fy, fz, rr, c;
+  typename B::M ok;  // finite centre and radius, radius > 0, finite c
+};
+template <class B>
+ISECT_BATCH8_KERNEL SphereTerms<B> sphere_terms(typename B::F ox, typename B::F oy, typename B::F oz, const Spheres8& s) {
+  using F = typename B::F;
+  const F zero = B::splat(0.0f);
+  const F cx = B::load(s.cx), cy = B::load(s.cy), cz = B::load(s.cz), rad = B::load(s.r);
+  SphereTerms<B> t;
+  t.fx = ox - cx; t.fy = oy - cy; t.fz = oz - cz;
+  t.rr = rad * rad;
+  t.c = ((t.fx * t.fx + t.fy * t.fy) + t.fz * t.fz) - t.rr;
+  t.ok = all_finite<B>(cx, cy, cz, rad) & (rad > zero) & finite(t.c);
+  return t;
+}
+// valid: the lanes whose ray is valid and whose terms are ok.
+template <class B>
+ISECT_BATCH8_KERNEL unsigned stable_from_terms(typename B::F dx, typename B::F dy, typename B::F dz, typename B::F tmin,
+                                               typename B::F tmax, typename B::M valid, const SphereTerms<B>& s,
+                                               SphereHits8& out) {
   using F = typename B::F;
   using M = typename B::M;
   const F zero = B::splat(0.0f);
-  const F cx = B::load(s.cx), cy = B::load(s.cy), cz = B::load(s.cz), rad = B::load(s.r);
-  const F dx = r.dx(), dy = r.dy(), dz = r.dz();
-  const F tmin = r.tmin(), tmax = r.tmax();
-  M valid = ray_ok & all_finite<B>(cx, cy, cz, rad) & (rad > zero);
-  const F fx = r.ox() - cx, fy = r.oy() - cy, fz = r.oz() - cz;
   const F a = (dx * dx + dy * dy) + dz * dz;
   valid = valid & (a > zero) & finite(a);
-  const F b = (fx * dx + fy * dy) + fz * dz;
+  const F b = (s.fx * dx + s.fy * dy) + s.fz * dz;
   const F ba = b / a;
-  const F lx = fx - ba * dx, ly = fy - ba * dy, lz = fz - ba * dz;
-  const F rr = rad * rad;
-  const F disc = a * (rr - ((lx * lx + ly * ly) + lz * lz));
+  const F lx = s.fx - ba * dx, ly = s.fy - ba * dy, lz = s.fz - ba * dz;
+  const F disc = a * (s.rr - ((lx * lx + ly * ly) + lz * lz));
   valid = valid & (disc >= zero) & finite(disc);
-  const F c = ((fx * fx + fy * fy) + fz * fz) - rr;
-  valid = valid & finite(c);
   if (!any(valid)) {
     B::store(out.t, zero);
     return out.mask = 0;
   }
+  const F c = s.c;
   const F q = -(b + copysign(sqrt(disc), b));
   const M qz = q == zero;
   F t0 = select(qz, c / q, zero), t1 = select(qz, q / a, zero);
@@ -568,6 +589,13 @@ ISECT_BATCH8_KERNEL unsigned stable_kernel(const Src& r, typename B::M ray_ok, c
   const M hit = valid & (h0 | h1);
   B::store(out.t, keep(hit, select(h0, n1, n0) + zero));  // + 0: the twin reports a zero t as +0
   return out.mask = bits(hit);
+}
+// The rays come from src (eight rays, or one valid ray broadcast); ray_ok: the lanes whose ray is
+// valid.
+template <class B, class Src>
+ISECT_BATCH8_KERNEL unsigned stable_kernel(const Src& r, typename B::M ray_ok, const Spheres8& s, SphereHits8& out) {
+  const SphereTerms<B> t = sphere_terms<B>(r.ox(), r.oy(), r.oz(), s);
+  return stable_from_terms<B>(r.dx(), r.dy(), r.dz(), r.tmin(), r.tmax(), ray_ok & t.ok, t, out);
 }
 template <class B>
 ISECT_BATCH8_KERNEL unsigned stable(const Rays8& r, const Spheres8& s, SphereHits8& out) {
@@ -582,6 +610,21 @@ ISECT_BATCH8_KERNEL unsigned stable_1ray(const OneRay& r, const Spheres8& s, Sph
     return out.mask = 0;
   }
   return stable_kernel<B>(OneValidRay<B>{r.ray}, B::from_bits(0xffu), s, out);
+}
+// One ray from the pack's origin (bit for bit: the caller's precondition) against eight spheres
+// of a relative pack: stable_1ray on the pack it was made from, with the sphere terms read.
+template <class B>
+ISECT_BATCH8_KERNEL unsigned stable_rel_1ray(const OneRay& r, const SpheresRel8& s, SphereHits8& out) {
+  if (!r.valid) {
+    B::store(out.t, B::splat(0.0f));
+    return out.mask = 0;
+  }
+  SphereTerms<B> t;
+  t.fx = B::load(s.fx); t.fy = B::load(s.fy); t.fz = B::load(s.fz);
+  t.rr = B::load(s.rr); t.c = B::load(s.c);
+  t.ok = B::from_bits(s.ok);
+  const OneValidRay<B> q{r.ray};
+  return stable_from_terms<B>(q.dx(), q.dy(), q.dz(), q.tmin(), q.tmax(), t.ok, t, out);
 }
 
 // Twin: patch::bilinear<float> (patch_bilinear.hpp): both root branches computed in every lane
@@ -733,6 +776,23 @@ inline SphereHits8 stable(const Rays8& r, const Spheres8& s) {
 inline SphereHits8 stable(const OneRay& r, const Spheres8& s) {
   SphereHits8 h;
   detail::stable_1ray<simd8::Native>(r, s, h);
+  return h;
+}
+// The pack s seen from o (SpheresRel8); sphere::stable(r, relative(s, o)) is sphere::stable(r, s)
+// for every ray r from o, bit for bit.
+inline SpheresRel8 relative(const Spheres8& s, const vec3<float>& o) {
+  using B = simd8::Native;
+  const detail::SphereTerms<B> t = detail::sphere_terms<B>(B::splat(o.x), B::splat(o.y), B::splat(o.z), s);
+  SpheresRel8 p;
+  B::store(p.fx, t.fx); B::store(p.fy, t.fy); B::store(p.fz, t.fz);
+  B::store(p.rr, t.rr); B::store(p.c, t.c);
+  p.ok = bits(t.ok);
+  return p;
+}
+// One ray from the origin rs was made from against its eight spheres.
+inline SphereHits8 stable(const OneRay& r, const SpheresRel8& rs) {
+  SphereHits8 h;
+  detail::stable_rel_1ray<simd8::Native>(r, rs, h);
   return h;
 }
 }  // namespace sphere

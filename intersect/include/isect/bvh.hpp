@@ -16,12 +16,17 @@
 //   tmax has shrunk below it, and returns what the caller's leaf tests give; any() stops at the
 //   first leaf test that reports a hit. The visiting order is deterministic: nearest entry first,
 //   ties to the lower slot.
+// - A relative tree (relative_tree(): the node planes minus an origin o, rounded, once) walked with
+//   RelNodes by a ray from o makes the same visits, leaf calls and counts as the tree itself with
+//   RcpNodes: the narrow form's per-node subtraction is the same rounded value, done per tree
+//   instead of per ray. A ray from elsewhere, or one the narrow form does not take, walks the tree.
 // - build() refuses non-finite bounds (std::invalid_argument).
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <type_traits>
@@ -273,6 +278,48 @@ template <class T, int N> struct RcpNodes {
   }
 };
 
+// A tree seen from one origin o (a pinhole camera's eye): a copy of the tree whose node planes
+// are plane - o, rounded to T, the narrow form's first operation for every ray from o, done once.
+// Only for a tame tree (the narrow form's precondition); the node references are the tree's.
+template <class T, int N> struct RelativeTree {
+  Bvh<T, N> tree;
+  vec3<T> o{};
+};
+template <class T, int N> RelativeTree<T, N> relative_tree(const Bvh<T, N>& b, const vec3<T>& o) {
+  RelativeTree<T, N> r;
+  r.o = o;
+  r.tree = b;
+  for (Node<T, N>& n : r.tree.nodes)
+    for (int a = 0; a < 3; ++a)
+      for (int i = 0; i < N; ++i) {
+        n.lo[a][i] = n.lo[a][i] - o[a];
+        n.hi[a][i] = n.hi[a][i] - o[a];
+      }
+  return r;
+}
+
+// RcpNodes' narrow form on a relative tree, for a ray from its origin: the same children and
+// entries as RcpNodes on the tree itself. usable(): the ray starts at the tree's origin (bit for
+// bit) and takes the narrow form; otherwise the caller walks the tree itself with RcpNodes.
+template <class T, int N> struct RelNodes {
+  static constexpr bool kCull = true;
+  NodeRay<T, N> q;
+  bool ok = false;
+  RelNodes(const Ray<T>& r, const RelativeTree<T, N>& rt) {
+    ok = rt.tree.tame && same_bits(r.o, rt.o) && detail::rcp_ray_narrow(r, q.r);
+    if (ok) set_plane_offsets(q);
+  }
+  bool usable() const { return ok; }
+  bool valid() const { return ok; }
+  ISECT_BVH_INLINE unsigned children(const Node<T, N>& n, T tmax, T e[N], std::uint64_t& boxes) const {
+    boxes += N;
+    return node_test_relative(q, n, tmax, e);
+  }
+  static bool same_bits(const vec3<T>& a, const vec3<T>& b) {
+    return std::memcmp(&a, &b, sizeof(vec3<T>)) == 0;
+  }
+};
+
 }  // inline namespace avx2 / portable
 
 // A registry box method per child (BoxFn<T>), its t as the entry (ordering only).
@@ -362,9 +409,10 @@ inline namespace avx2 {
 #else
 inline namespace portable {
 #endif
-// The same for the rcp node tests (which write every slot's entry), each child against all N
+namespace detail {
+// order() for the rcp node tests (which write every slot's entry), each child against all N
 // entries at once in the SIMD layer's lanes.
-template <class T, int N> ISECT_BVH_INLINE int order(const RcpNodes<T, N>&, const T (&e)[N], unsigned msk, int (&out)[N]) {
+template <class T, int N> ISECT_BVH_INLINE int order_lanes(const T (&e)[N], unsigned msk, int (&out)[N]) {
   using L = detail::Lanes<T, N>;
   const typename L::V all = L::load(e);
   int k = 0;
@@ -374,6 +422,13 @@ template <class T, int N> ISECT_BVH_INLINE int order(const RcpNodes<T, N>&, cons
     out[detail::rank(simd8::bits(all < x), simd8::bits(all == x), i, msk)] = i;
   }
   return k;
+}
+}  // namespace detail
+template <class T, int N> ISECT_BVH_INLINE int order(const RcpNodes<T, N>&, const T (&e)[N], unsigned msk, int (&out)[N]) {
+  return detail::order_lanes(e, msk, out);
+}
+template <class T, int N> ISECT_BVH_INLINE int order(const RelNodes<T, N>&, const T (&e)[N], unsigned msk, int (&out)[N]) {
+  return detail::order_lanes(e, msk, out);
 }
 }  // inline namespace avx2 / portable
 

@@ -22,6 +22,9 @@
 //   skips by entry skips no node the W entry would keep.
 // - Double trees: the narrow form in double lanes; the wide forms in long double, lane by lane
 //   (rcp_test itself: no SIMD type has long double lanes).
+// - node_test_relative (a ray from o on a node whose planes are plane - o, rounded to T: a
+//   relative tree, isect/bvh.hpp) is the narrow form with its first subtraction done beforehand:
+//   the same hit bits and entries as node_test's narrow form on the node itself.
 #pragma once
 
 #include <cstddef>
@@ -116,22 +119,30 @@ template <class T, int N> inline const T* plane(const Node<T, N>& n, std::uint32
   return reinterpret_cast<const T*>(reinterpret_cast<const char*>(&n) + off);
 }
 
-// The narrow form on the N children: rcp_test's narrow branch per lane, in T's lanes.
-template <bool Par, class T, int N>
+// The narrow form on the N children: rcp_test's narrow branch per lane, in T's lanes. Rel: the
+// node's planes are already plane - o, rounded (a relative tree, relative_tree()), so the first
+// operation is done: the same values follow. (plane - o <= 0 exactly when plane <= o: a difference
+// of floats is zero only when they are equal, and rounding keeps the sign.)
+template <bool Par, bool Rel = false, class T, int N>
 ISECT_BVH_INLINE unsigned node_narrow(const NodeRay<T, N>& q, const Node<T, N>& n, T tmax, T entry[N]) {
   using L = Lanes<T, N>;
   using V = typename L::V;
   unsigned inside = (1u << N) - 1;
   auto axis = [&](int a, V& nr, V& fr) ISECT_BVH_LAMBDA_INLINE {
-    const V o = L::splat(q.r.no[a]);
+    const V o = L::splat(Rel ? T(0) : q.r.no[a]);
     if (Par && q.r.par[a]) {  // exact: lo <= o <= hi
       inside &= simd8::bits((L::load(n.lo[a]) <= o) & (o <= L::load(n.hi[a])));
       nr = L::splat(-std::numeric_limits<T>::infinity());
       fr = L::splat(std::numeric_limits<T>::infinity());
       return;
     }
-    nr = (L::load(plane(n, q.near_off[a])) - o) * L::splat(q.r.nin[a]);
-    fr = (L::load(plane(n, q.far_off[a])) - o) * L::splat(q.r.nif[a]);
+    if constexpr (Rel) {
+      nr = L::load(plane(n, q.near_off[a])) * L::splat(q.r.nin[a]);
+      fr = L::load(plane(n, q.far_off[a])) * L::splat(q.r.nif[a]);
+    } else {
+      nr = (L::load(plane(n, q.near_off[a])) - o) * L::splat(q.r.nin[a]);
+      fr = (L::load(plane(n, q.far_off[a])) - o) * L::splat(q.r.nif[a]);
+    }
   };
   V xn, xf, yn, yf, zn, zf;
   axis(0, xn, xf);
@@ -273,6 +284,14 @@ ISECT_BVH_INLINE unsigned node_test(const NodeRay<T, N>& q, box::RcpForm form, c
   } else {
     return detail::node_wide_lanes(q, form, n, tmax, entry);
   }
+}
+
+// node_test's narrow form for a ray from o on a node of o's relative tree (relative_tree()): the
+// same hit bits and entries as node_test(q, narrow, n0, ...) on the original node n0.
+template <class T, int N>
+ISECT_BVH_INLINE unsigned node_test_relative(const NodeRay<T, N>& q, const Node<T, N>& n, T tmax, T entry[N]) {
+  return q.r.any_par ? detail::node_narrow<true, true>(q, n, tmax, entry)
+                     : detail::node_narrow<false, true>(q, n, tmax, entry);
 }
 
 }  // inline namespace avx2 / portable
