@@ -14,6 +14,9 @@ foreach(mod render bench)
     target_compile_definitions(isect PRIVATE ISECT_HAVE_${_M}=1)
   endif()
 endforeach()
+if(TARGET isect_render)  # main() joins the render's TBB workers before exit
+  target_link_libraries(isect PRIVATE TBB::tbb)
+endif()
 target_compile_definitions(isect PRIVATE ISECT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # What the report says it was built with (the build type's flags and the project's own options).
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _isect_bt)

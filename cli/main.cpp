@@ -4,9 +4,32 @@
 #include <cstdio>
 #include <new>
 
+#if ISECT_HAVE_RENDER
+#include <tbb/global_control.h>
+#endif
+
 #include "commands.hpp"
 
+namespace {
+int run(int argc, char** argv);
+}
+
+// The scheduler's worker threads are joined before the program exits (tbb::finalize), so that no
+// worker is still ending while the exit runs: LeakSanitizer's exit-time check stops every thread,
+// and a thread in the middle of ending can crash its tracer (the asan build's tests run isect).
 int main(int argc, char** argv) {
+#if ISECT_HAVE_RENDER
+  tbb::task_scheduler_handle scheduler{tbb::attach{}};
+  const int rc = run(argc, argv);
+  (void)tbb::finalize(scheduler, std::nothrow);  // false (nothing joined) when a task arena is still alive
+  return rc;
+#else
+  return run(argc, argv);
+#endif
+}
+
+namespace {
+int run(int argc, char** argv) {
   CLI::App app{"isect: a numerical-robustness and intersection test lab for ray tracing.\n"
                "Every routine against exact answers: methods, eval, explain, fuzz, table, bench, "
                "render, report.",
@@ -38,3 +61,4 @@ int main(int argc, char** argv) {
   }
   return 0;
 }
+}  // namespace
