@@ -10,8 +10,8 @@
 //    have a test that fails when they are halved, and why the others have none: filter.hpp,
 //    err_coeff, and docs/oracle-filter.md, "Why not less". It answers a certain miss, a certain interior hit whose asked-for quotients
 //    round to one float32, and the exactly parallel cases whose magnitude sums are exactly zero.
-// 2. The small-grid stage: exact double arithmetic when the inputs share a narrow grid (cheap; the
-//    adversarial edge and vertex cases are built that way).
+// 2. The small-grid stage: when the inputs share a narrow grid the filter's own values are exact,
+//    and it decides from them (cheap; the adversarial edge and vertex cases are built that way).
 // 3. The exact stage: the same quantities as exact expansions of doubles (expansion.hpp): any
 //    input, every zero, correct rounding of t, u, v by exact midpoint comparisons.
 // The GMP path (cgal.cpp) runs only when the exact stage cannot (an expansion outgrew its capacity,
@@ -29,7 +29,6 @@ namespace isect::oracle {
 namespace {
 
 using detail::err_coeff;
-using detail::Interval;
 using detail::quotient;
 using detail::rounds_to_one_float;
 
@@ -43,55 +42,17 @@ Answer trim(Answer a, unsigned need) {
 
 enum class Verdict { certain_miss, certain_interior, certain_degenerate, doubt };
 
-struct Filtered {
-  Verdict verdict = Verdict::doubt;
-  double T = 0, eT = 0, den = 0, eden = 0, wb = 0, ewb = 0, wc = 0, ewc = 0;
+// The filter's quantities (docs/oracle-filter.md, "Triangle"), each as computed in double with its
+// magnitude sum. When the inputs lie on a small grid every one of them is exact, so the small-grid
+// stage decides from the same values (none is computed twice).
+struct Quantities {
+  double den, pden, T, pT, wa, pa, wb, pb, wc, pc;
 };
 
-// Sign tests and enclosures take different bounds (docs/oracle-filter.md, "The last rounding"): a
-// sign test compares the computed value with a double bound, and rounding is monotone and fixes
-// doubles, so the last operation's rounding can never carry a value across the bound: a sign test
-// counts the roundings before it (k - 1). An enclosure of the value itself needs all k.
-
-// The range tests, t > tmin <=> s (T - tmin den) > 0 and t < tmax likewise (9 roundings per
-// monomial, the last one free: c_8; P = P(T) + |t| P(den)), then, when every weight is certainly
-// inside (`inside`), the certain interior hit with the enclosures' inputs (signs folded in; the
-// enclosures of T, den and the weights take all their roundings, 8, 7 and 7).
-Filtered range_verdict(const Ray<float>& ray, bool inside, double s, double T, double pT, double den, double pden,
-                       double sb, double pb, double sc, double pc) {
-  Filtered f;
-  const double er = err_coeff(8);
-  const double tmin = ray.tmin;
-  const double r0 = s * (T - tmin * den), e0 = er * (pT + std::fabs(tmin) * pden);
-  if (r0 < -e0) {
-    f.verdict = Verdict::certain_miss;
-    return f;
-  }
-  if (!(r0 > e0)) return f;
-  if (std::isfinite(ray.tmax)) {
-    const double tmax = ray.tmax;
-    const double r1 = s * (T - tmax * den), e1 = er * (pT + std::fabs(tmax) * pden);
-    if (r1 > e1) {
-      f.verdict = Verdict::certain_miss;
-      return f;
-    }
-    if (!(r1 < -e1)) return f;
-  }
-  if (!inside) return f;
-  f.verdict = Verdict::certain_interior;
-  f.T = s * T;
-  f.eT = err_coeff(8) * pT;
-  f.den = s * den;
-  f.eden = err_coeff(7) * pden;
-  f.wb = sb;
-  f.ewb = err_coeff(7) * pb;
-  f.wc = sc;
-  f.ewc = err_coeff(7) * pc;
-  return f;
-}
-
-Filtered filter(const Ray<float>& ray, const Triangle<float>& tri) {
-  Filtered f;
+// Everything is computed unconditionally: which test decides a case is data (hit or miss), and
+// a branch on it costs more than the products it would skip.
+[[gnu::always_inline]] inline Quantities quantities(const Ray<float>& ray, const Triangle<float>& tri) {
+  Quantities q;
   const double ox = ray.o.x, oy = ray.o.y, oz = ray.o.z;
   const double dx = ray.d.x, dy = ray.d.y, dz = ray.d.z;
   // Leaves: differences of two floats, one rounding each (relative error <= u): the origin to a
@@ -109,83 +70,121 @@ Filtered filter(const Ray<float>& ray, const Triangle<float>& tri) {
   const double a3x = std::fabs(e3x), a3y = std::fabs(e3y), a3z = std::fabs(e3z);
   const double adx = std::fabs(dx), ady = std::fabs(dy), adz = std::fabs(dz);
 
-  // The normal n = e1 x e2 and den = d.n (7 roundings per monomial, its sign test c_6), T = A.n (8).
+  // The normal n = e1 x e2 and den = d.n (7 roundings per monomial), T = A.n (8).
   const double nx = e1y * e2z - e1z * e2y, ny = e1z * e2x - e1x * e2z, nz = e1x * e2y - e1y * e2x;
   const double pnx = a1y * a2z + a1z * a2y, pny = a1z * a2x + a1x * a2z, pnz = a1x * a2y + a1y * a2x;
-  const double den = dx * nx + dy * ny + dz * nz, pden = adx * pnx + ady * pny + adz * pnz;
-  // T and its magnitude sum are computed where they are needed (most rays miss on a weight first).
-  auto T_of = [&] { return Ax * nx + Ay * ny + Az * nz; };
-  auto pT_of = [&] { return aAx * pnx + aAy * pny + aAz * pnz; };
-  if (pden == 0) {
-    const double T = T_of(), pT = pT_of();
-    // Every monomial of den is exactly zero (a zero magnitude sum has a zero leaf in each term, and
-    // a leaf rounds to zero only when it is zero): den = 0, the ray is parallel to the plane or the
-    // triangle has no area. T = det(a-o, b-o, c-o) = A.n exactly zero is degenerate either way (no
-    // area, or the ray in the plane); T certainly non-zero needs n != 0, so the triangle has area
-    // and the ray runs beside its plane: a miss. (A sign test: T's last rounding is free, c_7.)
-    if (pT == 0) f.verdict = Verdict::certain_degenerate;
-    else if (std::fabs(T) > err_coeff(7) * pT) f.verdict = Verdict::certain_miss;
-    return f;
-  }
-  if (!(std::fabs(den) > err_coeff(6) * pden)) return f;  // parallel, degenerate or too close to tell
-  const double s = den > 0 ? 1.0 : -1.0;
+  q.den = dx * nx + dy * ny + dz * nz;
+  q.pden = adx * pnx + ady * pny + adz * pnz;
+  q.T = Ax * nx + Ay * ny + Az * nz;
+  q.pT = aAx * pnx + aAy * pny + aAz * pnz;
 
   // The weights from p = d x A and q = d x B (3 roundings on each monomial there, d exact), dotted
-  // with the edges (7 in the weight, 6 before its last: the sign tests' c_6): with B = A + e1,
-  // C = A + e2 and (d x X).X = 0,
+  // with the edges (7 in the weight): with B = A + e1, C = A + e2 and (d x X).X = 0,
   //   wa = d.(B x C) = q.e3,   wb = d.(C x A) = -p.e2,   wc = d.(A x B) = p.e1,
   // the same monomials (hence the same magnitude sums) as d.(B x e3), d.(e2 x A), d.(A x e1).
-  const double ew = err_coeff(6);
   const double px = dy * Az - dz * Ay, py = dz * Ax - dx * Az, pz = dx * Ay - dy * Ax;
   const double ppx = ady * aAz + adz * aAy, ppy = adz * aAx + adx * aAz, ppz = adx * aAy + ady * aAx;
   const double qx = dy * Bz - dz * By, qy = dz * Bx - dx * Bz, qz = dx * By - dy * Bx;
   const double pqx = ady * aBz + adz * aBy, pqy = adz * aBx + adx * aBz, pqz = adx * aBy + ady * aBx;
-  const double pb = ppx * a2x + ppy * a2y + ppz * a2z, pc = ppx * a1x + ppy * a1y + ppz * a1z;
-  const double sa = s * (qx * e3x + qy * e3y + qz * e3z), ea = ew * (pqx * a3x + pqy * a3y + pqz * a3z);
-  const double sb = -s * (px * e2x + py * e2y + pz * e2z), eb = ew * pb;
-  const double sc = s * (px * e1x + py * e1y + pz * e1z), ec = ew * pc;
-  // One branch for the three tests (& of unsigned: which weight fails is unpredictable).
-  if ((unsigned(sa < -ea) | unsigned(sb < -eb) | unsigned(sc < -ec)) != 0) {
-    f.verdict = Verdict::certain_miss;  // the line meets the plane outside the closed triangle
-    return f;
+  q.wa = qx * e3x + qy * e3y + qz * e3z;
+  q.pa = pqx * a3x + pqy * a3y + pqz * a3z;
+  q.wb = -(px * e2x + py * e2y + pz * e2z);
+  q.pb = ppx * a2x + ppy * a2y + ppz * a2z;
+  q.wc = px * e1x + py * e1y + pz * e1z;
+  q.pc = ppx * a1x + ppy * a1y + ppz * a1z;
+  return q;
+}
+
+// Sign tests and enclosures take different bounds (docs/oracle-filter.md, "The last rounding"): a
+// sign test compares the computed value with a double bound, and rounding is monotone and fixes
+// doubles, so the last operation's rounding can never carry a value across the bound: a sign test
+// counts the roundings before it (k - 1). An enclosure of the value itself needs all k.
+//
+// The decisions, each proven on its own (docs/oracle-filter.md, "Triangle", steps 0-4), combined
+// with & and | of bools, not branches (which one decides is unpredictable):
+// - den's magnitude sum zero: den = 0 exactly; T certainly non-zero is a miss (beside the plane),
+//   T's magnitude sum zero degenerate;
+// - den's sign certain (c_6): a weight certainly negative (c_6), t certainly below tmin or above
+//   tmax (T - t den, 9 roundings per monomial, the last one free: c_8; P = P(T) + |t| P(den)) is
+//   a miss; every weight and both range tests certainly strict is an interior hit.
+// (A branch per test, as the stage had, costs more on random triangles: T and the range tests
+// are a few products next to the weights.)
+struct Verdicts {
+  bool miss, degenerate, interior;
+  double s;  // sign(den) when certain
+};
+[[gnu::always_inline]] inline Verdicts verdicts(const Quantities& q, const Ray<float>& ray) {
+  Verdicts v;
+  const double den = q.den, pden = q.pden, T = q.T, pT = q.pT;
+  const bool parallel = pden == 0;  // every monomial of den has a zero leaf
+  const bool sure = std::fabs(den) > err_coeff(6) * pden;
+  const double s = den > 0 ? 1.0 : -1.0;
+  const double ew = err_coeff(6);
+  const double sa = s * q.wa, sb = s * q.wb, sc = s * q.wc;
+  const double ea = ew * q.pa, eb = ew * q.pb, ec = ew * q.pc;
+  const bool out = (sa < -ea) | (sb < -eb) | (sc < -ec);  // outside the closed triangle
+  const bool in = (sa > ea) & (sb > eb) & (sc > ec);
+  const double er = err_coeff(8);
+  const bool bounded = std::isfinite(ray.tmax);
+  const double tmin = ray.tmin, tmax = bounded ? double(ray.tmax) : 0.0;  // 0: no product with inf
+  const double r0 = s * (T - tmin * den), e0 = er * (pT + std::fabs(tmin) * pden);
+  const double r1 = s * (T - tmax * den), e1 = er * (pT + std::fabs(tmax) * pden);
+  const bool after_tmin = r0 > e0, before_tmax = !bounded | (r1 < -e1);
+  const bool outside_range = (r0 < -e0) | (bounded & (r1 > e1));
+  // den = 0 (parallel or no area): T = det(a-o, b-o, c-o) = A.n certainly non-zero needs n != 0,
+  // so the triangle has area and the ray runs beside its plane (a sign test: c_7); T exactly zero
+  // is degenerate either way (no area, or the ray in the plane).
+  const bool beside = parallel & (std::fabs(T) > err_coeff(7) * pT);
+  v.miss = beside | (sure & (out | outside_range));
+  v.degenerate = parallel & (pT == 0);
+  v.interior = sure & in & after_tmin & before_tmax;
+  v.s = s;
+  return v;
+}
+
+Verdict verdict_of(const Verdicts& v) {
+  return v.miss ? Verdict::certain_miss
+                : v.degenerate ? Verdict::certain_degenerate
+                               : v.interior ? Verdict::certain_interior : Verdict::doubt;
+}
+
+// The answer of the filter: a certain miss or degenerate as it is, a certain interior hit when the
+// asked-for quotients' enclosures (signs folded in; T's takes all 8 roundings, den's and the
+// weights' 7) round to one float32 each.
+[[gnu::always_inline]] inline bool filter_answer(const Quantities& q, const Verdicts& v, unsigned need, Answer& ans) {
+  if (need & kF64) return false;  // its enclosures are several double ulps wide: never one double
+  if (v.miss | v.degenerate) {
+    ans.cls = v.miss ? Class::miss : Class::degenerate;
+    return true;
   }
-  const bool inside = sa > ea && sb > eb && sc > ec;
-  // The range tests can prove a miss even when a weight is in doubt.
-  return range_verdict(ray, inside, s, T_of(), pT_of(), den, pden, sb, pb, sc, pc);
+  if (!v.interior) return false;
+  const double s = v.s, den = s * q.den, eden = err_coeff(7) * q.pden;
+  if ((need & kT32) && !rounds_to_one_float(quotient(s * q.T, err_coeff(8) * q.pT, den, eden), ans.t32)) return false;
+  if ((need & kUV32) && !(rounds_to_one_float(quotient(s * q.wb, err_coeff(7) * q.pb, den, eden), ans.u32) &&
+                          rounds_to_one_float(quotient(s * q.wc, err_coeff(7) * q.pc, den, eden), ans.v32)))
+    return false;
+  ans.cls = Class::interior;
+  return true;
 }
 
 // The small-grid stage: o, d, a, b, c integer multiples of 2^lo below 2^hi with hi - lo <= 15
-// (tmin and tmax may be any floats). In units of 2^lo the leaves are below 2^16, cross-product
-// components below 2^33, weights below 2^50 and den below 2^52: every product and sum above is
-// exact in double, so every sign is exact. The range tests T - tmin den are the exact sign of an
-// FMA (T and den exact, one rounding of an exact value keeps its sign; no underflow, see the doc).
+// (tmin and tmax may be any floats). In units of 2^lo the leaves are below 2^16, the components
+// of n = e1 x e2, p = d x A and q = d x B below 2^33, the weights, den and T below 2^52: every
+// product and sum of `quantities` is exact in double, so every sign is exact, and the stage decides
+// from the filter's own values. The range tests T - tmin den are the exact sign of an FMA (T and
+// den exact, one rounding of an exact value keeps its sign; no underflow, see the doc).
 // Answers everything, zeros included; false only when a t or barycentric beyond FLT_MAX is asked.
-bool small_grid(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
+bool on_small_grid(const Ray<float>& ray, const Triangle<float>& tri) {
   const double grid[15] = {ray.o.x, ray.o.y, ray.o.z, ray.d.x, ray.d.y, ray.d.z, tri.a.x, tri.a.y,
                            tri.a.z, tri.b.x, tri.b.y, tri.b.z, tri.c.x, tri.c.y, tri.c.z};
-  if (!detail::on_grid(grid, 15, 15)) return false;
-  const double ox = ray.o.x, oy = ray.o.y, oz = ray.o.z;
-  const double dx = ray.d.x, dy = ray.d.y, dz = ray.d.z;
-  const double Ax = tri.a.x - ox, Ay = tri.a.y - oy, Az = tri.a.z - oz;
-  const double Bx = tri.b.x - ox, By = tri.b.y - oy, Bz = tri.b.z - oz;
-  const double Cx = tri.c.x - ox, Cy = tri.c.y - oy, Cz = tri.c.z - oz;
-  // Zero area: (b - a) x (c - a) == 0 (differences of grid values, exact).
-  const double e1x = double(tri.b.x) - tri.a.x, e1y = double(tri.b.y) - tri.a.y, e1z = double(tri.b.z) - tri.a.z;
-  const double e2x = double(tri.c.x) - tri.a.x, e2y = double(tri.c.y) - tri.a.y, e2z = double(tri.c.z) - tri.a.z;
-  if (e1y * e2z - e1z * e2y == 0 && e1z * e2x - e1x * e2z == 0 && e1x * e2y - e1y * e2x == 0) {
-    ans.cls = Class::degenerate;
-    return true;
-  }
-  const double bcx = By * Cz - Bz * Cy, bcy = Bz * Cx - Bx * Cz, bcz = Bx * Cy - By * Cx;
-  const double cax = Cy * Az - Cz * Ay, cay = Cz * Ax - Cx * Az, caz = Cx * Ay - Cy * Ax;
-  const double abx = Ay * Bz - Az * By, aby = Az * Bx - Ax * Bz, abz = Ax * By - Ay * Bx;
-  double wa = dx * bcx + dy * bcy + dz * bcz;
-  double wb = dx * cax + dy * cay + dz * caz;
-  double wc = dx * abx + dy * aby + dz * abz;
-  double den = (wa + wb) + wc;
-  double T = Ax * bcx + Ay * bcy + Az * bcz;
+  return detail::on_grid(grid, 15, 15);
+}
+bool small_grid(const Quantities& q, const Ray<float>& ray, unsigned need, Answer& ans) {
+  double wa = q.wa, wb = q.wb, wc = q.wc, den = q.den, T = q.T;
   if (den == 0) {
-    ans.cls = T == 0 ? Class::degenerate : Class::miss;  // T = det(a-o, b-o, c-o): o in the plane
+    // Parallel or zero area. T = det(a-o, b-o, c-o) = A.n: zero for a zero-area triangle (n = 0)
+    // and for a ray in the plane (degenerate), non-zero for a ray beside it (a miss).
+    ans.cls = T == 0 ? Class::degenerate : Class::miss;
     return true;
   }
   if (den < 0) {  // fold the sign so that den > 0
@@ -363,19 +362,11 @@ bool exact_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned nee
   return exact_stage_n<40>(ray, tri, need, ans);
 }
 
-// The answer of a filter verdict: a certain miss or degenerate as it is, a certain interior hit
-// when the asked-for quotients' enclosures round to one float32 each.
-bool answer_from(const Filtered& f, unsigned need, Answer& ans) {
-  switch (f.verdict) {
-    case Verdict::certain_miss: ans.cls = Class::miss; return true;
-    case Verdict::certain_degenerate: ans.cls = Class::degenerate; return true;
-    case Verdict::doubt: return false;
-    case Verdict::certain_interior: break;
-  }
-  if ((need & kT32) && !rounds_to_one_float(quotient(f.T, f.eT, f.den, f.eden), ans.t32)) return false;
-  if ((need & kUV32) && !(rounds_to_one_float(quotient(f.wb, f.ewb, f.den, f.eden), ans.u32) &&
-                          rounds_to_one_float(quotient(f.wc, f.ewc, f.den, f.eden), ans.v32)))
-    return false;
+// t alone, by the exact stage's rounding, when the filter proved an interior hit and only kT32 is
+// asked (counted as an exact-stage answer).
+bool exact_t_answer(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
+  if (need & (kUV32 | kF64)) return false;
+  if ((need & kT32) && !(exact_t32<12>(ray, tri, ans.t32) || exact_t32<40>(ray, tri, ans.t32))) return false;
   ans.cls = Class::interior;
   return true;
 }
@@ -385,18 +376,16 @@ bool answer_from(const Filtered& f, unsigned need, Answer& ans) {
 namespace detail {
 
 bool triangle_filter_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
-  if (need & kF64) return false;  // its enclosures are several double ulps wide: never one double
-  return answer_from(filter(ray, tri), need, ans);
+  const Quantities q = quantities(ray, tri);
+  return filter_answer(q, verdicts(q, ray), need, ans);
 }
 bool triangle_exact_t_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
-  if (need & (kUV32 | kF64)) return false;
-  if (filter(ray, tri).verdict != Verdict::certain_interior) return false;
-  if ((need & kT32) && !(exact_t32<12>(ray, tri, ans.t32) || exact_t32<40>(ray, tri, ans.t32))) return false;
-  ans.cls = Class::interior;
-  return true;
+  const Quantities q = quantities(ray, tri);
+  if (verdict_of(verdicts(q, ray)) != Verdict::certain_interior) return false;
+  return exact_t_answer(ray, tri, need, ans);
 }
 bool triangle_grid_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
-  return small_grid(ray, tri, need, ans);
+  return on_small_grid(ray, tri) && small_grid(quantities(ray, tri), ray, need, ans);
 }
 bool triangle_exact_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
   return exact_stage(ray, tri, need, ans);
@@ -413,16 +402,20 @@ Answer triangle(const Ray<float>& ray, const Triangle<float>& tri, unsigned need
     ans.cls = Class::invalid;
     return ans;
   }
-  // The filter, then the small-grid stage, then the exact stages: each answers only what it
-  // proves, so the order changes no answer. (The grid test first would cost a random triangle
-  // about half again its time.)
-  if (detail::triangle_filter_stage(ray, tri, need, ans)) return ans;
+  // The filter, then the small-grid stage on the filter's values, then the exact stages: each
+  // answers only what it proves, so the order changes no answer. (The grid test first would cost
+  // a random triangle about half again its time.) The stage functions of detail:: run the same
+  // code one stage at a time.
+  const Quantities q = quantities(ray, tri);
+  const Verdicts v = verdicts(q, ray);
+  if (filter_answer(q, v, need, ans)) return ans;
   ans = Answer{};
   ans.filtered = true;
-  if (detail::triangle_grid_stage(ray, tri, need, ans)) return ans;
+  if (on_small_grid(ray, tri) && small_grid(q, ray, need, ans)) return ans;
   ans = Answer{};
   ans.filtered = true;
-  if (detail::triangle_exact_t_stage(ray, tri, need, ans) || detail::triangle_exact_stage(ray, tri, need, ans)) {
+  if ((verdict_of(v) == Verdict::certain_interior && exact_t_answer(ray, tri, need, ans)) ||
+      detail::triangle_exact_stage(ray, tri, need, ans)) {
     detail::count_exact_stage();
     return ans;
   }
