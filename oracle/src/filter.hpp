@@ -91,25 +91,22 @@ inline bool rounds_to_one_float(const Interval& i, float& out) {
 // fewer than 53 significant bits), so the signs are exact, zeros included, and the filter can
 // decide edges, vertices, parallel and coplanar rays itself. docs/oracle-filter.md gives the bounds.
 
-// Whether n values (floats, widened) are integer multiples of 2^lo with every |x| < 2^hi for some
+// Whether values (floats, widened) are integer multiples of 2^lo with every |x| < 2^hi for some
 // hi - lo <= bits: the largest magnitude gives hi (its exponent plus one), and x is a multiple of
 // 2^lo = 2^(hi - bits) exactly when adding and subtracting C = 1.5 2^(52 + lo) returns x (C's ulp is
 // 2^lo, |x| < 2^(lo + bits) keeps x + C in C's binade, and the subtraction is exact). No bit of any
 // input needs reading (an earlier form took each input's lowest and highest set bit, a third of the
 // grid stage's time). Zeros are multiples of everything; all zero is on every grid.
-inline bool on_grid(const double* x, int n, int bits) {
-  double m = 0;
-  for (int i = 0; i < n; ++i) m = std::max(m, std::fabs(x[i]));
-  if (m == 0) return true;
+// grid_rounder is C for the largest magnitude m > 0 (a float); the triangle's on_small_grid
+// (triangle.cpp) takes the maximum and runs the 15 tests.
+inline double grid_rounder(double m, int bits) {
   std::uint64_t b;
   std::memcpy(&b, &m, 8);
   const int hi = int((b >> 52) & 0x7ff) - 1022;  // m in [2^(hi-1), 2^hi): m is a float, a normal double
   const std::uint64_t cb = (std::uint64_t(52 + hi - bits + 1023) << 52) | (std::uint64_t(1) << 51);
   double c;
   std::memcpy(&c, &cb, 8);
-  bool on = true;
-  for (int i = 0; i < n; ++i) on = on & ((x[i] + c) - c == x[i]);
-  return on;
+  return c;
 }
 
 // The float32 nearest to n / d (ties to even), given q = fl(n / d) with n, d exact doubles and no

@@ -49,49 +49,48 @@ struct Quantities {
   double den, pden, T, pT, wa, pa, wb, pb, wc, pc;
 };
 
+// A computed value and its magnitude sum side by side: each operation does the same to both (the
+// magnitude sum adds where the value subtracts), so the two are one pair of lanes for the
+// compiler's vectoriser, and the value's operations and their order are those of "Triangle".
+struct VM {
+  double v, m;
+};
+inline VM leaf(double x) { return {x, std::fabs(x)}; }
+inline VM operator*(VM a, VM b) { return {a.v * b.v, a.m * b.m}; }
+inline VM operator+(VM a, VM b) { return {a.v + b.v, a.m + b.m}; }
+inline VM operator-(VM a, VM b) { return {a.v + -b.v, a.m + b.m}; }  // x + -y is x - y, exactly
+inline VM dot3(VM ax, VM ay, VM az, VM bx, VM by, VM bz) { return (ax * bx + ay * by) + az * bz; }
+
 // Everything is computed unconditionally: which test decides a case is data (hit or miss), and
 // a branch on it costs more than the products it would skip.
 [[gnu::always_inline]] inline Quantities quantities(const Ray<float>& ray, const Triangle<float>& tri) {
-  Quantities q;
   const double ox = ray.o.x, oy = ray.o.y, oz = ray.o.z;
-  const double dx = ray.d.x, dy = ray.d.y, dz = ray.d.z;
+  const VM dx = leaf(ray.d.x), dy = leaf(ray.d.y), dz = leaf(ray.d.z);
   // Leaves: differences of two floats, one rounding each (relative error <= u): the origin to a
   // and to b, and the edges. The edges keep the bounds relative to the triangle's size: a small
   // triangle far from the origin has B x C ~ |B||C| while the weights are ~ |B||c - b|.
-  const double Ax = tri.a.x - ox, Ay = tri.a.y - oy, Az = tri.a.z - oz;
-  const double Bx = tri.b.x - ox, By = tri.b.y - oy, Bz = tri.b.z - oz;
-  const double e1x = double(tri.b.x) - tri.a.x, e1y = double(tri.b.y) - tri.a.y, e1z = double(tri.b.z) - tri.a.z;
-  const double e2x = double(tri.c.x) - tri.a.x, e2y = double(tri.c.y) - tri.a.y, e2z = double(tri.c.z) - tri.a.z;
-  const double e3x = double(tri.c.x) - tri.b.x, e3y = double(tri.c.y) - tri.b.y, e3z = double(tri.c.z) - tri.b.z;
-  const double aAx = std::fabs(Ax), aAy = std::fabs(Ay), aAz = std::fabs(Az);
-  const double aBx = std::fabs(Bx), aBy = std::fabs(By), aBz = std::fabs(Bz);
-  const double a1x = std::fabs(e1x), a1y = std::fabs(e1y), a1z = std::fabs(e1z);
-  const double a2x = std::fabs(e2x), a2y = std::fabs(e2y), a2z = std::fabs(e2z);
-  const double a3x = std::fabs(e3x), a3y = std::fabs(e3y), a3z = std::fabs(e3z);
-  const double adx = std::fabs(dx), ady = std::fabs(dy), adz = std::fabs(dz);
-
+  const VM Ax = leaf(tri.a.x - ox), Ay = leaf(tri.a.y - oy), Az = leaf(tri.a.z - oz);
+  const VM Bx = leaf(tri.b.x - ox), By = leaf(tri.b.y - oy), Bz = leaf(tri.b.z - oz);
+  const VM e1x = leaf(double(tri.b.x) - tri.a.x), e1y = leaf(double(tri.b.y) - tri.a.y),
+           e1z = leaf(double(tri.b.z) - tri.a.z);
+  const VM e2x = leaf(double(tri.c.x) - tri.a.x), e2y = leaf(double(tri.c.y) - tri.a.y),
+           e2z = leaf(double(tri.c.z) - tri.a.z);
+  const VM e3x = leaf(double(tri.c.x) - tri.b.x), e3y = leaf(double(tri.c.y) - tri.b.y),
+           e3z = leaf(double(tri.c.z) - tri.b.z);
   // The normal n = e1 x e2 and den = d.n (7 roundings per monomial), T = A.n (8).
-  const double nx = e1y * e2z - e1z * e2y, ny = e1z * e2x - e1x * e2z, nz = e1x * e2y - e1y * e2x;
-  const double pnx = a1y * a2z + a1z * a2y, pny = a1z * a2x + a1x * a2z, pnz = a1x * a2y + a1y * a2x;
-  q.den = dx * nx + dy * ny + dz * nz;
-  q.pden = adx * pnx + ady * pny + adz * pnz;
-  q.T = Ax * nx + Ay * ny + Az * nz;
-  q.pT = aAx * pnx + aAy * pny + aAz * pnz;
-
+  const VM nx = e1y * e2z - e1z * e2y, ny = e1z * e2x - e1x * e2z, nz = e1x * e2y - e1y * e2x;
+  const VM den = dot3(dx, dy, dz, nx, ny, nz), T = dot3(Ax, Ay, Az, nx, ny, nz);
   // The weights from p = d x A and q = d x B (3 roundings on each monomial there, d exact), dotted
   // with the edges (7 in the weight): with B = A + e1, C = A + e2 and (d x X).X = 0,
   //   wa = d.(B x C) = q.e3,   wb = d.(C x A) = -p.e2,   wc = d.(A x B) = p.e1,
   // the same monomials (hence the same magnitude sums) as d.(B x e3), d.(e2 x A), d.(A x e1).
-  const double px = dy * Az - dz * Ay, py = dz * Ax - dx * Az, pz = dx * Ay - dy * Ax;
-  const double ppx = ady * aAz + adz * aAy, ppy = adz * aAx + adx * aAz, ppz = adx * aAy + ady * aAx;
-  const double qx = dy * Bz - dz * By, qy = dz * Bx - dx * Bz, qz = dx * By - dy * Bx;
-  const double pqx = ady * aBz + adz * aBy, pqy = adz * aBx + adx * aBz, pqz = adx * aBy + ady * aBx;
-  q.wa = qx * e3x + qy * e3y + qz * e3z;
-  q.pa = pqx * a3x + pqy * a3y + pqz * a3z;
-  q.wb = -(px * e2x + py * e2y + pz * e2z);
-  q.pb = ppx * a2x + ppy * a2y + ppz * a2z;
-  q.wc = px * e1x + py * e1y + pz * e1z;
-  q.pc = ppx * a1x + ppy * a1y + ppz * a1z;
+  const VM px = dy * Az - dz * Ay, py = dz * Ax - dx * Az, pz = dx * Ay - dy * Ax;
+  const VM qx = dy * Bz - dz * By, qy = dz * Bx - dx * Bz, qz = dx * By - dy * Bx;
+  const VM wa = dot3(qx, qy, qz, e3x, e3y, e3z), wb = dot3(px, py, pz, e2x, e2y, e2z),
+           wc = dot3(px, py, pz, e1x, e1y, e1z);
+  Quantities q;
+  q.den = den.v, q.pden = den.m, q.T = T.v, q.pT = T.m;
+  q.wa = wa.v, q.pa = wa.m, q.wb = -wb.v, q.pb = wb.m, q.wc = wc.v, q.pc = wc.m;
   return q;
 }
 
@@ -174,10 +173,22 @@ Verdict verdict_of(const Verdicts& v) {
 // from the filter's own values. The range tests T - tmin den are the exact sign of an FMA (T and
 // den exact, one rounding of an exact value keeps its sign; no underflow, see the doc).
 // Answers everything, zeros included; false only when a t or barycentric beyond FLT_MAX is asked.
+// The grid test of filter.hpp for the 15 inputs: the largest magnitude as a tree of float maxima
+// (exact; by value, as maxss: std::max of references made a branch through memory) and the 15
+// tests side by side (a loop made both chains, most of the stage's own time).
+float max_of(float a, float b) { return a < b ? b : a; }
+float max_abs(const vec3<float>& v) { return max_of(max_of(std::fabs(v.x), std::fabs(v.y)), std::fabs(v.z)); }
+bool on_grid_test(const vec3<float>& v, double c) {
+  const double x = v.x, y = v.y, z = v.z;
+  return ((x + c) - c == x) & ((y + c) - c == y) & ((z + c) - c == z);
+}
 bool on_small_grid(const Ray<float>& ray, const Triangle<float>& tri) {
-  const double grid[15] = {ray.o.x, ray.o.y, ray.o.z, ray.d.x, ray.d.y, ray.d.z, tri.a.x, tri.a.y,
-                           tri.a.z, tri.b.x, tri.b.y, tri.b.z, tri.c.x, tri.c.y, tri.c.z};
-  return detail::on_grid(grid, 15, 15);
+  const float m = max_of(max_of(max_of(max_abs(ray.o), max_abs(ray.d)), max_of(max_abs(tri.a), max_abs(tri.b))),
+                         max_abs(tri.c));
+  if (m == 0) return true;
+  const double c = detail::grid_rounder(m, 15);
+  return (on_grid_test(ray.o, c) & on_grid_test(ray.d, c)) &
+         (on_grid_test(tri.a, c) & on_grid_test(tri.b, c) & on_grid_test(tri.c, c));
 }
 bool small_grid(const Quantities& q, const Ray<float>& ray, unsigned need, Answer& ans) {
   double wa = q.wa, wb = q.wb, wc = q.wc, den = q.den, T = q.T;
