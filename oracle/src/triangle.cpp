@@ -166,6 +166,14 @@ Verdict verdict_of(const Verdicts& v) {
   return true;
 }
 
+// The feature of a hit from which of its weights (of a, b, c) are exactly zero (not all three:
+// they sum to den != 0). One table for the small-grid and the exact stage.
+Feature feature_of(bool za, bool zb, bool zc) {
+  static constexpr Feature kFeature[8] = {Feature::none,     Feature::edge_bc,  Feature::edge_ca,  Feature::vertex_c,
+                                          Feature::edge_ab,  Feature::vertex_b, Feature::vertex_a, Feature::vertex_c};
+  return kFeature[unsigned(za) | unsigned(zb) << 1 | unsigned(zc) << 2];
+}
+
 // The small-grid stage: o, d, a, b, c integer multiples of 2^lo below 2^hi with hi - lo <= 15
 // (tmin and tmax may be any floats). In units of 2^lo the leaves are below 2^16, the components
 // of n = e1 x e2, p = d x A and q = d x B below 2^33, the weights, den and T below 2^52: every
@@ -201,40 +209,29 @@ bool small_grid(const Quantities& q, const Ray<float>& ray, unsigned need, Answe
   if (den < 0) {  // fold the sign so that den > 0
     wa = -wa, wb = -wb, wc = -wc, den = -den, T = -T;
   }
-  if (wa < 0 || wb < 0 || wc < 0) {
-    ans.cls = Class::miss;
-    return true;
-  }
   const double r0 = std::fma(-double(ray.tmin), den, T);  // sign of T - tmin den, exactly
-  if (r0 < 0) {
+  const double r1 = std::isfinite(ray.tmax) ? std::fma(-double(ray.tmax), den, T) : -1.0;
+  // Outside the closed triangle or the range: one branch for the five exact sign tests.
+  if ((unsigned(wa < 0) | unsigned(wb < 0) | unsigned(wc < 0) | unsigned(r0 < 0) | unsigned(r1 > 0)) != 0) {
     ans.cls = Class::miss;
     return true;
   }
-  double r1 = -1;
-  if (std::isfinite(ray.tmax)) {
-    r1 = std::fma(-double(ray.tmax), den, T);
-    if (r1 > 0) {
-      ans.cls = Class::miss;
-      return true;
-    }
-  }
-  Feature f = Feature::none;
-  if (wa == 0 && wb == 0) f = Feature::vertex_c;
-  else if (wb == 0 && wc == 0) f = Feature::vertex_a;
-  else if (wa == 0 && wc == 0) f = Feature::vertex_b;
-  else if (wa == 0) f = Feature::edge_bc;
-  else if (wb == 0) f = Feature::edge_ca;
-  else if (wc == 0) f = Feature::edge_ab;
+  const Feature f = feature_of(wa == 0, wb == 0, wc == 0);
   // IEEE division of exact operands is the correctly rounded double; float32 via the tie check.
-  const double t = T / den, u = wb / den, v = wc / den;
-  if ((need & kT32) && !detail::round_quotient_f32(T, den, t, ans.t32)) return false;
-  if ((need & kUV32) &&
-      !(detail::round_quotient_f32(wb, den, u, ans.u32) && detail::round_quotient_f32(wc, den, v, ans.v32)))
-    return false;
-  if (need & kF64) {
-    ans.t64 = t + 0.0;
-    ans.u64 = u + 0.0;
-    ans.v64 = v + 0.0;
+  if (need & (kT32 | kF64)) {
+    const double t = T / den;
+    if ((need & kT32) && !detail::round_quotient_f32(T, den, t, ans.t32)) return false;
+    if (need & kF64) ans.t64 = t + 0.0;
+  }
+  if (need & (kUV32 | kF64)) {
+    const double u = wb / den, v = wc / den;
+    if ((need & kUV32) &&
+        !(detail::round_quotient_f32(wb, den, u, ans.u32) && detail::round_quotient_f32(wc, den, v, ans.v32)))
+      return false;
+    if (need & kF64) {
+      ans.u64 = u + 0.0;
+      ans.v64 = v + 0.0;
+    }
   }
   ans.feature = f;
   ans.cls = (f != Feature::none || r0 == 0 || r1 == 0) ? Class::boundary : Class::interior;
@@ -327,13 +324,7 @@ template <int N> bool exact_stage_n(const Ray<float>& ray, const Triangle<float>
       return true;
     }
   }
-  Feature f = Feature::none;
-  if (wa.zero() && wb.zero()) f = Feature::vertex_c;
-  else if (wb.zero() && wc.zero()) f = Feature::vertex_a;
-  else if (wa.zero() && wc.zero()) f = Feature::vertex_b;
-  else if (wa.zero()) f = Feature::edge_bc;
-  else if (wb.zero()) f = Feature::edge_ca;
-  else if (wc.zero()) f = Feature::edge_ab;
+  const Feature f = feature_of(wa.zero(), wb.zero(), wc.zero());
   if ((need & kT32) && !detail::round_quotient_f32(T, den, ans.t32)) return false;
   if ((need & kUV32) &&
       !(detail::round_quotient_f32(wb, den, ans.u32) && detail::round_quotient_f32(wc, den, ans.v32)))
