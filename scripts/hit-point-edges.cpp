@@ -6,7 +6,7 @@
 // GMP / MPFR, so this program only finds candidates; it is not part of the build.
 //   g++ -std=c++17 -O2 -ffp-contract=off -Iintersect/include scripts/hit-point-edges.cpp \
 //       -lquadmath -o /tmp/hpe && /tmp/hpe [triangle|triangle-normal|patch|patch-normal|patch-normal-c2|
-//       patch-normal-c3|sphere|sphere-normal] [restarts]
+//       patch-normal-c3|sphere|sphere-normal|offset-sphere] [restarts]
 #include <quadmath.h>
 
 #include <cmath>
@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "isect/hit_point.hpp"
+#include "isect/offset.hpp"
 #include "search_rng.hpp"
 
 using namespace isect;
@@ -124,11 +125,12 @@ double patchn_mut_ratio(const Vec& x) {
   const float u = x[12], v = x[13];
   const SurfacePoint<float> s = patch_point(p, u, v);
   using detail::vabs;
-  const vec3<float> e10 = p.p10 - p.p00, e01 = p.p01 - p.p00, q = ((p.p11 - p.p10) - p.p01) + p.p00;
-  const vec3<float> mq = ((vabs(p.p11) + vabs(p.p10)) + vabs(p.p01)) + vabs(p.p00);
+  const vec3<float> e10 = p.p10 - p.p00, e01 = p.p01 - p.p00;
+  const vec3<float> s1 = p.p11 - p.p10, s2 = s1 - p.p01, q = s2 + p.p00;
+  const vec3<float> sq = (vabs(s1) + vabs(s2)) + vabs(q);
   const float c2 = float(patch_c2_scale) * 2 * 0x1p-24f * (1 + 8 * 0x1p-24f);
-  const float c3 = float(patch_c3_scale) * 3 * 0x1p-24f * (1 + 16 * 0x1p-24f);
-  auto de = [&](const vec3<float>& e, float w) { return c2 * (vabs(e) + std::fabs(w) * vabs(q)) + c3 * (std::fabs(w) * mq); };
+  const float c3 = float(patch_c3_scale) * 0x1p-24f * (1 + 6 * 0x1p-24f);
+  auto de = [&](const vec3<float>& e, float w) { return c2 * (vabs(e) + std::fabs(w) * vabs(q)) + c3 * (std::fabs(w) * sq); };
   const vec3<float> du = e10 + v * q, dv = e01 + u * q;
   const float ne = detail::direction_error(s.n, detail::cross_error(du, de(e10, v), dv, de(e01, u)));
   return r * double(s.n_error) / double(ne);
@@ -143,25 +145,24 @@ Vec patchn_c2_start(Rng& g) {
   if (g.below(2)) x[12] = float(g.uni());
   return x;
 }
-// c3's share: q's three sums all rounding near u of m_q needs partial sums near m_q: per
-// component either comparable corners, or p11 and p10 of opposite signs (no cancellation) with
-// p01 and p00 about half an ULP of their sum (each later sum rounds too); u and v anywhere, or
-// one of them tiny (only one derivative then carries a c3 term).
+// c3's share: q's roundings are largest against |q| where q cancels: per component p11 and p10 of
+// opposite signs (s1 = p11 - p10 no cancellation), p01 near s1 (s2 = s1 - p01 still large when
+// p01 is about half of it) and p00 near -s2 (q small); e10 = p10 - p00 small in that component
+// (du's c2 term small), du and dv carried by the other components; u tiny (dv free of q), v anywhere.
 Vec patchn_c3_start(Rng& g) {
   const int e = g.below(20) - 10;
   Vec x(14);
-  for (int c = 0; c < 3; ++c) {
-    for (int k = 0; k < 4; ++k) x[3 * k + c] = pick(g, e - 3, e);
-    if (g.below(2)) {
-      x[9 + c] = std::fabs(x[9 + c]);
-      x[3 + c] = -std::fabs(x[3 + c]);
-      x[6 + c] = pick(g, e - 24, e - 22);
-      x[c] = pick(g, e - 24, e - 22);
-    }
-  }
-  x[12] = float(g.uni());
+  for (int i = 0; i < 12; ++i) x[i] = pick(g, e - 3, e);
+  const int c = g.below(3);
+  const float a = std::fabs(pick(g, e, e)), b = std::fabs(pick(g, e, e));
+  x[9 + c] = a;                                  // p11
+  x[3 + c] = -b;                                 // p10
+  x[6 + c] = float(0.5 * (double(a) + double(b)) * (1 + 0.01 * g.uni()));  // p01
+  const float s1c = a + b, s2c = s1c - x[6 + c];
+  x[c] = nudge(g, -s2c);                         // p00: q = s2 + p00 small
+  x[3 + c] = nudge(g, x[c]);                     // p10 near p00: e10 small (s1 shifts accordingly)
+  x[12] = std::fabs(pick(g, -30, -14));
   x[13] = float(g.uni());
-  if (g.below(2)) x[12 + g.below(2)] = std::fabs(pick(g, -30, -14));
   return x;
 }
 Vec patchn_start(Rng& g) {
@@ -211,6 +212,38 @@ Vec sphere_start(Rng& g) {
   sphere_q(g, x);
   return x;
 }
+// error-bound's offset into a sphere (dir = -n, the side where the bend matters): how much of the
+// origin's margin inside the exact sphere, R^2 - |r - c|^2, is lost when the bend term is halved
+// (the curvature halved, which halves it to first order): 1 - margin_half / margin_full, above 1
+// on an input where the halved bend puts the origin outside. Centres far from 0 against r make
+// k rho large (the error of p is u |c|).
+float offset_bend_scale = 0.5f;
+double offset_sphere_ratio(const Vec& x) {
+  const Sphere<float> sp{{x[0], x[1], x[2]}, x[3]};
+  if (!(x[3] > 0)) return 0;
+  SurfacePoint<float> s = sphere_point(sp, vec3<float>{x[4], x[5], x[6]});
+  if (!all_finite(s.n) || !(s.n_error < 0.25f)) return 0;
+  const vec3<float> dir = -s.n;
+  if (!error_bound_step(s, glm::normalize(dir)).certified) return 0;  // no claim to test
+  auto margin = [&](const SurfacePoint<float>& t) {
+    const Ray<float> r = secondary_ray(OffsetStrategy::error_bound, t, dir, 0.f);
+    Q d2 = 0;
+    for (int c = 0; c < 3; ++c) d2 += (Q(r.o[c]) - Q(sp.c[c])) * (Q(r.o[c]) - Q(sp.c[c]));
+    return Q(sp.r) * Q(sp.r) - d2;
+  };
+  const Q full = margin(s);
+  if (!(full > 0)) return 1e9;  // the bound itself fails: report loudly
+  s.curvature *= offset_bend_scale;
+  return double(1 - margin(s) / full);
+}
+Vec offset_sphere_start(Rng& g) {
+  const int e = g.below(16) - 8;
+  Vec x(7);
+  for (int i = 0; i < 3; ++i) x[i] = g.below(3) ? pick(g, e + 8, e + 20) : pick(g, e - 4, e + 2);
+  x[3] = std::fabs(pick(g, e, e));
+  sphere_q(g, x);
+  return x;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -223,6 +256,11 @@ int main(int argc, char** argv) {
   std::function<Vec(Rng&)> start = what == "patch" ? patch_start : what == "sphere" ? sphere_start
                                    : what == "triangle-normal" ? trin_start
                                    : what == "patch-normal" ? patchn_start : tri_start;
+  if (what == "offset-sphere") {
+    f = offset_sphere_ratio;
+    if (argc > 3) offset_bend_scale = float(std::atof(argv[3]));
+    start = offset_sphere_start;
+  }
   if (what == "patch-normal-c2" || what == "patch-normal-c3") {
     (what == "patch-normal-c2" ? patch_c2_scale : patch_c3_scale) = 0.5;
     f = patchn_mut_ratio;
@@ -238,7 +276,7 @@ int main(int argc, char** argv) {
       Vec y = x;
       const int i = g.below(int(y.size()));
       if (g.below(8)) y[i] = nudge(g, y[i]);
-      else if (what != "sphere" || i < 4) y[i] = start(g)[i];
+      else if ((what != "sphere" && what != "offset-sphere") || i < 4) y[i] = start(g)[i];
       else sphere_q(g, y);
       const double fy = f(y);
       if (fy >= fx) { x = y; fx = fy; }
@@ -248,6 +286,7 @@ int main(int argc, char** argv) {
       std::printf("%.4f", fx);
       for (float v : x) std::printf(" %a", double(v));
       if (what == "sphere") { f(x); std::printf(" comp %d", sphere_comp); }
+      if (what.rfind("patch-normal-c", 0) == 0) std::printf(" unmutated %.4f", patchn_ratio(x));
       std::printf("\n");
     }
   }

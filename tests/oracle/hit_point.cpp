@@ -193,3 +193,29 @@ TEST_CASE("error-bound: the offset origin is strictly on the ray's side of the e
   CHECK(tri > 1000);
   CHECK(sph > 1000);
 }
+
+TEST_CASE("error-bound: pinned spheres far from 0 whose inward origin needs the bend term") {
+  // Found by scripts/hit-point-edges.cpp offset-sphere (bend scale 0): centres 2^12 to 2^21 from 0
+  // against radii 2^-4 to 2^5, so p's error u |c| is up to 2^-4 r and the surface bends away from
+  // X's tangent plane by k rho^2 within the error ball. The ray goes in (dir = -n); the certified
+  // origin lies inside the exact sphere, and without the bend term 1.32 of its margin
+  // R^2 - |o - c|^2 is lost (outside: mutant `error-bound bend dropped`). Halving the bend loses at
+  // most 0.81 of it on the search's inputs (docs/bounds/offset.md, "The bend").
+  const float cases[][7] = {
+      {0x1.00004p+21f, 0x1.e53354p+1f, -0x1.0fc8bep-2f, 0x1.ffff4cp+4f, 0x1.000042p+21f, -0x1.000224p+17f, 0x1.0003c4p+18f},
+      {0x1.a9dca2p+2f, 0x1.f07p-8f, 0x1p+21f, 0x1.00008p+5f, -0x1.00a7b2p+15f, 0x1.6bce3ep+18f, 0x1.ffffeep+20f},
+      {-0x1.00014cp-2f, 0x1.000038p+19f, 0x1.c1b7fep-9f, 0x1.f56d44p+2f, -0x1.46f81ep+10f, 0x1.00003cp+19f, -0x1.fffed4p+14f},
+      {0x1p+12f, -0x1.24f69ap-6f, -0x1.db3c28p-11f, 0x1.0000b4p-4f, 0x1.fffffep+11f, 0x1.fff072p+7f, -0x1.2ee548p+4f},
+  };
+  for (const auto& x : cases) {
+    const Sphere<float> s{{x[0], x[1], x[2]}, x[3]};
+    const SurfacePoint<float> sp = sphere_point(s, vec3<float>{x[4], x[5], x[6]});
+    const vec3<float> dir = -sp.n;
+    REQUIRE(error_bound_step(sp, glm::normalize(dir)).certified);
+    const Ray<float> out = secondary_ray(OffsetStrategy::error_bound, sp, dir, 0.f);
+    const Q3 w = q3(out.o) - q3(s.c);
+    const mpq_class margin = mpq_class(double(s.r)) * mpq_class(double(s.r)) - dot(w, w);
+    INFO("margin / r^2 = " << mpq_class(margin / (mpq_class(double(s.r)) * mpq_class(double(s.r)))).get_d());
+    CHECK(margin > 0);
+  }
+}

@@ -109,8 +109,8 @@ TEST_CASE("triangle_point: pinned triangles whose normal is turned beyond half o
 }
 
 TEST_CASE("patch_point: pinned patches whose normal is turned beyond half of n_error") {
-  // p00, p10, p01, p11 (12 floats) and (u, v): sin(angle(n, N)) is 0.59 of n_error (N = dP/du x
-  // dP/dv at (u, v), exact), and above the bound (1.15, 1.18) with du's and dv's errors halved.
+  // p00, p10, p01, p11 (12 floats) and (u, v): sin(angle(n, N)) is 0.61 and 0.62 of n_error (N =
+  // dP/du x dP/dv at (u, v), exact), and above the bound with du's and dv's errors halved.
   const float cases[][14] = {
       {-0x1.f704dp-2f, -0x1.ba356p-2f, -0x1.a4124p-5f, 0x1.954aap-6f, 0x1.000024p+3f, 0x1.00008p-9f, 0x1.000394p-12f,
        0x1.8e7f3ep-3f, 0x1.bf5c26p+1f, 0x1.91f0e8p-1f, -0x1.2933bep-3f, 0x1.000044p-1f, 0x1.0eefb8p-3f, 0x1.e664bep-1f},
@@ -133,6 +133,23 @@ TEST_CASE("patch_point: pinned patches at tiny (u, v) whose normal needs c2 in f
        0x1.3ed5cep-5f, 0x1.c50a8p-3f, 0x1.3b20dap-1f, 0x1.000376p+2f, -0x1.6d411ep+5f, 0x1.c515fep-25f, 0x1.00037ep-26f},
       {0x1.000034p-9f, -0x1.7abc4p-14f, 0x1.552036p-4f, -0x1.000092p-9f, 0x1.05fcb8p-13f, -0x1.57e5bp-8f, 0x1.05261ap-9f,
        0x1.000038p-8f, 0x1.0001fep-13f, 0x1.357c08p-9f, -0x1.536134p-10f, -0x1.00028ap-7f, 0x1.23d1bcp-23f, 0x1.7993e6p-21f},
+  };
+  for (const auto& x : cases) check_patch_normal_edge(x);
+}
+
+TEST_CASE("patch_point: pinned patches where q cancels whose normal needs c3 in full") {
+  // Found by scripts/hit-point-edges.cpp patch-normal-c3: in one component p11 - p10 and then
+  // - p01 round at large partial sums while q = s2 + p00 is small, and e10 is small there, so q's
+  // error u (|s1| + |s2| + |q|) is most of that component of du's bound. sin(angle(n, N)) is 0.69 to
+  // 0.73 of n_error, and 1.32 to 1.46 of it with c3 alone halved (c2 kept; mutant `patch_point c3
+  // halved (c2 kept)`).
+  const float cases[][14] = {
+      {-0x1.fb05a4p+0f, 0x1.00002ap+7f, -0x1.fe4afp+6f, 0x1.6178a6p+0f, 0x1.00007cp+7f, -0x1.00004p+7f, -0x1.d71fa2p+2f,
+       -0x1.fffff4p+5f, 0x1.00daf2p+7f, -0x1.00008cp+2f, -0x1.00004ep+6f, 0x1.00002ap+7f, 0x1.ffffcap-31f, 0x1.d9ac98p-1f},
+      {0x1.249974p-2f, 0x1.000074p+0f, -0x1.11bf2cp+0f, 0x1.f98fa4p-3f, 0x1.025cdp+0f, -0x1.11bf4p+0f, 0x1.01c866p-2f,
+       0x1p-1f, 0x1.fffffep-1f, 0x1.00003cp-2f, 0x1.00000ap-1f, 0x1.000022p+0f, 0x1.000016p-18f, 0x1.cd890ep-1f},
+      {-0x1.a20688p+8f, -0x1.6498c8p+2f, 0x1.000064p+7f, -0x1.a20672p+8f, -0x1.598084p+3f, 0x1.02bd6cp+7f, 0x1.a2bb06p+8f,
+       0x1.35f776p+5f, 0x1.285a8p+0f, 0x1.a323b8p+8f, 0x1.000066p+5f, -0x1.ec812ep-8f, 0x1.0000a8p-16f, 0x1.ef4c0ep-1f},
   };
   for (const auto& x : cases) check_patch_normal_edge(x);
 }
@@ -196,9 +213,12 @@ struct SphereCase {
 }  // namespace
 
 TEST_CASE("sphere_point: pinned points near the sphere whose exact error is beyond half of p_error") {
-  // c, r, q (|q - c| within 2^-10 r of r), the component at the edge: error 0.66 to 0.72 of
-  // gamma(8) (|c_c| + r |n_c|).
+  // c, r, q, the component at the edge: error 0.66 to 0.72 of the bound where r |n_c| dominates it
+  // (|q - c| within 2^-10 r of r); the first, built by hand, where u (1 + 4u) |c_c| does: c_y =
+  // 2^14, q at 2r from c with q_y - c_y one ULP, so r N_y is just below half an ULP of c_y, p_y =
+  // c_y, and the error is 0.99 of the bound.
   const SphereCase cases[] = {
+      {{0, 0x1p+14f, 0}, 1, {2, 0x1.000002p+14f, 0}, 1},
       {{-0x1.000068p-2f, -0x1.e424cap-2f, 0x1p-24f}, 0x1.00000cp+2f, {-0x1.28dd3ep+1f, -0x1.d448f8p+1f, 0x1.40c0e4p+0f}, 2},
       {{0x1.5137p-21f, -0x1.00005p-12f, 0x1.e8a68p-30f}, 0x1.1764bcp-8f, {0x1.0ac2a8p-13f, -0x1.1d589cp-8f, 0x1.27280ep-10f}, 0},
       {{-0x1.20fa26p-7f, -0x1.4947b6p-30f, 0x1.3f1c4p-20f}, 0x1.00007cp-4f, {-0x1.73a0bp-5f, 0x1.9f59f8p-5f, -0x1.013f8ep-14f}, 2},

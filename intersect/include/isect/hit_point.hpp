@@ -18,10 +18,11 @@
 //   (0 for planes; 1/(2r) for a sphere; for a patch from its twist vector, see the doc).
 // - Each constant below is the least the evaluation in T admits (the argument beside it; the full
 //   derivations in docs/bounds/hit_point.md). tests/oracle/hit_point_edges.cpp pins inputs, found
-//   by scripts/hit-point-edges.cpp, whose exact error exceeds half of each p_error bound and of
-//   the triangle's and the sphere's n_error (with its edge and rounding terms), so halving any of
-//   them fails a test. The parts that no input is known to reach at half (the patch normal's c3 alone,
-//   its curvature, direction_error's evaluation factors) say why where they are computed.
+//   by scripts/hit-point-edges.cpp, whose exact error exceeds half of each p_error bound (each
+//   term of the sphere's), of the triangle's and the sphere's n_error (with its edge and rounding
+//   terms) and of the patch normal's c2 and c3 each, so halving any of them fails a test. The parts
+//   that no input is known to reach at half (the patch's curvature, direction_error's evaluation
+//   factors) say why where they are computed.
 // - The bounds assume no overflow or underflow in the operations (finite inputs of magnitude
 //   within about 2^±60 for float, 2^±500 for double). Non-finite inputs give a non-finite p, so
 //   the ray built from it fails valid_ray.
@@ -117,7 +118,7 @@ template <class T> SurfacePoint<T> patch_point(const Patch<T>& pt, T u, T v) {
   using detail::vabs;
   SurfacePoint<T> s;
   const vec3<T> e10 = pt.p10 - pt.p00, e01 = pt.p01 - pt.p00;
-  const vec3<T> q = ((pt.p11 - pt.p10) - pt.p01) + pt.p00;
+  const vec3<T> s1 = pt.p11 - pt.p10, s2 = s1 - pt.p01, q = s2 + pt.p00;
   const T uv = u * v;
   s.p = ((pt.p00 + u * e10) + v * e01) + uv * q;
   // |q - Q| <= gamma(3) (|p11| + |p10| + |p01| + |p00|): kept apart from the sum's own rounding.
@@ -125,24 +126,20 @@ template <class T> SurfacePoint<T> patch_point(const Patch<T>& pt, T u, T v) {
   s.p_error = gamma<T>(6) * (((vabs(pt.p00) + std::fabs(u) * vabs(e10)) + std::fabs(v) * vabs(e01)) +
                               std::fabs(uv) * (vabs(q) + mq));
   const vec3<T> du = e10 + v * q, dv = e01 + u * q;
-  // du = fl(e10 + fl(v q)) errs by at most 2u (1 + u) (|e10| + |v| |q|) (e10's rounding, within u of
-  // its result; the product's; the sum's, within u of |du|) plus q's error |v| gamma(3) m_q. The
-  // first part's evaluation (a product, a sum, the product by the constant and the last sum) loses
-  // (1 - u)^4, covered by 2u (1 + 8u); the second's (m_q's three sums, two products, the last sum)
-  // (1 - u)^6, covered by 3u (1 + 16u) >= gamma(3) (1 - u)^-6. Both constants are exact in T.
-  // Both halved, pinned patches are turned beyond the bound (tests/oracle/hit_point_edges.cpp), and
-  // so are patches at tiny (u, v) with c2 alone halved (the c3 term vanishes there; 1.10 to 1.11).
-  // c3 alone halved: no input is known to turn n beyond it (scripts/hit-point-edges.cpp
-  // patch-normal-c3 reached 0.80 of it), and none is proven not to. Why it is hard (first order in u,
-  // s1, s2 q's partial sums): q's error u (|s1| + |s2| + |q|) is at most u (m_q + 2 |q|), since
-  // |s2| <= |q| + |p00|, so reaching c3's 3u |w| m_q needs |q| near m_q, where c2's 2u |w| |q| is as
-  // large: du's error then exceeds its c3-halved bound by at most 5/3.5 (at e = 0), and not at all
-  // when e + w q cancels. In the angle it also competes with cross_error's 2u M and the other
-  // derivative's c2 term, which c3 does not scale.
+  // du = fl(e10 + fl(v q)) against the exact E10 + v Q: e10's rounding, the product's and the sum's,
+  // each within u of its result, give 2u (1 + u) (|e10| + |v| |q|); q's three roundings, within u
+  // of each partial sum s1 = fl(p11 - p10), s2 = fl(s1 - p01) and q, give |v| u (|s1| + |s2| + |q|)
+  // (exact, no first-order step). The first part's evaluation (a product, a sum, the product by the
+  // constant and the last sum) loses (1 - u)^4, covered by c2 = 2u (1 + 8u); the second's (two
+  // sums, two products, the last sum) (1 - u)^5, covered by c3 = u (1 + 6u); both are exact in T,
+  // and u (1 + 4u) would not cover it. The partial sums make c3's term exact where q cancels (s1
+  // and s2 large, q small): the pinned patches of tests/oracle/hit_point_edges.cpp turn n beyond
+  // the bound with c3 alone halved there, with c2 alone halved at tiny (u, v), and with both.
   constexpr T c2 = T(2) * unit_roundoff<T>() * (T(1) + T(8) * unit_roundoff<T>());
-  constexpr T c3 = T(3) * unit_roundoff<T>() * (T(1) + T(16) * unit_roundoff<T>());
+  constexpr T c3 = unit_roundoff<T>() * (T(1) + T(6) * unit_roundoff<T>());
+  const vec3<T> sq = (vabs(s1) + vabs(s2)) + vabs(q);
   auto derivative_error = [&](const vec3<T>& e, T w) {
-    return c2 * (vabs(e) + std::fabs(w) * vabs(q)) + c3 * (std::fabs(w) * mq);
+    return c2 * (vabs(e) + std::fabs(w) * vabs(q)) + c3 * (std::fabs(w) * sq);
   };
   const vec3<T> edu = derivative_error(e10, v), edv = derivative_error(e01, u);
   s.n = glm::cross(du, dv);
@@ -156,8 +153,8 @@ template <class T> SurfacePoint<T> patch_point(const Patch<T>& pt, T u, T v) {
   // |du.dv| + sum (edu |dv| + |du| edv + edu edv), |Pu x Pv| >= |n| / (1 + n_error) (the error ball
   // of direction_error). The 1/2 is dropped: a factor 2 of room for the O(|a| + |b|) terms near X
   // and the evaluation's roundings. Infinite when the normal's direction is not known (n_error >=
-  // 1/2; the offset then does not use it). In the offset it enters as 2 k rho^2 with rho about
-  // p_error, O(u) of the offset itself, so no input resolves the factor 2;
+  // 1/2; the offset then does not use it). In the offset it enters as about k rho^2 with rho about
+  // p_error, O(u) of the offset itself for a patch of unit scale, so no input resolves the factor 2;
   // tests/oracle/hit_point_edges.cpp checks the bound against the exact ratio near X, both ways.
   const T ln = glm::length(s.n), lq = glm::length(q);
   const vec3<T> adu = vabs(du), adv = vabs(dv);
@@ -175,8 +172,11 @@ template <class T> SurfacePoint<T> patch_point(const Patch<T>& pt, T u, T v) {
 // roundings, with w's, make w.w = |W|^2 (1 +- u)^5; the root halves that and rounds once:
 // (1 +- u)^3.5) and the division, each n_c = N_c (1 + eta), |eta| <= (1 + u)^5.5 - 1 (N the exact
 // unit radial direction of q); p_c = fl(c_c + fl(r n_c)): |p_c - X_c| <= u |c_c| + 7.5u (1 + O(u))
-// r |n_c|. The evaluation of the bound rounds 4 times, so gamma(8) (|c_c| + r |n_c|) is the least
-// gamma(n) that covers it. Reached: 0.72 of it (5.8u) on the pinned edge cases (q near the sphere).
+// r |n_c|. The second term's evaluation rounds 4 times, so gamma(8) r |n_c| is the least gamma(n)
+// that covers it; the first is u exactly (the sum's rounding, within u of the sum), evaluated with
+// two roundings: u (1 + 4u) (exact in T) covers (1 - u)^-2, u (1 + 2u) does not. Reached: 0.72 of
+// the bound (5.8u) where r |n_c| dominates, 0.99 where |c_c| does (c far from 0 against r: one
+// ULP of c is the whole error); the pinned edge cases of tests/oracle/hit_point_edges.cpp.
 template <class T> SurfacePoint<T> sphere_point(const Sphere<T>& sp, const vec3<T>& q) {
   using detail::vabs;
   SurfacePoint<T> s;
@@ -184,7 +184,8 @@ template <class T> SurfacePoint<T> sphere_point(const Sphere<T>& sp, const vec3<
   const T len = glm::length(w);
   s.n = w / len;
   s.p = sp.c + sp.r * s.n;
-  s.p_error = gamma<T>(8) * (vabs(sp.c) + sp.r * vabs(s.n));
+  constexpr T kc = unit_roundoff<T>() * (T(1) + T(4) * unit_roundoff<T>());
+  s.p_error = kc * vabs(sp.c) + gamma<T>(8) * (sp.r * vabs(s.n));
   // The direction of n is that of (W_c (1 + e_c)), |e_c| <= 2u + u^2 (w's rounding and the
   // division's; |w| scales every component alike, so its error does not turn n): the sine is at most
   // (2u + u^2) / (1 - 2u - u^2) < gamma(3). Reached: 0.55 of it (1.6u).

@@ -31,9 +31,11 @@
 // - A component whose ULP step would leave the finite range keeps its value (nothing larger than
 //   it is representable); |p| near FLT_MAX is not a meaningful scene anyway.
 // - error-bound: with the SurfacePoint of isect/hit_point.hpp (X the exact surface point it
-//   stands for, n_error < 1/4) the origin lies strictly on n's side of X's tangent plane, farther
-//   than the curvature bound lets the surface come (docs/bounds/offset.md); with n_error >= 1/4
-//   (the normal's direction is not known) the offset is 4 (|p_error| + |ulp(p)|), uncertified.
+//   stands for, n_error < 1/4) the origin lies strictly inside the ball of radius 1 / (2k) that
+//   touches X's tangent plane at X on n's side, which the surface does not enter (k the curvature
+//   bound; a half-space for k = 0; docs/bounds/offset.md); with n_error >= 1/4
+//   (the normal's direction is not known), or an error ball reaching past about a quarter of the
+//   curvature radius (4.25 k rho >= 1), the offset is 4 (|p_error| + 3u |p|), uncertified.
 //   With a SurfacePoint that has no error bound (p_error = 0) it is a one-ULP step off p.
 // - NaN safety: a non-finite p or dir is passed through, so the returned ray fails valid_ray and
 //   every routine misses it. A zero or non-finite n cannot give an offset: eps-normal, scaled-eps,
@@ -171,41 +173,54 @@ template <class T> vec3<T> offset_point_rtg6(const vec3<T>& p, const vec3<T>& n)
   return r;
 }
 
-// error-bound's origin: p moved along the unit normal n (already on the wanted side) past the
-// error bound of sp (docs/bounds/offset.md, "error-bound"), each moved component rounded away from p.
-template <class T> vec3<T> offset_point_error_bound(const SurfacePoint<T>& sp, const vec3<T>& n) {
+// error-bound's step length along the unit normal n (already on the wanted side), and whether it
+// is certified (docs/bounds/offset.md, "error-bound"); offset_point_error_bound takes the step.
+template <class T> struct ErrorBoundStep {
+  T d;
+  bool certified;
+};
+template <class T> ErrorBoundStep<T> error_bound_step(const SurfacePoint<T>& sp, const vec3<T>& n) {
   using detail::vabs;
+  constexpr T u = unit_roundoff<T>();
   const vec3<T>& p = sp.p;
   const vec3<T> e = sp.p_error;
-  const vec3<T> ulp{next_up(std::fabs(p.x)) - std::fabs(p.x), next_up(std::fabs(p.y)) - std::fabs(p.y),
-                    next_up(std::fabs(p.z)) - std::fabs(p.z)};
-  const T le = glm::length(e), lu = glm::length(ulp);
+  // The rounding away moves r_c off m_c = fl(p_c + fl(d n_c)) by at most 1.5 ulp(m_c) <= 3u |m_c| +
+  // 1.5 denorm_min, in n_c's direction; m's magnitude is that of p plus the offset (whose part is
+  // charged to the denominator below). ulp(p) would not do: m can lie binades above p.
+  constexpr T kStep = T(3) * u * (T(1) + T(8) * u);
+  const T le = glm::length(e), lu = kStep * glm::length(p) + T(3) * std::numeric_limits<T>::denorm_min();
   const T sigma = sp.n_error;
-  T d;
+  T d = T(4) * (le + lu);  // uncertified: the normal's direction or the surface's bend is not known
   if (sigma < T(0.25)) {
     // |n - N| <= delta (docs/bounds/offset.md, "The tilt"): 2 sin(theta / 2) <= 1.0081 sigma for
-    // sigma < 1/4, plus 3.6u for n = fl(n' / fl(|n'|)) (each component rounded, the length off by
-    // 2.5u); 1.01 and 4u cover both and delta's own two roundings. Then
-    // (po - X).N >= d n.N - sum |N_c| e_c, with n.N >= 1 - delta^2 / 2 - 3.6u (|n| >= 1 - 3.6u) and
-    // sum |N_c| e_c <= sum |n_c| e_c + delta |e|; the extra ULP of the rounding away moves po by at
-    // most |ulp| in a direction whose N-component is >= -delta |ulp|.
-    const T delta = T(1.01) * sigma + T(4) * unit_roundoff<T>();
-    const T proj = glm::dot(vabs(n), e);
-    const T d0 = (proj + delta * (le + lu)) / ((T(1) - T(4) * unit_roundoff<T>()) - delta * delta * T(0.5));
-    // The surface comes within curvature * rho^2 of X's tangent plane, rho <= |e| + d0 + |ulp|.
-    // The factors make the T evaluation an upper bound of the exact formula (docs/bounds/offset.md,
-    // "Rounding of the offset"): d0 carries at most 7.6 roundings of positive terms (1 - u)^7.6,
-    // rho 9.6, the curvature term 21.2 (covered by 1 + gamma(23) = 1 + 24u in float, the least
-    // such T value), then the sum, the product with 1 + gamma(11) and the offset's product with
-    // n_c: (1 - u)^10.6, covered by 1 + gamma(11) = 1 + 12u. Halving either changes d by about
-    // 10u of itself, far inside the slack of p_error (the pinned edge cases reach 0.76 of it at
-    // most) and of the one-ULP step away below: no input can tell it from half as much.
-    const T rho = le + d0 + lu;
-    const T bend = T(2) * sp.curvature * rho * rho * (T(1) + gamma<T>(23));
-    d = (d0 + bend) * (T(1) + gamma<T>(11));
-  } else {
-    d = T(4) * (le + lu);
+    // sigma < 1/4, plus 3.6u for n = fl(n' / fl(|n'|)); 1.01 and 4u cover both and delta's own two
+    // roundings. The origin's height over X's tangent plane is then at least A d - B, A = n.N minus
+    // the roundings of d n_c and of the step away (1 - 6u - delta^2 / 2), B = sum |n_c| e_c +
+    // delta (|e| + lu).
+    const T delta = T(1.01) * sigma + T(4) * u;
+    const T A = (T(1) - T(6) * u) - delta * delta * T(0.5);
+    const T d0 = (glm::dot(vabs(n), e) + delta * (le + lu)) / A;
+    // A curvature bound k keeps the surface out of the ball of radius 1 / (2k) tangent at X on N's
+    // side; the origin is in it when its height exceeds k |r - X|^2, |r - X| <= rho + (1 + 8u)(d - d0).
+    // The least such d is d0 + k rho^2 / A to first order (the factor 1 is exact for a sphere); the
+    // quadratic's exact root is below k rho^2 / (A - 3 (1 + 8u) k rho) while 4.25 k rho < A
+    // (docs/bounds/offset.md, "The bend"). Beyond that no offset is certified.
+    const T rho = (le + lu) + d0 * (T(1) + T(8) * u);
+    const T kr = sp.curvature * rho;
+    if (T(4.25) * kr < A) {
+      // 1 + gamma(28), 1 + gamma(10): the roundings of the formula (docs/bounds/offset.md,
+      // "Rounding of the offset"); they move d by O(u) of itself, which no input resolves.
+      const T bend = kr * rho / (A - kr * (T(3) * (T(1) + T(32) * u))) * (T(1) + gamma<T>(28));
+      return {(d0 + bend) * (T(1) + gamma<T>(10)), true};
+    }
   }
+  return {d, false};
+}
+
+// error-bound's origin: p moved by error_bound_step along n, each moved component rounded away from p.
+template <class T> vec3<T> offset_point_error_bound(const SurfacePoint<T>& sp, const vec3<T>& n) {
+  const vec3<T>& p = sp.p;
+  const T d = error_bound_step(sp, n).d;
   if (!std::isfinite(d)) return p;
   vec3<T> r;
   for (int c = 0; c < 3; ++c) {

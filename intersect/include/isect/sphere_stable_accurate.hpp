@@ -124,7 +124,10 @@ template <class T> StAccRoots<T> st_acc_roots_dw(const Ray<T>& ray, const Sphere
   constexpr double margin = std::is_same_v<T, float> ? 1 + 0x1p-22 : 1 + 0x1p-46;
   auto cert = [](const DW& t, double rel) {
     double e = rel * std::fabs(t.hi);
-    if constexpr (std::is_same_v<T, float>) e += std::fabs(t.lo);  // inside the margin: its rounding
+    // Float rounds t.hi, so |t.lo| is added (before the margin, which covers that sum's rounding);
+    // double reports t.hi = RN(t.hi + t.lo), the double word correctly rounded: no |lo| (as in
+    // triangle_plane_t.hpp; docs/bounds/accurate.md, "Why double adds no |lo|").
+    if constexpr (std::is_same_v<T, float>) e += std::fabs(t.lo);
     e *= margin;
     return std::isfinite(t.hi) && std::isfinite(e) && accurate::within_one_ulp<T>(t.hi, e);
   };

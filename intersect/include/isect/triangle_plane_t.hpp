@@ -73,10 +73,20 @@ template <class T> PlaneT<T> plane_t_dw(const Ray<T>& ray, const Triangle<T>& tr
   out.t = dw::round_to<T>(q);
   out.x = q.hi;
   const double g5 = dw::gamma_dw(5), g1 = dw::gamma_dw(1);
-  const double den = std::fabs(D.hi) - 2 * g5 * Dm;
+  // The gate "D's sign is known": den > 0 gives |D.hi| (1 - u) > g5 Dm (1 + 2^-49) (1 - u)^3, above
+  // gamma'(5) D~ >= |D^ - D| (D~ <= Dm (1 + 7.1u)); 1 + 2^-50 would not cover the 7.1u. It only
+  // matters where N's terms all vanish (e = 0 whatever den is); elsewhere a certified result has
+  // g5 Dm below 2^-26 |D.hi| anyway (2^-55 for double). Halved it would still imply D != 0: the
+  // operations on D's path err by at most 15u^2 D~, under half of gamma'(5) D~ = 80u^2 D~, so no
+  // input can tell (docs/bounds/accurate.md, "The gate").
+  const double den = std::fabs(D.hi) - g5 * Dm * (1 + 0x1p-49);
   if (!(den > 0)) return out;
   double e = (g5 * (Nm + std::fabs(q.hi) * Dm)) / den + g1 * std::fabs(q.hi);
-  if constexpr (std::is_same_v<T, float>) e += std::fabs(q.lo);  // float rounds q.hi, not q
+  // Float rounds q.hi, not q: its distance |q.lo| to the double word is part of e. Double reports
+  // q.hi = RN(q.hi + q.lo) (Fast2Sum), the correct rounding of the double word itself, so e bounds
+  // the distance from the exact t to the value that is rounded, as Lemma U asks, with |q.hi| for
+  // |x| (docs/bounds/accurate.md, "Why double adds no |lo|").
+  if constexpr (std::is_same_v<T, float>) e += std::fabs(q.lo);
   // What the evaluation from high parts and |q| for |t| needs (docs/bounds/accurate.md, "Plane t"):
   // 1 + 1.03 * 2^-26 for float (the certified |t| / |q| <= 1 + 2^-26), 1 + 18u for double.
   constexpr double margin = std::is_same_v<T, float> ? 1 + 0x1p-24 : 1 + 0x1p-48;
