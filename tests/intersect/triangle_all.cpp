@@ -8,6 +8,7 @@
 #include <string>
 
 #include "isect/registry.hpp"
+#include "isect/triangle_plane_t.hpp"
 
 using namespace tri_test;
 
@@ -98,5 +99,33 @@ TEST_CASE("triangle_methods: holes on rays through shared edges and vertices (co
       CHECK(l32.total() == 0);
       CHECK(l64.total() == 0);
     }
+  }
+}
+
+TEST_CASE("plane_t_dw: a ray in the plane from a vertex is not certified, though its N is exactly 0", "[triangle][accurate]") {
+  // o = a and d = b - a (exact), so N = (a - o).n = 0 with every term 0, and D = d.(e1 x e2) = 0
+  // exactly, while the double-word D rounds to a non-zero value (~2^-106 of its magnitudes; found by
+  // trying random triangles with the gate removed). The bound is then 0 (e = 0 at q = 0), and only
+  // the gate "D's sign is known" keeps t = 0 uncertified (docs/bounds/accurate.md, "The gate";
+  // mutant `plane_t_dw gate removed`).
+  const float cases[][9] = {
+      {0x1.5d2bcep-17f, -0x1.8612p-35f, -0x1.f17d56p-35f, -0x1.bab29ep-17f, 0x1.6281e6p-33f, -0x1.d7496cp-35f,
+       0x1.5d2bd6p-17f, -0x1.bf1fecp-35f, 0x1.8865p-1f},
+      {-0x1.71f098p-5f, 0x1.1fcac8p-2f, -0x1.d4872ep-39f, -0x1.04f65cp-3f, -0x1.07b3f4p+0f, -0x1.92aacp-38f,
+       -0x1.6852d2p-5f, 0x1.1efafep-2f, -0x1.cda9d6p-4f},
+      {0x1.d4fdacp-38f, -0x1.08d5bap-32f, 0x1.9d204ep-33f, 0x1.ce28ep-37f, -0x1.b835bcp-32f, 0x1.c0f5cep-32f,
+       -0x1.4a7882p+0f, -0x1.b227c2p-6f, 0x1.fd1f9ep-26f},
+      {-0x1.ea0f22p-37f, 0x1.d71d2cp-5f, -0x1.09ce32p-10f, -0x1.550c1p-36f, 0x1.c0dd02p-6f, -0x1.904f56p-11f,
+       0x1.5cfb5ap+0f, 0x1.d71cb4p-5f, -0x1.01dc74p-10f},
+  };
+  for (const auto& x : cases) {
+    const vec3<float> a{x[0], x[1], x[2]}, b{x[3], x[4], x[5]}, c{x[6], x[7], x[8]};
+    const vec3<float> d = b - a;
+    for (int i = 0; i < 3; ++i) REQUIRE(double(b[i]) - double(a[i]) == double(d[i]));  // D = 0 exactly
+    const Ray<float> r{a, d, 0.f, HUGE_VALF};
+    CHECK_FALSE(isect::triangle::plane_t_dw(r, Triangle<float>{a, b, c}).certified);
+    const Ray<double> rd{vec3<double>(a), vec3<double>(d), 0.0, HUGE_VAL};
+    const Triangle<double> td{vec3<double>(a), vec3<double>(b), vec3<double>(c)};
+    CHECK_FALSE(isect::triangle::plane_t_dw(rd, td).certified);
   }
 }

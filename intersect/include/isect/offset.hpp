@@ -225,8 +225,8 @@ template <class T> vec3<T> offset_point_error_bound(const SurfacePoint<T>& sp, c
   vec3<T> r;
   for (int c = 0; c < 3; ++c) {
     const T m = p[c] + d * n[c];
-    // Away from p: covers the rounding of m (half an ULP; without it no known input lands short,
-    // p_error's slack covers it in practice, docs/mutants.md).
+    // Away from p by one spacing: with m's own rounding, r_c - (p_c + fl(d n_c)) then has n_c's
+    // sign and is at most 1.5 spacings of m, which lu bounds (docs/bounds/offset.md, "The step away").
     r[c] = n[c] > T(0) ? next_up(m) : n[c] < T(0) ? next_down(m) : m;
     if (!std::isfinite(r[c])) r[c] = p[c];
   }

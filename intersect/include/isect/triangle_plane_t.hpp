@@ -75,8 +75,9 @@ template <class T> PlaneT<T> plane_t_dw(const Ray<T>& ray, const Triangle<T>& tr
   const double g5 = dw::gamma_dw(5), g1 = dw::gamma_dw(1);
   // The gate "D's sign is known": den > 0 gives |D.hi| (1 - u) > g5 Dm (1 + 2^-49) (1 - u)^3, above
   // gamma'(5) D~ >= |D^ - D| (D~ <= Dm (1 + 7.1u)); 1 + 2^-50 would not cover the 7.1u. It only
-  // matters where N's terms all vanish (e = 0 whatever den is); elsewhere a certified result has
-  // g5 Dm below 2^-26 |D.hi| anyway (2^-55 for double). Halved it would still imply D != 0: the
+  // matters where N's terms all vanish (e = 0 whatever den is: rays in the plane from a vertex,
+  // pinned in tests/intersect/triangle_all.cpp, are certified without it); elsewhere a certified
+  // result has g5 Dm below 2^-26 |D.hi| anyway (2^-55 for double). Halved it still implies D != 0: the
   // operations on D's path err by at most 15u^2 D~, under half of gamma'(5) D~ = 80u^2 D~, so no
   // input can tell (docs/bounds/accurate.md, "The gate").
   const double den = std::fabs(D.hi) - g5 * Dm * (1 + 0x1p-49);
