@@ -283,15 +283,50 @@ static void random_spheres(Gen& g, int n, double e0, double span, std::vector<Sp
   }
 }
 
+// random_spheres and the tree over them.
+template <int N> struct SphereTree {
+  std::vector<Sphere<float>> sph;
+  std::vector<bvh::PrimBounds> bounds;
+  std::vector<std::uint32_t> order;
+  bvh::Bvh<float, N> tree;
+  SphereTree(Gen& g, int n, double e0, double span) {
+    random_spheres(g, n, e0, span, sph, bounds);
+    tree = bvh::build<float, N>(bounds, order);
+  }
+};
+// A leaf call of a closest-hit walk: its primitives and the tmax it saw.
+struct LeafCall {
+  std::uint32_t first, count;
+  float tmax;
+};
+// A closest-hit leaf over st's spheres (sphere::stable) that records its calls in `calls` and
+// its closest t in `got`.
+template <int N> auto recording_leaf(const SphereTree<N>& st, const Ray<float>& r, std::vector<LeafCall>& calls, float& got) {
+  return [&st, r, &calls, &got](std::uint32_t first, std::uint32_t count, float& tm) {
+    calls.push_back({first, count, tm});
+    for (std::uint32_t i = first; i < first + count; ++i) {
+      Ray<float> q = r;
+      q.tmax = tm;
+      const SphereHit<float> h = sphere::stable(q, st.sph[st.order[i]]);
+      if (h.hit && h.t < got) { got = h.t; tm = h.t; }
+    }
+  };
+}
+bool same_calls(const std::vector<LeafCall>& x, const std::vector<LeafCall>& y) {
+  if (x.size() != y.size()) return false;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (x[i].first != y[i].first || x[i].count != y[i].count || float_bits(x[i].tmax) != float_bits(y[i].tmax)) return false;
+  return true;
+}
+
 template <int N> void standalone_bvh(std::uint64_t seed) {
   // Spheres of very different sizes (nested and overlapping); a leaf test through the registry's
   // sphere::stable; rays from inside and outside, some with a zero component or a finite tmax.
   Gen g(seed);
-  std::vector<Sphere<float>> sph;
-  std::vector<bvh::PrimBounds> bounds;
-  random_spheres(g, 700, -3, 3.3, sph, bounds);
-  std::vector<std::uint32_t> order;
-  const bvh::Bvh<float, N> t = bvh::build<float, N>(bounds, order);
+  const SphereTree<N> st(g, 700, -3, 3.3);
+  const std::vector<Sphere<float>>& sph = st.sph;
+  const std::vector<std::uint32_t>& order = st.order;
+  const bvh::Bvh<float, N>& t = st.tree;
   REQUIRE(order.size() == sph.size());
   CHECK(t.tame);
   CHECK(t.nodes.size() * 3 < t.binary_nodes);
@@ -366,23 +401,8 @@ template <int N> void closest2_as_closest(std::uint64_t seed) {
   // order per ray (first, count and the tmax each saw), the same hits, the same counters. Pairs
   // include invalid rays (NaN direction: no walk) and rays of different node-test forms.
   Gen g(seed);
-  std::vector<Sphere<float>> sph;
-  std::vector<bvh::PrimBounds> bounds;
-  random_spheres(g, 500, -2, 2.5, sph, bounds);
-  std::vector<std::uint32_t> order;
-  const bvh::Bvh<float, N> t = bvh::build<float, N>(bounds, order);
-  struct Call { std::uint32_t first, count; float tmax; };
-  auto make_leaf = [&](const Ray<float>& r, std::vector<Call>& calls, float& got) {
-    return [&, r](std::uint32_t first, std::uint32_t count, float& tm) {
-      calls.push_back({first, count, tm});
-      for (std::uint32_t i = first; i < first + count; ++i) {
-        Ray<float> q = r;
-        q.tmax = tm;
-        const SphereHit<float> h = sphere::stable(q, sph[order[i]]);
-        if (h.hit && h.t < got) { got = h.t; tm = h.t; }
-      }
-    };
-  };
+  const SphereTree<N> st(g, 500, -2, 2.5);
+  const bvh::Bvh<float, N>& t = st.tree;
   auto ray = [&] {
     Ray<float> r{g.vec(g.pick(2) ? 10 : 40), {}, 0, INFINITY};
     r.d = g.vec(10) - r.o;
@@ -393,22 +413,16 @@ template <int N> void closest2_as_closest(std::uint64_t seed) {
   int pairs = 0, both_hit = 0, invalid = 0;
   for (int k = 0; k < 3000; ++k) {
     const Ray<float> r0 = ray(), r1 = ray();
-    std::vector<Call> a0, a1, b0, b1;
+    std::vector<LeafCall> a0, a1, b0, b1;
     float g0 = INFINITY, g1 = INFINITY, h0 = INFINITY, h1 = INFINITY;
     float t0 = r0.tmax, t1 = r1.tmax, u0 = r0.tmax, u1 = r1.tmax;
     const bvh::RcpNodes<float, N> n0(r0, t), n1(r1, t);
     bvh::Counters c0, c1, c2;
-    bvh::closest(t, n0, t0, make_leaf(r0, a0, g0), c0);
-    bvh::closest(t, n1, t1, make_leaf(r1, a1, g1), c0);
-    bvh::closest2(t, n0, u0, make_leaf(r0, b0, h0), c1, n1, u1, make_leaf(r1, b1, h1), c2);
-    auto same = [](const std::vector<Call>& x, const std::vector<Call>& y) {
-      if (x.size() != y.size()) return false;
-      for (std::size_t i = 0; i < x.size(); ++i)
-        if (x[i].first != y[i].first || x[i].count != y[i].count || !(x[i].tmax == y[i].tmax)) return false;
-      return true;
-    };
-    CHECK(same(a0, b0));
-    CHECK(same(a1, b1));
+    bvh::closest(t, n0, t0, recording_leaf(st, r0, a0, g0), c0);
+    bvh::closest(t, n1, t1, recording_leaf(st, r1, a1, g1), c0);
+    bvh::closest2(t, n0, u0, recording_leaf(st, r0, b0, h0), c1, n1, u1, recording_leaf(st, r1, b1, h1), c2);
+    CHECK(same_calls(a0, b0));
+    CHECK(same_calls(a1, b1));
     CHECK(float_bits(g0) == float_bits(h0));
     CHECK(float_bits(g1) == float_bits(h1));
     CHECK(float_bits(t0) == float_bits(u0));
@@ -515,27 +529,15 @@ template <int N> void relative_walks(std::uint64_t seed) {
   // the same leaf calls (first, count, the tmax each saw), hits and counters. A ray from another
   // point, or one that cannot take the narrow form, is not usable on it.
   Gen g(seed);
-  std::vector<Sphere<float>> sph;
-  std::vector<bvh::PrimBounds> bounds;
-  random_spheres(g, 600, -2, 2.5, sph, bounds);
-  std::vector<std::uint32_t> order;
-  const bvh::Bvh<float, N> t = bvh::build<float, N>(bounds, order);
+  const SphereTree<N> st(g, 600, -2, 2.5);
+  const bvh::Bvh<float, N>& t = st.tree;
   REQUIRE(t.tame);
-  struct Call { std::uint32_t first, count; float tmax; };
-  auto walk = [&](const auto& tree, const auto& nodes, const Ray<float>& r, std::vector<Call>& calls, bvh::Counters& c) {
+  auto walk = [&](const auto& tree, const auto& nodes, const Ray<float>& r, std::vector<LeafCall>& calls, bvh::Counters& c) {
     float tmax = r.tmax, got = INFINITY;
-    bvh::closest(tree, nodes, tmax, [&](std::uint32_t first, std::uint32_t count, float& tm) {
-      calls.push_back({first, count, tm});
-      for (std::uint32_t i = first; i < first + count; ++i) {
-        Ray<float> q = r;
-        q.tmax = tm;
-        const SphereHit<float> h = sphere::stable(q, sph[order[i]]);
-        if (h.hit && h.t < got) { got = h.t; tm = h.t; }
-      }
-    }, c);
+    bvh::closest(tree, nodes, tmax, recording_leaf(st, r, calls, got), c);
     return got;
   };
-  int rays = 0, hits = 0, not_usable = 0;
+  int rays = 0, hits = 0;
   for (int o = 0; o < 6; ++o) {
     // Origins outside, inside the tree, and on a node plane of the root.
     vec3<float> eye = g.vec(o < 3 ? 40 : 8);
@@ -548,16 +550,11 @@ template <int N> void relative_walks(std::uint64_t seed) {
       const bvh::RelNodes<float, N> rn(r, rt);
       const bvh::RcpNodes<float, N> nt(r, t);
       REQUIRE(rn.usable() == (nt.valid() && nt.form == box::RcpForm::narrow));
-      if (!rn.usable()) { ++not_usable; continue; }
-      std::vector<Call> a, b;
+      if (!rn.usable()) continue;
+      std::vector<LeafCall> a, b;
       bvh::Counters ca, cb;
       const float ga = walk(t, nt, r, a, ca), gb = walk(rt.tree, rn, r, b, cb);
-      REQUIRE(a.size() == b.size());
-      for (std::size_t i = 0; i < a.size(); ++i) {
-        CHECK(a[i].first == b[i].first);
-        CHECK(a[i].count == b[i].count);
-        CHECK(float_bits(a[i].tmax) == float_bits(b[i].tmax));
-      }
+      CHECK(same_calls(a, b));
       CHECK(float_bits(ga) == float_bits(gb));
       CHECK(ca.nodes == cb.nodes);
       CHECK(ca.boxes == cb.boxes);
