@@ -3,10 +3,12 @@
 // over the low bits of float inputs, objective |p_c - X_c| / p_error_c with X_c in __float128
 // (exact for the triangle and patch at these magnitudes; 113-bit sqrt for the sphere). The test
 // (tests/oracle/hit_point_edges.cpp) pins the found inputs as hex floats and re-checks them with
-// GMP / MPFR, so this program only finds candidates; it is not part of the build.
+// GMP / MPFR, so this program only finds candidates; it is not part of the build. offset-sphere
+// scores error-bound's inward origin instead (the share of its margin inside the exact sphere lost
+// with the curvature scaled by [scale], 0.5 unless given; pinned in tests/oracle/hit_point.cpp).
 //   g++ -std=c++17 -O2 -ffp-contract=off -Iintersect/include scripts/hit-point-edges.cpp \
 //       -lquadmath -o /tmp/hpe && /tmp/hpe [triangle|triangle-normal|patch|patch-normal|patch-normal-c2|
-//       patch-normal-c3|sphere|sphere-normal|offset-sphere] [restarts]
+//       patch-normal-c3|sphere|sphere-normal|offset-sphere] [restarts] [scale]
 #include <quadmath.h>
 
 #include <cmath>
