@@ -204,7 +204,9 @@ template <class T> ErrorBoundStep<T> error_bound_step(const SurfacePoint<T>& sp,
     // side; the origin is in it when its height exceeds k |r - X|^2, |r - X| <= rho + (1 + 8u)(d - d0).
     // The least such d is d0 + k rho^2 / A to first order (the factor 1 is exact for a sphere); the
     // quadratic's exact root is below k rho^2 / (A - 3 (1 + 8u) k rho) while 4.25 k rho < A
-    // (docs/bounds/offset.md, "The bend"). Beyond that no offset is certified.
+    // (docs/bounds/offset.md, "The bend"). Beyond that no offset is certified. The bend dropped
+    // puts origins outside a sphere (a test pins them); halved, no known input does: the lateral
+    // error it covers is at most about half of rho on those inputs ("What inputs reach").
     const T rho = (le + lu) + d0 * (T(1) + T(8) * u);
     const T kr = sp.curvature * rho;
     if (T(4.25) * kr < A) {
