@@ -34,6 +34,7 @@
 #include <type_traits>
 
 #include "group_packs.hpp"
+#include "isect/box_slab_rcp.hpp"
 #include "isect/casefile.hpp"
 #include "isect/files.hpp"
 #include "isect/fp.hpp"
@@ -67,21 +68,29 @@ vec3<double> W(const vec3<float>& v) { return vec3<double>(v); }
 
 struct Outcome { bool hit; double t; };
 
+// Per-ray work a primitive's rows share: a glue's Prep is computed once per case (prepare) and
+// handed to the rows with a prepared twin (prepared_row(m) >= 0), which answer bit for bit as the
+// registry function would. Primitives without such rows use NoPrep.
+struct NoPrep {};
+
 struct TriangleGlue {
   static constexpr Primitive kP = Primitive::triangle;
   using Case = TriangleCase;
   using Method = TriangleMethod;
   static MethodList<Method> methods() { return triangle_methods(); }
   static TrianglePackFn pack_f32(const Method& m) { return triangle_pack_f32(m.info.name); }
+  using Prep = NoPrep;
+  static Prep prepare(const Case&, const Ray<double>&) { return {}; }
+  static int prepared_row(const Method&) { return -1; }
   static int count(const Case& c) { return c.count; }
   static Answer ask(const Case& c, int j) { return oracle::triangle(c.ray, c.tri[j], oracle::kT32); }
-  static Outcome f32(const Method& m, const Case& c, const Ray<double>&, int j) {
+  static Outcome f32(const Method& m, int, const Prep&, const Case& c, int j) {
     const auto h = m.f32(c.ray, c.tri[j]);
     return {h.hit, double(h.t)};
   }
   using Shape64 = Triangle<double>;  // member j widened once for every double method
   static Shape64 wide(const Case& c, int j) { return {W(c.tri[j].a), W(c.tri[j].b), W(c.tri[j].c)}; }
-  static Outcome f64(const Method& m, const Shape64& s, const Ray<double>& r) {
+  static Outcome f64(const Method& m, int, const Prep&, const Shape64& s, const Ray<double>& r) {
     const auto h = m.f64(r, s);
     return {h.hit, h.t};
   }
@@ -99,16 +108,25 @@ struct BoxGlue {
   using Method = BoxMethod;
   static TrianglePackFn pack_f32(const Method&) { return nullptr; }  // single-shape cases: no packs
   static MethodList<Method> methods() { return box_methods(); }
+  // The BVH node-test rows (slab_robust_rcp*) share the ray's reciprocals (box::rcp_ray: three
+  // divisions, in long double for double rays), computed once per case and precision.
+  struct Prep { box::RcpRay<float> q32; box::RcpRay<double> q64; };
+  static Prep prepare(const Case& c, const Ray<double>& r64) { return {box::rcp_ray(c.ray), box::rcp_ray(r64)}; }
+  static int prepared_row(const Method& m) {
+    for (box::RcpForm f : {box::RcpForm::narrow, box::RcpForm::folded, box::RcpForm::widening})
+      if (std::string_view(m.info.name) == box::rcp_form_name(f)) return int(f);
+    return -1;
+  }
   static int count(const Case&) { return 1; }
   static Answer ask(const Case& c, int) { return oracle::box(c.ray, c.box, oracle::kT32); }
-  static Outcome f32(const Method& m, const Case& c, const Ray<double>&, int) {
-    const auto h = m.f32(c.ray, c.box);
+  static Outcome f32(const Method& m, int row, const Prep& q, const Case& c, int) {
+    const auto h = row >= 0 ? box::slab_robust_rcp_form(c.ray, q.q32, c.box, box::RcpForm(row)) : m.f32(c.ray, c.box);
     return {h.hit, double(h.t)};
   }
   using Shape64 = Box<double>;
   static Shape64 wide(const Case& c, int) { return {W(c.box.lo), W(c.box.hi)}; }
-  static Outcome f64(const Method& m, const Shape64& s, const Ray<double>& r) {
-    const auto h = m.f64(r, s);
+  static Outcome f64(const Method& m, int row, const Prep& q, const Shape64& s, const Ray<double>& r) {
+    const auto h = row >= 0 ? box::slab_robust_rcp_form(r, q.q64, s, box::RcpForm(row)) : m.f64(r, s);
     return {h.hit, h.t};
   }
   static int shape(const Case& c, int, float* s) {
@@ -124,15 +142,18 @@ struct SphereGlue {
   using Method = SphereMethod;
   static TrianglePackFn pack_f32(const Method&) { return nullptr; }  // single-shape cases: no packs
   static MethodList<Method> methods() { return sphere_methods(); }
+  using Prep = NoPrep;
+  static Prep prepare(const Case&, const Ray<double>&) { return {}; }
+  static int prepared_row(const Method&) { return -1; }
   static int count(const Case&) { return 1; }
   static Answer ask(const Case& c, int) { return oracle::sphere(c.ray, c.sphere, oracle::kT32); }
-  static Outcome f32(const Method& m, const Case& c, const Ray<double>&, int) {
+  static Outcome f32(const Method& m, int, const Prep&, const Case& c, int) {
     const auto h = m.f32(c.ray, c.sphere);
     return {h.hit, double(h.t)};
   }
   using Shape64 = Sphere<double>;
   static Shape64 wide(const Case& c, int) { return {W(c.sphere.c), double(c.sphere.r)}; }
-  static Outcome f64(const Method& m, const Shape64& s, const Ray<double>& r) {
+  static Outcome f64(const Method& m, int, const Prep&, const Shape64& s, const Ray<double>& r) {
     const auto h = m.f64(r, s);
     return {h.hit, h.t};
   }
@@ -148,9 +169,12 @@ struct PatchGlue {
   using Method = PatchMethod;
   static TrianglePackFn pack_f32(const Method&) { return nullptr; }  // single-shape cases: no packs
   static MethodList<Method> methods() { return patch_methods(); }
+  using Prep = NoPrep;
+  static Prep prepare(const Case&, const Ray<double>&) { return {}; }
+  static int prepared_row(const Method&) { return -1; }
   static int count(const Case&) { return 1; }
   static Answer ask(const Case& c, int) { return oracle::patch(c.ray, c.patch, oracle::kT32); }
-  static Outcome f32(const Method& m, const Case& c, const Ray<double>&, int) {
+  static Outcome f32(const Method& m, int, const Prep&, const Case& c, int) {
     const auto h = m.f32(c.ray, c.patch);
     return {h.hit, double(h.t)};
   }
@@ -159,7 +183,7 @@ struct PatchGlue {
     const auto& p = c.patch;
     return {W(p.p00), W(p.p10), W(p.p01), W(p.p11)};
   }
-  static Outcome f64(const Method& m, const Shape64& s, const Ray<double>& r) {
+  static Outcome f64(const Method& m, int, const Prep&, const Shape64& s, const Ray<double>& r) {
     const auto h = m.f64(r, s);
     return {h.hit, h.t};
   }
@@ -797,7 +821,10 @@ template <class G> class Runner {
   Runner(const CampaignOptions& opt, std::vector<int> fams, std::vector<const Method*> methods)
       : opt_(opt), fams_(std::move(fams)), methods_(std::move(methods)) {
     M_ = methods_.size();
-    for (auto* m : methods_) packs_.push_back(G::pack_f32(*m));
+    for (auto* m : methods_) {
+      packs_.push_back(G::pack_f32(*m));
+      rows_.push_back(G::prepared_row(*m));
+    }
     ncells_ = fams_.size() * M_ * 2;
     nf_ = first_share(opt_.findings_per_cell);
     ns_ = std::size_t(opt_.findings_per_cell) - nf_;
@@ -1078,6 +1105,7 @@ template <class G> class Runner {
     const int n = G::count(c);
     const bool group = is_group_family(G::kP, fam);
     const Ray<double> r64 = widen(c.ray);
+    const typename G::Prep prep = G::prepare(c, r64);
     CellStats* cells = L.stats->data() + fi * M_ * 2;
     std::uint32_t hit_mask[64] = {};  // per (method, precision): which members it hit
     Class cls[kMaxGroup];
@@ -1098,9 +1126,9 @@ template <class G> class Runner {
       for (std::size_t mi = 0; mi < M_; ++mi) {
         const Method& m = *methods_[mi];
         for (int p = 0; p < 2; ++p) {
-          const Outcome o = p == 1                     ? G::f64(m, s64, r64)
+          const Outcome o = p == 1                     ? G::f64(m, rows_[mi], prep, s64, r64)
                             : packed && packs_[mi] ? Outcome{pack_hit[mi][j], double(pack_t[mi][j])}
-                                                   : G::f32(m, c, r64, j);
+                                                   : G::f32(m, rows_[mi], prep, c, j);
           const std::size_t slot = mi * 2 + std::size_t(p);
           if (o.hit && slot < 64) hit_mask[slot] |= 1u << j;
           check(cells[slot], L, fi, slot, m.info.contract, a, o, c, fam, k, group ? j : -1, p == 0);
@@ -1199,6 +1227,7 @@ template <class G> class Runner {
   std::vector<int> fams_;
   std::vector<const Method*> methods_;
   std::vector<TrianglePackFn> packs_;  // per method: its float pack twin for groups, or nullptr
+  std::vector<int> rows_;              // per method: its prepared twin (G::prepared_row), or -1
   static constexpr int kPackMin = 3;   // members from which a group goes through the packs
   std::size_t M_ = 0, ncells_ = 0, nf_ = 0, ns_ = 0;
   std::uint64_t limit_ = 0;

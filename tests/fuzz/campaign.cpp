@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstring>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -17,8 +18,10 @@
 #include <sstream>
 #include <thread>
 
+#include "isect/box_slab_rcp.hpp"
 #include "isect/casefile.hpp"
 #include "isect/evaluate.hpp"
+#include "isect/registry.hpp"
 #include "isect/fuzz/campaign.hpp"
 #include "isect/fuzz/generators.hpp"
 #include "isect/oracle.hpp"
@@ -531,4 +534,30 @@ TEST_CASE("fuzz::run_campaign: a box campaign holds the BVH node tests, with no 
     }
     CHECK(cases == 2 * c.cases);
   }
+}
+
+// The campaign answers the node-test rows from one box::rcp_ray per case and precision; that twin
+// must return exactly the registry row's bits on every family's cases (bits: NaN, Inf, zeros).
+TEST_CASE("box::slab_robust_rcp_form on a prepared ray: the registry rows' bits on every box family", "[fuzz]") {
+  const auto methods = box_methods();
+  auto same = [](const auto& a, const auto& b) {
+    return a.hit == b.hit && std::memcmp(&a.t, &b.t, sizeof a.t) == 0 && std::memcmp(&a.t_exit, &b.t_exit, sizeof a.t_exit) == 0;
+  };
+  int rows = 0;
+  for (box::RcpForm f : {box::RcpForm::narrow, box::RcpForm::folded, box::RcpForm::widening}) {
+    const BoxMethod* m = methods.find(box::rcp_form_name(f));
+    REQUIRE(m != nullptr);
+    ++rows;
+    for (int fam = 0; fam < int(family_names(Primitive::box).size()); ++fam)
+      for (std::uint64_t k = 0; k < 3000; ++k) {
+        BoxCase c;
+        generate(fam, 7, k, c);
+        const Ray<double> r64{vec3<double>(c.ray.o), vec3<double>(c.ray.d), double(c.ray.tmin), double(c.ray.tmax)};
+        const Box<double> b64{vec3<double>(c.box.lo), vec3<double>(c.box.hi)};
+        INFO(m->info.name << " " << family_names(Primitive::box)[std::size_t(fam)] << " case " << k);
+        REQUIRE(same(box::slab_robust_rcp_form(c.ray, box::rcp_ray(c.ray), c.box, f), m->f32(c.ray, c.box)));
+        REQUIRE(same(box::slab_robust_rcp_form(r64, box::rcp_ray(r64), b64, f), m->f64(r64, b64)));
+      }
+  }
+  REQUIRE(rows == 3);
 }

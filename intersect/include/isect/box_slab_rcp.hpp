@@ -241,13 +241,17 @@ inline bool rcp_test(const RcpRay<T>& r, RcpForm form, const Box<T>& b, T tmax, 
 }
 
 namespace detail {
-template <class T> inline BoxHit<T> rcp_row(const Ray<T>& ray, const Box<T>& box, RcpForm want) {
+// The rows' input test: a valid ray and a finite box with lo <= hi.
+template <class T> inline bool rcp_row_input(const Ray<T>& ray, const Box<T>& box) {
+  if (!valid_ray(ray) || !all_finite(box.lo) || !all_finite(box.hi)) return false;
+  for (int a = 0; a < 3; ++a)
+    if (!(box.lo[a] <= box.hi[a])) return false;
+  return true;
+}
+// A row on input that passed rcp_row_input, with q = rcp_ray(ray).
+template <class T> inline BoxHit<T> rcp_row_prepared(const Ray<T>& ray, const RcpRay<T>& q, const Box<T>& box, RcpForm want) {
   using W = RcpWide<T>;
   BoxHit<T> miss;
-  if (!valid_ray(ray) || !all_finite(box.lo) || !all_finite(box.hi)) return miss;
-  for (int a = 0; a < 3; ++a)
-    if (!(box.lo[a] <= box.hi[a])) return miss;
-  const RcpRay<T> q = rcp_ray(ray);
   RcpForm form = want;
   if (form == RcpForm::narrow && !(q.tame && rcp_tame_box(box))) form = RcpForm::folded;
   if (form == RcpForm::folded && !q.fold) form = RcpForm::widening;
@@ -260,7 +264,19 @@ template <class T> inline BoxHit<T> rcp_row(const Ray<T>& ray, const Box<T>& box
   if (t > te) te = t;  // only when the entry was clamped to the largest T (tmax = +inf)
   return {true, t + T(0), te + T(0)};
 }
+template <class T> inline BoxHit<T> rcp_row(const Ray<T>& ray, const Box<T>& box, RcpForm want) {
+  if (!rcp_row_input(ray, box)) return {};
+  return rcp_row_prepared(ray, rcp_ray(ray), box, want);
+}
 }  // namespace detail
+
+// The row of form `want` (slab_robust_rcp, _folded, _narrow: rcp_form_name(want)) on a ray
+// prepared once, q = rcp_ray(ray): bit-identical to the row on (ray, box), for a caller that
+// tests one ray with several rows (a campaign) and computes the reciprocals once for all.
+template <class T> BoxHit<T> slab_robust_rcp_form(const Ray<T>& ray, const RcpRay<T>& q, const Box<T>& box, RcpForm want) {
+  if (!detail::rcp_row_input(ray, box)) return {};
+  return detail::rcp_row_prepared(ray, q, box, want);
+}
 
 template <class T> BoxHit<T> slab_robust_rcp(const Ray<T>& ray, const Box<T>& box) {
   return detail::rcp_row(ray, box, RcpForm::widening);
