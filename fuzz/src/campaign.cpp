@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 
@@ -28,6 +29,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <new>
 #include <set>
 #include <stdexcept>
 #include <thread>
@@ -502,6 +504,12 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
   const std::size_t nfiles = c.methods.size() * 2;
   struct Item { Rep r; std::uint32_t file; std::uint16_t fi; std::uint8_t kind; };
   std::vector<Item> items;
+  std::size_t n_items = 0;  // reserved at once: a doubling vector faulted in twice the pages
+  for (const CellFindings& cf : fs_.cells) {
+    for (const Selection& sel : cf.kinds) n_items += sel.size();
+    n_items += cf.has_worst ? 1 : 0;
+  }
+  items.reserve(n_items);
   for (std::size_t mi = 0; mi < c.methods.size(); ++mi)
     for (int p = 0; p < 2; ++p) {
       const auto file = std::uint32_t(mi * 2 + std::size_t(p));
@@ -813,6 +821,36 @@ void read_findings(const std::string& dir, const Campaign& c, const std::vector<
 // ---- the runner -------------------------------------------------------------------------------
 struct Uint64Counter { std::atomic<std::uint64_t> v{0}; char pad[56]; };  // one cache line each
 
+// A worker's cells: worker 0 counts into the record's own cells (nothing copied at the end), the
+// others into zeroed pages from calloc, which the kernel maps only where a worker writes: a cell's
+// histogram spans ~9 pages and a campaign writes one or two of them. On the development VM every
+// page fault costs ~10 us, so a zero-filled or copied array cost more than the counting in it.
+struct StatsRef {
+  char* base = nullptr;
+  std::size_t stride = 0;
+  CellStats& operator[](std::size_t i) const { return *reinterpret_cast<CellStats*>(base + i * stride); }
+  StatsRef from(std::size_t i) const { return {base + i * stride, stride}; }
+};
+struct ZeroedStats {
+  CellStats* p = nullptr;
+  ZeroedStats() = default;
+  ZeroedStats(const ZeroedStats&) = delete;
+  ZeroedStats& operator=(const ZeroedStats&) = delete;
+  ~ZeroedStats() { std::free(p); }
+  StatsRef make(std::size_t n) {
+    // CellStats is an aggregate of integers (an implicit-lifetime type): zero bytes are its zero value.
+    p = static_cast<CellStats*>(std::calloc(n, sizeof(CellStats)));
+    if (!p) throw std::bad_alloc();
+    return {reinterpret_cast<char*>(p), sizeof(CellStats)};
+  }
+};
+// CellStats::merge of a worker's cell, reading only the histogram bins it can have counted (up to
+// ulp_max's): the untouched pages of a zeroed array stay unmapped.
+void merge_worker_cell(CellStats& into, const CellStats& o) {
+  into.merge_counters(o);
+  if (o.compared > 0) into.hist.merge(o.hist, std::size_t(UlpHistogram::bin_of(o.ulp_max)) + 1);
+}
+
 template <class G> class Runner {
  public:
   using Case = typename G::Case;
@@ -848,11 +886,17 @@ template <class G> class Runner {
     limit_ = opt_.seconds > 0 ? std::numeric_limits<std::uint64_t>::max() : opt_.cases;
     done_ = std::make_unique<Uint64Counter[]>(std::size_t(T));
     checks_ = std::make_unique<Uint64Counter[]>(std::size_t(T));
-    std::vector<std::vector<CellStats>> stats(static_cast<std::size_t>(T));
+    Campaign c;
+    std::vector<StatsRef> stats(static_cast<std::size_t>(T));
+    std::vector<ZeroedStats> zeroed(static_cast<std::size_t>(T));
     std::vector<FindingsSet> found(static_cast<std::size_t>(T));
     std::vector<std::thread> workers;
     for (int w = 0; w < T; ++w)
-      workers.emplace_back([this, w, &stats, &found] { work(w, stats[std::size_t(w)], found[std::size_t(w)]); });
+      workers.emplace_back([this, w, &c, &stats, &zeroed, &found] {
+        const std::size_t i = std::size_t(w);
+        stats[i] = w == 0 ? record_cells(c.cells) : zeroed[i].make(ncells_);
+        work(w, stats[i], found[i]);
+      });
     bool interrupted = false;
     auto last_report = t0;
     while (finished_.load() < T) {
@@ -880,7 +924,6 @@ template <class G> class Runner {
       throw io::FileError("cannot write the findings in " + opt_.out_dir + ": " + io::errno_text(e) +
                           " (the directory is marked INCOMPLETE)");
 
-    Campaign c;
     c.primitive = G::kP;
     c.seed = opt_.seed;
     c.version = ISECT_VERSION;
@@ -903,13 +946,9 @@ template <class G> class Runner {
     c.interrupted = interrupted;
     c.oracle_calls = oracle_calls_.load();
     c.oracle_fallbacks = oracle_fallbacks_.load();
-    for (std::size_t fi = 0; fi < fams_.size(); ++fi)
-      for (std::size_t mi = 0; mi < M_; ++mi)
-        for (int p = 0; p < 2; ++p) {
-          SummaryCell cell{c.methods[mi], p == 0 ? "f32" : "f64", c.families[fi], {}};
-          for (auto& s : stats) cell.s.merge(s[(fi * M_ + mi) * 2 + std::size_t(p)]);
-          c.cells.push_back(std::move(cell));
-        }
+    for (std::size_t w = 1; w < stats.size(); ++w)
+      for (std::size_t i = 0; i < ncells_; ++i) merge_worker_cell(c.cells[i].s, stats[w][i]);
+    zeroed.clear();
     if (base_) {  // a resumed run: the earlier part's counts and time
       c.cases += base_->cases;
       c.checks += base_->checks;
@@ -1016,21 +1055,34 @@ template <class G> class Runner {
     return true;
   }
 
+  // The record's cells, named, (fi * M + mi) * 2 + precision, as the workers' cells.
+  StatsRef record_cells(std::vector<SummaryCell>& cells) const {
+    cells.resize(ncells_);
+    for (std::size_t fi = 0; fi < fams_.size(); ++fi)
+      for (std::size_t mi = 0; mi < M_; ++mi)
+        for (int p = 0; p < 2; ++p) {
+          SummaryCell& cell = cells[(fi * M_ + mi) * 2 + std::size_t(p)];
+          cell.method = methods_[mi]->info.name;
+          cell.precision = p == 0 ? "f32" : "f64";
+          cell.family = family_names(G::kP)[std::size_t(fams_[fi])];
+        }
+    return {reinterpret_cast<char*>(&cells[0].s), sizeof(SummaryCell)};
+  }
+
   struct Local {
-    std::vector<CellStats>* stats = nullptr;
+    StatsRef stats;
     FindingsSet* found = nullptr;
     std::vector<RowBuffer> buf;  // --all-findings: one buffer per (method, precision)
     RowFormatter<G> fmt;
     std::uint64_t findings = 0;
   };
 
-  void work(int w, std::vector<CellStats>& stats, FindingsSet& found) {
+  void work(int w, StatsRef stats, FindingsSet& found) {
     oracle::reset_stats();
-    stats.assign(ncells_, CellStats{});
     found.resize(fams_.size(), M_);
     auto Lp = std::make_unique<Local>();  // ~12 KB of prefixes: not on the thread's stack
     Local& L = *Lp;
-    L.stats = &stats;
+    L.stats = stats;
     L.found = &found;
     if (opt_.all_findings) L.buf.resize(M_ * 2);
     std::uint64_t lo, hi, checks = 0;
@@ -1106,8 +1158,9 @@ template <class G> class Runner {
     const bool group = is_group_family(G::kP, fam);
     const Ray<double> r64 = widen(c.ray);
     const typename G::Prep prep = G::prepare(c, r64);
-    CellStats* cells = L.stats->data() + fi * M_ * 2;
-    std::uint32_t hit_mask[64] = {};  // per (method, precision): which members it hit
+    const StatsRef cells = L.stats.from(fi * M_ * 2);
+    std::uint32_t hit_mask[64];  // per (method, precision): which members it hit
+    std::fill_n(hit_mask, std::min<std::size_t>(64, M_ * 2), 0u);
     Class cls[kMaxGroup];
     bool union_hit = false;
     // A group's float answers of the methods with a pack twin, all members at once.

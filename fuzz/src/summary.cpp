@@ -32,8 +32,9 @@ std::uint64_t UlpHistogram::bin_low(int b) {
   const int e = 10 + (b - kExact) / kPerOctave, m = (b - kExact) % kPerOctave;
   return std::uint64_t(64 + m) << (e - 6);
 }
-void UlpHistogram::merge(const UlpHistogram& o) {
-  for (std::size_t i = 0; i < bins.size(); ++i) bins[i] += o.bins[i];
+void UlpHistogram::merge(const UlpHistogram& o, std::size_t n) {
+  n = std::min(n, bins.size());
+  for (std::size_t i = 0; i < n; ++i) bins[i] += o.bins[i];
 }
 std::uint64_t UlpHistogram::count() const {
   std::uint64_t n = 0;
@@ -55,11 +56,14 @@ std::uint64_t UlpHistogram::quantile(double q) const {
 }
 
 void CellStats::merge(const CellStats& o) {
+  merge_counters(o);
+  hist.merge(o.hist);
+}
+void CellStats::merge_counters(const CellStats& o) {
   cases += o.cases; false_miss += o.false_miss; false_hit += o.false_hit; boundary += o.boundary;
   nan_t += o.nan_t; out_of_range += o.out_of_range; leaks += o.leaks; groups += o.groups;
   t_error += o.t_error; conservative_miss += o.conservative_miss; compared += o.compared;
   bits_sum += o.bits_sum; ulp_max = std::max(ulp_max, o.ulp_max);
-  hist.merge(o.hist);
 }
 double CellStats::bits_mean() const {
   return compared ? std::ldexp(double(bits_sum), -kBitsFracBits) / double(compared) : 0;

@@ -58,7 +58,7 @@ struct UlpHistogram {
   void add(std::uint64_t ulps) {  // the exact bins inline: nearly every check lands there
     ++bins[ulps < std::uint64_t(kExact) ? std::size_t(ulps) : std::size_t(bin_of(ulps))];
   }
-  void merge(const UlpHistogram& o);
+  void merge(const UlpHistogram& o, std::size_t n = kBins);  // adds o's first n bins
   std::uint64_t count() const;
   // The q-quantile (0 < q <= 1): the smallest v with #{x <= v} >= ceil(q n), as a bin's low edge.
   std::uint64_t quantile(double q) const;
@@ -77,6 +77,7 @@ struct CellStats {
   UlpHistogram hist;
 
   void merge(const CellStats& o);
+  void merge_counters(const CellStats& o);  // every field but the histogram
   double bits_mean() const;
   double bits_max() const;
 };
