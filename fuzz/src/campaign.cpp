@@ -617,9 +617,15 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
     std::atomic<std::size_t> next{0};
     parallel([&](std::size_t) {
       for (std::size_t f; (f = next.fetch_add(1)) < nfiles;)
-        for (std::size_t t = 0; t < T; ++t) {
-          if (!file_err[f]) file_err[f] = write_all(fd[f], part[t][f].data(), part[t][f].size());
-          part[t][f].clear();
+        {
+          for (std::size_t t = 0; t < T; ++t) {
+            if (!file_err[f]) file_err[f] = write_all(fd[f], part[t][f].data(), part[t][f].size());
+            part[t][f].clear();
+          }
+#ifdef __linux__
+          // Start this round's writeback now (asynchronous), so the final fsync waits less.
+          if (!file_err[f]) ::sync_file_range(fd[f], 0, 0, SYNC_FILE_RANGE_WRITE);
+#endif
         }
     });
   }
