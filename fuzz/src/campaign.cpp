@@ -81,6 +81,9 @@ struct TriangleGlue {
   using Method = TriangleMethod;
   static MethodList<Method> methods() { return triangle_methods(); }
   static TrianglePackFn pack_f32(const Method& m) { return triangle_pack_f32(m.info.name); }
+  using Shape = Triangle<float>;  // a single-shape case's, for the eight-case lanes
+  static LanesFn<Shape> lanes_f32(const Method& m) { return triangle_lanes_f32(m.info.name); }
+  static const Shape& lane_shape(const Case& c) { return c.tri[0]; }
   using Prep = NoPrep;
   static Prep prepare(const Case&, const Ray<double>&) { return {}; }
   static int prepared_row(const Method&) { return -1; }
@@ -109,6 +112,9 @@ struct BoxGlue {
   using Case = BoxCase;
   using Method = BoxMethod;
   static TrianglePackFn pack_f32(const Method&) { return nullptr; }  // single-shape cases: no packs
+  using Shape = Box<float>;
+  static LanesFn<Shape> lanes_f32(const Method& m) { return box_lanes_f32(m.info.name); }
+  static const Shape& lane_shape(const Case& c) { return c.box; }
   static MethodList<Method> methods() { return box_methods(); }
   // The BVH node-test rows (slab_robust_rcp*) share the ray's reciprocals (box::rcp_ray: three
   // divisions, in long double for double rays), computed once per case and precision.
@@ -143,6 +149,9 @@ struct SphereGlue {
   using Case = SphereCase;
   using Method = SphereMethod;
   static TrianglePackFn pack_f32(const Method&) { return nullptr; }  // single-shape cases: no packs
+  using Shape = Sphere<float>;
+  static LanesFn<Shape> lanes_f32(const Method& m) { return sphere_lanes_f32(m.info.name); }
+  static const Shape& lane_shape(const Case& c) { return c.sphere; }
   static MethodList<Method> methods() { return sphere_methods(); }
   using Prep = NoPrep;
   static Prep prepare(const Case&, const Ray<double>&) { return {}; }
@@ -170,6 +179,9 @@ struct PatchGlue {
   using Case = PatchCase;
   using Method = PatchMethod;
   static TrianglePackFn pack_f32(const Method&) { return nullptr; }  // single-shape cases: no packs
+  using Shape = Patch<float>;
+  static LanesFn<Shape> lanes_f32(const Method& m) { return patch_lanes_f32(m.info.name); }
+  static const Shape& lane_shape(const Case& c) { return c.patch; }
   static MethodList<Method> methods() { return patch_methods(); }
   using Prep = NoPrep;
   static Prep prepare(const Case&, const Ray<double>&) { return {}; }
@@ -868,6 +880,8 @@ template <class G> class Runner {
     for (auto* m : methods_) {
       packs_.push_back(G::pack_f32(*m));
       rows_.push_back(G::prepared_row(*m));
+      lanes_.push_back(G::lanes_f32(*m));
+      any_lanes_ = any_lanes_ || lanes_.back();
     }
     ncells_ = fams_.size() * M_ * 2;
     nf_ = first_share(opt_.findings_per_cell);
@@ -1093,12 +1107,20 @@ template <class G> class Runner {
     if (opt_.all_findings) L.buf.resize(M_ * 2);
     std::uint64_t lo, hi, checks = 0;
     auto& done = done_[std::size_t(w)].v;
-    Case c;
+    auto cases = std::make_unique<Case[]>(kLanes);
+    auto lanes = std::make_unique<Lanes>();
     // Stops only between chunks: a claimed chunk is always finished (see claim()).
     while (!stop_.load(std::memory_order_relaxed) && claim(lo, hi)) {
-      for (std::uint64_t k = lo; k < hi; ++k) {
-        checks += one_case(k, c, L);
-        done.store(done.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
+      for (std::uint64_t k0 = lo; k0 < hi; k0 += kLanes) {
+        // Eight cases at a time: generated, then the float methods with a lanes twin answer
+        // their single-shape cases side by side; then each case is checked in index order.
+        const int n = int(std::min<std::uint64_t>(kLanes, hi - k0));
+        for (int i = 0; i < n; ++i) generate(fams_[std::size_t((k0 + std::uint64_t(i)) % fams_.size())], opt_.seed, k0 + std::uint64_t(i), cases[i]);
+        answer_lanes(cases.get(), k0, n, *lanes);
+        for (int i = 0; i < n; ++i) {
+          checks += one_case(k0 + std::uint64_t(i), cases[i], L, *lanes, i);
+          done.store(done.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
+        }
       }
       checks_[std::size_t(w)].v.store(checks, std::memory_order_relaxed);
       flush(L);
@@ -1155,11 +1177,44 @@ template <class G> class Runner {
     out.size = std::size_t(p - out.data.get());
   }
 
-  // One case index: returns the number of (ray, shape) checks made.
-  int one_case(std::uint64_t k, Case& c, Local& L) {
+  // The float answers of the methods with a lanes twin for the single-shape cases among cs[0..n).
+  struct Lanes {
+    bool on[kLanes];  // case i's answers are here
+    bool hit[32][kLanes];
+    float t[32][kLanes];
+  };
+  void answer_lanes(const Case* cs, std::uint64_t k0, int n, Lanes& out) const {
+    Ray<float> rays[kLanes];
+    typename G::Shape shapes[kLanes];
+    int idx[kLanes], q = 0;
+    for (int i = 0; i < n; ++i) {
+      const int fam = fams_[std::size_t((k0 + std::uint64_t(i)) % fams_.size())];
+      out.on[i] = any_lanes_ && G::count(cs[i]) == 1 && !is_group_family(G::kP, fam);
+      if (out.on[i]) {
+        rays[q] = cs[i].ray;
+        shapes[q] = G::lane_shape(cs[i]);
+        idx[q++] = i;
+      }
+    }
+    if (q == 0) return;
+    bool hit[kLanes];
+    float t[kLanes];
+    for (std::size_t mi = 0; mi < M_; ++mi) {
+      if (!lanes_[mi]) continue;
+      lanes_[mi](rays, shapes, q, hit, t);
+      for (int j = 0; j < q; ++j) {
+        out.hit[mi][idx[j]] = hit[j];
+        out.t[mi][idx[j]] = t[j];
+      }
+    }
+  }
+
+  // One case index (generated into c; lane `lane` of `lanes`): returns the number of (ray, shape)
+  // checks made.
+  int one_case(std::uint64_t k, const Case& c, Local& L, const Lanes& lanes, int lane) {
     const std::size_t fi = std::size_t(k % fams_.size());
     const int fam = fams_[fi];
-    generate(fam, opt_.seed, k, c);
+    const bool laned = lanes.on[lane];
     const int n = G::count(c);
     const bool group = is_group_family(G::kP, fam);
     const Ray<double> r64 = widen(c.ray);
@@ -1187,6 +1242,7 @@ template <class G> class Runner {
         for (int p = 0; p < 2; ++p) {
           const Outcome o = p == 1                     ? G::f64(m, rows_[mi], prep, s64, r64)
                             : packed && packs_[mi] ? Outcome{pack_hit[mi][j], double(pack_t[mi][j])}
+                            : laned && lanes_[mi]  ? Outcome{lanes.hit[mi][lane], double(lanes.t[mi][lane])}
                                                    : G::f32(m, rows_[mi], prep, c, j);
           const std::size_t slot = mi * 2 + std::size_t(p);
           if (o.hit && slot < 64) hit_mask[slot] |= 1u << j;
@@ -1287,6 +1343,8 @@ template <class G> class Runner {
   std::vector<const Method*> methods_;
   std::vector<TrianglePackFn> packs_;  // per method: its float pack twin for groups, or nullptr
   std::vector<int> rows_;              // per method: its prepared twin (G::prepared_row), or -1
+  std::vector<LanesFn<typename G::Shape>> lanes_;  // per method: its eight-case float twin, or nullptr
+  bool any_lanes_ = false;
   static constexpr int kPackMin = 3;   // members from which a group goes through the packs
   std::size_t M_ = 0, ncells_ = 0, nf_ = 0, ns_ = 0;
   std::uint64_t limit_ = 0;

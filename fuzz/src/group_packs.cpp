@@ -3,6 +3,7 @@
 #include "group_packs.hpp"
 
 #include <algorithm>
+#include <type_traits>
 
 #include "isect/batch8.hpp"
 #include "isect/batch8_accurate.hpp"
@@ -42,7 +43,60 @@ void watertight_accurate(const Ray<float>& ray, const Triangle<float>* tri, int 
   packs(tri, n, hit, t, [&](const batch8::Triangles8& s) { return batch8::triangle::watertight_accurate(r, s); });
 }
 
+// n <= 8 pairs in one Rays8 pack; the unused lanes repeat the first pair (answers dropped).
+template <class Shapes8, class Shape, class Kernel>
+void lanes(const Ray<float>* rays, const Shape* shapes, int n, bool* hit, float* t, Kernel kernel) {
+  batch8::Rays8 r;
+  Shapes8 s;
+  for (int i = 0; i < batch8::kWidth; ++i) {
+    batch8::set_lane(r, i, rays[i < n ? i : 0]);
+    batch8::set_lane(s, i, shapes[i < n ? i : 0]);
+  }
+  const auto h = kernel(r, s);
+  for (int i = 0; i < n; ++i) {
+    hit[i] = ((h.mask >> i) & 1u) != 0;
+    t[i] = h.t[i];
+  }
+}
+template <class Shape> using Shapes8Of =
+    std::conditional_t<std::is_same_v<Shape, Triangle<float>>, batch8::Triangles8,
+    std::conditional_t<std::is_same_v<Shape, Box<float>>, batch8::Boxes8,
+    std::conditional_t<std::is_same_v<Shape, Sphere<float>>, batch8::Spheres8, batch8::Patches8>>>;
+// A LanesFn calling the kernel `K` (a Rays8 overload of batch8).
+#define ISECT_LANES(Shape, K)                                                                          \
+  [](const Ray<float>* rays, const Shape* shapes, int n, bool* hit, float* t) {                        \
+    lanes<Shapes8Of<Shape>>(rays, shapes, n, hit, t,                                                   \
+                            [](const batch8::Rays8& r, const Shapes8Of<Shape>& s) { return K(r, s); }); \
+  }
+
 }  // namespace
+
+LanesFn<Triangle<float>> triangle_lanes_f32(std::string_view name) {
+  using T = Triangle<float>;
+  if (name == "moller_trumbore") return ISECT_LANES(T, batch8::triangle::moller_trumbore);
+  if (name == "moller_trumbore_fma") return ISECT_LANES(T, batch8::triangle::moller_trumbore_fma);
+  if (name == "watertight") return ISECT_LANES(T, batch8::triangle::watertight);
+  if (name == "watertight_accurate") return ISECT_LANES(T, batch8::triangle::watertight_accurate);
+  if (name == "segura_feito_accurate") return ISECT_LANES(T, batch8::triangle::segura_feito_accurate);
+  return nullptr;
+}
+LanesFn<Box<float>> box_lanes_f32(std::string_view name) {
+  using T = Box<float>;
+  if (name == "slab_robust") return ISECT_LANES(T, batch8::box::slab_robust);
+  if (name == "slab_robust_accurate") return ISECT_LANES(T, batch8::box::slab_robust_accurate);
+  return nullptr;
+}
+LanesFn<Sphere<float>> sphere_lanes_f32(std::string_view name) {
+  using T = Sphere<float>;
+  if (name == "stable") return ISECT_LANES(T, batch8::sphere::stable);
+  if (name == "stable_accurate") return ISECT_LANES(T, batch8::sphere::stable_accurate);
+  return nullptr;
+}
+LanesFn<Patch<float>> patch_lanes_f32(std::string_view name) {
+  using T = Patch<float>;
+  if (name == "bilinear") return ISECT_LANES(T, batch8::patch::bilinear);
+  return nullptr;
+}
 
 TrianglePackFn triangle_pack_f32(std::string_view name) {
   if (name == "moller_trumbore") return &moller_trumbore;

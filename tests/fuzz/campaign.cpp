@@ -17,6 +17,7 @@
 #include <set>
 #include <sstream>
 #include <thread>
+#include <type_traits>
 
 #include "isect/box_slab_rcp.hpp"
 #include "isect/casefile.hpp"
@@ -26,6 +27,7 @@
 #include "isect/fuzz/generators.hpp"
 #include "isect/oracle.hpp"
 #include "child_process.hpp"
+#include "../../fuzz/src/group_packs.hpp"  // the campaign's batch-kernel twins (private to isect_fuzz)
 
 using namespace isect;
 using namespace isect::fuzz;
@@ -560,4 +562,75 @@ TEST_CASE("box::slab_robust_rcp_form on a prepared ray: the registry rows' bits 
       }
   }
   REQUIRE(rows == 3);
+}
+
+// The campaign takes the float answers of some methods from the library's batch kernels: eight
+// single-shape cases side by side (lanes), a triangle group against one ray (packs). Each must
+// give the registry method's hit and t bits on every family, or the campaign would count
+// something else than the method.
+template <class Case, class Methods, class LanesOf, class ShapeOf>
+int check_lanes(Primitive p, const Methods& methods, LanesOf lanes_of, ShapeOf shape_of) {
+  int twins = 0;
+  for (const auto& m : methods) {
+    const auto lanes = lanes_of(m.info.name);
+    if (!lanes) continue;
+    ++twins;
+    for (int fam = 0; fam < int(family_names(p).size()); ++fam) {
+      if (is_group_family(p, fam)) continue;
+      for (std::uint64_t k0 = 0; k0 < 1200; k0 += 6) {
+        const int n = 1 + int(k0 / 6 % 8);  // 1..8 lanes
+        Ray<float> rays[8];
+        std::remove_cv_t<std::remove_reference_t<decltype(shape_of(Case{}))>> shapes[8];
+        for (int i = 0; i < n; ++i) {
+          Case c;
+          generate(fam, 11, k0 + std::uint64_t(i), c);
+          rays[i] = c.ray;
+          shapes[i] = shape_of(c);
+        }
+        bool hit[8];
+        float t[8];
+        lanes(rays, shapes, n, hit, t);
+        for (int i = 0; i < n; ++i) {
+          const auto h = m.f32(rays[i], shapes[i]);
+          INFO(m.info.name << " " << family_names(p)[std::size_t(fam)] << " case " << k0 + std::uint64_t(i));
+          REQUIRE(hit[i] == h.hit);
+          REQUIRE(std::memcmp(&t[i], &h.t, sizeof(float)) == 0);
+        }
+      }
+    }
+  }
+  return twins;
+}
+
+TEST_CASE("fuzz lanes and packs: the batch kernels a campaign uses give the registry methods' bits", "[fuzz]") {
+  CHECK(check_lanes<TriangleCase>(Primitive::triangle, triangle_methods(), triangle_lanes_f32,
+                                  [](const TriangleCase& c) { return c.tri[0]; }) == 5);
+  CHECK(check_lanes<BoxCase>(Primitive::box, box_methods(), box_lanes_f32, [](const BoxCase& c) { return c.box; }) == 2);
+  CHECK(check_lanes<SphereCase>(Primitive::sphere, sphere_methods(), sphere_lanes_f32,
+                                [](const SphereCase& c) { return c.sphere; }) == 2);
+  CHECK(check_lanes<PatchCase>(Primitive::patch, patch_methods(), patch_lanes_f32,
+                               [](const PatchCase& c) { return c.patch; }) == 1);
+  int packs = 0;
+  for (const auto& m : triangle_methods()) {
+    const TrianglePackFn pack = triangle_pack_f32(m.info.name);
+    if (!pack) continue;
+    ++packs;
+    for (int fam = 0; fam < int(family_names(Primitive::triangle).size()); ++fam) {
+      if (!is_group_family(Primitive::triangle, fam)) continue;
+      for (std::uint64_t k = 0; k < 300; ++k) {
+        TriangleCase c;
+        generate(fam, 11, k, c);
+        bool hit[kMaxGroup];
+        float t[kMaxGroup];
+        pack(c.ray, c.tri, c.count, hit, t);
+        for (int j = 0; j < c.count; ++j) {
+          const auto h = m.f32(c.ray, c.tri[j]);
+          INFO(m.info.name << " " << family_names(Primitive::triangle)[std::size_t(fam)] << " case " << k << " member " << j);
+          REQUIRE(hit[j] == h.hit);
+          REQUIRE(std::memcmp(&t[j], &h.t, sizeof(float)) == 0);
+        }
+      }
+    }
+  }
+  CHECK(packs == 4);
 }
