@@ -493,12 +493,14 @@ struct Priority {  // the sample's hash: (seed, cell, kind, case, member)
 };
 
 // Cuts every selection of the set to its quota (before the set is written).
+// That of cell i = (fi * M + mi) * 2 + precision, with nf = first_share(per_cell), ns the rest.
+void finalize_cell(FindingsSet& set, std::size_t i, std::size_t nf, std::size_t ns, const Priority& prio) {
+  const std::size_t fi = i / (2 * set.M), mi = i / 2 % set.M;
+  for (int kind = 0; kind < kKinds; ++kind) set.cells[i].kinds[kind].finalize(nf, ns, prio.key(fi, mi, int(i % 2), kind));
+}
 void finalize(FindingsSet& set, std::uint64_t per_cell, const Priority& prio) {
   const std::size_t nf = first_share(per_cell), ns = std::size_t(per_cell) - nf;
-  for (std::size_t fi = 0; fi < set.F; ++fi)
-    for (std::size_t mi = 0; mi < set.M; ++mi)
-      for (int p = 0; p < 2; ++p)
-        for (int kind = 0; kind < kKinds; ++kind) set.at(fi, mi, p).kinds[kind].finalize(nf, ns, prio.key(fi, mi, p, kind));
+  for (std::size_t i = 0; i < set.cells.size(); ++i) finalize_cell(set, i, nf, ns, prio);
 }
 
 // Writes the representatives, one file per (method, precision), rows sorted by case, member and
@@ -984,10 +986,28 @@ template <class G> class Runner {
         reps_ = std::move(found[0]);
         from = 1;
       }
-      for (std::size_t w = from; w < found.size(); ++w) {
-        merge_into(reps_, found[w]);
-        found[w] = FindingsSet{};
-      }
+      // Merged and cut to the quotas cell by cell on T threads: the cells are independent, and a
+      // cell's offers come in the order one thread makes them (a selection does not depend on it).
+      std::atomic<std::size_t> next{0};
+      std::exception_ptr err;
+      std::mutex err_mu;
+      auto job = [&] {
+        try {
+          for (std::size_t i; (i = next.fetch_add(1)) < reps_.cells.size();) {
+            for (std::size_t w = from; w < found.size(); ++w) merge_cell(reps_, found[w], i);
+            finalize_cell(reps_, i, nf_, ns_, *prio_);
+          }
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(err_mu);
+          if (!err) err = std::current_exception();
+        }
+      };
+      std::vector<std::thread> pool;
+      for (int t = 1; t < T; ++t) pool.emplace_back(job);
+      job();
+      for (auto& th : pool) th.join();
+      if (err) std::rethrow_exception(err);
+      for (std::size_t w = from; w < found.size(); ++w) found[w] = FindingsSet{};
 #ifdef __GLIBC__
       // The other workers' sets were in their own malloc arenas: give those pages back before the
       // files' items are listed, so the peak is not every copy at once.
@@ -995,7 +1015,6 @@ template <class G> class Runner {
 #endif
       out.mark_incomplete(interrupted ? "an interrupted campaign is writing its files (or was killed while it did)"
                                       : "a campaign is writing its files (or was killed while it did)");
-      finalize(reps_, opt_.findings_per_cell, *prio_);
       write_representatives<G>(opt_.out_dir, c, fams_, reps_, T);
       // The run's time includes writing its findings (what a user waits for), as the streamed
       // writes of --all-findings are inside it.
@@ -1007,16 +1026,15 @@ template <class G> class Runner {
     return c;
   }
 
-  void merge_into(FindingsSet& into, const FindingsSet& from) {
-    for (std::size_t i = 0; i < from.cells.size(); ++i) {
-      const std::size_t fi = i / (2 * M_), mi = i / 2 % M_;
-      for (int kind = 0; kind < kKinds; ++kind) {
-        const PrioKey pk = prio_->key(fi, mi, int(i % 2), kind);
-        for (const Rep& r : from.cells[i].kinds[kind].first) into.cells[i].kinds[kind].offer(r, nf_, ns_, pk);
-        for (const Rep& r : from.cells[i].kinds[kind].sample) into.cells[i].kinds[kind].offer(r, nf_, ns_, pk);
-      }
-      if (from.cells[i].has_worst) into.cells[i].offer_worst(from.cells[i].worst);
+  // Cell i of `from` offered to cell i of `into`.
+  void merge_cell(FindingsSet& into, const FindingsSet& from, std::size_t i) {
+    const std::size_t fi = i / (2 * M_), mi = i / 2 % M_;
+    for (int kind = 0; kind < kKinds; ++kind) {
+      const PrioKey pk = prio_->key(fi, mi, int(i % 2), kind);
+      for (const Rep& r : from.cells[i].kinds[kind].first) into.cells[i].kinds[kind].offer(r, nf_, ns_, pk);
+      for (const Rep& r : from.cells[i].kinds[kind].sample) into.cells[i].kinds[kind].offer(r, nf_, ns_, pk);
     }
+    if (from.cells[i].has_worst) into.cells[i].offer_worst(from.cells[i].worst);
   }
 
  private:
