@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 
@@ -28,12 +29,14 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <new>
 #include <set>
 #include <stdexcept>
 #include <thread>
 #include <type_traits>
 
 #include "group_packs.hpp"
+#include "isect/box_slab_rcp.hpp"
 #include "isect/casefile.hpp"
 #include "isect/files.hpp"
 #include "isect/fp.hpp"
@@ -67,21 +70,32 @@ vec3<double> W(const vec3<float>& v) { return vec3<double>(v); }
 
 struct Outcome { bool hit; double t; };
 
+// Per-ray work a primitive's rows share: a glue's Prep is computed once per case (prepare) and
+// handed to the rows with a prepared twin (prepared_row(m) >= 0), which answer bit for bit as the
+// registry function would. Primitives without such rows use NoPrep.
+struct NoPrep {};
+
 struct TriangleGlue {
   static constexpr Primitive kP = Primitive::triangle;
   using Case = TriangleCase;
   using Method = TriangleMethod;
   static MethodList<Method> methods() { return triangle_methods(); }
   static TrianglePackFn pack_f32(const Method& m) { return triangle_pack_f32(m.info.name); }
+  using Shape = Triangle<float>;  // a single-shape case's, for the eight-case lanes
+  static LanesFn<Shape> lanes_f32(const Method& m) { return triangle_lanes_f32(m.info.name); }
+  static const Shape& lane_shape(const Case& c) { return c.tri[0]; }
+  using Prep = NoPrep;
+  static Prep prepare(const Case&, const Ray<double>&) { return {}; }
+  static int prepared_row(const Method&) { return -1; }
   static int count(const Case& c) { return c.count; }
   static Answer ask(const Case& c, int j) { return oracle::triangle(c.ray, c.tri[j], oracle::kT32); }
-  static Outcome f32(const Method& m, const Case& c, const Ray<double>&, int j) {
+  static Outcome f32(const Method& m, int, const Prep&, const Case& c, int j) {
     const auto h = m.f32(c.ray, c.tri[j]);
     return {h.hit, double(h.t)};
   }
   using Shape64 = Triangle<double>;  // member j widened once for every double method
   static Shape64 wide(const Case& c, int j) { return {W(c.tri[j].a), W(c.tri[j].b), W(c.tri[j].c)}; }
-  static Outcome f64(const Method& m, const Shape64& s, const Ray<double>& r) {
+  static Outcome f64(const Method& m, int, const Prep&, const Shape64& s, const Ray<double>& r) {
     const auto h = m.f64(r, s);
     return {h.hit, h.t};
   }
@@ -98,17 +112,29 @@ struct BoxGlue {
   using Case = BoxCase;
   using Method = BoxMethod;
   static TrianglePackFn pack_f32(const Method&) { return nullptr; }  // single-shape cases: no packs
+  using Shape = Box<float>;
+  static LanesFn<Shape> lanes_f32(const Method& m) { return box_lanes_f32(m.info.name); }
+  static const Shape& lane_shape(const Case& c) { return c.box; }
   static MethodList<Method> methods() { return box_methods(); }
+  // The BVH node-test rows (slab_robust_rcp*) share the ray's reciprocals (box::rcp_ray: three
+  // divisions, in long double for double rays), computed once per case and precision.
+  struct Prep { box::RcpRay<float> q32; box::RcpRay<double> q64; };
+  static Prep prepare(const Case& c, const Ray<double>& r64) { return {box::rcp_ray(c.ray), box::rcp_ray(r64)}; }
+  static int prepared_row(const Method& m) {
+    for (box::RcpForm f : {box::RcpForm::narrow, box::RcpForm::folded, box::RcpForm::widening})
+      if (std::string_view(m.info.name) == box::rcp_form_name(f)) return int(f);
+    return -1;
+  }
   static int count(const Case&) { return 1; }
   static Answer ask(const Case& c, int) { return oracle::box(c.ray, c.box, oracle::kT32); }
-  static Outcome f32(const Method& m, const Case& c, const Ray<double>&, int) {
-    const auto h = m.f32(c.ray, c.box);
+  static Outcome f32(const Method& m, int row, const Prep& q, const Case& c, int) {
+    const auto h = row >= 0 ? box::slab_robust_rcp_form(c.ray, q.q32, c.box, box::RcpForm(row)) : m.f32(c.ray, c.box);
     return {h.hit, double(h.t)};
   }
   using Shape64 = Box<double>;
   static Shape64 wide(const Case& c, int) { return {W(c.box.lo), W(c.box.hi)}; }
-  static Outcome f64(const Method& m, const Shape64& s, const Ray<double>& r) {
-    const auto h = m.f64(r, s);
+  static Outcome f64(const Method& m, int row, const Prep& q, const Shape64& s, const Ray<double>& r) {
+    const auto h = row >= 0 ? box::slab_robust_rcp_form(r, q.q64, s, box::RcpForm(row)) : m.f64(r, s);
     return {h.hit, h.t};
   }
   static int shape(const Case& c, int, float* s) {
@@ -123,16 +149,22 @@ struct SphereGlue {
   using Case = SphereCase;
   using Method = SphereMethod;
   static TrianglePackFn pack_f32(const Method&) { return nullptr; }  // single-shape cases: no packs
+  using Shape = Sphere<float>;
+  static LanesFn<Shape> lanes_f32(const Method& m) { return sphere_lanes_f32(m.info.name); }
+  static const Shape& lane_shape(const Case& c) { return c.sphere; }
   static MethodList<Method> methods() { return sphere_methods(); }
+  using Prep = NoPrep;
+  static Prep prepare(const Case&, const Ray<double>&) { return {}; }
+  static int prepared_row(const Method&) { return -1; }
   static int count(const Case&) { return 1; }
   static Answer ask(const Case& c, int) { return oracle::sphere(c.ray, c.sphere, oracle::kT32); }
-  static Outcome f32(const Method& m, const Case& c, const Ray<double>&, int) {
+  static Outcome f32(const Method& m, int, const Prep&, const Case& c, int) {
     const auto h = m.f32(c.ray, c.sphere);
     return {h.hit, double(h.t)};
   }
   using Shape64 = Sphere<double>;
   static Shape64 wide(const Case& c, int) { return {W(c.sphere.c), double(c.sphere.r)}; }
-  static Outcome f64(const Method& m, const Shape64& s, const Ray<double>& r) {
+  static Outcome f64(const Method& m, int, const Prep&, const Shape64& s, const Ray<double>& r) {
     const auto h = m.f64(r, s);
     return {h.hit, h.t};
   }
@@ -147,10 +179,16 @@ struct PatchGlue {
   using Case = PatchCase;
   using Method = PatchMethod;
   static TrianglePackFn pack_f32(const Method&) { return nullptr; }  // single-shape cases: no packs
+  using Shape = Patch<float>;
+  static LanesFn<Shape> lanes_f32(const Method& m) { return patch_lanes_f32(m.info.name); }
+  static const Shape& lane_shape(const Case& c) { return c.patch; }
   static MethodList<Method> methods() { return patch_methods(); }
+  using Prep = NoPrep;
+  static Prep prepare(const Case&, const Ray<double>&) { return {}; }
+  static int prepared_row(const Method&) { return -1; }
   static int count(const Case&) { return 1; }
   static Answer ask(const Case& c, int) { return oracle::patch(c.ray, c.patch, oracle::kT32); }
-  static Outcome f32(const Method& m, const Case& c, const Ray<double>&, int) {
+  static Outcome f32(const Method& m, int, const Prep&, const Case& c, int) {
     const auto h = m.f32(c.ray, c.patch);
     return {h.hit, double(h.t)};
   }
@@ -159,7 +197,7 @@ struct PatchGlue {
     const auto& p = c.patch;
     return {W(p.p00), W(p.p10), W(p.p01), W(p.p11)};
   }
-  static Outcome f64(const Method& m, const Shape64& s, const Ray<double>& r) {
+  static Outcome f64(const Method& m, int, const Prep&, const Shape64& s, const Ray<double>& r) {
     const auto h = m.f64(r, s);
     return {h.hit, h.t};
   }
@@ -455,12 +493,14 @@ struct Priority {  // the sample's hash: (seed, cell, kind, case, member)
 };
 
 // Cuts every selection of the set to its quota (before the set is written).
+// That of cell i = (fi * M + mi) * 2 + precision, with nf = first_share(per_cell), ns the rest.
+void finalize_cell(FindingsSet& set, std::size_t i, std::size_t nf, std::size_t ns, const Priority& prio) {
+  const std::size_t fi = i / (2 * set.M), mi = i / 2 % set.M;
+  for (int kind = 0; kind < kKinds; ++kind) set.cells[i].kinds[kind].finalize(nf, ns, prio.key(fi, mi, int(i % 2), kind));
+}
 void finalize(FindingsSet& set, std::uint64_t per_cell, const Priority& prio) {
   const std::size_t nf = first_share(per_cell), ns = std::size_t(per_cell) - nf;
-  for (std::size_t fi = 0; fi < set.F; ++fi)
-    for (std::size_t mi = 0; mi < set.M; ++mi)
-      for (int p = 0; p < 2; ++p)
-        for (int kind = 0; kind < kKinds; ++kind) set.at(fi, mi, p).kinds[kind].finalize(nf, ns, prio.key(fi, mi, p, kind));
+  for (std::size_t i = 0; i < set.cells.size(); ++i) finalize_cell(set, i, nf, ns, prio);
 }
 
 // Writes the representatives, one file per (method, precision), rows sorted by case, member and
@@ -478,6 +518,12 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
   const std::size_t nfiles = c.methods.size() * 2;
   struct Item { Rep r; std::uint32_t file; std::uint16_t fi; std::uint8_t kind; };
   std::vector<Item> items;
+  std::size_t n_items = 0;  // reserved at once: a doubling vector faulted in twice the pages
+  for (const CellFindings& cf : fs_.cells) {
+    for (const Selection& sel : cf.kinds) n_items += sel.size();
+    n_items += cf.has_worst ? 1 : 0;
+  }
+  items.reserve(n_items);
   for (std::size_t mi = 0; mi < c.methods.size(); ++mi)
     for (int p = 0; p < 2; ++p) {
       const auto file = std::uint32_t(mi * 2 + std::size_t(p));
@@ -585,9 +631,15 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
     std::atomic<std::size_t> next{0};
     parallel([&](std::size_t) {
       for (std::size_t f; (f = next.fetch_add(1)) < nfiles;)
-        for (std::size_t t = 0; t < T; ++t) {
-          if (!file_err[f]) file_err[f] = write_all(fd[f], part[t][f].data(), part[t][f].size());
-          part[t][f].clear();
+        {
+          for (std::size_t t = 0; t < T; ++t) {
+            if (!file_err[f]) file_err[f] = write_all(fd[f], part[t][f].data(), part[t][f].size());
+            part[t][f].clear();
+          }
+#ifdef __linux__
+          // Start this round's writeback now (asynchronous), so the final fsync waits less.
+          if (!file_err[f]) ::sync_file_range(fd[f], 0, 0, SYNC_FILE_RANGE_WRITE);
+#endif
         }
     });
   }
@@ -789,6 +841,36 @@ void read_findings(const std::string& dir, const Campaign& c, const std::vector<
 // ---- the runner -------------------------------------------------------------------------------
 struct Uint64Counter { std::atomic<std::uint64_t> v{0}; char pad[56]; };  // one cache line each
 
+// A worker's cells: worker 0 counts into the record's own cells (nothing copied at the end), the
+// others into zeroed pages from calloc, which the kernel maps only where a worker writes: a cell's
+// histogram spans ~9 pages and a campaign writes one or two of them. On the development VM every
+// page fault costs ~10 us, so a zero-filled or copied array cost more than the counting in it.
+struct StatsRef {
+  char* base = nullptr;
+  std::size_t stride = 0;
+  CellStats& operator[](std::size_t i) const { return *reinterpret_cast<CellStats*>(base + i * stride); }
+  StatsRef from(std::size_t i) const { return {base + i * stride, stride}; }
+};
+struct ZeroedStats {
+  CellStats* p = nullptr;
+  ZeroedStats() = default;
+  ZeroedStats(const ZeroedStats&) = delete;
+  ZeroedStats& operator=(const ZeroedStats&) = delete;
+  ~ZeroedStats() { std::free(p); }
+  StatsRef make(std::size_t n) {
+    // CellStats is an aggregate of integers (an implicit-lifetime type): zero bytes are its zero value.
+    p = static_cast<CellStats*>(std::calloc(n, sizeof(CellStats)));
+    if (!p) throw std::bad_alloc();
+    return {reinterpret_cast<char*>(p), sizeof(CellStats)};
+  }
+};
+// CellStats::merge of a worker's cell, reading only the histogram bins it can have counted (up to
+// ulp_max's): the untouched pages of a zeroed array stay unmapped.
+void merge_worker_cell(CellStats& into, const CellStats& o) {
+  into.merge_counters(o);
+  if (o.compared > 0) into.hist.merge(o.hist, std::size_t(UlpHistogram::bin_of(o.ulp_max)) + 1);
+}
+
 template <class G> class Runner {
  public:
   using Case = typename G::Case;
@@ -797,7 +879,12 @@ template <class G> class Runner {
   Runner(const CampaignOptions& opt, std::vector<int> fams, std::vector<const Method*> methods)
       : opt_(opt), fams_(std::move(fams)), methods_(std::move(methods)) {
     M_ = methods_.size();
-    for (auto* m : methods_) packs_.push_back(G::pack_f32(*m));
+    for (auto* m : methods_) {
+      packs_.push_back(G::pack_f32(*m));
+      rows_.push_back(G::prepared_row(*m));
+      lanes_.push_back(G::lanes_f32(*m));
+      any_lanes_ = any_lanes_ || lanes_.back();
+    }
     ncells_ = fams_.size() * M_ * 2;
     nf_ = first_share(opt_.findings_per_cell);
     ns_ = std::size_t(opt_.findings_per_cell) - nf_;
@@ -821,11 +908,17 @@ template <class G> class Runner {
     limit_ = opt_.seconds > 0 ? std::numeric_limits<std::uint64_t>::max() : opt_.cases;
     done_ = std::make_unique<Uint64Counter[]>(std::size_t(T));
     checks_ = std::make_unique<Uint64Counter[]>(std::size_t(T));
-    std::vector<std::vector<CellStats>> stats(static_cast<std::size_t>(T));
+    Campaign c;
+    std::vector<StatsRef> stats(static_cast<std::size_t>(T));
+    std::vector<ZeroedStats> zeroed(static_cast<std::size_t>(T));
     std::vector<FindingsSet> found(static_cast<std::size_t>(T));
     std::vector<std::thread> workers;
     for (int w = 0; w < T; ++w)
-      workers.emplace_back([this, w, &stats, &found] { work(w, stats[std::size_t(w)], found[std::size_t(w)]); });
+      workers.emplace_back([this, w, &c, &stats, &zeroed, &found] {
+        const std::size_t i = std::size_t(w);
+        stats[i] = w == 0 ? record_cells(c.cells) : zeroed[i].make(ncells_);
+        work(w, stats[i], found[i]);
+      });
     bool interrupted = false;
     auto last_report = t0;
     while (finished_.load() < T) {
@@ -853,7 +946,6 @@ template <class G> class Runner {
       throw io::FileError("cannot write the findings in " + opt_.out_dir + ": " + io::errno_text(e) +
                           " (the directory is marked INCOMPLETE)");
 
-    Campaign c;
     c.primitive = G::kP;
     c.seed = opt_.seed;
     c.version = ISECT_VERSION;
@@ -876,13 +968,9 @@ template <class G> class Runner {
     c.interrupted = interrupted;
     c.oracle_calls = oracle_calls_.load();
     c.oracle_fallbacks = oracle_fallbacks_.load();
-    for (std::size_t fi = 0; fi < fams_.size(); ++fi)
-      for (std::size_t mi = 0; mi < M_; ++mi)
-        for (int p = 0; p < 2; ++p) {
-          SummaryCell cell{c.methods[mi], p == 0 ? "f32" : "f64", c.families[fi], {}};
-          for (auto& s : stats) cell.s.merge(s[(fi * M_ + mi) * 2 + std::size_t(p)]);
-          c.cells.push_back(std::move(cell));
-        }
+    for (std::size_t w = 1; w < stats.size(); ++w)
+      for (std::size_t i = 0; i < ncells_; ++i) merge_worker_cell(c.cells[i].s, stats[w][i]);
+    zeroed.clear();
     if (base_) {  // a resumed run: the earlier part's counts and time
       c.cases += base_->cases;
       c.checks += base_->checks;
@@ -898,10 +986,28 @@ template <class G> class Runner {
         reps_ = std::move(found[0]);
         from = 1;
       }
-      for (std::size_t w = from; w < found.size(); ++w) {
-        merge_into(reps_, found[w]);
-        found[w] = FindingsSet{};
-      }
+      // Merged and cut to the quotas cell by cell on T threads: the cells are independent, and a
+      // cell's offers come in the order one thread makes them (a selection does not depend on it).
+      std::atomic<std::size_t> next{0};
+      std::exception_ptr err;
+      std::mutex err_mu;
+      auto job = [&] {
+        try {
+          for (std::size_t i; (i = next.fetch_add(1)) < reps_.cells.size();) {
+            for (std::size_t w = from; w < found.size(); ++w) merge_cell(reps_, found[w], i);
+            finalize_cell(reps_, i, nf_, ns_, *prio_);
+          }
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(err_mu);
+          if (!err) err = std::current_exception();
+        }
+      };
+      std::vector<std::thread> pool;
+      for (int t = 1; t < T; ++t) pool.emplace_back(job);
+      job();
+      for (auto& th : pool) th.join();
+      if (err) std::rethrow_exception(err);
+      for (std::size_t w = from; w < found.size(); ++w) found[w] = FindingsSet{};
 #ifdef __GLIBC__
       // The other workers' sets were in their own malloc arenas: give those pages back before the
       // files' items are listed, so the peak is not every copy at once.
@@ -909,7 +1015,6 @@ template <class G> class Runner {
 #endif
       out.mark_incomplete(interrupted ? "an interrupted campaign is writing its files (or was killed while it did)"
                                       : "a campaign is writing its files (or was killed while it did)");
-      finalize(reps_, opt_.findings_per_cell, *prio_);
       write_representatives<G>(opt_.out_dir, c, fams_, reps_, T);
       // The run's time includes writing its findings (what a user waits for), as the streamed
       // writes of --all-findings are inside it.
@@ -921,16 +1026,15 @@ template <class G> class Runner {
     return c;
   }
 
-  void merge_into(FindingsSet& into, const FindingsSet& from) {
-    for (std::size_t i = 0; i < from.cells.size(); ++i) {
-      const std::size_t fi = i / (2 * M_), mi = i / 2 % M_;
-      for (int kind = 0; kind < kKinds; ++kind) {
-        const PrioKey pk = prio_->key(fi, mi, int(i % 2), kind);
-        for (const Rep& r : from.cells[i].kinds[kind].first) into.cells[i].kinds[kind].offer(r, nf_, ns_, pk);
-        for (const Rep& r : from.cells[i].kinds[kind].sample) into.cells[i].kinds[kind].offer(r, nf_, ns_, pk);
-      }
-      if (from.cells[i].has_worst) into.cells[i].offer_worst(from.cells[i].worst);
+  // Cell i of `from` offered to cell i of `into`.
+  void merge_cell(FindingsSet& into, const FindingsSet& from, std::size_t i) {
+    const std::size_t fi = i / (2 * M_), mi = i / 2 % M_;
+    for (int kind = 0; kind < kKinds; ++kind) {
+      const PrioKey pk = prio_->key(fi, mi, int(i % 2), kind);
+      for (const Rep& r : from.cells[i].kinds[kind].first) into.cells[i].kinds[kind].offer(r, nf_, ns_, pk);
+      for (const Rep& r : from.cells[i].kinds[kind].sample) into.cells[i].kinds[kind].offer(r, nf_, ns_, pk);
     }
+    if (from.cells[i].has_worst) into.cells[i].offer_worst(from.cells[i].worst);
   }
 
  private:
@@ -989,31 +1093,52 @@ template <class G> class Runner {
     return true;
   }
 
+  // The record's cells, named, (fi * M + mi) * 2 + precision, as the workers' cells.
+  StatsRef record_cells(std::vector<SummaryCell>& cells) const {
+    cells.resize(ncells_);
+    for (std::size_t fi = 0; fi < fams_.size(); ++fi)
+      for (std::size_t mi = 0; mi < M_; ++mi)
+        for (int p = 0; p < 2; ++p) {
+          SummaryCell& cell = cells[(fi * M_ + mi) * 2 + std::size_t(p)];
+          cell.method = methods_[mi]->info.name;
+          cell.precision = p == 0 ? "f32" : "f64";
+          cell.family = family_names(G::kP)[std::size_t(fams_[fi])];
+        }
+    return {reinterpret_cast<char*>(&cells[0].s), sizeof(SummaryCell)};
+  }
+
   struct Local {
-    std::vector<CellStats>* stats = nullptr;
+    StatsRef stats;
     FindingsSet* found = nullptr;
     std::vector<RowBuffer> buf;  // --all-findings: one buffer per (method, precision)
     RowFormatter<G> fmt;
     std::uint64_t findings = 0;
   };
 
-  void work(int w, std::vector<CellStats>& stats, FindingsSet& found) {
+  void work(int w, StatsRef stats, FindingsSet& found) {
     oracle::reset_stats();
-    stats.assign(ncells_, CellStats{});
     found.resize(fams_.size(), M_);
     auto Lp = std::make_unique<Local>();  // ~12 KB of prefixes: not on the thread's stack
     Local& L = *Lp;
-    L.stats = &stats;
+    L.stats = stats;
     L.found = &found;
     if (opt_.all_findings) L.buf.resize(M_ * 2);
     std::uint64_t lo, hi, checks = 0;
     auto& done = done_[std::size_t(w)].v;
-    Case c;
+    auto cases = std::make_unique<Case[]>(kLanes);
+    auto lanes = std::make_unique<Lanes>();
     // Stops only between chunks: a claimed chunk is always finished (see claim()).
     while (!stop_.load(std::memory_order_relaxed) && claim(lo, hi)) {
-      for (std::uint64_t k = lo; k < hi; ++k) {
-        checks += one_case(k, c, L);
-        done.store(done.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
+      for (std::uint64_t k0 = lo; k0 < hi; k0 += kLanes) {
+        // Eight cases at a time: generated, then the float methods with a lanes twin answer
+        // their single-shape cases side by side; then each case is checked in index order.
+        const int n = int(std::min<std::uint64_t>(kLanes, hi - k0));
+        for (int i = 0; i < n; ++i) generate(fams_[std::size_t((k0 + std::uint64_t(i)) % fams_.size())], opt_.seed, k0 + std::uint64_t(i), cases[i]);
+        answer_lanes(cases.get(), k0, n, *lanes);
+        for (int i = 0; i < n; ++i) {
+          checks += one_case(k0 + std::uint64_t(i), cases[i], L, *lanes, i);
+          done.store(done.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
+        }
       }
       checks_[std::size_t(w)].v.store(checks, std::memory_order_relaxed);
       flush(L);
@@ -1070,16 +1195,51 @@ template <class G> class Runner {
     out.size = std::size_t(p - out.data.get());
   }
 
-  // One case index: returns the number of (ray, shape) checks made.
-  int one_case(std::uint64_t k, Case& c, Local& L) {
+  // The float answers of the methods with a lanes twin for the single-shape cases among cs[0..n).
+  struct Lanes {
+    bool on[kLanes];  // case i's answers are here
+    bool hit[32][kLanes];
+    float t[32][kLanes];
+  };
+  void answer_lanes(const Case* cs, std::uint64_t k0, int n, Lanes& out) const {
+    Ray<float> rays[kLanes];
+    typename G::Shape shapes[kLanes];
+    int idx[kLanes], q = 0;
+    for (int i = 0; i < n; ++i) {
+      const int fam = fams_[std::size_t((k0 + std::uint64_t(i)) % fams_.size())];
+      out.on[i] = any_lanes_ && G::count(cs[i]) == 1 && !is_group_family(G::kP, fam);
+      if (out.on[i]) {
+        rays[q] = cs[i].ray;
+        shapes[q] = G::lane_shape(cs[i]);
+        idx[q++] = i;
+      }
+    }
+    if (q == 0) return;
+    bool hit[kLanes];
+    float t[kLanes];
+    for (std::size_t mi = 0; mi < M_; ++mi) {
+      if (!lanes_[mi]) continue;
+      lanes_[mi](rays, shapes, q, hit, t);
+      for (int j = 0; j < q; ++j) {
+        out.hit[mi][idx[j]] = hit[j];
+        out.t[mi][idx[j]] = t[j];
+      }
+    }
+  }
+
+  // One case index (generated into c; lane `lane` of `lanes`): returns the number of (ray, shape)
+  // checks made.
+  int one_case(std::uint64_t k, const Case& c, Local& L, const Lanes& lanes, int lane) {
     const std::size_t fi = std::size_t(k % fams_.size());
     const int fam = fams_[fi];
-    generate(fam, opt_.seed, k, c);
+    const bool laned = lanes.on[lane];
     const int n = G::count(c);
     const bool group = is_group_family(G::kP, fam);
     const Ray<double> r64 = widen(c.ray);
-    CellStats* cells = L.stats->data() + fi * M_ * 2;
-    std::uint32_t hit_mask[64] = {};  // per (method, precision): which members it hit
+    const typename G::Prep prep = G::prepare(c, r64);
+    const StatsRef cells = L.stats.from(fi * M_ * 2);
+    std::uint32_t hit_mask[64];  // per (method, precision): which members it hit
+    std::fill_n(hit_mask, std::min<std::size_t>(64, M_ * 2), 0u);
     Class cls[kMaxGroup];
     bool union_hit = false;
     // A group's float answers of the methods with a pack twin, all members at once.
@@ -1098,9 +1258,10 @@ template <class G> class Runner {
       for (std::size_t mi = 0; mi < M_; ++mi) {
         const Method& m = *methods_[mi];
         for (int p = 0; p < 2; ++p) {
-          const Outcome o = p == 1                     ? G::f64(m, s64, r64)
+          const Outcome o = p == 1                     ? G::f64(m, rows_[mi], prep, s64, r64)
                             : packed && packs_[mi] ? Outcome{pack_hit[mi][j], double(pack_t[mi][j])}
-                                                   : G::f32(m, c, r64, j);
+                            : laned && lanes_[mi]  ? Outcome{lanes.hit[mi][lane], double(lanes.t[mi][lane])}
+                                                   : G::f32(m, rows_[mi], prep, c, j);
           const std::size_t slot = mi * 2 + std::size_t(p);
           if (o.hit && slot < 64) hit_mask[slot] |= 1u << j;
           check(cells[slot], L, fi, slot, m.info.contract, a, o, c, fam, k, group ? j : -1, p == 0);
@@ -1199,6 +1360,9 @@ template <class G> class Runner {
   std::vector<int> fams_;
   std::vector<const Method*> methods_;
   std::vector<TrianglePackFn> packs_;  // per method: its float pack twin for groups, or nullptr
+  std::vector<int> rows_;              // per method: its prepared twin (G::prepared_row), or -1
+  std::vector<LanesFn<typename G::Shape>> lanes_;  // per method: its eight-case float twin, or nullptr
+  bool any_lanes_ = false;
   static constexpr int kPackMin = 3;   // members from which a group goes through the packs
   std::size_t M_ = 0, ncells_ = 0, nf_ = 0, ns_ = 0;
   std::uint64_t limit_ = 0;
