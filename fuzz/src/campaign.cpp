@@ -81,8 +81,10 @@ struct TriangleGlue {
   using Method = TriangleMethod;
   static MethodList<Method> methods() { return triangle_methods(); }
   static TrianglePackFn pack_f32(const Method& m) { return triangle_pack_f32(m.info.name); }
+  static TrianglePackFn64 pack_f64(const Method& m) { return triangle_pack_f64(m.info.name); }
   using Shape = Triangle<float>;  // a single-shape case's, for the eight-case lanes
   static LanesFn<Shape> lanes_f32(const Method& m) { return triangle_lanes_f32(m.info.name); }
+  static LanesFn64<Shape> lanes_f64(const Method& m) { return triangle_lanes_f64(m.info.name); }
   static const Shape& lane_shape(const Case& c) { return c.tri[0]; }
   using Prep = NoPrep;
   static Prep prepare(const Case&, const Ray<double>&) { return {}; }
@@ -112,8 +114,10 @@ struct BoxGlue {
   using Case = BoxCase;
   using Method = BoxMethod;
   static TrianglePackFn pack_f32(const Method&) { return nullptr; }  // single-shape cases: no packs
+  static TrianglePackFn64 pack_f64(const Method&) { return nullptr; }
   using Shape = Box<float>;
   static LanesFn<Shape> lanes_f32(const Method& m) { return box_lanes_f32(m.info.name); }
+  static LanesFn64<Shape> lanes_f64(const Method&) { return nullptr; }
   static const Shape& lane_shape(const Case& c) { return c.box; }
   static MethodList<Method> methods() { return box_methods(); }
   // The BVH node-test rows (slab_robust_rcp*) share the ray's reciprocals (box::rcp_ray: three
@@ -149,8 +153,10 @@ struct SphereGlue {
   using Case = SphereCase;
   using Method = SphereMethod;
   static TrianglePackFn pack_f32(const Method&) { return nullptr; }  // single-shape cases: no packs
+  static TrianglePackFn64 pack_f64(const Method&) { return nullptr; }
   using Shape = Sphere<float>;
   static LanesFn<Shape> lanes_f32(const Method& m) { return sphere_lanes_f32(m.info.name); }
+  static LanesFn64<Shape> lanes_f64(const Method&) { return nullptr; }
   static const Shape& lane_shape(const Case& c) { return c.sphere; }
   static MethodList<Method> methods() { return sphere_methods(); }
   using Prep = NoPrep;
@@ -179,8 +185,10 @@ struct PatchGlue {
   using Case = PatchCase;
   using Method = PatchMethod;
   static TrianglePackFn pack_f32(const Method&) { return nullptr; }  // single-shape cases: no packs
+  static TrianglePackFn64 pack_f64(const Method&) { return nullptr; }
   using Shape = Patch<float>;
   static LanesFn<Shape> lanes_f32(const Method& m) { return patch_lanes_f32(m.info.name); }
+  static LanesFn64<Shape> lanes_f64(const Method&) { return nullptr; }
   static const Shape& lane_shape(const Case& c) { return c.patch; }
   static MethodList<Method> methods() { return patch_methods(); }
   using Prep = NoPrep;
@@ -881,9 +889,11 @@ template <class G> class Runner {
     M_ = methods_.size();
     for (auto* m : methods_) {
       packs_.push_back(G::pack_f32(*m));
+      packs64_.push_back(G::pack_f64(*m));
       rows_.push_back(G::prepared_row(*m));
       lanes_.push_back(G::lanes_f32(*m));
-      any_lanes_ = any_lanes_ || lanes_.back();
+      lanes64_.push_back(G::lanes_f64(*m));
+      any_lanes_ = any_lanes_ || lanes_.back() || lanes64_.back();
     }
     ncells_ = fams_.size() * M_ * 2;
     nf_ = first_share(opt_.findings_per_cell);
@@ -1195,11 +1205,14 @@ template <class G> class Runner {
     out.size = std::size_t(p - out.data.get());
   }
 
-  // The float answers of the methods with a lanes twin for the single-shape cases among cs[0..n).
+  // The answers of the methods with a lanes twin (float, double) for the single-shape cases among
+  // cs[0..n).
   struct Lanes {
     bool on[kLanes];  // case i's answers are here
     bool hit[32][kLanes];
     float t[32][kLanes];
+    bool hit64[32][kLanes];
+    double t64[32][kLanes];
   };
   void answer_lanes(const Case* cs, std::uint64_t k0, int n, Lanes& out) const {
     Ray<float> rays[kLanes];
@@ -1217,12 +1230,21 @@ template <class G> class Runner {
     if (q == 0) return;
     bool hit[kLanes];
     float t[kLanes];
+    double t64[kLanes];
     for (std::size_t mi = 0; mi < M_; ++mi) {
-      if (!lanes_[mi]) continue;
-      lanes_[mi](rays, shapes, q, hit, t);
-      for (int j = 0; j < q; ++j) {
-        out.hit[mi][idx[j]] = hit[j];
-        out.t[mi][idx[j]] = t[j];
+      if (lanes_[mi]) {
+        lanes_[mi](rays, shapes, q, hit, t);
+        for (int j = 0; j < q; ++j) {
+          out.hit[mi][idx[j]] = hit[j];
+          out.t[mi][idx[j]] = t[j];
+        }
+      }
+      if (lanes64_[mi]) {
+        lanes64_[mi](rays, shapes, q, hit, t64);
+        for (int j = 0; j < q; ++j) {
+          out.hit64[mi][idx[j]] = hit[j];
+          out.t64[mi][idx[j]] = t64[j];
+        }
       }
     }
   }
@@ -1243,13 +1265,16 @@ template <class G> class Runner {
     Class cls[kMaxGroup];
     bool union_hit = false;
     // A group's float answers of the methods with a pack twin, all members at once.
-    bool pack_hit[32][kMaxGroup];
+    bool pack_hit[32][kMaxGroup], pack_hit64[32][kMaxGroup];
     float pack_t[32][kMaxGroup];
+    double pack_t64[32][kMaxGroup];
     const bool packed = n >= kPackMin;
     if constexpr (std::is_same_v<G, TriangleGlue>)
       if (packed)
-        for (std::size_t mi = 0; mi < M_; ++mi)
+        for (std::size_t mi = 0; mi < M_; ++mi) {
           if (packs_[mi]) packs_[mi](c.ray, c.tri, n, pack_hit[mi], pack_t[mi]);
+          if (packs64_[mi]) packs64_[mi](c.ray, c.tri, n, pack_hit64[mi], pack_t64[mi]);
+        }
     for (int j = 0; j < n; ++j) {
       const Answer a = G::ask(c, j);
       cls[j] = a.cls;
@@ -1258,7 +1283,9 @@ template <class G> class Runner {
       for (std::size_t mi = 0; mi < M_; ++mi) {
         const Method& m = *methods_[mi];
         for (int p = 0; p < 2; ++p) {
-          const Outcome o = p == 1                     ? G::f64(m, rows_[mi], prep, s64, r64)
+          const Outcome o = p == 1 ? (packed && packs64_[mi]  ? Outcome{pack_hit64[mi][j], pack_t64[mi][j]}
+                                      : laned && lanes64_[mi] ? Outcome{lanes.hit64[mi][lane], lanes.t64[mi][lane]}
+                                                              : G::f64(m, rows_[mi], prep, s64, r64))
                             : packed && packs_[mi] ? Outcome{pack_hit[mi][j], double(pack_t[mi][j])}
                             : laned && lanes_[mi]  ? Outcome{lanes.hit[mi][lane], double(lanes.t[mi][lane])}
                                                    : G::f32(m, rows_[mi], prep, c, j);
@@ -1360,8 +1387,10 @@ template <class G> class Runner {
   std::vector<int> fams_;
   std::vector<const Method*> methods_;
   std::vector<TrianglePackFn> packs_;  // per method: its float pack twin for groups, or nullptr
+  std::vector<TrianglePackFn64> packs64_;  // per method: its double pack twin for groups, or nullptr
   std::vector<int> rows_;              // per method: its prepared twin (G::prepared_row), or -1
   std::vector<LanesFn<typename G::Shape>> lanes_;  // per method: its eight-case float twin, or nullptr
+  std::vector<LanesFn64<typename G::Shape>> lanes64_;  // per method: its eight-case double twin, or nullptr
   bool any_lanes_ = false;
   static constexpr int kPackMin = 3;   // members from which a group goes through the packs
   std::size_t M_ = 0, ncells_ = 0, nf_ = 0, ns_ = 0;

@@ -7,6 +7,7 @@
 
 #include "isect/batch8.hpp"
 #include "isect/batch8_accurate.hpp"
+#include "isect/batch8_double.hpp"
 
 namespace isect::fuzz {
 namespace {
@@ -44,8 +45,8 @@ void watertight_accurate(const Ray<float>& ray, const Triangle<float>* tri, int 
 }
 
 // n <= 8 pairs in one Rays8 pack; the unused lanes repeat the first pair (answers dropped).
-template <class Shapes8, class Shape, class Kernel>
-void lanes(const Ray<float>* rays, const Shape* shapes, int n, bool* hit, float* t, Kernel kernel) {
+template <class Shapes8, class Shape, class Kernel, class T>
+void lanes(const Ray<float>* rays, const Shape* shapes, int n, bool* hit, T* t, Kernel kernel) {
   batch8::Rays8 r;
   Shapes8 s;
   for (int i = 0; i < batch8::kWidth; ++i) {
@@ -78,6 +79,25 @@ LanesFn<Triangle<float>> triangle_lanes_f32(std::string_view name) {
   if (name == "watertight") return ISECT_LANES(T, batch8::triangle::watertight);
   if (name == "watertight_accurate") return ISECT_LANES(T, batch8::triangle::watertight_accurate);
   if (name == "segura_feito_accurate") return ISECT_LANES(T, batch8::triangle::segura_feito_accurate);
+  if (name == "segura_feito") return ISECT_LANES(T, batch8::triangle::segura_feito);
+  if (name == "badouel") return ISECT_LANES(T, batch8::triangle::badouel);
+  return nullptr;
+}
+LanesFn64<Triangle<float>> triangle_lanes_f64(std::string_view name) {
+  using T = Triangle<float>;
+#define ISECT_LANES64(K)                                                                                    \
+  [](const Ray<float>* rays, const T* shapes, int n, bool* hit, double* t) {                                 \
+    lanes<batch8::Triangles8>(rays, shapes, n, hit, t,                                                       \
+                              [](const batch8::Rays8& r, const batch8::Triangles8& s) { return K(r, s); }); \
+  }
+  if (name == "badouel") return ISECT_LANES64(batch8::triangle::badouel_d);
+  if (name == "moller_trumbore") return ISECT_LANES64(batch8::triangle::moller_trumbore_d);
+  if (name == "moller_trumbore_fma") return ISECT_LANES64(batch8::triangle::moller_trumbore_fma_d);
+  if (name == "segura_feito") return ISECT_LANES64(batch8::triangle::segura_feito_d);
+  if (name == "segura_feito_accurate") return ISECT_LANES64(batch8::triangle::segura_feito_accurate_d);
+  if (name == "watertight") return ISECT_LANES64(batch8::triangle::watertight_d);
+  if (name == "watertight_accurate") return ISECT_LANES64(batch8::triangle::watertight_accurate_d);
+#undef ISECT_LANES64
   return nullptr;
 }
 LanesFn<Box<float>> box_lanes_f32(std::string_view name) {
@@ -98,12 +118,48 @@ LanesFn<Patch<float>> patch_lanes_f32(std::string_view name) {
   return nullptr;
 }
 
+// A group through an eight-ray kernel: the group's ray in every lane.
+template <class Kernel, class T>
+void packs_rays8(const Ray<float>& ray, const Triangle<float>* tri, int n, bool* hit, T* t, Kernel kernel) {
+  batch8::Rays8 r;
+  for (int i = 0; i < batch8::kWidth; ++i) batch8::set_lane(r, i, ray);
+  for (int base = 0; base < n; base += batch8::kWidth) {
+    const int m = std::min(batch8::kWidth, n - base);
+    batch8::Triangles8 s;
+    for (int i = 0; i < batch8::kWidth; ++i) batch8::set_lane(s, i, tri[base + (i < m ? i : 0)]);
+    const auto h = kernel(r, s);
+    for (int i = 0; i < m; ++i) {
+      hit[base + i] = ((h.mask >> i) & 1u) != 0;
+      t[base + i] = h.t[i];
+    }
+  }
+}
+#define ISECT_PACK_RAYS8(T, K)                                                                  \
+  [](const Ray<float>& ray, const Triangle<float>* tri, int n, bool* hit, T* t) {               \
+    packs_rays8(ray, tri, n, hit, t,                                                            \
+                [](const batch8::Rays8& r, const batch8::Triangles8& s) { return K(r, s); }); \
+  }
+
 TrianglePackFn triangle_pack_f32(std::string_view name) {
   if (name == "moller_trumbore") return &moller_trumbore;
   if (name == "moller_trumbore_fma") return &moller_trumbore_fma;
   if (name == "watertight") return &watertight;
   if (name == "watertight_accurate") return &watertight_accurate;
+  if (name == "badouel") return ISECT_PACK_RAYS8(float, batch8::triangle::badouel);
+  if (name == "segura_feito") return ISECT_PACK_RAYS8(float, batch8::triangle::segura_feito);
+  if (name == "segura_feito_accurate") return ISECT_PACK_RAYS8(float, batch8::triangle::segura_feito_accurate);
   return nullptr;
 }
+TrianglePackFn64 triangle_pack_f64(std::string_view name) {
+  if (name == "badouel") return ISECT_PACK_RAYS8(double, batch8::triangle::badouel_d);
+  if (name == "moller_trumbore") return ISECT_PACK_RAYS8(double, batch8::triangle::moller_trumbore_d);
+  if (name == "moller_trumbore_fma") return ISECT_PACK_RAYS8(double, batch8::triangle::moller_trumbore_fma_d);
+  if (name == "segura_feito") return ISECT_PACK_RAYS8(double, batch8::triangle::segura_feito_d);
+  if (name == "segura_feito_accurate") return ISECT_PACK_RAYS8(double, batch8::triangle::segura_feito_accurate_d);
+  if (name == "watertight") return ISECT_PACK_RAYS8(double, batch8::triangle::watertight_d);
+  if (name == "watertight_accurate") return ISECT_PACK_RAYS8(double, batch8::triangle::watertight_accurate_d);
+  return nullptr;
+}
+#undef ISECT_PACK_RAYS8
 
 }  // namespace isect::fuzz

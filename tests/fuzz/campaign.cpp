@@ -564,12 +564,15 @@ TEST_CASE("box::slab_robust_rcp_form on a prepared ray: the registry rows' bits 
   REQUIRE(rows == 3);
 }
 
-// The campaign takes the float answers of some methods from the library's batch kernels: eight
-// single-shape cases side by side (lanes), a triangle group against one ray (packs). Each must
-// give the registry method's hit and t bits on every family, or the campaign would count
-// something else than the method.
-template <class Case, class Methods, class LanesOf, class ShapeOf>
+// The campaign takes the answers of some methods from the library's batch kernels: eight
+// single-shape cases side by side (lanes), a triangle group against one ray (packs), in float and
+// (triangles) in double on the widened input. Each must give the registry method's hit and t bits
+// on every family, or the campaign would count something else than the method.
+Triangle<double> widen_tri(const Triangle<float>& t) { return {vec3<double>(t.a), vec3<double>(t.b), vec3<double>(t.c)}; }
+Ray<double> widen_ray(const Ray<float>& r) { return {vec3<double>(r.o), vec3<double>(r.d), double(r.tmin), double(r.tmax)}; }
+template <class Case, bool Double = false, class Methods, class LanesOf, class ShapeOf>
 int check_lanes(Primitive p, const Methods& methods, LanesOf lanes_of, ShapeOf shape_of) {
+  using T = std::conditional_t<Double, double, float>;
   int twins = 0;
   for (const auto& m : methods) {
     const auto lanes = lanes_of(m.info.name);
@@ -588,13 +591,16 @@ int check_lanes(Primitive p, const Methods& methods, LanesOf lanes_of, ShapeOf s
           shapes[i] = shape_of(c);
         }
         bool hit[8];
-        float t[8];
+        T t[8];
         lanes(rays, shapes, n, hit, t);
         for (int i = 0; i < n; ++i) {
-          const auto h = m.f32(rays[i], shapes[i]);
+          const auto h = [&] {
+            if constexpr (Double) return m.f64(widen_ray(rays[i]), widen_tri(shapes[i]));
+            else return m.f32(rays[i], shapes[i]);
+          }();
           INFO(m.info.name << " " << family_names(p)[std::size_t(fam)] << " case " << k0 + std::uint64_t(i));
           REQUIRE(hit[i] == h.hit);
-          REQUIRE(std::memcmp(&t[i], &h.t, sizeof(float)) == 0);
+          REQUIRE(std::memcmp(&t[i], &h.t, sizeof(T)) == 0);
         }
       }
     }
@@ -604,14 +610,36 @@ int check_lanes(Primitive p, const Methods& methods, LanesOf lanes_of, ShapeOf s
 
 TEST_CASE("fuzz lanes and packs: the batch kernels a campaign uses give the registry methods' bits", "[fuzz]") {
   CHECK(check_lanes<TriangleCase>(Primitive::triangle, triangle_methods(), triangle_lanes_f32,
-                                  [](const TriangleCase& c) { return c.tri[0]; }) == 5);
+                                  [](const TriangleCase& c) { return c.tri[0]; }) == 7);
+  CHECK(check_lanes<TriangleCase, true>(Primitive::triangle, triangle_methods(), triangle_lanes_f64,
+                                        [](const TriangleCase& c) { return c.tri[0]; }) == 7);
   CHECK(check_lanes<BoxCase>(Primitive::box, box_methods(), box_lanes_f32, [](const BoxCase& c) { return c.box; }) == 2);
   CHECK(check_lanes<SphereCase>(Primitive::sphere, sphere_methods(), sphere_lanes_f32,
                                 [](const SphereCase& c) { return c.sphere; }) == 2);
   CHECK(check_lanes<PatchCase>(Primitive::patch, patch_methods(), patch_lanes_f32,
                                [](const PatchCase& c) { return c.patch; }) == 1);
-  int packs = 0;
+  int packs = 0, packs64 = 0;
   for (const auto& m : triangle_methods()) {
+    const TrianglePackFn64 pack64 = triangle_pack_f64(m.info.name);
+    if (pack64) {
+      ++packs64;
+      for (int fam = 0; fam < int(family_names(Primitive::triangle).size()); ++fam) {
+        if (!is_group_family(Primitive::triangle, fam)) continue;
+        for (std::uint64_t k = 0; k < 300; ++k) {
+          TriangleCase c;
+          generate(fam, 11, k, c);
+          bool hit[kMaxGroup];
+          double t[kMaxGroup];
+          pack64(c.ray, c.tri, c.count, hit, t);
+          for (int j = 0; j < c.count; ++j) {
+            const auto h = m.f64(widen_ray(c.ray), widen_tri(c.tri[j]));
+            INFO(m.info.name << " f64 " << family_names(Primitive::triangle)[std::size_t(fam)] << " case " << k << " member " << j);
+            REQUIRE(hit[j] == h.hit);
+            REQUIRE(std::memcmp(&t[j], &h.t, sizeof(double)) == 0);
+          }
+        }
+      }
+    }
     const TrianglePackFn pack = triangle_pack_f32(m.info.name);
     if (!pack) continue;
     ++packs;
@@ -632,5 +660,6 @@ TEST_CASE("fuzz lanes and packs: the batch kernels a campaign uses give the regi
       }
     }
   }
-  CHECK(packs == 4);
+  CHECK(packs == 7);
+  CHECK(packs64 == 7);
 }

@@ -20,36 +20,6 @@ using isect::vec3;
 
 namespace {
 
-// batch8_cases' triangle pairs, and one pair in four moved where the double t is hard: the origin
-// on the triangle's plane (a rounded barycentric point: t ~ 0), or the triangle shrunk to a tiny
-// one far from the origin, or the ray turned to graze the plane.
-void accurate_triangle_case(Gen& g, Ray<float>& r, Triangle<float>& t) {
-  triangle_case(g, r, t);
-  switch (g.pick(8)) {
-    case 0: {  // origin on the plane
-      double u = g.unit(), v = g.unit();
-      if (u + v > 1) { u = 1 - u; v = 1 - v; }
-      const vec3<double> p = dv(t.a) + (dv(t.b) - dv(t.a)) * u + (dv(t.c) - dv(t.a)) * v;
-      r.o = {float(p.x), float(p.y), float(p.z)};
-      if (g.pick(2)) r.tmin = 0.0f;
-      break;
-    }
-    case 1: {  // a tiny triangle 2^10 .. 2^30 of its size away
-      const double k = std::ldexp(1.0, -10 - g.pick(20));
-      const vec3<double> c = (dv(t.a) + dv(t.b) + dv(t.c)) / 3.0;
-      auto shrink = [&](const vec3<float>& p) {
-        const vec3<double> q = c + (dv(p) - c) * k;
-        return vec3<float>{float(q.x), float(q.y), float(q.z)};
-      };
-      t = {shrink(t.a), shrink(t.b), shrink(t.c)};
-      const vec3<double> d = c - dv(r.o);
-      r.d = {float(d.x), float(d.y), float(d.z)};
-      break;
-    }
-    default: break;
-  }
-}
-
 template <class Batched>
 int compare_wt8(std::uint64_t seed, int batches, Batched batched, int& hits, TriangleMake make = &triangle_case) {
   return compare_triangles(seed, batches, batched,

@@ -17,6 +17,7 @@
 
 #include "box_widening_cases.hpp"
 #include "isect/batch8.hpp"
+#include "isect/batch8_double.hpp"  // TriangleHitsD8 lanes, read by the comparisons below
 #include "isect/fp.hpp"
 
 namespace batch8_test {
@@ -132,7 +133,38 @@ inline void triangle_case(Gen& g, Ray<float>& r, Triangle<float>& t) {
   }
 }
 
+// batch8_cases' triangle pairs, and one pair in four moved where the double t is hard: the origin
+// on the triangle's plane (a rounded barycentric point: t ~ 0), or the triangle shrunk to a tiny
+// one far from the origin, or the ray turned to graze the plane.
+inline void accurate_triangle_case(Gen& g, Ray<float>& r, Triangle<float>& t) {
+  triangle_case(g, r, t);
+  switch (g.pick(8)) {
+    case 0: {  // origin on the plane
+      double u = g.unit(), v = g.unit();
+      if (u + v > 1) { u = 1 - u; v = 1 - v; }
+      const vec3<double> p = dv(t.a) + (dv(t.b) - dv(t.a)) * u + (dv(t.c) - dv(t.a)) * v;
+      r.o = {float(p.x), float(p.y), float(p.z)};
+      if (g.pick(2)) r.tmin = 0.0f;
+      break;
+    }
+    case 1: {  // a tiny triangle 2^10 .. 2^30 of its size away
+      const double k = std::ldexp(1.0, -10 - g.pick(20));
+      const vec3<double> c = (dv(t.a) + dv(t.b) + dv(t.c)) / 3.0;
+      auto shrink = [&](const vec3<float>& p) {
+        const vec3<double> q = c + (dv(p) - c) * k;
+        return vec3<float>{float(q.x), float(q.y), float(q.z)};
+      };
+      t = {shrink(t.a), shrink(t.b), shrink(t.c)};
+      const vec3<double> d = c - dv(r.o);
+      r.d = {float(d.x), float(d.y), float(d.z)};
+      break;
+    }
+    default: break;
+  }
+}
+
 inline bool same_bits(float a, float b) { return isect::float_bits(a) == isect::float_bits(b); }
+inline bool same_bits(double a, double b) { return isect::double_bits(a) == isect::double_bits(b); }
 
 template <class Hit> bool same_hit(const Hit& a, const Hit& b) {
   return a.hit == b.hit && same_bits(a.t, b.t) && same_bits(a.u, b.u) && same_bits(a.v, b.v);
@@ -166,10 +198,10 @@ inline int compare_triangles(std::uint64_t seed, int batches, Batched batched, S
       isect::batch8::set_lane(rays, i, r[i]);
       isect::batch8::set_lane(tris, i, t[i]);
     }
-    const isect::batch8::TriangleHits8 h = batched(rays, tris);
+    const auto h = batched(rays, tris);  // TriangleHits8, or TriangleHitsD8 for a double twin
     for (int i = 0; i < 8; ++i) {
-      const isect::TriangleHit<float> want = scalar(r[i], t[i]);
-      const isect::TriangleHit<float> got = isect::batch8::get_lane(h, i);
+      const auto want = scalar(r[i], t[i]);
+      const auto got = isect::batch8::get_lane(h, i);
       hits += want.hit;
       if (!same_hit(want, got)) {
         if (bad == 0)
