@@ -1228,19 +1228,21 @@ template <class G> class Runner {
       }
     }
     if (q == 0) return;
+    Pairs8<typename G::Shape> pairs;  // built once for every method's kernel
+    set_pairs(pairs, rays, shapes, q);
     bool hit[kLanes];
     float t[kLanes];
     double t64[kLanes];
     for (std::size_t mi = 0; mi < M_; ++mi) {
       if (lanes_[mi]) {
-        lanes_[mi](rays, shapes, q, hit, t);
+        lanes_[mi](pairs, q, hit, t);
         for (int j = 0; j < q; ++j) {
           out.hit[mi][idx[j]] = hit[j];
           out.t[mi][idx[j]] = t[j];
         }
       }
       if (lanes64_[mi]) {
-        lanes64_[mi](rays, shapes, q, hit, t64);
+        lanes64_[mi](pairs, q, hit, t64);
         for (int j = 0; j < q; ++j) {
           out.hit64[mi][idx[j]] = hit[j];
           out.t64[mi][idx[j]] = t64[j];
@@ -1270,11 +1272,13 @@ template <class G> class Runner {
     double pack_t64[32][kMaxGroup];
     const bool packed = n >= kPackMin;
     if constexpr (std::is_same_v<G, TriangleGlue>)
-      if (packed)
+      if (packed) {
+        set_group(group_, c.ray, c.tri, n);  // built once for every method's kernel
         for (std::size_t mi = 0; mi < M_; ++mi) {
-          if (packs_[mi]) packs_[mi](c.ray, c.tri, n, pack_hit[mi], pack_t[mi]);
-          if (packs64_[mi]) packs64_[mi](c.ray, c.tri, n, pack_hit64[mi], pack_t64[mi]);
+          if (packs_[mi]) packs_[mi](group_, pack_hit[mi], pack_t[mi]);
+          if (packs64_[mi]) packs64_[mi](group_, pack_hit64[mi], pack_t64[mi]);
         }
+      }
     for (int j = 0; j < n; ++j) {
       const Answer a = G::ask(c, j);
       cls[j] = a.cls;
@@ -1388,6 +1392,7 @@ template <class G> class Runner {
   std::vector<const Method*> methods_;
   std::vector<TrianglePackFn> packs_;  // per method: its float pack twin for groups, or nullptr
   std::vector<TrianglePackFn64> packs64_;  // per method: its double pack twin for groups, or nullptr
+  static thread_local TriangleGroup8 group_;  // a worker's group packs (~1.2 KB: not on the stack per case)
   std::vector<int> rows_;              // per method: its prepared twin (G::prepared_row), or -1
   std::vector<LanesFn<typename G::Shape>> lanes_;  // per method: its eight-case float twin, or nullptr
   std::vector<LanesFn64<typename G::Shape>> lanes64_;  // per method: its eight-case double twin, or nullptr
@@ -1408,6 +1413,8 @@ template <class G> class Runner {
   FindingsSet reps_;
   const Priority* prio_ = nullptr;
 };
+
+template <class G> thread_local TriangleGroup8 Runner<G>::group_;
 
 template <class G> std::vector<int> family_indices(const std::vector<std::string>& names_in) {
   const auto& names = family_names(G::kP);

@@ -3,6 +3,7 @@
 #include "group_packs.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <type_traits>
 
 #include "isect/batch8.hpp"
@@ -12,142 +13,117 @@
 namespace isect::fuzz {
 namespace {
 
-// Packs of eight; the unused lanes of the last one repeat its first triangle (answers dropped).
-template <class Kernel>
-void packs(const Triangle<float>* tri, int n, bool* hit, float* t, Kernel kernel) {
-  for (int base = 0; base < n; base += batch8::kWidth) {
-    const int m = std::min(batch8::kWidth, n - base);
-    batch8::Triangles8 s;
-    for (int i = 0; i < batch8::kWidth; ++i) batch8::set_lane(s, i, tri[base + (i < m ? i : 0)]);
-    const batch8::TriangleHits8 h = kernel(s);
-    for (int i = 0; i < m; ++i) {
-      hit[base + i] = ((h.mask >> i) & 1u) != 0;
-      t[base + i] = h.t[i];
-    }
-  }
+// The packs of p, copied into batch8's types (the same layout: a memcpy, no per-lane work).
+template <class Shapes8, class Shape> void unpack(const Pairs8<Shape>& p, batch8::Rays8& r, Shapes8& s) {
+  static_assert(sizeof r == sizeof p.ray && sizeof s == sizeof p.shape, "batch8's layout");
+  std::memcpy(&r, p.ray, sizeof r);
+  std::memcpy(&s, p.shape, sizeof s);
 }
-
-void moller_trumbore(const Ray<float>& ray, const Triangle<float>* tri, int n, bool* hit, float* t) {
-  const batch8::OneRay r = batch8::one_ray(ray);
-  packs(tri, n, hit, t, [&](const batch8::Triangles8& s) { return batch8::triangle::moller_trumbore(r, s); });
-}
-void moller_trumbore_fma(const Ray<float>& ray, const Triangle<float>* tri, int n, bool* hit, float* t) {
-  const batch8::OneRay r = batch8::one_ray(ray);
-  packs(tri, n, hit, t, [&](const batch8::Triangles8& s) { return batch8::triangle::moller_trumbore_fma(r, s); });
-}
-void watertight(const Ray<float>& ray, const Triangle<float>* tri, int n, bool* hit, float* t) {
-  const batch8::WatertightOneRay r(ray);
-  packs(tri, n, hit, t, [&](const batch8::Triangles8& s) { return batch8::triangle::watertight(r, s); });
-}
-void watertight_accurate(const Ray<float>& ray, const Triangle<float>* tri, int n, bool* hit, float* t) {
-  const batch8::WatertightAccurateOneRay r(ray);
-  packs(tri, n, hit, t, [&](const batch8::Triangles8& s) { return batch8::triangle::watertight_accurate(r, s); });
-}
-
-// n <= 8 pairs in one Rays8 pack; the unused lanes repeat the first pair (answers dropped).
-template <class Shapes8, class Shape, class Kernel, class T>
-void lanes(const Ray<float>* rays, const Shape* shapes, int n, bool* hit, T* t, Kernel kernel) {
-  batch8::Rays8 r;
-  Shapes8 s;
-  for (int i = 0; i < batch8::kWidth; ++i) {
-    batch8::set_lane(r, i, rays[i < n ? i : 0]);
-    batch8::set_lane(s, i, shapes[i < n ? i : 0]);
-  }
-  const auto h = kernel(r, s);
+template <class Hits, class T> void answers(const Hits& h, int n, bool* hit, T* t) {
   for (int i = 0; i < n; ++i) {
     hit[i] = ((h.mask >> i) & 1u) != 0;
     t[i] = h.t[i];
   }
 }
+
+// A group's packs through a kernel(Rays8, Triangles8), or (OneRay) kernel(Triangles8).
+template <bool OneRay, class Kernel, class T> void group(const TriangleGroup8& g, bool* hit, T* t, Kernel kernel) {
+  for (int base = 0, k = 0; base < g.n; base += batch8::kWidth, ++k) {
+    batch8::Rays8 r;
+    batch8::Triangles8 s;
+    if constexpr (OneRay) std::memcpy(&s, g.pack[k].shape, sizeof s);
+    else unpack(g.pack[k], r, s);
+    const int m = std::min(batch8::kWidth, g.n - base);
+    if constexpr (OneRay) answers(kernel(s), m, hit + base, t + base);
+    else answers(kernel(r, s), m, hit + base, t + base);
+  }
+}
+
+void moller_trumbore(const TriangleGroup8& g, bool* hit, float* t) {
+  const batch8::OneRay r = batch8::one_ray(g.ray);
+  group<true>(g, hit, t, [&](const batch8::Triangles8& s) { return batch8::triangle::moller_trumbore(r, s); });
+}
+void moller_trumbore_fma(const TriangleGroup8& g, bool* hit, float* t) {
+  const batch8::OneRay r = batch8::one_ray(g.ray);
+  group<true>(g, hit, t, [&](const batch8::Triangles8& s) { return batch8::triangle::moller_trumbore_fma(r, s); });
+}
+void watertight(const TriangleGroup8& g, bool* hit, float* t) {
+  const batch8::WatertightOneRay r(g.ray);
+  group<true>(g, hit, t, [&](const batch8::Triangles8& s) { return batch8::triangle::watertight(r, s); });
+}
+void watertight_accurate(const TriangleGroup8& g, bool* hit, float* t) {
+  const batch8::WatertightAccurateOneRay r(g.ray);
+  group<true>(g, hit, t, [&](const batch8::Triangles8& s) { return batch8::triangle::watertight_accurate(r, s); });
+}
+
 template <class Shape> using Shapes8Of =
     std::conditional_t<std::is_same_v<Shape, Triangle<float>>, batch8::Triangles8,
     std::conditional_t<std::is_same_v<Shape, Box<float>>, batch8::Boxes8,
     std::conditional_t<std::is_same_v<Shape, Sphere<float>>, batch8::Spheres8, batch8::Patches8>>>;
-// A LanesFn calling the kernel `K` (a Rays8 overload of batch8).
-#define ISECT_LANES(Shape, K)                                                                          \
-  [](const Ray<float>* rays, const Shape* shapes, int n, bool* hit, float* t) {                        \
-    lanes<Shapes8Of<Shape>>(rays, shapes, n, hit, t,                                                   \
-                            [](const batch8::Rays8& r, const Shapes8Of<Shape>& s) { return K(r, s); }); \
+// A LanesFn (T = float) or LanesFn64 (T = double) calling the kernel `K` (a Rays8 overload).
+#define ISECT_LANES(Shape, T, K)                                   \
+  [](const Pairs8<Shape>& p, int n, bool* hit, T* t) {             \
+    batch8::Rays8 r;                                               \
+    Shapes8Of<Shape> s;                                            \
+    unpack(p, r, s);                                               \
+    answers(K(r, s), n, hit, t);                                   \
+  }
+// A TrianglePackFn (T = float) or TrianglePackFn64 (T = double) through the Rays8 kernel `K`.
+#define ISECT_PACK_RAYS8(T, K)                                                                                       \
+  [](const TriangleGroup8& g, bool* hit, T* t) {                                                                     \
+    group<false>(g, hit, t, [](const batch8::Rays8& r, const batch8::Triangles8& s) { return K(r, s); }); \
   }
 
 }  // namespace
 
 LanesFn<Triangle<float>> triangle_lanes_f32(std::string_view name) {
-  using T = Triangle<float>;
-  if (name == "moller_trumbore") return ISECT_LANES(T, batch8::triangle::moller_trumbore);
-  if (name == "moller_trumbore_fma") return ISECT_LANES(T, batch8::triangle::moller_trumbore_fma);
-  if (name == "watertight") return ISECT_LANES(T, batch8::triangle::watertight);
-  if (name == "watertight_accurate") return ISECT_LANES(T, batch8::triangle::watertight_accurate);
-  if (name == "segura_feito_accurate") return ISECT_LANES(T, batch8::triangle::segura_feito_accurate);
-  if (name == "segura_feito") return ISECT_LANES(T, batch8::triangle::segura_feito);
-  if (name == "badouel") return ISECT_LANES(T, batch8::triangle::badouel);
+  using S = Triangle<float>;
+  if (name == "badouel") return ISECT_LANES(S, float, batch8::triangle::badouel);
+  if (name == "moller_trumbore") return ISECT_LANES(S, float, batch8::triangle::moller_trumbore);
+  if (name == "moller_trumbore_fma") return ISECT_LANES(S, float, batch8::triangle::moller_trumbore_fma);
+  if (name == "segura_feito") return ISECT_LANES(S, float, batch8::triangle::segura_feito);
+  if (name == "segura_feito_accurate") return ISECT_LANES(S, float, batch8::triangle::segura_feito_accurate);
+  if (name == "watertight") return ISECT_LANES(S, float, batch8::triangle::watertight);
+  if (name == "watertight_accurate") return ISECT_LANES(S, float, batch8::triangle::watertight_accurate);
   return nullptr;
 }
 LanesFn64<Triangle<float>> triangle_lanes_f64(std::string_view name) {
-  using T = Triangle<float>;
-#define ISECT_LANES64(K)                                                                                    \
-  [](const Ray<float>* rays, const T* shapes, int n, bool* hit, double* t) {                                 \
-    lanes<batch8::Triangles8>(rays, shapes, n, hit, t,                                                       \
-                              [](const batch8::Rays8& r, const batch8::Triangles8& s) { return K(r, s); }); \
-  }
-  if (name == "badouel") return ISECT_LANES64(batch8::triangle::badouel_d);
-  if (name == "moller_trumbore") return ISECT_LANES64(batch8::triangle::moller_trumbore_d);
-  if (name == "moller_trumbore_fma") return ISECT_LANES64(batch8::triangle::moller_trumbore_fma_d);
-  if (name == "segura_feito") return ISECT_LANES64(batch8::triangle::segura_feito_d);
-  if (name == "segura_feito_accurate") return ISECT_LANES64(batch8::triangle::segura_feito_accurate_d);
-  if (name == "watertight") return ISECT_LANES64(batch8::triangle::watertight_d);
-  if (name == "watertight_accurate") return ISECT_LANES64(batch8::triangle::watertight_accurate_d);
-#undef ISECT_LANES64
+  using S = Triangle<float>;
+  if (name == "badouel") return ISECT_LANES(S, double, batch8::triangle::badouel_d);
+  if (name == "moller_trumbore") return ISECT_LANES(S, double, batch8::triangle::moller_trumbore_d);
+  if (name == "moller_trumbore_fma") return ISECT_LANES(S, double, batch8::triangle::moller_trumbore_fma_d);
+  if (name == "segura_feito") return ISECT_LANES(S, double, batch8::triangle::segura_feito_d);
+  if (name == "segura_feito_accurate") return ISECT_LANES(S, double, batch8::triangle::segura_feito_accurate_d);
+  if (name == "watertight") return ISECT_LANES(S, double, batch8::triangle::watertight_d);
+  if (name == "watertight_accurate") return ISECT_LANES(S, double, batch8::triangle::watertight_accurate_d);
   return nullptr;
 }
 LanesFn<Box<float>> box_lanes_f32(std::string_view name) {
-  using T = Box<float>;
-  if (name == "slab_robust") return ISECT_LANES(T, batch8::box::slab_robust);
-  if (name == "slab_robust_accurate") return ISECT_LANES(T, batch8::box::slab_robust_accurate);
+  using S = Box<float>;
+  if (name == "slab_robust") return ISECT_LANES(S, float, batch8::box::slab_robust);
+  if (name == "slab_robust_accurate") return ISECT_LANES(S, float, batch8::box::slab_robust_accurate);
   return nullptr;
 }
 LanesFn<Sphere<float>> sphere_lanes_f32(std::string_view name) {
-  using T = Sphere<float>;
-  if (name == "stable") return ISECT_LANES(T, batch8::sphere::stable);
-  if (name == "stable_accurate") return ISECT_LANES(T, batch8::sphere::stable_accurate);
+  using S = Sphere<float>;
+  if (name == "stable") return ISECT_LANES(S, float, batch8::sphere::stable);
+  if (name == "stable_accurate") return ISECT_LANES(S, float, batch8::sphere::stable_accurate);
   return nullptr;
 }
 LanesFn<Patch<float>> patch_lanes_f32(std::string_view name) {
-  using T = Patch<float>;
-  if (name == "bilinear") return ISECT_LANES(T, batch8::patch::bilinear);
+  using S = Patch<float>;
+  if (name == "bilinear") return ISECT_LANES(S, float, batch8::patch::bilinear);
   return nullptr;
 }
 
-// A group through an eight-ray kernel: the group's ray in every lane.
-template <class Kernel, class T>
-void packs_rays8(const Ray<float>& ray, const Triangle<float>* tri, int n, bool* hit, T* t, Kernel kernel) {
-  batch8::Rays8 r;
-  for (int i = 0; i < batch8::kWidth; ++i) batch8::set_lane(r, i, ray);
-  for (int base = 0; base < n; base += batch8::kWidth) {
-    const int m = std::min(batch8::kWidth, n - base);
-    batch8::Triangles8 s;
-    for (int i = 0; i < batch8::kWidth; ++i) batch8::set_lane(s, i, tri[base + (i < m ? i : 0)]);
-    const auto h = kernel(r, s);
-    for (int i = 0; i < m; ++i) {
-      hit[base + i] = ((h.mask >> i) & 1u) != 0;
-      t[base + i] = h.t[i];
-    }
-  }
-}
-#define ISECT_PACK_RAYS8(T, K)                                                                  \
-  [](const Ray<float>& ray, const Triangle<float>* tri, int n, bool* hit, T* t) {               \
-    packs_rays8(ray, tri, n, hit, t,                                                            \
-                [](const batch8::Rays8& r, const batch8::Triangles8& s) { return K(r, s); }); \
-  }
-
 TrianglePackFn triangle_pack_f32(std::string_view name) {
+  if (name == "badouel") return ISECT_PACK_RAYS8(float, batch8::triangle::badouel);
   if (name == "moller_trumbore") return &moller_trumbore;
   if (name == "moller_trumbore_fma") return &moller_trumbore_fma;
-  if (name == "watertight") return &watertight;
-  if (name == "watertight_accurate") return &watertight_accurate;
-  if (name == "badouel") return ISECT_PACK_RAYS8(float, batch8::triangle::badouel);
   if (name == "segura_feito") return ISECT_PACK_RAYS8(float, batch8::triangle::segura_feito);
   if (name == "segura_feito_accurate") return ISECT_PACK_RAYS8(float, batch8::triangle::segura_feito_accurate);
+  if (name == "watertight") return &watertight;
+  if (name == "watertight_accurate") return &watertight_accurate;
   return nullptr;
 }
 TrianglePackFn64 triangle_pack_f64(std::string_view name) {
@@ -160,6 +136,7 @@ TrianglePackFn64 triangle_pack_f64(std::string_view name) {
   if (name == "watertight_accurate") return ISECT_PACK_RAYS8(double, batch8::triangle::watertight_accurate_d);
   return nullptr;
 }
+#undef ISECT_LANES
 #undef ISECT_PACK_RAYS8
 
 }  // namespace isect::fuzz

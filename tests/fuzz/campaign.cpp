@@ -592,7 +592,9 @@ int check_lanes(Primitive p, const Methods& methods, LanesOf lanes_of, ShapeOf s
         }
         bool hit[8];
         T t[8];
-        lanes(rays, shapes, n, hit, t);
+        Pairs8<std::remove_cv_t<std::remove_reference_t<decltype(shape_of(Case{}))>>> pairs;
+        set_pairs(pairs, rays, shapes, n);
+        lanes(pairs, n, hit, t);
         for (int i = 0; i < n; ++i) {
           const auto h = [&] {
             if constexpr (Double) return m.f64(widen_ray(rays[i]), widen_tri(shapes[i]));
@@ -630,7 +632,9 @@ TEST_CASE("fuzz lanes and packs: the batch kernels a campaign uses give the regi
           generate(fam, 11, k, c);
           bool hit[kMaxGroup];
           double t[kMaxGroup];
-          pack64(c.ray, c.tri, c.count, hit, t);
+          TriangleGroup8 grp;
+          set_group(grp, c.ray, c.tri, c.count);
+          pack64(grp, hit, t);
           for (int j = 0; j < c.count; ++j) {
             const auto h = m.f64(widen_ray(c.ray), widen_tri(c.tri[j]));
             INFO(m.info.name << " f64 " << family_names(Primitive::triangle)[std::size_t(fam)] << " case " << k << " member " << j);
@@ -650,7 +654,9 @@ TEST_CASE("fuzz lanes and packs: the batch kernels a campaign uses give the regi
         generate(fam, 11, k, c);
         bool hit[kMaxGroup];
         float t[kMaxGroup];
-        pack(c.ray, c.tri, c.count, hit, t);
+        TriangleGroup8 grp;
+        set_group(grp, c.ray, c.tri, c.count);
+        pack(grp, hit, t);
         for (int j = 0; j < c.count; ++j) {
           const auto h = m.f32(c.ray, c.tri[j]);
           INFO(m.info.name << " " << family_names(Primitive::triangle)[std::size_t(fam)] << " case " << k << " member " << j);
