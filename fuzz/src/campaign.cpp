@@ -1397,7 +1397,7 @@ template <class G> class Runner {
   std::vector<LanesFn<typename G::Shape>> lanes_;  // per method: its eight-case float twin, or nullptr
   std::vector<LanesFn64<typename G::Shape>> lanes64_;  // per method: its eight-case double twin, or nullptr
   bool any_lanes_ = false;
-  static constexpr int kPackMin = 3;   // members from which a group goes through the packs
+  static constexpr int kPackMin = 2;   // members from which a group goes through the packs
   std::size_t M_ = 0, ncells_ = 0, nf_ = 0, ns_ = 0;
   std::uint64_t limit_ = 0;
   std::atomic<std::uint64_t> next_slot_{0}, slots_done_{0};
