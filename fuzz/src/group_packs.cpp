@@ -35,7 +35,7 @@ template <bool OneRay, class Kernel, class T> void group(const TriangleGroup8& g
     else unpack(g.pack[k], r, s);
     const int m = std::min(batch8::kWidth, g.n - base);
     if constexpr (OneRay) answers(kernel(s), m, hit + base, t + base);
-    else answers(kernel(r, s), m, hit + base, t + base);
+    else answers(kernel(r, s, g.pack[k]), m, hit + base, t + base);
   }
 }
 
@@ -60,83 +60,108 @@ template <class Shape> using Shapes8Of =
     std::conditional_t<std::is_same_v<Shape, Triangle<float>>, batch8::Triangles8,
     std::conditional_t<std::is_same_v<Shape, Box<float>>, batch8::Boxes8,
     std::conditional_t<std::is_same_v<Shape, Sphere<float>>, batch8::Spheres8, batch8::Patches8>>>;
-// A LanesFn (T = float) or LanesFn64 (T = double) calling the kernel `K` (a Rays8 overload).
+// A LanesFn (T = float) or LanesFn64 (T = double) calling the kernel `K` (K(r, s, p): a Rays8
+// overload, or one of the wrappers below).
 #define ISECT_LANES(Shape, T, K)                                   \
   [](const Pairs8<Shape>& p, int n, bool* hit, T* t) {             \
     batch8::Rays8 r;                                               \
     Shapes8Of<Shape> s;                                            \
     unpack(p, r, s);                                               \
-    answers(K(r, s), n, hit, t);                                   \
+    answers(K(r, s, p), n, hit, t);                                \
   }
+// A kernel of (Rays8, shapes) as one of (Rays8, shapes, pairs).
+#define ISECT_RS(K) [](const batch8::Rays8& r, const auto& s, const auto&) { return K(r, s); }
+// The pairs' plane t (computed once, for the rows that read it), and the two rows that do.
+batch8::PlaneT8 plane_of(const batch8::Rays8& r, const batch8::Triangles8& s, const Pairs8<Triangle<float>>& p) {
+  batch8::PlaneT8 q;
+  static_assert(sizeof q.x == sizeof p.plane, "eight lanes");
+  if (p.has_plane) {
+    std::memcpy(q.x, p.plane, sizeof q.x);
+  } else {
+    q = batch8::triangle::plane_t_dw(r, s);
+    std::memcpy(p.plane, q.x, sizeof q.x);
+    p.has_plane = true;
+  }
+  return q;
+}
+batch8::TriangleHitsD8 sf_acc_d(const batch8::Rays8& r, const batch8::Triangles8& s, const Pairs8<Triangle<float>>& p) {
+  return batch8::triangle::segura_feito_accurate_d(r, s, plane_of(r, s, p));
+}
+batch8::TriangleHitsD8 wt_acc_d(const batch8::Rays8& r, const batch8::Triangles8& s, const Pairs8<Triangle<float>>& p) {
+  return batch8::triangle::watertight_accurate_d(r, s, plane_of(r, s, p));
+}
 // A TrianglePackFn (T = float) or TrianglePackFn64 (T = double) through the Rays8 kernel `K`.
 #define ISECT_PACK_RAYS8(T, K)                                                                                       \
   [](const TriangleGroup8& g, bool* hit, T* t) {                                                                     \
-    group<false>(g, hit, t, [](const batch8::Rays8& r, const batch8::Triangles8& s) { return K(r, s); }); \
+    group<false>(g, hit, t, [](const batch8::Rays8& r, const batch8::Triangles8& s, const Pairs8<Triangle<float>>& p) { \
+      return K(r, s, p);                                                                                             \
+    });                                                                                                              \
   }
 
 }  // namespace
 
 LanesFn<Triangle<float>> triangle_lanes_f32(std::string_view name) {
   using S = Triangle<float>;
-  if (name == "badouel") return ISECT_LANES(S, float, batch8::triangle::badouel);
-  if (name == "moller_trumbore") return ISECT_LANES(S, float, batch8::triangle::moller_trumbore);
-  if (name == "moller_trumbore_fma") return ISECT_LANES(S, float, batch8::triangle::moller_trumbore_fma);
-  if (name == "segura_feito") return ISECT_LANES(S, float, batch8::triangle::segura_feito);
-  if (name == "segura_feito_accurate") return ISECT_LANES(S, float, batch8::triangle::segura_feito_accurate);
-  if (name == "watertight") return ISECT_LANES(S, float, batch8::triangle::watertight);
-  if (name == "watertight_accurate") return ISECT_LANES(S, float, batch8::triangle::watertight_accurate);
+  if (name == "badouel") return ISECT_LANES(S, float, ISECT_RS(batch8::triangle::badouel));
+  if (name == "moller_trumbore") return ISECT_LANES(S, float, ISECT_RS(batch8::triangle::moller_trumbore));
+  if (name == "moller_trumbore_fma") return ISECT_LANES(S, float, ISECT_RS(batch8::triangle::moller_trumbore_fma));
+  if (name == "segura_feito") return ISECT_LANES(S, float, ISECT_RS(batch8::triangle::segura_feito));
+  if (name == "segura_feito_accurate") return ISECT_LANES(S, float, ISECT_RS(batch8::triangle::segura_feito_accurate));
+  if (name == "watertight") return ISECT_LANES(S, float, ISECT_RS(batch8::triangle::watertight));
+  if (name == "watertight_accurate") return ISECT_LANES(S, float, ISECT_RS(batch8::triangle::watertight_accurate));
   return nullptr;
 }
 LanesFn64<Triangle<float>> triangle_lanes_f64(std::string_view name) {
   using S = Triangle<float>;
-  if (name == "badouel") return ISECT_LANES(S, double, batch8::triangle::badouel_d);
-  if (name == "moller_trumbore") return ISECT_LANES(S, double, batch8::triangle::moller_trumbore_d);
-  if (name == "moller_trumbore_fma") return ISECT_LANES(S, double, batch8::triangle::moller_trumbore_fma_d);
-  if (name == "segura_feito") return ISECT_LANES(S, double, batch8::triangle::segura_feito_d);
-  if (name == "segura_feito_accurate") return ISECT_LANES(S, double, batch8::triangle::segura_feito_accurate_d);
-  if (name == "watertight") return ISECT_LANES(S, double, batch8::triangle::watertight_d);
-  if (name == "watertight_accurate") return ISECT_LANES(S, double, batch8::triangle::watertight_accurate_d);
+  if (name == "badouel") return ISECT_LANES(S, double, ISECT_RS(batch8::triangle::badouel_d));
+  if (name == "moller_trumbore") return ISECT_LANES(S, double, ISECT_RS(batch8::triangle::moller_trumbore_d));
+  if (name == "moller_trumbore_fma") return ISECT_LANES(S, double, ISECT_RS(batch8::triangle::moller_trumbore_fma_d));
+  if (name == "segura_feito") return ISECT_LANES(S, double, ISECT_RS(batch8::triangle::segura_feito_d));
+  if (name == "segura_feito_accurate") return ISECT_LANES(S, double, sf_acc_d);
+  if (name == "watertight") return ISECT_LANES(S, double, ISECT_RS(batch8::triangle::watertight_d));
+  if (name == "watertight_accurate") return ISECT_LANES(S, double, wt_acc_d);
   return nullptr;
 }
 LanesFn<Box<float>> box_lanes_f32(std::string_view name) {
   using S = Box<float>;
-  if (name == "slab_robust") return ISECT_LANES(S, float, batch8::box::slab_robust);
-  if (name == "slab_robust_accurate") return ISECT_LANES(S, float, batch8::box::slab_robust_accurate);
+  if (name == "slab_robust") return ISECT_LANES(S, float, ISECT_RS(batch8::box::slab_robust));
+  if (name == "slab_robust_accurate") return ISECT_LANES(S, float, ISECT_RS(batch8::box::slab_robust_accurate));
   return nullptr;
 }
 LanesFn<Sphere<float>> sphere_lanes_f32(std::string_view name) {
   using S = Sphere<float>;
-  if (name == "stable") return ISECT_LANES(S, float, batch8::sphere::stable);
-  if (name == "stable_accurate") return ISECT_LANES(S, float, batch8::sphere::stable_accurate);
+  if (name == "stable") return ISECT_LANES(S, float, ISECT_RS(batch8::sphere::stable));
+  if (name == "stable_accurate") return ISECT_LANES(S, float, ISECT_RS(batch8::sphere::stable_accurate));
   return nullptr;
 }
 LanesFn<Patch<float>> patch_lanes_f32(std::string_view name) {
   using S = Patch<float>;
-  if (name == "bilinear") return ISECT_LANES(S, float, batch8::patch::bilinear);
+  if (name == "bilinear") return ISECT_LANES(S, float, ISECT_RS(batch8::patch::bilinear));
   return nullptr;
 }
 
 TrianglePackFn triangle_pack_f32(std::string_view name) {
-  if (name == "badouel") return ISECT_PACK_RAYS8(float, batch8::triangle::badouel);
+  if (name == "badouel") return ISECT_PACK_RAYS8(float, ISECT_RS(batch8::triangle::badouel));
   if (name == "moller_trumbore") return &moller_trumbore;
   if (name == "moller_trumbore_fma") return &moller_trumbore_fma;
-  if (name == "segura_feito") return ISECT_PACK_RAYS8(float, batch8::triangle::segura_feito);
-  if (name == "segura_feito_accurate") return ISECT_PACK_RAYS8(float, batch8::triangle::segura_feito_accurate);
+  if (name == "segura_feito") return ISECT_PACK_RAYS8(float, ISECT_RS(batch8::triangle::segura_feito));
+  if (name == "segura_feito_accurate") return ISECT_PACK_RAYS8(float, ISECT_RS(batch8::triangle::segura_feito_accurate));
   if (name == "watertight") return &watertight;
   if (name == "watertight_accurate") return &watertight_accurate;
   return nullptr;
 }
 TrianglePackFn64 triangle_pack_f64(std::string_view name) {
-  if (name == "badouel") return ISECT_PACK_RAYS8(double, batch8::triangle::badouel_d);
-  if (name == "moller_trumbore") return ISECT_PACK_RAYS8(double, batch8::triangle::moller_trumbore_d);
-  if (name == "moller_trumbore_fma") return ISECT_PACK_RAYS8(double, batch8::triangle::moller_trumbore_fma_d);
-  if (name == "segura_feito") return ISECT_PACK_RAYS8(double, batch8::triangle::segura_feito_d);
-  if (name == "segura_feito_accurate") return ISECT_PACK_RAYS8(double, batch8::triangle::segura_feito_accurate_d);
-  if (name == "watertight") return ISECT_PACK_RAYS8(double, batch8::triangle::watertight_d);
-  if (name == "watertight_accurate") return ISECT_PACK_RAYS8(double, batch8::triangle::watertight_accurate_d);
+  if (name == "badouel") return ISECT_PACK_RAYS8(double, ISECT_RS(batch8::triangle::badouel_d));
+  if (name == "moller_trumbore") return ISECT_PACK_RAYS8(double, ISECT_RS(batch8::triangle::moller_trumbore_d));
+  if (name == "moller_trumbore_fma") return ISECT_PACK_RAYS8(double, ISECT_RS(batch8::triangle::moller_trumbore_fma_d));
+  if (name == "segura_feito") return ISECT_PACK_RAYS8(double, ISECT_RS(batch8::triangle::segura_feito_d));
+  if (name == "segura_feito_accurate") return ISECT_PACK_RAYS8(double, sf_acc_d);
+  if (name == "watertight") return ISECT_PACK_RAYS8(double, ISECT_RS(batch8::triangle::watertight_d));
+  if (name == "watertight_accurate") return ISECT_PACK_RAYS8(double, wt_acc_d);
   return nullptr;
 }
 #undef ISECT_LANES
+#undef ISECT_RS
 #undef ISECT_PACK_RAYS8
 
 }  // namespace isect::fuzz

@@ -21,12 +21,17 @@ template <class Shape> constexpr int kShapeFloats = int(sizeof(Shape) / sizeof(f
 template <class Shape> struct alignas(32) Pairs8 {
   float ray[8 * kLanes];
   float shape[kShapeFloats<Shape> * kLanes];
+  // The pairs' double-word plane t (batch8::PlaneT8), computed by the first twin that reads it
+  // (the accurate double triangle rows share it).
+  mutable double plane[kLanes];
+  mutable bool has_plane = false;
 };
 static_assert(sizeof(Ray<float>) == 8 * sizeof(float), "o, d, tmin, tmax");
 // Lane i of p is (rays[i], shapes[i]) for i < n; the unused lanes repeat the first pair (answers
 // dropped).
 template <class Shape> inline void set_pairs(Pairs8<Shape>& p, const Ray<float>* rays, const Shape* shapes, int n) {
   constexpr int K = kShapeFloats<Shape>;
+  p.has_plane = false;
   for (int i = 0; i < kLanes; ++i) {
     const int j = i < n ? i : 0;
     float r[8], s[K];

@@ -620,50 +620,38 @@ TEST_CASE("fuzz lanes and packs: the batch kernels a campaign uses give the regi
                                 [](const SphereCase& c) { return c.sphere; }) == 2);
   CHECK(check_lanes<PatchCase>(Primitive::patch, patch_methods(), patch_lanes_f32,
                                [](const PatchCase& c) { return c.patch; }) == 1);
-  int packs = 0, packs64 = 0;
-  for (const auto& m : triangle_methods()) {
-    const TrianglePackFn64 pack64 = triangle_pack_f64(m.info.name);
-    if (pack64) {
-      ++packs64;
-      for (int fam = 0; fam < int(family_names(Primitive::triangle).size()); ++fam) {
-        if (!is_group_family(Primitive::triangle, fam)) continue;
-        for (std::uint64_t k = 0; k < 300; ++k) {
-          TriangleCase c;
-          generate(fam, 11, k, c);
-          bool hit[kMaxGroup];
-          double t[kMaxGroup];
-          TriangleGroup8 grp;
-          set_group(grp, c.ray, c.tri, c.count);
-          pack64(grp, hit, t);
-          for (int j = 0; j < c.count; ++j) {
-            const auto h = m.f64(widen_ray(c.ray), widen_tri(c.tri[j]));
-            INFO(m.info.name << " f64 " << family_names(Primitive::triangle)[std::size_t(fam)] << " case " << k << " member " << j);
-            REQUIRE(hit[j] == h.hit);
-            REQUIRE(std::memcmp(&t[j], &h.t, sizeof(double)) == 0);
-          }
-        }
-      }
-    }
-    const TrianglePackFn pack = triangle_pack_f32(m.info.name);
-    if (!pack) continue;
-    ++packs;
+  // A group pack of float (double) t against the registry row's f32 (f64 on the widened input).
+  auto check_pack = [](const TriangleMethod& m, auto pack, auto scalar) {
+    using T = decltype(scalar(Ray<float>{}, Triangle<float>{}).t);  // float or double
     for (int fam = 0; fam < int(family_names(Primitive::triangle).size()); ++fam) {
       if (!is_group_family(Primitive::triangle, fam)) continue;
       for (std::uint64_t k = 0; k < 300; ++k) {
         TriangleCase c;
         generate(fam, 11, k, c);
         bool hit[kMaxGroup];
-        float t[kMaxGroup];
+        T t[kMaxGroup];
         TriangleGroup8 grp;
         set_group(grp, c.ray, c.tri, c.count);
         pack(grp, hit, t);
         for (int j = 0; j < c.count; ++j) {
-          const auto h = m.f32(c.ray, c.tri[j]);
-          INFO(m.info.name << " " << family_names(Primitive::triangle)[std::size_t(fam)] << " case " << k << " member " << j);
+          const auto h = scalar(c.ray, c.tri[j]);
+          INFO(m.info.name << " " << sizeof(T) * 8 << " " << family_names(Primitive::triangle)[std::size_t(fam)] << " case " << k
+                           << " member " << j);
           REQUIRE(hit[j] == h.hit);
-          REQUIRE(std::memcmp(&t[j], &h.t, sizeof(float)) == 0);
+          REQUIRE(std::memcmp(&t[j], &h.t, sizeof(T)) == 0);
         }
       }
+    }
+  };
+  int packs = 0, packs64 = 0;
+  for (const auto& m : triangle_methods()) {
+    if (const TrianglePackFn64 pack64 = triangle_pack_f64(m.info.name)) {
+      ++packs64;
+      check_pack(m, pack64, [&](const Ray<float>& r, const Triangle<float>& t) { return m.f64(widen_ray(r), widen_tri(t)); });
+    }
+    if (const TrianglePackFn pack = triangle_pack_f32(m.info.name)) {
+      ++packs;
+      check_pack(m, pack, [&](const Ray<float>& r, const Triangle<float>& t) { return m.f32(r, t); });
     }
   }
   CHECK(packs == 7);

@@ -61,6 +61,14 @@ TEST_CASE("batch8::triangle::segura_feito_accurate_d: bit-identical to triangle:
              [](auto& r, auto& t) { return isect::triangle::segura_feito_accurate<double>(widen(r), widen(t)); }, 5000);
 }
 
+TEST_CASE("batch8::triangle::segura_feito_accurate_d(PlaneT8): with the plane t given, bit-identical to the twin") {
+  check_twin(0x5eed0d15,
+             [](auto& r, auto& t) {
+               return isect::batch8::triangle::segura_feito_accurate_d(r, t, isect::batch8::triangle::plane_t_dw(r, t));
+             },
+             [](auto& r, auto& t) { return isect::triangle::segura_feito_accurate<double>(widen(r), widen(t)); }, 5000);
+}
+
 TEST_CASE("batch8::triangle::badouel_d: bit-identical to triangle::badouel<double>") {
   check_twin(0x5eed0d09, [](auto& r, auto& t) { return isect::batch8::triangle::badouel_d(r, t); },
              [](auto& r, auto& t) { return isect::triangle::badouel<double>(widen(r), widen(t)); }, 5000);
@@ -76,6 +84,14 @@ TEST_CASE("batch8::triangle::watertight_accurate_d: bit-identical to triangle::w
              [](auto& r, auto& t) { return isect::triangle::watertight_accurate<double>(widen(r), widen(t)); }, 5000);
 }
 
+TEST_CASE("batch8::triangle::watertight_accurate_d(PlaneT8): with the plane t given, bit-identical to the twin") {
+  check_twin(0x5eed0d17,
+             [](auto& r, auto& t) {
+               return isect::batch8::triangle::watertight_accurate_d(r, t, isect::batch8::triangle::plane_t_dw(r, t));
+             },
+             [](auto& r, auto& t) { return isect::triangle::watertight_accurate<double>(widen(r), widen(t)); }, 5000);
+}
+
 TEST_CASE("batch8::triangle::segura_feito: bit-identical to triangle::segura_feito<float>") {
   check_twin(0x5eed0d0f, [](auto& r, auto& t) { return isect::batch8::triangle::segura_feito(r, t); },
              [](auto& r, auto& t) { return isect::triangle::segura_feito<float>(r, t); }, 5000);
@@ -86,7 +102,7 @@ TEST_CASE("batch8::triangle::badouel: bit-identical to triangle::badouel<float>"
              [](auto& r, auto& t) { return isect::triangle::badouel<float>(r, t); }, 5000);
 }
 
-TEST_CASE("batch8 plane_t_dw8: the double word of triangle::plane_t_dw<double>, lane by lane") {
+TEST_CASE("batch8::triangle::plane_t_dw: the double word of triangle::plane_t_dw<double>, lane by lane") {
   INFO("simd8 backend: " << isect::simd8::backend_name());
   Gen g(0x5eed0d13);
   int bad = 0, nan = 0;
@@ -101,7 +117,8 @@ TEST_CASE("batch8 plane_t_dw8: the double word of triangle::plane_t_dw<double>, 
       isect::batch8::set_lane(tris, i, t);
     }
     double got[8];
-    isect::simd8::Native::stored(got, isect::batch8::detail::plane_t_dw8<isect::simd8::Native>(rays, tris));
+    const isect::batch8::PlaneT8 p = isect::batch8::triangle::plane_t_dw(rays, tris);
+    for (int i = 0; i < 8; ++i) got[i] = p.x[i];
     for (int i = 0; i < 8; ++i) {
       const auto want = isect::triangle::plane_t_dw<double>(get_lane_double(rays, i), get_lane_double(tris, i));
       nan += std::isnan(want.x);

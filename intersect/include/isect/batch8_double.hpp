@@ -53,6 +53,11 @@ struct alignas(32) TriangleHitsD8 {
   double t[8], u[8], v[8];
   unsigned mask = 0;  // bit i set: lane i hit
 };
+// triangle::plane_t_dw<double>'s t (its double word's high part) of each lane, NaN where the
+// routine has none: what the accurate double rows read, computed once for both (plane_t_dw8).
+struct alignas(32) PlaneT8 {
+  double x[8];
+};
 inline TriangleHit<double> get_lane(const TriangleHitsD8& h, int i) {
   return {((h.mask >> i) & 1u) != 0, h.t[i], h.u[i], h.v[i]};
 }
@@ -291,8 +296,10 @@ template <class B> inline typename B::MD in_range_d(typename B::D x, const Rays8
 // Twin: triangle::segura_feito_accurate<double>: segura_feito's decision in double (as the float
 // rung's batched kernel, batch8_accurate.hpp), t always from plane_t_dw<double> (or V / S where
 // that is NaN), the range test on it.
+// plane: the pairs' plane_t_dw8, or null to compute it here.
 template <class B>
-ISECT_BATCH8_KERNEL unsigned segura_feito_accurate_d(const Rays8& r, const Triangles8& s, TriangleHitsD8& out) {
+ISECT_BATCH8_KERNEL unsigned segura_feito_accurate_d(const Rays8& r, const Triangles8& s, const PlaneT8* plane,
+                                                     TriangleHitsD8& out) {
   using D = typename B::D;
   const D zero = B::splatd(0.0);
   const D ox = to_double(B::load(r.ox)), oy = to_double(B::load(r.oy)), oz = to_double(B::load(r.oz));
@@ -318,7 +325,7 @@ ISECT_BATCH8_KERNEL unsigned segura_feito_accurate_d(const Rays8& r, const Trian
     B::stored(out.t, z); B::stored(out.u, z); B::stored(out.v, z);
     return out.mask = 0;
   }
-  const D p = plane_t_dw8<B>(r, s);
+  const D p = plane ? B::loadd(plane->x) : plane_t_dw8<B>(r, s);
   const D x = select(p != p, p, t);  // isnan(p.x) ? t : p.x (and p.t == p.x for double)
   return store_hits<B, double>(ok & in_range_d<B>(x, r), x, wb / S, wc / S, out);
 }
@@ -330,8 +337,9 @@ ISECT_BATCH8_KERNEL unsigned segura_feito_accurate_d(const Rays8& r, const Trian
 // u and v. Lanes with g == 0 or NaN, or det or t not finite, go to the twin (its exact fallback).
 // watertight<double> tests tmin <= t <= tmax on t; watertight_accurate<double> replaces t by
 // plane_t_dw<double> (where that is not NaN) and tests accurate::in_range on it.
+// plane (Accurate): the pairs' plane_t_dw8, or null to compute it here.
 template <class B, bool Accurate>
-ISECT_BATCH8_KERNEL unsigned watertight_d(const Rays8& r, const Triangles8& s, TriangleHitsD8& out) {
+ISECT_BATCH8_KERNEL unsigned watertight_d(const Rays8& r, const Triangles8& s, const PlaneT8* plane, TriangleHitsD8& out) {
   using F = typename B::F;
   using M = typename B::M;
   using D = typename B::D;
@@ -370,7 +378,7 @@ ISECT_BATCH8_KERNEL unsigned watertight_d(const Rays8& r, const Triangles8& s, T
   D x = t;
   typename B::MD hit;
   if constexpr (Accurate) {
-    if (any(fast)) x = select(fast, x, plane_t_dw8<B>(r, s));
+    if (any(fast)) x = select(fast, x, plane ? B::loadd(plane->x) : plane_t_dw8<B>(r, s));
     x = select(x != x, x, t);  // isnan(p.x) ? t : p.x
     hit = fast & in_range_d<B>(x, r);
   } else {
@@ -411,7 +419,14 @@ inline TriangleHitsD8 segura_feito_d(const Rays8& r, const Triangles8& s) {
 }
 inline TriangleHitsD8 segura_feito_accurate_d(const Rays8& r, const Triangles8& s) {
   TriangleHitsD8 h;
-  detail::segura_feito_accurate_d<simd8::Native>(r, s, h);
+  detail::segura_feito_accurate_d<simd8::Native>(r, s, nullptr, h);
+  return h;
+}
+// The same with the pairs' plane t computed beforehand (plane_t_dw below): the accurate double
+// rows share it.
+inline TriangleHitsD8 segura_feito_accurate_d(const Rays8& r, const Triangles8& s, const PlaneT8& plane) {
+  TriangleHitsD8 h;
+  detail::segura_feito_accurate_d<simd8::Native>(r, s, &plane, h);
   return h;
 }
 inline TriangleHitsD8 badouel_d(const Rays8& r, const Triangles8& s) {
@@ -421,13 +436,24 @@ inline TriangleHitsD8 badouel_d(const Rays8& r, const Triangles8& s) {
 }
 inline TriangleHitsD8 watertight_d(const Rays8& r, const Triangles8& s) {
   TriangleHitsD8 h;
-  detail::watertight_d<simd8::Native, false>(r, s, h);
+  detail::watertight_d<simd8::Native, false>(r, s, nullptr, h);
   return h;
 }
 inline TriangleHitsD8 watertight_accurate_d(const Rays8& r, const Triangles8& s) {
   TriangleHitsD8 h;
-  detail::watertight_d<simd8::Native, true>(r, s, h);
+  detail::watertight_d<simd8::Native, true>(r, s, nullptr, h);
   return h;
+}
+inline TriangleHitsD8 watertight_accurate_d(const Rays8& r, const Triangles8& s, const PlaneT8& plane) {
+  TriangleHitsD8 h;
+  detail::watertight_d<simd8::Native, true>(r, s, &plane, h);
+  return h;
+}
+// Lane i is triangle::plane_t_dw<double>(widen(ray i), widen(triangle i)).x.
+inline PlaneT8 plane_t_dw(const Rays8& r, const Triangles8& s) {
+  PlaneT8 p;
+  simd8::Native::stored(p.x, detail::plane_t_dw8<simd8::Native>(r, s));
+  return p;
 }
 // Lane i is triangle::M<float>(ray i, triangle i).
 inline TriangleHits8 segura_feito(const Rays8& r, const Triangles8& s) {
