@@ -71,7 +71,7 @@ template <class Shape> using Shapes8Of =
   }
 // A kernel of (Rays8, shapes) as one of (Rays8, shapes, pairs).
 #define ISECT_RS(K) [](const batch8::Rays8& r, const auto& s, const auto&) { return K(r, s); }
-// The pairs' plane t (computed once, for the rows that read it), and the two rows that do.
+// The pairs' plane t (computed once, for the rows that read it), and the rows that read it.
 batch8::PlaneT8 plane_of(const batch8::Rays8& r, const batch8::Triangles8& s, const Pairs8<Triangle<float>>& p) {
   batch8::PlaneT8 q;
   static_assert(sizeof q.x == sizeof p.plane, "eight lanes");
@@ -83,6 +83,12 @@ batch8::PlaneT8 plane_of(const batch8::Rays8& r, const batch8::Triangles8& s, co
     p.has_plane = true;
   }
   return q;
+}
+batch8::TriangleHits8 sf_acc_f(const batch8::Rays8& r, const batch8::Triangles8& s, const Pairs8<Triangle<float>>& p) {
+  return batch8::triangle::segura_feito_accurate(r, s, plane_of(r, s, p));
+}
+batch8::TriangleHits8 wt_acc_f(const batch8::Rays8& r, const batch8::Triangles8& s, const Pairs8<Triangle<float>>& p) {
+  return batch8::triangle::watertight_accurate(r, s, plane_of(r, s, p));
 }
 batch8::TriangleHitsD8 sf_acc_d(const batch8::Rays8& r, const batch8::Triangles8& s, const Pairs8<Triangle<float>>& p) {
   return batch8::triangle::segura_feito_accurate_d(r, s, plane_of(r, s, p));
@@ -106,9 +112,9 @@ LanesFn<Triangle<float>> triangle_lanes_f32(std::string_view name) {
   if (name == "moller_trumbore") return ISECT_LANES(S, float, ISECT_RS(batch8::triangle::moller_trumbore));
   if (name == "moller_trumbore_fma") return ISECT_LANES(S, float, ISECT_RS(batch8::triangle::moller_trumbore_fma));
   if (name == "segura_feito") return ISECT_LANES(S, float, ISECT_RS(batch8::triangle::segura_feito));
-  if (name == "segura_feito_accurate") return ISECT_LANES(S, float, ISECT_RS(batch8::triangle::segura_feito_accurate));
+  if (name == "segura_feito_accurate") return ISECT_LANES(S, float, sf_acc_f);
   if (name == "watertight") return ISECT_LANES(S, float, ISECT_RS(batch8::triangle::watertight));
-  if (name == "watertight_accurate") return ISECT_LANES(S, float, ISECT_RS(batch8::triangle::watertight_accurate));
+  if (name == "watertight_accurate") return ISECT_LANES(S, float, wt_acc_f);
   return nullptr;
 }
 LanesFn64<Triangle<float>> triangle_lanes_f64(std::string_view name) {
@@ -145,7 +151,7 @@ TrianglePackFn triangle_pack_f32(std::string_view name) {
   if (name == "moller_trumbore") return &moller_trumbore;
   if (name == "moller_trumbore_fma") return &moller_trumbore_fma;
   if (name == "segura_feito") return ISECT_PACK_RAYS8(float, ISECT_RS(batch8::triangle::segura_feito));
-  if (name == "segura_feito_accurate") return ISECT_PACK_RAYS8(float, ISECT_RS(batch8::triangle::segura_feito_accurate));
+  if (name == "segura_feito_accurate") return ISECT_PACK_RAYS8(float, sf_acc_f);
   if (name == "watertight") return &watertight;
   if (name == "watertight_accurate") return &watertight_accurate;
   return nullptr;

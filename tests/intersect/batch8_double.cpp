@@ -10,6 +10,7 @@
 #include <cstdint>
 
 #include "batch8_cases.hpp"
+#include "isect/batch8_accurate.hpp"
 #include "isect/batch8_double.hpp"
 
 using namespace batch8_test;
@@ -90,6 +91,22 @@ TEST_CASE("batch8::triangle::watertight_accurate_d(PlaneT8): with the plane t gi
                return isect::batch8::triangle::watertight_accurate_d(r, t, isect::batch8::triangle::plane_t_dw(r, t));
              },
              [](auto& r, auto& t) { return isect::triangle::watertight_accurate<double>(widen(r), widen(t)); }, 5000);
+}
+
+TEST_CASE("batch8::triangle::segura_feito_accurate(PlaneT8): with the plane t given, bit-identical to the float twin") {
+  check_twin(0x5eed0d19,
+             [](auto& r, auto& t) {
+               return isect::batch8::triangle::segura_feito_accurate(r, t, isect::batch8::triangle::plane_t_dw(r, t));
+             },
+             [](auto& r, auto& t) { return isect::triangle::segura_feito_accurate<float>(r, t); }, 5000);
+}
+
+TEST_CASE("batch8::triangle::watertight_accurate(PlaneT8): with the plane t given, bit-identical to the float twin") {
+  check_twin(0x5eed0d1b,
+             [](auto& r, auto& t) {
+               return isect::batch8::triangle::watertight_accurate(r, t, isect::batch8::triangle::plane_t_dw(r, t));
+             },
+             [](auto& r, auto& t) { return isect::triangle::watertight_accurate<float>(r, t); }, 5000);
 }
 
 TEST_CASE("batch8::triangle::segura_feito: bit-identical to triangle::segura_feito<float>") {

@@ -88,6 +88,14 @@ struct alignas(32) PatchHits8 {
   unsigned mask = 0;
 };
 
+// triangle::plane_t_dw's unrounded t (its double word's high part, the same for float and double
+// input of the same values) of each lane, NaN where the routine has none: what the accurate rows
+// read when they recompute t (batch8_double.hpp computes it: triangle::plane_t_dw), computed once
+// per pack for all of them.
+struct alignas(32) PlaneT8 {
+  double x[8];
+};
+
 inline void set_lane(Rays8& r, int i, const Ray<float>& x) {
   r.ox[i] = x.o.x; r.oy[i] = x.o.y; r.oz[i] = x.o.z;
   r.dx[i] = x.d.x; r.dy[i] = x.d.y; r.dz[i] = x.d.z;

@@ -109,7 +109,8 @@ template <class B>
 ISECT_BATCH8_KERNEL unsigned wt_acc_tail(const WtAccSheared<typename B::D4>& A, const WtAccSheared<typename B::D4>& Bv,
                                          const WtAccSheared<typename B::D4>& C, typename B::D4 sz, typename B::D4 asz,
                                          typename B::D4 cz, const Triangles8& s, int h, typename B::D4 tmin,
-                                         typename B::D4 thi, TriangleHits8& out, unsigned& sl) {
+                                         typename B::D4 thi, TriangleHits8& out, unsigned& sl,
+                                         const double* plane = nullptr) {
   using D4 = typename B::D4;
   using F4 = typename B::F4;
   const D4 zero = B::splatd4(0.0);
@@ -137,11 +138,25 @@ ISECT_BATCH8_KERNEL unsigned wt_acc_tail(const WtAccSheared<typename B::D4>& A, 
   const auto cert = (p * (q * q)) < (at * abs(det)) * B::splatd4(isect::triangle::detail::kWtAccCert);
   const auto done = fast & cert;
   // accurate::in_range on t: tmin <= t <= tmax and RN_f(t) finite, as t <= thi.
-  const auto hit = to_float(done & (t >= tmin) & (t <= thi));
-  B::store4(out.t + 4 * h, keep(hit, to_float(t)));
+  auto in = done & (t >= tmin) & (t <= thi);
+  auto decided = mixed | done;
+  D4 x = t;
+  if (plane) {
+    // The pack's plane t given (PlaneT8 of lanes 4h..4h+3): the lanes the certificate rejects
+    // whose det and t are finite take the twin's refined t here (wt_acc_refined_t: plane_t_dw's
+    // high part, or t where that is NaN) and its range test on it.
+    const D4 big = B::splatd4(std::numeric_limits<double>::max());
+    const auto refine = andnot(cert, fast & (abs(det) <= big) & (abs(t) <= big));
+    const D4 p = B::loadd4(plane + 4 * h);
+    x = select(refine, t, select(p != p, p, t));
+    in = in | (refine & (x >= tmin) & (x <= thi));
+    decided = decided | refine;
+  }
+  const auto hit = to_float(in);
+  B::store4(out.t + 4 * h, keep(hit, to_float(x)));
   B::store4(out.u + 4 * h, keep(hit, to_float(V * inv)));
   B::store4(out.v + 4 * h, keep(hit, to_float(W * inv)));
-  sl |= (~bits(mixed | done) & 0xfu) << (4 * h);  // the twin for these
+  sl |= (~bits(decided) & 0xfu) << (4 * h);  // the twin for these
   return bits(hit) << (4 * h);
 }
 
@@ -153,8 +168,10 @@ ISECT_BATCH8_KERNEL unsigned wt_acc_tail(const WtAccSheared<typename B::D4>& A, 
 // signs: a miss; else the twin, or a t the certificate rejects); an infinite direction gives
 // Sz = 0 and t = 0, which the certificate rejects (0 < 0 is false); a tmin of -inf would pass
 // t >= tmin and is replaced by NaN; a NaN tmax and tmin > tmax fail the range test.
+// plane: the pack's plane t (PlaneT8), or null (the rejected lanes then go to the twin).
 template <class B>
-ISECT_BATCH8_KERNEL unsigned watertight_accurate(const Rays8& r, const Triangles8& s, TriangleHits8& out) {
+ISECT_BATCH8_KERNEL unsigned watertight_accurate(const Rays8& r, const Triangles8& s, TriangleHits8& out,
+                                                 const PlaneT8* plane = nullptr) {
   using F = typename B::F;
   using M = typename B::M;
   using D = typename B::D;
@@ -199,10 +216,19 @@ ISECT_BATCH8_KERNEL unsigned watertight_accurate(const Rays8& r, const Triangles
                                         (B::template half<h>(pcy) - hoy) - hsy * qc, qc};
     const auto hsz = B::template half<h>(sz);
     return wt_acc_tail<B>(A, Bv, C, hsz, abs(hsz), B::template half<h>(acz), s, h, B::template half<h>(tmin_d),
-                          B::template half<h>(thi), out, sl);
+                          B::template half<h>(thi), out, sl, plane ? plane->x : nullptr);
   };
   unsigned mask = half(std::integral_constant<int, 0>{});
   mask |= half(std::integral_constant<int, 1>{});
+  if (plane) {
+    // Invalid input can reach the refined t (an infinite direction: Sz = 0, t = 0, rejected by
+    // the certificate); the twin's first test makes such a lane a miss with zeros.
+    const M valid = valid_rays<B>(r) & all_finite<B>(ax, ay, az, bx, by, bz, cx_, cy_, cz_);
+    B::store(out.t, keep(valid, B::load(out.t)));
+    B::store(out.u, keep(valid, B::load(out.u)));
+    B::store(out.v, keep(valid, B::load(out.v)));
+    mask &= bits(valid);
+  }
   if (sl) mask = triangle_twin_lanes<B, &isect::triangle::watertight_accurate<float>>(nullptr, &r, s, sl, mask, out);
   return out.mask = mask;
 }
@@ -248,8 +274,10 @@ ISECT_BATCH8_KERNEL unsigned watertight_accurate_1ray(const WatertightAccurateOn
 // a non-finite input makes a volume non-finite (a miss, as the twin's), a zero direction makes
 // S = 0 (a miss); only tmin = -inf needs a test (it would pass t >= tmin); NaN tmax and
 // tmin > tmax fail the range test (on the double t, as the twin's). Lanes with a t the certificate rejects go to the twin.
+// plane: the pack's plane t (PlaneT8), or null (the rejected lanes then go to the twin).
 template <class B>
-ISECT_BATCH8_KERNEL unsigned segura_feito_accurate(const Rays8& r, const Triangles8& s, TriangleHits8& out) {
+ISECT_BATCH8_KERNEL unsigned segura_feito_accurate(const Rays8& r, const Triangles8& s, TriangleHits8& out,
+                                                   const PlaneT8* plane = nullptr) {
   using F = typename B::F;
   using D = typename B::D;
   const D zero = B::splatd(0.0);
@@ -284,6 +312,17 @@ ISECT_BATCH8_KERNEL unsigned segura_feito_accurate(const Rays8& r, const Triangl
   // accurate::in_range on t (tmin = -inf, an invalid ray, becomes NaN: it fails).
   const D tmin_d = to_double(select(tmin > B::splat(-INFINITY), B::splat(NAN), tmin));
   const D thi = min(B::splatd(kBelowFloatOverflow), to_double(tmax));
+  if (plane) {
+    // The pack's plane t given: the rejected lanes take the twin's refined t here (plane_t_dw's
+    // high part, or t where that is NaN) and its range test on it; no lane goes to the twin.
+    const D p = B::loadd(plane->x);
+    const D x = select(cert, select(p != p, p, t), t);
+    const auto hit = to_float(ok & (x >= tmin_d) & (x <= thi));
+    B::store(out.t, keep(hit, to_float(x)));
+    B::store(out.u, keep(hit, to_float(wb / S)));
+    B::store(out.v, keep(hit, to_float(wc / S)));
+    return out.mask = bits(hit);
+  }
   const auto hit = to_float(done & (t >= tmin_d) & (t <= thi));
   B::store(out.t, keep(hit, to_float(t)));
   B::store(out.u, keep(hit, to_float(wb / S)));
@@ -448,6 +487,18 @@ inline TriangleHits8 watertight_accurate(const WatertightAccurateOneRay& r, cons
 inline TriangleHits8 segura_feito_accurate(const Rays8& r, const Triangles8& s) {
   TriangleHits8 h;
   detail::segura_feito_accurate<simd8::Native>(r, s, h);
+  return h;
+}
+// The same two with the pack's plane t given (batch8_double.hpp's triangle::plane_t_dw): the lanes
+// whose double t the certificate rejects take it instead of calling the twin.
+inline TriangleHits8 segura_feito_accurate(const Rays8& r, const Triangles8& s, const PlaneT8& plane) {
+  TriangleHits8 h;
+  detail::segura_feito_accurate<simd8::Native>(r, s, h, &plane);
+  return h;
+}
+inline TriangleHits8 watertight_accurate(const Rays8& r, const Triangles8& s, const PlaneT8& plane) {
+  TriangleHits8 h;
+  detail::watertight_accurate<simd8::Native>(r, s, h, &plane);
   return h;
 }
 }  // namespace triangle

@@ -53,11 +53,6 @@ struct alignas(32) TriangleHitsD8 {
   double t[8], u[8], v[8];
   unsigned mask = 0;  // bit i set: lane i hit
 };
-// triangle::plane_t_dw<double>'s t (its double word's high part) of each lane, NaN where the
-// routine has none: what the accurate double rows read, computed once for both (plane_t_dw8).
-struct alignas(32) PlaneT8 {
-  double x[8];
-};
 inline TriangleHit<double> get_lane(const TriangleHitsD8& h, int i) {
   return {((h.mask >> i) & 1u) != 0, h.t[i], h.u[i], h.v[i]};
 }

@@ -424,6 +424,7 @@ struct Native {
   static D splatd(double x) { return simd8::splatd(x); }
   static void stored(double* p, D a) { simd8::store(p, a.lo); simd8::store(p + 4, a.hi); }
   static D loadd(const double* p) { return {simd8::load4(p), simd8::load4(p + 4)}; }
+  static D4 loadd4(const double* p) { return simd8::load4(p); }
   static M from_bits(unsigned b) { return simd8::from_bits(b); }
   static F4 load4(const float* p) { return simd8::load4(p); }
   static void store4(float* p, F4 a) { simd8::store(p, a); }
@@ -558,6 +559,7 @@ struct Backend {
   static D splatd(double x) { return {simd8::splatd(x)}; }
   static void stored(double* p, D a) { simd8::store(p, a.x.lo); simd8::store(p + 4, a.x.hi); }
   static D loadd(const double* p) { return {{simd8::load4(p), simd8::load4(p + 4)}}; }
+  static D4 loadd4(const double* p) { return {simd8::load4(p)}; }
   static M from_bits(unsigned b) { return {simd8::from_bits(b)}; }
   static F4 load4(const float* p) { return {simd8::load4(p)}; }
   static void store4(float* p, F4 a) { simd8::store(p, a.x); }
