@@ -332,9 +332,14 @@ struct Selection {
     sample_bound_prio = v[ns - 1].prio;
     sample_bound = sample[v[ns - 1].i];
     has_sample_bound = true;
-    // In place (no new buffer per cut): the kept indices in order, each moved down.
-    std::sort(v.begin(), v.begin() + std::ptrdiff_t(ns), [](const Ranked& a, const Ranked& b) { return a.i < b.i; });
-    for (std::size_t i = 0; i < ns; ++i) sample[i] = sample[v[i].i];
+    // In place (no new buffer per cut): the kept ones marked, then moved down in index order (a
+    // linear pass; sorting the kept indices was most of a cut's time).
+    static thread_local std::vector<char> keep;
+    keep.assign(sample.size(), 0);
+    for (std::size_t j = 0; j < ns; ++j) keep[v[j].i] = 1;
+    std::size_t o = 0;
+    for (std::size_t i = 0; i < sample.size(); ++i)
+      if (keep[i]) sample[o++] = sample[i];
     sample.resize(ns);
   }
 };
