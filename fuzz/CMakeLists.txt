@@ -6,7 +6,7 @@ target_link_libraries(isect_fuzz PRIVATE nlohmann_json::nlohmann_json PUBLIC Thr
 target_compile_definitions(isect_fuzz PRIVATE ISECT_VERSION="${PROJECT_VERSION}")
 # The group packs run the library's one-ray batch kernels: on the AVX2 backend as the tracer does.
 if(ISECT_AVX2)
-  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/group_packs.cpp PROPERTIES COMPILE_OPTIONS "${ISECT_AVX2_FLAGS}")
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/lane_twins.cpp PROPERTIES COMPILE_OPTIONS "${ISECT_AVX2_FLAGS}")
 endif()
 # The replay tests live in targets/; ctest only descends into directories with testing enabled.
 enable_testing()

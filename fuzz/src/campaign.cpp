@@ -35,7 +35,7 @@
 #include <thread>
 #include <type_traits>
 
-#include "group_packs.hpp"
+#include "lane_twins.hpp"
 #include "isect/box_slab_rcp.hpp"
 #include "isect/casefile.hpp"
 #include "isect/files.hpp"
@@ -80,12 +80,10 @@ struct TriangleGlue {
   using Case = TriangleCase;
   using Method = TriangleMethod;
   static MethodList<Method> methods() { return triangle_methods(); }
-  static TrianglePackFn pack_f32(const Method& m) { return triangle_pack_f32(m.info.name); }
-  static TrianglePackFn64 pack_f64(const Method& m) { return triangle_pack_f64(m.info.name); }
-  using Shape = Triangle<float>;  // a single-shape case's, for the eight-case lanes
+  using Shape = Triangle<float>;  // a member's, for the lanes
   static LanesFn<Shape> lanes_f32(const Method& m) { return triangle_lanes_f32(m.info.name); }
   static LanesFn64<Shape> lanes_f64(const Method& m) { return triangle_lanes_f64(m.info.name); }
-  static const Shape& lane_shape(const Case& c) { return c.tri[0]; }
+  static const Shape& member(const Case& c, int j) { return c.tri[j]; }
   using Prep = NoPrep;
   static Prep prepare(const Case&, const Ray<double>&) { return {}; }
   static int prepared_row(const Method&) { return -1; }
@@ -113,12 +111,10 @@ struct BoxGlue {
   static constexpr Primitive kP = Primitive::box;
   using Case = BoxCase;
   using Method = BoxMethod;
-  static TrianglePackFn pack_f32(const Method&) { return nullptr; }  // single-shape cases: no packs
-  static TrianglePackFn64 pack_f64(const Method&) { return nullptr; }
   using Shape = Box<float>;
   static LanesFn<Shape> lanes_f32(const Method& m) { return box_lanes_f32(m.info.name); }
   static LanesFn64<Shape> lanes_f64(const Method&) { return nullptr; }
-  static const Shape& lane_shape(const Case& c) { return c.box; }
+  static const Shape& member(const Case& c, int) { return c.box; }
   static MethodList<Method> methods() { return box_methods(); }
   // The BVH node-test rows (slab_robust_rcp*) share the ray's reciprocals (box::rcp_ray: three
   // divisions, in long double for double rays), computed once per case and precision.
@@ -152,12 +148,10 @@ struct SphereGlue {
   static constexpr Primitive kP = Primitive::sphere;
   using Case = SphereCase;
   using Method = SphereMethod;
-  static TrianglePackFn pack_f32(const Method&) { return nullptr; }  // single-shape cases: no packs
-  static TrianglePackFn64 pack_f64(const Method&) { return nullptr; }
   using Shape = Sphere<float>;
   static LanesFn<Shape> lanes_f32(const Method& m) { return sphere_lanes_f32(m.info.name); }
   static LanesFn64<Shape> lanes_f64(const Method&) { return nullptr; }
-  static const Shape& lane_shape(const Case& c) { return c.sphere; }
+  static const Shape& member(const Case& c, int) { return c.sphere; }
   static MethodList<Method> methods() { return sphere_methods(); }
   using Prep = NoPrep;
   static Prep prepare(const Case&, const Ray<double>&) { return {}; }
@@ -184,12 +178,10 @@ struct PatchGlue {
   static constexpr Primitive kP = Primitive::patch;
   using Case = PatchCase;
   using Method = PatchMethod;
-  static TrianglePackFn pack_f32(const Method&) { return nullptr; }  // single-shape cases: no packs
-  static TrianglePackFn64 pack_f64(const Method&) { return nullptr; }
   using Shape = Patch<float>;
   static LanesFn<Shape> lanes_f32(const Method& m) { return patch_lanes_f32(m.info.name); }
   static LanesFn64<Shape> lanes_f64(const Method&) { return nullptr; }
-  static const Shape& lane_shape(const Case& c) { return c.patch; }
+  static const Shape& member(const Case& c, int) { return c.patch; }
   static MethodList<Method> methods() { return patch_methods(); }
   using Prep = NoPrep;
   static Prep prepare(const Case&, const Ray<double>&) { return {}; }
@@ -893,8 +885,6 @@ template <class G> class Runner {
       : opt_(opt), fams_(std::move(fams)), methods_(std::move(methods)) {
     M_ = methods_.size();
     for (auto* m : methods_) {
-      packs_.push_back(G::pack_f32(*m));
-      packs64_.push_back(G::pack_f64(*m));
       rows_.push_back(G::prepared_row(*m));
       lanes_.push_back(G::lanes_f32(*m));
       lanes64_.push_back(G::lanes_f64(*m));
@@ -1145,11 +1135,11 @@ template <class G> class Runner {
     // Stops only between chunks: a claimed chunk is always finished (see claim()).
     while (!stop_.load(std::memory_order_relaxed) && claim(lo, hi)) {
       for (std::uint64_t k0 = lo; k0 < hi; k0 += kLanes) {
-        // Eight cases at a time: generated, then the float methods with a lanes twin answer
-        // their single-shape cases side by side; then each case is checked in index order.
+        // Eight cases at a time: generated, then the methods with a lanes twin answer all their
+        // (case, member) pairs eight side by side; then each case is checked in index order.
         const int n = int(std::min<std::uint64_t>(kLanes, hi - k0));
         for (int i = 0; i < n; ++i) generate(fams_[std::size_t((k0 + std::uint64_t(i)) % fams_.size())], opt_.seed, k0 + std::uint64_t(i), cases[i]);
-        answer_lanes(cases.get(), k0, n, *lanes);
+        answer_lanes(cases.get(), n, *lanes);
         for (int i = 0; i < n; ++i) {
           checks += one_case(k0 + std::uint64_t(i), cases[i], L, *lanes, i);
           done.store(done.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
@@ -1210,58 +1200,61 @@ template <class G> class Runner {
     out.size = std::size_t(p - out.data.get());
   }
 
-  // The answers of the methods with a lanes twin (float, double) for the single-shape cases among
-  // cs[0..n).
+  // The answers of the methods with a lanes twin (float, double) for every (case, member) pair of
+  // the batch cs[0..n): the pairs packed eight at a time in order (a group's members beside the
+  // other cases' shapes, so that no lane of a pack idles while a case remains), [mi][slot] with
+  // slot = case * kMaxGroup + member.
+  static constexpr std::size_t kSlots = std::size_t(kLanes) * kMaxGroup;
   struct Lanes {
-    bool on[kLanes];  // case i's answers are here
-    bool hit[32][kLanes];
-    float t[32][kLanes];
-    bool hit64[32][kLanes];
-    double t64[32][kLanes];
+    bool hit[32][kSlots];
+    float t[32][kSlots];
+    bool hit64[32][kSlots];
+    double t64[32][kSlots];
   };
-  void answer_lanes(const Case* cs, std::uint64_t k0, int n, Lanes& out) const {
+  void answer_lanes(const Case* cs, int n, Lanes& out) const {
+    if (!any_lanes_) return;
     Ray<float> rays[kLanes];
     typename G::Shape shapes[kLanes];
-    int idx[kLanes], q = 0;
-    for (int i = 0; i < n; ++i) {
-      const int fam = fams_[std::size_t((k0 + std::uint64_t(i)) % fams_.size())];
-      out.on[i] = any_lanes_ && G::count(cs[i]) == 1 && !is_group_family(G::kP, fam);
-      if (out.on[i]) {
-        rays[q] = cs[i].ray;
-        shapes[q] = G::lane_shape(cs[i]);
-        idx[q++] = i;
-      }
-    }
-    if (q == 0) return;
+    int slot[kLanes], q = 0;
     Pairs8<typename G::Shape> pairs;  // built once for every method's kernel
-    set_pairs(pairs, rays, shapes, q);
     bool hit[kLanes];
     float t[kLanes];
     double t64[kLanes];
-    for (std::size_t mi = 0; mi < M_; ++mi) {
-      if (lanes_[mi]) {
-        lanes_[mi](pairs, q, hit, t);
-        for (int j = 0; j < q; ++j) {
-          out.hit[mi][idx[j]] = hit[j];
-          out.t[mi][idx[j]] = t[j];
+    auto run = [&] {
+      set_pairs(pairs, rays, shapes, q);
+      for (std::size_t mi = 0; mi < M_; ++mi) {
+        if (lanes_[mi]) {
+          lanes_[mi](pairs, q, hit, t);
+          for (int j = 0; j < q; ++j) {
+            out.hit[mi][slot[j]] = hit[j];
+            out.t[mi][slot[j]] = t[j];
+          }
+        }
+        if (lanes64_[mi]) {
+          lanes64_[mi](pairs, q, hit, t64);
+          for (int j = 0; j < q; ++j) {
+            out.hit64[mi][slot[j]] = hit[j];
+            out.t64[mi][slot[j]] = t64[j];
+          }
         }
       }
-      if (lanes64_[mi]) {
-        lanes64_[mi](pairs, q, hit, t64);
-        for (int j = 0; j < q; ++j) {
-          out.hit64[mi][idx[j]] = hit[j];
-          out.t64[mi][idx[j]] = t64[j];
-        }
+      q = 0;
+    };
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < G::count(cs[i]); ++j) {
+        rays[q] = cs[i].ray;
+        shapes[q] = G::member(cs[i], j);
+        slot[q] = i * kMaxGroup + j;
+        if (++q == kLanes) run();
       }
-    }
+    if (q > 0) run();
   }
 
-  // One case index (generated into c; lane `lane` of `lanes`): returns the number of (ray, shape)
-  // checks made.
+  // One case index (generated into c; case `lane` of the batch's `lanes`): returns the number of
+  // (ray, shape) checks made.
   int one_case(std::uint64_t k, const Case& c, Local& L, const Lanes& lanes, int lane) {
     const std::size_t fi = std::size_t(k % fams_.size());
     const int fam = fams_[fi];
-    const bool laned = lanes.on[lane];
     const int n = G::count(c);
     const bool group = is_group_family(G::kP, fam);
     const Ray<double> r64 = widen(c.ray);
@@ -1271,33 +1264,19 @@ template <class G> class Runner {
     std::fill_n(hit_mask, std::min<std::size_t>(64, M_ * 2), 0u);
     Class cls[kMaxGroup];
     bool union_hit = false;
-    // A group's float answers of the methods with a pack twin, all members at once.
-    bool pack_hit[32][kMaxGroup], pack_hit64[32][kMaxGroup];
-    float pack_t[32][kMaxGroup];
-    double pack_t64[32][kMaxGroup];
-    const bool packed = n >= kPackMin;
-    if constexpr (std::is_same_v<G, TriangleGlue>)
-      if (packed) {
-        set_group(group_, c.ray, c.tri, n);  // built once for every method's kernel
-        for (std::size_t mi = 0; mi < M_; ++mi) {
-          if (packs_[mi]) packs_[mi](group_, pack_hit[mi], pack_t[mi]);
-          if (packs64_[mi]) packs64_[mi](group_, pack_hit64[mi], pack_t64[mi]);
-        }
-      }
     for (int j = 0; j < n; ++j) {
       const Answer a = G::ask(c, j);
       cls[j] = a.cls;
       union_hit = union_hit || a.hit();
       const typename G::Shape64 s64 = G::wide(c, j);
+      const std::size_t ls = std::size_t(lane) * kMaxGroup + std::size_t(j);
       for (std::size_t mi = 0; mi < M_; ++mi) {
         const Method& m = *methods_[mi];
         for (int p = 0; p < 2; ++p) {
-          const Outcome o = p == 1 ? (packed && packs64_[mi]  ? Outcome{pack_hit64[mi][j], pack_t64[mi][j]}
-                                      : laned && lanes64_[mi] ? Outcome{lanes.hit64[mi][lane], lanes.t64[mi][lane]}
-                                                              : G::f64(m, rows_[mi], prep, s64, r64))
-                            : packed && packs_[mi] ? Outcome{pack_hit[mi][j], double(pack_t[mi][j])}
-                            : laned && lanes_[mi]  ? Outcome{lanes.hit[mi][lane], double(lanes.t[mi][lane])}
-                                                   : G::f32(m, rows_[mi], prep, c, j);
+          const Outcome o = p == 1 ? (lanes64_[mi] ? Outcome{lanes.hit64[mi][ls], lanes.t64[mi][ls]}
+                                                   : G::f64(m, rows_[mi], prep, s64, r64))
+                            : lanes_[mi] ? Outcome{lanes.hit[mi][ls], double(lanes.t[mi][ls])}
+                                         : G::f32(m, rows_[mi], prep, c, j);
           const std::size_t slot = mi * 2 + std::size_t(p);
           if (o.hit && slot < 64) hit_mask[slot] |= 1u << j;
           check(cells[slot], L, fi, slot, m.info.contract, a, o, c, fam, k, group ? j : -1, p == 0);
@@ -1395,14 +1374,10 @@ template <class G> class Runner {
   const CampaignOptions& opt_;
   std::vector<int> fams_;
   std::vector<const Method*> methods_;
-  std::vector<TrianglePackFn> packs_;  // per method: its float pack twin for groups, or nullptr
-  std::vector<TrianglePackFn64> packs64_;  // per method: its double pack twin for groups, or nullptr
-  static thread_local TriangleGroup8 group_;  // a worker's group packs (~1.2 KB: not on the stack per case)
   std::vector<int> rows_;              // per method: its prepared twin (G::prepared_row), or -1
   std::vector<LanesFn<typename G::Shape>> lanes_;  // per method: its eight-case float twin, or nullptr
   std::vector<LanesFn64<typename G::Shape>> lanes64_;  // per method: its eight-case double twin, or nullptr
   bool any_lanes_ = false;
-  static constexpr int kPackMin = 2;   // members from which a group goes through the packs
   std::size_t M_ = 0, ncells_ = 0, nf_ = 0, ns_ = 0;
   std::uint64_t limit_ = 0;
   std::atomic<std::uint64_t> next_slot_{0}, slots_done_{0};
@@ -1418,8 +1393,6 @@ template <class G> class Runner {
   FindingsSet reps_;
   const Priority* prio_ = nullptr;
 };
-
-template <class G> thread_local TriangleGroup8 Runner<G>::group_;
 
 template <class G> std::vector<int> family_indices(const std::vector<std::string>& names_in) {
   const auto& names = family_names(G::kP);

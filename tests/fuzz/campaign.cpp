@@ -27,7 +27,7 @@
 #include "isect/fuzz/generators.hpp"
 #include "isect/oracle.hpp"
 #include "child_process.hpp"
-#include "../../fuzz/src/group_packs.hpp"  // the campaign's batch-kernel twins (private to isect_fuzz)
+#include "../../fuzz/src/lane_twins.hpp"  // the campaign's batch-kernel twins (private to isect_fuzz)
 
 using namespace isect;
 using namespace isect::fuzz;
@@ -564,10 +564,10 @@ TEST_CASE("box::slab_robust_rcp_form on a prepared ray: the registry rows' bits 
   REQUIRE(rows == 3);
 }
 
-// The campaign takes the answers of some methods from the library's batch kernels: eight
-// single-shape cases side by side (lanes), a triangle group against one ray (packs), in float and
-// (triangles) in double on the widened input. Each must give the registry method's hit and t bits
-// on every family, or the campaign would count something else than the method.
+// The campaign takes the answers of some methods from the library's batch kernels: the (case,
+// member) pairs of a batch eight side by side, single-shape cases and triangle group members alike,
+// in float and (triangles) in double on the widened input. Each must give the registry method's
+// hit and t bits on every family, or the campaign would count something else than the method.
 Triangle<double> widen_tri(const Triangle<float>& t) { return {vec3<double>(t.a), vec3<double>(t.b), vec3<double>(t.c)}; }
 Ray<double> widen_ray(const Ray<float>& r) { return {vec3<double>(r.o), vec3<double>(r.d), double(r.tmin), double(r.tmax)}; }
 template <class Case, bool Double = false, class Methods, class LanesOf, class ShapeOf>
@@ -579,20 +579,24 @@ int check_lanes(Primitive p, const Methods& methods, LanesOf lanes_of, ShapeOf s
     if (!lanes) continue;
     ++twins;
     for (int fam = 0; fam < int(family_names(p).size()); ++fam) {
-      if (is_group_family(p, fam)) continue;
-      for (std::uint64_t k0 = 0; k0 < 1200; k0 += 6) {
-        const int n = 1 + int(k0 / 6 % 8);  // 1..8 lanes
+      std::uint64_t k = 0;
+      for (int b = 0; b < 200; ++b) {
+        const int n = 1 + b % 8;  // 1..8 lanes
         Ray<float> rays[8];
-        std::remove_cv_t<std::remove_reference_t<decltype(shape_of(Case{}))>> shapes[8];
-        for (int i = 0; i < n; ++i) {
+        std::remove_cv_t<std::remove_reference_t<decltype(shape_of(Case{}, 0))>> shapes[8];
+        for (int i = 0; i < n;) {  // the members of consecutive cases, as a campaign packs them
           Case c;
-          generate(fam, 11, k0 + std::uint64_t(i), c);
-          rays[i] = c.ray;
-          shapes[i] = shape_of(c);
+          generate(fam, 11, k++, c);
+          int members = 1;
+          if constexpr (std::is_same_v<Case, TriangleCase>) members = c.count;
+          for (int j = 0; j < members && i < n; ++j, ++i) {
+            rays[i] = c.ray;
+            shapes[i] = shape_of(c, j);
+          }
         }
         bool hit[8];
         T t[8];
-        Pairs8<std::remove_cv_t<std::remove_reference_t<decltype(shape_of(Case{}))>>> pairs;
+        Pairs8<std::remove_cv_t<std::remove_reference_t<decltype(shape_of(Case{}, 0))>>> pairs;
         set_pairs(pairs, rays, shapes, n);
         lanes(pairs, n, hit, t);
         for (int i = 0; i < n; ++i) {
@@ -600,7 +604,7 @@ int check_lanes(Primitive p, const Methods& methods, LanesOf lanes_of, ShapeOf s
             if constexpr (Double) return m.f64(widen_ray(rays[i]), widen_tri(shapes[i]));
             else return m.f32(rays[i], shapes[i]);
           }();
-          INFO(m.info.name << " " << family_names(p)[std::size_t(fam)] << " case " << k0 + std::uint64_t(i));
+          INFO(m.info.name << (Double ? " f64 " : " f32 ") << family_names(p)[std::size_t(fam)] << " batch " << b << " lane " << i);
           REQUIRE(hit[i] == h.hit);
           REQUIRE(std::memcmp(&t[i], &h.t, sizeof(T)) == 0);
         }
@@ -610,50 +614,14 @@ int check_lanes(Primitive p, const Methods& methods, LanesOf lanes_of, ShapeOf s
   return twins;
 }
 
-TEST_CASE("fuzz lanes and packs: the batch kernels a campaign uses give the registry methods' bits", "[fuzz]") {
+TEST_CASE("fuzz lanes: the batch kernels a campaign uses give the registry methods' bits", "[fuzz]") {
   CHECK(check_lanes<TriangleCase>(Primitive::triangle, triangle_methods(), triangle_lanes_f32,
-                                  [](const TriangleCase& c) { return c.tri[0]; }) == 7);
+                                  [](const TriangleCase& c, int j) { return c.tri[j]; }) == 7);
   CHECK(check_lanes<TriangleCase, true>(Primitive::triangle, triangle_methods(), triangle_lanes_f64,
-                                        [](const TriangleCase& c) { return c.tri[0]; }) == 7);
-  CHECK(check_lanes<BoxCase>(Primitive::box, box_methods(), box_lanes_f32, [](const BoxCase& c) { return c.box; }) == 2);
+                                        [](const TriangleCase& c, int j) { return c.tri[j]; }) == 7);
+  CHECK(check_lanes<BoxCase>(Primitive::box, box_methods(), box_lanes_f32, [](const BoxCase& c, int) { return c.box; }) == 2);
   CHECK(check_lanes<SphereCase>(Primitive::sphere, sphere_methods(), sphere_lanes_f32,
-                                [](const SphereCase& c) { return c.sphere; }) == 2);
+                                [](const SphereCase& c, int) { return c.sphere; }) == 2);
   CHECK(check_lanes<PatchCase>(Primitive::patch, patch_methods(), patch_lanes_f32,
-                               [](const PatchCase& c) { return c.patch; }) == 1);
-  // A group pack of float (double) t against the registry row's f32 (f64 on the widened input).
-  auto check_pack = [](const TriangleMethod& m, auto pack, auto scalar) {
-    using T = decltype(scalar(Ray<float>{}, Triangle<float>{}).t);  // float or double
-    for (int fam = 0; fam < int(family_names(Primitive::triangle).size()); ++fam) {
-      if (!is_group_family(Primitive::triangle, fam)) continue;
-      for (std::uint64_t k = 0; k < 300; ++k) {
-        TriangleCase c;
-        generate(fam, 11, k, c);
-        bool hit[kMaxGroup];
-        T t[kMaxGroup];
-        TriangleGroup8 grp;
-        set_group(grp, c.ray, c.tri, c.count);
-        pack(grp, hit, t);
-        for (int j = 0; j < c.count; ++j) {
-          const auto h = scalar(c.ray, c.tri[j]);
-          INFO(m.info.name << " " << sizeof(T) * 8 << " " << family_names(Primitive::triangle)[std::size_t(fam)] << " case " << k
-                           << " member " << j);
-          REQUIRE(hit[j] == h.hit);
-          REQUIRE(std::memcmp(&t[j], &h.t, sizeof(T)) == 0);
-        }
-      }
-    }
-  };
-  int packs = 0, packs64 = 0;
-  for (const auto& m : triangle_methods()) {
-    if (const TrianglePackFn64 pack64 = triangle_pack_f64(m.info.name)) {
-      ++packs64;
-      check_pack(m, pack64, [&](const Ray<float>& r, const Triangle<float>& t) { return m.f64(widen_ray(r), widen_tri(t)); });
-    }
-    if (const TrianglePackFn pack = triangle_pack_f32(m.info.name)) {
-      ++packs;
-      check_pack(m, pack, [&](const Ray<float>& r, const Triangle<float>& t) { return m.f32(r, t); });
-    }
-  }
-  CHECK(packs == 7);
-  CHECK(packs64 == 7);
+                               [](const PatchCase& c, int) { return c.patch; }) == 1);
 }

@@ -1,6 +1,6 @@
-// The group packs (group_packs.hpp). Built with the tracer's AVX2 flags when ISECT_AVX2 is on (the
+// The lanes twins (lane_twins.hpp). Built with the tracer's AVX2 flags when ISECT_AVX2 is on (the
 // SIMD layer's portable backend otherwise), as the kernels' other callers are.
-#include "group_packs.hpp"
+#include "lane_twins.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -24,36 +24,6 @@ template <class Hits, class T> void answers(const Hits& h, int n, bool* hit, T* 
     hit[i] = ((h.mask >> i) & 1u) != 0;
     t[i] = h.t[i];
   }
-}
-
-// A group's packs through a kernel(Rays8, Triangles8), or (OneRay) kernel(Triangles8).
-template <bool OneRay, class Kernel, class T> void group(const TriangleGroup8& g, bool* hit, T* t, Kernel kernel) {
-  for (int base = 0, k = 0; base < g.n; base += batch8::kWidth, ++k) {
-    batch8::Rays8 r;
-    batch8::Triangles8 s;
-    if constexpr (OneRay) std::memcpy(&s, g.pack[k].shape, sizeof s);
-    else unpack(g.pack[k], r, s);
-    const int m = std::min(batch8::kWidth, g.n - base);
-    if constexpr (OneRay) answers(kernel(s), m, hit + base, t + base);
-    else answers(kernel(r, s, g.pack[k]), m, hit + base, t + base);
-  }
-}
-
-void moller_trumbore(const TriangleGroup8& g, bool* hit, float* t) {
-  const batch8::OneRay r = batch8::one_ray(g.ray);
-  group<true>(g, hit, t, [&](const batch8::Triangles8& s) { return batch8::triangle::moller_trumbore(r, s); });
-}
-void moller_trumbore_fma(const TriangleGroup8& g, bool* hit, float* t) {
-  const batch8::OneRay r = batch8::one_ray(g.ray);
-  group<true>(g, hit, t, [&](const batch8::Triangles8& s) { return batch8::triangle::moller_trumbore_fma(r, s); });
-}
-void watertight(const TriangleGroup8& g, bool* hit, float* t) {
-  const batch8::WatertightOneRay r(g.ray);
-  group<true>(g, hit, t, [&](const batch8::Triangles8& s) { return batch8::triangle::watertight(r, s); });
-}
-void watertight_accurate(const TriangleGroup8& g, bool* hit, float* t) {
-  const batch8::WatertightAccurateOneRay r(g.ray);
-  group<true>(g, hit, t, [&](const batch8::Triangles8& s) { return batch8::triangle::watertight_accurate(r, s); });
 }
 
 template <class Shape> using Shapes8Of =
@@ -96,14 +66,6 @@ batch8::TriangleHitsD8 sf_acc_d(const batch8::Rays8& r, const batch8::Triangles8
 batch8::TriangleHitsD8 wt_acc_d(const batch8::Rays8& r, const batch8::Triangles8& s, const Pairs8<Triangle<float>>& p) {
   return batch8::triangle::watertight_accurate_d(r, s, plane_of(r, s, p));
 }
-// A TrianglePackFn (T = float) or TrianglePackFn64 (T = double) through the Rays8 kernel `K`.
-#define ISECT_PACK_RAYS8(T, K)                                                                                       \
-  [](const TriangleGroup8& g, bool* hit, T* t) {                                                                     \
-    group<false>(g, hit, t, [](const batch8::Rays8& r, const batch8::Triangles8& s, const Pairs8<Triangle<float>>& p) { \
-      return K(r, s, p);                                                                                             \
-    });                                                                                                              \
-  }
-
 }  // namespace
 
 LanesFn<Triangle<float>> triangle_lanes_f32(std::string_view name) {
@@ -146,28 +108,7 @@ LanesFn<Patch<float>> patch_lanes_f32(std::string_view name) {
   return nullptr;
 }
 
-TrianglePackFn triangle_pack_f32(std::string_view name) {
-  if (name == "badouel") return ISECT_PACK_RAYS8(float, ISECT_RS(batch8::triangle::badouel));
-  if (name == "moller_trumbore") return &moller_trumbore;
-  if (name == "moller_trumbore_fma") return &moller_trumbore_fma;
-  if (name == "segura_feito") return ISECT_PACK_RAYS8(float, ISECT_RS(batch8::triangle::segura_feito));
-  if (name == "segura_feito_accurate") return ISECT_PACK_RAYS8(float, sf_acc_f);
-  if (name == "watertight") return &watertight;
-  if (name == "watertight_accurate") return &watertight_accurate;
-  return nullptr;
-}
-TrianglePackFn64 triangle_pack_f64(std::string_view name) {
-  if (name == "badouel") return ISECT_PACK_RAYS8(double, ISECT_RS(batch8::triangle::badouel_d));
-  if (name == "moller_trumbore") return ISECT_PACK_RAYS8(double, ISECT_RS(batch8::triangle::moller_trumbore_d));
-  if (name == "moller_trumbore_fma") return ISECT_PACK_RAYS8(double, ISECT_RS(batch8::triangle::moller_trumbore_fma_d));
-  if (name == "segura_feito") return ISECT_PACK_RAYS8(double, ISECT_RS(batch8::triangle::segura_feito_d));
-  if (name == "segura_feito_accurate") return ISECT_PACK_RAYS8(double, sf_acc_d);
-  if (name == "watertight") return ISECT_PACK_RAYS8(double, ISECT_RS(batch8::triangle::watertight_d));
-  if (name == "watertight_accurate") return ISECT_PACK_RAYS8(double, wt_acc_d);
-  return nullptr;
-}
 #undef ISECT_LANES
 #undef ISECT_RS
-#undef ISECT_PACK_RAYS8
 
 }  // namespace isect::fuzz

@@ -1,8 +1,9 @@
-// group_packs.hpp — one ray against a whole triangle group (an edge pair, a vertex fan), and eight
-// single-shape cases side by side, through the library's batch kernels (isect/batch8.hpp, isect/batch8_accurate.hpp). Each kernel is
-// bit-identical to its scalar twin, the registry's float method of the same name (hit flag and t,
-// a miss's t included; tests/intersect/batch8*.cpp), so a campaign that takes a group's answers
-// from a pack counts and writes exactly what the scalar calls give, in fewer instructions.
+// lane_twins.hpp — a campaign's (ray, shape) pairs eight at a time (single-shape cases and the
+// members of triangle groups alike) through the library's eight-pair batch kernels (isect/batch8.hpp,
+// batch8_accurate.hpp, batch8_double.hpp). Each kernel is bit-identical to its scalar twin, the
+// registry method of the same name and precision (hit flag and t, a miss's t included;
+// tests/intersect/batch8*.cpp), so a campaign that takes its answers from the lanes counts and
+// writes exactly what the scalar calls give, in fewer instructions.
 #pragma once
 
 #include <cstring>
@@ -42,36 +43,8 @@ template <class Shape> inline void set_pairs(Pairs8<Shape>& p, const Ray<float>*
   }
 }
 
-// A triangle group (an edge pair, a vertex fan: n <= 16 members) against its one ray: the members
-// in packs of eight, each with the ray in every lane. Built once per group by set_group.
-struct TriangleGroup8 {
-  Ray<float> ray;
-  int n = 0;
-  Pairs8<Triangle<float>> pack[2];
-};
-inline void set_group(TriangleGroup8& g, const Ray<float>& ray, const Triangle<float>* tri, int n) {
-  g.ray = ray;
-  g.n = n;
-  const Ray<float> rays[1] = {ray};
-  for (int base = 0, k = 0; base < n; base += kLanes, ++k) {
-    const int m = n - base < kLanes ? n - base : kLanes;
-    set_pairs(g.pack[k], rays, tri + base, m);
-    for (int i = 1; i < kLanes; ++i)
-      for (int f = 0; f < 8; ++f) g.pack[k].ray[f * kLanes + i] = g.pack[k].ray[f * kLanes];
-  }
-}
-
-// Answers of one float method for the group's ray against its members: hit[j] and t[j].
-// TrianglePackFn64: the same for the registry's double method on the widened ray and triangles.
-using TrianglePackFn = void (*)(const TriangleGroup8& g, bool* hit, float* t);
-using TrianglePackFn64 = void (*)(const TriangleGroup8& g, bool* hit, double* t);
-
-// The pack twin of the registry's float (double) triangle method `name`, or nullptr when it has none.
-TrianglePackFn triangle_pack_f32(std::string_view name);
-TrianglePackFn64 triangle_pack_f64(std::string_view name);
-
-// Answers of one float method for n <= 8 different (ray, shape) pairs at once (eight cases of a
-// campaign) through the library's eight-pair kernels (Rays8 layout), each bit-identical to its
+// Answers of one float method for n <= 8 different (ray, shape) pairs at once (the (case, member)
+// pairs of a campaign's batch) through the library's eight-pair kernels (Rays8 layout), each bit-identical to its
 // scalar twin, the registry's float method of the same name: hit[i] and t[i]. LanesFn64: the same
 // for the registry's double method on the widened pairs (batch8_double.hpp).
 template <class Shape> using LanesFn = void (*)(const Pairs8<Shape>& p, int n, bool* hit, float* t);
