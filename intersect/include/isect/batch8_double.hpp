@@ -144,10 +144,15 @@ ISECT_BATCH8_KERNEL unsigned moller_trumbore_t(const Rays8& r, const Triangles8&
   return store_hits<B, T>(hit, t, u, v, out);
 }
 
-// Twin: triangle::segura_feito<T>: the volumes, the sign test (the twin's early out on wa, wb is
-// part of its full test), S, V and t.
-template <class B, class T>
-ISECT_BATCH8_KERNEL unsigned segura_feito_t(const Rays8& r, const Triangles8& s, typename LanesOf<B, T>::Hits& out) {
+// segura_feito<T>'s decision (as segura_feito_accurate<T>'s, batch8_accurate.hpp): the volumes,
+// the sign test (the twin's early out on wa, wb is part of its full test), S, V and t = V / S; ok
+// where the twin gets past its tests on them (valid input, no strictly mixed signs, finite
+// volumes, S != 0 and finite, finite t).
+template <class B, class T> struct SfVolumes {
+  typename LanesOf<B, T>::V wb, wc, S, t;
+  typename LanesOf<B, T>::MV ok;
+};
+template <class B, class T> ISECT_BATCH8_KERNEL SfVolumes<B, T> sf_volumes(const Rays8& r, const Triangles8& s) {
   using L = LanesOf<B, T>;
   using V = typename L::V;
   const V zero = L::splat(0);
@@ -167,10 +172,18 @@ ISECT_BATCH8_KERNEL unsigned segura_feito_t(const Rays8& r, const Triangles8& s,
   const V S = (wa + wb) + wc;
   const V Vol = (Ax * BCx + Ay * BCy) + Az * BCz;
   const V t = Vol / S;
-  const auto hit = andnot(neg & pos, L::mask(valid_pairs<B>(r, s)) & finite(wa) & finite(wb) & finite(wc) &
-                                         (S != zero) & finite(S) & finite(t) & (t >= L::load(r.tmin)) &
-                                         (t <= L::load(r.tmax)));
-  return store_hits<B, T>(hit, t, wb / S, wc / S, out);
+  const auto ok = andnot(neg & pos, L::mask(valid_pairs<B>(r, s)) & finite(wa) & finite(wb) & finite(wc) &
+                                        (S != zero) & finite(S) & finite(t));
+  return {wb, wc, S, t, ok};
+}
+
+// Twin: triangle::segura_feito<T>: its decision, then tmin <= t <= tmax.
+template <class B, class T>
+ISECT_BATCH8_KERNEL unsigned segura_feito_t(const Rays8& r, const Triangles8& s, typename LanesOf<B, T>::Hits& out) {
+  using L = LanesOf<B, T>;
+  const SfVolumes<B, T> v = sf_volumes<B, T>(r, s);
+  const auto hit = v.ok & (v.t >= L::load(r.tmin)) & (v.t <= L::load(r.tmax));
+  return store_hits<B, T>(hit, v.t, v.wb / v.S, v.wc / v.S, out);
 }
 
 // Twin: triangle::badouel<T>: the plane t, then the dominant axis k of n per lane (the twin's
@@ -290,39 +303,20 @@ template <class B> inline typename B::MD in_range_d(typename B::D x, const Rays8
 
 // Twin: triangle::segura_feito_accurate<double>: segura_feito's decision in double (as the float
 // rung's batched kernel, batch8_accurate.hpp), t always from plane_t_dw<double> (or V / S where
-// that is NaN), the range test on it.
-// plane: the pairs' plane_t_dw8, or null to compute it here.
+// that is NaN), the range test on it. plane: the pairs' plane_t_dw8, or null to compute it here.
 template <class B>
 ISECT_BATCH8_KERNEL unsigned segura_feito_accurate_d(const Rays8& r, const Triangles8& s, const PlaneT8* plane,
                                                      TriangleHitsD8& out) {
   using D = typename B::D;
-  const D zero = B::splatd(0.0);
-  const D ox = to_double(B::load(r.ox)), oy = to_double(B::load(r.oy)), oz = to_double(B::load(r.oz));
-  const D dx = to_double(B::load(r.dx)), dy = to_double(B::load(r.dy)), dz = to_double(B::load(r.dz));
-  const D Ax = to_double(B::load(s.ax)) - ox, Ay = to_double(B::load(s.ay)) - oy, Az = to_double(B::load(s.az)) - oz;
-  const D Bx = to_double(B::load(s.bx)) - ox, By = to_double(B::load(s.by)) - oy, Bz = to_double(B::load(s.bz)) - oz;
-  const D Cx = to_double(B::load(s.cx)) - ox, Cy = to_double(B::load(s.cy)) - oy, Cz = to_double(B::load(s.cz)) - oz;
-  const D BCx = By * Cz - Cy * Bz, BCy = Bz * Cx - Cz * Bx, BCz = Bx * Cy - Cx * By;
-  const D CAx = Cy * Az - Ay * Cz, CAy = Cz * Ax - Az * Cx, CAz = Cx * Ay - Ax * Cy;
-  const D ABx = Ay * Bz - By * Az, ABy = Az * Bx - Bz * Ax, ABz = Ax * By - Bx * Ay;
-  const D wa = (dx * BCx + dy * BCy) + dz * BCz;
-  const D wb = (dx * CAx + dy * CAy) + dz * CAz;
-  const D wc = (dx * ABx + dy * ABy) + dz * ABz;
-  const auto neg = (wa < zero) | (wb < zero) | (wc < zero);
-  const auto pos = (wa > zero) | (wb > zero) | (wc > zero);
-  const D S = (wa + wb) + wc;
-  const D V = (Ax * BCx + Ay * BCy) + Az * BCz;
-  const D t = V / S;
-  const auto ok = andnot(neg & pos, to_double(valid_pairs<B>(r, s)) & finite(wa) & finite(wb) & finite(wc) &
-                                        (S != zero) & finite(S) & finite(t));
-  if (!any(ok)) {
+  const SfVolumes<B, double> v = sf_volumes<B, double>(r, s);
+  if (!any(v.ok)) {
     const D z = B::splatd(0.0);
     B::stored(out.t, z); B::stored(out.u, z); B::stored(out.v, z);
     return out.mask = 0;
   }
   const D p = plane ? B::loadd(plane->x) : plane_t_dw8<B>(r, s);
-  const D x = select(p != p, p, t);  // isnan(p.x) ? t : p.x (and p.t == p.x for double)
-  return store_hits<B, double>(ok & in_range_d<B>(x, r), x, wb / S, wc / S, out);
+  const D x = select(p != p, p, v.t);  // isnan(p.x) ? t : p.x (and p.t == p.x for double)
+  return store_hits<B, double>(v.ok & in_range_d<B>(x, r), x, v.wb / v.S, v.wc / v.S, out);
 }
 
 // Twin: triangle::watertight<double> (Accurate: watertight_accurate<double>) on the widened
