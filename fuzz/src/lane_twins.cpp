@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <new>
 #include <type_traits>
 
 #include "isect/batch8.hpp"
@@ -13,12 +14,6 @@
 namespace isect::fuzz {
 namespace {
 
-// The packs of p, copied into batch8's types (the same layout: a memcpy, no per-lane work).
-template <class Shapes8, class Shape> void unpack(const Pairs8<Shape>& p, batch8::Rays8& r, Shapes8& s) {
-  static_assert(sizeof r == sizeof p.ray && sizeof s == sizeof p.shape, "batch8's layout");
-  std::memcpy(&r, p.ray, sizeof r);
-  std::memcpy(&s, p.shape, sizeof s);
-}
 template <class Hits, class T> void answers(const Hits& h, int n, bool* hit, T* t) {
   for (int i = 0; i < n; ++i) {
     hit[i] = ((h.mask >> i) & 1u) != 0;
@@ -30,14 +25,29 @@ template <class Shape> using Shapes8Of =
     std::conditional_t<std::is_same_v<Shape, Triangle<float>>, batch8::Triangles8,
     std::conditional_t<std::is_same_v<Shape, Box<float>>, batch8::Boxes8,
     std::conditional_t<std::is_same_v<Shape, Sphere<float>>, batch8::Spheres8, batch8::Patches8>>>;
+// The pairs of p as batch8's objects, made in p.packed by the first twin that reads them (the same
+// layout: a copy of the bytes, no per-lane work).
+template <class Shape> struct Packed {
+  batch8::Rays8 r;
+  Shapes8Of<Shape> s;
+};
+template <class Shape> const Packed<Shape>& packed(const Pairs8<Shape>& p) {
+  static_assert(sizeof(Packed<Shape>) == sizeof p.packed && alignof(Packed<Shape>) <= 32, "batch8's layout");
+  static_assert(std::is_trivially_copyable_v<Packed<Shape>> && std::is_trivially_destructible_v<Packed<Shape>>);
+  if (!p.has_packed) {
+    Packed<Shape>* q = new (p.packed) Packed<Shape>;
+    std::memcpy(&q->r, p.ray, sizeof q->r);
+    std::memcpy(&q->s, p.shape, sizeof q->s);
+    p.has_packed = true;
+  }
+  return *std::launder(reinterpret_cast<const Packed<Shape>*>(p.packed));
+}
 // A LanesFn (T = float) or LanesFn64 (T = double) calling the kernel `K` (K(r, s, p): a Rays8
 // overload, or one of the wrappers below).
 #define ISECT_LANES(Shape, T, K)                                   \
   [](const Pairs8<Shape>& p, int n, bool* hit, T* t) {             \
-    batch8::Rays8 r;                                               \
-    Shapes8Of<Shape> s;                                            \
-    unpack(p, r, s);                                               \
-    answers(K(r, s, p), n, hit, t);                                \
+    const Packed<Shape>& q = packed(p);                            \
+    answers(K(q.r, q.s, p), n, hit, t);                            \
   }
 // A kernel of (Rays8, shapes) as one of (Rays8, shapes, pairs).
 #define ISECT_RS(K) [](const batch8::Rays8& r, const auto& s, const auto&) { return K(r, s); }

@@ -26,6 +26,10 @@ template <class Shape> struct alignas(32) Pairs8 {
   // (the accurate double triangle rows share it).
   mutable double plane[kLanes];
   mutable bool has_plane = false;
+  // The pairs as batch8's objects (a Rays8 and the shape pack, of ray's and shape's bytes), made
+  // once by the first twin (lane_twins.cpp): the twins read them in place.
+  alignas(32) mutable unsigned char packed[sizeof ray + sizeof shape];
+  mutable bool has_packed = false;
 };
 static_assert(sizeof(Ray<float>) == 8 * sizeof(float), "o, d, tmin, tmax");
 // Lane i of p is (rays[i], shapes[i]) for i < n; the unused lanes repeat the first pair (answers
@@ -33,6 +37,7 @@ static_assert(sizeof(Ray<float>) == 8 * sizeof(float), "o, d, tmin, tmax");
 template <class Shape> inline void set_pairs(Pairs8<Shape>& p, const Ray<float>* rays, const Shape* shapes, int n) {
   constexpr int K = kShapeFloats<Shape>;
   p.has_plane = false;
+  p.has_packed = false;
   for (int i = 0; i < kLanes; ++i) {
     const int j = i < n ? i : 0;
     float r[8], s[K];
