@@ -18,7 +18,8 @@
 // - Range: decided on the unrounded value (accurate::in_range), within 2^-26 relative of the exact
 //   t; the reported t lies in [tmin, tmax]. NaN/Inf input, zero direction, tmin > tmax: miss. Never a
 //   NaN t; a hit has finite t, u, v.
-// - Batched twin: batch8::triangle::segura_feito_accurate (batch8_accurate.hpp), bit-identical.
+// - Batched twins: batch8::triangle::segura_feito_accurate (batch8_accurate.hpp) for float,
+//   batch8::triangle::segura_feito_accurate_d (batch8_double.hpp) for double on float input; bit-identical.
 #pragma once
 
 #include <cmath>

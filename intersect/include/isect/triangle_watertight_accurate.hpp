@@ -27,7 +27,8 @@
 //   by more than that is a miss; the reported t lies in [tmin, tmax].
 // - Degenerate triangle (det == 0 after shearing in double) -> miss. NaN/Inf input, zero
 //   direction, tmin > tmax (valid_ray): miss. Never a NaN t; a hit has finite t, u, v.
-// - Batched twin: batch8::triangle::watertight_accurate (batch8_accurate.hpp), bit-identical.
+// - Batched twins: batch8::triangle::watertight_accurate (batch8_accurate.hpp) for float,
+//   batch8::triangle::watertight_accurate_d (batch8_double.hpp) for double on float input; bit-identical.
 // - Cost: about twice the float method's operations in double, plus the test; the double-word
 //   recomputation (~300 operations) on the lanes the test rejects.
 #pragma once
