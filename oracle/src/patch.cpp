@@ -14,6 +14,7 @@
 #include <type_traits>
 
 #include "expansion.hpp"
+#include "filter.hpp"
 #include "isect/oracle.hpp"
 #include "quadratic.hpp"
 #include "stages.hpp"
@@ -305,6 +306,13 @@ FilterResult patch_filter(const Ray<float>& ray, const Patch<float>& p, unsigned
   return FilterResult::hit;
 }
 
+// An axis-aligned height-field cell: p00 = (x0, y0, .), p10 = (x1, y0, .), p01 = (x0, y1, .),
+// p11 = (x1, y1, .) with x0 != x1, y0 != y1 (either orientation).
+bool is_cell(const Patch<float>& p) {
+  const float x0 = p.p00.x, x1 = p.p10.x, y0 = p.p00.y, y1 = p.p01.y;
+  return p.p01.x == x0 && p.p11.x == x1 && p.p10.y == y0 && p.p11.y == y1 && x0 != x1 && y0 != y1;
+}
+
 // A vertical ray (d = (0, 0, dz)) and an axis-aligned height-field cell (p00 = (x0, y0, h00),
 // p10 = (x1, y0, h10), p01 = (x0, y1, h01), p11 = (x1, y1, h11), x0 != x1, y0 != y1): the ray's
 // line meets the patch only at u = (ox - x0)/(x1 - x0), v = (oy - y0)/(y1 - y0), at
@@ -315,9 +323,8 @@ FilterResult patch_filter(const Ray<float>& ray, const Patch<float>& p, unsigned
 // this kind, when t is too close to tmin or tmax, or when t does not round to one float32.
 FilterResult vertical_cell(const Ray<float>& ray, const Patch<float>& p, unsigned need, Answer& ans) {
   if (ray.d.x != 0 || ray.d.y != 0) return FilterResult::unsure;
+  if (!is_cell(p)) return FilterResult::unsure;
   const float x0 = p.p00.x, x1 = p.p10.x, y0 = p.p00.y, y1 = p.p01.y;
-  if (p.p01.x != x0 || p.p11.x != x1 || p.p10.y != y0 || p.p11.y != y1 || x0 == x1 || y0 == y1)
-    return FilterResult::unsure;
   const float ox = ray.o.x, oy = ray.o.y;
   if (ox < std::min(x0, x1) || ox > std::max(x0, x1) || oy < std::min(y0, y1) || oy > std::max(y0, y1))
     return FilterResult::miss;
@@ -436,8 +443,8 @@ bool round_linear(const QuadRoot& r, const Ex& alpha0, const Ex& beta0, const Ex
 }
 
 bool cell_exact_stage(const Ray<float>& ray, const Patch<float>& p, unsigned need, Answer& ans) {
+  if (!is_cell(p)) return false;
   const float x0 = p.p00.x, x1 = p.p10.x, y0 = p.p00.y, y1 = p.p01.y;
-  if (p.p01.x != x0 || p.p11.x != x1 || p.p10.y != y0 || p.p11.y != y1 || x0 == x1 || y0 == y1) return false;
   const Ex sx = Ex::sum(x1, -double(x0)), sy = Ex::sum(y1, -double(y0));
   const Ex U0 = Ex::sum(ray.o.x, -double(x0)), V0 = Ex::sum(ray.o.y, -double(y0));
   const Ex W0 = Ex::sum(ray.o.z, -double(p.p00.z));
@@ -549,6 +556,98 @@ bool cell_exact_stage(const Ray<float>& ray, const Patch<float>& p, unsigned nee
   return true;
 }
 
+// ---- the small-grid stage for height-field cells ----------------------------------------------
+//
+// The exact stage's decisions in plain doubles, when they are exact there: every geometric input
+// (o, d and the cell's x0, x1, y0, y1 and heights; not tmin, tmax) an integer multiple of 2^lo
+// below 2^(lo + kCellGridBits) in magnitude. In units of 2^lo (docs/oracle-filter.md, "The
+// small-grid stage (patch cells)") the leaves are below 2^12, k below 2^13, A, B, C below 2^39, so
+// they are exact; D = B^2 - 4AC (below 2^77) is an exact expansion. A rational root t = N / Q
+// (Q > 0) has N below 2^40 and Q below 2^36, and each decision is the sign of an exact double: of
+// fma(-tmin, Q, N) for the range, of U0 Q + dx N (below 2^52) for u against 0, and likewise for
+// u against 1 and v. D > 0 not a perfect square: the roots are irrational, passed on (the exact
+// stage decides them); they cannot lie on an edge unless dx or dy is 0, nor at tmin or tmax.
+// Decides the rays exactly through cell edges and corners and the rays in a flat cell's plane
+// (the benchmark's edges, vertices and grazing families), all kT32 or class only.
+constexpr int kCellGridBits = 11;
+
+bool cell_grid_stage(const Ray<float>& ray, const Patch<float>& p, unsigned need, Answer& ans) {
+  if ((need & (kUV32 | kF64)) || !is_cell(p)) return false;
+  const float in[14] = {ray.o.x, ray.o.y, ray.o.z, ray.d.x, ray.d.y, ray.d.z, p.p00.x,
+                        p.p10.x, p.p00.y, p.p01.y, p.p00.z, p.p10.z, p.p01.z, p.p11.z};
+  float m = 0;
+  for (float x : in) m = std::max(m, std::fabs(x));  // > 0: d != 0
+  const double c = detail::grid_rounder(m, kCellGridBits);
+  bool on = true;
+  for (float x : in) on &= (double(x) + c) - c == double(x);
+  if (!on) return false;
+  const int lo = std::ilogb(c) - 52;  // c = 1.5 2^(52 + lo)
+  const double ox = ray.o.x, oy = ray.o.y, dx = ray.d.x, dy = ray.d.y, dz = ray.d.z;
+  const double x0 = p.p00.x, x1 = p.p10.x, y0 = p.p00.y, y1 = p.p01.y, h00 = p.p00.z;
+  const double sx = x1 - x0, sy = y1 - y0, U0 = ox - x0, V0 = oy - y0, U1 = ox - x1, V1 = oy - y1;
+  const double W0 = double(ray.o.z) - h00, g1 = double(p.p10.z) - h00, g2 = double(p.p01.z) - h00;
+  const double k = (double(p.p11.z) - p.p10.z) - (double(p.p01.z) - h00);
+  const double sxsy = sx * sy, g1sy = g1 * sy, g2sx = g2 * sx;
+  double A = -(k * dx) * dy;
+  double B = ((sxsy * dz - g1sy * dx) - g2sx * dy) - k * (U0 * dy + V0 * dx);
+  double C = ((sxsy * W0 - g1sy * U0) - g2sx * V0) - k * (U0 * V0);
+  if (A == 0 && B == 0) {
+    if (C != 0) {
+      ans.cls = Class::miss;  // a non-zero constant: no root
+      return true;
+    }
+    if (k != 0) return false;  // a ray along a straight line of a curved cell: left to solve()
+    ans.cls = Class::degenerate;  // in a planar cell's plane (as solve() and flat_case())
+    return true;
+  }
+  struct Root {
+    double N, Q;  // t = N / Q, Q > 0
+  };
+  Root roots[2];
+  int nroots = 0;
+  bool tangent = false;
+  if (A == 0) {
+    roots[nroots++] = {B > 0 ? -C : C, std::fabs(B)};
+  } else {
+    if (A < 0) A = -A, B = -B, C = -C;
+    using Ex = detail::Expansion<8>;
+    Ex D = Ex::product(B, B);
+    D.sub(Ex::product(A, C).scaled(4));
+    if (D.sign() < 0) {
+      ans.cls = Class::miss;
+      return true;
+    }
+    tangent = D.zero();
+    if (tangent) {
+      roots[nroots++] = {-B, 2 * A};
+    } else {
+      // The only candidate for an exact square root: D is a multiple of 2^(6 lo), so a rational
+      // root of it is a multiple of 2^(3 lo), and the estimate is far within half of that.
+      const double s = std::ldexp(std::nearbyint(std::ldexp(std::sqrt(D.estimate()), -3 * lo)), 3 * lo);
+      D.sub(Ex::product(s, s));
+      if (!D.zero() || D.full) return false;  // irrational roots
+      roots[nroots++] = {-B - s, 2 * A};
+      roots[nroots++] = {-B + s, 2 * A};
+    }
+  }
+  auto sign = [](double x) { return int(x > 0) - int(x < 0); };
+  const bool unbounded = std::isinf(ray.tmax);
+  const int ssx = sign(sx), ssy = sign(sy);
+  for (int i = 0; i < nroots; ++i) {
+    const double N = roots[i].N, Q = roots[i].Q;
+    const int lo_end = sign(std::fma(-double(ray.tmin), Q, N));  // FMA variant: the exact sign of N - tmin Q
+    const int hi_end = unbounded ? -1 : sign(std::fma(-double(ray.tmax), Q, N));
+    const int u0 = ssx * sign(U0 * Q + dx * N), u1 = ssx * sign(U1 * Q + dx * N);
+    const int v0 = ssy * sign(V0 * Q + dy * N), v1 = ssy * sign(V1 * Q + dy * N);
+    if (lo_end < 0 || hi_end > 0 || u0 < 0 || u1 > 0 || v0 < 0 || v1 > 0) continue;
+    const bool on_edge = u0 == 0 || u1 == 0 || v0 == 0 || v1 == 0;
+    ans.cls = (tangent || on_edge || lo_end == 0 || hi_end == 0) ? Class::boundary : Class::interior;
+    return !(need & kT32) || detail::round_quotient_f32(N, Q, N / Q, ans.t32);
+  }
+  ans.cls = Class::miss;
+  return true;
+}
+
 // Both parametrisations vanish identically: the ray is parallel to the plane of a flat patch, or
 // the patch has no area. Decide which (docs/oracle-exact.md).
 Answer flat_case(const Vq& o, const Vq& d, const Vq& p00, const Vq& p10, const Vq& p01, const Vq& p11) {
@@ -646,6 +745,11 @@ Answer patch(const Ray<float>& ray, const Patch<float>& p, unsigned need) {
   {
     Answer a;
     a.filtered = true;
+    if (cell_grid_stage(ray, p, need, a)) return a;
+  }
+  {
+    Answer a;
+    a.filtered = true;
     if (detail::patch_cell_stage(ray, p, need, a)) {
       detail::count_exact_stage();
       if (!(need & kT32)) a.t32 = 0;
@@ -665,6 +769,9 @@ Answer patch(const Ray<float>& ray, const Patch<float>& p, unsigned need) {
 namespace detail {
 bool patch_cell_stage(const Ray<float>& ray, const Patch<float>& p, unsigned need, Answer& ans) {
   return cell_exact_stage(ray, p, need, ans);
+}
+bool patch_grid_stage(const Ray<float>& ray, const Patch<float>& p, unsigned need, Answer& ans) {
+  return cell_grid_stage(ray, p, need, ans);
 }
 }  // namespace detail
 

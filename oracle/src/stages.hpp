@@ -29,5 +29,8 @@ bool sphere_exact_stage(const Ray<float>& ray, const Sphere<float>& s, unsigned 
 // p10 = (x1, y0, .), p01 = (x0, y1, .), p11 = (x1, y1, .), x0 != x1, y0 != y1); false for any other
 // patch. Valid input with tmin <= tmax only.
 bool patch_cell_stage(const Ray<float>& ray, const Patch<float>& p, unsigned need, Answer& ans);
+// Patch (patch.cpp): the small-grid stage for height-field cells (their inputs on a grid of at most
+// 11 bits: exact doubles); class only or kT32, false otherwise and for irrational roots.
+bool patch_grid_stage(const Ray<float>& ray, const Patch<float>& p, unsigned need, Answer& ans);
 
 }  // namespace isect::oracle::detail

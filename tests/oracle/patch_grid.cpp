@@ -1,0 +1,290 @@
+// The patch oracle's small-grid stage for height-field cells (oracle/src/patch.cpp,
+// cell_grid_stage; docs/oracle-filter.md, "The small-grid stage (patch cells)") against the GMP
+// exact path: whenever it answers, the answer is the exact one, on the benchmark's and the
+// campaigns' cell families, small-integer cells with irrational roots, tangents, planar cells,
+// scaled copies and range ends on the exact t; its domain (11 bits; one input off the grid is
+// left to the exact stage); and what it is for: the rays exactly through cell edges and corners.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "../../oracle/src/stages.hpp"
+#include "isect/fuzz/generators.hpp"
+#include "isect/oracle_families.hpp"
+#include "triangle_box_support.hpp"
+
+using namespace tbtest;
+namespace oracle = isect::oracle;
+namespace od = isect::oracle::detail;
+using isect::Patch;
+
+namespace {
+
+struct PCase {
+  Ray<float> ray;
+  Patch<float> p;
+};
+
+std::string describe(const PCase& c) {
+  auto v = [](const vec3<float>& q) { return "(" + hexf(q.x) + "," + hexf(q.y) + "," + hexf(q.z) + ")"; };
+  return tbtest::describe(c.ray) + " p00=" + v(c.p.p00) + " p10=" + v(c.p.p10) + " p01=" + v(c.p.p01) +
+         " p11=" + v(c.p.p11);
+}
+
+template <class F> vec3<float> map(const vec3<float>& v, F f) { return {f(v.x), f(v.y), f(v.z)}; }
+
+// Positions scaled by 2^kp, the direction by 2^kd (t scales by 2^(kp - kd), tmin and tmax with it).
+PCase scaled(PCase c, int kp, int kd) {
+  auto fp = [kp](float x) { return std::ldexp(x, kp); };
+  auto fd = [kd](float x) { return std::ldexp(x, kd); };
+  c.p = {map(c.p.p00, fp), map(c.p.p10, fp), map(c.p.p01, fp), map(c.p.p11, fp)};
+  c.ray.o = map(c.ray.o, fp);
+  c.ray.d = map(c.ray.d, fd);
+  c.ray.tmin = std::ldexp(c.ray.tmin, kp - kd);
+  if (!std::isinf(c.ray.tmax)) c.ray.tmax = std::ldexp(c.ray.tmax, kp - kd);
+  return c;
+}
+
+// A cell on the integer grid [-r, r] with an integer ray: mostly irrational roots (D not a square),
+// some rational ones, planar and flat cells, axis-parallel and vertical directions.
+PCase small_integer_case(std::mt19937_64& g, int r) {
+  auto i = [&](int lo, int hi) { return float(lo + int(g() % std::uint64_t(hi - lo + 1))); };
+  PCase c;
+  const float x0 = i(-r, r - 1), y0 = i(-r, r - 1);
+  const float x1 = std::min(float(r), x0 + i(1, r)), y1 = std::min(float(r), y0 + i(1, r));
+  float h[4] = {i(-r, r), i(-r, r), i(-r, r), i(-r, r)};
+  switch (g() % 4) {
+    case 0: h[1] = h[2] = h[3] = h[0]; break;                             // flat
+    case 1: h[3] = std::max(-float(r), std::min(float(r), h[1] + h[2] - h[0])); break;  // (often) planar
+    default: break;
+  }
+  const bool flip = g() % 2;  // either orientation of the cell
+  c.p = {{flip ? x1 : x0, y0, h[0]}, {flip ? x0 : x1, y0, h[1]}, {flip ? x1 : x0, y1, h[2]}, {flip ? x0 : x1, y1, h[3]}};
+  c.ray.o = {i(-r, r), i(-r, r), i(-r, r)};
+  do {
+    c.ray.d = {i(-r, r), i(-r, r), i(-r, r)};
+    if (g() % 4 == 0) c.ray.d[int(g() % 3)] = 0;
+  } while (c.ray.d.x == 0 && c.ray.d.y == 0 && c.ray.d.z == 0);
+  c.ray.tmin = g() % 3 == 0 ? -kFltMax : 0.0f;
+  c.ray.tmax = g() % 3 == 0 ? float(i(1, 4)) : kInf;
+  return c;
+}
+
+// Tangent rays of the saddle z = x y (on [0, 8]^2): its tangent plane at (x*, y*) is
+// z = y* x + x* y - x* y*, and a ray in that plane through the point meets the surface where
+// (x - x*)(y - y*) = 0, i.e. at the point only, a double root, when dx and dy are both non-zero.
+PCase saddle_tangent(std::mt19937_64& g) {
+  auto i = [&](int lo, int hi) { return float(lo + int(g() % std::uint64_t(hi - lo + 1))); };
+  PCase c;
+  c.p = {{0, 0, 0}, {8, 0, 0}, {0, 8, 0}, {8, 8, 64}};  // z = x y on [0, 8]^2
+  const float xs = i(0, 8), ys = i(0, 8);
+  const float dx = i(1, 4) * (g() % 2 ? 1 : -1), dy = i(1, 4) * (g() % 2 ? 1 : -1);
+  const float dz = ys * dx + xs * dy;  // in the tangent plane
+  const float s = i(1, 3);
+  c.ray.o = {xs - s * dx, ys - s * dy, xs * ys - s * dz};
+  c.ray.d = {dx, dy, dz};
+  c.ray.tmin = 0;
+  c.ray.tmax = kInf;
+  return c;
+}
+
+const unsigned kNeeds[] = {oracle::kClassOnly, oracle::kT32};
+
+// The stage on every case and both needs it takes; returns how many kT32 calls it answered.
+std::size_t check_against_exact(const std::string& name, const std::vector<PCase>& cases, std::size_t* eligible = nullptr) {
+  std::size_t answered = 0;
+  for (const PCase& c : cases) {
+    const Answer e = oracle::patch_exact(c.ray, c.p);
+    if (e.cls == Class::invalid || c.ray.tmin > c.ray.tmax) continue;
+    if (eligible) ++*eligible;
+    for (unsigned need : kNeeds) {
+      Answer a;
+      if (!od::patch_grid_stage(c.ray, c.p, need, a)) continue;
+      const Answer want = trimmed(e, need, false);
+      if (!same(a, want)) {
+        INFO(name << ", need " << need << ": " << describe(c));
+        INFO("exact: " << tbtest::describe(want));
+        INFO("stage: " << tbtest::describe(a));
+        REQUIRE(same(a, want));
+      }
+      if (need == oracle::kT32) ++answered;
+    }
+    for (unsigned need : {unsigned(oracle::kUV32), unsigned(oracle::kF64), unsigned(oracle::kAll)}) {
+      Answer a;
+      CHECK_FALSE(od::patch_grid_stage(c.ray, c.p, need, a));  // a double interval's job is not its
+    }
+  }
+  return answered;
+}
+
+// tmin or tmax on the exact t of a hit, or one float beside it.
+void add_range_ends(std::vector<PCase>& cs, std::uint64_t seed) {
+  std::mt19937_64 g(seed);
+  const std::size_t n = cs.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Answer e = oracle::patch_exact(cs[i].ray, cs[i].p);
+    if (!e.hit()) continue;
+    PCase r = cs[i];
+    const int w = int(g() % 3) - 1;
+    const float t = w < 0 ? std::nextafter(e.t32, -kInf) : w > 0 ? std::nextafter(e.t32, kInf) : e.t32;
+    if (g() % 2) r.ray.tmin = t;
+    else r.ray.tmax = t;
+    if (r.ray.tmin > r.ray.tmax) std::swap(r.ray.tmin, r.ray.tmax);
+    cs.push_back(r);
+  }
+}
+
+std::vector<PCase> bench_cases(const std::string& family, std::size_t n, std::uint64_t seed) {
+  std::vector<PCase> out;
+  for (const auto& c : oracle::make_patch_cases(family, n, seed)) out.push_back({c.ray, c.patch});
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("patch grid stage: its answer is the exact path's on on-grid and near-grid cells", "[oracle][patch]") {
+  std::mt19937_64 g(0x9a7c11);
+  for (const std::string fam : {"edges", "vertices", "grazing", "random"}) {
+    auto cs = bench_cases(fam, 700, 11);
+    add_range_ends(cs, 5);
+    const std::size_t n = cs.size();
+    for (std::size_t i = 0; i < n; i += 4) {  // scaled, positions and direction apart
+      const int kp = int(g() % 240) - 140, kd = int(g() % 60) - 30;
+      cs.push_back(scaled(cs[i], kp, kd));
+    }
+    check_against_exact("bench " + fam, cs);
+  }
+  const auto& names = isect::fuzz::family_names(isect::Primitive::patch);
+  for (int f = 0; f < int(names.size()); ++f) {
+    std::vector<PCase> cs;
+    for (std::uint64_t i = 0; i < 1500; ++i) {
+      isect::fuzz::PatchCase c;
+      isect::fuzz::generate(f, 3, i, c);
+      cs.push_back({c.ray, c.patch});
+    }
+    check_against_exact("campaign " + names[std::size_t(f)], cs);
+  }
+  // Small integers: irrational roots (passed on) beside rational ones (answered).
+  for (int r : {2, 5, 40, 1000}) {
+    std::vector<PCase> cs;
+    for (int i = 0; i < 3000; ++i) cs.push_back(small_integer_case(g, r));
+    add_range_ends(cs, 7);
+    std::size_t eligible = 0;
+    const std::size_t answered = check_against_exact("small integers " + std::to_string(r), cs, &eligible);
+    INFO("range " << r << ": answered " << answered << " of " << eligible);
+    CHECK(answered > 0);
+    CHECK(answered < eligible);  // the irrational roots are left to the exact stage
+  }
+  // Tangents on the grid (all answered) and scaled copies (positions and direction apart: most
+  // beyond 11 bits, passed on).
+  std::vector<PCase> tangents, apart;
+  for (int i = 0; i < 400; ++i) tangents.push_back(saddle_tangent(g));
+  for (const PCase& c : tangents) apart.push_back(scaled(c, int(g() % 100) - 50, int(g() % 20) - 10));
+  CHECK(check_against_exact("saddle tangents", tangents) == tangents.size());
+  check_against_exact("saddle tangents, scaled", apart);
+  std::size_t boundary = 0;
+  for (const PCase& c : tangents) boundary += oracle::patch_exact(c.ray, c.p).cls == Class::boundary;
+  CHECK(boundary > tangents.size() / 2);
+}
+
+TEST_CASE("patch grid stage: it decides the rays exactly through cell edges and corners", "[oracle][patch]") {
+  // The benchmark's edges and vertices: half the rays exactly through the feature (on a grid of at
+  // most 9 bits), half moved off by one ulp (not on a small grid: the filter's or the exact stage's;
+  // a few of those still meet the edge: a ray moved within the edge's plane).
+  for (const std::string fam : {"edges", "vertices"}) {
+    std::size_t on_edge = 0, answered = 0;
+    for (const PCase& c : bench_cases(fam, 3000, 2)) {
+      const Answer e = oracle::patch_exact(c.ray, c.p);
+      if (e.cls != Class::boundary) continue;
+      ++on_edge;
+      Answer a;
+      answered += od::patch_grid_stage(c.ray, c.p, oracle::kT32, a);
+    }
+    INFO(fam << ": " << answered << " of " << on_edge << " boundary hits");
+    CHECK(on_edge > 1000);
+    CHECK(answered * 100 >= on_edge * 95);
+  }
+  // The rays in a flat cell's plane (the grazing family's degenerate half).
+  std::size_t in_plane = 0, answered = 0;
+  for (const PCase& c : bench_cases("grazing", 3000, 2)) {
+    if (oracle::patch_exact(c.ray, c.p).cls != Class::degenerate) continue;
+    ++in_plane;
+    Answer a;
+    answered += od::patch_grid_stage(c.ray, c.p, oracle::kClassOnly, a) && a.cls == Class::degenerate;
+  }
+  CHECK(in_plane > 500);
+  CHECK(answered == in_plane);
+  // Through the filtered function: the exact stage is rare on these families.
+  for (const std::string fam : {"edges", "vertices", "grazing"}) {
+    const auto cs = bench_cases(fam, 4000, 3);
+    oracle::reset_stats();
+    for (const PCase& c : cs) {
+      const Answer a = oracle::patch(c.ray, c.p, oracle::kT32);
+      const Answer want = trimmed(oracle::patch_exact(c.ray, c.p), oracle::kT32, false);
+      if (!same(a, want)) {
+        INFO(fam << ": " << describe(c));
+        REQUIRE(same(a, want));
+      }
+    }
+    const oracle::Stats s = oracle::stats();
+    INFO(fam << ": exact stage " << s.exact_stage << ", GMP " << s.fallbacks << " of " << s.calls);
+    CHECK(s.exact_stage + s.fallbacks <= s.calls / 20);
+  }
+}
+
+TEST_CASE("patch grid stage: its domain is 11 bits, and one input off the grid is passed on", "[oracle][patch]") {
+  // A ray exactly through the corner (x1, y1) of a curved cell at t = 1, every input a multiple of
+  // 2^-4 and the largest below 2^7: an 11-bit spread.
+  // The cell [1, 2] x [0.5, 0.75]; the hit at its corner p11.
+  PCase c;
+  c.p = {{1.0f, 0.5f, 0.125f}, {2.0f, 0.5f, 2.0f}, {1.0f, 0.75f, 1.5f}, {2.0f, 0.75f, 1.9375f}};
+  c.ray.o = {-0x1.fp6f, 0.5f, 3.0f};  // -124, a multiple of 2^-4 below 2^7 in magnitude
+  c.ray.d = {c.p.p11.x - c.ray.o.x, c.p.p11.y - c.ray.o.y, c.p.p11.z - c.ray.o.z};  // exact
+  c.ray.tmin = 0;
+  c.ray.tmax = kInf;
+  const Answer e = oracle::patch_exact(c.ray, c.p);
+  REQUIRE(e.cls == Class::boundary);
+  REQUIRE(e.t32 == 1.0f);
+  Answer a;
+  REQUIRE(od::patch_grid_stage(c.ray, c.p, oracle::kT32, a));  // 2^7 / 2^-4: 11 bits, taken
+  CHECK(same(a, trimmed(e, oracle::kT32, false)));
+  // One bit finer (an input on 2^-5: a 12-bit spread) or one ulp off, for each of the ray's
+  // inputs and the heights: passed on.
+  auto input = [](PCase& m, int i) -> float& {
+    vec3<float>* v[] = {&m.ray.o, &m.ray.d, &m.p.p00, &m.p.p10, &m.p.p01, &m.p.p11};
+    return i < 6 ? (*v[i / 3])[i % 3] : (*v[2 + (i - 6)]).z;
+  };
+  for (int i = 0; i < 10; ++i) {
+    PCase m = c;
+    float& y = input(m, i);
+    const float was = y;
+    y = was + 0x1p-5f;
+    Answer b;
+    CHECK_FALSE(od::patch_grid_stage(m.ray, m.p, oracle::kT32, b));
+    y = std::nextafter(was, kInf);  // one ulp off the grid
+    CHECK_FALSE(od::patch_grid_stage(m.ray, m.p, oracle::kT32, b));
+  }
+  // The cell's x and y (each shared by two corners) off the grid.
+  for (int axis = 0; axis < 2; ++axis) {
+    PCase m = c;
+    const float x = std::nextafter(m.p.p00[axis], kInf);
+    m.p.p00[axis] = x;
+    (axis == 0 ? m.p.p01 : m.p.p10)[axis] = x;
+    Answer b;
+    CHECK_FALSE(od::patch_grid_stage(m.ray, m.p, oracle::kT32, b));
+  }
+  // The same case scaled so that the largest input reaches 2^7 exactly: 12 bits, passed on.
+  PCase big = c;
+  big.ray.o.x = -0x1p7f;
+  big.ray.d.x = big.p.p11.x - big.ray.o.x;
+  Answer b;
+  CHECK_FALSE(od::patch_grid_stage(big.ray, big.p, oracle::kT32, b));
+  // Not a cell: passed on whatever the grid.
+  PCase skew = c;
+  skew.p.p11.x = 2.5f;
+  CHECK_FALSE(od::patch_grid_stage(skew.ray, skew.p, oracle::kT32, b));
+}
