@@ -224,6 +224,70 @@ bool certainly_misses_bounds(const Ray<float>& ray, const Patch<float>& p) {
   return detail::box_filter_stage(ray, b, kClassOnly, a) && a.cls == Class::miss;
 }
 
+// The real roots of a x^2 + b x + c in enclosures, for the interval filters: miss when there are
+// certainly none (b^2 - 4ac certainly negative, or a, b exactly zero and c certainly not), unsure
+// when in doubt (a or the linear b of uncertain sign, a possible double root), else hit with one
+// root (a == [0, 0], exact: the linear case) or two distinct ones, each the intersection of the
+// direct formula and the cancellation-free one (both enclose the same root: r1 r2 = c / a).
+FilterResult interval_roots(const Iv& a, const Iv& b, const Iv& c, Iv roots[2], int& nroots) {
+  nroots = 0;
+  if (!a.finite() || !b.finite() || !c.finite()) return FilterResult::unsure;
+  if (a.is_zero()) {  // exactly zero (a point interval is exact): the linear case
+    if (b.is_zero() || !(b.certainly_pos() || b.certainly_neg())) {
+      if (b.is_zero() && (c.certainly_pos() || c.certainly_neg())) return FilterResult::miss;
+      return FilterResult::unsure;
+    }
+    roots[nroots++] = -c / b;
+    return FilterResult::hit;
+  }
+  if (!(a.certainly_pos() || a.certainly_neg())) return FilterResult::unsure;
+  const Iv D = sqr(b) - Iv::point(4) * a * c;
+  if (D.certainly_neg()) return FilterResult::miss;
+  if (!D.certainly_pos()) return FilterResult::unsure;
+  const Iv sq = detail::sqrt_iv(D);
+  const Iv two_a = Iv::point(2) * a;
+  Iv r1 = (-b - sq) / two_a, r2 = (-b + sq) / two_a;
+  if (b.certainly_pos()) {
+    const Iv q = -(b + sq);  // 2 a r1 = q, r2 = 2 c / q
+    r2 = intersect(r2, Iv::point(2) * c / q);
+  } else if (b.certainly_neg()) {
+    const Iv q = sq - b;  // 2 a r2 = q, r1 = 2 c / q
+    r1 = intersect(r1, Iv::point(2) * c / q);
+  }
+  roots[nroots++] = r1;
+  roots[nroots++] = r2;
+  return FilterResult::hit;
+}
+
+// Whether an enclosure of a root's t is certainly in (tmin, tmax) (1), certainly outside
+// [tmin, tmax] (0), or in doubt (-1: a possible range end, or no usable enclosure).
+int in_range(const Iv& t, const Ray<float>& ray) {
+  const double tmin = ray.tmin, tmax = ray.tmax;
+  const bool unbounded = std::isinf(ray.tmax);
+  if (!t.finite() || t.lo > t.hi) return -1;
+  if (t.hi < tmin || (!unbounded && t.lo > tmax)) return 0;
+  return t.lo > tmin && (unbounded || t.hi < tmax) ? 1 : -1;
+}
+
+// The interval filters' answer from their certain hits: the first one, certainly before the
+// other, with its t rounding to one float32 when kT32 is asked; no hit is a miss.
+FilterResult first_hit(const Iv* hits, int nhits, unsigned need, float* t32) {
+  if (nhits == 0) return FilterResult::miss;
+  Iv t = hits[0];
+  if (nhits == 2) {
+    if (detail::lt(hits[1], hits[0])) {
+      t = hits[1];
+    } else if (!detail::lt(hits[0], hits[1])) {
+      return FilterResult::unsure;
+    }
+  }
+  if (need & kT32) {
+    if (!detail::one_f32(t)) return FilterResult::unsure;
+    *t32 = static_cast<float>(t.lo);
+  }
+  return FilterResult::hit;
+}
+
 // Mirrors solve() for the non-degenerate case: answers only a miss or an interior hit whose every
 // decision is certain (u, v strictly inside or certainly outside [0,1], t strictly inside or
 // certainly outside the range, distinct roots) and whose t rounds to one float32.
@@ -238,36 +302,10 @@ FilterResult patch_filter(const Ray<float>& ray, const Patch<float>& p, unsigned
   const Iv c2 = dot(a1, bd1);
   const Iv c1 = dot(a0, bd1) + dot(a1, bd0);
   const Iv c0 = dot(a0, bd0);
-  if (!c2.finite() || !c1.finite() || !c0.finite()) return FilterResult::unsure;
   Iv roots[2];
   int nroots = 0;
-  if (c2.is_zero()) {  // exactly zero (a point interval is exact): the linear case
-    if (c1.is_zero() || !(c1.certainly_pos() || c1.certainly_neg())) {
-      if (c1.is_zero() && (c0.certainly_pos() || c0.certainly_neg())) return FilterResult::miss;
-      return FilterResult::unsure;
-    }
-    roots[nroots++] = -c0 / c1;
-  } else {
-    if (!(c2.certainly_pos() || c2.certainly_neg())) return FilterResult::unsure;
-    const Iv D = sqr(c1) - Iv::point(4) * c2 * c0;
-    if (D.certainly_neg()) return FilterResult::miss;
-    if (!D.certainly_pos()) return FilterResult::unsure;
-    const Iv sq = detail::sqrt_iv(D);
-    const Iv two_c2 = Iv::point(2) * c2;
-    Iv u1 = (-c1 - sq) / two_c2, u2 = (-c1 + sq) / two_c2;
-    // Cancellation-free forms, intersected with the direct ones (both enclose the same root).
-    if (c1.certainly_pos()) {
-      const Iv q = -(c1 + sq);  // 2 c2 u1 = q, u2 = 2 c0 / q
-      u2 = intersect(u2, Iv::point(2) * c0 / q);
-    } else if (c1.certainly_neg()) {
-      const Iv q = sq - c1;  // 2 c2 u2 = q, u1 = 2 c0 / q
-      u1 = intersect(u1, Iv::point(2) * c0 / q);
-    }
-    roots[nroots++] = u1;
-    roots[nroots++] = u2;
-  }
-  const double tmin = ray.tmin, tmax = ray.tmax;
-  const bool unbounded = std::isinf(tmax);
+  const FilterResult r = interval_roots(c2, c1, c0, roots, nroots);
+  if (r != FilterResult::hit) return r;
   const Iv dd = dot(d, d);
   Iv hits[2];
   int nhits = 0;
@@ -285,25 +323,11 @@ FilterResult patch_filter(const Ray<float>& ray, const Patch<float>& p, unsigned
     if (v.hi < 0 || v.lo > 1) continue;
     if (!(v.lo > 0 && v.hi < 1)) return FilterResult::unsure;
     const Iv t = dot(A + v * B, d) / dd;
-    if (!t.finite()) return FilterResult::unsure;
-    if (t.hi < tmin || (!unbounded && t.lo > tmax)) continue;
-    if (!(t.lo > tmin && (unbounded || t.hi < tmax))) return FilterResult::unsure;
-    hits[nhits++] = t;
+    const int range = in_range(t, ray);
+    if (range < 0) return FilterResult::unsure;
+    if (range > 0) hits[nhits++] = t;
   }
-  if (nhits == 0) return FilterResult::miss;
-  Iv t = hits[0];
-  if (nhits == 2) {
-    if (detail::lt(hits[1], hits[0])) {
-      t = hits[1];
-    } else if (!detail::lt(hits[0], hits[1])) {
-      return FilterResult::unsure;
-    }
-  }
-  if (need & kT32) {
-    if (!detail::one_f32(t)) return FilterResult::unsure;
-    *t32 = static_cast<float>(t.lo);
-  }
-  return FilterResult::hit;
+  return first_hit(hits, nhits, need, t32);
 }
 
 // An axis-aligned height-field cell: p00 = (x0, y0, .), p10 = (x1, y0, .), p01 = (x0, y1, .),
@@ -352,6 +376,60 @@ FilterResult vertical_cell(const Ray<float>& ray, const Patch<float>& p, unsigne
   }
   ans.cls = on_edge ? Class::boundary : Class::interior;
   return FilterResult::hit;
+}
+
+// The interval filter of a height-field cell, on the exact stage's quadratic in t (below):
+// f(t) = A t^2 + B t + C, u = (U0 + t dx) / sx, v = (V0 + t dy) / sy. The same certainties as
+// patch_filter (docs/oracle-exact.md, "The filters") on a third of its interval operations: the
+// coefficients from the cell's leaves, and u and v linear in the root instead of the v-line's
+// cross products. Answers only a miss or an interior hit whose every decision is certain and whose
+// t rounds to one float32; unsure for anything else (then patch_filter tries its own form).
+FilterResult cell_filter(const Ray<float>& ray, const Patch<float>& p, unsigned need, float* t32) {
+  using P = Iv;
+  const Iv ox = P::point(ray.o.x), oy = P::point(ray.o.y), dx = P::point(ray.d.x), dy = P::point(ray.d.y),
+           dz = P::point(ray.d.z);
+  const Iv x0 = P::point(p.p00.x), x1 = P::point(p.p10.x), y0 = P::point(p.p00.y), y1 = P::point(p.p01.y);
+  const Iv h00 = P::point(p.p00.z);
+  const Iv sx = x1 - x0, sy = y1 - y0, U0 = ox - x0, V0 = oy - y0, U1 = ox - x1, V1 = oy - y1;
+  const Iv W0 = P::point(ray.o.z) - h00, g1 = P::point(p.p10.z) - h00, g2 = P::point(p.p01.z) - h00;
+  const Iv k = (P::point(p.p11.z) - P::point(p.p10.z)) - g2;
+  const Iv sxsy = sx * sy, g1sy = g1 * sy, g2sx = g2 * sx;
+  const Iv A = -((k * dx) * dy);
+  const Iv B = ((sxsy * dz - g1sy * dx) - g2sx * dy) - k * (U0 * dy + V0 * dx);
+  const Iv C = ((sxsy * W0 - g1sy * U0) - g2sx * V0) - k * (U0 * V0);
+  Iv roots[2];
+  int nroots = 0;
+  const FilterResult r = interval_roots(A, B, C, roots, nroots);
+  if (r != FilterResult::hit) return r;
+  // u in (0, 1) is sx (U0 + t dx) > 0 and sx (U1 + t dx) < 0, U1 = ox - x1; the signs of sx and sy
+  // are exact float comparisons.
+  const bool flip_u = p.p10.x < p.p00.x, flip_v = p.p01.y < p.p00.y;
+  Iv hits[2];
+  int nhits = 0;
+  for (int i = 0; i < nroots; ++i) {
+    const Iv t = roots[i];
+    const int range = in_range(t, ray);
+    if (range < 0) return FilterResult::unsure;
+    if (range == 0) continue;
+    Iv ua = U0 + t * dx, ub = U1 + t * dx, va = V0 + t * dy, vb = V1 + t * dy;
+    if (flip_u) ua = -ua, ub = -ub;
+    if (flip_v) va = -va, vb = -vb;
+    if (ua.certainly_neg() || ub.certainly_pos() || va.certainly_neg() || vb.certainly_pos()) continue;
+    if (!(ua.certainly_pos() && ub.certainly_neg() && va.certainly_pos() && vb.certainly_neg()))
+      return FilterResult::unsure;
+    hits[nhits++] = t;
+  }
+  return first_hit(hits, nhits, need, t32);
+}
+
+// A filter's verdict into ans: a miss, or a hit (t32 and the class already set); false when unsure.
+bool decided(FilterResult r, Answer& ans) {
+  if (r == FilterResult::unsure) return false;
+  if (r == FilterResult::miss) {
+    ans.cls = Class::miss;
+    ans.t32 = 0;
+  }
+  return true;
 }
 
 // ---- the exact stage for height-field cells ---------------------------------------------------
@@ -640,8 +718,8 @@ bool cell_grid_stage(const Ray<float>& ray, const Patch<float>& p, unsigned need
     const int u0 = ssx * sign(U0 * Q + dx * N), u1 = ssx * sign(U1 * Q + dx * N);
     const int v0 = ssy * sign(V0 * Q + dy * N), v1 = ssy * sign(V1 * Q + dy * N);
     if (lo_end < 0 || hi_end > 0 || u0 < 0 || u1 > 0 || v0 < 0 || v1 > 0) continue;
-    const bool on_edge = u0 == 0 || u1 == 0 || v0 == 0 || v1 == 0;
-    ans.cls = (tangent || on_edge || lo_end == 0 || hi_end == 0) ? Class::boundary : Class::interior;
+    const bool edge = u0 == 0 || u1 == 0 || v0 == 0 || v1 == 0;
+    ans.cls = (tangent || edge || lo_end == 0 || hi_end == 0) ? Class::boundary : Class::interior;
     return !(need & kT32) || detail::round_quotient_f32(N, Q, N / Q, ans.t32);
   }
   ans.cls = Class::miss;
@@ -714,38 +792,23 @@ Answer patch(const Ray<float>& ray, const Patch<float>& p, unsigned need) {
       a.filtered = true;
       return a;
     }
-    float t32 = 0;
-    switch (patch_filter(ray, p, need, &t32)) {
-      case FilterResult::miss: {
-        Answer a = make(Class::miss);
-        a.filtered = true;
-        return a;
-      }
-      case FilterResult::hit: {
-        Answer a = make(Class::interior);
-        a.filtered = true;
-        a.t32 = t32;
-        return a;
-      }
-      case FilterResult::unsure: break;
-    }
-    Answer a;
-    switch (vertical_cell(ray, p, need, a)) {
-      case FilterResult::miss: {
-        Answer m = make(Class::miss);
-        m.filtered = true;
-        return m;
-      }
-      case FilterResult::hit:
-        a.filtered = true;
-        return a;
-      case FilterResult::unsure: break;
-    }
-  }
-  {
+    // The stages in doubles, cheapest first; each answers only what it proves, so the order
+    // changes no answer. For a cell its own interval filter, the vertical rays through its edges
+    // and the small grid (rays exactly through edges and corners), which no interval filter can
+    // decide; then the general interval filter.
     Answer a;
     a.filtered = true;
-    if (cell_grid_stage(ray, p, need, a)) return a;
+    a.cls = Class::interior;  // an interval filter's hit (vertical_cell sets its own class)
+    if (is_cell(p)) {
+      if (decided(cell_filter(ray, p, need, &a.t32), a) || decided(vertical_cell(ray, p, need, a), a)) return a;
+      a = Answer{};
+      a.filtered = true;
+      if (cell_grid_stage(ray, p, need, a)) return a;
+      a = Answer{};
+      a.filtered = true;
+      a.cls = Class::interior;
+    }
+    if (decided(patch_filter(ray, p, need, &a.t32), a)) return a;
   }
   {
     Answer a;
@@ -772,6 +835,19 @@ bool patch_cell_stage(const Ray<float>& ray, const Patch<float>& p, unsigned nee
 }
 bool patch_grid_stage(const Ray<float>& ray, const Patch<float>& p, unsigned need, Answer& ans) {
   return cell_grid_stage(ray, p, need, ans);
+}
+bool patch_cell_filter_stage(const Ray<float>& ray, const Patch<float>& p, unsigned need, Answer& ans) {
+  if ((need & (kUV32 | kF64)) || !is_cell(p)) return false;
+  float t32 = 0;
+  switch (cell_filter(ray, p, need, &t32)) {
+    case FilterResult::miss: ans.cls = Class::miss; return true;
+    case FilterResult::hit:
+      ans.cls = Class::interior;
+      ans.t32 = (need & kT32) ? t32 : 0;
+      return true;
+    case FilterResult::unsure: break;
+  }
+  return false;
 }
 }  // namespace detail
 

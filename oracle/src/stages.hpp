@@ -32,5 +32,8 @@ bool patch_cell_stage(const Ray<float>& ray, const Patch<float>& p, unsigned nee
 // Patch (patch.cpp): the small-grid stage for height-field cells (their inputs on a grid of at most
 // 11 bits: exact doubles); class only or kT32, false otherwise and for irrational roots.
 bool patch_grid_stage(const Ray<float>& ray, const Patch<float>& p, unsigned need, Answer& ans);
+// Patch (patch.cpp): the interval filter of a height-field cell (its quadratic in t), class only or
+// kT32; false when in doubt, for kUV32 or kF64 and for any other patch.
+bool patch_cell_filter_stage(const Ray<float>& ray, const Patch<float>& p, unsigned need, Answer& ans);
 
 }  // namespace isect::oracle::detail

@@ -1,9 +1,11 @@
-// The patch oracle's small-grid stage for height-field cells (oracle/src/patch.cpp,
-// cell_grid_stage; docs/oracle-filter.md, "The small-grid stage (patch cells)") against the GMP
-// exact path: whenever it answers, the answer is the exact one, on the benchmark's and the
-// campaigns' cell families, small-integer cells with irrational roots, tangents, planar cells,
-// scaled copies and range ends on the exact t; its domain (11 bits; one input off the grid is
-// left to the exact stage); and what it is for: the rays exactly through cell edges and corners.
+// The patch oracle's stages for height-field cells (oracle/src/patch.cpp) against the GMP exact
+// path: the cell's interval filter (cell_filter; docs/oracle-exact.md, "The filters") and the
+// small-grid stage (cell_grid_stage; docs/oracle-filter.md, "The small-grid stage (patch
+// cells)"). Whenever one answers, the answer is the exact one, on the benchmark's and the
+// campaigns' families, small-integer cells (either orientation) with irrational roots, tangents,
+// planar cells, scaled copies and range ends on the exact t; the grid stage's domain (11 bits;
+// one input off the grid is left to the exact stage); and what each is for: the filter decides
+// nearly every campaign case, the grid stage the rays exactly through cell edges and corners.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -94,8 +96,11 @@ PCase saddle_tangent(std::mt19937_64& g) {
 
 const unsigned kNeeds[] = {oracle::kClassOnly, oracle::kT32};
 
+using Stage = bool (*)(const Ray<float>&, const Patch<float>&, unsigned, Answer&);
+
 // The stage on every case and both needs it takes; returns how many kT32 calls it answered.
-std::size_t check_against_exact(const std::string& name, const std::vector<PCase>& cases, std::size_t* eligible = nullptr) {
+std::size_t check_against_exact(const std::string& name, const std::vector<PCase>& cases, std::size_t* eligible = nullptr,
+                                Stage stage = od::patch_grid_stage) {
   std::size_t answered = 0;
   for (const PCase& c : cases) {
     const Answer e = oracle::patch_exact(c.ray, c.p);
@@ -103,7 +108,7 @@ std::size_t check_against_exact(const std::string& name, const std::vector<PCase
     if (eligible) ++*eligible;
     for (unsigned need : kNeeds) {
       Answer a;
-      if (!od::patch_grid_stage(c.ray, c.p, need, a)) continue;
+      if (!stage(c.ray, c.p, need, a)) continue;
       const Answer want = trimmed(e, need, false);
       if (!same(a, want)) {
         INFO(name << ", need " << need << ": " << describe(c));
@@ -115,7 +120,7 @@ std::size_t check_against_exact(const std::string& name, const std::vector<PCase
     }
     for (unsigned need : {unsigned(oracle::kUV32), unsigned(oracle::kF64), unsigned(oracle::kAll)}) {
       Answer a;
-      CHECK_FALSE(od::patch_grid_stage(c.ray, c.p, need, a));  // a double interval's job is not its
+      CHECK_FALSE(stage(c.ray, c.p, need, a));  // u, v and doubles: the exact stage's
     }
   }
   return answered;
@@ -283,8 +288,75 @@ TEST_CASE("patch grid stage: its domain is 11 bits, and one input off the grid i
   big.ray.d.x = big.p.p11.x - big.ray.o.x;
   Answer b;
   CHECK_FALSE(od::patch_grid_stage(big.ray, big.p, oracle::kT32, b));
+  // Rays through a corner of integer cells, the largest input in [2^10, 2^11): the unit is 1, so
+  // the roots (t = 1 and the other, rational too) are integers over integers with odd parts, and
+  // each must be found (the square root on the unit grid, not a coarser one).
+  std::mt19937_64 g(0x51de);
+  auto i = [&](int lo, int hi) { return float(lo + int(g() % std::uint64_t(hi - lo + 1))); };
+  std::size_t through = 0, taken = 0;
+  for (int n = 0; n < 600; ++n) {
+    PCase q;
+    const float qx0 = i(-1000, 900), qy0 = i(-1000, 900), qx1 = qx0 + i(1, 99), qy1 = qy0 + i(1, 99);
+    q.p = {{qx0, qy0, i(-999, 999)}, {qx1, qy0, i(-999, 999)}, {qx0, qy1, i(-999, 999)}, {qx1, qy1, i(-999, 999)}};
+    const vec3<float>* corner[4] = {&q.p.p00, &q.p.p10, &q.p.p01, &q.p.p11};
+    const vec3<float> at = *corner[g() % 4];
+    q.ray.o = {i(-1000, 1000), i(-1000, 1000), i(-1000, 1000)};
+    q.ray.d = {at.x - q.ray.o.x, at.y - q.ray.o.y, at.z - q.ray.o.z};
+    q.ray.tmin = 0;
+    q.ray.tmax = kInf;
+    if (q.ray.d.x == 0 && q.ray.d.y == 0 && q.ray.d.z == 0) continue;
+    const float m = std::max({std::fabs(q.ray.d.x), std::fabs(q.ray.d.y), std::fabs(q.ray.d.z)});
+    if (m < 1024) continue;  // a coarser unit
+    ++through;
+    const Answer want = trimmed(oracle::patch_exact(q.ray, q.p), oracle::kT32, false);
+    Answer got;
+    if (!od::patch_grid_stage(q.ray, q.p, oracle::kT32, got)) continue;
+    ++taken;
+    INFO(describe(q));
+    REQUIRE(same(got, want));
+  }
+  CHECK(through > 200);
+  CHECK(taken == through);
   // Not a cell: passed on whatever the grid.
   PCase skew = c;
   skew.p.p11.x = 2.5f;
   CHECK_FALSE(od::patch_grid_stage(skew.ray, skew.p, oracle::kT32, b));
+}
+
+TEST_CASE("patch cell filter: its answer is the exact path's, and it decides nearly every campaign case",
+          "[oracle][patch]") {
+  std::mt19937_64 g(0xce11);
+  const auto& names = isect::fuzz::family_names(isect::Primitive::patch);
+  for (int f = 0; f < int(names.size()); ++f) {
+    std::vector<PCase> cs;
+    for (std::uint64_t i = 0; i < 2000; ++i) {
+      isect::fuzz::PatchCase c;
+      isect::fuzz::generate(f, 5, i, c);
+      cs.push_back({c.ray, c.patch});
+    }
+    const std::size_t n = cs.size();
+    std::size_t eligible = 0;
+    const std::size_t answered = check_against_exact("campaign " + names[std::size_t(f)], cs, &eligible,
+                                                     od::patch_cell_filter_stage);
+    INFO(names[std::size_t(f)] << ": the cell filter answered " << answered << " of " << eligible);
+    if (names[std::size_t(f)] == "edge") CHECK(answered * 10 > eligible * 6);  // a third are vertical rays on edges
+    else if (names[std::size_t(f)] != "bits") CHECK(answered * 100 > eligible * 99);
+    add_range_ends(cs, 9);
+    for (std::size_t i = 0; i < n; i += 3) cs.push_back(scaled(cs[i], int(g() % 200) - 100, int(g() % 40) - 20));
+    check_against_exact("campaign " + names[std::size_t(f)] + " with variants", cs, nullptr, od::patch_cell_filter_stage);
+  }
+  for (const std::string fam : {"edges", "vertices", "grazing", "random"}) {
+    auto cs = bench_cases(fam, 1500, 13);
+    add_range_ends(cs, 3);
+    check_against_exact("bench " + fam, cs, nullptr, od::patch_cell_filter_stage);
+  }
+  for (int r : {2, 40, 1000}) {  // either orientation, planar and flat cells, axis-parallel rays
+    std::vector<PCase> cs;
+    for (int i = 0; i < 3000; ++i) cs.push_back(small_integer_case(g, r));
+    add_range_ends(cs, 11);
+    std::size_t eligible = 0;
+    const std::size_t answered =
+        check_against_exact("small integers " + std::to_string(r), cs, &eligible, od::patch_cell_filter_stage);
+    CHECK(answered * 2 > eligible);
+  }
 }
