@@ -143,6 +143,17 @@ void add_range_ends(std::vector<PCase>& cs, std::uint64_t seed) {
   }
 }
 
+// n cases of campaign family f (fuzz::generate), as `isect fuzz patch --seed seed` makes them.
+std::vector<PCase> campaign_cases(int f, std::uint64_t seed, std::size_t n) {
+  std::vector<PCase> cs;
+  for (std::uint64_t i = 0; i < n; ++i) {
+    isect::fuzz::PatchCase c;
+    isect::fuzz::generate(f, seed, i, c);
+    cs.push_back({c.ray, c.patch});
+  }
+  return cs;
+}
+
 std::vector<PCase> bench_cases(const std::string& family, std::size_t n, std::uint64_t seed) {
   std::vector<PCase> out;
   for (const auto& c : oracle::make_patch_cases(family, n, seed)) out.push_back({c.ray, c.patch});
@@ -165,13 +176,7 @@ TEST_CASE("patch grid stage: its answer is the exact path's on on-grid and near-
   }
   const auto& names = isect::fuzz::family_names(isect::Primitive::patch);
   for (int f = 0; f < int(names.size()); ++f) {
-    std::vector<PCase> cs;
-    for (std::uint64_t i = 0; i < 1500; ++i) {
-      isect::fuzz::PatchCase c;
-      isect::fuzz::generate(f, 3, i, c);
-      cs.push_back({c.ray, c.patch});
-    }
-    check_against_exact("campaign " + names[std::size_t(f)], cs);
+    check_against_exact("campaign " + names[std::size_t(f)], campaign_cases(f, 3, 1500));
   }
   // Small integers: irrational roots (passed on) beside rational ones (answered).
   for (int r : {2, 5, 40, 1000}) {
@@ -328,12 +333,7 @@ TEST_CASE("patch cell filter: its answer is the exact path's, and it decides nea
   std::mt19937_64 g(0xce11);
   const auto& names = isect::fuzz::family_names(isect::Primitive::patch);
   for (int f = 0; f < int(names.size()); ++f) {
-    std::vector<PCase> cs;
-    for (std::uint64_t i = 0; i < 2000; ++i) {
-      isect::fuzz::PatchCase c;
-      isect::fuzz::generate(f, 5, i, c);
-      cs.push_back({c.ray, c.patch});
-    }
+    std::vector<PCase> cs = campaign_cases(f, 5, 2000);
     const std::size_t n = cs.size();
     std::size_t eligible = 0;
     const std::size_t answered = check_against_exact("campaign " + names[std::size_t(f)], cs, &eligible,
