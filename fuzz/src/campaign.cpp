@@ -9,9 +9,6 @@
 #include "isect/fuzz/campaign.hpp"
 
 #include <fcntl.h>
-#ifdef __GLIBC__
-#include <malloc.h>
-#endif
 #include <unistd.h>
 
 #include <cerrno>
@@ -256,9 +253,10 @@ struct Selection {
   Rep sample_bound;
   bool has_first_bound = false, has_sample_bound = false;
 
-  static std::size_t slack(std::size_t n) { return n / 2 + 1; }
+  static std::size_t slack(std::size_t n) { return n / 8 + 1; }
   static void push(std::vector<Rep>& v, const Rep& r, std::size_t most) {
-    if (v.size() == v.capacity()) v.reserve(std::min(most, std::max<std::size_t>(16, 2 * v.capacity())));
+    if (v.size() == v.capacity())  // the first reservation up to the bound, then doubling: no trail of outgrown buffers
+      v.reserve(std::min(most, v.capacity() == 0 ? std::size_t(1) << 16 : 2 * v.capacity()));
     v.push_back(r);
   }
 
@@ -290,6 +288,22 @@ struct Selection {
     if (sample.size() > ns) cut_sample(ns, pk);
   }
   std::size_t size() const { return first.size() + sample.size(); }
+  // Empties the buffers and takes the bounds of `held`, a selection of a superset of what this one
+  // will be offered with: bounds only tighten as a set grows, so an offer beyond them can never be
+  // selected in `held` and is dropped here.
+  void restart_under(const Selection& held) {
+    first.clear();
+    sample.clear();
+    if (held.has_first_bound) {
+      first_bound = held.first_bound;
+      has_first_bound = true;
+    }
+    if (held.has_sample_bound) {
+      sample_bound_prio = held.sample_bound_prio;
+      sample_bound = held.sample_bound;
+      has_sample_bound = true;
+    }
+  }
 
  private:
   void cut_first(std::size_t nf, std::size_t ns, const PrioKey& pk) {
@@ -324,9 +338,13 @@ struct Selection {
     sample_bound_prio = v[ns - 1].prio;
     sample_bound = sample[v[ns - 1].i];
     has_sample_bound = true;
-    // In place (no new buffer per cut): the kept indices in order, each moved down.
-    std::sort(v.begin(), v.begin() + std::ptrdiff_t(ns), [](const Ranked& a, const Ranked& b) { return a.i < b.i; });
-    for (std::size_t i = 0; i < ns; ++i) sample[i] = sample[v[i].i];
+    // In place (no new buffer per cut): the kept ones marked, then moved down in order.
+    static thread_local std::vector<char> keep;
+    keep.assign(sample.size(), 0);
+    for (std::size_t i = 0; i < ns; ++i) keep[v[i].i] = 1;
+    std::size_t j = 0;
+    for (std::size_t i = 0; i < sample.size(); ++i)
+      if (keep[i]) sample[j++] = sample[i];
     sample.resize(ns);
   }
 };
@@ -508,7 +526,7 @@ void finalize(FindingsSet& set, std::uint64_t per_cell, const Priority& prio) {
 // that a case is regenerated, its numbers formatted and (for a leak) its members' classes asked
 // once for all the files that hold it; `threads` workers format contiguous ranges of cases into
 // per-file fragments, appended to the files in case order (the same bytes whatever the number of
-// threads). The set is consumed (emptied once its items are listed).
+// threads). The set is consumed (emptied once its rows are formatted).
 template <class G>
 void write_representatives(const std::string& dir, const Campaign& c, const std::vector<int>& fam_index,
                            FindingsSet& fs_, int threads) {
@@ -516,46 +534,48 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
   const fs::path fdir = fs::path(dir) / "findings";
   fs::create_directories(fdir);
   const std::size_t nfiles = c.methods.size() * 2;
-  struct Item { Rep r; std::uint32_t file; std::uint16_t fi; std::uint8_t kind; };
-  std::vector<Item> items;
-  std::size_t n_items = 0;  // reserved at once: a doubling vector faulted in twice the pages
-  for (const CellFindings& cf : fs_.cells) {
-    for (const Selection& sel : cf.kinds) n_items += sel.size();
-    n_items += cf.has_worst ? 1 : 0;
-  }
-  items.reserve(n_items);
+  // Each selection sorted by case and member, then merged through a heap of one cursor per
+  // selection: the rows of all the files come out in order with no list of every representative
+  // at once (such a list was the peak of a campaign's memory).
+  struct Item { const Rep* r; std::uint32_t file; std::uint16_t fi; std::uint8_t kind; };
+  struct Cursor { const Rep* at; const Rep* end; std::uint32_t file; std::uint16_t fi; std::uint8_t kind; };
+  auto later = [](const Cursor& a, const Cursor& b) {  // by case, member and kind, then file
+    if (a.at->k != b.at->k) return a.at->k > b.at->k;
+    if (a.at->member != b.at->member) return a.at->member > b.at->member;
+    if (a.kind != b.kind) return a.kind > b.kind;
+    return a.file > b.file;
+  };
+  std::vector<Cursor> heap;
   for (std::size_t mi = 0; mi < c.methods.size(); ++mi)
     for (int p = 0; p < 2; ++p) {
       const auto file = std::uint32_t(mi * 2 + std::size_t(p));
       for (std::size_t fi = 0; fi < c.families.size(); ++fi) {
-        const CellFindings& cf = fs_.cells[(fi * fs_.M + mi) * 2 + std::size_t(p)];
-        for (int kind = 0; kind < kKinds; ++kind) {
-          for (const Rep& r : cf.kinds[kind].first) items.push_back({r, file, std::uint16_t(fi), std::uint8_t(kind)});
-          for (const Rep& r : cf.kinds[kind].sample) items.push_back({r, file, std::uint16_t(fi), std::uint8_t(kind)});
-        }
-        if (cf.has_worst) items.push_back({cf.worst, file, std::uint16_t(fi), std::uint8_t(kWorstT)});
+        CellFindings& cf = fs_.cells[(fi * fs_.M + mi) * 2 + std::size_t(p)];
+        for (int kind = 0; kind < kKinds; ++kind)
+          for (std::vector<Rep>* v : {&cf.kinds[kind].first, &cf.kinds[kind].sample}) {
+            std::sort(v->begin(), v->end(), key_less);
+            if (!v->empty()) heap.push_back({v->data(), v->data() + v->size(), file, std::uint16_t(fi), std::uint8_t(kind)});
+          }
+        if (cf.has_worst) heap.push_back({&cf.worst, &cf.worst + 1, file, std::uint16_t(fi), std::uint8_t(kWorstT)});
       }
     }
-  std::vector<CellFindings>().swap(fs_.cells);  // consumed: the items hold every representative now
-  // By case, member and kind (each file's row order), then file.
-  std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
-    if (a.r.k != b.r.k) return a.r.k < b.r.k;
-    if (a.r.member != b.r.member) return a.r.member < b.r.member;
-    if (a.kind != b.kind) return a.kind < b.kind;
-    return a.file < b.file;
-  });
+  std::make_heap(heap.begin(), heap.end(), later);
+  auto next_item = [&](Item& out) {
+    if (heap.empty()) return false;
+    std::pop_heap(heap.begin(), heap.end(), later);
+    Cursor& cur = heap.back();
+    out = {cur.at, cur.file, cur.fi, cur.kind};
+    if (++cur.at == cur.end) heap.pop_back();
+    else std::push_heap(heap.begin(), heap.end(), later);
+    return true;
+  };
   const std::size_t T = std::size_t(std::max(1, threads));
   // Rounds of T ranges of about kRange items, each range ending at a change of case (so a case is
   // regenerated once); a round's fragments are appended to the files before the next round, so
   // the text in memory is a round's, not the whole output's.
-  constexpr std::size_t kRange = 4096;
-  std::vector<std::size_t> cut{0};
-  while (cut.back() < items.size()) {
-    std::size_t i = std::min(items.size(), cut.back() + kRange);
-    while (i < items.size() && items[i].r.k == items[i - 1].r.k) ++i;
-    cut.push_back(i);
-  }
-  const std::size_t ranges = cut.size() - 1;
+  constexpr std::size_t kRange = 1024;
+  std::vector<Item> items;  // the round's
+  std::vector<std::size_t> cut;
   std::vector<std::vector<std::string>> part(T, std::vector<std::string>(nfiles));
   std::mutex err_mu;
   std::exception_ptr err;
@@ -563,7 +583,7 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
     std::lock_guard<std::mutex> lock(err_mu);
     if (!err) err = std::current_exception();
   };
-  auto format_range = [&](std::size_t t, std::size_t range) {
+  auto format_range = [&](std::size_t t, std::size_t range) {  // range t of the round
     try {
       auto fmt = std::make_unique<RowFormatter<G>>();
       auto c_ = std::make_unique<Case>();
@@ -572,22 +592,24 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
       std::uint64_t have = ~std::uint64_t(0), have_cls = ~std::uint64_t(0);
       for (std::size_t i = cut[range]; i < cut[range + 1]; ++i) {
         const Item& it = items[i];
-        const int fam = fam_index[it.fi];
-        const bool f32 = it.file % 2 == 0;
-        std::string& text = part[t][it.file];
-        if (it.r.k != have) {
-          generate(fam, c.seed, it.r.k, *c_);
-          have = it.r.k;
+        const Rep& r = *it.r;
+        const std::uint32_t file = it.file;
+        const int fam = fam_index[it.fi], kind = it.kind;
+        const bool f32 = file % 2 == 0;
+        std::string& text = part[t][file];
+        if (r.k != have) {
+          generate(fam, c.seed, r.k, *c_);
+          have = r.k;
         }
-        if (it.kind == kLeak) {  // a row per member, each with its exact class
-          if (have_cls != it.r.k) {
+        if (kind == kLeak) {  // a row per member, each with its exact class
+          if (have_cls != r.k) {
             for (int j = 0; j < G::count(*c_); ++j) cls[j] = G::ask(*c_, j).cls;
-            have_cls = it.r.k;
+            have_cls = r.k;
           }
           for (int j = 0; j < G::count(*c_); ++j)
-            text.append(buf, fmt->row(buf, *c_, fam, it.r.k, j, kLeak, cls[j], false, 0, 0, f32));
+            text.append(buf, fmt->row(buf, *c_, fam, r.k, j, kLeak, cls[j], false, 0, 0, f32));
         } else {
-          text.append(buf, fmt->row(buf, *c_, fam, it.r.k, it.r.member, it.kind, it.r.cls, it.r.hit, it.r.t, it.r.ulps, f32));
+          text.append(buf, fmt->row(buf, *c_, fam, r.k, r.member, kind, r.cls, r.hit, r.t, r.ulps, f32));
         }
       }
     } catch (...) {
@@ -624,9 +646,20 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
     fn(std::size_t(0));
     for (auto& th : pool) th.join();
   };
-  for (std::size_t r0 = 0; r0 < ranges && !err; r0 += T) {
+  Item pending{};
+  for (bool more = next_item(pending); more && !err;) {
+    items.clear();
+    cut.assign(1, 0);
+    for (std::size_t t = 0; t < T && more; ++t) {
+      const std::size_t end = items.size() + kRange;
+      while (more && (items.size() < end || pending.r->k == items.back().r->k)) {
+        items.push_back(pending);
+        more = next_item(pending);
+      }
+      cut.push_back(items.size());
+    }
     parallel([&](std::size_t t) {
-      if (r0 + t < ranges) format_range(t, r0 + t);
+      if (t + 1 < cut.size()) format_range(t, t);
     });
     std::atomic<std::size_t> next{0};
     parallel([&](std::size_t) {
@@ -643,6 +676,7 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
         }
     });
   }
+  std::vector<CellFindings>().swap(fs_.cells);  // consumed: every row is formatted
   {  // a thread per file: fsync mostly waits for the disk, and the waits overlap
     std::vector<std::thread> syncs;
     for (std::size_t f = 0; f < nfiles; ++f)
@@ -911,7 +945,8 @@ template <class G> class Runner {
     Campaign c;
     std::vector<StatsRef> stats(static_cast<std::size_t>(T));
     std::vector<ZeroedStats> zeroed(static_cast<std::size_t>(T));
-    std::vector<FindingsSet> found(static_cast<std::size_t>(T));
+    std::vector<FindingsSet> found(static_cast<std::size_t>(T));  // each worker's since its last share()
+    if (!opt_.all_findings && reps_.cells.empty()) reps_.resize(fams_.size(), M_);
     std::vector<std::thread> workers;
     for (int w = 0; w < T; ++w)
       workers.emplace_back([this, w, &c, &stats, &zeroed, &found] {
@@ -980,23 +1015,13 @@ template <class G> class Runner {
       for (std::size_t i = 0; i < c.cells.size(); ++i) c.cells[i].s.merge(base_->cells[i].s);
     }
     if (!opt_.all_findings) {
-      // Into the first worker's set when not resuming (no third copy of the representatives).
-      std::size_t from = 0;
-      if (reps_.cells.empty()) {
-        reps_ = std::move(found[0]);
-        from = 1;
-      }
-      // Merged and cut to the quotas cell by cell on T threads: the cells are independent, and a
-      // cell's offers come in the order one thread makes them (a selection does not depend on it).
+      // Cut to the quotas cell by cell on T threads: the cells are independent.
       std::atomic<std::size_t> next{0};
       std::exception_ptr err;
       std::mutex err_mu;
       auto job = [&] {
         try {
-          for (std::size_t i; (i = next.fetch_add(1)) < reps_.cells.size();) {
-            for (std::size_t w = from; w < found.size(); ++w) merge_cell(reps_, found[w], i);
-            finalize_cell(reps_, i, nf_, ns_, *prio_);
-          }
+          for (std::size_t i; (i = next.fetch_add(1)) < reps_.cells.size();) finalize_cell(reps_, i, nf_, ns_, *prio_);
         } catch (...) {
           std::lock_guard<std::mutex> lock(err_mu);
           if (!err) err = std::current_exception();
@@ -1007,12 +1032,7 @@ template <class G> class Runner {
       job();
       for (auto& th : pool) th.join();
       if (err) std::rethrow_exception(err);
-      for (std::size_t w = from; w < found.size(); ++w) found[w] = FindingsSet{};
-#ifdef __GLIBC__
-      // The other workers' sets were in their own malloc arenas: give those pages back before the
-      // files' items are listed, so the peak is not every copy at once.
-      malloc_trim(0);
-#endif
+      found.clear();
       out.mark_incomplete(interrupted ? "an interrupted campaign is writing its files (or was killed while it did)"
                                       : "a campaign is writing its files (or was killed while it did)");
       write_representatives<G>(opt_.out_dir, c, fams_, reps_, T);
@@ -1142,8 +1162,10 @@ template <class G> class Runner {
       }
       checks_[std::size_t(w)].v.store(checks, std::memory_order_relaxed);
       flush(L);
+      share(found);
     }
     flush(L);
+    share(found);
     const auto st = oracle::stats();
     oracle_calls_ += st.calls;
     oracle_fallbacks_ += st.fallbacks;
@@ -1165,6 +1187,21 @@ template <class G> class Runner {
       }
     }
     b.size = 0;
+  }
+
+  // The worker's representatives since its last share, offered to the run's set (one set for all
+  // workers, so memory does not grow with their number); the worker's selections restart under the
+  // run's bounds, which keeps what it gathers until the next share to the offers that could still
+  // be selected.
+  void share(FindingsSet& mine) {
+    if (opt_.all_findings) return;
+    std::lock_guard<std::mutex> lock(reps_mu_);
+    for (std::size_t i = 0; i < mine.cells.size(); ++i) {
+      merge_cell(reps_, mine, i);
+      CellFindings& cf = mine.cells[i];
+      for (int kind = 0; kind < kKinds; ++kind) cf.kinds[kind].restart_under(reps_.cells[i].kinds[kind]);
+      cf.has_worst = false;
+    }
   }
 
   void flush(Local& L) {
@@ -1376,7 +1413,8 @@ template <class G> class Runner {
   std::unique_ptr<Uint64Counter[]> done_, checks_;
   std::vector<std::unique_ptr<FindingsFile>> files_;
   const Campaign* base_ = nullptr;
-  FindingsSet reps_;
+  FindingsSet reps_;  // the run's representatives (and a resumed run's earlier ones)
+  std::mutex reps_mu_;
   const Priority* prio_ = nullptr;
 };
 

@@ -200,21 +200,38 @@ void write_campaign_json(const std::string& path, const Campaign& c) {
   j["findings_per_cell"] = c.findings_per_cell;
   j["slots_done"] = c.slots_done;
   j["complete"] = c.complete_shard_set() && !c.interrupted;
-  json cells = json::array();
-  for (const auto& cell : c.cells) {
+  // The cells are put in one at a time (a tree of every histogram pair was most of a campaign's
+  // memory at its end): the text is that of the whole tree's dump(1), a cell's object indented to
+  // its depth (2) in the array.
+  j["cells"] = json::array();
+  const std::string outer = j.dump(1);
+  const std::string slot = "\n \"cells\": []";
+  const std::size_t at = outer.find(slot);
+  if (at == std::string::npos) throw std::logic_error("write_campaign_json: no cells slot");
+  std::string text = outer.substr(0, at);
+  text += c.cells.empty() ? slot : "\n \"cells\": [";
+  for (std::size_t i = 0; i < c.cells.size(); ++i) {
+    const SummaryCell& cell = c.cells[i];
     const CellStats& s = cell.s;
     json h = json::array();
     for (int b = 0; b < UlpHistogram::kBins; ++b)
       if (s.hist.bins[std::size_t(b)]) h.push_back({b, s.hist.bins[std::size_t(b)]});
-    cells.push_back({{"method", cell.method}, {"precision", cell.precision}, {"family", cell.family},
-                     {"cases", s.cases}, {"false_miss", s.false_miss}, {"false_hit", s.false_hit},
-                     {"boundary", s.boundary}, {"nan_t", s.nan_t}, {"out_of_range", s.out_of_range},
-                     {"leaks", s.leaks}, {"groups", s.groups}, {"t_error", s.t_error},
-                     {"conservative_miss", s.conservative_miss}, {"compared", s.compared},
-                     {"bits_sum_2^-20", s.bits_sum}, {"ulp_max", s.ulp_max}, {"ulp_histogram", h}});
+    const json one = {{"method", cell.method}, {"precision", cell.precision}, {"family", cell.family},
+                      {"cases", s.cases}, {"false_miss", s.false_miss}, {"false_hit", s.false_hit},
+                      {"boundary", s.boundary}, {"nan_t", s.nan_t}, {"out_of_range", s.out_of_range},
+                      {"leaks", s.leaks}, {"groups", s.groups}, {"t_error", s.t_error},
+                      {"conservative_miss", s.conservative_miss}, {"compared", s.compared},
+                      {"bits_sum_2^-20", s.bits_sum}, {"ulp_max", s.ulp_max}, {"ulp_histogram", h}};
+    text += i == 0 ? "\n  " : ",\n  ";
+    for (char ch : one.dump(1)) {
+      text += ch;
+      if (ch == '\n') text += "  ";
+    }
   }
-  j["cells"] = cells;
-  write_text(path, j.dump(1) + "\n");
+  if (!c.cells.empty()) text += "\n ]";
+  text.append(outer, at + slot.size(), std::string::npos);
+  text += '\n';
+  write_text(path, text);
 }
 
 Campaign read_campaign_json(const std::string& path) {
