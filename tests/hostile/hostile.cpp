@@ -377,12 +377,13 @@ TEST_CASE("hostile: an interrupted campaign resumed gives the uninterrupted camp
   const fs::path d = scratch("resume");
   const std::string bin = std::string(ISECT_BIN_DIR) + "/isect";
   const std::string args = " --cases 3000000 --seed 7 --findings 50 -q";
+  // One worker (about half the rate of two, the same files), so 3M cases outlast the signal.
   const int status = stop_after(spawn(bin, {"fuzz", "box", "--out", (d / "r").string(), "--cases", "3000000", "--seed", "7",
-                                            "--findings", "50", "-q"}),
+                                            "--findings", "50", "--threads", "1", "-q"}),
                                  SIGINT, std::chrono::milliseconds(500))
                          .status;
   REQUIRE(WIFEXITED(status));
-  REQUIRE(WEXITSTATUS(status) == 1);  // if this fails the machine ran 3M cases in 0.7 s: raise --cases
+  REQUIRE(WEXITSTATUS(status) == 1);  // if this fails the machine ran 3M cases on one thread in 0.5 s: raise --cases
   CHECK_THAT(slurp(d / "r" / "campaign.json"), Catch::Contains("\"interrupted\": true"));
   refused(isect("fuzz box --out " + (d / "r").string() + " --resume --seed 8"), {"--seed"});
   const Run res = isect("fuzz box --out " + (d / "r").string() + " --resume -q");
