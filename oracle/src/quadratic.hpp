@@ -183,7 +183,7 @@ ISECT_IV_INLINE Iv operator/(Iv a, Iv b) {
             up(std::max(std::max(p1, p2), std::max(p3, p4)))};
 }
 
-inline Iv sqr(Iv a) {
+ISECT_IV_INLINE Iv sqr(Iv a) {
   if (a.is_point()) return a * a;  // keeps exact squares exact
   double l = std::fabs(a.lo), h = std::fabs(a.hi);
   if (std::isnan(l) || std::isnan(h)) return Iv{l + h, l + h};

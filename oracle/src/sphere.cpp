@@ -49,6 +49,57 @@ Iv intersect(Iv a, Iv b) { return Iv{a.lo > b.lo ? a.lo : b.lo, a.hi < b.hi ? a.
 
 enum class FilterResult { miss, hit, tangent, unsure };
 
+// D = a r^2 - |f x d|^2 again, for a ray whose direction has float32-subnormal components (the
+// tangent rays nudged off by one ulp of a zero component): with d = h + l, l those components and
+// h the rest (disjoint supports, so |d|^2 = |h|^2 + |l|^2), f x d = X + Y with X = f x h, Y = f x l,
+//   D = D(h) + |l|^2 r^2 - 2 X.Y - |Y|^2,
+// and when D(h) encloses to the point [0, 0] (an exact tangent of h, docs/oracle-filter.md,
+// "Sphere filter: subnormal directions"), D lies in the enclosure of the rest, whose terms are of
+// the size of l rather than of d. Otherwise D's enclosure comes back unchanged.
+Iv subnormal_split(Iv fx, Iv fy, Iv fz, const vec3<float>& d, Iv r2, Iv D) {
+  double h[3], l[3];
+  bool any = false;
+  for (int i = 0; i < 3; ++i) {
+    const bool sub = d[i] != 0 && std::fabs(d[i]) < 0x1p-126f;
+    h[i] = sub ? 0.0 : double(d[i]);
+    l[i] = sub ? double(d[i]) : 0.0;
+    any = any || sub;
+  }
+  if (!any) return D;
+  const Iv hx = Iv::point(h[0]), hy = Iv::point(h[1]), hz = Iv::point(h[2]);
+  const Iv xx = fy * hz - fz * hy, xy = fz * hx - fx * hz, xz = fx * hy - fy * hx;
+  const Iv Dh = (hx * hx + hy * hy + hz * hz) * r2 - (sqr(xx) + sqr(xy) + sqr(xz));
+  if (!Dh.is_zero()) return D;
+  const Iv lx = Iv::point(l[0]), ly = Iv::point(l[1]), lz = Iv::point(l[2]);
+  const Iv yx = fy * lz - fz * ly, yy = fz * lx - fx * lz, yz = fx * ly - fy * lx;
+  const Iv xdoty = xx * yx + xy * yy + xz * yz;
+  return (lx * lx + ly * ly + lz * lz) * r2 - (Iv::point(2) * xdoty + (sqr(yx) + sqr(yy) + sqr(yz)));
+}
+
+// cc = |o - c|^2 - r^2 to within a few units of 2^-104 |o - c|^2, where the filter's direct sum
+// loses everything to cancellation (an origin on or near the surface: self-hits, a camera just
+// above a huge ground sphere; docs/oracle-filter.md, "Sphere filter: the near root"): o - c =
+// g + e exactly (TwoSum), g_i^2 = p_i + q_i exactly (Dekker), p_1 + p_2 + p_3 - r^2 = s + e_1 + e_2 +
+// e_3 exactly (TwoSum; r^2 is exact, a float squared), and the small rest in intervals.
+Iv tight_cc(const Ray<float>& ray, const Sphere<float>& s) {
+  double g[3], e[3], p[3], q[3];
+  for (int i = 0; i < 3; ++i) {
+    detail::two_sum(double(ray.o[i]), -double(s.c[i]), g[i], e[i]);
+    detail::two_prod(g[i], g[i], p[i], q[i]);
+  }
+  double s1, e1, s2, e2, s3, e3;
+  detail::two_sum(p[0], p[1], s1, e1);
+  detail::two_sum(s1, p[2], s2, e2);
+  detail::two_sum(s2, -(double(s.r) * double(s.r)), s3, e3);
+  Iv rest = Iv::point(e1) + Iv::point(e2) + Iv::point(e3);
+  for (int i = 0; i < 3; ++i) {
+    const Iv ei = Iv::point(e[i]);
+    rest = rest + Iv::point(q[i]) + (Iv::point(2 * g[i]) * ei + sqr(ei));
+  }
+  if (!std::isfinite(s3)) return Iv{s3, s3};  // an overflow: not finite, the filter gives up
+  return Iv::point(s3) + rest;
+}
+
 // The double-interval filter: certain only for `miss`, an `interior` hit whose t rounds to one
 // float32, and an exact tangent (`tangent`: a boundary hit) strictly inside the range whose t does;
 // every other equality (t == tmin/tmax, a tangent not known exactly) is left to the exact path.
@@ -60,9 +111,15 @@ FilterResult sphere_filter(const Ray<float>& ray, const Sphere<float>& s, unsign
   const Iv a = dx * dx + dy * dy + dz * dz;
   const Iv b = fx * dx + fy * dy + fz * dz;
   const Iv cx = fy * dz - fz * dy, cy = fz * dx - fx * dz, cz = fx * dy - fy * dx;
-  const Iv D = a * sqr(r) - (sqr(cx) + sqr(cy) + sqr(cz));
+  const Iv r2 = sqr(r);
+  Iv D = a * r2 - (sqr(cx) + sqr(cy) + sqr(cz));
   if (!D.finite() || !a.certainly_pos()) return FilterResult::unsure;
   if (D.certainly_neg()) return FilterResult::miss;
+  if (!D.is_zero() && !D.certainly_pos()) {
+    D = subnormal_split(fx, fy, fz, ray.d, r2, D);
+    if (!D.finite()) return FilterResult::unsure;
+    if (D.certainly_neg()) return FilterResult::miss;
+  }
   if (D.is_zero()) {
     // [0, 0] only comes from exact operations (a stepped end is never 0), so D = 0 exactly: a
     // tangent, the one root -b / a, a boundary hit when in [tmin, tmax] (as on the exact path).
@@ -77,38 +134,42 @@ FilterResult sphere_filter(const Ray<float>& ray, const Sphere<float>& s, unsign
     return FilterResult::tangent;
   }
   if (!D.certainly_pos()) return FilterResult::unsure;
-  const Iv cc = sqr(fx) + sqr(fy) + sqr(fz) - sqr(r);
   const Iv sq = detail::sqrt_iv(D);
-  // Both the direct formula and the cancellation-free one enclose each root: keep the overlap.
-  Iv r1 = (-b - sq) / a, r2 = (-b + sq) / a;
-  if (b.certainly_pos()) {
-    Iv q = -(b + sq);
-    r2 = intersect(r2, cc / q);
-  } else if (b.certainly_neg()) {
-    Iv q = sq - b;
-    r1 = intersect(r1, cc / q);
-  }
-  if (!r1.finite() || !r2.finite() || r1.lo > r1.hi || r2.lo > r2.hi) return FilterResult::unsure;
   const double tmin = ray.tmin, tmax = ray.tmax;
-  Iv t;
-  if (r1.hi < tmin) {
-    if (r2.hi < tmin) return FilterResult::miss;
-    if (!(r2.lo > tmin)) return FilterResult::unsure;
-    if (gt_tmax(r2, tmax)) return FilterResult::miss;
-    if (!lt_tmax(r2, tmax)) return FilterResult::unsure;
-    t = r2;
-  } else if (r1.lo > tmin) {
-    if (gt_tmax(r1, tmax)) return FilterResult::miss;
-    if (!lt_tmax(r1, tmax)) return FilterResult::unsure;
-    t = r1;
-  } else {
-    return FilterResult::unsure;
-  }
-  if (need & kT32) {
-    if (!detail::one_f32(t)) return FilterResult::unsure;
-    *t32 = static_cast<float>(t.lo);
-  }
-  return FilterResult::hit;
+  // The first root in range from an enclosure of cc. Both the direct formula and the
+  // cancellation-free one enclose each root: keep the overlap. The larger root only when the
+  // smaller is certainly below tmin.
+  auto decide = [&](Iv cc) {
+    Iv r1 = (-b - sq) / a;
+    if (b.certainly_neg()) r1 = intersect(r1, cc / (sq - b));
+    if (!r1.finite() || r1.lo > r1.hi) return FilterResult::unsure;
+    Iv t;
+    if (r1.hi < tmin) {
+      Iv r2 = (-b + sq) / a;
+      if (b.certainly_pos()) r2 = intersect(r2, cc / -(b + sq));
+      if (!r2.finite() || r2.lo > r2.hi) return FilterResult::unsure;
+      if (r2.hi < tmin) return FilterResult::miss;
+      if (!(r2.lo > tmin)) return FilterResult::unsure;
+      if (gt_tmax(r2, tmax)) return FilterResult::miss;
+      if (!lt_tmax(r2, tmax)) return FilterResult::unsure;
+      t = r2;
+    } else if (r1.lo > tmin) {
+      if (gt_tmax(r1, tmax)) return FilterResult::miss;
+      if (!lt_tmax(r1, tmax)) return FilterResult::unsure;
+      t = r1;
+    } else {
+      return FilterResult::unsure;
+    }
+    if (need & kT32) {
+      if (!detail::one_f32(t)) return FilterResult::unsure;
+      *t32 = static_cast<float>(t.lo);
+    }
+    return FilterResult::hit;
+  };
+  const FilterResult first = decide(sqr(fx) + sqr(fy) + sqr(fz) - r2);
+  // Only the cancellation-free root uses cc: a second try with the tight cc when b has a sign.
+  if (first != FilterResult::unsure || !(b.certainly_pos() || b.certainly_neg())) return first;
+  return decide(tight_cc(ray, s));
 }
 
 // The exact stage: a, b, cc and D = b^2 - a cc as exact expansions of doubles (expansion.hpp; the

@@ -13,7 +13,9 @@
 #include <string>
 
 #include "isect/casefile.hpp"
+#include "isect/fuzz/generators.hpp"
 #include "isect/oracle.hpp"
+#include "isect/oracle_families.hpp"
 
 using namespace isect;
 using isect::oracle::Answer;
@@ -396,4 +398,94 @@ TEST_CASE("sphere: near-tangent rays with a discriminant within rounding of zero
   }
   CHECK(found_neg >= 40);
   CHECK(found_pos >= 40);
+}
+
+// The filter's answer for one call, and whether it came without exact arithmetic.
+struct Filtered {
+  Answer a;
+  bool by_filter;
+};
+Filtered filtered_t32(const Ray<float>& r, const Sphere<float>& s) {
+  oracle::reset_stats();
+  const Answer a = oracle::sphere(r, s, oracle::kT32);
+  const oracle::Stats st = oracle::stats();
+  return {a, st.exact_stage == 0 && st.fallbacks == 0};
+}
+
+// docs/oracle-filter.md, "Sphere filter: subnormal directions": a ray x = -1 along y, tangent to
+// the unit sphere, whose direction gets an x component L = 0x1.fffffp-127 (a float32 subnormal,
+// the largest multiple of 4 ulps below 2^-126), from o = (-1, e, 0) with e = -+0.75 L:
+// D = L^2 - 2 e L - e^2 L^2 (exactly), 2.5 L^2 > 0 (a hit at t = (1.75 - sqrt 2.5) L) or -0.5 L^2 < 0
+// (a miss). The direct D's enclosure is 2^-52 wide and straddles 0; the split decides both, and
+// with X.Y counted once (not twice) both answers would be wrong.
+TEST_CASE("sphere: a tangent ray turned by a subnormal direction component is decided by the filter",
+          "[sphere][margin]") {
+  const float L = 0x1.fffffp-127f;
+  const Sphere<float> s{{0, 0, 0}, 1};
+  for (float e : {-0.75f * L, 0.75f * L}) {
+    REQUIRE(e == std::ldexp(std::ldexp(double(L), 149) * 0.75 * (e < 0 ? -1 : 1), -149));  // exact
+    const Ray<float> ray{{-1, e, 0}, {L, 1, 0}, 0.0f, kInf};
+    const Answer x = oracle::sphere_exact(ray, s);
+    REQUIRE(x.cls == (e < 0 ? Class::interior : Class::miss));
+    const Filtered f = filtered_t32(ray, s);
+    INFO(std::hexfloat << "e " << e << " exact t " << x.t32 << " filter t " << f.a.t32);
+    CHECK(f.by_filter);
+    check_same(f.a, x);
+    if (e < 0) CHECK(std::fabs(double(x.t32) / L - (1.75 - std::sqrt(2.5))) < 1e-5);
+  }
+}
+
+// docs/oracle-filter.md, "Sphere filter: the near root": a ray straight down onto the top of a
+// sphere of radius R = 2^23 + 1 centred at (0, -R, 0) from height h = 3 2^-40, whose o - c = R + h
+// rounds to R (TwoSum's error e = h): cc = 2 R h + h^2 (from the 2 g e term alone), and the hit is
+// at t = h exactly. The direct cc's enclosure straddles 0; the tight one gives h, and without the
+// factor 2 it would give h / 2.
+TEST_CASE("sphere: an origin just above a huge sphere, o - c inexact, is decided by the filter", "[sphere][margin]") {
+  const float R = 8388609.0f, h = 0x3p-40f;
+  const Sphere<float> s{{0, -R, 0}, R};
+  REQUIRE(double(h) - double(-R) == double(R));  // o - c rounds: the TwoSum error is h
+  const Ray<float> ray{{0, h, 0}, {0, -1, 0}, 0.0f, kInf};
+  const Answer x = oracle::sphere_exact(ray, s);
+  REQUIRE(x.cls == Class::interior);
+  REQUIRE(x.t32 == h);
+  const Filtered f = filtered_t32(ray, s);
+  CHECK(f.by_filter);
+  check_same(f.a, x);
+}
+
+// Issue 15's target: the filter alone (no exact stage, no GMP) decides at least 90% of every sphere
+// family asked for t32, the benchmark's (`isect bench oracle`) and the campaigns' (`isect fuzz
+// sphere`), and every answer is the exact path's.
+TEST_CASE("sphere: the filter decides at least 90% of every family, as the exact path does", "[sphere][rate]") {
+  const int n = 3000;
+  auto run = [&](const std::string& name, auto&& make) {
+    int undecided = 0;
+    for (int i = 0; i < n; ++i) {
+      Ray<float> r;
+      Sphere<float> s;
+      make(i, r, s);
+      const Filtered f = filtered_t32(r, s);
+      const Answer x = oracle::sphere_exact(r, s);
+      INFO(name << " case " << i);
+      check_same(f.a, x);
+      undecided += f.by_filter ? 0 : 1;
+    }
+    INFO(name << ": " << undecided << " of " << n << " past the filter");
+    CHECK(undecided <= n / 10);
+  };
+  for (const std::string fam : {"random", "grazing", "tangent"}) {
+    const auto cases = oracle::make_sphere_cases(fam, std::size_t(n), 1);
+    run("bench " + fam, [&](int i, Ray<float>& r, Sphere<float>& s) {
+      r = cases[std::size_t(i)].ray;
+      s = cases[std::size_t(i)].sphere;
+    });
+  }
+  const auto& names = fuzz::family_names(Primitive::sphere);
+  for (int fi = 0; fi < int(names.size()); ++fi)
+    run("campaign " + names[std::size_t(fi)], [&](int i, Ray<float>& r, Sphere<float>& s) {
+      fuzz::SphereCase c;
+      fuzz::generate(fi, 1, std::uint64_t(i), c);
+      r = c.ray;
+      s = c.sphere;
+    });
 }
