@@ -49,6 +49,83 @@ Iv intersect(Iv a, Iv b) { return Iv{a.lo > b.lo ? a.lo : b.lo, a.hi < b.hi ? a.
 
 enum class FilterResult { miss, hit, tangent, unsure };
 
+// The bounded-error stage (docs/oracle-filter.md, "Sphere filter: the bounded-error stage"): the
+// same quantities in plain double arithmetic, each with a bound on its error written in u = 2^-53
+// (the constants exceed the proven ones, which covers the rounding of the bounds' own
+// evaluation), for inputs of moderate magnitude and tmin >= 0. Certain only for: a miss moving away
+// from outside (b > 0, cc > 0), a miss by D < 0, and an interior hit from outside (b < 0, cc > 0,
+// D > 0: the near root cc / (sqrt D - b)) or from inside (cc < 0: the far root) strictly inside
+// (tmin, tmax) whose enclosure rounds to one float32. Everything else goes to the interval filter.
+bool moderate(float x) { return x == 0 || (std::fabs(x) >= 0x1p-40f && std::fabs(x) <= 0x1p40f); }
+
+FilterResult sphere_bounded(const Ray<float>& ray, const Sphere<float>& s, unsigned need, float* t32) {
+  constexpr double u = 0x1p-53;
+  // The bounds' constants: above the proven 4u, 5u, 2u, 3u, 3u and 3u (plus O(u^2); docs/oracle-filter.md).
+  constexpr double kB = 5 * u, kQ = 7 * u, kA = 3 * u, kC = 5 * u, kS = 5 * u, kT = 6 * u;
+  bool ok = ray.tmin >= 0 && s.r >= 0x1p-40f && s.r <= 0x1p40f;
+  for (int i = 0; i < 3; ++i) ok = ok && moderate(ray.o[i]) && moderate(ray.d[i]) && moderate(s.c[i]);
+  if (!ok) return FilterResult::unsure;
+  const double fx = double(ray.o.x) - double(s.c.x), fy = double(ray.o.y) - double(s.c.y),
+               fz = double(ray.o.z) - double(s.c.z);
+  const double dx = ray.d.x, dy = ray.d.y, dz = ray.d.z, r2 = double(s.r) * double(s.r);
+  const double bx = fx * dx, by = fy * dy, bz = fz * dz;
+  const double b = bx + by + bz;
+  const double eb = kB * (std::fabs(bx) + std::fabs(by) + std::fabs(bz));
+  const double Q = fx * fx + fy * fy + fz * fz;
+  const double cc = Q - r2;
+  const double ecc = kQ * Q + u * std::fabs(cc);
+  const bool outside = cc - ecc > 0, inside = cc + ecc < 0;
+  const bool toward = b + eb < 0, away = b - eb > 0;
+  if (outside && away) return FilterResult::miss;  // both roots negative (or none): below tmin >= 0
+  if (!(outside && toward) && !(inside && (toward || away))) return FilterResult::unsure;
+  const double a = dx * dx + dy * dy + dz * dz;  // squares of floats: exact
+  const double ea = kA * a;
+  const double p1 = fy * dz, p2 = fz * dy, p3 = fz * dx, p4 = fx * dz, p5 = fx * dy, p6 = fy * dx;
+  const double cx = p1 - p2, cy = p3 - p4, cz = p5 - p6;
+  const double ex = kC * (std::fabs(p1) + std::fabs(p2)), ey = kC * (std::fabs(p3) + std::fabs(p4)),
+               ez = kC * (std::fabs(p5) + std::fabs(p6));
+  const double S = cx * cx + cy * cy + cz * cz;
+  const double T = a * r2;
+  const double D = T - S;
+  const double eS = kS * S + 1.01 * (ex * (2 * std::fabs(cx) + ex) + ey * (2 * std::fabs(cy) + ey) +
+                                        ez * (2 * std::fabs(cz) + ez));
+  const double eD = u * std::fabs(D) + kT * T + eS;
+  if (D + eD < 0) return FilterResult::miss;
+  if (!(D - eD > 0)) return FilterResult::unsure;
+  const double sq = std::sqrt(D);
+  const double es = 1.01 * eD / sq + 2 * u * sq;
+  // t = num / den with |num~ - num| <= en, |den~ - den| <= ed, den~ - ed > 0:
+  // |num~ / den~ - num / den| <= (en + |num~ / den~| ed) / (den~ - ed).
+  double num, en, den, ed;
+  if (outside || away) {  // outside and toward: cc / (sqrt D - b); inside, away: -cc / (b + sqrt D)
+    num = outside ? cc : -cc;
+    en = ecc;
+    den = outside ? sq - b : b + sq;
+    ed = es + eb + 2 * u * den;
+  } else {  // inside, toward: (sqrt D - b) / a
+    num = sq - b;
+    en = es + eb + 2 * u * num;
+    den = a;
+    ed = ea;
+  }
+  const double gap = den - ed;
+  if (!(gap > 0)) return FilterResult::unsure;
+  const double t = num / den;
+  const double et = 1.01 * (en + std::fabs(t) * ed) / gap + 2 * u * std::fabs(t);
+  const double lo = detail::down(t - et), hi = detail::up(t + et);
+  if (!(lo > ray.tmin)) return FilterResult::unsure;
+  if (!std::isinf(ray.tmax)) {
+    // Beyond tmax: outside, the near root (so both); inside, the far one (the near one is < 0).
+    if (lo > ray.tmax) return FilterResult::miss;
+    if (!(hi < ray.tmax)) return FilterResult::unsure;
+  }
+  if (need & kT32) {
+    if (!detail::one_f32(Iv{lo, hi})) return FilterResult::unsure;
+    *t32 = static_cast<float>(lo);
+  }
+  return FilterResult::hit;
+}
+
 // D = a r^2 - |f x d|^2 again, for a ray whose direction has float32-subnormal components (the
 // tangent rays nudged off by one ulp of a zero component): with d = h + l, l those components and
 // h the rest (disjoint supports, so |d|^2 = |h|^2 + |l|^2), f x d = X + Y with X = f x h, Y = f x l,
@@ -370,7 +447,8 @@ Answer sphere(const Ray<float>& ray, const Sphere<float>& s, unsigned need) {
   }
   if (!(need & kF64)) {
     float t32 = 0;
-    const FilterResult r = sphere_filter(ray, s, need, &t32);
+    FilterResult r = sphere_bounded(ray, s, need, &t32);
+    if (r == FilterResult::unsure) r = sphere_filter(ray, s, need, &t32);
     switch (r) {
       case FilterResult::miss: {
         Answer a = make(Class::miss);

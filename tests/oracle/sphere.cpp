@@ -489,3 +489,110 @@ TEST_CASE("sphere: the filter decides at least 90% of every family, as the exact
       s = c.sphere;
     });
 }
+
+// The bounded-error stage (docs/oracle-filter.md, "Sphere filter: the bounded-error stage") where
+// its error bounds matter: origins within 2^-8..2^-60 (relative) of the surface, outside or inside
+// (cc cancels), rays within as much of a tangent (D cancels), far spheres (f x d cancels), rays
+// nearly perpendicular to o - c (b cancels), near the surface and tangential (both), with t at all scales and tmax sometimes just around
+// the hit. Every answer must be the exact path's; the stage must decide a good share of each kind
+// (so the cases test it, not the interval filter behind it).
+TEST_CASE("sphere: the bounded-error stage equals the exact path where its bounds are tight", "[sphere][margin]") {
+  std::mt19937_64 g(0x5F3u);
+  std::uniform_real_distribution<double> U(-1, 1), P(0, 1);
+  auto unit = [&] {
+    for (;;) {
+      const glm::dvec3 v(U(g), U(g), U(g));
+      const double l = glm::length(v);
+      if (l > 0.1 && l < 1) return v / l;
+    }
+  };
+  auto f3 = [](glm::dvec3 v) { return vec3<float>(float(v.x), float(v.y), float(v.z)); };
+  const char* kinds[] = {"near surface, outside", "near surface, inside", "near tangent", "far", "b near 0",
+                         "near surface, tangential", "far, near tangent"};
+  for (int kind = 0; kind < 7; ++kind) {
+    int decided = 0, hits = 0;
+    const int n = 6000;
+    for (int i = 0; i < n; ++i) {
+      const glm::dvec3 c(U(g), U(g), U(g));
+      const double r = std::ldexp(1.0 + P(g), int(g() % 8) - 4);
+      const double eps = std::ldexp(1.0 + P(g), -int(8 + g() % 53));
+      const glm::dvec3 nrm = unit();
+      Sphere<float> s{f3(c), float(r)};
+      glm::dvec3 o, d;
+      if (kind == 0 || kind == 1) {
+        o = glm::dvec3(s.c) + double(s.r) * (1 + (kind == 0 ? eps : -eps)) * nrm;
+        d = kind == 0 ? -nrm + 0.9 * unit() : unit();
+      } else if (kind == 2) {
+        const glm::dvec3 dir = unit(), side = glm::normalize(glm::cross(dir, unit()));
+        const glm::dvec3 target = glm::dvec3(s.c) + double(s.r) * (1 + (g() % 2 ? eps : -eps)) * side;
+        o = target - (2 + 3 * P(g)) * r * dir;
+        d = dir;
+      } else if (kind == 3) {
+        s.c = f3(std::pow(10.0, 3 + 4 * P(g)) * nrm);
+        s.r = float(std::pow(10.0, -2 + 2 * P(g)));
+        o = glm::dvec3(U(g), U(g), U(g));
+        d = glm::dvec3(s.c) + 1.2 * double(s.r) * glm::dvec3(U(g), U(g), U(g)) - o;
+      } else if (kind == 6) {
+        // A float ray past a far centre, and r the float nearest its distance from the line (in
+        // long double, good to ~2^-34 here) or one float off: D is within ~2^-23 of a r^2, below
+        // the cross products' rounding (|o - c| / r ~ 2^20..2^30 times u).
+        s.c = f3(std::pow(10.0, 3 + 4 * P(g)) * nrm);
+        o = glm::dvec3(f3(glm::dvec3(U(g), U(g), U(g))));
+        const glm::dvec3 side = glm::normalize(glm::cross(glm::dvec3(s.c) - o, unit()));
+        d = glm::dvec3(f3(glm::dvec3(s.c) + std::pow(10.0, -2 + 2 * P(g)) * side - o));
+        long double F[3], Dv[3];
+        for (int k = 0; k < 3; ++k) {
+          F[k] = (long double)o[k] - (long double)s.c[k];
+          Dv[k] = (long double)d[k];
+        }
+        const long double X = F[1] * Dv[2] - F[2] * Dv[1], Y = F[2] * Dv[0] - F[0] * Dv[2],
+                          Z = F[0] * Dv[1] - F[1] * Dv[0];
+        const long double dist = std::sqrt((X * X + Y * Y + Z * Z) / (Dv[0] * Dv[0] + Dv[1] * Dv[1] + Dv[2] * Dv[2]));
+        s.r = float(dist);
+        const int k = int(g() % 3);
+        if (k) s.r = std::nextafter(s.r, k == 1 ? 0.0f : kInf);
+      } else if (kind == 4) {
+        o = glm::dvec3(s.c) + (1.5 + P(g)) * r * nrm;
+        d = glm::normalize(glm::cross(nrm, unit())) + eps * U(g) * nrm;
+      } else {
+        o = glm::dvec3(s.c) + double(s.r) * (1 + eps * U(g)) * nrm;
+        d = glm::normalize(glm::cross(nrm, unit())) + std::ldexp(U(g), -int(g() % 40)) * nrm;
+      }
+      Ray<float> ray{f3(o), f3(d), 0.0f, kInf};
+      if (g() % 4 == 0) ray.tmin = float(std::ldexp(P(g), -int(g() % 30)));
+      const Answer x = oracle::sphere_exact(ray, s);
+      if (x.hit() && g() % 3 == 0) {  // tmax next to the hit: on it, one float below or above
+        const int k = int(g() % 3);
+        ray.tmax = k == 0 ? x.t32 : k == 1 ? std::nextafter(x.t32, 0.0f) : std::nextafter(x.t32, kInf);
+      }
+      const Answer e = oracle::sphere_exact(ray, s);
+      const Filtered f = filtered_t32(ray, s);
+      INFO(kinds[kind] << " case " << i << std::hexfloat << ": o " << ray.o.x << " " << ray.o.y << " " << ray.o.z
+                       << " d " << ray.d.x << " " << ray.d.y << " " << ray.d.z << " tmin " << ray.tmin << " tmax "
+                       << ray.tmax << " c " << s.c.x << " " << s.c.y << " " << s.c.z << " r " << s.r);
+      check_same(f.a, e);
+      CHECK(oracle::sphere(ray, s, oracle::kClassOnly).cls == e.cls);
+      decided += f.by_filter ? 1 : 0;
+      hits += e.hit() ? 1 : 0;
+    }
+    INFO(kinds[kind] << ": " << decided << " decided by the filters, " << hits << " hits of " << n);
+    CHECK(decided > n / 2);
+  }
+}
+
+// The bounded-error stage's domain: with tmin < 0 a ray leaving an outside origin can hit behind it
+// (t = -3 here, then -1), which the stage's "outside and away: both roots below tmin >= 0" would call a
+// miss; inside, the near root (t = -1) is in range too.
+TEST_CASE("sphere: a negative tmin takes hits behind the origin", "[sphere][margin]") {
+  const Sphere<float> s{{0, 0, 0}, 1};
+  const Ray<float> out{{2, 0, 0}, {1, 0, 0}, -10.0f, kInf};
+  const Answer a = oracle::sphere(out, s, oracle::kT32);
+  CHECK(a.cls == Class::interior);
+  CHECK(a.t32 == -3.0f);
+  const Ray<float> in{{0, 0, 0}, {1, 0, 0}, -10.0f, kInf};
+  const Answer b = oracle::sphere(in, s, oracle::kT32);
+  CHECK(b.cls == Class::interior);
+  CHECK(b.t32 == -1.0f);
+  check_same(a, oracle::sphere_exact(out, s));
+  check_same(b, oracle::sphere_exact(in, s));
+}
