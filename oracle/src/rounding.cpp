@@ -1,5 +1,7 @@
 #include "rounding.hpp"
 
+#include <cmath>
+
 namespace isect::oracle::detail {
 namespace {
 
@@ -50,7 +52,15 @@ float round_to_f32(mpfr_srcptr x) {
 double round_to_f64(mpfr_srcptr x) {
   return round_fmt(53, -1073, 1024, [&](mpfr_ptr r) { return mpfr_set(r, x, MPFR_RNDN); });
 }
-bool same_f32(mpfr_srcptr lo, mpfr_srcptr hi) { return round_to_f32(lo) == round_to_f32(hi); }
-bool same_f64(mpfr_srcptr lo, mpfr_srcptr hi) { return round_to_f64(lo) == round_to_f64(hi); }
+// The same bits: -0 and +0 compare equal, but an enclosure with ends of both signs does not yet
+// know the value's sign.
+bool same_f32(mpfr_srcptr lo, mpfr_srcptr hi) {
+  const float a = round_to_f32(lo), b = round_to_f32(hi);
+  return a == b && std::signbit(a) == std::signbit(b);
+}
+bool same_f64(mpfr_srcptr lo, mpfr_srcptr hi) {
+  const double a = round_to_f64(lo), b = round_to_f64(hi);
+  return a == b && std::signbit(a) == std::signbit(b);
+}
 
 }  // namespace isect::oracle::detail
