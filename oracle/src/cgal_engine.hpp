@@ -12,13 +12,14 @@ namespace isect::oracle::detail {
 // The validity rule shared by every triangle/box path (filter, exact, engines): every input finite
 // except tmax, which may be +inf (an unbounded ray) but not NaN or -inf; and a non-zero direction.
 // tmin > tmax is valid input with an empty range (a miss).
-inline bool finite3(const vec3<float>& v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
+// Without a branch per value (they cost the triangle filter a fifth of its time): x - x is +0 for
+// a finite x and NaN for an infinity or a NaN, and a sum with a NaN is NaN.
+inline float nonfinite_probe(const vec3<float>& v) { return ((v.x - v.x) + (v.y - v.y)) + (v.z - v.z); }
+inline bool finite3(const vec3<float>& v) { return nonfinite_probe(v) == 0; }
 inline bool valid_ray_input(const Ray<float>& r) {
-  if (!finite3(r.o) || !finite3(r.d) || !std::isfinite(r.tmin)) return false;
-  if (std::isnan(r.tmax) || r.tmax == -INFINITY) return false;
-  return !(r.d.x == 0.0f && r.d.y == 0.0f && r.d.z == 0.0f);
+  const float probe = (nonfinite_probe(r.o) + nonfinite_probe(r.d)) + (r.tmin - r.tmin);
+  const bool nonzero_d = (r.d.x != 0.0f) | (r.d.y != 0.0f) | (r.d.z != 0.0f);
+  return (probe == 0) & (r.tmax == r.tmax) & (r.tmax != -INFINITY) & nonzero_d;
 }
 
 // The exact paths (CGAL exact predicates on the float inputs, GMP integers and rationals for t and

@@ -13,6 +13,9 @@ namespace isect::oracle::detail {
 bool triangle_filter_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans);
 bool triangle_grid_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans);
 bool triangle_exact_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans);
+// The compensated rounding of t alone (double arithmetic with a proven bound, no expansion),
+// after the filter proved an interior hit (need without kUV32 and kF64); not an exact-stage answer.
+bool triangle_compensated_t_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans);
 // The exact stage's rounding of t alone, after a filter form proved an interior hit (need without
 // kUV32 and kF64); counted as an exact-stage answer.
 bool triangle_exact_t_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans);

@@ -17,6 +17,9 @@
 // The GMP path (cgal.cpp) runs only when the exact stage cannot (an expansion outgrew its capacity,
 // or a result lies beyond the float range) and counts a fallback.
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
 
 #include "cgal_engine.hpp"
 #include "expansion.hpp"
@@ -29,6 +32,8 @@ namespace isect::oracle {
 namespace {
 
 using detail::err_coeff;
+using detail::two_prod;
+using detail::two_sum;
 using detail::quotient;
 using detail::rounds_to_one_float;
 
@@ -112,6 +117,17 @@ struct Verdicts {
   bool miss, degenerate, interior;
   double s;  // sign(den) when certain
 };
+// The sign test of T - m den for a finite double m, den's sign s folded in: r certainly positive
+// when r > e, certainly negative when r < -e (9 roundings per monomial, the last one free: c_8;
+// P = P(T) + |m| P(den)). The range tests (m = tmin, tmax) and the rounding of t (m = the
+// midpoints around a float, t_by_midpoints) are this one test.
+struct SignTest {
+  double r, e;
+};
+[[gnu::always_inline]] inline SignTest t_versus(const Quantities& q, double s, double m) {
+  const double er = err_coeff(8);
+  return {s * (q.T - m * q.den), er * (q.pT + std::fabs(m) * q.pden)};
+}
 [[gnu::always_inline]] inline Verdicts verdicts(const Quantities& q, const Ray<float>& ray) {
   Verdicts v;
   const double den = q.den, pden = q.pden, T = q.T, pT = q.pT;
@@ -123,11 +139,10 @@ struct Verdicts {
   const double ea = ew * q.pa, eb = ew * q.pb, ec = ew * q.pc;
   const bool out = (sa < -ea) | (sb < -eb) | (sc < -ec);  // outside the closed triangle
   const bool in = (sa > ea) & (sb > eb) & (sc > ec);
-  const double er = err_coeff(8);
   const bool bounded = std::isfinite(ray.tmax);
-  const double tmin = ray.tmin, tmax = bounded ? double(ray.tmax) : 0.0;  // 0: no product with inf
-  const double r0 = s * (T - tmin * den), e0 = er * (pT + std::fabs(tmin) * pden);
-  const double r1 = s * (T - tmax * den), e1 = er * (pT + std::fabs(tmax) * pden);
+  const double tmax = bounded ? double(ray.tmax) : 0.0;  // 0: no product with inf
+  const SignTest lo = t_versus(q, s, ray.tmin), hi = t_versus(q, s, tmax);
+  const double r0 = lo.r, e0 = lo.e, r1 = hi.r, e1 = hi.e;
   const bool after_tmin = r0 > e0, before_tmax = !bounded | (r1 < -e1);
   const bool outside_range = (r0 < -e0) | (bounded & (r1 > e1));
   // den = 0 (parallel or no area): T = det(a-o, b-o, c-o) = A.n certainly non-zero needs n != 0,
@@ -147,9 +162,31 @@ Verdict verdict_of(const Verdicts& v) {
                                : v.interior ? Verdict::certain_interior : Verdict::doubt;
 }
 
+// t of a certain interior hit by the midpoints around f = float(fl(T / den)): t strictly between
+// the midpoints of f and its two float neighbours rounds to f, and t < m is the certain sign of
+// T - m den < 0 (den > 0 folded): two sign tests of t_versus, one division, no enclosure
+// (docs/oracle-filter.md, "Triangle", step 5). Not for f = 0 (the sign of a tiny t) or at FLT_MAX.
+[[gnu::always_inline]] inline bool t_by_midpoints(const Quantities& q, double s, float& t32) {
+  const float f = static_cast<float>(q.T / q.den);
+  std::uint32_t b;
+  std::memcpy(&b, &f, 4);
+  const std::uint32_t away = b + 1, toward = b - 1;  // |f| one ulp up, one down (f != 0, finite)
+  float fa, ft;
+  std::memcpy(&fa, &away, 4);
+  std::memcpy(&ft, &toward, 4);
+  // Each midpoint is exact in double (25 significant bits); ma is away from zero, mt towards it.
+  const double ma = (double(f) + double(fa)) * 0.5, mt = (double(f) + double(ft)) * 0.5;
+  const SignTest ra = t_versus(q, s, ma), rt = t_versus(q, s, mt);
+  const bool positive = f > 0;
+  // f > 0: mt < t < ma, i.e. T - ma den < 0 < T - mt den; f < 0 the other way round.
+  const bool inside = positive ? (ra.r < -ra.e) & (rt.r > rt.e) : (ra.r > ra.e) & (rt.r < -rt.e);
+  t32 = f;
+  return inside & (f != 0) & (std::fabs(f) < std::numeric_limits<float>::max());
+}
+
 // The answer of the filter: a certain miss or degenerate as it is, a certain interior hit when the
-// asked-for quotients' enclosures (signs folded in; T's takes all 8 roundings, den's and the
-// weights' 7) round to one float32 each.
+// asked-for quotients round to one float32 each: t by its midpoints, else (and u, v) by the
+// quotients' enclosures (signs folded in; T's takes all 8 roundings, den's and the weights' 7).
 [[gnu::always_inline]] inline bool filter_answer(const Quantities& q, const Verdicts& v, unsigned need, Answer& ans) {
   if (need & kF64) return false;  // its enclosures are several double ulps wide: never one double
   if (v.miss | v.degenerate) {
@@ -158,7 +195,9 @@ Verdict verdict_of(const Verdicts& v) {
   }
   if (!v.interior) return false;
   const double s = v.s, den = s * q.den, eden = err_coeff(7) * q.pden;
-  if ((need & kT32) && !rounds_to_one_float(quotient(s * q.T, err_coeff(8) * q.pT, den, eden), ans.t32)) return false;
+  if ((need & kT32) && !t_by_midpoints(q, s, ans.t32) &&
+      !rounds_to_one_float(quotient(s * q.T, err_coeff(8) * q.pT, den, eden), ans.t32))
+    return false;
   if ((need & kUV32) && !(rounds_to_one_float(quotient(s * q.wb, err_coeff(7) * q.pb, den, eden), ans.u32) &&
                           rounds_to_one_float(quotient(s * q.wc, err_coeff(7) * q.pc, den, eden), ans.v32)))
     return false;
@@ -353,6 +392,92 @@ template <int N> bool exact_t32(const Ray<float>& ray, const Triangle<float>& tr
   return detail::round_quotient_f32(dot(A, n), dot_float(ray.d, n), t32);
 }
 
+// The compensated t stage, for certain interior hits whose t the filter could not round (nearly
+// parallel rays: den tiny next to its magnitude sum). With exact leaves A, e1, e2, the quantity
+// r(m) = T - m den = sum_i (A_i - m d_i) n_i is exactly a sum of 48 doubles: each n_i is four
+// (two_prod of the leaves), m d_i is exact (25 + 24 significant bits), and each product of those
+// with a part of n_i is two (two_prod). Summed by Sum2 (Ogita, Rump, Oishi 2005), the result
+// has |res - r| <= u |r| + gamma(47)^2 S, S the sum of the 48 magnitudes, so res beyond
+// 2^-94 fl(S) proves r's sign (docs/oracle-filter.md, "Triangle, t compensated"); t is then
+// placed between the midpoints around a float as in t_by_midpoints. 0: not proven.
+constexpr int kCompensatedTerms = 48;
+constexpr double kCompensatedBound = 0x1p-94;  // >= gamma(47)^2 (1 - gamma(47))^-1 (1 + u) = 2209.3 u^2
+int compensated_sign(const double A[3], const float d[3], const double n[3][4], double m) {
+  double pi = 0, sigma = 0, mag = 0;
+  auto add = [&](double y) {
+    double e;
+    two_sum(pi, y, pi, e);
+    sigma += e;
+    mag += std::fabs(y);
+  };
+  for (int i = 0; i < 3; ++i) {
+    const double md = -(m * double(d[i]));  // exact
+    for (int k = 0; k < 4; ++k) {
+      double p, e;
+      two_prod(A[i], n[i][k], p, e);
+      add(p);
+      add(e);
+      two_prod(md, n[i][k], p, e);
+      add(p);
+      add(e);
+    }
+  }
+  const double res = pi + sigma, bound = kCompensatedBound * mag;
+  return res > bound ? 1 : res < -bound ? -1 : 0;
+}
+bool compensated_t(const Ray<float>& ray, const Triangle<float>& tri, double s, float f, float& t32) {
+  // The leaves, each checked exact (the error of two_sum zero).
+  double A[3], e1[3], e2[3];
+  bool exact = true;
+  for (int i = 0; i < 3; ++i) {
+    double e;
+    two_sum(tri.a[i], -double(ray.o[i]), A[i], e);
+    exact &= e == 0;
+    two_sum(tri.b[i], -double(tri.a[i]), e1[i], e);
+    exact &= e == 0;
+    two_sum(tri.c[i], -double(tri.a[i]), e2[i], e);
+    exact &= e == 0;
+  }
+  if (!exact) return false;
+  double n[3][4];  // n_i = n[i][0] + n[i][1] + n[i][2] + n[i][3], exactly
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    two_prod(e1[j], e2[k], n[i][0], n[i][1]);
+    two_prod(-e1[k], e2[j], n[i][2], n[i][3]);
+  }
+  const float d[3] = {ray.d.x, ray.d.y, ray.d.z};
+  // Sign of t - m: s sign(T - m den), den's sign s proven by the filter. A wrong first guess
+  // moves by one float (the filter's t is within a few floats); anything else is left over.
+  for (int step = 0; step < 4; ++step) {
+    if (f == 0 || !(std::fabs(f) < std::numeric_limits<float>::max())) return false;
+    const float below = std::nextafter(f, -std::numeric_limits<float>::infinity());
+    const float above = std::nextafter(f, std::numeric_limits<float>::infinity());
+    const int lo = int(s) * compensated_sign(A, d, n, (double(f) + double(below)) * 0.5);
+    if (lo == 0) return false;
+    if (lo < 0) {  // t below the lower midpoint
+      f = below;
+      continue;
+    }
+    const int hi = int(s) * compensated_sign(A, d, n, (double(f) + double(above)) * 0.5);
+    if (hi == 0) return false;
+    if (hi > 0) {  // t above the upper midpoint
+      f = above;
+      continue;
+    }
+    t32 = f;
+    return true;
+  }
+  return false;
+}
+// t alone by the compensated stage when the filter proved an interior hit and only kT32 is asked.
+bool compensated_t_answer(const Ray<float>& ray, const Triangle<float>& tri, const Quantities& q, double s,
+                          unsigned need, Answer& ans) {
+  if (need & (kUV32 | kF64)) return false;
+  if ((need & kT32) && !compensated_t(ray, tri, s, static_cast<float>(q.T / q.den), ans.t32)) return false;
+  ans.cls = Class::interior;
+  return true;
+}
+
 // Capacity 12 first: the stage copies its expansions by value, and most inputs need a few
 // components; an expansion that outgrows 12 reruns the stage with 40 (same answers, same reach).
 bool exact_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
@@ -386,6 +511,12 @@ bool triangle_exact_t_stage(const Ray<float>& ray, const Triangle<float>& tri, u
   if (verdict_of(verdicts(q, ray)) != Verdict::certain_interior) return false;
   return exact_t_answer(ray, tri, need, ans);
 }
+bool triangle_compensated_t_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
+  const Quantities q = quantities(ray, tri);
+  const Verdicts v = verdicts(q, ray);
+  if (verdict_of(v) != Verdict::certain_interior) return false;
+  return compensated_t_answer(ray, tri, q, v.s, need, ans);
+}
 bool triangle_grid_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
   return on_small_grid(ray, tri) && small_grid(quantities(ray, tri), ray, need, ans);
 }
@@ -399,8 +530,8 @@ Answer triangle(const Ray<float>& ray, const Triangle<float>& tri, unsigned need
   detail::count_call();
   Answer ans;
   ans.filtered = true;
-  if (!(detail::valid_ray_input(ray) && detail::finite3(tri.a) && detail::finite3(tri.b) &&
-        detail::finite3(tri.c))) {
+  if (!(detail::valid_ray_input(ray) &
+        (((detail::nonfinite_probe(tri.a) + detail::nonfinite_probe(tri.b)) + detail::nonfinite_probe(tri.c)) == 0))) {
     ans.cls = Class::invalid;
     return ans;
   }
@@ -416,7 +547,11 @@ Answer triangle(const Ray<float>& ray, const Triangle<float>& tri, unsigned need
   if (on_small_grid(ray, tri) && small_grid(q, ray, need, ans)) return ans;
   ans = Answer{};
   ans.filtered = true;
-  if ((verdict_of(v) == Verdict::certain_interior && exact_t_answer(ray, tri, need, ans)) ||
+  const bool interior = verdict_of(v) == Verdict::certain_interior;
+  if (interior && compensated_t_answer(ray, tri, q, v.s, need, ans)) return ans;
+  ans = Answer{};
+  ans.filtered = true;
+  if ((interior && exact_t_answer(ray, tri, need, ans)) ||
       detail::triangle_exact_stage(ray, tri, need, ans)) {
     detail::count_exact_stage();
     return ans;

@@ -157,6 +157,7 @@ TEST_CASE("oracle::triangle stages: each stage's answer is the exact path's, and
           std::size_t StageTally::*count;
         } stages[] = {{"filter", od::triangle_filter_stage, &StageTally::filter},
                       {"grid", od::triangle_grid_stage, &StageTally::grid},
+                      {"compensated t", od::triangle_compensated_t_stage, &StageTally::filter},
                       {"exact t", od::triangle_exact_t_stage, &StageTally::exact},
                       {"exact", od::triangle_exact_stage, &StageTally::exact}};
         for (const auto& st : stages) {
