@@ -12,7 +12,9 @@
 //    round to one float32, and the exactly parallel cases whose magnitude sums are exactly zero.
 // 2. The small-grid stage: when the inputs share a narrow grid the filter's own values are exact,
 //    and it decides from them (cheap; the adversarial edge and vertex cases are built that way).
-// 3. The exact stage: the same quantities as exact expansions of doubles (expansion.hpp): any
+// 3. The compensated t stage: for a proven interior hit whose t the filter could not round, t's
+//    midpoint tests T - m den as exact sums of 48 doubles, summed by Sum2 with a u^2 bound.
+// 4. The exact stage: the same quantities as exact expansions of doubles (expansion.hpp): any
 //    input, every zero, correct rounding of t, u, v by exact midpoint comparisons.
 // The GMP path (cgal.cpp) runs only when the exact stage cannot (an expansion outgrew its capacity,
 // or a result lies beyond the float range) and counts a fallback.
