@@ -57,15 +57,27 @@ struct Quantities {
 };
 
 // A computed value and its magnitude sum side by side: each operation does the same to both (the
-// magnitude sum adds where the value subtracts), so the two are one pair of lanes for the
-// compiler's vectoriser, and the value's operations and their order are those of "Triangle".
+// magnitude sum adds where the value subtracts), as one pair of double lanes (lane 0 the value,
+// lane 1 the magnitude sum) in a generic vector of the compiler (GCC/Clang vector_size, no
+// intrinsics: plain IEEE operations lane by lane, one SSE2/AVX instruction on x86-64, scalar code
+// elsewhere; the build keeps the compiler's own SLP vectoriser off). Each lane's operations and
+// their order are those of "Triangle", so the values are the scalar evaluation's, bit for bit.
+typedef double Lanes __attribute__((vector_size(16)));
+typedef std::int64_t LaneBits __attribute__((vector_size(16)));
 struct VM {
-  double v, m;
+  Lanes x;
+  double v() const { return x[0]; }
+  double m() const { return x[1]; }
 };
-inline VM leaf(double x) { return {x, std::fabs(x)}; }
-inline VM operator*(VM a, VM b) { return {a.v * b.v, a.m * b.m}; }
-inline VM operator+(VM a, VM b) { return {a.v + b.v, a.m + b.m}; }
-inline VM operator-(VM a, VM b) { return {a.v + -b.v, a.m + b.m}; }  // x + -y is x - y, exactly
+inline VM leaf(double x) {  // {x, |x|}: lane 1's sign bit cleared
+  const Lanes p = {x, x};
+  return {Lanes(LaneBits(p) & LaneBits{-1, INT64_MAX})};
+}
+inline VM operator*(VM a, VM b) { return {a.x * b.x}; }
+inline VM operator+(VM a, VM b) { return {a.x + b.x}; }
+inline VM operator-(VM a, VM b) {  // {a.v + -b.v, a.m + b.m}: x + -y is x - y, exactly
+  return {a.x + Lanes(LaneBits(b.x) ^ LaneBits{INT64_MIN, 0})};
+}
 inline VM dot3(VM ax, VM ay, VM az, VM bx, VM by, VM bz) { return (ax * bx + ay * by) + az * bz; }
 
 // Everything is computed unconditionally: which test decides a case is data (hit or miss), and
@@ -96,8 +108,8 @@ inline VM dot3(VM ax, VM ay, VM az, VM bx, VM by, VM bz) { return (ax * bx + ay 
   const VM wa = dot3(qx, qy, qz, e3x, e3y, e3z), wb = dot3(px, py, pz, e2x, e2y, e2z),
            wc = dot3(px, py, pz, e1x, e1y, e1z);
   Quantities q;
-  q.den = den.v, q.pden = den.m, q.T = T.v, q.pT = T.m;
-  q.wa = wa.v, q.pa = wa.m, q.wb = -wb.v, q.pb = wb.m, q.wc = wc.v, q.pc = wc.m;
+  q.den = den.v(), q.pden = den.m(), q.T = T.v(), q.pT = T.m();
+  q.wa = wa.v(), q.pa = wa.m(), q.wb = -wb.v(), q.pb = wb.m(), q.wc = wc.v(), q.pc = wc.m();
   return q;
 }
 
