@@ -9,9 +9,11 @@
 #include <cstdint>
 #include <cstring>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "../../oracle/src/stages.hpp"
+#include "isect/fuzz/generators.hpp"
 #include "isect/oracle_families.hpp"
 #include "triangle_box_support.hpp"
 
@@ -94,4 +96,34 @@ TEST_CASE("oracle::triangle compensated t: refuses rays whose leaves round", "[o
   INFO(tried << " proven interior hits the filter could not round, " << refused << " refused by the stage");
   CHECK(tried >= 2000);
   CHECK(refused * 10 > tried * 9);  // the leaves round in nearly every one
+}
+
+// Issue 15's target: at most 2% of the oracle's calls reach exact arithmetic (the expansion
+// stages or GMP) on every triangle family, the campaigns' (seed 1, as `isect fuzz triangle`
+// asks: kT32) and the benchmark's. Before the compensated t stage: campaign selfhit 22%, grazing
+// 5.6%, sliver 2.1%, bench grazing 2.9%.
+TEST_CASE("oracle::triangle: at most 2% exact-stage answers on every triangle family", "[oracle][triangle][compensated]") {
+  const auto& names = isect::fuzz::family_names(isect::Primitive::triangle);
+  auto check = [](const std::string& name) {
+    const oracle::Stats s = oracle::stats();
+    INFO(name << ": " << s.calls << " calls, " << s.exact_stage << " exact-stage answers, " << s.fallbacks
+              << " GMP fallbacks");
+    CHECK(s.calls > 0);
+    CHECK((s.exact_stage + s.fallbacks) * 50 <= s.calls);
+  };
+  for (int f = 0; f < int(names.size()); ++f) {
+    oracle::reset_stats();
+    for (std::uint64_t i = 0; i < 20000; ++i) {
+      isect::fuzz::TriangleCase c;
+      isect::fuzz::generate(f, 1, i, c);
+      for (int j = 0; j < c.count; ++j) (void)oracle::triangle(c.ray, c.tri[j], oracle::kT32);
+    }
+    check("campaign " + names[std::size_t(f)]);
+  }
+  for (const std::string& fam : oracle::case_families("triangle")) {
+    oracle::reset_stats();
+    for (const oracle::TriangleCase& c : oracle::make_triangle_cases(fam, 20000, 1))
+      (void)oracle::triangle(c.ray, c.tri, oracle::kT32);
+    check("bench " + fam);
+  }
 }
