@@ -121,8 +121,13 @@ inline bool round_quotient_f32(double n, double d, double q, float& out) {
     out = f + 0.0f;
     return true;
   }
-  const float other = std::nextafter(f, static_cast<double>(f) < q ? std::numeric_limits<float>::infinity()
-                                                                   : -std::numeric_limits<float>::infinity());
+  // The float next to f towards q, on the bits (std::nextafter is an out-of-line libm call): f has
+  // q's sign (-0 for a tiny negative q), so one step away from zero when |q| > |f|, else towards it.
+  std::uint32_t fb;
+  std::memcpy(&fb, &f, 4);
+  const std::uint32_t ob = std::fabs(q) > std::fabs(static_cast<double>(f)) ? fb + 1 : fb - 1;
+  float other;
+  std::memcpy(&other, &ob, 4);
   const double mid = (static_cast<double>(f) + static_cast<double>(other)) / 2;  // exact: 25 bits
   if (q != mid) {
     out = f;

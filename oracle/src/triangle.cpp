@@ -464,8 +464,7 @@ bool compensated_t(const Ray<float>& ray, const Triangle<float>& tri, double s, 
   // moves by one float (the filter's t is within a few floats); anything else is left over.
   for (int step = 0; step < 4; ++step) {
     if (f == 0 || !(std::fabs(f) < std::numeric_limits<float>::max())) return false;
-    const float below = std::nextafter(f, -std::numeric_limits<float>::infinity());
-    const float above = std::nextafter(f, std::numeric_limits<float>::infinity());
+    const float below = detail::float_down(f), above = detail::float_up(f);
     const int lo = int(s) * compensated_sign(A, d, n, (double(f) + double(below)) * 0.5);
     if (lo == 0) return false;
     if (lo < 0) {  // t below the lower midpoint
