@@ -414,8 +414,7 @@ template <int N> bool exact_t32(const Ray<float>& ray, const Triangle<float>& tr
 // has |res - r| <= u |r| + gamma(47)^2 S, S the sum of the 48 magnitudes, so res beyond
 // 2^-94 fl(S) proves r's sign (docs/oracle-filter.md, "Triangle, t compensated"); t is then
 // placed between the midpoints around a float as in t_by_midpoints. 0: not proven.
-constexpr int kCompensatedTerms = 48;
-constexpr double kCompensatedBound = 0x1p-94;  // >= gamma(47)^2 (1 - gamma(47))^-1 (1 + u) = 2209.3 u^2
+constexpr double kCompensatedBound = 0x1p-94;  // 4096 u^2 >= gamma(47)^2 / (1 - gamma(47)), below 2210 u^2
 int compensated_sign(const double A[3], const float d[3], const double n[3][4], double m) {
   double pi = 0, sigma = 0, mag = 0;
   auto add = [&](double y) {
