@@ -60,9 +60,6 @@ Epick::Point_3 epick(const vec3<float>& v) { return {double(v.x), double(v.y), d
 Epeck::Point_3 epeck_point(const vec3<float>& v) { return {double(v.x), double(v.y), double(v.z)}; }
 Epeck::Vector_3 epeck_vector(const vec3<float>& v) { return {double(v.x), double(v.y), double(v.z)}; }
 
-bool valid_triangle_input(const Ray<float>& r, const Triangle<float>& t) {
-  return valid_ray_input(r) && finite3(t.a) && finite3(t.b) && finite3(t.c);
-}
 bool valid_box_input(const Ray<float>& r, const Box<float>& b) {
   return valid_ray_input(r) && finite3(b.lo) && finite3(b.hi);
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstring>
 
 #include "isect/oracle.hpp"
 
@@ -16,10 +17,27 @@ namespace isect::oracle::detail {
 // a finite x and NaN for an infinity or a NaN, and a sum with a NaN is NaN.
 inline float nonfinite_probe(const vec3<float>& v) { return ((v.x - v.x) + (v.y - v.y)) + (v.z - v.z); }
 inline bool finite3(const vec3<float>& v) { return nonfinite_probe(v) == 0; }
+// The rule's part beyond finiteness: tmax not NaN or -inf, d not zero.
+inline bool tmax_and_direction_valid(const Ray<float>& r) {
+  const bool nonzero_d = (r.d.x != 0.0f) | (r.d.y != 0.0f) | (r.d.z != 0.0f);
+  return (r.tmax == r.tmax) & (r.tmax != -INFINITY) & nonzero_d;
+}
 inline bool valid_ray_input(const Ray<float>& r) {
   const float probe = (nonfinite_probe(r.o) + nonfinite_probe(r.d)) + (r.tmin - r.tmin);
-  const bool nonzero_d = (r.d.x != 0.0f) | (r.d.y != 0.0f) | (r.d.z != 0.0f);
-  return (probe == 0) & (r.tmax == r.tmax) & (r.tmax != -INFINITY) & nonzero_d;
+  return (probe == 0) & tmax_and_direction_valid(r);
+}
+// valid_ray_input(r) and finite3 of the three vertices, the probes eight floats at a time: the
+// ray is o, d, tmin, tmax and the triangle a, b, c, packed floats (asserted), so lanes 0-6 of the
+// ray and 0-7 of the triangle are probed together and tmax (lane 7, +inf allowed) is left out.
+inline bool valid_triangle_input(const Ray<float>& r, const Triangle<float>& t) {
+  static_assert(sizeof(Ray<float>) == 32 && sizeof(Triangle<float>) == 36, "packed floats");
+  typedef float Floats8 __attribute__((vector_size(32)));
+  Floats8 rv, tv;
+  std::memcpy(&rv, &r, 32);
+  std::memcpy(&tv, &t, 32);
+  const Floats8 p = (rv - rv) + (tv - tv);
+  const float probe = (((p[0] + p[1]) + (p[2] + p[3])) + ((p[4] + p[5]) + p[6])) + ((tv[7] - tv[7]) + (t.c.z - t.c.z));
+  return (probe == 0) & tmax_and_direction_valid(r);
 }
 
 // The exact paths (CGAL exact predicates on the float inputs, GMP integers and rationals for t and

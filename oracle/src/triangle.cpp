@@ -542,8 +542,7 @@ Answer triangle(const Ray<float>& ray, const Triangle<float>& tri, unsigned need
   detail::count_call();
   Answer ans;
   ans.filtered = true;
-  if (!(detail::valid_ray_input(ray) &
-        (((detail::nonfinite_probe(tri.a) + detail::nonfinite_probe(tri.b)) + detail::nonfinite_probe(tri.c)) == 0))) {
+  if (!detail::valid_triangle_input(ray, tri)) {
     ans.cls = Class::invalid;
     return ans;
   }

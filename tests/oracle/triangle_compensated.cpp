@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -126,4 +127,27 @@ TEST_CASE("oracle::triangle: at most 2% exact-stage answers on every triangle fa
       (void)oracle::triangle(c.ray, c.tri, oracle::kT32);
     check("bench " + fam);
   }
+}
+
+// The filtered oracle's input check (valid_triangle_input, eight floats at a time) against the
+// rule: each of the 21 floats made NaN, +inf or -inf is invalid, except tmax = +inf; a zero
+// direction is invalid.
+TEST_CASE("oracle::triangle: every non-finite input field is invalid, tmax = +inf is not", "[oracle][triangle]") {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const Ray<float> r0 = ray({0.25f, 0.25f, 1}, {0, 0, -1}, 0, 2);
+  const Triangle<float> t0{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  REQUIRE(oracle::triangle(r0, t0, oracle::kT32).cls == Class::interior);
+  for (int field = 0; field < 17; ++field) {
+    for (float bad : {nan, kInf, -kInf}) {
+      Ray<float> r = r0;
+      Triangle<float> t = t0;
+      float* f = field < 3 ? &r.o[field] : field < 6 ? &r.d[field - 3] : field == 6 ? &r.tmin : field == 7 ? &r.tmax
+                 : field < 11 ? &t.a[field - 8] : field < 14 ? &t.b[field - 11] : &t.c[field - 14];
+      *f = bad;
+      INFO("field " << field << " = " << bad);
+      const Class want = field == 7 && bad == kInf ? Class::interior : Class::invalid;
+      CHECK(oracle::triangle(r, t, oracle::kT32).cls == want);
+    }
+  }
+  CHECK(oracle::triangle(ray({0.25f, 0.25f, 1}, {0, -0.0f, 0}), t0, oracle::kT32).cls == Class::invalid);
 }
