@@ -49,6 +49,134 @@ Iv intersect(Iv a, Iv b) { return Iv{a.lo > b.lo ? a.lo : b.lo, a.hi < b.hi ? a.
 
 enum class FilterResult { miss, hit, tangent, unsure };
 
+// The bounded-error stage (docs/oracle-filter.md, "Sphere filter: the bounded-error stage"): the
+// same quantities in plain double arithmetic, each with a bound on its error written in u = 2^-53
+// (the constants exceed the proven ones, which covers the rounding of the bounds' own
+// evaluation), for inputs of moderate magnitude and tmin >= 0. Certain only for: a miss moving away
+// from outside (b > 0, cc > 0), a miss by D < 0, and an interior hit from outside (b < 0, cc > 0,
+// D > 0: the near root cc / (sqrt D - b)) or from inside (cc < 0: the far root) strictly inside
+// (tmin, tmax) whose enclosure rounds to one float32. Everything else goes to the interval filter.
+bool moderate(float x) { return x == 0 || (std::fabs(x) >= 0x1p-40f && std::fabs(x) <= 0x1p40f); }
+
+FilterResult sphere_bounded(const Ray<float>& ray, const Sphere<float>& s, unsigned need, float* t32) {
+  constexpr double u = 0x1p-53;
+  // The bounds' constants: above the proven 4u, 5u, 2u, 3u, 3u and 3u (plus O(u^2); docs/oracle-filter.md).
+  constexpr double kB = 5 * u, kQ = 7 * u, kA = 3 * u, kC = 5 * u, kS = 5 * u, kT = 6 * u;
+  bool ok = ray.tmin >= 0 && s.r >= 0x1p-40f && s.r <= 0x1p40f;
+  for (int i = 0; i < 3; ++i) ok = ok && moderate(ray.o[i]) && moderate(ray.d[i]) && moderate(s.c[i]);
+  if (!ok) return FilterResult::unsure;
+  const double fx = double(ray.o.x) - double(s.c.x), fy = double(ray.o.y) - double(s.c.y),
+               fz = double(ray.o.z) - double(s.c.z);
+  const double dx = ray.d.x, dy = ray.d.y, dz = ray.d.z, r2 = double(s.r) * double(s.r);
+  const double bx = fx * dx, by = fy * dy, bz = fz * dz;
+  const double b = bx + by + bz;
+  const double eb = kB * (std::fabs(bx) + std::fabs(by) + std::fabs(bz));
+  const double Q = fx * fx + fy * fy + fz * fz;
+  const double cc = Q - r2;
+  const double ecc = kQ * Q + u * std::fabs(cc);
+  const bool outside = cc - ecc > 0, inside = cc + ecc < 0;
+  const bool toward = b + eb < 0, away = b - eb > 0;
+  if (outside && away) return FilterResult::miss;  // both roots negative (or none): below tmin >= 0
+  if (!(outside && toward) && !(inside && (toward || away))) return FilterResult::unsure;
+  const double a = dx * dx + dy * dy + dz * dz;  // squares of floats: exact
+  const double ea = kA * a;
+  const double p1 = fy * dz, p2 = fz * dy, p3 = fz * dx, p4 = fx * dz, p5 = fx * dy, p6 = fy * dx;
+  const double cx = p1 - p2, cy = p3 - p4, cz = p5 - p6;
+  const double ex = kC * (std::fabs(p1) + std::fabs(p2)), ey = kC * (std::fabs(p3) + std::fabs(p4)),
+               ez = kC * (std::fabs(p5) + std::fabs(p6));
+  const double S = cx * cx + cy * cy + cz * cz;
+  const double T = a * r2;
+  const double D = T - S;
+  const double eS = kS * S + 1.01 * (ex * (2 * std::fabs(cx) + ex) + ey * (2 * std::fabs(cy) + ey) +
+                                        ez * (2 * std::fabs(cz) + ez));
+  const double eD = u * std::fabs(D) + kT * T + eS;
+  if (D + eD < 0) return FilterResult::miss;
+  if (!(D - eD > 0)) return FilterResult::unsure;
+  const double sq = std::sqrt(D);
+  const double es = 1.01 * eD / sq + 2 * u * sq;
+  // t = num / den with |num~ - num| <= en, |den~ - den| <= ed, den~ - ed > 0:
+  // |num~ / den~ - num / den| <= (en + |num~ / den~| ed) / (den~ - ed).
+  double num, en, den, ed;
+  if (outside || away) {  // outside and toward: cc / (sqrt D - b); inside, away: -cc / (b + sqrt D)
+    num = outside ? cc : -cc;
+    en = ecc;
+    den = outside ? sq - b : b + sq;
+    ed = es + eb + 2 * u * den;
+  } else {  // inside, toward: (sqrt D - b) / a
+    num = sq - b;
+    en = es + eb + 2 * u * num;
+    den = a;
+    ed = ea;
+  }
+  const double gap = den - ed;
+  if (!(gap > 0)) return FilterResult::unsure;
+  const double t = num / den;
+  const double et = 1.01 * (en + std::fabs(t) * ed) / gap + 2 * u * std::fabs(t);
+  const double lo = detail::down(t - et), hi = detail::up(t + et);
+  if (!(lo > ray.tmin)) return FilterResult::unsure;
+  if (!std::isinf(ray.tmax)) {
+    // Beyond tmax: outside, the near root (so both); inside, the far one (the near one is < 0).
+    if (lo > ray.tmax) return FilterResult::miss;
+    if (!(hi < ray.tmax)) return FilterResult::unsure;
+  }
+  if (need & kT32) {
+    if (!detail::one_f32(Iv{lo, hi})) return FilterResult::unsure;
+    *t32 = static_cast<float>(lo);
+  }
+  return FilterResult::hit;
+}
+
+// D = a r^2 - |f x d|^2 again, for a ray whose direction has float32-subnormal components (the
+// tangent rays nudged off by one ulp of a zero component): with d = h + l, l those components and
+// h the rest (disjoint supports, so |d|^2 = |h|^2 + |l|^2), f x d = X + Y with X = f x h, Y = f x l,
+//   D = D(h) + |l|^2 r^2 - 2 X.Y - |Y|^2,
+// and when D(h) encloses to the point [0, 0] (an exact tangent of h, docs/oracle-filter.md,
+// "Sphere filter: subnormal directions"), D lies in the enclosure of the rest, whose terms are of
+// the size of l rather than of d. Otherwise D's enclosure comes back unchanged.
+Iv subnormal_split(Iv fx, Iv fy, Iv fz, const vec3<float>& d, Iv r2, Iv D) {
+  double h[3], l[3];
+  bool any = false;
+  for (int i = 0; i < 3; ++i) {
+    const bool sub = d[i] != 0 && std::fabs(d[i]) < 0x1p-126f;
+    h[i] = sub ? 0.0 : double(d[i]);
+    l[i] = sub ? double(d[i]) : 0.0;
+    any = any || sub;
+  }
+  if (!any) return D;
+  const Iv hx = Iv::point(h[0]), hy = Iv::point(h[1]), hz = Iv::point(h[2]);
+  const Iv xx = fy * hz - fz * hy, xy = fz * hx - fx * hz, xz = fx * hy - fy * hx;
+  const Iv Dh = (hx * hx + hy * hy + hz * hz) * r2 - (sqr(xx) + sqr(xy) + sqr(xz));
+  if (!Dh.is_zero()) return D;
+  const Iv lx = Iv::point(l[0]), ly = Iv::point(l[1]), lz = Iv::point(l[2]);
+  const Iv yx = fy * lz - fz * ly, yy = fz * lx - fx * lz, yz = fx * ly - fy * lx;
+  const Iv xdoty = xx * yx + xy * yy + xz * yz;
+  return (lx * lx + ly * ly + lz * lz) * r2 - (Iv::point(2) * xdoty + (sqr(yx) + sqr(yy) + sqr(yz)));
+}
+
+// cc = |o - c|^2 - r^2 to within a few units of 2^-104 |o - c|^2, where the filter's direct sum
+// loses everything to cancellation (an origin on or near the surface: self-hits, a camera just
+// above a huge ground sphere; docs/oracle-filter.md, "Sphere filter: the near root"): o - c =
+// g + e exactly (TwoSum), g_i^2 = p_i + q_i exactly (Dekker), p_1 + p_2 + p_3 - r^2 = s + e_1 + e_2 +
+// e_3 exactly (TwoSum; r^2 is exact, a float squared), and the small rest in intervals.
+Iv tight_cc(const Ray<float>& ray, const Sphere<float>& s) {
+  double g[3], e[3], p[3], q[3];
+  for (int i = 0; i < 3; ++i) {
+    detail::two_sum(double(ray.o[i]), -double(s.c[i]), g[i], e[i]);
+    detail::two_prod(g[i], g[i], p[i], q[i]);
+  }
+  double s1, e1, s2, e2, s3, e3;
+  detail::two_sum(p[0], p[1], s1, e1);
+  detail::two_sum(s1, p[2], s2, e2);
+  detail::two_sum(s2, -(double(s.r) * double(s.r)), s3, e3);
+  Iv rest = Iv::point(e1) + Iv::point(e2) + Iv::point(e3);
+  for (int i = 0; i < 3; ++i) {
+    const Iv ei = Iv::point(e[i]);
+    rest = rest + Iv::point(q[i]) + (Iv::point(2 * g[i]) * ei + sqr(ei));
+  }
+  if (!std::isfinite(s3)) return Iv{s3, s3};  // an overflow: not finite, the filter gives up
+  return Iv::point(s3) + rest;
+}
+
 // The double-interval filter: certain only for `miss`, an `interior` hit whose t rounds to one
 // float32, and an exact tangent (`tangent`: a boundary hit) strictly inside the range whose t does;
 // every other equality (t == tmin/tmax, a tangent not known exactly) is left to the exact path.
@@ -60,9 +188,15 @@ FilterResult sphere_filter(const Ray<float>& ray, const Sphere<float>& s, unsign
   const Iv a = dx * dx + dy * dy + dz * dz;
   const Iv b = fx * dx + fy * dy + fz * dz;
   const Iv cx = fy * dz - fz * dy, cy = fz * dx - fx * dz, cz = fx * dy - fy * dx;
-  const Iv D = a * sqr(r) - (sqr(cx) + sqr(cy) + sqr(cz));
+  const Iv r2 = sqr(r);
+  Iv D = a * r2 - (sqr(cx) + sqr(cy) + sqr(cz));
   if (!D.finite() || !a.certainly_pos()) return FilterResult::unsure;
   if (D.certainly_neg()) return FilterResult::miss;
+  if (!D.is_zero() && !D.certainly_pos()) {
+    D = subnormal_split(fx, fy, fz, ray.d, r2, D);
+    if (!D.finite()) return FilterResult::unsure;
+    if (D.certainly_neg()) return FilterResult::miss;
+  }
   if (D.is_zero()) {
     // [0, 0] only comes from exact operations (a stepped end is never 0), so D = 0 exactly: a
     // tangent, the one root -b / a, a boundary hit when in [tmin, tmax] (as on the exact path).
@@ -77,38 +211,42 @@ FilterResult sphere_filter(const Ray<float>& ray, const Sphere<float>& s, unsign
     return FilterResult::tangent;
   }
   if (!D.certainly_pos()) return FilterResult::unsure;
-  const Iv cc = sqr(fx) + sqr(fy) + sqr(fz) - sqr(r);
   const Iv sq = detail::sqrt_iv(D);
-  // Both the direct formula and the cancellation-free one enclose each root: keep the overlap.
-  Iv r1 = (-b - sq) / a, r2 = (-b + sq) / a;
-  if (b.certainly_pos()) {
-    Iv q = -(b + sq);
-    r2 = intersect(r2, cc / q);
-  } else if (b.certainly_neg()) {
-    Iv q = sq - b;
-    r1 = intersect(r1, cc / q);
-  }
-  if (!r1.finite() || !r2.finite() || r1.lo > r1.hi || r2.lo > r2.hi) return FilterResult::unsure;
   const double tmin = ray.tmin, tmax = ray.tmax;
-  Iv t;
-  if (r1.hi < tmin) {
-    if (r2.hi < tmin) return FilterResult::miss;
-    if (!(r2.lo > tmin)) return FilterResult::unsure;
-    if (gt_tmax(r2, tmax)) return FilterResult::miss;
-    if (!lt_tmax(r2, tmax)) return FilterResult::unsure;
-    t = r2;
-  } else if (r1.lo > tmin) {
-    if (gt_tmax(r1, tmax)) return FilterResult::miss;
-    if (!lt_tmax(r1, tmax)) return FilterResult::unsure;
-    t = r1;
-  } else {
-    return FilterResult::unsure;
-  }
-  if (need & kT32) {
-    if (!detail::one_f32(t)) return FilterResult::unsure;
-    *t32 = static_cast<float>(t.lo);
-  }
-  return FilterResult::hit;
+  // The first root in range from an enclosure of cc. Both the direct formula and the
+  // cancellation-free one enclose each root: keep the overlap. The larger root only when the
+  // smaller is certainly below tmin.
+  auto decide = [&](Iv cc) {
+    Iv r1 = (-b - sq) / a;
+    if (b.certainly_neg()) r1 = intersect(r1, cc / (sq - b));
+    if (!r1.finite() || r1.lo > r1.hi) return FilterResult::unsure;
+    Iv t;
+    if (r1.hi < tmin) {
+      Iv r2 = (-b + sq) / a;
+      if (b.certainly_pos()) r2 = intersect(r2, cc / -(b + sq));
+      if (!r2.finite() || r2.lo > r2.hi) return FilterResult::unsure;
+      if (r2.hi < tmin) return FilterResult::miss;
+      if (!(r2.lo > tmin)) return FilterResult::unsure;
+      if (gt_tmax(r2, tmax)) return FilterResult::miss;
+      if (!lt_tmax(r2, tmax)) return FilterResult::unsure;
+      t = r2;
+    } else if (r1.lo > tmin) {
+      if (gt_tmax(r1, tmax)) return FilterResult::miss;
+      if (!lt_tmax(r1, tmax)) return FilterResult::unsure;
+      t = r1;
+    } else {
+      return FilterResult::unsure;
+    }
+    if (need & kT32) {
+      if (!detail::one_f32(t)) return FilterResult::unsure;
+      *t32 = static_cast<float>(t.lo);
+    }
+    return FilterResult::hit;
+  };
+  const FilterResult first = decide(sqr(fx) + sqr(fy) + sqr(fz) - r2);
+  // Only the cancellation-free root uses cc: a second try with the tight cc when b has a sign.
+  if (first != FilterResult::unsure || !(b.certainly_pos() || b.certainly_neg())) return first;
+  return decide(tight_cc(ray, s));
 }
 
 // The exact stage: a, b, cc and D = b^2 - a cc as exact expansions of doubles (expansion.hpp; the
@@ -309,7 +447,8 @@ Answer sphere(const Ray<float>& ray, const Sphere<float>& s, unsigned need) {
   }
   if (!(need & kF64)) {
     float t32 = 0;
-    const FilterResult r = sphere_filter(ray, s, need, &t32);
+    FilterResult r = sphere_bounded(ray, s, need, &t32);
+    if (r == FilterResult::unsure) r = sphere_filter(ray, s, need, &t32);
     switch (r) {
       case FilterResult::miss: {
         Answer a = make(Class::miss);
