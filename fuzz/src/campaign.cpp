@@ -242,7 +242,7 @@ struct PrioKey {  // the sample's hash of one (seed, cell, kind)
 // among the rest. Offering the same set in any order (threads, shards, files read back) gives the
 // same selection once finalize()d. Each part is a buffer with a bound: once a part has held its
 // quota, the quota's largest key (priority) is a bound that every later member must beat, so
-// nearly every offer is one comparison; the buffer takes up to half again the quota
+// nearly every offer is one comparison; the buffer takes up to an eighth again the quota
 // before it is cut back to the quota (nth_element), so insertions cost O(1) amortized and touch
 // memory in order (a heap's sift touched ~10 scattered cache lines per replacement).
 struct Selection {
