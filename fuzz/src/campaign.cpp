@@ -9,6 +9,7 @@
 #include "isect/fuzz/campaign.hpp"
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -17,6 +18,8 @@
 #include <exception>
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -875,34 +878,94 @@ void read_findings(const std::string& dir, const Campaign& c, const std::vector<
 // ---- the runner -------------------------------------------------------------------------------
 struct Uint64Counter { std::atomic<std::uint64_t> v{0}; char pad[56]; };  // one cache line each
 
-// A worker's cells: worker 0 counts into the record's own cells (nothing copied at the end), the
-// others into zeroed pages from calloc, which the kernel maps only where a worker writes: a cell's
-// histogram spans ~9 pages and a campaign writes one or two of them. On the development VM every
-// page fault costs ~10 us, so a zero-filled or copied array cost more than the counting in it.
-struct StatsRef {
-  char* base = nullptr;
-  std::size_t stride = 0;
-  CellStats& operator[](std::size_t i) const { return *reinterpret_cast<CellStats*>(base + i * stride); }
-  StatsRef from(std::size_t i) const { return {base + i * stride, stride}; }
+// A worker's counts. The counters of every cell and the exact bins of the smallest ULP counts
+// (below kLowBins: ~90% of comparisons) sit side by side (Tally, ~170 bytes a cell), so a case's
+// checks touch a few cache lines and pages; the rest of each histogram is in a zero-mapped array
+// (TailBins) that the kernel maps only where a worker writes (a cell's histogram spans ~9 pages and
+// a campaign writes one or two of them; on the development VM a page fault costs ~10 us). The
+// counts every method of a family shares (checks, boundary checks, groups) are kept once per
+// family (FamilyTally). Merged into the record's cells when the workers are done.
+constexpr int kLowBins = 8;
+constexpr int kTailChunk = 128;  // bins per chunk of a tail histogram: 1 KB, inside one page
+static_assert(UlpHistogram::kBins <= 64 * kTailChunk, "a chunk mask of 64 bits");
+static_assert(kLowBins <= UlpHistogram::kExact, "the low bins are exact");
+struct Tally {
+  CellCounters n;  // its cases, boundary and groups stay 0: they are the family's (FamilyTally)
+  std::uint64_t low[kLowBins] = {};  // ULP counts 0..kLowBins-1, not yet in n.bits_sum
+  std::uint64_t max_plus1 = 0;       // ulp_max + 1 once a check is compared (0: none yet)
+  std::uint64_t chunks = 0;          // the chunks of this cell's TailBins written
 };
-struct ZeroedStats {
-  CellStats* p = nullptr;
-  ZeroedStats() = default;
-  ZeroedStats(const ZeroedStats&) = delete;
-  ZeroedStats& operator=(const ZeroedStats&) = delete;
-  ~ZeroedStats() { std::free(p); }
-  StatsRef make(std::size_t n) {
-    // CellStats is an aggregate of integers (an implicit-lifetime type): zero bytes are its zero value.
-    p = static_cast<CellStats*>(std::calloc(n, sizeof(CellStats)));
-    if (!p) throw std::bad_alloc();
-    return {reinterpret_cast<char*>(p), sizeof(CellStats)};
+struct FamilyTally { std::uint64_t checks = 0, boundary = 0, groups = 0; };
+class TailBins {  // ncells x kBins counters, anonymous memory: zero until written
+ public:
+  TailBins() = default;
+  TailBins(const TailBins&) = delete;
+  TailBins& operator=(const TailBins&) = delete;
+  ~TailBins() { if (p_) ::munmap(p_, bytes_); }
+  void make(std::size_t ncells) {
+    bytes_ = std::max<std::size_t>(1, ncells * std::size_t(UlpHistogram::kBins) * sizeof(std::uint64_t));
+    void* m = ::mmap(nullptr, bytes_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (m == MAP_FAILED) throw std::bad_alloc();
+    p_ = static_cast<std::uint64_t*>(m);
+  }
+  std::uint64_t* cell(std::size_t i) const { return p_ + i * std::size_t(UlpHistogram::kBins); }
+
+ private:
+  std::uint64_t* p_ = nullptr;
+  std::size_t bytes_ = 0;
+};
+struct WorkerCounts {
+  std::vector<Tally> cells;        // (fi * M + mi) * 2 + precision, as the record's
+  std::vector<FamilyTally> fams;   // per family index fi
+  TailBins tail;
+  void make(std::size_t ncells, std::size_t nfams) {
+    cells.assign(ncells, Tally{});
+    fams.assign(nfams, FamilyTally{});
+    tail.make(ncells);
+  }
+  void add_ulps(std::size_t i, std::uint64_t ulps) {
+    Tally& t = cells[i];
+    if (ulps < std::uint64_t(kLowBins)) {
+      ++t.low[ulps];
+      return;
+    }
+    const int b = UlpHistogram::bin_of(ulps);
+    ++tail.cell(i)[b];
+    t.chunks |= std::uint64_t(1) << (b / kTailChunk);
   }
 };
-// CellStats::merge of a worker's cell, reading only the histogram bins it can have counted (up to
-// ulp_max's): the untouched pages of a zeroed array stay unmapped.
-void merge_worker_cell(CellStats& into, const CellStats& o) {
-  into.merge_counters(o);
-  if (o.compared > 0) into.hist.merge(o.hist, std::size_t(UlpHistogram::bin_of(o.ulp_max)) + 1);
+
+// log2(1 + ulps) in units of 2^-kBitsFracBits (the bits sum's fixed point).
+const std::array<std::uint32_t, UlpHistogram::kExact> kBitsTable = [] {
+  std::array<std::uint32_t, UlpHistogram::kExact> t{};
+  for (int i = 0; i < UlpHistogram::kExact; ++i)
+    t[std::size_t(i)] = std::uint32_t(std::llround(std::log2(1.0 + i) * (1 << kBitsFracBits)));
+  return t;
+}();
+std::uint64_t bits_fixed(std::uint64_t ulps) {
+  if (ulps < std::uint64_t(UlpHistogram::kExact)) return kBitsTable[ulps];
+  return std::uint64_t(std::llround(std::log2(1.0 + double(ulps)) * (1 << kBitsFracBits)));
+}
+
+// Adds worker cell i of family fi to the record's cell.
+void merge_worker_cell(CellStats& into, const WorkerCounts& w, std::size_t i, std::size_t fi) {
+  const Tally& t = w.cells[i];
+  CellCounters n = t.n;
+  n.cases = w.fams[fi].checks;
+  n.boundary = w.fams[fi].boundary;
+  n.groups = w.fams[fi].groups;
+  n.ulp_max = t.max_plus1 > 0 ? t.max_plus1 - 1 : 0;
+  for (int b = 0; b < kLowBins; ++b) {
+    n.bits_sum += t.low[b] * bits_fixed(std::uint64_t(b));
+    into.hist.bins[std::size_t(b)] += t.low[b];
+  }
+  into.merge_counters(n);
+  const std::uint64_t* tail = w.tail.cell(i);
+  for (std::uint64_t m = t.chunks; m; m &= m - 1) {  // only the chunks written: the others stay unmapped
+    const std::size_t lo = std::size_t(std::countr_zero(m)) * kTailChunk;
+    const std::size_t hi = std::min<std::size_t>(lo + kTailChunk, UlpHistogram::kBins);
+    for (std::size_t b = lo; b < hi; ++b) into.hist.bins[b] += tail[b];
+  }
 }
 
 template <class G> class Runner {
@@ -943,17 +1006,17 @@ template <class G> class Runner {
     done_ = std::make_unique<Uint64Counter[]>(std::size_t(T));
     checks_ = std::make_unique<Uint64Counter[]>(std::size_t(T));
     Campaign c;
-    std::vector<StatsRef> stats(static_cast<std::size_t>(T));
-    std::vector<ZeroedStats> zeroed(static_cast<std::size_t>(T));
+    std::vector<WorkerCounts> counts(static_cast<std::size_t>(T));
     std::vector<FindingsSet> found(static_cast<std::size_t>(T));  // each worker's since its last share()
     if (!opt_.all_findings && reps_.cells.empty()) reps_.resize(fams_.size(), M_);
     std::vector<std::thread> workers;
     for (int w = 0; w < T; ++w)
-      workers.emplace_back([this, w, &c, &stats, &zeroed, &found] {
+      workers.emplace_back([this, w, &counts, &found] {
         const std::size_t i = std::size_t(w);
-        stats[i] = w == 0 ? record_cells(c.cells) : zeroed[i].make(ncells_);
-        work(w, stats[i], found[i]);
+        counts[i].make(ncells_, fams_.size());
+        work(w, counts[i], found[i]);
       });
+    record_cells(c.cells);  // while the workers run
     bool interrupted = false;
     auto last_report = t0;
     while (finished_.load() < T) {
@@ -1003,9 +1066,9 @@ template <class G> class Runner {
     c.interrupted = interrupted;
     c.oracle_calls = oracle_calls_.load();
     c.oracle_fallbacks = oracle_fallbacks_.load();
-    for (std::size_t w = 1; w < stats.size(); ++w)
-      for (std::size_t i = 0; i < ncells_; ++i) merge_worker_cell(c.cells[i].s, stats[w][i]);
-    zeroed.clear();
+    for (const WorkerCounts& w : counts)
+      for (std::size_t i = 0; i < ncells_; ++i) merge_worker_cell(c.cells[i].s, w, i, i / (2 * M_));
+    counts.clear();
     if (base_) {  // a resumed run: the earlier part's counts and time
       c.cases += base_->cases;
       c.checks += base_->checks;
@@ -1114,7 +1177,7 @@ template <class G> class Runner {
   }
 
   // The record's cells, named, (fi * M + mi) * 2 + precision, as the workers' cells.
-  StatsRef record_cells(std::vector<SummaryCell>& cells) const {
+  void record_cells(std::vector<SummaryCell>& cells) const {
     cells.resize(ncells_);
     for (std::size_t fi = 0; fi < fams_.size(); ++fi)
       for (std::size_t mi = 0; mi < M_; ++mi)
@@ -1124,23 +1187,22 @@ template <class G> class Runner {
           cell.precision = p == 0 ? "f32" : "f64";
           cell.family = family_names(G::kP)[std::size_t(fams_[fi])];
         }
-    return {reinterpret_cast<char*>(&cells[0].s), sizeof(SummaryCell)};
   }
 
   struct Local {
-    StatsRef stats;
+    WorkerCounts* counts = nullptr;
     FindingsSet* found = nullptr;
     std::vector<RowBuffer> buf;  // --all-findings: one buffer per (method, precision)
     RowFormatter<G> fmt;
     std::uint64_t findings = 0;
   };
 
-  void work(int w, StatsRef stats, FindingsSet& found) {
+  void work(int w, WorkerCounts& counts, FindingsSet& found) {
     oracle::reset_stats();
     found.resize(fams_.size(), M_);
     auto Lp = std::make_unique<Local>();  // ~12 KB of prefixes: not on the thread's stack
     Local& L = *Lp;
-    L.stats = stats;
+    L.counts = &counts;
     L.found = &found;
     if (opt_.all_findings) L.buf.resize(M_ * 2);
     std::uint64_t lo, hi, checks = 0;
@@ -1155,10 +1217,8 @@ template <class G> class Runner {
         const int n = int(std::min<std::uint64_t>(kLanes, hi - k0));
         for (int i = 0; i < n; ++i) generate(fams_[std::size_t((k0 + std::uint64_t(i)) % fams_.size())], opt_.seed, k0 + std::uint64_t(i), cases[i]);
         answer_lanes(cases.get(), n, *lanes);
-        for (int i = 0; i < n; ++i) {
-          checks += one_case(k0 + std::uint64_t(i), cases[i], L, *lanes, i);
-          done.store(done.load(std::memory_order_relaxed) + 1, std::memory_order_relaxed);
-        }
+        for (int i = 0; i < n; ++i) checks += one_case(k0 + std::uint64_t(i), cases[i], L, *lanes, i);
+        done.store(done.load(std::memory_order_relaxed) + std::uint64_t(n), std::memory_order_relaxed);
       }
       checks_[std::size_t(w)].v.store(checks, std::memory_order_relaxed);
       flush(L);
@@ -1234,10 +1294,11 @@ template <class G> class Runner {
 
   // The answers of the methods with a lanes twin (float, double) for every (case, member) pair of
   // the batch cs[0..n): the pairs packed eight at a time in order (a group's members beside the
-  // other cases' shapes, so that no lane of a pack idles while a case remains), [mi][slot] with
-  // slot = case * kMaxGroup + member.
+  // other cases' shapes, so that no lane of a pack idles while a case remains), each twin writing
+  // its answers in place: [mi][pair], case i's member j being pair first[i] + j.
   static constexpr std::size_t kSlots = std::size_t(kLanes) * kMaxGroup;
   struct Lanes {
+    int first[kLanes];
     bool hit[32][kSlots];
     float t[32][kSlots];
     bool hit64[32][kSlots];
@@ -1247,38 +1308,25 @@ template <class G> class Runner {
     if (!any_lanes_) return;
     Ray<float> rays[kLanes];
     typename G::Shape shapes[kLanes];
-    int slot[kLanes], q = 0;
+    int q = 0, at = 0;  // pairs in the pack; the pack's first pair
     Pairs8<typename G::Shape> pairs;  // built once for every method's kernel
-    bool hit[kLanes];
-    float t[kLanes];
-    double t64[kLanes];
     auto run = [&] {
       set_pairs(pairs, rays, shapes, q);
       for (std::size_t mi = 0; mi < M_; ++mi) {
-        if (lanes_[mi]) {
-          lanes_[mi](pairs, q, hit, t);
-          for (int j = 0; j < q; ++j) {
-            out.hit[mi][slot[j]] = hit[j];
-            out.t[mi][slot[j]] = t[j];
-          }
-        }
-        if (lanes64_[mi]) {
-          lanes64_[mi](pairs, q, hit, t64);
-          for (int j = 0; j < q; ++j) {
-            out.hit64[mi][slot[j]] = hit[j];
-            out.t64[mi][slot[j]] = t64[j];
-          }
-        }
+        if (lanes_[mi]) lanes_[mi](pairs, q, &out.hit[mi][at], &out.t[mi][at]);
+        if (lanes64_[mi]) lanes64_[mi](pairs, q, &out.hit64[mi][at], &out.t64[mi][at]);
       }
+      at += q;
       q = 0;
     };
-    for (int i = 0; i < n; ++i)
+    for (int i = 0; i < n; ++i) {
+      out.first[i] = at + q;
       for (int j = 0; j < G::count(cs[i]); ++j) {
         rays[q] = cs[i].ray;
         shapes[q] = G::member(cs[i], j);
-        slot[q] = i * kMaxGroup + j;
         if (++q == kLanes) run();
       }
+    }
     if (q > 0) run();
   }
 
@@ -1291,17 +1339,20 @@ template <class G> class Runner {
     const bool group = is_group_family(G::kP, fam);
     const Ray<double> r64 = widen(c.ray);
     const typename G::Prep prep = G::prepare(c, r64);
-    const StatsRef cells = L.stats.from(fi * M_ * 2);
+    const std::size_t cell0 = fi * M_ * 2;
+    FamilyTally& ft = L.counts->fams[fi];
     std::uint32_t hit_mask[64];  // per (method, precision): which members it hit
     std::fill_n(hit_mask, std::min<std::size_t>(64, M_ * 2), 0u);
     Class cls[kMaxGroup];
     bool union_hit = false;
+    ft.checks += std::uint64_t(n);
     for (int j = 0; j < n; ++j) {
       const Answer a = G::ask(c, j);
       cls[j] = a.cls;
       union_hit = union_hit || a.hit();
+      if (a.cls == Class::boundary) ++ft.boundary;
       const typename G::Shape64 s64 = G::wide(c, j);
-      const std::size_t ls = std::size_t(lane) * kMaxGroup + std::size_t(j);
+      const std::size_t ls = std::size_t(lanes.first[lane] + j);
       for (std::size_t mi = 0; mi < M_; ++mi) {
         const Method& m = *methods_[mi];
         for (int p = 0; p < 2; ++p) {
@@ -1311,18 +1362,18 @@ template <class G> class Runner {
                                          : G::f32(m, rows_[mi], prep, c, j);
           const std::size_t slot = mi * 2 + std::size_t(p);
           if (o.hit && slot < 64) hit_mask[slot] |= 1u << j;
-          check(cells[slot], L, fi, slot, m.info.contract, a, o, c, fam, k, group ? j : -1, p == 0);
+          check(cell0 + slot, L, fi, slot, m.info.contract, a, o, c, fam, k, group ? j : -1, p == 0);
         }
       }
     }
     if (group) {
+      const GroupVerdict counted = group_verdict(union_hit, false);
+      if (counted.counted) ++ft.groups;  // every method's cell counts the group
       for (std::size_t slot = 0; slot < M_ * 2; ++slot) {
         const GroupVerdict gv = group_verdict(union_hit, hit_mask[slot] != 0);
         if (!gv.counted) break;
-        CellStats& s = cells[slot];
-        ++s.groups;
         if (gv.leak) {
-          ++s.leaks;
+          ++L.counts->cells[cell0 + slot].n.leaks;
           if (opt_.all_findings) {
             for (int j = 0; j < n; ++j) emit(L, fi, slot, c, fam, k, j, kLeak, cls[j], false, 0, 0, slot % 2 == 0);
           } else {
@@ -1334,10 +1385,10 @@ template <class G> class Runner {
     return n;
   }
 
-  void check(CellStats& s, Local& L, std::size_t fi, std::size_t slot, unsigned contract, const Answer& a,
+  void check(std::size_t cell, Local& L, std::size_t fi, std::size_t slot, unsigned contract, const Answer& a,
              const Outcome& o, const Case& c, int fam, std::uint64_t k, int member, bool f32) {
-    ++s.cases;
-    if (a.cls == Class::boundary) ++s.boundary;
+    Tally& tl = L.counts->cells[cell];
+    CellCounters& s = tl.n;
     bool t_ok = true;
     if (o.hit) {
       if (std::isnan(o.t)) {
@@ -1369,10 +1420,10 @@ template <class G> class Runner {
           const float t = float(o.t);  // a double t rounded to float first
           const std::uint64_t ulps = ulp_distance(t, a.t32);
           ++s.compared;
-          s.hist.add(ulps);
-          s.bits_sum += bits_fixed(ulps);
-          if (ulps > s.ulp_max || s.compared == 1) {
-            s.ulp_max = std::max(s.ulp_max, ulps);
+          L.counts->add_ulps(cell, ulps);
+          if (ulps >= std::uint64_t(kLowBins)) s.bits_sum += bits_fixed(ulps);  // the low bins' at the merge
+          if (ulps >= tl.max_plus1) {  // a new maximum, or the cell's first comparison
+            tl.max_plus1 = ulps + 1;
             if (!opt_.all_findings) {
               Rep r;
               r.k = k; r.member = std::int8_t(member); r.cls = a.cls; r.hit = true; r.t = o.t; r.ulps = std::uint32_t(ulps);
@@ -1386,17 +1437,6 @@ template <class G> class Runner {
         }
         break;
     }
-  }
-
-  static std::uint64_t bits_fixed(std::uint64_t ulps) {
-    static const auto table = [] {
-      std::array<std::uint64_t, UlpHistogram::kExact> t{};
-      for (int i = 0; i < UlpHistogram::kExact; ++i)
-        t[std::size_t(i)] = std::uint64_t(std::llround(std::log2(1.0 + i) * (1 << kBitsFracBits)));
-      return t;
-    }();
-    if (ulps < std::uint64_t(UlpHistogram::kExact)) return table[ulps];
-    return std::uint64_t(std::llround(std::log2(1.0 + double(ulps)) * (1 << kBitsFracBits)));
   }
 
  public:

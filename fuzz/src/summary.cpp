@@ -1,5 +1,6 @@
 // Campaign records: histograms, summary.csv / summary.md, campaign.json, and merging shards.
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -22,8 +23,7 @@ using nlohmann::json;
 // ---- histogram ----------------------------------------------------------------------------------
 int UlpHistogram::bin_of(std::uint64_t v) {
   if (v < std::uint64_t(kExact)) return int(v);
-  int e = 63;
-  while (!(v >> e)) --e;  // e = floor(log2 v) >= 10
+  const int e = 63 - std::countl_zero(v);  // floor(log2 v) >= 10
   const int m = int((v >> (e - 6)) & 63);
   return kExact + (e - 10) * kPerOctave + m;
 }
@@ -59,7 +59,7 @@ void CellStats::merge(const CellStats& o) {
   merge_counters(o);
   hist.merge(o.hist);
 }
-void CellStats::merge_counters(const CellStats& o) {
+void CellCounters::merge_counters(const CellCounters& o) {
   cases += o.cases; false_miss += o.false_miss; false_hit += o.false_hit; boundary += o.boundary;
   nan_t += o.nan_t; out_of_range += o.out_of_range; leaks += o.leaks; groups += o.groups;
   t_error += o.t_error; conservative_miss += o.conservative_miss; compared += o.compared;

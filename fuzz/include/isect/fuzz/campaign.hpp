@@ -66,7 +66,9 @@ struct UlpHistogram {
 
 constexpr int kBitsFracBits = 20;  // fixed-point scale of the bits sum
 
-struct CellStats {
+// A cell's counters: every statistic but the ULP histogram (a campaign's workers keep these side
+// by side, apart from the histograms' long tails).
+struct CellCounters {
   std::uint64_t cases = 0, false_miss = 0, false_hit = 0, boundary = 0, nan_t = 0, out_of_range = 0;
   std::uint64_t leaks = 0, groups = 0;
   std::uint64_t t_error = 0;            // findings of kind t_error (ULPs above the threshold)
@@ -74,10 +76,14 @@ struct CellStats {
   std::uint64_t compared = 0;           // checks in the ULP statistics
   std::uint64_t bits_sum = 0;           // sum of log2(1+ulps) in units of 2^-kBitsFracBits
   std::uint64_t ulp_max = 0;
+
+  void merge_counters(const CellCounters& o);
+};
+
+struct CellStats : CellCounters {
   UlpHistogram hist;
 
   void merge(const CellStats& o);
-  void merge_counters(const CellStats& o);  // every field but the histogram
   double bits_mean() const;
   double bits_max() const;
 };
