@@ -23,26 +23,26 @@ constexpr double kPi = 3.14159265358979323846;
 vec3<float> f3(const d3& v) { return {float(v.x), float(v.y), float(v.z)}; }
 d3 D(const vec3<float>& v) { return {double(v.x), double(v.y), double(v.z)}; }
 
-d3 unit_vector(Rng& r) {
+[[gnu::always_inline]] inline d3 unit_vector(Rng& r) {
   const double z = r.uniform(-1, 1), phi = r.uniform(0, 2 * kPi);
   const double s = std::sqrt(std::max(0.0, 1 - z * z));
   return {s * std::cos(phi), s * std::sin(phi), z};
 }
-d3 in_cube(Rng& r, double h) { return {r.uniform(-h, h), r.uniform(-h, h), r.uniform(-h, h)}; }
+[[gnu::always_inline]] inline d3 in_cube(Rng& r, double h) { return {r.uniform(-h, h), r.uniform(-h, h), r.uniform(-h, h)}; }
 // Any unit vector perpendicular to n (n unit).
-d3 perpendicular(const d3& n) {
+[[gnu::always_inline]] inline d3 perpendicular(const d3& n) {
   const d3 a = std::abs(n.x) < 0.6 ? d3(1, 0, 0) : d3(0, 1, 0);
   return glm::normalize(glm::cross(n, a));
 }
 // Direction from o towards target, normalised then rounded: a unit vector rounded to float32,
 // as the sample suites have it.
-vec3<float> aim(const d3& o, const d3& target) {
+[[gnu::always_inline]] inline vec3<float> aim(const d3& o, const d3& target) {
   d3 d = target - o;
   const double len = glm::length(d);
   if (!(len > 0)) return {0.f, 0.f, 1.f};
   return f3(d / len);
 }
-Ray<float> make_ray(const d3& o, const d3& target, float tmin = 0.f, float tmax = kFltMax) {
+[[gnu::always_inline]] inline Ray<float> make_ray(const d3& o, const d3& target, float tmin = 0.f, float tmax = kFltMax) {
   const vec3<float> of = f3(o);
   return {of, aim(D(of), target), tmin, tmax};
 }
@@ -57,28 +57,43 @@ void maybe_bound(Rng& r, Ray<float>& ray, double dist) {
 }
 
 // ---- bits: raw patterns -------------------------------------------------------------------
+// The raw patterns, one per value of a draw in [0, 13], each from at most one more draw b (its
+// high 32 bits): bits = base | (b & mask). Case 0 is a quiet NaN, 1 a NaN with payload, 2 -NaN,
+// 3 and 4 +-infinity, 5 and 6 +-0, 7 and 8 a +- subnormal, 9 +-FLT_MAX, 10 +-FLT_MIN,
+// 11 +-FLT_TRUE_MIN (the sign from b's top bit: a coin), 12 and 13 anything at all.
+struct Special { std::uint32_t base, mask; bool draws; };
+constexpr Special kSpecial[14] = {
+    {0x7fc00000u, 0, false}, {0x7f800001u, 0x007fffffu, true}, {0xffc00000u, 0, false},
+    {0x7f800000u, 0, false}, {0xff800000u, 0, false},          {0x00000000u, 0, false},
+    {0x80000000u, 0, false}, {0x00000001u, 0x007fffffu, true}, {0x80000001u, 0x007fffffu, true},
+    {0x7f7fffffu, 0x80000000u, true}, {0x00800000u, 0x80000000u, true}, {0x00000001u, 0x80000000u, true},
+    {0x00000000u, 0xffffffffu, true}, {0x00000000u, 0xffffffffu, true}};
+constexpr int kSpecialCases = int(sizeof kSpecial / sizeof kSpecial[0]);
+// The pattern of case draw `pick` and the draw after it; whether that draw is used.
+inline float special_of(std::uint64_t pick, std::uint64_t next, bool& draws) {
+  const Special& s = kSpecial[Rng::range_of(pick, 0, kSpecialCases - 1)];
+  draws = s.draws;
+  return bits_float(s.base | (std::uint32_t(next >> 32) & s.mask));
+}
 float special_float(Rng& r) {
-  switch (r.range(0, 13)) {
-    case 0: return std::numeric_limits<float>::quiet_NaN();
-    case 1: return bits_float(0x7f800000u | (r.bits32() & 0x007fffffu) | 1u);  // a NaN with payload
-    case 2: return bits_float(0xffc00000u);                                     // -NaN
-    case 3: return std::numeric_limits<float>::infinity();
-    case 4: return -std::numeric_limits<float>::infinity();
-    case 5: return 0.f;
-    case 6: return -0.f;
-    case 7: return bits_float((r.bits32() & 0x007fffffu) | 1u);                 // + subnormal
-    case 8: return bits_float(0x80000000u | (r.bits32() & 0x007fffffu) | 1u);   // - subnormal
-    case 9: return r.coin() ? FLT_MAX : -FLT_MAX;
-    case 10: return r.coin() ? FLT_MIN : -FLT_MIN;
-    case 11: return r.coin() ? FLT_TRUE_MIN : -FLT_TRUE_MIN;
-    default: return bits_float(r.bits32());                                     // anything at all
-  }
+  bool draws = false;
+  const float f = special_of(r.peek(0), r.peek(1), draws);
+  r.skip(draws ? 2 : 1);
+  return f;
 }
 // Replace each of n floats with a raw pattern with probability 1/3; at least one is replaced.
+// Without branches on the draws (they mispredicted about half the time): each float's coin, case
+// and pattern draws are read ahead and only those used are taken.
 void scramble(Rng& r, float* v, int n) {
   bool any = false;
-  for (int k = 0; k < n; ++k)
-    if (r.coin(1.0 / 3)) { v[k] = special_float(r); any = true; }
+  for (int k = 0; k < n; ++k) {
+    const bool hit = Rng::unit_of(r.peek(0)) < 1.0 / 3;  // r.coin(1.0 / 3)
+    bool draws = false;
+    const float f = special_of(r.peek(1), r.peek(2), draws);
+    v[k] = hit ? f : v[k];
+    any = any || hit;
+    r.skip(hit ? (draws ? 3 : 2) : 1);
+  }
   if (!any) v[r.range(0, n - 1)] = special_float(r);
 }
 void scramble_ray(Rng& r, Ray<float>& ray, float* shape, int n_shape) {

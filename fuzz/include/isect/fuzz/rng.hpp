@@ -24,12 +24,18 @@ class Rng {
       : key_(splitmix64(seed ^ splitmix64(index ^ splitmix64(stream * 0xd1b54a32d192ed03ull)))) {}
 
   constexpr std::uint64_t next() { return splitmix64(key_ + (ctr_++) * 0x9e3779b97f4a7c15ull); }
+  // Draw i ahead without taking it (peek(0) is what next() returns next); skip(n) takes n draws.
+  // For branch-free consumers whose number of draws depends on the draws.
+  constexpr std::uint64_t peek(std::uint64_t i) const { return splitmix64(key_ + (ctr_ + i) * 0x9e3779b97f4a7c15ull); }
+  constexpr void skip(std::uint64_t n) { ctr_ += n; }
   constexpr std::uint32_t bits32() { return std::uint32_t(next() >> 32); }
   // Uniform in [0, 1) with 53 random bits.
-  double unit() { return double(next() >> 11) * 0x1p-53; }
+  static double unit_of(std::uint64_t draw) { return double(draw >> 11) * 0x1p-53; }
+  double unit() { return unit_of(next()); }
   double uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
   // Uniform integer in [lo, hi] (inclusive). The modulo bias is below 2^-32 for small ranges.
-  int range(int lo, int hi) { return lo + int(next() % std::uint64_t(hi - lo + 1)); }
+  static int range_of(std::uint64_t draw, int lo, int hi) { return lo + int(draw % std::uint64_t(hi - lo + 1)); }
+  int range(int lo, int hi) { return range_of(next(), lo, hi); }
   bool coin(double p = 0.5) { return unit() < p; }
   double sign() { return (next() >> 63) ? -1.0 : 1.0; }
   // 10^uniform(a, b): log-uniform magnitudes.
