@@ -978,6 +978,7 @@ template <class G> class Runner {
     M_ = methods_.size();
     for (auto* m : methods_) {
       rows_.push_back(G::prepared_row(*m));
+      contract_.push_back(m->info.contract);
       lanes_.push_back(G::lanes_f32(*m));
       lanes64_.push_back(G::lanes_f64(*m));
       any_lanes_ = any_lanes_ || lanes_.back() || lanes64_.back();
@@ -1345,6 +1346,7 @@ template <class G> class Runner {
     std::fill_n(hit_mask, std::min<std::size_t>(64, M_ * 2), 0u);
     Class cls[kMaxGroup];
     bool union_hit = false;
+    const TRange range{double(c.ray.tmin), double(c.ray.tmax)};
     ft.checks += std::uint64_t(n);
     for (int j = 0; j < n; ++j) {
       const Answer a = G::ask(c, j);
@@ -1353,17 +1355,20 @@ template <class G> class Runner {
       if (a.cls == Class::boundary) ++ft.boundary;
       const typename G::Shape64 s64 = G::wide(c, j);
       const std::size_t ls = std::size_t(lanes.first[lane] + j);
+      const Checked x{&c, &a, range, fi, k, fam, group ? j : -1};
+      for (std::size_t mi = 0; mi < M_; ++mi) {  // float answers, then double ones
+        const Outcome o = lanes_[mi] ? Outcome{lanes.hit[mi][ls], double(lanes.t[mi][ls])}
+                                     : G::f32(*methods_[mi], rows_[mi], prep, c, j);
+        const std::size_t slot = mi * 2;
+        if (o.hit && slot < 64) hit_mask[slot] |= 1u << j;
+        check(x, L, slot, cell0 + slot, contract_[mi], o);
+      }
       for (std::size_t mi = 0; mi < M_; ++mi) {
-        const Method& m = *methods_[mi];
-        for (int p = 0; p < 2; ++p) {
-          const Outcome o = p == 1 ? (lanes64_[mi] ? Outcome{lanes.hit64[mi][ls], lanes.t64[mi][ls]}
-                                                   : G::f64(m, rows_[mi], prep, s64, r64))
-                            : lanes_[mi] ? Outcome{lanes.hit[mi][ls], double(lanes.t[mi][ls])}
-                                         : G::f32(m, rows_[mi], prep, c, j);
-          const std::size_t slot = mi * 2 + std::size_t(p);
-          if (o.hit && slot < 64) hit_mask[slot] |= 1u << j;
-          check(cell0 + slot, L, fi, slot, m.info.contract, a, o, c, fam, k, group ? j : -1, p == 0);
-        }
+        const Outcome o = lanes64_[mi] ? Outcome{lanes.hit64[mi][ls], lanes.t64[mi][ls]}
+                                       : G::f64(*methods_[mi], rows_[mi], prep, s64, r64);
+        const std::size_t slot = mi * 2 + 1;
+        if (o.hit && slot < 64) hit_mask[slot] |= 1u << j;
+        check(x, L, slot, cell0 + slot, contract_[mi], o);
       }
     }
     if (group) {
@@ -1385,24 +1390,63 @@ template <class G> class Runner {
     return n;
   }
 
-  void check(std::size_t cell, Local& L, std::size_t fi, std::size_t slot, unsigned contract, const Answer& a,
-             const Outcome& o, const Case& c, int fam, std::uint64_t k, int member, bool f32) {
+  // What every check of one (case, member) shares.
+  struct TRange { double lo, hi; };  // the ray's [tmin, tmax]
+  struct Checked {
+    const Case* c;
+    const Answer* a;
+    TRange range;
+    std::size_t fi;
+    std::uint64_t k;
+    int fam, member;
+  };
+
+  // One method's answer o against the oracle's (x.a), counted into worker cell `cell` (slot
+  // mi * 2 + precision of family x.fi). The common outcomes inline: a right or admissible answer
+  // with nothing to record but, for an interior hit, a small ULP count that is no new maximum and
+  // no t_error. Everything else (any finding, a new maximum, the histogram's tail) in check_rest.
+  void check(const Checked& x, Local& L, std::size_t slot, std::size_t cell, unsigned contract, const Outcome& o) {
+    const Verdict v = verdict(o.hit, x.a->cls, contract);  // the rule `isect report suites` and the fuzz targets use
+    if (v == Verdict::right || v == Verdict::either) {
+      if (!o.hit) return;
+      if (o.t >= x.range.lo && o.t <= x.range.hi && std::isfinite(o.t)) {
+        if (x.a->cls != Class::interior) return;
+        const std::uint64_t ulps = ulp_distance(float(o.t), x.a->t32);  // a double t rounded to float first
+        Tally& tl = L.counts->cells[cell];
+        if (ulps < std::uint64_t(kLowBins) && ulps < tl.max_plus1 && ulps <= opt_.t_error_ulps) {
+          ++tl.n.compared;
+          ++tl.low[ulps];
+          return;
+        }
+      }
+    }
+    check_rest(x, L, slot, cell, v, o);
+  }
+
+  [[gnu::noinline]] void check_rest(const Checked& x, Local& L, std::size_t slot, std::size_t cell, Verdict v,
+                                    const Outcome& o) {
     Tally& tl = L.counts->cells[cell];
     CellCounters& s = tl.n;
+    const Case& c = *x.c;
+    const Answer& a = *x.a;
+    const std::size_t fi = x.fi;
+    const std::uint64_t k = x.k;
+    const int fam = x.fam, member = x.member;
+    const bool f32 = slot % 2 == 0;
     bool t_ok = true;
     if (o.hit) {
       if (std::isnan(o.t)) {
         ++s.nan_t;
         emit(L, fi, slot, c, fam, k, member, kNanT, a.cls, true, o.t, 0, f32);
         t_ok = false;
-      } else if (!(o.t >= double(c.ray.tmin) && o.t <= double(c.ray.tmax)) || !std::isfinite(o.t)) {
+      } else if (!(o.t >= x.range.lo && o.t <= x.range.hi) || !std::isfinite(o.t)) {
         // A hit's t must be finite and inside [tmin, tmax] (types.hpp).
         ++s.out_of_range;
         emit(L, fi, slot, c, fam, k, member, kOutOfRange, a.cls, true, o.t, 0, f32);
         t_ok = false;
       }
     }
-    switch (verdict(o.hit, a.cls, contract)) {  // the rule `isect report suites` and the fuzz targets use
+    switch (v) {
       case Verdict::false_miss:
         ++s.false_miss;
         emit(L, fi, slot, c, fam, k, member, kFalseMiss, a.cls, false, o.t, 0, f32);
@@ -1447,6 +1491,7 @@ template <class G> class Runner {
   std::vector<int> fams_;
   std::vector<const Method*> methods_;
   std::vector<int> rows_;              // per method: its prepared twin (G::prepared_row), or -1
+  std::vector<unsigned> contract_;     // per method: its contract flags
   std::vector<LanesFn<typename G::Shape>> lanes_;  // per method: its eight-case float twin, or nullptr
   std::vector<LanesFn64<typename G::Shape>> lanes64_;  // per method: its eight-case double twin, or nullptr
   bool any_lanes_ = false;
