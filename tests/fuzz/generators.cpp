@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <sstream>
+#include <type_traits>
 
 #include <glm/geometric.hpp>
 
@@ -102,6 +103,53 @@ TEST_CASE("fuzz::Rng: every draw is a pure function of (seed, index, stream, dra
     sum += u;
   }
   REQUIRE(std::abs(sum / 10000 - 0.5) < 0.02);
+}
+
+TEST_CASE("fuzz::Rng: peek reads draws ahead without taking them, skip takes them", "[fuzz]") {
+  Rng a(5, 77, 2), b(5, 77, 2);
+  const std::uint64_t p0 = a.peek(0), p1 = a.peek(1), p3 = a.peek(3);
+  REQUIRE(a.peek(0) == p0);  // peeking takes nothing
+  REQUIRE(b.next() == p0);
+  REQUIRE(b.next() == p1);
+  (void)b.next();
+  REQUIRE(b.next() == p3);
+  a.skip(4);
+  REQUIRE(a.draws() == 4);
+  REQUIRE(a.next() == b.next());
+  REQUIRE(Rng::unit_of(p0) == Rng(5, 77, 2).unit());
+  REQUIRE(Rng::range_of(p0, 3, 9) == Rng(5, 77, 2).range(3, 9));
+}
+
+// FNV-1a of the bits of cases 0..n-1 of seed 1 of every family of a primitive (the ray, then every
+// member's shape).
+template <class Case> std::uint64_t digest(Primitive p, std::uint64_t n) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  auto mix = [&](const void* data, std::size_t bytes) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < bytes; ++i) h = (h ^ b[i]) * 0x100000001b3ull;
+  };
+  for (int f = 0; f < int(family_names(p).size()); ++f)
+    for (std::uint64_t k = 0; k < n; ++k) {
+      Case c;
+      generate(f, 1, k, c);
+      mix(&c.ray, sizeof c.ray);
+      if constexpr (std::is_same_v<Case, TriangleCase>) mix(c.tri, sizeof c.tri[0] * std::size_t(c.count));
+      else if constexpr (std::is_same_v<Case, BoxCase>) mix(&c.box, sizeof c.box);
+      else if constexpr (std::is_same_v<Case, SphereCase>) mix(&c.sphere, sizeof c.sphere);
+      else mix(&c.patch, sizeof c.patch);
+    }
+  return h;
+}
+
+// The generated cases define a campaign's output (its statistics and findings, and which rows a
+// resume or merge accepts), so they are pinned: a change to a generator, to Rng, or to the libm
+// the generators call (sin, cos, pow, cbrt on Debian bookworm's glibc) shows here. A deliberate
+// generator revision updates these digests and says so in fuzz/README.md.
+TEST_CASE("fuzz::generate: the cases of every family are pinned bit for bit", "[fuzz]") {
+  CHECK(digest<TriangleCase>(Primitive::triangle, 2000) == 0xa3115842102a7aaaull);
+  CHECK(digest<BoxCase>(Primitive::box, 2000) == 0xcb1bf4d039833142ull);
+  CHECK(digest<SphereCase>(Primitive::sphere, 2000) == 0x6ca40e3024ad4376ull);
+  CHECK(digest<PatchCase>(Primitive::patch, 2000) == 0x8e9471b4ab33535bull);
 }
 
 TEST_CASE("fuzz::generate: cases are deterministic and survive a hex round trip bit for bit", "[fuzz]") {
