@@ -1216,9 +1216,12 @@ template <class G> class Runner {
         // Eight cases at a time: generated, then the methods with a lanes twin answer all their
         // (case, member) pairs eight side by side; then each case is checked in index order.
         const int n = int(std::min<std::uint64_t>(kLanes, hi - k0));
-        for (int i = 0; i < n; ++i) generate(fams_[std::size_t((k0 + std::uint64_t(i)) % fams_.size())], opt_.seed, k0 + std::uint64_t(i), cases[i]);
+        std::size_t fi[kLanes];  // case k is of family k mod F
+        fi[0] = std::size_t(k0 % fams_.size());
+        for (int i = 1; i < n; ++i) fi[i] = fi[i - 1] + 1 == fams_.size() ? 0 : fi[i - 1] + 1;
+        for (int i = 0; i < n; ++i) generate(fams_[fi[i]], opt_.seed, k0 + std::uint64_t(i), cases[i]);
         answer_lanes(cases.get(), n, *lanes);
-        for (int i = 0; i < n; ++i) checks += one_case(k0 + std::uint64_t(i), cases[i], L, *lanes, i);
+        for (int i = 0; i < n; ++i) checks += one_case(k0 + std::uint64_t(i), fi[i], cases[i], L, *lanes, i);
         done.store(done.load(std::memory_order_relaxed) + std::uint64_t(n), std::memory_order_relaxed);
       }
       checks_[std::size_t(w)].v.store(checks, std::memory_order_relaxed);
@@ -1307,12 +1310,10 @@ template <class G> class Runner {
   };
   void answer_lanes(const Case* cs, int n, Lanes& out) const {
     if (!any_lanes_) return;
-    Ray<float> rays[kLanes];
-    typename G::Shape shapes[kLanes];
     int q = 0, at = 0;  // pairs in the pack; the pack's first pair
     Pairs8<typename G::Shape> pairs;  // built once for every method's kernel
     auto run = [&] {
-      set_pairs(pairs, rays, shapes, q);
+      end_pairs(pairs, q);
       for (std::size_t mi = 0; mi < M_; ++mi) {
         if (lanes_[mi]) lanes_[mi](pairs, q, &out.hit[mi][at], &out.t[mi][at]);
         if (lanes64_[mi]) lanes64_[mi](pairs, q, &out.hit64[mi][at], &out.t64[mi][at]);
@@ -1323,18 +1324,16 @@ template <class G> class Runner {
     for (int i = 0; i < n; ++i) {
       out.first[i] = at + q;
       for (int j = 0; j < G::count(cs[i]); ++j) {
-        rays[q] = cs[i].ray;
-        shapes[q] = G::member(cs[i], j);
+        set_pair(pairs, q, cs[i].ray, G::member(cs[i], j));
         if (++q == kLanes) run();
       }
     }
     if (q > 0) run();
   }
 
-  // One case index (generated into c; case `lane` of the batch's `lanes`): returns the number of
-  // (ray, shape) checks made.
-  int one_case(std::uint64_t k, const Case& c, Local& L, const Lanes& lanes, int lane) {
-    const std::size_t fi = std::size_t(k % fams_.size());
+  // One case index k of family index fi (generated into c; case `lane` of the batch's `lanes`):
+  // returns the number of (ray, shape) checks made.
+  int one_case(std::uint64_t k, std::size_t fi, const Case& c, Local& L, const Lanes& lanes, int lane) {
     const int fam = fams_[fi];
     const int n = G::count(c);
     const bool group = is_group_family(G::kP, fam);

@@ -32,20 +32,30 @@ template <class Shape> struct alignas(32) Pairs8 {
   mutable bool has_packed = false;
 };
 static_assert(sizeof(Ray<float>) == 8 * sizeof(float), "o, d, tmin, tmax");
-// Lane i of p is (rays[i], shapes[i]) for i < n; the unused lanes repeat the first pair (answers
-// dropped).
-template <class Shape> inline void set_pairs(Pairs8<Shape>& p, const Ray<float>* rays, const Shape* shapes, int n) {
+// Lane i of p is (ray, shape). Pairs set lane by lane are finished with end_pairs.
+template <class Shape> inline void set_pair(Pairs8<Shape>& p, int i, const Ray<float>& ray, const Shape& shape) {
+  constexpr int K = kShapeFloats<Shape>;
+  float r[8], s[K];
+  std::memcpy(r, &ray, sizeof r);
+  std::memcpy(s, &shape, sizeof s);
+  for (int f = 0; f < 8; ++f) p.ray[f * kLanes + i] = r[f];
+  for (int f = 0; f < K; ++f) p.shape[f * kLanes + i] = s[f];
+}
+// Lanes 0..n-1 set (n >= 1): the unused lanes repeat the first pair (answers dropped), and the
+// values the twins derive from the pairs are to be made anew.
+template <class Shape> inline void end_pairs(Pairs8<Shape>& p, int n) {
   constexpr int K = kShapeFloats<Shape>;
   p.has_plane = false;
   p.has_packed = false;
-  for (int i = 0; i < kLanes; ++i) {
-    const int j = i < n ? i : 0;
-    float r[8], s[K];
-    std::memcpy(r, &rays[j], sizeof r);
-    std::memcpy(s, &shapes[j], sizeof s);
-    for (int f = 0; f < 8; ++f) p.ray[f * kLanes + i] = r[f];
-    for (int f = 0; f < K; ++f) p.shape[f * kLanes + i] = s[f];
+  for (int i = n; i < kLanes; ++i) {
+    for (int f = 0; f < 8; ++f) p.ray[f * kLanes + i] = p.ray[f * kLanes];
+    for (int f = 0; f < K; ++f) p.shape[f * kLanes + i] = p.shape[f * kLanes];
   }
+}
+// Lane i of p is (rays[i], shapes[i]) for i < n; the unused lanes repeat the first pair.
+template <class Shape> inline void set_pairs(Pairs8<Shape>& p, const Ray<float>* rays, const Shape* shapes, int n) {
+  for (int i = 0; i < n; ++i) set_pair(p, i, rays[i], shapes[i]);
+  end_pairs(p, n);
 }
 
 // Answers of one float method for n <= 8 different (ray, shape) pairs at once (the (case, member)
