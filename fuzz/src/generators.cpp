@@ -170,12 +170,14 @@ void tri_vertex(Rng& r, TriangleCase& c) {
   }
   const d3 vf = D(f3(v + off));
   c.count = n;
+  d3 radial[kMaxGroup];  // in the fan's plane, kept for a flattened rebuild
+  for (int k = 0; k < n; ++k) radial[k] = std::cos(rad_ang[k].y) * e1 + std::sin(rad_ang[k].y) * e2;
   auto build = [&](double height) {
     for (int k = 0; k < n; ++k) {
       const d3 ra = rad_ang[k];
-      ring[k] = D(f3(v + off + ra.x * (std::cos(ra.y) * e1 + std::sin(ra.y) * e2 + height * ra.z * nrm)));
+      ring[k] = D(f3(v + off + ra.x * (radial[k] + height * ra.z * nrm)));
     }
-    for (int k = 0; k < n; ++k) c.tri[k] = {f3(vf), f3(ring[k]), f3(ring[(k + 1) % n])};
+    for (int k = 0; k < n; ++k) c.tri[k] = {f3(vf), f3(ring[k]), f3(ring[k + 1 == n ? 0 : k + 1])};
   };
   build(1.0);
   // From above the fan (within 70 degrees of its normal), aimed at the vertex, and from a side
