@@ -177,7 +177,7 @@ struct PatchGlue {
   using Method = PatchMethod;
   using Shape = Patch<float>;
   static LanesFn<Shape> lanes_f32(const Method& m) { return patch_lanes_f32(m.info.name); }
-  static LanesFn64<Shape> lanes_f64(const Method&) { return nullptr; }
+  static LanesFn64<Shape> lanes_f64(const Method& m) { return patch_lanes_f64(m.info.name); }
   static const Shape& member(const Case& c, int) { return c.patch; }
   static MethodList<Method> methods() { return patch_methods(); }
   using Prep = NoPrep;

@@ -10,6 +10,7 @@
 #include "isect/batch8.hpp"
 #include "isect/batch8_accurate.hpp"
 #include "isect/batch8_double.hpp"
+#include "isect/batch8_patch.hpp"
 
 namespace isect::fuzz {
 namespace {
@@ -115,6 +116,17 @@ LanesFn<Sphere<float>> sphere_lanes_f32(std::string_view name) {
 LanesFn<Patch<float>> patch_lanes_f32(std::string_view name) {
   using S = Patch<float>;
   if (name == "bilinear") return ISECT_LANES(S, float, ISECT_RS(batch8::patch::bilinear));
+  if (name == "reshetov") return ISECT_LANES(S, float, ISECT_RS(batch8::patch::reshetov));
+  if (name == "two_triangles") return ISECT_LANES(S, float, ISECT_RS(batch8::patch::two_triangles));
+  if (name == "nearest") return ISECT_LANES(S, float, ISECT_RS(batch8::patch::nearest));
+  return nullptr;
+}
+LanesFn64<Patch<float>> patch_lanes_f64(std::string_view name) {
+  using S = Patch<float>;
+  if (name == "bilinear") return ISECT_LANES(S, double, ISECT_RS(batch8::patch::bilinear_d));
+  if (name == "reshetov") return ISECT_LANES(S, double, ISECT_RS(batch8::patch::reshetov_d));
+  if (name == "two_triangles") return ISECT_LANES(S, double, ISECT_RS(batch8::patch::two_triangles_d));
+  if (name == "nearest") return ISECT_LANES(S, double, ISECT_RS(batch8::patch::nearest_d));
   return nullptr;
 }
 

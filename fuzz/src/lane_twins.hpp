@@ -1,7 +1,7 @@
 // lane_twins.hpp — a campaign's (ray, shape) pairs eight at a time (single-shape cases and the
 // members of triangle groups alike) through the library's eight-pair batch kernels (isect/batch8.hpp,
-// batch8_accurate.hpp, batch8_double.hpp). Each kernel is bit-identical to its scalar twin, the
-// registry method of the same name and precision (hit flag and t, a miss's t included;
+// batch8_accurate.hpp, batch8_double.hpp, batch8_patch.hpp). Each kernel is bit-identical to its
+// scalar twin, the registry method of the same name and precision (hit flag and t, a miss's t included;
 // tests/intersect/batch8*.cpp), so a campaign that takes its answers from the lanes counts and
 // writes exactly what the scalar calls give, in fewer instructions.
 #pragma once
@@ -51,7 +51,7 @@ template <class Shape> inline void set_pairs(Pairs8<Shape>& p, const Ray<float>*
 // Answers of one float method for n <= 8 different (ray, shape) pairs at once (the (case, member)
 // pairs of a campaign's batch) through the library's eight-pair kernels (Rays8 layout), each bit-identical to its
 // scalar twin, the registry's float method of the same name: hit[i] and t[i]. LanesFn64: the same
-// for the registry's double method on the widened pairs (batch8_double.hpp).
+// for the registry's double method on the widened pairs (batch8_double.hpp, batch8_patch.hpp).
 template <class Shape> using LanesFn = void (*)(const Pairs8<Shape>& p, int n, bool* hit, float* t);
 template <class Shape> using LanesFn64 = void (*)(const Pairs8<Shape>& p, int n, bool* hit, double* t);
 
@@ -60,7 +60,8 @@ LanesFn<Triangle<float>> triangle_lanes_f32(std::string_view name);
 LanesFn<Box<float>> box_lanes_f32(std::string_view name);
 LanesFn<Sphere<float>> sphere_lanes_f32(std::string_view name);
 LanesFn<Patch<float>> patch_lanes_f32(std::string_view name);
-// The double lanes twin of the registry's double triangle method `name`, or nullptr.
+// The double lanes twin of the registry's double triangle or patch method `name`, or nullptr.
 LanesFn64<Triangle<float>> triangle_lanes_f64(std::string_view name);
+LanesFn64<Patch<float>> patch_lanes_f64(std::string_view name);
 
 }  // namespace isect::fuzz

@@ -566,9 +566,13 @@ TEST_CASE("box::slab_robust_rcp_form on a prepared ray: the registry rows' bits 
 
 // The campaign takes the answers of some methods from the library's batch kernels: the (case,
 // member) pairs of a batch eight side by side, single-shape cases and triangle group members alike,
-// in float and (triangles) in double on the widened input. Each must give the registry method's
-// hit and t bits on every family, or the campaign would count something else than the method.
-Triangle<double> widen_tri(const Triangle<float>& t) { return {vec3<double>(t.a), vec3<double>(t.b), vec3<double>(t.c)}; }
+// in float and (triangles, patches) in double on the widened input. Each must give the registry
+// method's hit and t bits on every family, or the campaign would count something else than the
+// method.
+Triangle<double> widen_shape(const Triangle<float>& t) { return {vec3<double>(t.a), vec3<double>(t.b), vec3<double>(t.c)}; }
+Patch<double> widen_shape(const Patch<float>& p) {
+  return {vec3<double>(p.p00), vec3<double>(p.p10), vec3<double>(p.p01), vec3<double>(p.p11)};
+}
 Ray<double> widen_ray(const Ray<float>& r) { return {vec3<double>(r.o), vec3<double>(r.d), double(r.tmin), double(r.tmax)}; }
 template <class Case, bool Double = false, class Methods, class LanesOf, class ShapeOf>
 int check_lanes(Primitive p, const Methods& methods, LanesOf lanes_of, ShapeOf shape_of) {
@@ -601,7 +605,7 @@ int check_lanes(Primitive p, const Methods& methods, LanesOf lanes_of, ShapeOf s
         lanes(pairs, n, hit, t);
         for (int i = 0; i < n; ++i) {
           const auto h = [&] {
-            if constexpr (Double) return m.f64(widen_ray(rays[i]), widen_tri(shapes[i]));
+            if constexpr (Double) return m.f64(widen_ray(rays[i]), widen_shape(shapes[i]));
             else return m.f32(rays[i], shapes[i]);
           }();
           INFO(m.info.name << (Double ? " f64 " : " f32 ") << family_names(p)[std::size_t(fam)] << " batch " << b << " lane " << i);
@@ -623,5 +627,7 @@ TEST_CASE("fuzz lanes: the batch kernels a campaign uses give the registry metho
   CHECK(check_lanes<SphereCase>(Primitive::sphere, sphere_methods(), sphere_lanes_f32,
                                 [](const SphereCase& c, int) { return c.sphere; }) == 2);
   CHECK(check_lanes<PatchCase>(Primitive::patch, patch_methods(), patch_lanes_f32,
-                               [](const PatchCase& c, int) { return c.patch; }) == 1);
+                               [](const PatchCase& c, int) { return c.patch; }) == 4);
+  CHECK(check_lanes<PatchCase, true>(Primitive::patch, patch_methods(), patch_lanes_f64,
+                                     [](const PatchCase& c, int) { return c.patch; }) == 4);
 }
