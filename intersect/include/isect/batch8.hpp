@@ -26,6 +26,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 #include "isect/box_slab_robust.hpp"
 #include "isect/heightfield.hpp"
@@ -638,74 +639,96 @@ ISECT_BATCH8_KERNEL unsigned stable_rel_1ray(const OneRay& r, const SpheresRel8&
 // Twin: patch::bilinear<float> (patch_bilinear.hpp): both root branches computed in every lane
 // and selected per lane, each root polished by the twin's guarded Newton step, the roots tried in
 // the twin's order.
-// (src and ray_ok as in stable_kernel.)
-template <class B, class Src>
-ISECT_BATCH8_KERNEL unsigned bilinear_kernel(const Src& r, typename B::M ray_ok, const Patches8& p, PatchHits8& out) {
+// (src and ray_ok as in stable_kernel.) Double = true: the twin is patch::bilinear<double> on the
+// widened input (batch8_patch.hpp's bilinear_d): the float lanes converted exactly once (the tests
+// on the input, done in float, are the same on the widened values), the same operations in double
+// lanes, out a pack of double t, u, v.
+template <class B, bool Double = false, class Src, class Out>
+ISECT_BATCH8_KERNEL unsigned bilinear_kernel(const Src& r, typename B::M ray_ok, const Patches8& p, Out& out) {
   using F = typename B::F;
   using M = typename B::M;
-  const F zero = B::splat(0.0f), one = B::splat(1.0f);
-  const F p00x = B::load(p.p00x), p00y = B::load(p.p00y), p00z = B::load(p.p00z);
-  const F p10x = B::load(p.p10x), p10y = B::load(p.p10y), p10z = B::load(p.p10z);
-  const F p01x = B::load(p.p01x), p01y = B::load(p.p01y), p01z = B::load(p.p01z);
-  const F p11x = B::load(p.p11x), p11y = B::load(p.p11y), p11z = B::load(p.p11z);
-  const F dx = r.dx(), dy = r.dy(), dz = r.dz();
-  const F tmin = r.tmin(), tmax = r.tmax();
-  M valid = ray_ok & all_finite<B>(p00x, p00y, p00z, p10x, p10y, p10z, p01x, p01y, p01z, p11x, p11y, p11z);
-  valid = valid & (p00x == p01x) & (p10x == p11x) & (p00y == p10y) & (p01y == p11y) & (p00x != p10x) &
-          (p00y != p01y);
-  const F wx = p10x - p00x, wy = p01y - p00y;
-  const F b = p10z - p00z, c = p01z - p00z;
-  const F e = (p11z - p10z) - (p01z - p00z);
-  const F X = r.ox() - p00x, Y = r.oy() - p00y, Z = r.oz() - p00z;
-  const F s0 = X / wx, r0 = Y / wy, ds = dx / wx, dr = dy / wy;
-  const F A = (e * ds) * dr;
-  const F Bq = ((b * ds + c * dr) + e * (s0 * dr + r0 * ds)) - dz;
-  const F C = ((b * s0 + c * r0) + (e * s0) * r0) - Z;
-  valid = valid & all_finite<B>(A, Bq, C, wx, wy);
-  const M lin = A == zero;
-  const M lin_ok = lin & (Bq != zero);
-  const F disc = Bq * Bq - (B::splat(4.0f) * A) * C;
-  const M quad_ok = andnot(lin, finite(disc) & (disc >= zero));
+  using V = std::conditional_t<Double, typename B::D, F>;
+  using MV = std::conditional_t<Double, typename B::MD, M>;
+  using T = std::conditional_t<Double, double, float>;
+  auto cv = [](F x) {  // a float lane in V (exact)
+    if constexpr (Double) return to_double(x);
+    else return x;
+  };
+  auto splat = [](T x) {
+    if constexpr (Double) return B::splatd(x);
+    else return B::splat(x);
+  };
+  auto store = [](T* q, V x) {
+    if constexpr (Double) B::stored(q, x);
+    else B::store(q, x);
+  };
+  const V zero = splat(0), one = splat(1);
+  const F fp00x = B::load(p.p00x), fp00y = B::load(p.p00y), fp00z = B::load(p.p00z);
+  const F fp10x = B::load(p.p10x), fp10y = B::load(p.p10y), fp10z = B::load(p.p10z);
+  const F fp01x = B::load(p.p01x), fp01y = B::load(p.p01y), fp01z = B::load(p.p01z);
+  const F fp11x = B::load(p.p11x), fp11y = B::load(p.p11y), fp11z = B::load(p.p11z);
+  M fvalid = ray_ok & all_finite<B>(fp00x, fp00y, fp00z, fp10x, fp10y, fp10z, fp01x, fp01y, fp01z, fp11x, fp11y, fp11z);
+  fvalid = fvalid & (fp00x == fp01x) & (fp10x == fp11x) & (fp00y == fp10y) & (fp01y == fp11y) & (fp00x != fp10x) &
+           (fp00y != fp01y);
+  const V p00x = cv(fp00x), p00y = cv(fp00y), p00z = cv(fp00z), p10x = cv(fp10x), p10z = cv(fp10z);
+  const V p01y = cv(fp01y), p01z = cv(fp01z), p11z = cv(fp11z);
+  const V dx = cv(r.dx()), dy = cv(r.dy()), dz = cv(r.dz());
+  const V tmin = cv(r.tmin()), tmax = cv(r.tmax());
+  const V wx = p10x - p00x, wy = p01y - p00y;
+  const V b = p10z - p00z, c = p01z - p00z;
+  const V e = (p11z - p10z) - (p01z - p00z);
+  const V X = cv(r.ox()) - p00x, Y = cv(r.oy()) - p00y, Z = cv(r.oz()) - p00z;
+  const V s0 = X / wx, r0 = Y / wy, ds = dx / wx, dr = dy / wy;
+  const V A = (e * ds) * dr;
+  const V Bq = ((b * ds + c * dr) + e * (s0 * dr + r0 * ds)) - dz;
+  const V C = ((b * s0 + c * r0) + (e * s0) * r0) - Z;
+  MV valid;
+  if constexpr (Double) valid = to_double(fvalid) & finite(A) & finite(Bq) & finite(C) & finite(wx) & finite(wy);
+  else valid = fvalid & all_finite<B>(A, Bq, C, wx, wy);
+  const MV lin = A == zero;
+  const MV lin_ok = lin & (Bq != zero);
+  const V disc = Bq * Bq - (splat(4) * A) * C;
+  const MV quad_ok = andnot(lin, finite(disc) & (disc >= zero));
   valid = valid & (lin_ok | quad_ok);
   if (!any(valid)) {
-    B::store(out.t, zero); B::store(out.u, zero); B::store(out.v, zero);
+    store(out.t, zero); store(out.u, zero); store(out.v, zero);
     return out.mask = 0;
   }
-  const F q = -(Bq + copysign(sqrt(disc), Bq)) / B::splat(2.0f);
-  const M qz = q == zero;
-  const F t1 = q / A, t2 = C / q;
-  const M lt = t1 < t2;
-  const F rlo = select(lt, t2, t1), rhi = select(lt, t1, t2);
+  const V q = -(Bq + copysign(sqrt(disc), Bq)) / splat(2);
+  const MV qz = q == zero;
+  const V t1 = q / A, t2 = C / q;
+  const MV lt = t1 < t2;
+  const V rlo = select(lt, t2, t1), rhi = select(lt, t1, t2);
   // Root 0: -C/B (linear), 0 (q == 0) or the smaller quadratic root; root 1 only for two roots.
-  const F root0 = select(lin, select(qz, rlo, zero), (-C) / Bq);
-  const M two = andnot(lin | qz, valid);
+  const V root0 = select(lin, select(qz, rlo, zero), (-C) / Bq);
+  const MV two = andnot(lin | qz, valid);
   // The twin's guarded Newton step on g(t) = b s + c r + e s r - (Z + t dz), taken when the step
   // is finite and below a quarter of the root separation (infinite for a single root).
-  const F sep = select(two, B::splat(INFINITY), rhi - root0);
-  auto try_root = [&](F& t, M& hitm, F& u, F& v) {
-    const M fin = finite(t);
-    const F s1 = (X + t * dx) / wx, r1 = (Y + t * dy) / wy;
-    const F g = ((b * s1 + c * r1) + (e * s1) * r1) - (Z + t * dz);
-    const F dg = (B::splat(2.0f) * A) * t + Bq;
-    const F step = g / dg;
-    const M polish = finite(step) & (abs(step) < sep / B::splat(4.0f));
+  const V sep = select(two, splat(INFINITY), rhi - root0);
+  auto try_root = [&](V& t, MV& hitm, V& u, V& v) {
+    const MV fin = finite(t);
+    const V s1 = (X + t * dx) / wx, r1 = (Y + t * dy) / wy;
+    const V g = ((b * s1 + c * r1) + (e * s1) * r1) - (Z + t * dz);
+    const V dg = (splat(2) * A) * t + Bq;
+    const V step = g / dg;
+    const MV polish = finite(step) & (abs(step) < sep / splat(4));
     t = select(polish, t, t - step);
-    const M ok = fin & (t >= tmin) & (t <= tmax);
+    const MV ok = fin & (t >= tmin) & (t <= tmax);
     u = (X + t * dx) / wx;
     v = (Y + t * dy) / wy;
     hitm = ok & (u >= zero) & (u <= one) & (v >= zero) & (v <= one);
   };
-  M h0, h1;
-  F u0, v0, u1, v1;
-  F t0 = root0, t1r = rhi;
+  MV h0, h1;
+  V u0, v0, u1, v1;
+  V t0 = root0, t1r = rhi;
   try_root(t0, h0, u0, v0);
   try_root(t1r, h1, u1, v1);
   h0 = h0 & valid;
   h1 = andnot(h0, h1 & two);
-  const M hit = h0 | h1;
-  B::store(out.t, keep(hit, select(h0, t1r, t0)));
-  B::store(out.u, keep(hit, select(h0, u1, u0)));
-  B::store(out.v, keep(hit, select(h0, v1, v0)));
+  const MV hit = h0 | h1;
+  store(out.t, keep(hit, select(h0, t1r, t0)));
+  store(out.u, keep(hit, select(h0, u1, u0)));
+  store(out.v, keep(hit, select(h0, v1, v0)));
   return out.mask = bits(hit);
 }
 template <class B>

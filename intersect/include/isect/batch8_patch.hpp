@@ -1,7 +1,7 @@
 // isect/batch8_patch.hpp — the patch methods that had no batched twin, batched on float input:
 // reshetov, two_triangles and nearest in float and in double (T = double on float32-exact input,
-// every input widened exactly, as campaigns and suites run them), and bilinear in double (the float
-// row is batch8.hpp's). Eight (ray, patch) pairs at a time in the Rays8 / Patches8 layout of
+// every input widened exactly, as campaigns and suites run them), and bilinear in double (batch8.hpp's
+// kernel, which is the float row's too, in double lanes). Eight (ray, patch) pairs at a time in the Rays8 / Patches8 layout of
 // batch8.hpp; double lanes are two 4 x f64 halves (simd8.hpp's d8), loaded as batch8_double.hpp's
 // kernels load them (detail::LanesOf).
 //
@@ -226,59 +226,10 @@ ISECT_BATCH8_KERNEL unsigned reshetov_t(const Rays8& r, const Patches8& p, Patch
   return store_patch_hits<B, T>(hit, select(h1, t0, t1), select(h1, u0, u1), select(h1, v0, v1), out);
 }
 
-// Twin: patch::bilinear<double>: batch8.hpp's float kernel (bilinear_kernel) in double lanes, the
-// same operations in the twin's order: both root branches computed in every lane and selected per
-// lane, each root polished by the twin's guarded Newton step, the roots tried in increasing order.
+// Twin: patch::bilinear<double>: batch8.hpp's bilinear kernel in double lanes (its contract).
 template <class B>
 ISECT_BATCH8_KERNEL unsigned bilinear_d(const Rays8& r, const Patches8& p, PatchHitsD8& out) {
-  using L = LanesOf<B, double>;
-  using V = typename L::V;
-  using MV = typename L::MV;
-  const V zero = L::splat(0), one = L::splat(1);
-  const PatchLanes<B, double> P(p);
-  const V dx = L::load(r.dx), dy = L::load(r.dy), dz = L::load(r.dz);
-  const V tmin = L::load(r.tmin), tmax = L::load(r.tmax);
-  const V wx = P.p10x - P.p00x, wy = P.p01y - P.p00y;
-  const V b = P.p10z - P.p00z, c = P.p01z - P.p00z;
-  const V e = (P.p11z - P.p10z) - (P.p01z - P.p00z);
-  const V X = L::load(r.ox) - P.p00x, Y = L::load(r.oy) - P.p00y, Z = L::load(r.oz) - P.p00z;
-  const V s0 = X / wx, r0 = Y / wy, ds = dx / wx, dr = dy / wy;
-  const V A = (e * ds) * dr;
-  const V Bq = ((b * ds + c * dr) + e * (s0 * dr + r0 * ds)) - dz;
-  const V C = ((b * s0 + c * r0) + (e * s0) * r0) - Z;
-  MV valid = L::mask(valid_cells<B>(r, p)) & finite(A) & finite(Bq) & finite(C) & finite(wx) & finite(wy);
-  const MV lin = A == zero;
-  const V disc = Bq * Bq - (L::splat(4) * A) * C;
-  valid = valid & ((lin & (Bq != zero)) | andnot(lin, finite(disc) & (disc >= zero)));
-  if (!any(valid)) {
-    L::store(out.t, zero); L::store(out.u, zero); L::store(out.v, zero);
-    return out.mask = 0;
-  }
-  const V q = -(Bq + copysign(sqrt(disc), Bq)) / L::splat(2);
-  const MV qz = q == zero;
-  const V t1 = q / A, t2 = C / q;
-  const MV lt = t1 < t2;
-  const V rlo = select(lt, t2, t1), rhi = select(lt, t1, t2);
-  const V root0 = select(lin, select(qz, rlo, zero), (-C) / Bq);
-  const MV two = andnot(lin | qz, valid);
-  const V sep = select(two, L::splat(std::numeric_limits<double>::infinity()), rhi - root0);
-  auto try_root = [&](V& t, V& u, V& v) {
-    const MV fin = finite(t);
-    const V s1 = (X + t * dx) / wx, r1 = (Y + t * dy) / wy;
-    const V g = ((b * s1 + c * r1) + (e * s1) * r1) - (Z + t * dz);
-    const V dg = (L::splat(2) * A) * t + Bq;
-    const V step = g / dg;
-    const MV polish = finite(step) & (abs(step) < sep / L::splat(4));
-    t = select(polish, t, t - step);
-    u = (X + t * dx) / wx;
-    v = (Y + t * dy) / wy;
-    return fin & (t >= tmin) & (t <= tmax) & (u >= zero) & (u <= one) & (v >= zero) & (v <= one);
-  };
-  V t0 = root0, tr = rhi, u0, v0, u1, v1;
-  const MV h0 = valid & try_root(t0, u0, v0);
-  const MV h1 = andnot(h0, two & try_root(tr, u1, v1));
-  const MV hit = h0 | h1;
-  return store_patch_hits<B, double>(hit, select(h0, tr, t0), select(h0, u1, u0), select(h0, v1, v0), out);
+  return bilinear_kernel<B, true>(EightRays<B>{r}, valid_rays<B>(r), p, out);
 }
 
 }  // namespace detail
