@@ -1,9 +1,9 @@
 // isect/batch8_patch.hpp — the patch methods that had no batched twin, batched on float input:
 // reshetov, two_triangles and nearest in float and in double (T = double on float32-exact input,
-// every input widened exactly, as campaigns and suites run them), and bilinear in double (batch8.hpp's
-// kernel, which is the float row's too, in double lanes). Eight (ray, patch) pairs at a time in the Rays8 / Patches8 layout of
-// batch8.hpp; double lanes are two 4 x f64 halves (simd8.hpp's d8), loaded as batch8_double.hpp's
-// kernels load them (detail::LanesOf).
+// every input widened exactly, as campaigns and suites run them), and bilinear in double
+// (batch8.hpp's kernel, the float row's too, in double lanes). Eight (ray, patch) pairs at a time
+// in the Rays8 / Patches8 layout of batch8.hpp; double lanes are two 4 x f64 halves (simd8.hpp's
+// d8), loaded as batch8_double.hpp's kernels load them (detail::LanesOf).
 //
 // Precision contract (every kernel here)
 // - Bit-identical to its scalar twin, a registry method: lane i returns exactly what
