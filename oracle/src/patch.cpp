@@ -422,6 +422,160 @@ FilterResult cell_filter(const Ray<float>& ray, const Patch<float>& p, unsigned 
   return first_hit(hits, nhits, need, t32);
 }
 
+// ---- the bracketing stage of a height-field cell ----------------------------------------------
+//
+// The cell's quadratic f(t) = A t^2 + B t + C (the exact stage's, below) in plain double, each
+// quantity beside its magnitude sum, and every decision a sign test with the error lemma's bound
+// (docs/oracle-filter.md, "The bracketing stage (patch cells)"): the estimated roots are rounded to
+// float32, and f certainly changes sign between the two midpoints around that float, so the root
+// lies strictly between them and rounds to it; u and v are linear in t, so they lie strictly inside
+// (0, 1) on the whole bracket when they do at its two ends; the bracket inside [tmin, tmax] puts the
+// root strictly inside the range. A miss or an interior hit, as cell_filter answers, on a third of
+// its operations and no interval arithmetic; unsure otherwise (cell_filter then tries).
+
+// A computed value and its magnitude sum as one pair of double lanes (lane 0 the value, lane 1 the
+// magnitude sum; GCC/Clang vector_size, plain IEEE operations lane by lane), as the triangle
+// filter computes its quantities: one instruction per operation for both.
+typedef double CellLanes __attribute__((vector_size(16)));
+typedef std::int64_t CellLaneBits __attribute__((vector_size(16)));
+struct CM {
+  CellLanes x;
+  double v() const { return x[0]; }
+  double m() const { return x[1]; }
+};
+inline CM cm_leaf(double x) {  // {x, |x|}
+  const CellLanes p = {x, x};
+  return {CellLanes(CellLaneBits(p) & CellLaneBits{-1, INT64_MAX})};
+}
+inline CM cm_neg(CM a) { return {CellLanes(CellLaneBits(a.x) ^ CellLaneBits{INT64_MIN, 0})}; }  // exact
+inline CM operator*(CM a, CM b) { return {a.x * b.x}; }
+inline CM operator+(CM a, CM b) { return {a.x + b.x}; }
+inline CM operator-(CM a, CM b) { return a + cm_neg(b); }  // x + -y is x - y, exactly
+// The sign of the exact value when the computed one is beyond its bound fl(c P^), else 0.
+inline int cm_sign(CM a, double c) {
+  const double e = c * a.m();
+  return int(a.v() > e) - int(a.v() < -e);
+}
+
+enum class RootVerdict { hit, nonhit, unsure };
+
+struct CellQuadratic {
+  CM A, B, C;              // f = A t^2 + B t + C (A with its sign: -k dx dy)
+  CM U0, U1, V0, V1;       // u's and v's numerators at t = 0, signs of sx, sy folded in
+  CM dx, dy;               // likewise folded
+  // f at the double m by Horner, (A m + B) m + C: 10 roundings on B's monomials, the sign test's
+  // bound c_9.
+  int f_sign(double m) const {
+    const CM mm = cm_leaf(m);
+    return cm_sign((A * mm + B) * mm + C, detail::err_coeff(9));
+  }
+  // A root certainly strictly between the doubles lo < hi (f certainly of opposite signs at both
+  // ends): whether it is a hit (strictly inside the range and the cell), certainly not one, or in
+  // doubt. U0 + m dx: 2 roundings per monomial, the sign test's bound c_1.
+  RootVerdict classify(double lo, double hi, const Ray<float>& ray) const {
+    if (hi <= ray.tmin || lo >= ray.tmax) return RootVerdict::nonhit;
+    const bool in_range = lo >= ray.tmin && hi <= ray.tmax;
+    const double c = detail::err_coeff(1);
+    const CM ml = cm_leaf(lo), mh = cm_leaf(hi);
+    const CM xl = ml * dx, xh = mh * dx, yl = ml * dy, yh = mh * dy;
+    const int ua0 = cm_sign(U0 + xl, c), ua1 = cm_sign(U0 + xh, c), ub0 = cm_sign(U1 + xl, c),
+              ub1 = cm_sign(U1 + xh, c);
+    const int va0 = cm_sign(V0 + yl, c), va1 = cm_sign(V0 + yh, c), vb0 = cm_sign(V1 + yl, c),
+              vb1 = cm_sign(V1 + yh, c);
+    // u < 0 (or > 1) on the whole bracket, likewise v: the root is off the cell.
+    if ((ua0 < 0 && ua1 < 0) || (ub0 > 0 && ub1 > 0) || (va0 < 0 && va1 < 0) || (vb0 > 0 && vb1 > 0))
+      return RootVerdict::nonhit;
+    const bool inside = ua0 > 0 && ua1 > 0 && ub0 < 0 && ub1 < 0 && va0 > 0 && va1 > 0 && vb0 < 0 && vb1 < 0;
+    return in_range && inside ? RootVerdict::hit : RootVerdict::unsure;
+  }
+};
+
+// The bracket [lo, hi] around the float32 nearest to the estimate r: the midpoints with its
+// neighbours (exact doubles); false when r rounds to no finite float with finite neighbours.
+struct Bracket {
+  double r;  // the estimate
+  float f;
+  double lo, hi;
+  int slo, shi;  // f's certain signs at the ends (0: in doubt)
+  bool ok() const { return slo != 0 && shi == -slo; }
+};
+inline bool bracket_of(double r, const CellQuadratic& q, Bracket& b) {
+  b.r = r;
+  b.f = static_cast<float>(r);
+  if (!(std::fabs(b.f) < std::numeric_limits<float>::max())) return false;
+  b.lo = (double(b.f) + double(detail::float_down(b.f))) / 2;
+  b.hi = (double(b.f) + double(detail::float_up(b.f))) / 2;
+  b.slo = q.f_sign(b.lo);
+  b.shi = q.f_sign(b.hi);
+  return b.ok();
+}
+
+FilterResult cell_bracket(const Ray<float>& ray, const Patch<float>& p, unsigned need, float* t32) {
+  const double ox = ray.o.x, oy = ray.o.y, oz = ray.o.z;
+  const double x0 = p.p00.x, x1 = p.p10.x, y0 = p.p00.y, y1 = p.p01.y, h00 = p.p00.z;
+  CellQuadratic q;
+  // Leaves: differences of two floats, one rounding each; the direction exact.
+  const CM dx = cm_leaf(ray.d.x), dy = cm_leaf(ray.d.y), dz = cm_leaf(ray.d.z);
+  const CM sx = cm_leaf(x1 - x0), sy = cm_leaf(y1 - y0), U0 = cm_leaf(ox - x0), V0 = cm_leaf(oy - y0);
+  const CM W0 = cm_leaf(oz - h00), g1 = cm_leaf(double(p.p10.z) - h00), g2 = cm_leaf(double(p.p01.z) - h00);
+  const CM e = cm_leaf(double(p.p11.z) - p.p10.z);
+  const CM k = e - g2;  // h11 - h10 - h01 + h00
+  const CM sxsy = sx * sy, g1sy = g1 * sy, g2sx = g2 * sx;
+  // A = -k dx dy (4 roundings per monomial), B (7), C (8): the forms of the exact stage.
+  q.A = cm_neg((k * dx) * dy);
+  q.B = ((sxsy * dz - g1sy * dx) - g2sx * dy) - k * (U0 * dy + V0 * dx);
+  q.C = ((sxsy * W0 - g1sy * U0) - g2sx * V0) - k * (U0 * V0);
+  // u in (0, 1) is sx U > 0 and sx (U - sx) < 0 with U = U0 + t dx, U - sx = U1 + t dx
+  // (U1 = ox - x1); the signs of sx and sy are exact float comparisons, folded in exactly.
+  const bool flip_u = x1 < x0, flip_v = y1 < y0;
+  const CM U1 = cm_leaf(ox - x1), V1 = cm_leaf(oy - y1);
+  q.U0 = flip_u ? cm_neg(U0) : U0, q.U1 = flip_u ? cm_neg(U1) : U1, q.dx = flip_u ? cm_neg(dx) : dx;
+  q.V0 = flip_v ? cm_neg(V0) : V0, q.V1 = flip_v ? cm_neg(V1) : V1, q.dy = flip_v ? cm_neg(dy) : dy;
+  const double a = q.A.v(), b = q.B.v(), c = q.C.v();
+  // A exactly zero: its magnitude sum zero (a zero factor in every monomial), or k computed as 0
+  // from two exact differences (a planar cell). Then f is linear and has at most one root.
+  double s;
+  const bool linear =
+      q.A.m() == 0 || (k.v() == 0 && detail::exact_sum(p.p11.z, -double(p.p10.z), &s) &&
+                       detail::exact_sum(p.p01.z, -h00, &s));
+  Bracket br[2];
+  int nb = 0;
+  if (linear) {
+    if (!bracket_of(-c / b, q, br[0])) return FilterResult::unsure;  // b = 0 included
+    nb = 1;
+  } else {
+    const double D = b * b - 4 * a * c;
+    if (!(D >= 0)) return FilterResult::unsure;  // no real root, or a tangent: cell_filter's
+    const double sq = std::sqrt(D);
+    const double qq = -(b + std::copysign(sq, b)) / 2;
+    double r1 = qq / a, r2 = qq != 0 ? c / qq : r1;
+    if (r2 < r1) std::swap(r1, r2);
+    // Two sign changes of a polynomial of degree at most 2: both roots, one in each bracket.
+    if (!bracket_of(r1, q, br[0]) || !bracket_of(r2, q, br[1]) || !(br[0].hi <= br[1].lo))
+      return FilterResult::unsure;
+    nb = 2;
+  }
+  for (int i = 0; i < nb; ++i) {
+    RootVerdict v = q.classify(br[i].lo, br[i].hi, ray);
+    if (v == RootVerdict::unsure) {
+      // A root near an edge (or a range end) within the float's bracket: a bracket 2^-36 of the
+      // estimate wide, inside the first one and certain the same way, holds the same root (the
+      // only one between lo and hi) and settles most of them.
+      const Bracket& w = br[i];
+      const double half = std::fabs(w.r) * 0x1p-36;
+      const double lo = std::max(w.lo, w.r - half), hi = std::min(w.hi, w.r + half);
+      if (lo < hi && q.f_sign(lo) == w.slo && q.f_sign(hi) == w.shi) v = q.classify(lo, hi, ray);
+    }
+    if (v == RootVerdict::unsure) return FilterResult::unsure;
+    if (v == RootVerdict::nonhit) continue;
+    // A hit, the first one: every root is bracketed, and the earlier ones are not hits.
+    if (br[i].f == 0) return FilterResult::unsure;  // -0 or +0: the sign of a tiny root
+    if (need & kT32) *t32 = br[i].f;
+    return FilterResult::hit;
+  }
+  return FilterResult::miss;  // every root bracketed, none a hit
+}
+
 // A filter's verdict into ans: a miss, or a hit (t32 and the class already set); false when unsure.
 bool decided(FilterResult r, Answer& ans) {
   if (r == FilterResult::unsure) return false;
@@ -787,6 +941,17 @@ Answer patch(const Ray<float>& ray, const Patch<float>& p, unsigned need) {
     return a;
   }
   if (!(need & (kF64 | kUV32))) {
+    const bool cell = is_cell(p);
+    if (cell) {
+      // The cheapest stage first: it decides nearly every cell, misses included, but no vertical
+      // ray exactly through an edge (u or v exactly 0 or 1), which vertical_cell decides.
+      Answer a;
+      a.filtered = true;
+      a.cls = Class::interior;
+      const bool vertical = ray.d.x == 0 && ray.d.y == 0;
+      if (vertical && decided(vertical_cell(ray, p, need, a), a)) return a;
+      if (decided(cell_bracket(ray, p, need, &a.t32), a)) return a;
+    }
     if (certainly_misses_bounds(ray, p)) {
       Answer a = make(Class::miss);
       a.filtered = true;
@@ -799,7 +964,7 @@ Answer patch(const Ray<float>& ray, const Patch<float>& p, unsigned need) {
     Answer a;
     a.filtered = true;
     a.cls = Class::interior;  // an interval filter's hit (vertical_cell sets its own class)
-    if (is_cell(p)) {
+    if (cell) {
       if (decided(cell_filter(ray, p, need, &a.t32), a) || decided(vertical_cell(ray, p, need, a), a)) return a;
       a = Answer{};
       a.filtered = true;
@@ -836,10 +1001,9 @@ bool patch_cell_stage(const Ray<float>& ray, const Patch<float>& p, unsigned nee
 bool patch_grid_stage(const Ray<float>& ray, const Patch<float>& p, unsigned need, Answer& ans) {
   return cell_grid_stage(ray, p, need, ans);
 }
-bool patch_cell_filter_stage(const Ray<float>& ray, const Patch<float>& p, unsigned need, Answer& ans) {
-  if ((need & (kUV32 | kF64)) || !is_cell(p)) return false;
-  float t32 = 0;
-  switch (cell_filter(ray, p, need, &t32)) {
+// A cell filter's verdict as a stage's answer (interior hits and misses only).
+static bool filter_stage(FilterResult r, float t32, unsigned need, Answer& ans) {
+  switch (r) {
     case FilterResult::miss: ans.cls = Class::miss; return true;
     case FilterResult::hit:
       ans.cls = Class::interior;
@@ -848,6 +1012,18 @@ bool patch_cell_filter_stage(const Ray<float>& ray, const Patch<float>& p, unsig
     case FilterResult::unsure: break;
   }
   return false;
+}
+bool patch_cell_filter_stage(const Ray<float>& ray, const Patch<float>& p, unsigned need, Answer& ans) {
+  if ((need & (kUV32 | kF64)) || !is_cell(p)) return false;
+  float t32 = 0;
+  const FilterResult r = cell_filter(ray, p, need, &t32);
+  return filter_stage(r, t32, need, ans);
+}
+bool patch_bracket_stage(const Ray<float>& ray, const Patch<float>& p, unsigned need, Answer& ans) {
+  if ((need & (kUV32 | kF64)) || !is_cell(p)) return false;
+  float t32 = 0;
+  const FilterResult r = cell_bracket(ray, p, need, &t32);
+  return filter_stage(r, t32, need, ans);
 }
 }  // namespace detail
 

@@ -38,5 +38,9 @@ bool patch_grid_stage(const Ray<float>& ray, const Patch<float>& p, unsigned nee
 // Patch (patch.cpp): the interval filter of a height-field cell (its quadratic in t), class only or
 // kT32; false when in doubt, for kUV32 or kF64 and for any other patch.
 bool patch_cell_filter_stage(const Ray<float>& ray, const Patch<float>& p, unsigned need, Answer& ans);
+// Patch (patch.cpp): the bracketing stage of a height-field cell (its quadratic in t in plain
+// double with the error lemma's bounds), class only or kT32; false when in doubt, for kUV32 or kF64
+// and for any other patch.
+bool patch_bracket_stage(const Ray<float>& ray, const Patch<float>& p, unsigned need, Answer& ans);
 
 }  // namespace isect::oracle::detail

@@ -1,11 +1,13 @@
 // The patch oracle's stages for height-field cells (oracle/src/patch.cpp) against the GMP exact
-// path: the cell's interval filter (cell_filter; docs/oracle-exact.md, "The filters") and the
+// path: the bracketing stage (cell_bracket; docs/oracle-filter.md, "The bracketing stage (patch
+// cells)"), the cell's interval filter (cell_filter; docs/oracle-exact.md, "The filters") and the
 // small-grid stage (cell_grid_stage; docs/oracle-filter.md, "The small-grid stage (patch
 // cells)"). Whenever one answers, the answer is the exact one, on the benchmark's and the
 // campaigns' families, small-integer cells (either orientation) with irrational roots, tangents,
 // planar cells, scaled copies and range ends on the exact t; the grid stage's domain (11 bits;
-// one input off the grid is left to the exact stage); and what each is for: the filter decides
-// nearly every campaign case, the grid stage the rays exactly through cell edges and corners.
+// one input off the grid is left to the exact stage); and what each is for: the bracketing stage
+// and the filter decide nearly every campaign case, the grid stage the rays exactly through cell
+// edges and corners; roots on a float32 midpoint are not rounded from rounding noise.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -359,4 +361,81 @@ TEST_CASE("patch cell filter: its answer is the exact path's, and it decides nea
         check_against_exact("small integers " + std::to_string(r), cs, &eligible, od::patch_cell_filter_stage);
     CHECK(answered * 2 > eligible);
   }
+}
+
+TEST_CASE("patch bracketing stage: its answer is the exact path's, and it decides nearly every campaign case",
+          "[oracle][patch]") {
+  std::mt19937_64 g(0xb7ac);
+  const auto& names = isect::fuzz::family_names(isect::Primitive::patch);
+  for (int f = 0; f < int(names.size()); ++f) {
+    const std::string& name = names[std::size_t(f)];
+    std::vector<PCase> cs = campaign_cases(f, 5, 2000);
+    const std::size_t n = cs.size();
+    std::size_t eligible = 0;
+    const std::size_t answered = check_against_exact("campaign " + name, cs, &eligible, od::patch_bracket_stage);
+    INFO(name << ": the bracketing stage answered " << answered << " of " << eligible);
+    if (name == "edge") CHECK(answered * 10 > eligible * 6);  // a third are vertical rays on edges
+    else if (name == "far") CHECK(answered * 100 > eligible * 93);
+    else if (name != "bits") CHECK(answered * 100 > eligible * 99);
+    add_range_ends(cs, 9);
+    for (std::size_t i = 0; i < n; i += 3) cs.push_back(scaled(cs[i], int(g() % 200) - 100, int(g() % 40) - 20));
+    check_against_exact("campaign " + name + " with variants", cs, nullptr, od::patch_bracket_stage);
+  }
+  for (const std::string fam : {"edges", "vertices", "grazing", "random"}) {
+    auto cs = bench_cases(fam, 1500, 13);
+    add_range_ends(cs, 3);
+    check_against_exact("bench " + fam, cs, nullptr, od::patch_bracket_stage);
+  }
+  for (int r : {2, 40, 1000}) {  // either orientation, planar and flat cells, axis-parallel rays
+    std::vector<PCase> cs;
+    for (int i = 0; i < 3000; ++i) cs.push_back(small_integer_case(g, r));
+    add_range_ends(cs, 11);
+    std::size_t eligible = 0;
+    const std::size_t answered =
+        check_against_exact("small integers " + std::to_string(r), cs, &eligible, od::patch_bracket_stage);
+    INFO("range " << r << ": answered " << answered << " of " << eligible);
+    CHECK(answered * 3 > eligible);
+  }
+  std::vector<PCase> tangents;
+  for (int i = 0; i < 400; ++i) tangents.push_back(saddle_tangent(g));
+  check_against_exact("saddle tangents", tangents, nullptr, od::patch_bracket_stage);
+}
+
+// A root exactly on the midpoint m of two floats (a tie, which the exact path rounds to the even
+// one), with f(m) = 0 exactly but computed with rounding errors: a flat cell at height h00 under
+// o = (., ., oz) with oz - h00 = 3 m exactly and d = (dx, dy, -3), so t = m, and sx sy, B = -3 sx sy
+// and C = sx sy (oz - h00) each rounded. Without the bound on f's sign the stage takes the rounding
+// noise at m for a sign and answers the float on the wrong side of the tie for about a quarter of
+// them.
+TEST_CASE("patch bracketing stage: roots on a float32 midpoint are not taken from rounding noise",
+          "[oracle][patch]") {
+  std::mt19937_64 g(0x71e5);
+  std::uniform_real_distribution<double> U(0, 1);
+  std::vector<PCase> cs;
+  std::size_t ties = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const float fl = float(0.5 + 3.5 * U(g));
+    const double m = (double(fl) + double(std::nextafter(fl, kInf))) / 2;  // 25 significant bits
+    const double w = 3 * m;                                                 // exact
+    PCase c;
+    const float oz = float(w), h00 = float(double(oz) - w);  // oz - h00 = w exactly (a few bits)
+    REQUIRE(double(oz) - double(h00) == w);
+    const float dx = float(0.3 * (U(g) - 0.5)), dy = float(0.3 * (U(g) - 0.5));
+    const float ox = float(4 * (U(g) - 0.5)), oy = float(4 * (U(g) - 0.5));
+    // The cell around the hit's (x, y), with full significands so that sx sy rounds.
+    const double hx = ox + m * dx, hy = oy + m * dy;
+    const float x0 = float(hx - 0.2 - 0.5 * U(g)), x1 = float(hx + 0.2 + 0.5 * U(g));
+    const float y0 = float(hy - 0.2 - 0.5 * U(g)), y1 = float(hy + 0.2 + 0.5 * U(g));
+    c.p = {{x0, y0, h00}, {x1, y0, h00}, {x0, y1, h00}, {x1, y1, h00}};
+    c.ray.o = {ox, oy, oz};
+    c.ray.d = {dx, dy, -3.0f};
+    c.ray.tmin = 0;
+    c.ray.tmax = kInf;
+    const Answer e = oracle::patch_exact(c.ray, c.p);
+    REQUIRE(e.cls == Class::interior);
+    ties += double(e.t32) != m && std::fabs(double(e.t32) - m) < 1e-6;  // the even neighbour of m
+    cs.push_back(c);
+  }
+  CHECK(ties == cs.size());
+  check_against_exact("ties", cs, nullptr, od::patch_bracket_stage);
 }
