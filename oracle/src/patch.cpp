@@ -576,6 +576,40 @@ FilterResult cell_bracket(const Ray<float>& ray, const Patch<float>& p, unsigned
   return FilterResult::miss;  // every root bracketed, none a hit
 }
 
+// The ray's line certainly misses the convex hull of the four corners (which holds the patch): some
+// plane through the line has every corner strictly on one side. Seen along d, the corners are
+// points q_i around the line's point, and such a plane exists exactly when the line misses the
+// hull; turned about the line until it meets a corner q_i, the plane has the other three strictly
+// on one side (in general position), which is the sign of det(d, q_i, q_j) for each j, certain.
+// A corner on the line makes its determinants zero, so it never passes. det = d . (q_i x q_j),
+// q = p - o one rounding per coordinate: 7 roundings per monomial, the sign test's bound c_6
+// (docs/oracle-filter.md, "The hull test (patches)"). Decides most misses of patches with a far
+// corner (the campaign's bits family), whose bounding box holds the ray and whose interval filter
+// is in doubt.
+bool certainly_misses_hull(const Ray<float>& ray, const Patch<float>& p) {
+  const vec3<float>* c[4] = {&p.p00, &p.p10, &p.p01, &p.p11};
+  CM q[4][3];
+  for (int i = 0; i < 4; ++i)
+    for (int a = 0; a < 3; ++a) q[i][a] = cm_leaf(double((*c[i])[a]) - ray.o[a]);
+  const CM dx = cm_leaf(ray.d.x), dy = cm_leaf(ray.d.y), dz = cm_leaf(ray.d.z);
+  int s[4][4] = {};
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) {
+      const CM* a = q[i];
+      const CM* b = q[j];
+      const CM det = (dx * (a[1] * b[2] - a[2] * b[1]) + dy * (a[2] * b[0] - a[0] * b[2])) +
+                     dz * (a[0] * b[1] - a[1] * b[0]);
+      s[i][j] = cm_sign(det, detail::err_coeff(6));
+      s[j][i] = -s[i][j];
+    }
+  for (int i = 0; i < 4; ++i) {
+    int sum = 0;
+    for (int j = 0; j < 4; ++j) sum += s[i][j];
+    if (sum == 3 || sum == -3) return true;
+  }
+  return false;
+}
+
 // A filter's verdict into ans: a miss, or a hit (t32 and the class already set); false when unsure.
 bool decided(FilterResult r, Answer& ans) {
   if (r == FilterResult::unsure) return false;
@@ -952,7 +986,7 @@ Answer patch(const Ray<float>& ray, const Patch<float>& p, unsigned need) {
       if (vertical && decided(vertical_cell(ray, p, need, a), a)) return a;
       if (decided(cell_bracket(ray, p, need, &a.t32), a)) return a;
     }
-    if (certainly_misses_bounds(ray, p)) {
+    if (certainly_misses_bounds(ray, p) || certainly_misses_hull(ray, p)) {
       Answer a = make(Class::miss);
       a.filtered = true;
       return a;
@@ -974,6 +1008,13 @@ Answer patch(const Ray<float>& ray, const Patch<float>& p, unsigned need) {
       a.cls = Class::interior;
     }
     if (decided(patch_filter(ray, p, need, &a.t32), a)) return a;
+    // The same surface with its corners relabelled by a symmetry of the square (u to 1 - u, v to
+    // 1 - v, or both): the same class and t, and a root at u = 1 - 2^-100 (a far corner's edge)
+    // becomes 2^-100, which an interval tells from 0 where it could not tell the first from 1.
+    const Patch<float> flips[3] = {{p.p10, p.p00, p.p11, p.p01}, {p.p01, p.p11, p.p00, p.p10},
+                                   {p.p11, p.p01, p.p10, p.p00}};
+    for (const Patch<float>& q : flips)
+      if (decided(patch_filter(ray, q, need, &a.t32), a)) return a;
   }
   {
     Answer a;
@@ -1018,6 +1059,11 @@ bool patch_cell_filter_stage(const Ray<float>& ray, const Patch<float>& p, unsig
   float t32 = 0;
   const FilterResult r = cell_filter(ray, p, need, &t32);
   return filter_stage(r, t32, need, ans);
+}
+bool patch_hull_stage(const Ray<float>& ray, const Patch<float>& p, Answer& ans) {
+  if (!certainly_misses_hull(ray, p)) return false;
+  ans.cls = Class::miss;
+  return true;
 }
 bool patch_bracket_stage(const Ray<float>& ray, const Patch<float>& p, unsigned need, Answer& ans) {
   if ((need & (kUV32 | kF64)) || !is_cell(p)) return false;

@@ -42,5 +42,8 @@ bool patch_cell_filter_stage(const Ray<float>& ray, const Patch<float>& p, unsig
 // double with the error lemma's bounds), class only or kT32; false when in doubt, for kUV32 or kF64
 // and for any other patch.
 bool patch_bracket_stage(const Ray<float>& ray, const Patch<float>& p, unsigned need, Answer& ans);
+// Patch (patch.cpp): the hull test, for any patch: a miss when the ray's line certainly misses the
+// convex hull of the corners (every need: a miss has no other field); false otherwise.
+bool patch_hull_stage(const Ray<float>& ray, const Patch<float>& p, Answer& ans);
 
 }  // namespace isect::oracle::detail

@@ -439,3 +439,73 @@ TEST_CASE("patch bracketing stage: roots on a float32 midpoint are not taken fro
   CHECK(ties == cs.size());
   check_against_exact("ties", cs, nullptr, od::patch_bracket_stage);
 }
+
+TEST_CASE("patch hull test: its misses are the exact path's, and it takes most misses of far corners",
+          "[oracle][patch]") {
+  auto check = [](const std::string& name, const std::vector<PCase>& cs) {
+    std::size_t misses = 0;
+    for (const PCase& c : cs) {
+      const Answer e = oracle::patch_exact(c.ray, c.p);
+      if (e.cls == Class::invalid || c.ray.tmin > c.ray.tmax) continue;
+      Answer a;
+      if (!od::patch_hull_stage(c.ray, c.p, a)) continue;
+      ++misses;
+      INFO(name << ": " << describe(c) << " exact: " << tbtest::describe(e));
+      REQUIRE(a.cls == Class::miss);
+      REQUIRE(e.cls == Class::miss);
+    }
+    return misses;
+  };
+  const auto& names = isect::fuzz::family_names(isect::Primitive::patch);
+  for (int f = 0; f < int(names.size()); ++f) {
+    auto cs = campaign_cases(f, 5, 1500);
+    add_range_ends(cs, 4);
+    check("campaign " + names[std::size_t(f)], cs);
+  }
+  for (const std::string fam : {"edges", "vertices", "grazing", "random"}) check("bench " + fam, bench_cases(fam, 1500, 13));
+  // Rays exactly through a corner p_i (d = p_i - o exactly, by Sterbenz) of a general patch: every
+  // det(d, q_i, q_j) is exactly 0 but computed with rounding errors, so without its bound the
+  // test would read noise of one sign as a separating plane about a quarter of the time.
+  std::mt19937_64 g(0x4011);
+  std::uniform_real_distribution<double> U(1, 2), S(0.6, 1.6);
+  std::vector<PCase> through;
+  for (int n = 0; n < 600; ++n) {
+    PCase c;
+    vec3<float>* corner[4] = {&c.p.p00, &c.p.p10, &c.p.p01, &c.p.p11};
+    for (vec3<float>* q : corner) *q = {float(U(g)), float(U(g)), float(U(g))};
+    const vec3<float> at = *corner[g() % 4];
+    c.ray.o = {float(at.x * S(g)), float(at.y * S(g)), float(at.z * S(g))};
+    c.ray.d = {at.x - c.ray.o.x, at.y - c.ray.o.y, at.z - c.ray.o.z};  // exact
+    c.ray.tmin = 0;
+    c.ray.tmax = kInf;
+    REQUIRE(c.ray.o.x + c.ray.d.x == at.x);
+    if (c.ray.d.x == 0 && c.ray.d.y == 0 && c.ray.d.z == 0) continue;
+    REQUIRE(oracle::patch_exact(c.ray, c.p).hit());
+    through.push_back(c);
+  }
+  CHECK(check("rays through a corner", through) == 0);
+}
+
+// The bits family (raw bit patterns; most valid ones are patches with one far or tiny corner,
+// not cells): the hull test takes the misses whose bounding box holds the ray, and the interval
+// filter on the corners relabelled (u to 1 - u, v to 1 - v) the roots within 2^-53 of an edge
+// parameter. Through the filtered function, against the exact path; the GMP fallbacks were 1.7% of
+// the family's calls with neither, 0.55% with the hull test alone.
+TEST_CASE("patch: the filtered path equals the exact path on the bits family and rarely needs GMP",
+          "[oracle][patch]") {
+  const auto& names = isect::fuzz::family_names(isect::Primitive::patch);
+  const auto bits = campaign_cases(int(names.size()) - 1, 5, 20000);
+  oracle::reset_stats();
+  for (const PCase& c : bits)
+    for (unsigned need : kNeeds) {
+      const Answer a = oracle::patch(c.ray, c.p, need);
+      const Answer want = trimmed(oracle::patch_exact(c.ray, c.p), need, false);
+      if (!same(a, want)) {
+        INFO("need " << need << ": " << describe(c) << " exact: " << tbtest::describe(want));
+        REQUIRE(same(a, want));
+      }
+    }
+  const oracle::Stats s = oracle::stats();
+  INFO("bits: " << s.fallbacks << " GMP fallbacks of " << s.calls << " calls");
+  CHECK(s.fallbacks * 1000 < s.calls * 3);
+}
