@@ -986,7 +986,9 @@ Answer patch(const Ray<float>& ray, const Patch<float>& p, unsigned need) {
       if (vertical && decided(vertical_cell(ray, p, need, a), a)) return a;
       if (decided(cell_bracket(ray, p, need, &a.t32), a)) return a;
     }
-    if (certainly_misses_bounds(ray, p) || certainly_misses_hull(ray, p)) {
+    // The hull test for other patches only: a cell's misses are the bracketing stage's, and what
+    // it leaves (edges, tangents, rays in the plane) the hull test does not decide either.
+    if (certainly_misses_bounds(ray, p) || (!cell && certainly_misses_hull(ray, p))) {
       Answer a = make(Class::miss);
       a.filtered = true;
       return a;
