@@ -330,72 +330,57 @@ TEST_CASE("patch grid stage: its domain is 11 bits, and one input off the grid i
   CHECK_FALSE(od::patch_grid_stage(skew.ray, skew.p, oracle::kT32, b));
 }
 
-TEST_CASE("patch cell filter: its answer is the exact path's, and it decides nearly every campaign case",
-          "[oracle][patch]") {
-  std::mt19937_64 g(0xce11);
-  const auto& names = isect::fuzz::family_names(isect::Primitive::patch);
-  for (int f = 0; f < int(names.size()); ++f) {
-    std::vector<PCase> cs = campaign_cases(f, 5, 2000);
-    const std::size_t n = cs.size();
-    std::size_t eligible = 0;
-    const std::size_t answered = check_against_exact("campaign " + names[std::size_t(f)], cs, &eligible,
-                                                     od::patch_cell_filter_stage);
-    INFO(names[std::size_t(f)] << ": the cell filter answered " << answered << " of " << eligible);
-    if (names[std::size_t(f)] == "edge") CHECK(answered * 10 > eligible * 6);  // a third are vertical rays on edges
-    else if (names[std::size_t(f)] != "bits") CHECK(answered * 100 > eligible * 99);
-    add_range_ends(cs, 9);
-    for (std::size_t i = 0; i < n; i += 3) cs.push_back(scaled(cs[i], int(g() % 200) - 100, int(g() % 40) - 20));
-    check_against_exact("campaign " + names[std::size_t(f)] + " with variants", cs, nullptr, od::patch_cell_filter_stage);
-  }
-  for (const std::string fam : {"edges", "vertices", "grazing", "random"}) {
-    auto cs = bench_cases(fam, 1500, 13);
-    add_range_ends(cs, 3);
-    check_against_exact("bench " + fam, cs, nullptr, od::patch_cell_filter_stage);
-  }
-  for (int r : {2, 40, 1000}) {  // either orientation, planar and flat cells, axis-parallel rays
-    std::vector<PCase> cs;
-    for (int i = 0; i < 3000; ++i) cs.push_back(small_integer_case(g, r));
-    add_range_ends(cs, 11);
-    std::size_t eligible = 0;
-    const std::size_t answered =
-        check_against_exact("small integers " + std::to_string(r), cs, &eligible, od::patch_cell_filter_stage);
-    CHECK(answered * 2 > eligible);
-  }
-}
+namespace {
 
-TEST_CASE("patch bracketing stage: its answer is the exact path's, and it decides nearly every campaign case",
-          "[oracle][patch]") {
-  std::mt19937_64 g(0xb7ac);
+// A cell stage against the exact path on the campaign families (seed 5; then with range ends and
+// scaled copies), the benchmark's families (with range ends) and small-integer cells of either
+// orientation. What it must answer: more than 99% of each campaign family but edge (60%: a third
+// are vertical rays on edges), far (far_percent) and bits, and more than 1 / small_divisor of the
+// small integers.
+void check_cell_stage(const std::string& what, Stage stage, std::mt19937_64& g, int far_percent, int small_divisor) {
   const auto& names = isect::fuzz::family_names(isect::Primitive::patch);
   for (int f = 0; f < int(names.size()); ++f) {
     const std::string& name = names[std::size_t(f)];
     std::vector<PCase> cs = campaign_cases(f, 5, 2000);
     const std::size_t n = cs.size();
     std::size_t eligible = 0;
-    const std::size_t answered = check_against_exact("campaign " + name, cs, &eligible, od::patch_bracket_stage);
-    INFO(name << ": the bracketing stage answered " << answered << " of " << eligible);
-    if (name == "edge") CHECK(answered * 10 > eligible * 6);  // a third are vertical rays on edges
-    else if (name == "far") CHECK(answered * 100 > eligible * 93);
+    const std::size_t answered = check_against_exact("campaign " + name, cs, &eligible, stage);
+    INFO(name << ": " << what << " answered " << answered << " of " << eligible);
+    if (name == "edge") CHECK(answered * 10 > eligible * 6);
+    else if (name == "far") CHECK(answered * 100 > eligible * std::size_t(far_percent));
     else if (name != "bits") CHECK(answered * 100 > eligible * 99);
     add_range_ends(cs, 9);
     for (std::size_t i = 0; i < n; i += 3) cs.push_back(scaled(cs[i], int(g() % 200) - 100, int(g() % 40) - 20));
-    check_against_exact("campaign " + name + " with variants", cs, nullptr, od::patch_bracket_stage);
+    check_against_exact("campaign " + name + " with variants", cs, nullptr, stage);
   }
   for (const std::string fam : {"edges", "vertices", "grazing", "random"}) {
     auto cs = bench_cases(fam, 1500, 13);
     add_range_ends(cs, 3);
-    check_against_exact("bench " + fam, cs, nullptr, od::patch_bracket_stage);
+    check_against_exact("bench " + fam, cs, nullptr, stage);
   }
   for (int r : {2, 40, 1000}) {  // either orientation, planar and flat cells, axis-parallel rays
     std::vector<PCase> cs;
     for (int i = 0; i < 3000; ++i) cs.push_back(small_integer_case(g, r));
     add_range_ends(cs, 11);
     std::size_t eligible = 0;
-    const std::size_t answered =
-        check_against_exact("small integers " + std::to_string(r), cs, &eligible, od::patch_bracket_stage);
-    INFO("range " << r << ": answered " << answered << " of " << eligible);
-    CHECK(answered * 3 > eligible);
+    const std::size_t answered = check_against_exact("small integers " + std::to_string(r), cs, &eligible, stage);
+    INFO("range " << r << ": " << what << " answered " << answered << " of " << eligible);
+    CHECK(answered * std::size_t(small_divisor) > eligible);
   }
+}
+
+}  // namespace
+
+TEST_CASE("patch cell filter: its answer is the exact path's, and it decides nearly every campaign case",
+          "[oracle][patch]") {
+  std::mt19937_64 g(0xce11);
+  check_cell_stage("the cell filter", od::patch_cell_filter_stage, g, 99, 2);
+}
+
+TEST_CASE("patch bracketing stage: its answer is the exact path's, and it decides nearly every campaign case",
+          "[oracle][patch]") {
+  std::mt19937_64 g(0xb7ac);
+  check_cell_stage("the bracketing stage", od::patch_bracket_stage, g, 93, 3);
   std::vector<PCase> tangents;
   for (int i = 0; i < 400; ++i) tangents.push_back(saddle_tangent(g));
   check_against_exact("saddle tangents", tangents, nullptr, od::patch_bracket_stage);
