@@ -459,20 +459,21 @@ inline int cm_sign(CM a, double c) {
 
 enum class RootVerdict { hit, nonhit, unsure };
 
+// Its helpers are always inlined into cell_bracket: the calls were a few percent of its time.
 struct CellQuadratic {
   CM A, B, C;              // f = A t^2 + B t + C (A with its sign: -k dx dy)
   CM U0, U1, V0, V1;       // u's and v's numerators at t = 0, signs of sx, sy folded in
   CM dx, dy;               // likewise folded
   // f at the double m by Horner, (A m + B) m + C: 10 roundings on B's monomials, the sign test's
   // bound c_9.
-  int f_sign(double m) const {
+  [[gnu::always_inline]] int f_sign(double m) const {
     const CM mm = cm_leaf(m);
     return cm_sign((A * mm + B) * mm + C, detail::err_coeff(9));
   }
   // A root certainly strictly between the doubles lo < hi (f certainly of opposite signs at both
   // ends): whether it is a hit (strictly inside the range and the cell), certainly not one, or in
   // doubt. U0 + m dx: 2 roundings per monomial, the sign test's bound c_1.
-  RootVerdict classify(double lo, double hi, const Ray<float>& ray) const {
+  [[gnu::always_inline]] RootVerdict classify(double lo, double hi, const Ray<float>& ray) const {
     if (hi <= ray.tmin || lo >= ray.tmax) return RootVerdict::nonhit;
     const bool in_range = lo >= ray.tmin && hi <= ray.tmax;
     const double c = detail::err_coeff(1);
@@ -499,7 +500,7 @@ struct Bracket {
   int slo, shi;  // f's certain signs at the ends (0: in doubt)
   bool ok() const { return slo != 0 && shi == -slo; }
 };
-inline bool bracket_of(double r, const CellQuadratic& q, Bracket& b) {
+[[gnu::always_inline]] inline bool bracket_of(double r, const CellQuadratic& q, Bracket& b) {
   b.r = r;
   b.f = static_cast<float>(r);
   if (!(std::fabs(b.f) < std::numeric_limits<float>::max())) return false;
