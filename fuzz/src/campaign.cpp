@@ -522,11 +522,15 @@ void finalize(FindingsSet& set, std::uint64_t per_cell, const Priority& prio) {
 }
 
 // Writes the representatives, one file per (method, precision), rows sorted by case, member and
-// kind; each file beside its name, then renamed. The items of every file are sorted together, so
-// that a case is regenerated, its numbers formatted and (for a leak) its members' classes asked
-// once for all the files that hold it; `threads` workers format contiguous ranges of cases into
-// per-file fragments, appended to the files in case order (the same bytes whatever the number of
-// threads). The set is consumed (emptied once its rows are formatted).
+// kind; each file beside its name, then renamed. The rows of all the files are cut into ranges of
+// cases of about kRange rows (from every kEvery-th key of the selections, sorted by case); each of
+// `threads` workers, started once, takes the next range, gathers its rows from every selection,
+// sorts them by case, member, kind and file, formats them into per-file text (a case regenerated,
+// its numbers formatted and, for a leak, its members' classes asked once for all the files that
+// hold it), waits for the range's turn and appends the text to the files: the same bytes whatever
+// the number of threads, and the text in memory is a range's per worker. Meanwhile one thread
+// flushes what is written (fdatasync), so the disk's work overlaps the formatting and the final
+// fsync waits for about a range, not the whole output. The set is consumed.
 template <class G>
 void write_representatives(const std::string& dir, const Campaign& c, const std::vector<int>& fam_index,
                            FindingsSet& fs_, int threads) {
@@ -534,18 +538,10 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
   const fs::path fdir = fs::path(dir) / "findings";
   fs::create_directories(fdir);
   const std::size_t nfiles = c.methods.size() * 2;
-  // Each selection sorted by case and member, then merged through a heap of one cursor per
-  // selection: the rows of all the files come out in order with no list of every representative
-  // at once (such a list was the peak of a campaign's memory).
-  struct Item { const Rep* r; std::uint32_t file; std::uint16_t fi; std::uint8_t kind; };
-  struct Cursor { const Rep* at; const Rep* end; std::uint32_t file; std::uint16_t fi; std::uint8_t kind; };
-  auto later = [](const Cursor& a, const Cursor& b) {  // by case, member and kind, then file
-    if (a.at->k != b.at->k) return a.at->k > b.at->k;
-    if (a.at->member != b.at->member) return a.at->member > b.at->member;
-    if (a.kind != b.kind) return a.kind > b.kind;
-    return a.file > b.file;
-  };
-  std::vector<Cursor> heap;
+  // Each selection (and worst t) is a source of rows sorted by case and member; sub = kind << 8 |
+  // file orders a case's rows after the member.
+  struct Source { const Rep* begin; const Rep* end; std::uint32_t sub; std::uint16_t fi; };
+  std::vector<Source> src;
   for (std::size_t mi = 0; mi < c.methods.size(); ++mi)
     for (int p = 0; p < 2; ++p) {
       const auto file = std::uint32_t(mi * 2 + std::size_t(p));
@@ -553,69 +549,32 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
         CellFindings& cf = fs_.cells[(fi * fs_.M + mi) * 2 + std::size_t(p)];
         for (int kind = 0; kind < kKinds; ++kind)
           for (std::vector<Rep>* v : {&cf.kinds[kind].first, &cf.kinds[kind].sample}) {
-            std::sort(v->begin(), v->end(), key_less);
-            if (!v->empty()) heap.push_back({v->data(), v->data() + v->size(), file, std::uint16_t(fi), std::uint8_t(kind)});
+            if (!std::is_sorted(v->begin(), v->end(), key_less)) std::sort(v->begin(), v->end(), key_less);
+            if (!v->empty())
+              src.push_back({v->data(), v->data() + v->size(), std::uint32_t(kind) << 8 | file, std::uint16_t(fi)});
           }
-        if (cf.has_worst) heap.push_back({&cf.worst, &cf.worst + 1, file, std::uint16_t(fi), std::uint8_t(kWorstT)});
+        if (cf.has_worst) src.push_back({&cf.worst, &cf.worst + 1, std::uint32_t(kWorstT) << 8 | file, std::uint16_t(fi)});
       }
     }
-  std::make_heap(heap.begin(), heap.end(), later);
-  auto next_item = [&](Item& out) {
-    if (heap.empty()) return false;
-    std::pop_heap(heap.begin(), heap.end(), later);
-    Cursor& cur = heap.back();
-    out = {cur.at, cur.file, cur.fi, cur.kind};
-    if (++cur.at == cur.end) heap.pop_back();
-    else std::push_heap(heap.begin(), heap.end(), later);
-    return true;
-  };
-  const std::size_t T = std::size_t(std::max(1, threads));
-  // Rounds of T ranges of about kRange items, each range ending at a change of case (so a case is
-  // regenerated once); a round's fragments are appended to the files before the next round, so
-  // the text in memory is a round's, not the whole output's.
-  constexpr std::size_t kRange = 1024;
-  std::vector<Item> items;  // the round's
-  std::vector<std::size_t> cut;
-  std::vector<std::vector<std::string>> part(T, std::vector<std::string>(nfiles));
-  std::mutex err_mu;
-  std::exception_ptr err;
-  auto keep_error = [&] {
-    std::lock_guard<std::mutex> lock(err_mu);
-    if (!err) err = std::current_exception();
-  };
-  auto format_range = [&](std::size_t t, std::size_t range) {  // range t of the round
-    try {
-      auto fmt = std::make_unique<RowFormatter<G>>();
-      auto c_ = std::make_unique<Case>();
-      char buf[kMaxRow + io::kHexScratch];
-      Class cls[kMaxGroup] = {};
-      std::uint64_t have = ~std::uint64_t(0), have_cls = ~std::uint64_t(0);
-      for (std::size_t i = cut[range]; i < cut[range + 1]; ++i) {
-        const Item& it = items[i];
-        const Rep& r = *it.r;
-        const std::uint32_t file = it.file;
-        const int fam = fam_index[it.fi], kind = it.kind;
-        const bool f32 = file % 2 == 0;
-        std::string& text = part[t][file];
-        if (r.k != have) {
-          generate(fam, c.seed, r.k, *c_);
-          have = r.k;
-        }
-        if (kind == kLeak) {  // a row per member, each with its exact class
-          if (have_cls != r.k) {
-            for (int j = 0; j < G::count(*c_); ++j) cls[j] = G::ask(*c_, j).cls;
-            have_cls = r.k;
-          }
-          for (int j = 0; j < G::count(*c_); ++j)
-            text.append(buf, fmt->row(buf, *c_, fam, r.k, j, kLeak, cls[j], false, 0, 0, f32));
-        } else {
-          text.append(buf, fmt->row(buf, *c_, fam, r.k, r.member, kind, r.cls, r.hit, r.t, r.ulps, f32));
-        }
+  // Range r is the cases [start[r], start[r + 1]) (the last to the end).
+  constexpr std::size_t kRange = 4096, kEvery = 64;
+  std::vector<std::uint64_t> start{0};
+  {
+    std::vector<std::pair<std::uint64_t, std::size_t>> keys;  // (case, the rows it stands for)
+    for (const Source& s : src)
+      for (std::size_t i = 0, n = std::size_t(s.end - s.begin); i < n; i += kEvery)
+        keys.push_back({s.begin[i].k, std::min(kEvery, n - i)});
+    std::sort(keys.begin(), keys.end());
+    std::size_t rows = 0;
+    for (const auto& [k, n] : keys) {
+      if (rows >= kRange && k > start.back()) {
+        start.push_back(k);
+        rows = 0;
       }
-    } catch (...) {
-      keep_error();
+      rows += n;
     }
-  };
+  }
+  const std::size_t R = start.size();
   // Each file is written beside its name, flushed to disk and renamed over it at the end; on any
   // failure every temporary is removed and the old files stay.
   std::vector<std::string> path(nfiles), tmp(nfiles);
@@ -639,44 +598,142 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
       throw io::FileError("cannot write " + path[f] + ": " + io::errno_text(e));
     }
   }
-  std::vector<int> file_err(nfiles, 0);
-  auto parallel = [&](auto&& fn) {  // fn(t) on T threads
-    std::vector<std::thread> pool;
-    for (std::size_t t = 1; t < T; ++t) pool.emplace_back(fn, t);
-    fn(std::size_t(0));
-    for (auto& th : pool) th.join();
+  std::mutex err_mu;
+  std::exception_ptr err;
+  std::atomic<bool> failed{false};
+  auto keep_error = [&] {
+    std::lock_guard<std::mutex> lock(err_mu);
+    if (!err) err = std::current_exception();
+    failed.store(true);
   };
-  Item pending{};
-  for (bool more = next_item(pending); more && !err;) {
-    items.clear();
-    cut.assign(1, 0);
-    for (std::size_t t = 0; t < T && more; ++t) {
-      const std::size_t end = items.size() + kRange;
-      while (more && (items.size() < end || pending.r->k == items.back().r->k)) {
-        items.push_back(pending);
-        more = next_item(pending);
+  struct Text {  // a file's rows of a range
+    std::unique_ptr<char[]> p;
+    std::size_t size = 0, cap = 0;
+    char* room(std::size_t n) {  // at least n bytes free at the returned end
+      if (cap - size < n) {
+        const std::size_t c2 = std::max(2 * cap, size + n);
+        std::unique_ptr<char[]> q(new char[c2]);
+        if (size) std::memcpy(q.get(), p.get(), size);
+        p = std::move(q);
+        cap = c2;
       }
-      cut.push_back(items.size());
+      return p.get() + size;
     }
-    parallel([&](std::size_t t) {
-      if (t + 1 < cut.size()) format_range(t, t);
-    });
-    std::atomic<std::size_t> next{0};
-    parallel([&](std::size_t) {
-      for (std::size_t f; (f = next.fetch_add(1)) < nfiles;)
-        {
-          for (std::size_t t = 0; t < T; ++t) {
-            if (!file_err[f]) file_err[f] = write_all(fd[f], part[t][f].data(), part[t][f].size());
-            part[t][f].clear();
-          }
-#ifdef __linux__
-          // Start this round's writeback now (asynchronous), so the final fsync waits less.
-          if (!file_err[f]) ::sync_file_range(fd[f], 0, 0, SYNC_FILE_RANGE_WRITE);
-#endif
+  };
+  struct Item { std::uint64_t k; std::uint32_t sub; std::uint16_t fi; const Rep* r; };
+  struct Worker {
+    RowFormatter<G> fmt;
+    Case c;
+    std::vector<Item> items;
+    std::vector<Text> text;
+  };
+  auto format_range = [&](std::size_t r, Worker& w) {
+    w.items.clear();
+    const bool last = r + 1 == R;
+    auto below = [](const Rep& x, std::uint64_t k) { return x.k < k; };
+    for (const Source& s : src) {
+      const Rep* a = r == 0 ? s.begin : std::lower_bound(s.begin, s.end, start[r], below);
+      const Rep* b = last ? s.end : std::lower_bound(a, s.end, start[r + 1], below);
+      for (const Rep* q = a; q != b; ++q) w.items.push_back({q->k, std::uint32_t(q->member + 1) << 16 | s.sub, s.fi, q});
+    }
+    std::sort(w.items.begin(), w.items.end(),
+              [](const Item& x, const Item& y) { return x.k != y.k ? x.k < y.k : x.sub < y.sub; });
+    constexpr std::size_t kRoom = kMaxRow + io::kHexScratch;
+    Class cls[kMaxGroup] = {};
+    std::uint64_t have = ~std::uint64_t(0), have_cls = ~std::uint64_t(0);
+    for (const Item& it : w.items) {
+      const Rep& rep = *it.r;
+      const std::size_t file = it.sub & 0xff;
+      const int fam = fam_index[it.fi], kind = int(it.sub >> 8 & 0xff);
+      const bool f32 = file % 2 == 0;
+      Text& text = w.text[file];
+      if (rep.k != have) {
+        generate(fam, c.seed, rep.k, w.c);
+        have = rep.k;
+      }
+      if (kind == kLeak) {  // a row per member, each with its exact class
+        const int n = G::count(w.c);
+        if (have_cls != rep.k) {
+          for (int j = 0; j < n; ++j) cls[j] = G::ask(w.c, j).cls;
+          have_cls = rep.k;
         }
-    });
+        char* p = text.room(std::size_t(n) * kRoom);
+        for (int j = 0; j < n; ++j) p = w.fmt.row(p, w.c, fam, rep.k, j, kLeak, cls[j], false, 0, 0, f32);
+        text.size = std::size_t(p - text.p.get());
+      } else {
+        char* p = text.room(kRoom);
+        p = w.fmt.row(p, w.c, fam, rep.k, rep.member, kind, rep.cls, rep.hit, rep.t, rep.ulps, f32);
+        text.size = std::size_t(p - text.p.get());
+      }
+    }
+  };
+  std::vector<int> file_err(nfiles, 0), sync_err(nfiles, 0);
+  std::mutex turn_mu;
+  std::condition_variable turn_cv, sync_cv;
+  std::size_t turn = 0;  // the range whose text is appended next
+  bool formatted = false;
+  std::atomic<std::size_t> next_range{0};
+  auto work = [&] {
+    try {
+      auto w = std::make_unique<Worker>();
+      w->text.resize(nfiles);
+      for (std::size_t r; (r = next_range.fetch_add(1)) < R;) {
+        if (!failed.load()) {
+          try {
+            format_range(r, *w);
+          } catch (...) {
+            keep_error();
+          }
+        }
+        {
+          std::unique_lock<std::mutex> lock(turn_mu);
+          turn_cv.wait(lock, [&] { return turn == r; });
+        }
+        // Range r's turn: no other worker writes until it passes.
+        for (std::size_t f = 0; f < nfiles; ++f) {
+          if (!failed.load() && !file_err[f] && w->text[f].size)
+            file_err[f] = write_all(fd[f], w->text[f].p.get(), w->text[f].size);
+          w->text[f].size = 0;
+        }
+        {
+          std::lock_guard<std::mutex> lock(turn_mu);
+          turn = r + 1;
+        }
+        turn_cv.notify_all();
+        sync_cv.notify_one();
+      }
+    } catch (...) {
+      keep_error();  // only the Worker's allocation: before any range is claimed
+    }
+  };
+  std::thread syncer([&] {  // flushes the files while the workers format
+    std::unique_lock<std::mutex> lock(turn_mu);
+    for (std::size_t synced = 0;;) {
+      sync_cv.wait(lock, [&] { return formatted || turn > synced; });
+      if (formatted) break;
+      synced = turn;
+      lock.unlock();
+      for (std::size_t f = 0; f < nfiles; ++f)
+        if (!sync_err[f] && ::fdatasync(fd[f]) != 0) sync_err[f] = errno;
+      lock.lock();
+    }
+  });
+  {
+    std::vector<std::thread> pool;
+    const std::size_t T = std::size_t(std::max(1, threads));
+    for (std::size_t t = 1; t < T && t < R; ++t) pool.emplace_back(work);
+    work();
+    for (auto& th : pool) th.join();
   }
+  {
+    std::lock_guard<std::mutex> lock(turn_mu);
+    formatted = true;
+  }
+  sync_cv.notify_one();
+  syncer.join();
   std::vector<CellFindings>().swap(fs_.cells);  // consumed: every row is formatted
+  for (std::size_t f = 0; f < nfiles; ++f)  // a failed flush is reported once: kept
+    if (!file_err[f]) file_err[f] = sync_err[f];
   {  // a thread per file: fsync mostly waits for the disk, and the waits overlap
     std::vector<std::thread> syncs;
     for (std::size_t f = 0; f < nfiles; ++f)
