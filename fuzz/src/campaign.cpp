@@ -233,8 +233,20 @@ inline bool key_less(const Rep& a, const Rep& b) { return a.k != b.k ? a.k < b.k
 
 struct PrioKey {  // the sample's hash of one (seed, cell, kind)
   std::uint64_t seed = 0, cell = 0;
-  std::uint64_t of(const Rep& r) const {
-    return splitmix64(seed ^ splitmix64(cell ^ splitmix64(r.k * 64 + std::uint64_t(r.member + 1))));
+  static std::uint64_t inner(const Rep& r) { return splitmix64(r.k * 64 + std::uint64_t(r.member + 1)); }  // the case's part
+  std::uint64_t of_inner(std::uint64_t h) const { return splitmix64(seed ^ splitmix64(cell ^ h)); }
+  std::uint64_t of(const Rep& r) const { return of_inner(inner(r)); }
+};
+
+// A selection's bounds (see Selection): bounds only tighten as a selection is offered more, so an
+// offer outside the bounds a selection had at some time can never be selected in it.
+struct SelectionBounds {
+  Rep first, sample;
+  std::uint64_t sample_prio = 0;
+  bool has_first = false, has_sample = false;
+  bool first_open(const Rep& r) const { return !(has_first && key_less(first, r)); }  // could be among the first nf
+  bool sample_open(const Rep& r, std::uint64_t prio) const {  // could be among the sample (prio its priority)
+    return !has_sample || prio < sample_prio || (prio == sample_prio && key_less(r, sample));
   }
 };
 
@@ -242,26 +254,28 @@ struct PrioKey {  // the sample's hash of one (seed, cell, kind)
 // among the rest. Offering the same set in any order (threads, shards, files read back) gives the
 // same selection once finalize()d. Each part is a buffer with a bound: once a part has held its
 // quota, the quota's largest key (priority) is a bound that every later member must beat, so
-// nearly every offer is one comparison; the buffer takes up to an eighth again the quota
+// nearly every offer is one comparison; the buffer takes up to a quarter again the quota
 // before it is cut back to the quota (nth_element), so insertions cost O(1) amortized and touch
 // memory in order (a heap's sift touched ~10 scattered cache lines per replacement).
 struct Selection {
   std::vector<Rep> first;   // unordered; the nf smallest keys once finalized
   std::vector<Rep> sample;  // unordered; the ns smallest priorities once finalized
+  std::vector<std::uint64_t> sample_prio;  // sample[i]'s priority (a cut ranks them all)
   Rep first_bound;          // valid when has_first_bound: no key above it is among the first nf
   std::uint64_t sample_bound_prio = 0;
   Rep sample_bound;
   bool has_first_bound = false, has_sample_bound = false;
 
-  static std::size_t slack(std::size_t n) { return n / 8 + 1; }
-  static void push(std::vector<Rep>& v, const Rep& r, std::size_t most) {
+  static std::size_t slack(std::size_t n) { return n / 4 + 1; }
+  template <class V> static void push(V& v, const typename V::value_type& r, std::size_t most) {
     if (v.size() == v.capacity())  // the first reservation up to the bound, then doubling: no trail of outgrown buffers
       v.reserve(std::min(most, v.capacity() == 0 ? std::size_t(1) << 16 : 2 * v.capacity()));
     v.push_back(r);
   }
+  SelectionBounds bounds() const { return {first_bound, sample_bound, sample_bound_prio, has_first_bound, has_sample_bound}; }
 
   void offer(const Rep& r, std::size_t nf, std::size_t ns, const PrioKey& pk) {
-    if (nf > 0 && !(has_first_bound && key_less(first_bound, r))) {
+    if (nf > 0 && bounds().first_open(r)) {
       push(first, r, nf + slack(nf));
       if (!has_first_bound && first.size() == nf) {
         first_bound = *std::max_element(first.begin(), first.end(), key_less);
@@ -271,39 +285,23 @@ struct Selection {
       }
       return;
     }
-    offer_sample(r, pk.of(r), ns, pk);
+    offer_sample(r, pk.of(r), ns);
   }
-  void offer_sample(const Rep& r, std::uint64_t prio, std::size_t ns, const PrioKey& pk) {
-    if (ns == 0) return;
-    if (has_sample_bound && !(prio < sample_bound_prio || (prio == sample_bound_prio && key_less(r, sample_bound)))) return;
+  void offer_sample(const Rep& r, std::uint64_t prio, std::size_t ns) {
+    if (ns == 0 || !bounds().sample_open(r, prio)) return;
     push(sample, r, ns + slack(ns));
+    push(sample_prio, prio, ns + slack(ns));
     if (!has_sample_bound && sample.size() == ns) {
-      set_sample_bound(pk);
+      set_sample_bound();
     } else if (sample.size() >= ns + slack(ns)) {
-      cut_sample(ns, pk);
+      cut_sample(ns);
     }
   }
   void finalize(std::size_t nf, std::size_t ns, const PrioKey& pk) {
     if (first.size() > nf) cut_first(nf, ns, pk);
-    if (sample.size() > ns) cut_sample(ns, pk);
+    if (sample.size() > ns) cut_sample(ns);
   }
   std::size_t size() const { return first.size() + sample.size(); }
-  // Empties the buffers and takes the bounds of `held`, a selection of a superset of what this one
-  // will be offered with: bounds only tighten as a set grows, so an offer beyond them can never be
-  // selected in `held` and is dropped here.
-  void restart_under(const Selection& held) {
-    first.clear();
-    sample.clear();
-    if (held.has_first_bound) {
-      first_bound = held.first_bound;
-      has_first_bound = true;
-    }
-    if (held.has_sample_bound) {
-      sample_bound_prio = held.sample_bound_prio;
-      sample_bound = held.sample_bound;
-      has_sample_bound = true;
-    }
-  }
 
  private:
   void cut_first(std::size_t nf, std::size_t ns, const PrioKey& pk) {
@@ -312,27 +310,27 @@ struct Selection {
     has_first_bound = true;
     std::vector<Rep> out(first.begin() + std::ptrdiff_t(nf), first.end());
     first.resize(nf);
-    for (const Rep& e : out) offer_sample(e, pk.of(e), ns, pk);
+    for (const Rep& e : out) offer_sample(e, pk.of(e), ns);
   }
   struct Ranked { std::uint64_t prio; std::uint32_t i; };
-  std::vector<Ranked>& ranked(const PrioKey& pk) const {  // the thread's scratch, reused
+  std::vector<Ranked>& ranked() const {  // the thread's scratch, reused
     static thread_local std::vector<Ranked> v;
     v.resize(sample.size());
-    for (std::size_t i = 0; i < sample.size(); ++i) v[i] = {pk.of(sample[i]), std::uint32_t(i)};
+    for (std::size_t i = 0; i < sample.size(); ++i) v[i] = {sample_prio[i], std::uint32_t(i)};
     return v;
   }
   bool ranked_less(const Ranked& a, const Ranked& b) const {
     return a.prio != b.prio ? a.prio < b.prio : key_less(sample[a.i], sample[b.i]);
   }
-  void set_sample_bound(const PrioKey& pk) {
-    const auto& v = ranked(pk);
+  void set_sample_bound() {
+    const auto& v = ranked();
     const Ranked m = *std::max_element(v.begin(), v.end(), [&](const Ranked& a, const Ranked& b) { return ranked_less(a, b); });
     sample_bound_prio = m.prio;
     sample_bound = sample[m.i];
     has_sample_bound = true;
   }
-  void cut_sample(std::size_t ns, const PrioKey& pk) {
-    auto& v = ranked(pk);
+  void cut_sample(std::size_t ns) {
+    auto& v = ranked();
     std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(ns - 1), v.end(),
                      [&](const Ranked& a, const Ranked& b) { return ranked_less(a, b); });
     sample_bound_prio = v[ns - 1].prio;
@@ -344,8 +342,12 @@ struct Selection {
     for (std::size_t i = 0; i < ns; ++i) keep[v[i].i] = 1;
     std::size_t j = 0;
     for (std::size_t i = 0; i < sample.size(); ++i)
-      if (keep[i]) sample[j++] = sample[i];
+      if (keep[i]) {
+        sample_prio[j] = sample_prio[i];
+        sample[j++] = sample[i];
+      }
     sample.resize(ns);
+    sample_prio.resize(ns);
   }
 };
 
@@ -487,12 +489,44 @@ template <class G> struct RowFormatter {
   }
 };
 
-// The representatives of a campaign or a merge: [family][method][precision].
+// One offer a worker keeps for the run's set: selection sel = cell * kKinds + kind, with its
+// priority unless it could be among the first.
+struct PendingRep { Rep r; std::uint64_t prio; std::uint32_t sel; bool first; };
+
+// The representatives of a campaign or a merge: [family][method][precision]. A worker's set holds
+// its worst t per cell and, since its last share (Runner::share), the offers that were within the
+// run's selections' bounds as of that share, in one buffer (at most a chunk's findings): the run's
+// selections do the cutting, so a finding's priority is computed once, here.
 struct FindingsSet {
   std::size_t F = 0, M = 0;
   std::vector<CellFindings> cells;  // (fi * M + mi) * 2 + prec
-  void resize(std::size_t f, std::size_t m) { F = f; M = m; cells.assign(F * M * 2, CellFindings{}); }
+  std::vector<PendingRep> pending;      // a worker's
+  std::vector<SelectionBounds> bounds;  // a worker's: per selection, the run's as of the last share
+  std::uint64_t inner_k = ~std::uint64_t(0), inner_h = 0;  // PrioKey::inner of the last (case, member)
+  std::int8_t inner_member = 0;
+  void resize(std::size_t f, std::size_t m) {
+    F = f;
+    M = m;
+    cells.assign(F * M * 2, CellFindings{});
+  }
   CellFindings& at(std::size_t fi, std::size_t mi, int p) { return cells[(fi * M + mi) * 2 + std::size_t(p)]; }
+  // A worker's offer to selection sel (of priority key pk).
+  void offer_pending(const Rep& r, std::size_t sel, std::size_t nf, std::size_t ns, const PrioKey& pk) {
+    if (bounds.empty()) bounds.resize(cells.size() * kKinds);
+    const SelectionBounds& b = bounds[sel];
+    if (nf > 0 && b.first_open(r)) {
+      pending.push_back({r, 0, std::uint32_t(sel), true});
+      return;
+    }
+    if (ns == 0) return;
+    if (r.k != inner_k || r.member != inner_member) {  // a case's offers come together
+      inner_k = r.k;
+      inner_member = r.member;
+      inner_h = PrioKey::inner(r);
+    }
+    const std::uint64_t prio = pk.of_inner(inner_h);
+    if (b.sample_open(r, prio)) pending.push_back({r, prio, std::uint32_t(sel), false});
+  }
 };
 
 struct Priority {  // the sample's hash: (seed, cell, kind, case, member)
@@ -1103,17 +1137,6 @@ template <class G> class Runner {
     return c;
   }
 
-  // Cell i of `from` offered to cell i of `into`.
-  void merge_cell(FindingsSet& into, const FindingsSet& from, std::size_t i) {
-    const std::size_t fi = i / (2 * M_), mi = i / 2 % M_;
-    for (int kind = 0; kind < kKinds; ++kind) {
-      const PrioKey pk = prio_->key(fi, mi, int(i % 2), kind);
-      for (const Rep& r : from.cells[i].kinds[kind].first) into.cells[i].kinds[kind].offer(r, nf_, ns_, pk);
-      for (const Rep& r : from.cells[i].kinds[kind].sample) into.cells[i].kinds[kind].offer(r, nf_, ns_, pk);
-    }
-    if (from.cells[i].has_worst) into.cells[i].offer_worst(from.cells[i].worst);
-  }
-
  private:
   void open_findings() {
     const fs::path dir = fs::path(opt_.out_dir) / "findings";
@@ -1246,19 +1269,35 @@ template <class G> class Runner {
     b.size = 0;
   }
 
-  // The worker's representatives since its last share, offered to the run's set (one set for all
-  // workers, so memory does not grow with their number); the worker's selections restart under the
-  // run's bounds, which keeps what it gathers until the next share to the offers that could still
-  // be selected.
+  // The worker's offers since its last share, offered to the run's set (one set for all workers,
+  // so memory does not grow with their number); the worker then takes the run's bounds of the
+  // selections it offered to (and of all every kFullBounds shares), which keeps what it gathers
+  // until the next share to the offers that could still be selected.
   void share(FindingsSet& mine) {
     if (opt_.all_findings) return;
+    constexpr unsigned kFullBounds = 16;
     std::lock_guard<std::mutex> lock(reps_mu_);
+    for (const PendingRep& e : mine.pending) {
+      const std::size_t i = e.sel / kKinds;
+      const int kind = int(e.sel % kKinds);
+      Selection& s = reps_.cells[i].kinds[kind];
+      if (e.first) s.offer(e.r, nf_, ns_, prio_->key(i / (2 * M_), i / 2 % M_, int(i % 2), kind));
+      else s.offer_sample(e.r, e.prio, ns_);  // beyond the first then, so beyond them now
+    }
     for (std::size_t i = 0; i < mine.cells.size(); ++i) {
-      merge_cell(reps_, mine, i);
       CellFindings& cf = mine.cells[i];
-      for (int kind = 0; kind < kKinds; ++kind) cf.kinds[kind].restart_under(reps_.cells[i].kinds[kind]);
+      if (cf.has_worst) reps_.cells[i].offer_worst(cf.worst);
       cf.has_worst = false;
     }
+    if (!mine.bounds.empty()) {
+      auto bounds_of = [&](std::size_t sel) { return reps_.cells[sel / kKinds].kinds[sel % kKinds].bounds(); };
+      if (++shares_ % kFullBounds == 0) {
+        for (std::size_t sel = 0; sel < mine.bounds.size(); ++sel) mine.bounds[sel] = bounds_of(sel);
+      } else {
+        for (const PendingRep& e : mine.pending) mine.bounds[e.sel] = bounds_of(e.sel);
+      }
+    }
+    mine.pending.clear();
   }
 
   void flush(Local& L) {
@@ -1271,7 +1310,6 @@ template <class G> class Runner {
             int kind, Class cls, bool hit, double t, std::uint64_t ulps, bool f32) {
     ++L.findings;
     if (!opt_.all_findings) {
-      CellFindings& cf = L.found->at(fi, slot / 2, int(slot % 2));
       Rep r;
       r.k = k;
       r.member = std::int8_t(member);
@@ -1279,7 +1317,8 @@ template <class G> class Runner {
       r.hit = hit;
       r.t = t;
       r.ulps = std::uint32_t(ulps);
-      cf.kinds[kind].offer(r, nf_, ns_, prio_->key(fi, slot / 2, int(slot % 2), kind));
+      const std::size_t sel = (fi * M_ * 2 + slot) * kKinds + std::size_t(kind);
+      L.found->offer_pending(r, sel, nf_, ns_, prio_->key(fi, slot / 2, int(slot % 2), kind));
       return;
     }
     RowBuffer& out = L.buf[slot];
@@ -1481,6 +1520,7 @@ template <class G> class Runner {
   const Campaign* base_ = nullptr;
   FindingsSet reps_;  // the run's representatives (and a resumed run's earlier ones)
   std::mutex reps_mu_;
+  unsigned shares_ = 0;  // under reps_mu_
   const Priority* prio_ = nullptr;
 };
 

@@ -120,22 +120,22 @@ std::vector<std::string> row_fields(const Campaign& c, const SummaryCell& cell) 
 // Each file is written beside its name and renamed over it: never half a file.
 void write_text(const std::string& path, const std::string& text) { io::write_file_atomic(path, text); }
 
-}  // namespace
-
-std::string summary_csv(const std::vector<Campaign>& campaigns) {
+// The summaries of campaigns [cs, cs + n): write_outputs passes its one record without a copy.
+std::string csv_text(const Campaign* cs, std::size_t n) {
   std::string out = std::string(kColumns) + "\n";
-  for (const auto& c : campaigns)
-    for (const auto& cell : c.cells) {
-      const auto r = row_fields(c, cell);
+  for (const Campaign* c = cs; c != cs + n; ++c)
+    for (const auto& cell : c->cells) {
+      const auto r = row_fields(*c, cell);
       for (std::size_t i = 0; i < r.size(); ++i) out += (i ? "," : "") + r[i];
       out += '\n';
     }
   return out;
 }
 
-std::string summary_markdown(const std::vector<Campaign>& campaigns) {
+std::string markdown_text(const Campaign* cs, std::size_t n) {
   std::string out;
-  for (const auto& c : campaigns) {
+  for (const Campaign* cp = cs; cp != cs + n; ++cp) {
+    const Campaign& c = *cp;
     char head[512];
     std::snprintf(head, sizeof head,
                   "## %s\n\nseed %llu, %llu cases (%llu checks)%s, %.2f M cases/s; ULPs are float32 "
@@ -169,9 +169,18 @@ std::string summary_markdown(const std::vector<Campaign>& campaigns) {
   return out;
 }
 
+const char* const kMarkdownTitle = "# isect fuzz campaign\n\n";
+
+}  // namespace
+
+std::string summary_csv(const std::vector<Campaign>& campaigns) { return csv_text(campaigns.data(), campaigns.size()); }
+std::string summary_markdown(const std::vector<Campaign>& campaigns) {
+  return markdown_text(campaigns.data(), campaigns.size());
+}
+
 void write_summary_csv(const std::string& path, const std::vector<Campaign>& c) { write_text(path, summary_csv(c)); }
 void write_summary_md(const std::string& path, const std::vector<Campaign>& c) {
-  write_text(path, "# isect fuzz campaign\n\n" + summary_markdown(c));
+  write_text(path, kMarkdownTitle + summary_markdown(c));
 }
 
 // ---- campaign.json ------------------------------------------------------------------------------
@@ -310,8 +319,8 @@ Campaign read_campaign_json(const std::string& path) {
 void write_outputs(const std::string& dir, const Campaign& c) {
   fs::create_directories(dir);
   const fs::path d(dir);
-  write_summary_csv((d / "summary.csv").string(), {c});
-  write_summary_md((d / "summary.md").string(), {c});
+  write_text((d / "summary.csv").string(), csv_text(&c, 1));
+  write_text((d / "summary.md").string(), kMarkdownTitle + markdown_text(&c, 1));
   write_campaign_json((d / "campaign.json").string(), c);
 }
 

@@ -246,6 +246,28 @@ TEST_CASE("fuzz::run_campaign: reruns and thread counts give the same statistics
   check_counts_match_findings(root / "c", cc);
 }
 
+TEST_CASE("fuzz::run_campaign: files of many ranges are the same bytes on 1, 2 and 5 threads", "[fuzz]") {
+  // write_representatives cuts the rows into ranges of about 4096 by case; its workers format
+  // ranges side by side and append them in turn. Enough rows here for several ranges per worker.
+  const fs::path root = scratch("ranges");
+  std::vector<std::string> dirs;
+  for (int threads : {1, 2, 5}) {
+    auto o = small(Primitive::triangle, root / ("t" + std::to_string(threads)), 40000);
+    o.findings_per_cell = 1000;
+    o.threads = threads;
+    run_campaign(o);
+    dirs.push_back(o.out_dir);
+  }
+  std::size_t rows = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(dirs[0]) / "findings")) {
+    const std::string text = slurp(e.path());
+    rows += std::size_t(std::count(text.begin(), text.end(), '\n')) - 1;
+    for (std::size_t i = 1; i < dirs.size(); ++i) REQUIRE(text == slurp(fs::path(dirs[i]) / "findings" / e.path().filename()));
+  }
+  INFO("rows " << rows);
+  CHECK(rows > 5 * 4096);
+}
+
 TEST_CASE("fuzz::run_campaign: representatives are bounded per cell, every finding is still counted", "[fuzz]") {
   const fs::path root = scratch("bounded");
   auto o = small(Primitive::triangle, root / "b", 30000);
