@@ -1,8 +1,9 @@
 // The campaign runner: workers claim chunks of case indices, generate each case from (seed, index,
 // family), ask the oracle once per (ray, shape), run every chosen method in both precisions and
 // count. Statistics are per-thread fixed-size arrays merged at the end (no per-case growth);
-// findings are offered to per-thread bounded selections (merged at the end and written then), or
-// with --all-findings go to per-thread buffers flushed to the shared files at every chunk end.
+// findings that could still be selected are kept per thread and offered to the run's bounded
+// selections at every chunk end (written at the end), or with --all-findings go to per-thread
+// buffers flushed to the shared files at every chunk end.
 // Workers stop only between chunks, so an interrupted run has done exactly the chunk slots
 // 0..slots_done-1 of its shard and can be resumed from there. Merging and resuming read findings
 // files back through one checker (every row's case regenerated and compared).
@@ -544,11 +545,18 @@ struct Priority {  // the sample's hash: (seed, cell, kind, case, member)
   }
 };
 
-// Cuts every selection of the set to its quota (before the set is written).
-// That of cell i = (fi * M + mi) * 2 + precision, with nf = first_share(per_cell), ns the rest.
+// Cuts every selection of the set to its quota and sorts its parts by case and member (before
+// the set is written). That of cell i = (fi * M + mi) * 2 + precision, with nf =
+// first_share(per_cell), ns the rest.
 void finalize_cell(FindingsSet& set, std::size_t i, std::size_t nf, std::size_t ns, const Priority& prio) {
   const std::size_t fi = i / (2 * set.M), mi = i / 2 % set.M;
-  for (int kind = 0; kind < kKinds; ++kind) set.cells[i].kinds[kind].finalize(nf, ns, prio.key(fi, mi, int(i % 2), kind));
+  for (int kind = 0; kind < kKinds; ++kind) {
+    Selection& s = set.cells[i].kinds[kind];
+    s.finalize(nf, ns, prio.key(fi, mi, int(i % 2), kind));
+    std::sort(s.first.begin(), s.first.end(), key_less);
+    std::sort(s.sample.begin(), s.sample.end(), key_less);  // sample_prio no longer matches: written, not offered
+    std::vector<std::uint64_t>().swap(s.sample_prio);
+  }
 }
 void finalize(FindingsSet& set, std::uint64_t per_cell, const Priority& prio) {
   const std::size_t nf = first_share(per_cell), ns = std::size_t(per_cell) - nf;
@@ -583,7 +591,7 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
         CellFindings& cf = fs_.cells[(fi * fs_.M + mi) * 2 + std::size_t(p)];
         for (int kind = 0; kind < kKinds; ++kind)
           for (std::vector<Rep>* v : {&cf.kinds[kind].first, &cf.kinds[kind].sample}) {
-            if (!std::is_sorted(v->begin(), v->end(), key_less)) std::sort(v->begin(), v->end(), key_less);
+            if (!std::is_sorted(v->begin(), v->end(), key_less)) std::sort(v->begin(), v->end(), key_less);  // finalize_cell sorted it
             if (!v->empty())
               src.push_back({v->data(), v->data() + v->size(), std::uint32_t(kind) << 8 | file, std::uint16_t(fi)});
           }
@@ -734,24 +742,33 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
           turn = r + 1;
         }
         turn_cv.notify_all();
-        sync_cv.notify_one();
+        sync_cv.notify_all();
       }
     } catch (...) {
       keep_error();  // only the Worker's allocation: before any range is claimed
     }
   };
-  std::thread syncer([&] {  // flushes the files while the workers format
-    std::unique_lock<std::mutex> lock(turn_mu);
-    for (std::size_t synced = 0;;) {
-      sync_cv.wait(lock, [&] { return formatted || turn > synced; });
-      if (formatted) break;
-      synced = turn;
-      lock.unlock();
-      for (std::size_t f = 0; f < nfiles; ++f)
-        if (!sync_err[f] && ::fdatasync(fd[f]) != 0) sync_err[f] = errno;
-      lock.lock();
-    }
-  });
+  // A thread per file flushes it every kSyncEvery ranges while the workers format, then fsyncs it
+  // once they are done: the flushes (mostly waits for the disk) overlap the formatting and each
+  // other, and the final fsync waits for a few ranges, not the whole file.
+  constexpr std::size_t kSyncEvery = 6;
+  std::vector<std::thread> syncers;
+  for (std::size_t f = 0; f < nfiles; ++f)
+    syncers.emplace_back([&, f] {
+      {
+        std::unique_lock<std::mutex> lock(turn_mu);
+        for (std::size_t synced = 0;;) {
+          sync_cv.wait(lock, [&] { return formatted || turn >= synced + kSyncEvery; });
+          if (formatted) break;
+          synced = turn;
+          lock.unlock();
+          if (!sync_err[f] && ::fdatasync(fd[f]) != 0) sync_err[f] = errno;
+          lock.lock();
+        }
+      }
+      // The workers are done with the file (formatted is set after they are joined).
+      if (!sync_err[f] && !file_err[f] && ::fsync(fd[f]) != 0) sync_err[f] = errno;
+    });
   {
     std::vector<std::thread> pool;
     const std::size_t T = std::size_t(std::max(1, threads));
@@ -763,19 +780,11 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
     std::lock_guard<std::mutex> lock(turn_mu);
     formatted = true;
   }
-  sync_cv.notify_one();
-  syncer.join();
+  sync_cv.notify_all();
   std::vector<CellFindings>().swap(fs_.cells);  // consumed: every row is formatted
+  for (auto& th : syncers) th.join();
   for (std::size_t f = 0; f < nfiles; ++f)  // a failed flush is reported once: kept
     if (!file_err[f]) file_err[f] = sync_err[f];
-  {  // a thread per file: fsync mostly waits for the disk, and the waits overlap
-    std::vector<std::thread> syncs;
-    for (std::size_t f = 0; f < nfiles; ++f)
-      syncs.emplace_back([&, f] {
-        if (!file_err[f] && ::fsync(fd[f]) != 0) file_err[f] = errno;
-      });
-    for (auto& th : syncs) th.join();
-  }
   for (std::size_t f = 0; f < nfiles; ++f) {
     if (err) break;
     if (file_err[f]) {

@@ -280,7 +280,7 @@ TEST_CASE("fuzz::run_campaign: representatives are bounded per cell, every findi
   INFO("counted " << counted << ", rows " << rows);
   CHECK(counted > 10 * rows / 10);  // more findings counted than any file could hold at this cap
   // At this cap the selections are cut back to their quota many times (each part a buffer of
-  // an eighth again its quota): other thread counts, and shards merged, cut in other places and
+  // a quarter again its quota): other thread counts, and shards merged, cut in other places and
   // orders and must still select the same rows.
   for (int threads : {1, 3}) {
     auto t = o;
