@@ -251,13 +251,19 @@ TEST_CASE("fuzz::run_campaign: files of many ranges are the same bytes on 1, 2 a
   // ranges side by side and append them in turn. Enough rows here for several ranges per worker.
   const fs::path root = scratch("ranges");
   std::vector<std::string> dirs;
+  Campaign one;
   for (int threads : {1, 2, 5}) {
     auto o = small(Primitive::triangle, root / ("t" + std::to_string(threads)), 40000);
     o.findings_per_cell = 1000;
     o.threads = threads;
-    run_campaign(o);
+    const Campaign c = run_campaign(o);
+    if (threads == 1) one = c;
     dirs.push_back(o.out_dir);
   }
+  check_counts_match_findings(dirs[0], one);  // no row lost or doubled at a range's edge
+  // Read back through the checker (every row's case regenerated): a merge of the one shard.
+  merge_campaigns({dirs[0]}, (root / "merged").string());
+  REQUIRE(findings_of(root / "merged") == findings_of(dirs[0]));
   std::size_t rows = 0;
   for (const auto& e : fs::directory_iterator(fs::path(dirs[0]) / "findings")) {
     const std::string text = slurp(e.path());
