@@ -570,9 +570,9 @@ void finalize(FindingsSet& set, std::uint64_t per_cell, const Priority& prio) {
 // sorts them by case, member, kind and file, formats them into per-file text (a case regenerated,
 // its numbers formatted and, for a leak, its members' classes asked once for all the files that
 // hold it), waits for the range's turn and appends the text to the files: the same bytes whatever
-// the number of threads, and the text in memory is a range's per worker. Meanwhile one thread
-// flushes what is written (fdatasync), so the disk's work overlaps the formatting and the final
-// fsync waits for about a range, not the whole output. The set is consumed.
+// the number of threads, and the text in memory is a range's per worker. Meanwhile a thread per
+// file flushes what is written (fdatasync), so the disk's work overlaps the formatting and the
+// final fsync waits for a few ranges, not the whole output. The set is consumed.
 template <class G>
 void write_representatives(const std::string& dir, const Campaign& c, const std::vector<int>& fam_index,
                            FindingsSet& fs_, int threads) {
@@ -591,7 +591,7 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
         CellFindings& cf = fs_.cells[(fi * fs_.M + mi) * 2 + std::size_t(p)];
         for (int kind = 0; kind < kKinds; ++kind)
           for (std::vector<Rep>* v : {&cf.kinds[kind].first, &cf.kinds[kind].sample}) {
-            if (!std::is_sorted(v->begin(), v->end(), key_less)) std::sort(v->begin(), v->end(), key_less);  // finalize_cell sorted it
+            if (!std::is_sorted(v->begin(), v->end(), key_less)) std::sort(v->begin(), v->end(), key_less);  // finalize_cell sorts: checked, not assumed
             if (!v->empty())
               src.push_back({v->data(), v->data() + v->size(), std::uint32_t(kind) << 8 | file, std::uint16_t(fi)});
           }
