@@ -1,8 +1,9 @@
 // The campaign runner: workers claim chunks of case indices, generate each case from (seed, index,
 // family), ask the oracle once per (ray, shape), run every chosen method in both precisions and
 // count. Statistics are per-thread fixed-size arrays merged at the end (no per-case growth);
-// findings are offered to per-thread bounded selections (merged at the end and written then), or
-// with --all-findings go to per-thread buffers flushed to the shared files at every chunk end.
+// findings that could still be selected are kept per thread and offered to the run's bounded
+// selections at every chunk end (written at the end), or with --all-findings go to per-thread
+// buffers flushed to the shared files at every chunk end.
 // Workers stop only between chunks, so an interrupted run has done exactly the chunk slots
 // 0..slots_done-1 of its shard and can be resumed from there. Merging and resuming read findings
 // files back through one checker (every row's case regenerated and compared).
@@ -236,8 +237,20 @@ inline bool key_less(const Rep& a, const Rep& b) { return a.k != b.k ? a.k < b.k
 
 struct PrioKey {  // the sample's hash of one (seed, cell, kind)
   std::uint64_t seed = 0, cell = 0;
-  std::uint64_t of(const Rep& r) const {
-    return splitmix64(seed ^ splitmix64(cell ^ splitmix64(r.k * 64 + std::uint64_t(r.member + 1))));
+  static std::uint64_t inner(const Rep& r) { return splitmix64(r.k * 64 + std::uint64_t(r.member + 1)); }  // the case's part
+  std::uint64_t of_inner(std::uint64_t h) const { return splitmix64(seed ^ splitmix64(cell ^ h)); }
+  std::uint64_t of(const Rep& r) const { return of_inner(inner(r)); }
+};
+
+// A selection's bounds (see Selection): bounds only tighten as a selection is offered more, so an
+// offer outside the bounds a selection had at some time can never be selected in it.
+struct SelectionBounds {
+  Rep first, sample;
+  std::uint64_t sample_prio = 0;
+  bool has_first = false, has_sample = false;
+  bool first_open(const Rep& r) const { return !(has_first && key_less(first, r)); }  // could be among the first nf
+  bool sample_open(const Rep& r, std::uint64_t prio) const {  // could be among the sample (prio its priority)
+    return !has_sample || prio < sample_prio || (prio == sample_prio && key_less(r, sample));
   }
 };
 
@@ -245,26 +258,28 @@ struct PrioKey {  // the sample's hash of one (seed, cell, kind)
 // among the rest. Offering the same set in any order (threads, shards, files read back) gives the
 // same selection once finalize()d. Each part is a buffer with a bound: once a part has held its
 // quota, the quota's largest key (priority) is a bound that every later member must beat, so
-// nearly every offer is one comparison; the buffer takes up to an eighth again the quota
+// nearly every offer is one comparison; the buffer takes up to a quarter again the quota
 // before it is cut back to the quota (nth_element), so insertions cost O(1) amortized and touch
 // memory in order (a heap's sift touched ~10 scattered cache lines per replacement).
 struct Selection {
   std::vector<Rep> first;   // unordered; the nf smallest keys once finalized
   std::vector<Rep> sample;  // unordered; the ns smallest priorities once finalized
+  std::vector<std::uint64_t> sample_prio;  // sample[i]'s priority (a cut ranks them all)
   Rep first_bound;          // valid when has_first_bound: no key above it is among the first nf
   std::uint64_t sample_bound_prio = 0;
   Rep sample_bound;
   bool has_first_bound = false, has_sample_bound = false;
 
-  static std::size_t slack(std::size_t n) { return n / 8 + 1; }
-  static void push(std::vector<Rep>& v, const Rep& r, std::size_t most) {
+  static std::size_t slack(std::size_t n) { return n / 4 + 1; }
+  template <class V> static void push(V& v, const typename V::value_type& r, std::size_t most) {
     if (v.size() == v.capacity())  // the first reservation up to the bound, then doubling: no trail of outgrown buffers
       v.reserve(std::min(most, v.capacity() == 0 ? std::size_t(1) << 16 : 2 * v.capacity()));
     v.push_back(r);
   }
+  SelectionBounds bounds() const { return {first_bound, sample_bound, sample_bound_prio, has_first_bound, has_sample_bound}; }
 
   void offer(const Rep& r, std::size_t nf, std::size_t ns, const PrioKey& pk) {
-    if (nf > 0 && !(has_first_bound && key_less(first_bound, r))) {
+    if (nf > 0 && bounds().first_open(r)) {
       push(first, r, nf + slack(nf));
       if (!has_first_bound && first.size() == nf) {
         first_bound = *std::max_element(first.begin(), first.end(), key_less);
@@ -274,39 +289,23 @@ struct Selection {
       }
       return;
     }
-    offer_sample(r, pk.of(r), ns, pk);
+    offer_sample(r, pk.of(r), ns);
   }
-  void offer_sample(const Rep& r, std::uint64_t prio, std::size_t ns, const PrioKey& pk) {
-    if (ns == 0) return;
-    if (has_sample_bound && !(prio < sample_bound_prio || (prio == sample_bound_prio && key_less(r, sample_bound)))) return;
+  void offer_sample(const Rep& r, std::uint64_t prio, std::size_t ns) {
+    if (ns == 0 || !bounds().sample_open(r, prio)) return;
     push(sample, r, ns + slack(ns));
+    push(sample_prio, prio, ns + slack(ns));
     if (!has_sample_bound && sample.size() == ns) {
-      set_sample_bound(pk);
+      set_sample_bound();
     } else if (sample.size() >= ns + slack(ns)) {
-      cut_sample(ns, pk);
+      cut_sample(ns);
     }
   }
   void finalize(std::size_t nf, std::size_t ns, const PrioKey& pk) {
     if (first.size() > nf) cut_first(nf, ns, pk);
-    if (sample.size() > ns) cut_sample(ns, pk);
+    if (sample.size() > ns) cut_sample(ns);
   }
   std::size_t size() const { return first.size() + sample.size(); }
-  // Empties the buffers and takes the bounds of `held`, a selection of a superset of what this one
-  // will be offered with: bounds only tighten as a set grows, so an offer beyond them can never be
-  // selected in `held` and is dropped here.
-  void restart_under(const Selection& held) {
-    first.clear();
-    sample.clear();
-    if (held.has_first_bound) {
-      first_bound = held.first_bound;
-      has_first_bound = true;
-    }
-    if (held.has_sample_bound) {
-      sample_bound_prio = held.sample_bound_prio;
-      sample_bound = held.sample_bound;
-      has_sample_bound = true;
-    }
-  }
 
  private:
   void cut_first(std::size_t nf, std::size_t ns, const PrioKey& pk) {
@@ -315,27 +314,27 @@ struct Selection {
     has_first_bound = true;
     std::vector<Rep> out(first.begin() + std::ptrdiff_t(nf), first.end());
     first.resize(nf);
-    for (const Rep& e : out) offer_sample(e, pk.of(e), ns, pk);
+    for (const Rep& e : out) offer_sample(e, pk.of(e), ns);
   }
   struct Ranked { std::uint64_t prio; std::uint32_t i; };
-  std::vector<Ranked>& ranked(const PrioKey& pk) const {  // the thread's scratch, reused
+  std::vector<Ranked>& ranked() const {  // the thread's scratch, reused
     static thread_local std::vector<Ranked> v;
     v.resize(sample.size());
-    for (std::size_t i = 0; i < sample.size(); ++i) v[i] = {pk.of(sample[i]), std::uint32_t(i)};
+    for (std::size_t i = 0; i < sample.size(); ++i) v[i] = {sample_prio[i], std::uint32_t(i)};
     return v;
   }
   bool ranked_less(const Ranked& a, const Ranked& b) const {
     return a.prio != b.prio ? a.prio < b.prio : key_less(sample[a.i], sample[b.i]);
   }
-  void set_sample_bound(const PrioKey& pk) {
-    const auto& v = ranked(pk);
+  void set_sample_bound() {
+    const auto& v = ranked();
     const Ranked m = *std::max_element(v.begin(), v.end(), [&](const Ranked& a, const Ranked& b) { return ranked_less(a, b); });
     sample_bound_prio = m.prio;
     sample_bound = sample[m.i];
     has_sample_bound = true;
   }
-  void cut_sample(std::size_t ns, const PrioKey& pk) {
-    auto& v = ranked(pk);
+  void cut_sample(std::size_t ns) {
+    auto& v = ranked();
     std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(ns - 1), v.end(),
                      [&](const Ranked& a, const Ranked& b) { return ranked_less(a, b); });
     sample_bound_prio = v[ns - 1].prio;
@@ -347,8 +346,12 @@ struct Selection {
     for (std::size_t i = 0; i < ns; ++i) keep[v[i].i] = 1;
     std::size_t j = 0;
     for (std::size_t i = 0; i < sample.size(); ++i)
-      if (keep[i]) sample[j++] = sample[i];
+      if (keep[i]) {
+        sample_prio[j] = sample_prio[i];
+        sample[j++] = sample[i];
+      }
     sample.resize(ns);
+    sample_prio.resize(ns);
   }
 };
 
@@ -490,12 +493,44 @@ template <class G> struct RowFormatter {
   }
 };
 
-// The representatives of a campaign or a merge: [family][method][precision].
+// One offer a worker keeps for the run's set: selection sel = cell * kKinds + kind, with its
+// priority unless it could be among the first.
+struct PendingRep { Rep r; std::uint64_t prio; std::uint32_t sel; bool first; };
+
+// The representatives of a campaign or a merge: [family][method][precision]. A worker's set holds
+// its worst t per cell and, since its last share (Runner::share), the offers that were within the
+// run's selections' bounds as of that share, in one buffer (at most a chunk's findings): the run's
+// selections do the cutting, so a finding's priority is computed once, here.
 struct FindingsSet {
   std::size_t F = 0, M = 0;
   std::vector<CellFindings> cells;  // (fi * M + mi) * 2 + prec
-  void resize(std::size_t f, std::size_t m) { F = f; M = m; cells.assign(F * M * 2, CellFindings{}); }
+  std::vector<PendingRep> pending;      // a worker's
+  std::vector<SelectionBounds> bounds;  // a worker's: per selection, the run's as of the last share
+  std::uint64_t inner_k = ~std::uint64_t(0), inner_h = 0;  // PrioKey::inner of the last (case, member)
+  std::int8_t inner_member = 0;
+  void resize(std::size_t f, std::size_t m) {
+    F = f;
+    M = m;
+    cells.assign(F * M * 2, CellFindings{});
+  }
   CellFindings& at(std::size_t fi, std::size_t mi, int p) { return cells[(fi * M + mi) * 2 + std::size_t(p)]; }
+  // A worker's offer to selection sel (of priority key pk).
+  void offer_pending(const Rep& r, std::size_t sel, std::size_t nf, std::size_t ns, const PrioKey& pk) {
+    if (bounds.empty()) bounds.resize(cells.size() * kKinds);
+    const SelectionBounds& b = bounds[sel];
+    if (nf > 0 && b.first_open(r)) {
+      pending.push_back({r, 0, std::uint32_t(sel), true});
+      return;
+    }
+    if (ns == 0) return;
+    if (r.k != inner_k || r.member != inner_member) {  // a case's offers come together
+      inner_k = r.k;
+      inner_member = r.member;
+      inner_h = PrioKey::inner(r);
+    }
+    const std::uint64_t prio = pk.of_inner(inner_h);
+    if (b.sample_open(r, prio)) pending.push_back({r, prio, std::uint32_t(sel), false});
+  }
 };
 
 struct Priority {  // the sample's hash: (seed, cell, kind, case, member)
@@ -513,11 +548,18 @@ struct Priority {  // the sample's hash: (seed, cell, kind, case, member)
   }
 };
 
-// Cuts every selection of the set to its quota (before the set is written).
-// That of cell i = (fi * M + mi) * 2 + precision, with nf = first_share(per_cell), ns the rest.
+// Cuts every selection of the set to its quota and sorts its parts by case and member (before
+// the set is written). That of cell i = (fi * M + mi) * 2 + precision, with nf =
+// first_share(per_cell), ns the rest.
 void finalize_cell(FindingsSet& set, std::size_t i, std::size_t nf, std::size_t ns, const Priority& prio) {
   const std::size_t fi = i / (2 * set.M), mi = i / 2 % set.M;
-  for (int kind = 0; kind < kKinds; ++kind) set.cells[i].kinds[kind].finalize(nf, ns, prio.key(fi, mi, int(i % 2), kind));
+  for (int kind = 0; kind < kKinds; ++kind) {
+    Selection& s = set.cells[i].kinds[kind];
+    s.finalize(nf, ns, prio.key(fi, mi, int(i % 2), kind));
+    std::sort(s.first.begin(), s.first.end(), key_less);
+    std::sort(s.sample.begin(), s.sample.end(), key_less);  // sample_prio no longer matches: written, not offered
+    std::vector<std::uint64_t>().swap(s.sample_prio);
+  }
 }
 void finalize(FindingsSet& set, std::uint64_t per_cell, const Priority& prio) {
   const std::size_t nf = first_share(per_cell), ns = std::size_t(per_cell) - nf;
@@ -525,11 +567,15 @@ void finalize(FindingsSet& set, std::uint64_t per_cell, const Priority& prio) {
 }
 
 // Writes the representatives, one file per (method, precision), rows sorted by case, member and
-// kind; each file beside its name, then renamed. The items of every file are sorted together, so
-// that a case is regenerated, its numbers formatted and (for a leak) its members' classes asked
-// once for all the files that hold it; `threads` workers format contiguous ranges of cases into
-// per-file fragments, appended to the files in case order (the same bytes whatever the number of
-// threads). The set is consumed (emptied once its rows are formatted).
+// kind; each file beside its name, then renamed. The rows of all the files are cut into ranges of
+// cases of about kRange rows (from every kEvery-th key of the selections, sorted by case); each of
+// `threads` workers, started once, takes the next range, gathers its rows from every selection,
+// sorts them by case, member, kind and file, formats them into per-file text (a case regenerated,
+// its numbers formatted and, for a leak, its members' classes asked once for all the files that
+// hold it), waits for the range's turn and appends the text to the files: the same bytes whatever
+// the number of threads, and the text in memory is a range's per worker. Meanwhile a thread per
+// file flushes what is written (fdatasync), so the disk's work overlaps the formatting and the
+// final fsync waits for a few ranges, not the whole output. The set is consumed.
 template <class G>
 void write_representatives(const std::string& dir, const Campaign& c, const std::vector<int>& fam_index,
                            FindingsSet& fs_, int threads) {
@@ -537,18 +583,10 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
   const fs::path fdir = fs::path(dir) / "findings";
   fs::create_directories(fdir);
   const std::size_t nfiles = c.methods.size() * 2;
-  // Each selection sorted by case and member, then merged through a heap of one cursor per
-  // selection: the rows of all the files come out in order with no list of every representative
-  // at once (such a list was the peak of a campaign's memory).
-  struct Item { const Rep* r; std::uint32_t file; std::uint16_t fi; std::uint8_t kind; };
-  struct Cursor { const Rep* at; const Rep* end; std::uint32_t file; std::uint16_t fi; std::uint8_t kind; };
-  auto later = [](const Cursor& a, const Cursor& b) {  // by case, member and kind, then file
-    if (a.at->k != b.at->k) return a.at->k > b.at->k;
-    if (a.at->member != b.at->member) return a.at->member > b.at->member;
-    if (a.kind != b.kind) return a.kind > b.kind;
-    return a.file > b.file;
-  };
-  std::vector<Cursor> heap;
+  // Each selection (and worst t) is a source of rows sorted by case and member; sub = kind << 8 |
+  // file orders a case's rows after the member.
+  struct Source { const Rep* begin; const Rep* end; std::uint32_t sub; std::uint16_t fi; };
+  std::vector<Source> src;
   for (std::size_t mi = 0; mi < c.methods.size(); ++mi)
     for (int p = 0; p < 2; ++p) {
       const auto file = std::uint32_t(mi * 2 + std::size_t(p));
@@ -556,69 +594,32 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
         CellFindings& cf = fs_.cells[(fi * fs_.M + mi) * 2 + std::size_t(p)];
         for (int kind = 0; kind < kKinds; ++kind)
           for (std::vector<Rep>* v : {&cf.kinds[kind].first, &cf.kinds[kind].sample}) {
-            std::sort(v->begin(), v->end(), key_less);
-            if (!v->empty()) heap.push_back({v->data(), v->data() + v->size(), file, std::uint16_t(fi), std::uint8_t(kind)});
+            if (!std::is_sorted(v->begin(), v->end(), key_less)) std::sort(v->begin(), v->end(), key_less);  // finalize_cell sorts: checked, not assumed
+            if (!v->empty())
+              src.push_back({v->data(), v->data() + v->size(), std::uint32_t(kind) << 8 | file, std::uint16_t(fi)});
           }
-        if (cf.has_worst) heap.push_back({&cf.worst, &cf.worst + 1, file, std::uint16_t(fi), std::uint8_t(kWorstT)});
+        if (cf.has_worst) src.push_back({&cf.worst, &cf.worst + 1, std::uint32_t(kWorstT) << 8 | file, std::uint16_t(fi)});
       }
     }
-  std::make_heap(heap.begin(), heap.end(), later);
-  auto next_item = [&](Item& out) {
-    if (heap.empty()) return false;
-    std::pop_heap(heap.begin(), heap.end(), later);
-    Cursor& cur = heap.back();
-    out = {cur.at, cur.file, cur.fi, cur.kind};
-    if (++cur.at == cur.end) heap.pop_back();
-    else std::push_heap(heap.begin(), heap.end(), later);
-    return true;
-  };
-  const std::size_t T = std::size_t(std::max(1, threads));
-  // Rounds of T ranges of about kRange items, each range ending at a change of case (so a case is
-  // regenerated once); a round's fragments are appended to the files before the next round, so
-  // the text in memory is a round's, not the whole output's.
-  constexpr std::size_t kRange = 1024;
-  std::vector<Item> items;  // the round's
-  std::vector<std::size_t> cut;
-  std::vector<std::vector<std::string>> part(T, std::vector<std::string>(nfiles));
-  std::mutex err_mu;
-  std::exception_ptr err;
-  auto keep_error = [&] {
-    std::lock_guard<std::mutex> lock(err_mu);
-    if (!err) err = std::current_exception();
-  };
-  auto format_range = [&](std::size_t t, std::size_t range) {  // range t of the round
-    try {
-      auto fmt = std::make_unique<RowFormatter<G>>();
-      auto c_ = std::make_unique<Case>();
-      char buf[kMaxRow + io::kHexScratch];
-      Class cls[kMaxGroup] = {};
-      std::uint64_t have = ~std::uint64_t(0), have_cls = ~std::uint64_t(0);
-      for (std::size_t i = cut[range]; i < cut[range + 1]; ++i) {
-        const Item& it = items[i];
-        const Rep& r = *it.r;
-        const std::uint32_t file = it.file;
-        const int fam = fam_index[it.fi], kind = it.kind;
-        const bool f32 = file % 2 == 0;
-        std::string& text = part[t][file];
-        if (r.k != have) {
-          generate(fam, c.seed, r.k, *c_);
-          have = r.k;
-        }
-        if (kind == kLeak) {  // a row per member, each with its exact class
-          if (have_cls != r.k) {
-            for (int j = 0; j < G::count(*c_); ++j) cls[j] = G::ask(*c_, j).cls;
-            have_cls = r.k;
-          }
-          for (int j = 0; j < G::count(*c_); ++j)
-            text.append(buf, fmt->row(buf, *c_, fam, r.k, j, kLeak, cls[j], false, 0, 0, f32));
-        } else {
-          text.append(buf, fmt->row(buf, *c_, fam, r.k, r.member, kind, r.cls, r.hit, r.t, r.ulps, f32));
-        }
+  // Range r is the cases [start[r], start[r + 1]) (the last to the end).
+  constexpr std::size_t kRange = 4096, kEvery = 64;
+  std::vector<std::uint64_t> start{0};
+  {
+    std::vector<std::pair<std::uint64_t, std::size_t>> keys;  // (case, the rows it stands for)
+    for (const Source& s : src)
+      for (std::size_t i = 0, n = std::size_t(s.end - s.begin); i < n; i += kEvery)
+        keys.push_back({s.begin[i].k, std::min(kEvery, n - i)});
+    std::sort(keys.begin(), keys.end());
+    std::size_t rows = 0;
+    for (const auto& [k, n] : keys) {
+      if (rows >= kRange && k > start.back()) {
+        start.push_back(k);
+        rows = 0;
       }
-    } catch (...) {
-      keep_error();
+      rows += n;
     }
-  };
+  }
+  const std::size_t R = start.size();
   // Each file is written beside its name, flushed to disk and renamed over it at the end; on any
   // failure every temporary is removed and the old files stay.
   std::vector<std::string> path(nfiles), tmp(nfiles);
@@ -642,52 +643,151 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
       throw io::FileError("cannot write " + path[f] + ": " + io::errno_text(e));
     }
   }
-  std::vector<int> file_err(nfiles, 0);
-  auto parallel = [&](auto&& fn) {  // fn(t) on T threads
-    std::vector<std::thread> pool;
-    for (std::size_t t = 1; t < T; ++t) pool.emplace_back(fn, t);
-    fn(std::size_t(0));
-    for (auto& th : pool) th.join();
+  std::mutex err_mu;
+  std::exception_ptr err;
+  std::atomic<bool> failed{false};
+  auto keep_error = [&] {
+    std::lock_guard<std::mutex> lock(err_mu);
+    if (!err) err = std::current_exception();
+    failed.store(true);
   };
-  Item pending{};
-  for (bool more = next_item(pending); more && !err;) {
-    items.clear();
-    cut.assign(1, 0);
-    for (std::size_t t = 0; t < T && more; ++t) {
-      const std::size_t end = items.size() + kRange;
-      while (more && (items.size() < end || pending.r->k == items.back().r->k)) {
-        items.push_back(pending);
-        more = next_item(pending);
+  struct Text {  // a file's rows of a range
+    std::unique_ptr<char[]> p;
+    std::size_t size = 0, cap = 0;
+    char* room(std::size_t n) {  // at least n bytes free at the returned end
+      if (cap - size < n) {
+        const std::size_t c2 = std::max(2 * cap, size + n);
+        std::unique_ptr<char[]> q(new char[c2]);
+        if (size) std::memcpy(q.get(), p.get(), size);
+        p = std::move(q);
+        cap = c2;
       }
-      cut.push_back(items.size());
+      return p.get() + size;
     }
-    parallel([&](std::size_t t) {
-      if (t + 1 < cut.size()) format_range(t, t);
-    });
-    std::atomic<std::size_t> next{0};
-    parallel([&](std::size_t) {
-      for (std::size_t f; (f = next.fetch_add(1)) < nfiles;)
-        {
-          for (std::size_t t = 0; t < T; ++t) {
-            if (!file_err[f]) file_err[f] = write_all(fd[f], part[t][f].data(), part[t][f].size());
-            part[t][f].clear();
-          }
-#ifdef __linux__
-          // Start this round's writeback now (asynchronous), so the final fsync waits less.
-          if (!file_err[f]) ::sync_file_range(fd[f], 0, 0, SYNC_FILE_RANGE_WRITE);
-#endif
+  };
+  struct Item { std::uint64_t k; std::uint32_t sub; std::uint16_t fi; const Rep* r; };
+  struct Worker {
+    RowFormatter<G> fmt;
+    Case c;
+    std::vector<Item> items;
+    std::vector<Text> text;
+  };
+  auto format_range = [&](std::size_t r, Worker& w) {
+    w.items.clear();
+    const bool last = r + 1 == R;
+    auto below = [](const Rep& x, std::uint64_t k) { return x.k < k; };
+    for (const Source& s : src) {
+      const Rep* a = r == 0 ? s.begin : std::lower_bound(s.begin, s.end, start[r], below);
+      const Rep* b = last ? s.end : std::lower_bound(a, s.end, start[r + 1], below);
+      for (const Rep* q = a; q != b; ++q) w.items.push_back({q->k, std::uint32_t(q->member + 1) << 16 | s.sub, s.fi, q});
+    }
+    std::sort(w.items.begin(), w.items.end(),
+              [](const Item& x, const Item& y) { return x.k != y.k ? x.k < y.k : x.sub < y.sub; });
+    constexpr std::size_t kRoom = kMaxRow + io::kHexScratch;
+    Class cls[kMaxGroup] = {};
+    std::uint64_t have = ~std::uint64_t(0), have_cls = ~std::uint64_t(0);
+    for (const Item& it : w.items) {
+      const Rep& rep = *it.r;
+      const std::size_t file = it.sub & 0xff;
+      const int fam = fam_index[it.fi], kind = int(it.sub >> 8 & 0xff);
+      const bool f32 = file % 2 == 0;
+      Text& text = w.text[file];
+      if (rep.k != have) {
+        generate(fam, c.seed, rep.k, w.c);
+        have = rep.k;
+      }
+      if (kind == kLeak) {  // a row per member, each with its exact class
+        const int n = G::count(w.c);
+        if (have_cls != rep.k) {
+          for (int j = 0; j < n; ++j) cls[j] = G::ask(w.c, j).cls;
+          have_cls = rep.k;
         }
+        char* p = text.room(std::size_t(n) * kRoom);
+        for (int j = 0; j < n; ++j) p = w.fmt.row(p, w.c, fam, rep.k, j, kLeak, cls[j], false, 0, 0, f32);
+        text.size = std::size_t(p - text.p.get());
+      } else {
+        char* p = text.room(kRoom);
+        p = w.fmt.row(p, w.c, fam, rep.k, rep.member, kind, rep.cls, rep.hit, rep.t, rep.ulps, f32);
+        text.size = std::size_t(p - text.p.get());
+      }
+    }
+  };
+  std::vector<int> file_err(nfiles, 0), sync_err(nfiles, 0);
+  std::mutex turn_mu;
+  std::condition_variable turn_cv, sync_cv;
+  std::size_t turn = 0;  // the range whose text is appended next
+  bool formatted = false;
+  std::atomic<std::size_t> next_range{0};
+  auto work = [&] {
+    try {
+      auto w = std::make_unique<Worker>();
+      w->text.resize(nfiles);
+      for (std::size_t r; (r = next_range.fetch_add(1)) < R;) {
+        if (!failed.load()) {
+          try {
+            format_range(r, *w);
+          } catch (...) {
+            keep_error();
+          }
+        }
+        {
+          std::unique_lock<std::mutex> lock(turn_mu);
+          turn_cv.wait(lock, [&] { return turn == r; });
+        }
+        // Range r's turn: no other worker writes until it passes.
+        for (std::size_t f = 0; f < nfiles; ++f) {
+          if (!failed.load() && !file_err[f] && w->text[f].size)
+            file_err[f] = write_all(fd[f], w->text[f].p.get(), w->text[f].size);
+          w->text[f].size = 0;
+        }
+        {
+          std::lock_guard<std::mutex> lock(turn_mu);
+          turn = r + 1;
+        }
+        turn_cv.notify_all();
+        sync_cv.notify_all();
+      }
+    } catch (...) {
+      keep_error();  // only the Worker's allocation: before any range is claimed
+    }
+  };
+  // A thread per file flushes it every kSyncEvery ranges while the workers format, then fsyncs it
+  // once they are done: the flushes (mostly waits for the disk) overlap the formatting and each
+  // other, and the final fsync waits for a few ranges, not the whole file.
+  constexpr std::size_t kSyncEvery = 6;
+  std::vector<std::thread> syncers;
+  for (std::size_t f = 0; f < nfiles; ++f)
+    syncers.emplace_back([&, f] {
+      {
+        std::unique_lock<std::mutex> lock(turn_mu);
+        for (std::size_t synced = 0;;) {
+          sync_cv.wait(lock, [&] { return formatted || turn >= synced + kSyncEvery; });
+          if (formatted) break;
+          synced = turn;
+          lock.unlock();
+          if (!sync_err[f] && ::fdatasync(fd[f]) != 0) sync_err[f] = errno;
+          lock.lock();
+        }
+      }
+      // The workers are done with the file (formatted is set after they are joined).
+      if (!sync_err[f] && !file_err[f] && ::fsync(fd[f]) != 0) sync_err[f] = errno;
     });
+  {
+    std::vector<std::thread> pool;
+    const std::size_t T = std::size_t(std::max(1, threads));
+    for (std::size_t t = 1; t < T && t < R; ++t) pool.emplace_back(work);
+    work();
+    for (auto& th : pool) th.join();
   }
+  {
+    std::lock_guard<std::mutex> lock(turn_mu);
+    formatted = true;
+  }
+  sync_cv.notify_all();
   std::vector<CellFindings>().swap(fs_.cells);  // consumed: every row is formatted
-  {  // a thread per file: fsync mostly waits for the disk, and the waits overlap
-    std::vector<std::thread> syncs;
-    for (std::size_t f = 0; f < nfiles; ++f)
-      syncs.emplace_back([&, f] {
-        if (!file_err[f] && ::fsync(fd[f]) != 0) file_err[f] = errno;
-      });
-    for (auto& th : syncs) th.join();
-  }
+  for (auto& th : syncers) th.join();
+  for (std::size_t f = 0; f < nfiles; ++f)  // a failed flush is reported once: kept
+    if (!file_err[f]) file_err[f] = sync_err[f];
   for (std::size_t f = 0; f < nfiles; ++f) {
     if (err) break;
     if (file_err[f]) {
@@ -1110,17 +1210,6 @@ template <class G> class Runner {
     return c;
   }
 
-  // Cell i of `from` offered to cell i of `into`.
-  void merge_cell(FindingsSet& into, const FindingsSet& from, std::size_t i) {
-    const std::size_t fi = i / (2 * M_), mi = i / 2 % M_;
-    for (int kind = 0; kind < kKinds; ++kind) {
-      const PrioKey pk = prio_->key(fi, mi, int(i % 2), kind);
-      for (const Rep& r : from.cells[i].kinds[kind].first) into.cells[i].kinds[kind].offer(r, nf_, ns_, pk);
-      for (const Rep& r : from.cells[i].kinds[kind].sample) into.cells[i].kinds[kind].offer(r, nf_, ns_, pk);
-    }
-    if (from.cells[i].has_worst) into.cells[i].offer_worst(from.cells[i].worst);
-  }
-
  private:
   void open_findings() {
     const fs::path dir = fs::path(opt_.out_dir) / "findings";
@@ -1253,19 +1342,35 @@ template <class G> class Runner {
     b.size = 0;
   }
 
-  // The worker's representatives since its last share, offered to the run's set (one set for all
-  // workers, so memory does not grow with their number); the worker's selections restart under the
-  // run's bounds, which keeps what it gathers until the next share to the offers that could still
-  // be selected.
+  // The worker's offers since its last share, offered to the run's set (one set for all workers,
+  // so memory does not grow with their number); the worker then takes the run's bounds of the
+  // selections it offered to (and of all every kFullBounds shares), which keeps what it gathers
+  // until the next share to the offers that could still be selected.
   void share(FindingsSet& mine) {
     if (opt_.all_findings) return;
+    constexpr unsigned kFullBounds = 16;
     std::lock_guard<std::mutex> lock(reps_mu_);
+    for (const PendingRep& e : mine.pending) {
+      const std::size_t i = e.sel / kKinds;
+      const int kind = int(e.sel % kKinds);
+      Selection& s = reps_.cells[i].kinds[kind];
+      if (e.first) s.offer(e.r, nf_, ns_, prio_->key(i / (2 * M_), i / 2 % M_, int(i % 2), kind));
+      else s.offer_sample(e.r, e.prio, ns_);  // beyond the first then, so beyond them now
+    }
     for (std::size_t i = 0; i < mine.cells.size(); ++i) {
-      merge_cell(reps_, mine, i);
       CellFindings& cf = mine.cells[i];
-      for (int kind = 0; kind < kKinds; ++kind) cf.kinds[kind].restart_under(reps_.cells[i].kinds[kind]);
+      if (cf.has_worst) reps_.cells[i].offer_worst(cf.worst);
       cf.has_worst = false;
     }
+    if (!mine.bounds.empty()) {
+      auto bounds_of = [&](std::size_t sel) { return reps_.cells[sel / kKinds].kinds[sel % kKinds].bounds(); };
+      if (++shares_ % kFullBounds == 0) {
+        for (std::size_t sel = 0; sel < mine.bounds.size(); ++sel) mine.bounds[sel] = bounds_of(sel);
+      } else {
+        for (const PendingRep& e : mine.pending) mine.bounds[e.sel] = bounds_of(e.sel);
+      }
+    }
+    mine.pending.clear();
   }
 
   void flush(Local& L) {
@@ -1278,7 +1383,6 @@ template <class G> class Runner {
             int kind, Class cls, bool hit, double t, std::uint64_t ulps, bool f32) {
     ++L.findings;
     if (!opt_.all_findings) {
-      CellFindings& cf = L.found->at(fi, slot / 2, int(slot % 2));
       Rep r;
       r.k = k;
       r.member = std::int8_t(member);
@@ -1286,7 +1390,8 @@ template <class G> class Runner {
       r.hit = hit;
       r.t = t;
       r.ulps = std::uint32_t(ulps);
-      cf.kinds[kind].offer(r, nf_, ns_, prio_->key(fi, slot / 2, int(slot % 2), kind));
+      const std::size_t sel = (fi * M_ * 2 + slot) * kKinds + std::size_t(kind);
+      L.found->offer_pending(r, sel, nf_, ns_, prio_->key(fi, slot / 2, int(slot % 2), kind));
       return;
     }
     RowBuffer& out = L.buf[slot];
@@ -1508,6 +1613,7 @@ template <class G> class Runner {
   const Campaign* base_ = nullptr;
   FindingsSet reps_;  // the run's representatives (and a resumed run's earlier ones)
   std::mutex reps_mu_;
+  unsigned shares_ = 0;  // under reps_mu_
   const Priority* prio_ = nullptr;
 };
 
