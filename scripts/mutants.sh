@@ -81,8 +81,10 @@ count=$(( ${#records[@]} / 5 ))
 
 # Unmutated baseline: every target builds and passes, else the kills below would mean nothing.
 targets=$(for ((i = 0; i < count; ++i)); do echo "${records[i * 5 + 4]}"; done | sort -u)
-echo "baseline: building $(echo $targets)" >&2
-cmake --build "$bld" -j "$jobs" --target $targets > "$work/baseline-build.log" 2>&1 ||
+# test_fuzz's command-line tests run bin/isect (ISECT_BIN_DIR): it is built beside it, mutated too.
+with_cli() { for t in "$@"; do echo "$t"; [ "$t" = test_fuzz ] && echo isect; done | sort -u; }
+echo "baseline: building $(with_cli $targets | tr '\n' ' ')" >&2
+cmake --build "$bld" -j "$jobs" --target $(with_cli $targets) > "$work/baseline-build.log" 2>&1 ||
   { echo "baseline build failed: $work/baseline-build.log" >&2; exit 2; }
 for t in $targets; do
   "$bld/bin/$t" > "$work/baseline-$t.log" 2>&1 || { echo "baseline $t fails: $work/baseline-$t.log" >&2; exit 2; }
@@ -112,7 +114,7 @@ print(text.count("\n", 0, k) + 1)
 EOF
 ) || { printf '| %s | %s | STALE: original %s |\n' "$name" "$file" "$line" >> "$table"; broken=$((broken + 1)); continue; }
   verdict=
-  if ! cmake --build "$bld" -j "$jobs" --target "$target" > "$work/mutant-build.log" 2>&1; then
+  if ! cmake --build "$bld" -j "$jobs" --target $(with_cli "$target") > "$work/mutant-build.log" 2>&1; then
     verdict="BROKEN: does not compile"
     broken=$((broken + 1))
   else
@@ -151,7 +153,7 @@ EOF
   touch "$src/$file"  # newer than the mutant's objects, so that the next build recompiles them
 done
 # Leave the scratch build matching the tree (the last mutant's objects would otherwise linger).
-cmake --build "$bld" -j "$jobs" --target $targets > /dev/null 2>&1 || true
+cmake --build "$bld" -j "$jobs" --target $(with_cli $targets) > /dev/null 2>&1 || true
 cat "$table"
 echo
 echo "$count mutants: $((count - survived - broken)) killed, $survived survived, $broken stale or broken"
