@@ -21,6 +21,7 @@ using oracle::Class;
 using oracle::detail::finite3;
 using oracle::detail::round_to_f32;
 using oracle::detail::valid_ray_input;
+using oracle::detail::valid_triangle_input;  // the oracle's rule: the same inputs are invalid
 
 Epeck::Point_3 epeck_point(const vec3<float>& v) { return {double(v.x), double(v.y), double(v.z)}; }
 Epeck::Vector_3 epeck_vector(const vec3<float>& v) { return {double(v.x), double(v.y), double(v.z)}; }
@@ -44,9 +45,6 @@ float round_ft_f32(const Epeck::FT& x) {
   return round_to_f32(to_mpq(CGAL::exact(x)));
 }
 
-bool valid_triangle_input(const Ray<float>& r, const Triangle<float>& t) {
-  return valid_ray_input(r) && finite3(t.a) && finite3(t.b) && finite3(t.c);
-}
 bool valid_box_input(const Ray<float>& r, const Box<float>& b) {
   return valid_ray_input(r) && finite3(b.lo) && finite3(b.hi);
 }

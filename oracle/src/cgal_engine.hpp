@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #include "isect/oracle.hpp"
@@ -18,9 +19,15 @@ namespace isect::oracle::detail {
 inline float nonfinite_probe(const vec3<float>& v) { return ((v.x - v.x) + (v.y - v.y)) + (v.z - v.z); }
 inline bool finite3(const vec3<float>& v) { return nonfinite_probe(v) == 0; }
 // The rule's part beyond finiteness: tmax not NaN or -inf, d not zero.
+// tmax > -inf is false for NaN and -inf alone. d is non-zero when some component's bits other
+// than the sign are set (a NaN component is refused by the finiteness probe beside this).
 inline bool tmax_and_direction_valid(const Ray<float>& r) {
-  const bool nonzero_d = (r.d.x != 0.0f) | (r.d.y != 0.0f) | (r.d.z != 0.0f);
-  return (r.tmax == r.tmax) & (r.tmax != -INFINITY) & nonzero_d;
+  std::uint32_t x, y, z;
+  std::memcpy(&x, &r.d.x, 4);
+  std::memcpy(&y, &r.d.y, 4);
+  std::memcpy(&z, &r.d.z, 4);
+  const bool nonzero_d = ((x | y | z) << 1) != 0;
+  return (r.tmax > -INFINITY) & nonzero_d;
 }
 inline bool valid_ray_input(const Ray<float>& r) {
   const float probe = (nonfinite_probe(r.o) + nonfinite_probe(r.d)) + (r.tmin - r.tmin);

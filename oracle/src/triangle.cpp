@@ -75,8 +75,13 @@ inline VM leaf(double x) {  // {x, |x|}: lane 1's sign bit cleared
 }
 inline VM operator*(VM a, VM b) { return {a.x * b.x}; }
 inline VM operator+(VM a, VM b) { return {a.x + b.x}; }
-inline VM operator-(VM a, VM b) {  // {a.v + -b.v, a.m + b.m}: x + -y is x - y, exactly
-  return {a.x + Lanes(LaneBits(b.x) ^ LaneBits{INT64_MIN, 0})};
+inline VM operator-(VM a, VM b) {  // {a.v - b.v, a.m + b.m}: one addsubpd (GCC matches the blend)
+  const Lanes sum = a.x + b.x, diff = a.x - b.x;
+#if defined(__clang__)
+  return {__builtin_shufflevector(diff, sum, 0, 3)};
+#else
+  return {__builtin_shuffle(diff, sum, LaneBits{0, 3})};
+#endif
 }
 inline VM dot3(VM ax, VM ay, VM az, VM bx, VM by, VM bz) { return (ax * bx + ay * by) + az * bz; }
 
@@ -147,7 +152,7 @@ struct SignTest {
   const double den = q.den, pden = q.pden, T = q.T, pT = q.pT;
   const bool parallel = pden == 0;  // every monomial of den has a zero leaf
   const bool sure = std::fabs(den) > err_coeff(6) * pden;
-  const double s = den > 0 ? 1.0 : -1.0;
+  const double s = std::copysign(1.0, den);  // a select, not a branch (the sign is data); used only when sure
   const double ew = err_coeff(6);
   const double sa = s * q.wa, sb = s * q.wb, sc = s * q.wc;
   const double ea = ew * q.pa, eb = ew * q.pb, ec = ew * q.pc;
