@@ -8,13 +8,14 @@
 //
 // Construction: b = o + s d exactly (s a power of two, checked in __float128), so B = b - o = s d
 // and wa = d.(B x C) = 0, wc = d.(A x B) = 0 exactly, and the ray reaches b at t = s. The leaves
-// A = a - o, e1, e2, e3 round in double when the coordinates' exponents are spread by more than 29.
+// A = a - o, e1, e2 round in double when the coordinates' exponents are spread by more than 29.
 // The filter's arithmetic is repeated here operation by operation (the objective needs the values
 // it compares); keep it in step with oracle/src/triangle.cpp.
+// Mode weights climbs c's weight wc (bound c_6), mode wa a's, wa = den - wb - wc (bound c_8).
 // Modes flat and parallel (below) search zero-area triangles and in-plane rays for den's and T's
 // sign tests instead.
 //   g++ -std=c++17 -O2 -ffp-contract=off scripts/triangle-filter-edges.cpp -o /tmp/tfe &&
-//     /tmp/tfe [weights|range|flat|parallel] [restarts] [seed] [low bits flipped (default 8)] [steps per restart (default 40000)]
+//     /tmp/tfe [weights|wa|range|flat|parallel] [restarts] [seed] [low bits flipped (default 8)] [steps per restart (default 40000)]
 // Output: the best case per restart above 0.2, as `ratio o d a b c tmin` in C99 hex floats.
 #include <cmath>
 #include <cstdint>
@@ -63,6 +64,8 @@ bool make_b(Case& k) {
   return true;
 }
 
+bool wa_mode = false;  // mode wa: a's weight wa = den - wb - wc instead of c's
+
 // The filter's quantities on the case, and the objective: how far a value whose exact value is 0
 // lies on the wrong side, per unit of its bound (> 1/m: a bound divided by m certifies wrongly).
 double objective(const Case& k, bool print = false) {
@@ -70,15 +73,11 @@ double objective(const Case& k, bool print = false) {
   const double dx = k.d.x, dy = k.d.y, dz = k.d.z;
   const V3 a = k.a, b = k.b, c = k.c;
   const double Ax = a.x - ox, Ay = a.y - oy, Az = a.z - oz;
-  const double Bx = b.x - ox, By = b.y - oy, Bz = b.z - oz;
   const double e1x = double(b.x) - a.x, e1y = double(b.y) - a.y, e1z = double(b.z) - a.z;
   const double e2x = double(c.x) - a.x, e2y = double(c.y) - a.y, e2z = double(c.z) - a.z;
-  const double e3x = double(c.x) - b.x, e3y = double(c.y) - b.y, e3z = double(c.z) - b.z;
   const double aAx = std::fabs(Ax), aAy = std::fabs(Ay), aAz = std::fabs(Az);
-  const double aBx = std::fabs(Bx), aBy = std::fabs(By), aBz = std::fabs(Bz);
   const double a1x = std::fabs(e1x), a1y = std::fabs(e1y), a1z = std::fabs(e1z);
   const double a2x = std::fabs(e2x), a2y = std::fabs(e2y), a2z = std::fabs(e2z);
-  const double a3x = std::fabs(e3x), a3y = std::fabs(e3y), a3z = std::fabs(e3z);
   const double adx = std::fabs(dx), ady = std::fabs(dy), adz = std::fabs(dz);
   const double nx = e1y * e2z - e1z * e2y, ny = e1z * e2x - e1x * e2z, nz = e1x * e2y - e1y * e2x;
   const double pnx = a1y * a2z + a1z * a2y, pny = a1z * a2x + a1x * a2z, pnz = a1x * a2y + a1y * a2x;
@@ -89,20 +88,22 @@ double objective(const Case& k, bool print = false) {
   const double ew = err_coeff(6);
   const double px = dy * Az - dz * Ay, py = dz * Ax - dx * Az, pz = dx * Ay - dy * Ax;
   const double ppx = ady * aAz + adz * aAy, ppy = adz * aAx + adx * aAz, ppz = adx * aAy + ady * aAx;
-  const double qx = dy * Bz - dz * By, qy = dz * Bx - dx * Bz, qz = dx * By - dy * Bx;
-  const double pqx = ady * aBz + adz * aBy, pqy = adz * aBx + adx * aBz, pqz = adx * aBy + ady * aBx;
-  const double sa = s * (qx * e3x + qy * e3y + qz * e3z), ea = ew * (pqx * a3x + pqy * a3y + pqz * a3z);
-  const double sb = -s * (px * e2x + py * e2y + pz * e2z), eb = ew * (ppx * a2x + ppy * a2y + ppz * a2z);
-  const double sc = s * (px * e1x + py * e1y + pz * e1z), ec = ew * (ppx * a1x + ppy * a1y + ppz * a1z);
+  // p.e2 = -wb and p.e1 = wc with their magnitude sums; wa = (den + p.e2) - p.e1, bound c_8.
+  const double pe2 = px * e2x + py * e2y + pz * e2z, pb = ppx * a2x + ppy * a2y + ppz * a2z;
+  const double pe1 = px * e1x + py * e1y + pz * e1z, pc = ppx * a1x + ppy * a1y + ppz * a1z;
+  const double sa = s * ((den + pe2) - pe1), ea = err_coeff(8) * ((pden + pb) + pc);
+  const double sb = -s * pe2, eb = ew * pb;
+  const double sc = s * pe1, ec = ew * pc;
   if (!(sb > 64 * eb) || !(ea > 0) || !(ec > 0)) return 0;  // b's own weight clearly positive
   const double T = Ax * nx + Ay * ny + Az * nz, pT = aAx * pnx + aAy * pny + aAz * pnz;
   double v;
   if (!k.range) {
     // tmin = 0: the vertex must be clearly ahead, so that only the weights are in question.
     if (!(s * T > 64 * err_coeff(8) * pT)) return 0;
-    const double miss = std::fmax(-sa / ea, -sc / ec);     // a bound / m certifies a miss
-    const double interior = std::fmin(sa / ea, sc / ec);   // ... or an interior hit
-    v = std::fmax(miss, interior);
+    // A bound / m certifies a miss (wc's bound c_6 in mode weights, wa's c_8 in mode wa); an
+    // interior hit would need both zero weights certainly positive, which the search never
+    // reached.
+    v = wa_mode ? -sa / ea : -sc / ec;
   } else {
     const double tmin = k.s;
     const double r0 = s * (T - tmin * den), e0 = err_coeff(8) * (pT + std::fabs(tmin) * pden);
@@ -224,19 +225,15 @@ double flat_objective(const Flat& k, bool print = false) {
     if (!(pden > 0)) return 0;
     const double s = den > 0 ? 1.0 : -1.0;
     // The weights the filter would compute once den is taken as certain: one clearly negative.
-    const double Bx = b.x - ox, By = b.y - oy, Bz = b.z - oz;
-    const double e3x = double(c.x) - b.x, e3y = double(c.y) - b.y, e3z = double(c.z) - b.z;
     const double px = dy * Az - dz * Ay, py = dz * Ax - dx * Az, pz = dx * Ay - dy * Ax;
     const double ppx = ady * std::fabs(Az) + adz * std::fabs(Ay), ppy = adz * std::fabs(Ax) + adx * std::fabs(Az),
                  ppz = adx * std::fabs(Ay) + ady * std::fabs(Ax);
-    const double qx = dy * Bz - dz * By, qy = dz * Bx - dx * Bz, qz = dx * By - dy * Bx;
-    const double pqx = ady * std::fabs(Bz) + adz * std::fabs(By), pqy = adz * std::fabs(Bx) + adx * std::fabs(Bz),
-                 pqz = adx * std::fabs(By) + ady * std::fabs(Bx);
     const double ew = err_coeff(6);
-    const double sa = s * (qx * e3x + qy * e3y + qz * e3z),
-                 ea = ew * (pqx * std::fabs(e3x) + pqy * std::fabs(e3y) + pqz * std::fabs(e3z));
-    const double sb = -s * (px * e2x + py * e2y + pz * e2z), eb = ew * (ppx * a2x + ppy * a2y + ppz * a2z);
-    const double sc = s * (px * e1x + py * e1y + pz * e1z), ec = ew * (ppx * a1x + ppy * a1y + ppz * a1z);
+    const double pe2 = px * e2x + py * e2y + pz * e2z, pb = ppx * a2x + ppy * a2y + ppz * a2z;
+    const double pe1 = px * e1x + py * e1y + pz * e1z, pc = ppx * a1x + ppy * a1y + ppz * a1z;
+    const double sa = s * ((den + pe2) - pe1), ea = err_coeff(8) * ((pden + pb) + pc);
+    const double sb = -s * pe2, eb = ew * pb;
+    const double sc = s * pe1, ec = ew * pc;
     if (!(sa < -2 * ea || sb < -2 * eb || sc < -2 * ec)) return 0;
     v = std::fabs(den) / (err_coeff(6) * pden);
   }
@@ -296,6 +293,7 @@ void flat_search(bool parallel, int restarts, int iterations, Rng& g) {
 int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "weights";
   const bool range = mode == "range";
+  wa_mode = mode == "wa";
   const int restarts = argc > 2 ? std::atoi(argv[2]) : 200;
   if (argc > 4) bits_flipped = std::atoi(argv[4]);
   const int iterations = argc > 5 ? std::atoi(argv[5]) : 40000;

@@ -2,9 +2,9 @@
 //
 // Stages, each answering only what it can prove (docs/oracle-filter.md), in order:
 // 1. The bounded-error filter evaluates the exact path's quantities (cgal.cpp) in double, from the
-//    leaves A = a - o, B = b - o, e1 = b - a, e2 = c - a, e3 = c - b (one rounding each), as
-//      wa = (d x B).e3 = d.(B x C), wb = -(d x A).e2 = d.(C x A), wc = (d x A).e1 = d.(A x B),
-//      den = d.(e1 x e2) = wa + wb + wc, T = A.(e1 x e2) = A.(B x C),
+//    leaves A = a - o, e1 = b - a, e2 = c - a (one rounding each), as
+//      den = d.(e1 x e2), T = A.(e1 x e2) = A.(B x C), wb = -(d x A).e2 = d.(C x A),
+//      wc = (d x A).e1 = d.(A x B), wa = den - wb - wc = d.(B x C),
 //    each with a proven bound |x^ - x| <= err_coeff(k) P^, P^ the same expression evaluated with
 //    absolute values (a sign test: err_coeff(k - 1), its last rounding being free). Which bounds
 //    have a test that fails when they are halved, and why the others have none: filter.hpp,
@@ -90,28 +90,25 @@ inline VM dot3(VM ax, VM ay, VM az, VM bx, VM by, VM bz) { return (ax * bx + ay 
 [[gnu::always_inline]] inline Quantities quantities(const Ray<float>& ray, const Triangle<float>& tri) {
   const double ox = ray.o.x, oy = ray.o.y, oz = ray.o.z;
   const VM dx = leaf(ray.d.x), dy = leaf(ray.d.y), dz = leaf(ray.d.z);
-  // Leaves: differences of two floats, one rounding each (relative error <= u): the origin to a
-  // and to b, and the edges. The edges keep the bounds relative to the triangle's size: a small
-  // triangle far from the origin has B x C ~ |B||C| while the weights are ~ |B||c - b|.
+  // Leaves: differences of two floats, one rounding each (relative error <= u): the origin to a,
+  // and the edges. The edges keep the bounds relative to the triangle's size: a small triangle
+  // far from the origin has B x C ~ |B||C| while the weights are ~ |A||e|.
   const VM Ax = leaf(tri.a.x - ox), Ay = leaf(tri.a.y - oy), Az = leaf(tri.a.z - oz);
-  const VM Bx = leaf(tri.b.x - ox), By = leaf(tri.b.y - oy), Bz = leaf(tri.b.z - oz);
   const VM e1x = leaf(double(tri.b.x) - tri.a.x), e1y = leaf(double(tri.b.y) - tri.a.y),
            e1z = leaf(double(tri.b.z) - tri.a.z);
   const VM e2x = leaf(double(tri.c.x) - tri.a.x), e2y = leaf(double(tri.c.y) - tri.a.y),
            e2z = leaf(double(tri.c.z) - tri.a.z);
-  const VM e3x = leaf(double(tri.c.x) - tri.b.x), e3y = leaf(double(tri.c.y) - tri.b.y),
-           e3z = leaf(double(tri.c.z) - tri.b.z);
   // The normal n = e1 x e2 and den = d.n (7 roundings per monomial), T = A.n (8).
   const VM nx = e1y * e2z - e1z * e2y, ny = e1z * e2x - e1x * e2z, nz = e1x * e2y - e1y * e2x;
   const VM den = dot3(dx, dy, dz, nx, ny, nz), T = dot3(Ax, Ay, Az, nx, ny, nz);
-  // The weights from p = d x A and q = d x B (3 roundings on each monomial there, d exact), dotted
-  // with the edges (7 in the weight): with B = A + e1, C = A + e2 and (d x X).X = 0,
-  //   wa = d.(B x C) = q.e3,   wb = d.(C x A) = -p.e2,   wc = d.(A x B) = p.e1,
-  // the same monomials (hence the same magnitude sums) as d.(B x e3), d.(e2 x A), d.(A x e1).
+  // The weights from p = d x A (3 roundings on each monomial there, d exact), dotted with the
+  // edges (7 in the weight): with B = A + e1, C = A + e2 and (d x X).X = 0,
+  //   wb = d.(C x A) = -p.e2,   wc = d.(A x B) = p.e1,   wa = d.(B x C) = den - wb - wc,
+  // wa as (den + p.e2) - p.e1: 9 roundings on den's and p.e2's monomials, 8 on p.e1's, its
+  // magnitude sum that of the three (docs/oracle-filter.md, "Triangle"); no second cross product.
   const VM px = dy * Az - dz * Ay, py = dz * Ax - dx * Az, pz = dx * Ay - dy * Ax;
-  const VM qx = dy * Bz - dz * By, qy = dz * Bx - dx * Bz, qz = dx * By - dy * Bx;
-  const VM wa = dot3(qx, qy, qz, e3x, e3y, e3z), wb = dot3(px, py, pz, e2x, e2y, e2z),
-           wc = dot3(px, py, pz, e1x, e1y, e1z);
+  const VM wb = dot3(px, py, pz, e2x, e2y, e2z), wc = dot3(px, py, pz, e1x, e1y, e1z);
+  const VM wa = (den + wb) - wc;
   Quantities q;
   q.den = den.v(), q.pden = den.m(), q.T = T.v(), q.pT = T.m();
   q.wa = wa.v(), q.pa = wa.m(), q.wb = -wb.v(), q.pb = wb.m(), q.wc = wc.v(), q.pc = wc.m();
@@ -127,7 +124,7 @@ inline VM dot3(VM ax, VM ay, VM az, VM bx, VM by, VM bz) { return (ax * bx + ay 
 // with & and | of bools, not branches (which one decides is unpredictable):
 // - den's magnitude sum zero: den = 0 exactly; T certainly non-zero is a miss (beside the plane),
 //   T's magnitude sum zero degenerate;
-// - den's sign certain (c_6): a weight certainly negative (c_6), t certainly below tmin or above
+// - den's sign certain (c_6): a weight certainly negative (c_6; wa c_8), t certainly below tmin or above
 //   tmax (T - t den, 9 roundings per monomial, the last one free: c_8; P = P(T) + |t| P(den)) is
 //   a miss; every weight and both range tests certainly strict is an interior hit.
 // (A branch per test, as the stage had, costs more on random triangles: T and the range tests
@@ -154,8 +151,9 @@ struct SignTest {
   const bool sure = std::fabs(den) > err_coeff(6) * pden;
   const double s = std::copysign(1.0, den);  // a select, not a branch (the sign is data); used only when sure
   const double ew = err_coeff(6);
+  const double ewa = err_coeff(8);  // wa = (den + p.e2) - p.e1: 9 roundings, the last one free
   const double sa = s * q.wa, sb = s * q.wb, sc = s * q.wc;
-  const double ea = ew * q.pa, eb = ew * q.pb, ec = ew * q.pc;
+  const double ea = ewa * q.pa, eb = ew * q.pb, ec = ew * q.pc;
   const bool out = (sa < -ea) | (sb < -eb) | (sc < -ec);  // outside the closed triangle
   const bool in = (sa > ea) & (sb > eb) & (sc > ec);
   const bool bounded = std::isfinite(ray.tmax);
@@ -234,8 +232,8 @@ Feature feature_of(bool za, bool zb, bool zc) {
 
 // The small-grid stage: o, d, a, b, c integer multiples of 2^lo below 2^hi with hi - lo <= 15
 // (tmin and tmax may be any floats). In units of 2^lo the leaves are below 2^16, the components
-// of n = e1 x e2, p = d x A and q = d x B below 2^33, the weights, den and T below 2^52: every
-// product and sum of `quantities` is exact in double, so every sign is exact, and the stage decides
+// of n = e1 x e2 and p = d x A below 2^33, den, T, wb and wc below 2^51 and wa = den - wb - wc
+// below 2^52: every product and sum of `quantities` is exact in double, so every sign is exact, and the stage decides
 // from the filter's own values. The range tests T - tmin den are the exact sign of an FMA (T and
 // den exact, one rounding of an exact value keeps its sign; no underflow, see the doc).
 // Answers everything, zeros included; false only when a t or barycentric beyond FLT_MAX is asked.

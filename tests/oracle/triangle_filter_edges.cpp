@@ -74,9 +74,8 @@ void check_vertex_rays(const VertexRay* cases, std::size_t n) {
 
 TEST_CASE("oracle::triangle filter: vertex rays whose zero weights it computes far on the wrong side",
           "[oracle][filter][margins]") {
-  // tmin = 0: wa and wc are exactly 0, and one of them is computed below -part * its sign-test
-  // bound c_6 P (a divided bound would say miss), or both above +part * their bounds (it would say
-  // interior). Every part is above 1/2: the bound halved fails on each case.
+  // tmin = 0: wa and wc are exactly 0, and wc is computed below -part * its sign-test bound c_6 P
+  // (a divided bound would say miss). Every part is above 1/2: the bound halved fails on each case.
   static const VertexRay cases[] = {
       {{-0x1.97a6p+10f, 0x1.3008p+11f, 0x1.1p+11f}, {0x1.d806p+1f, -0x1.13104p-4f, 0x1.02p+1f},
        {-0x1.84833cp-21f, -0x1.a980c2p-26f, 0x1.ffffc4p-19f},
@@ -90,6 +89,25 @@ TEST_CASE("oracle::triangle filter: vertex rays whose zero weights it computes f
        {0x1.0008acp-4f, 0x1.28bb66p-2f, -0x1.040d2cp-6f},
        {0x1.13p+25f, 0x1.c08p+34f, 0x1.081p+35f},
        {-0x1.843ff2p-10f, 0x1.7715c8p-10f, -0x1.b2ba2p-6f}, 0x0p+0f, 0.5271},
+  };
+  check_vertex_rays(cases, sizeof cases / sizeof cases[0]);
+}
+
+TEST_CASE("oracle::triangle filter: vertex rays whose zero wa = den - wb - wc it computes far on the wrong side",
+          "[oracle][filter][margins]") {
+  // tmin = 0: wa is exactly 0 and computed, as (den + p.e2) - p.e1, below -part * its sign-test
+  // bound c_8 P with P = P(den) + P(wb) + P(wc): the errors of den and wb, which are equal,
+  // do not cancel. The origin near b, a and c 2^30 and more beyond it on some axes. Every part is
+  // above 1/4: the bound quartered says miss on each case (halved it does not: 0.49 at most).
+  static const VertexRay cases[] = {
+      {{-0x1.6101p+18f, 0x1.c1f06p+17f, -0x1.71e58p+16f}, {-0x1.620184p+1f, -0x1.d4p-2f, -0x1.23008p+2f},
+       {-0x1.3542p+55f, -0x1.1e88p+15f, -0x1.c8ff3p+21f},
+       {-0x1.ba41c4p+20f, -0x1.20fap+13f, -0x1.2e8facp+21f},
+       {-0x1.3d41d2p+60f, 0x1.45801p+16f, 0x1.d894p+48f}, 0x0p+0f, 0.4906},
+      {{-0x1.c8e6p+17f, 0x1.cbc1cp+21f, -0x1.71e8p+19f}, {-0x1.baf28p+1f, 0x1.7308p+0f, -0x1.3318p-2f},
+       {0x1.eb06c4p+20f, 0x1.3d982ap+50f, -0x1.04981cp+59f},
+       {-0x1.c21618p+23f, 0x1.2c747p+23f, -0x1.ec0cp+20f},
+       {-0x1.4868p+55f, -0x1.305cp+65f, 0x1.096p+60f}, 0x0p+0f, 0.4773},
   };
   check_vertex_rays(cases, sizeof cases / sizeof cases[0]);
 }
