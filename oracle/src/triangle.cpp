@@ -541,6 +541,34 @@ bool triangle_exact_stage(const Ray<float>& ray, const Triangle<float>& tri, uns
 
 }  // namespace detail
 
+namespace {
+
+// The stages after the filter (docs/oracle-filter.md): the small-grid stage on the filter's values,
+// then the exact stages. Out of line, recomputing those values: kept live across the filter's
+// branch, they cost the filter's own path a spill of each.
+[[gnu::noinline]] void after_filter(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
+  const Quantities q = quantities(ray, tri);
+  const Verdicts v = verdicts(q, ray);
+  ans = Answer{};
+  ans.filtered = true;
+  if (on_small_grid(ray, tri) && small_grid(q, ray, need, ans)) return;
+  ans = Answer{};
+  ans.filtered = true;
+  const bool interior = verdict_of(v) == Verdict::certain_interior;
+  if (interior && compensated_t_answer(ray, tri, q, v.s, need, ans)) return;
+  ans = Answer{};
+  ans.filtered = true;
+  if ((interior && exact_t_answer(ray, tri, need, ans)) ||
+      detail::triangle_exact_stage(ray, tri, need, ans)) {
+    detail::count_exact_stage();
+    return;
+  }
+  detail::count_fallback();
+  ans = trim(detail::triangle_exact_cgal(ray, tri, need), need);
+}
+
+}  // namespace
+
 Answer triangle(const Ray<float>& ray, const Triangle<float>& tri, unsigned need) {
   detail::count_call();
   Answer ans;
@@ -554,24 +582,7 @@ Answer triangle(const Ray<float>& ray, const Triangle<float>& tri, unsigned need
   // a random triangle about half again its time.) The stage functions of detail:: run the same
   // code one stage at a time.
   const Quantities q = quantities(ray, tri);
-  const Verdicts v = verdicts(q, ray);
-  if (filter_answer(q, v, need, ans)) return ans;
-  ans = Answer{};
-  ans.filtered = true;
-  if (on_small_grid(ray, tri) && small_grid(q, ray, need, ans)) return ans;
-  ans = Answer{};
-  ans.filtered = true;
-  const bool interior = verdict_of(v) == Verdict::certain_interior;
-  if (interior && compensated_t_answer(ray, tri, q, v.s, need, ans)) return ans;
-  ans = Answer{};
-  ans.filtered = true;
-  if ((interior && exact_t_answer(ray, tri, need, ans)) ||
-      detail::triangle_exact_stage(ray, tri, need, ans)) {
-    detail::count_exact_stage();
-    return ans;
-  }
-  detail::count_fallback();
-  ans = trim(detail::triangle_exact_cgal(ray, tri, need), need);
+  if (!filter_answer(q, verdicts(q, ray), need, ans)) after_filter(ray, tri, need, ans);
   return ans;  // one named result on every path: constructed in place (NRVO), never copied
 }
 
