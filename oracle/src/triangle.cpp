@@ -254,7 +254,13 @@ bool on_small_grid(const Ray<float>& ray, const Triangle<float>& tri) {
   return (on_grid_test(ray.o, c) & on_grid_test(ray.d, c)) &
          (on_grid_test(tri.a, c) & on_grid_test(tri.b, c) & on_grid_test(tri.c, c));
 }
-bool small_grid(const Quantities& q, const Ray<float>& ray, unsigned need, Answer& ans) {
+// The filter's values without their magnitude sums: what the small-grid and compensated t stages
+// take from it (passed on out of line; see after_filter).
+struct Values {
+  double den, T, wa, wb, wc;
+};
+Values values_of(const Quantities& q) { return {q.den, q.T, q.wa, q.wb, q.wc}; }
+bool small_grid(const Values& q, const Ray<float>& ray, unsigned need, Answer& ans) {
   double wa = q.wa, wb = q.wb, wc = q.wc, den = q.den, T = q.T;
   if (den == 0) {
     // Parallel or zero area. T = det(a-o, b-o, c-o) = A.n: zero for a zero-area triangle (n = 0)
@@ -485,7 +491,7 @@ bool compensated_t(const Ray<float>& ray, const Triangle<float>& tri, double s, 
   return false;
 }
 // t alone by the compensated stage when the filter proved an interior hit and only kT32 is asked.
-bool compensated_t_answer(const Ray<float>& ray, const Triangle<float>& tri, const Quantities& q, double s,
+bool compensated_t_answer(const Ray<float>& ray, const Triangle<float>& tri, const Values& q, double s,
                           unsigned need, Answer& ans) {
   if (need & (kUV32 | kF64)) return false;
   if ((need & kT32) && !compensated_t(ray, tri, s, static_cast<float>(q.T / q.den), ans.t32)) return false;
@@ -530,10 +536,10 @@ bool triangle_compensated_t_stage(const Ray<float>& ray, const Triangle<float>& 
   const Quantities q = quantities(ray, tri);
   const Verdicts v = verdicts(q, ray);
   if (verdict_of(v) != Verdict::certain_interior) return false;
-  return compensated_t_answer(ray, tri, q, v.s, need, ans);
+  return compensated_t_answer(ray, tri, values_of(q), v.s, need, ans);
 }
 bool triangle_grid_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
-  return on_small_grid(ray, tri) && small_grid(quantities(ray, tri), ray, need, ans);
+  return on_small_grid(ray, tri) && small_grid(values_of(quantities(ray, tri)), ray, need, ans);
 }
 bool triangle_exact_stage(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
   return exact_stage(ray, tri, need, ans);
@@ -544,18 +550,20 @@ bool triangle_exact_stage(const Ray<float>& ray, const Triangle<float>& tri, uns
 namespace {
 
 // The stages after the filter (docs/oracle-filter.md): the small-grid stage on the filter's values,
-// then the exact stages. Out of line, recomputing those values: kept live across the filter's
-// branch, they cost the filter's own path a spill of each.
+// then the exact stages. Out of line, recomputing those values and verdicts (the same operations:
+// the same bits): kept live across the filter's branch, they cost the filter's own path a spill
+// of each, and passing even the verdict on made GCC lay out that path slower (random triangles
+// 24 ns instead of 20, the commit's message).
 [[gnu::noinline]] void after_filter(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
   const Quantities q = quantities(ray, tri);
+  ans = Answer{};
+  ans.filtered = true;
+  if (on_small_grid(ray, tri) && small_grid(values_of(q), ray, need, ans)) return;
   const Verdicts v = verdicts(q, ray);
-  ans = Answer{};
-  ans.filtered = true;
-  if (on_small_grid(ray, tri) && small_grid(q, ray, need, ans)) return;
-  ans = Answer{};
-  ans.filtered = true;
   const bool interior = verdict_of(v) == Verdict::certain_interior;
-  if (interior && compensated_t_answer(ray, tri, q, v.s, need, ans)) return;
+  ans = Answer{};
+  ans.filtered = true;
+  if (interior && compensated_t_answer(ray, tri, values_of(q), v.s, need, ans)) return;
   ans = Answer{};
   ans.filtered = true;
   if ((interior && exact_t_answer(ray, tri, need, ans)) ||
