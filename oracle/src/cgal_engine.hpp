@@ -36,15 +36,23 @@ inline bool valid_ray_input(const Ray<float>& r) {
 // valid_ray_input(r) and finite3 of the three vertices, the probes eight floats at a time: the
 // ray is o, d, tmin, tmax and the triangle a, b, c, packed floats (asserted), so lanes 0-6 of the
 // ray and 0-7 of the triangle are probed together and tmax (lane 7, +inf allowed) is left out.
+// Each probe lane is +0 or NaN: lanes 0-5 are tested as bits (their or zero, without a chain of
+// float additions), lane 6 with c.y and c.z as a sum.
 inline bool valid_triangle_input(const Ray<float>& r, const Triangle<float>& t) {
   static_assert(sizeof(Ray<float>) == 32 && sizeof(Triangle<float>) == 36, "packed floats");
   typedef float Floats8 __attribute__((vector_size(32)));
+  typedef std::uint64_t Bits4 __attribute__((vector_size(32)));
+  typedef std::uint64_t Bits2 __attribute__((vector_size(16)));
   Floats8 rv, tv;
   std::memcpy(&rv, &r, 32);
   std::memcpy(&tv, &t, 32);
   const Floats8 p = (rv - rv) + (tv - tv);
-  const float probe = (((p[0] + p[1]) + (p[2] + p[3])) + ((p[4] + p[5]) + p[6])) + ((tv[7] - tv[7]) + (t.c.z - t.c.z));
-  return (probe == 0) & tmax_and_direction_valid(r);
+  const Bits4 b = Bits4(p) & Bits4{~0ull, ~0ull, ~0ull, 0};  // lanes 0-5
+  const Bits2 h = Bits2{b[0], b[1]} | Bits2{b[2], b[3]};
+  const float tail = p[6] + ((tv[7] - tv[7]) + (t.c.z - t.c.z));
+  std::uint32_t tail_bits;
+  std::memcpy(&tail_bits, &tail, 4);
+  return ((h[0] | h[1] | tail_bits) == 0) & tmax_and_direction_valid(r);
 }
 
 // The exact paths (CGAL exact predicates on the float inputs, GMP integers and rationals for t and

@@ -550,29 +550,30 @@ bool triangle_exact_stage(const Ray<float>& ray, const Triangle<float>& tri, uns
 namespace {
 
 // The stages after the filter (docs/oracle-filter.md): the small-grid stage on the filter's values,
-// then the exact stages. Out of line, recomputing those values and verdicts (the same operations:
-// the same bits): kept live across the filter's branch, they cost the filter's own path a spill
-// of each, and passing even the verdict on made GCC lay out that path slower (random triangles
-// 24 ns instead of 20, the commit's message).
-[[gnu::noinline]] void after_filter(const Ray<float>& ray, const Triangle<float>& tri, unsigned need, Answer& ans) {
-  const Quantities q = quantities(ray, tri);
-  ans = Answer{};
+// then the exact stages. Out of line and given only the inputs: the filter's values or verdict
+// kept live across its branch slowed the filter's own path (spills, and a worse layout), so this
+// recomputes them (the same operations: the same bits), the verdicts only after the grid stage.
+[[gnu::noinline]] Answer after_filter(const Ray<float>& ray, const Triangle<float>& tri, unsigned need) {
+  const Quantities qs = quantities(ray, tri);
+  const Values q = values_of(qs);
+  Answer ans;
   ans.filtered = true;
-  if (on_small_grid(ray, tri) && small_grid(values_of(q), ray, need, ans)) return;
-  const Verdicts v = verdicts(q, ray);
+  if (on_small_grid(ray, tri) && small_grid(q, ray, need, ans)) return ans;
+  const Verdicts v = verdicts(qs, ray);
   const bool interior = verdict_of(v) == Verdict::certain_interior;
   ans = Answer{};
   ans.filtered = true;
-  if (interior && compensated_t_answer(ray, tri, values_of(q), v.s, need, ans)) return;
+  if (interior && compensated_t_answer(ray, tri, q, v.s, need, ans)) return ans;
   ans = Answer{};
   ans.filtered = true;
   if ((interior && exact_t_answer(ray, tri, need, ans)) ||
       detail::triangle_exact_stage(ray, tri, need, ans)) {
     detail::count_exact_stage();
-    return;
+    return ans;
   }
   detail::count_fallback();
   ans = trim(detail::triangle_exact_cgal(ray, tri, need), need);
+  return ans;
 }
 
 }  // namespace
@@ -590,7 +591,7 @@ Answer triangle(const Ray<float>& ray, const Triangle<float>& tri, unsigned need
   // a random triangle about half again its time.) The stage functions of detail:: run the same
   // code one stage at a time.
   const Quantities q = quantities(ray, tri);
-  if (!filter_answer(q, verdicts(q, ray), need, ans)) after_filter(ray, tri, need, ans);
+  if (!filter_answer(q, verdicts(q, ray), need, ans)) ans = after_filter(ray, tri, need);
   return ans;  // one named result on every path: constructed in place (NRVO), never copied
 }
 
