@@ -51,7 +51,7 @@ enum class Verdict { certain_miss, certain_interior, certain_degenerate, doubt }
 
 // The filter's quantities (docs/oracle-filter.md, "Triangle"), each as computed in double with its
 // magnitude sum. When the inputs lie on a small grid every one of them is exact, so the small-grid
-// stage decides from the same values (none is computed twice).
+// stage decides from the same values.
 struct Quantities {
   double den, pden, T, pT, wa, pa, wb, pb, wc, pc;
 };
@@ -149,7 +149,7 @@ struct SignTest {
   const double den = q.den, pden = q.pden, T = q.T, pT = q.pT;
   const bool parallel = pden == 0;  // every monomial of den has a zero leaf
   const bool sure = std::fabs(den) > err_coeff(6) * pden;
-  const double s = std::copysign(1.0, den);  // a select, not a branch (the sign is data); used only when sure
+  const double s = std::copysign(1.0, den);  // not a branch (the sign is data); used only when sure
   const double ew = err_coeff(6);
   const double ewa = err_coeff(8);  // wa = (den + p.e2) - p.e1: 9 roundings, the last one free
   const double sa = s * q.wa, sb = s * q.wb, sc = s * q.wc;
