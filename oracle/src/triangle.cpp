@@ -578,7 +578,9 @@ namespace {
 
 }  // namespace
 
-Answer triangle(const Ray<float>& ray, const Triangle<float>& tri, unsigned need) {
+// Aligned to a cache line: with the same code, its placement in the binary moved a random
+// triangle's time by a tenth (bench oracle).
+[[gnu::aligned(64)]] Answer triangle(const Ray<float>& ray, const Triangle<float>& tri, unsigned need) {
   detail::count_call();
   Answer ans;
   ans.filtered = true;
