@@ -1,5 +1,6 @@
 // Campaign records: histograms, summary.csv / summary.md, campaign.json, and merging shards.
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -22,8 +23,7 @@ using nlohmann::json;
 // ---- histogram ----------------------------------------------------------------------------------
 int UlpHistogram::bin_of(std::uint64_t v) {
   if (v < std::uint64_t(kExact)) return int(v);
-  int e = 63;
-  while (!(v >> e)) --e;  // e = floor(log2 v) >= 10
+  const int e = 63 - std::countl_zero(v);  // floor(log2 v) >= 10
   const int m = int((v >> (e - 6)) & 63);
   return kExact + (e - 10) * kPerOctave + m;
 }
@@ -59,7 +59,7 @@ void CellStats::merge(const CellStats& o) {
   merge_counters(o);
   hist.merge(o.hist);
 }
-void CellStats::merge_counters(const CellStats& o) {
+void CellCounters::merge_counters(const CellCounters& o) {
   cases += o.cases; false_miss += o.false_miss; false_hit += o.false_hit; boundary += o.boundary;
   nan_t += o.nan_t; out_of_range += o.out_of_range; leaks += o.leaks; groups += o.groups;
   t_error += o.t_error; conservative_miss += o.conservative_miss; compared += o.compared;
@@ -120,22 +120,22 @@ std::vector<std::string> row_fields(const Campaign& c, const SummaryCell& cell) 
 // Each file is written beside its name and renamed over it: never half a file.
 void write_text(const std::string& path, const std::string& text) { io::write_file_atomic(path, text); }
 
-}  // namespace
-
-std::string summary_csv(const std::vector<Campaign>& campaigns) {
+// The summaries of campaigns [cs, cs + n): write_outputs passes its one record without a copy.
+std::string csv_text(const Campaign* cs, std::size_t n) {
   std::string out = std::string(kColumns) + "\n";
-  for (const auto& c : campaigns)
-    for (const auto& cell : c.cells) {
-      const auto r = row_fields(c, cell);
+  for (const Campaign* c = cs; c != cs + n; ++c)
+    for (const auto& cell : c->cells) {
+      const auto r = row_fields(*c, cell);
       for (std::size_t i = 0; i < r.size(); ++i) out += (i ? "," : "") + r[i];
       out += '\n';
     }
   return out;
 }
 
-std::string summary_markdown(const std::vector<Campaign>& campaigns) {
+std::string markdown_text(const Campaign* cs, std::size_t n) {
   std::string out;
-  for (const auto& c : campaigns) {
+  for (const Campaign* cp = cs; cp != cs + n; ++cp) {
+    const Campaign& c = *cp;
     char head[512];
     std::snprintf(head, sizeof head,
                   "## %s\n\nseed %llu, %llu cases (%llu checks)%s, %.2f M cases/s; ULPs are float32 "
@@ -169,9 +169,18 @@ std::string summary_markdown(const std::vector<Campaign>& campaigns) {
   return out;
 }
 
+const char* const kMarkdownTitle = "# isect fuzz campaign\n\n";
+
+}  // namespace
+
+std::string summary_csv(const std::vector<Campaign>& campaigns) { return csv_text(campaigns.data(), campaigns.size()); }
+std::string summary_markdown(const std::vector<Campaign>& campaigns) {
+  return markdown_text(campaigns.data(), campaigns.size());
+}
+
 void write_summary_csv(const std::string& path, const std::vector<Campaign>& c) { write_text(path, summary_csv(c)); }
 void write_summary_md(const std::string& path, const std::vector<Campaign>& c) {
-  write_text(path, "# isect fuzz campaign\n\n" + summary_markdown(c));
+  write_text(path, kMarkdownTitle + summary_markdown(c));
 }
 
 // ---- campaign.json ------------------------------------------------------------------------------
@@ -310,8 +319,8 @@ Campaign read_campaign_json(const std::string& path) {
 void write_outputs(const std::string& dir, const Campaign& c) {
   fs::create_directories(dir);
   const fs::path d(dir);
-  write_summary_csv((d / "summary.csv").string(), {c});
-  write_summary_md((d / "summary.md").string(), {c});
+  write_text((d / "summary.csv").string(), csv_text(&c, 1));
+  write_text((d / "summary.md").string(), kMarkdownTitle + markdown_text(&c, 1));
   write_campaign_json((d / "campaign.json").string(), c);
 }
 
