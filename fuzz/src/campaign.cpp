@@ -11,6 +11,7 @@
 
 #include <fcntl.h>
 #include <sys/mman.h>
+#include <sys/uio.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -400,6 +401,30 @@ int write_all(int fd, const char* p, std::size_t n) {
   return 0;
 }
 
+// writev of all of iov[0, n) (n may exceed IOV_MAX); the errno of a failure, 0 on success (EINTR
+// retried). Consumes iov: partly written entries are advanced in place.
+int writev_all(int fd, struct iovec* iov, std::size_t n) {
+  constexpr std::size_t kMaxIov = 1024;  // POSIX's IOV_MAX floor is 16; Linux's is 1024
+  while (n > 0) {
+    const ssize_t w = ::writev(fd, iov, int(std::min(n, kMaxIov)));
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      return errno;
+    }
+    std::size_t left = std::size_t(w);
+    while (n > 0 && left >= iov->iov_len) {
+      left -= iov->iov_len;
+      ++iov;
+      --n;
+    }
+    if (n > 0) {
+      iov->iov_base = static_cast<char*>(iov->iov_base) + left;
+      iov->iov_len -= left;
+    }
+  }
+  return 0;
+}
+
 // A row is at most kMaxRow characters (an id of at most 30, 20 numbers of at most
 // kHexMaxChars + 1, the kind, class and hit of at most 30, t and ulps); a buffer is written out
 // before a row (and the formatter's scratch bytes, io::kHexScratch) could overflow it.
@@ -651,7 +676,7 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
     if (!err) err = std::current_exception();
     failed.store(true);
   };
-  struct Text {  // a file's rows of a range
+  struct Text {  // a range's rows, of every file
     std::unique_ptr<char[]> p;
     std::size_t size = 0, cap = 0;
     char* room(std::size_t n) {  // at least n bytes free at the returned end
@@ -666,11 +691,18 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
     }
   };
   struct Item { std::uint64_t k; std::uint32_t sub; std::uint16_t fi; const Rep* r; };
+  // The range's text is one buffer in case order; each file's rows are segments of it, appended
+  // to the file with writev. A worker holds a range's text once, not a buffer per file (the sum of
+  // each file's largest range, which grew with the campaign's length).
+  struct Segment { std::size_t off, len; std::uint32_t file; };
   struct Worker {
     RowFormatter<G> fmt;
     Case c;
     std::vector<Item> items;
-    std::vector<Text> text;
+    Text text;
+    std::vector<Segment> segs;
+    std::vector<std::uint32_t> order;  // segs by file, then text order
+    std::vector<struct iovec> iov;
   };
   auto format_range = [&](std::size_t r, Worker& w) {
     w.items.clear();
@@ -691,7 +723,8 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
       const std::size_t file = it.sub & 0xff;
       const int fam = fam_index[it.fi], kind = int(it.sub >> 8 & 0xff);
       const bool f32 = file % 2 == 0;
-      Text& text = w.text[file];
+      Text& text = w.text;
+      const std::size_t at = text.size;
       if (rep.k != have) {
         generate(fam, c.seed, rep.k, w.c);
         have = rep.k;
@@ -710,7 +743,17 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
         p = w.fmt.row(p, w.c, fam, rep.k, rep.member, kind, rep.cls, rep.hit, rep.t, rep.ulps, f32);
         text.size = std::size_t(p - text.p.get());
       }
+      if (!w.segs.empty() && w.segs.back().file == file && w.segs.back().off + w.segs.back().len == at)
+        w.segs.back().len += text.size - at;
+      else
+        w.segs.push_back({at, text.size - at, std::uint32_t(file)});
     }
+    // Each file's segments in text order (a counting sort by file).
+    std::vector<std::uint32_t> first(nfiles + 1, 0);
+    for (const Segment& g : w.segs) ++first[g.file + 1];
+    for (std::size_t f = 0; f < nfiles; ++f) first[f + 1] += first[f];
+    w.order.resize(w.segs.size());
+    for (std::size_t i = 0; i < w.segs.size(); ++i) w.order[first[w.segs[i].file]++] = std::uint32_t(i);
   };
   std::vector<int> file_err(nfiles, 0), sync_err(nfiles, 0);
   std::mutex turn_mu;
@@ -721,7 +764,6 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
   auto work = [&] {
     try {
       auto w = std::make_unique<Worker>();
-      w->text.resize(nfiles);
       for (std::size_t r; (r = next_range.fetch_add(1)) < R;) {
         if (!failed.load()) {
           try {
@@ -735,11 +777,18 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
           turn_cv.wait(lock, [&] { return turn == r; });
         }
         // Range r's turn: no other worker writes until it passes.
-        for (std::size_t f = 0; f < nfiles; ++f) {
-          if (!failed.load() && !file_err[f] && w->text[f].size)
-            file_err[f] = write_all(fd[f], w->text[f].p.get(), w->text[f].size);
-          w->text[f].size = 0;
+        for (std::size_t i = 0; i < w->order.size();) {
+          const std::uint32_t f = w->segs[w->order[i]].file;
+          w->iov.clear();
+          for (; i < w->order.size() && w->segs[w->order[i]].file == f; ++i) {
+            const Segment& g = w->segs[w->order[i]];
+            w->iov.push_back({w->text.p.get() + g.off, g.len});
+          }
+          if (!failed.load() && !file_err[f]) file_err[f] = writev_all(fd[f], w->iov.data(), w->iov.size());
         }
+        w->text.size = 0;
+        w->segs.clear();
+        w->order.clear();
         {
           std::lock_guard<std::mutex> lock(turn_mu);
           turn = r + 1;
