@@ -323,7 +323,8 @@ TEST_CASE("hostile: SIGINT stops bench oracle, render and heightfield within a s
   const std::string bin = std::string(ISECT_BIN_DIR) + "/isect";
   struct Cmd { std::vector<std::string> args; std::string header; };
   const std::vector<Cmd> cmds = {
-      {{"bench", "oracle", "--format", "csv"}, "primitive,family,engine,cases"},
+      // Ten times the default repetitions: the default run can end (~1.2 s) before the signal.
+      {{"bench", "oracle", "--reps", "50", "--format", "csv"}, "primitive,family,engine,cases"},
       {{"bench", "render", "--rows", "balls-eye", "--width", "64", "--height", "64", "--reps", "200", "--format", "csv"},
        "row,"},
       // Small levels only: the BVH builds between repetitions do not poll the flag.
