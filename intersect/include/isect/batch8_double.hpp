@@ -100,11 +100,11 @@ template <class B> inline typename B::M valid_pairs(const Rays8& r, const Triang
                                           B::load(s.bz), B::load(s.cx), B::load(s.cy), B::load(s.cz));
 }
 
-// Lanes `hit` of (t, u, v) stored, the others +0 (the twins' miss).
-template <class B, class T>
+// Lanes `hit` of (t, u, v) stored, the others +0 (the twins' miss); any pack of T's t, u, v and
+// mask (the triangles' and batch8_patch.hpp's).
+template <class B, class T, class Hits>
 ISECT_BATCH8_KERNEL unsigned store_hits(typename LanesOf<B, T>::MV hit, typename LanesOf<B, T>::V t,
-                                        typename LanesOf<B, T>::V u, typename LanesOf<B, T>::V v,
-                                        typename LanesOf<B, T>::Hits& out) {
+                                        typename LanesOf<B, T>::V u, typename LanesOf<B, T>::V v, Hits& out) {
   using L = LanesOf<B, T>;
   L::store(out.t, keep(hit, t));
   L::store(out.u, keep(hit, u));

@@ -60,18 +60,6 @@ namespace detail {
 
 template <class T> using PatchHitsOf = std::conditional_t<std::is_same_v<T, double>, PatchHitsD8, PatchHits8>;
 
-// Lanes `hit` of (t, u, v) stored, the others +0 (the twins' miss).
-template <class B, class T>
-ISECT_BATCH8_KERNEL unsigned store_patch_hits(typename LanesOf<B, T>::MV hit, typename LanesOf<B, T>::V t,
-                                              typename LanesOf<B, T>::V u, typename LanesOf<B, T>::V v,
-                                              PatchHitsOf<T>& out) {
-  using L = LanesOf<B, T>;
-  L::store(out.t, keep(hit, t));
-  L::store(out.u, keep(hit, u));
-  L::store(out.v, keep(hit, v));
-  return out.mask = bits(hit);
-}
-
 // The corners of eight patches in T's lanes.
 template <class B, class T> struct PatchLanes {
   using V = typename LanesOf<B, T>::V;
@@ -115,7 +103,7 @@ ISECT_BATCH8_KERNEL unsigned nearest_t(const Rays8& r, const Patches8& p, PatchH
   const V v = ((L::load(r.oy) - p00y) + t * L::load(r.dy)) / wy;
   const auto hit = L::mask(valid_cells<B>(r, p)) & (dz != zero) & finite(t) & (t >= L::load(r.tmin)) &
                    (t <= L::load(r.tmax)) & (u >= zero) & (u <= one) & (v >= zero) & (v <= one);
-  return store_patch_hits<B, T>(hit, t, u, v, out);
+  return store_hits<B, T>(hit, t, u, v, out);
 }
 
 // The two triangles of patch::two_triangles, (p00, p10, p11) and (p00, p11, p01), as packs: the
@@ -161,7 +149,7 @@ ISECT_BATCH8_KERNEL unsigned two_triangles_t(const Rays8& r, const Patches8& p, 
   const V t2 = ld(h2.t), u2 = ld(h2.u), v2 = ld(h2.v);
   const auto second = andnot(andnot(t2 < t1, m1), m2);  // h2.hit && (!h1.hit || h2.t < h1.t)
   const auto hit = m1 | second;
-  return store_patch_hits<B, T>(hit, select(second, t1, t2), select(second, u1 + v1, u2), select(second, v1, u2 + v2),
+  return store_hits<B, T>(hit, select(second, t1, t2), select(second, u1 + v1, u2), select(second, v1, u2 + v2),
                                 out);
 }
 
@@ -223,7 +211,7 @@ ISECT_BATCH8_KERNEL unsigned reshetov_t(const Rays8& r, const Patches8& p, Patch
   const MV ok1 = two & try_root(u1, t1, v1);
   const MV h1 = andnot(andnot(t1 < t0, h0), ok1);  // !best.hit || t < best.t
   const MV hit = h0 | h1;
-  return store_patch_hits<B, T>(hit, select(h1, t0, t1), select(h1, u0, u1), select(h1, v0, v1), out);
+  return store_hits<B, T>(hit, select(h1, t0, t1), select(h1, u0, u1), select(h1, v0, v1), out);
 }
 
 // Twin: patch::bilinear<double>: batch8.hpp's bilinear kernel in double lanes (its contract).
