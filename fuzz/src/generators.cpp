@@ -11,22 +11,31 @@
 #include <glm/geometric.hpp>
 
 #include "isect/fp.hpp"
+#include "isect/fuzz/detmath.hpp"
 #include "isect/fuzz/rng.hpp"
 
 namespace isect::fuzz {
 namespace {
 
 using d3 = glm::dvec3;
+using detmath::sincos_turns;
+using detmath::SinCos;
 constexpr float kFltMax = FLT_MAX;
-constexpr double kPi = 3.14159265358979323846;
 
 vec3<float> f3(const d3& v) { return {float(v.x), float(v.y), float(v.z)}; }
 d3 D(const vec3<float>& v) { return {double(v.x), double(v.y), double(v.z)}; }
 
+// Angles are drawn in turns and their sines taken by detmath (no libm: the cases are the same
+// bits under any C library).
 [[gnu::always_inline]] inline d3 unit_vector(Rng& r) {
-  const double z = r.uniform(-1, 1), phi = r.uniform(0, 2 * kPi);
-  const double s = std::sqrt(std::max(0.0, 1 - z * z));
-  return {s * std::cos(phi), s * std::sin(phi), z};
+  const double z = r.uniform(-1, 1);
+  const detmath::Point3 p = detmath::sphere_point(z, r.unit());
+  return {p.x, p.y, p.z};
+}
+// cos(turn) * a + sin(turn) * b.
+[[gnu::always_inline]] inline d3 rotate(double turn, const d3& a, const d3& b) {
+  const SinCos sc = sincos_turns(turn);
+  return sc.cos * a + sc.sin * b;
 }
 [[gnu::always_inline]] inline d3 in_cube(Rng& r, double h) { return {r.uniform(-h, h), r.uniform(-h, h), r.uniform(-h, h)}; }
 // Any unit vector perpendicular to n (n unit).
@@ -40,7 +49,7 @@ d3 D(const vec3<float>& v) { return {double(v.x), double(v.y), double(v.z)}; }
   d3 d = target - o;
   const double len = glm::length(d);
   if (!(len > 0)) return {0.f, 0.f, 1.f};
-  return f3(d / len);
+  return f3(d * (1 / len));
 }
 [[gnu::always_inline]] inline Ray<float> make_ray(const d3& o, const d3& target, float tmin = 0.f, float tmax = kFltMax) {
   const vec3<float> of = f3(o);
@@ -57,44 +66,37 @@ void maybe_bound(Rng& r, Ray<float>& ray, double dist) {
 }
 
 // ---- bits: raw patterns -------------------------------------------------------------------
-// The raw patterns, one per value of a draw in [0, 13], each from at most one more draw b (its
-// high 32 bits): bits = base | (b & mask). Case 0 is a quiet NaN, 1 a NaN with payload, 2 -NaN,
-// 3 and 4 +-infinity, 5 and 6 +-0, 7 and 8 a +- subnormal, 9 +-FLT_MAX, 10 +-FLT_MIN,
-// 11 +-FLT_TRUE_MIN (the sign from b's top bit: a coin), 12 and 13 anything at all.
-struct Special { std::uint32_t base, mask; bool draws; };
+// The raw patterns, one per value of a pick in [0, 13], each from 32 more random bits b:
+// bits = base | (b & mask). Case 0 is a quiet NaN, 1 a NaN with payload, 2 -NaN, 3 and 4
+// +-infinity, 5 and 6 +-0, 7 and 8 a +- subnormal, 9 +-FLT_MAX, 10 +-FLT_MIN, 11 +-FLT_TRUE_MIN
+// (the sign from b's top bit: a coin), 12 and 13 anything at all.
+struct Special { std::uint32_t base, mask; };
 constexpr Special kSpecial[14] = {
-    {0x7fc00000u, 0, false}, {0x7f800001u, 0x007fffffu, true}, {0xffc00000u, 0, false},
-    {0x7f800000u, 0, false}, {0xff800000u, 0, false},          {0x00000000u, 0, false},
-    {0x80000000u, 0, false}, {0x00000001u, 0x007fffffu, true}, {0x80000001u, 0x007fffffu, true},
-    {0x7f7fffffu, 0x80000000u, true}, {0x00800000u, 0x80000000u, true}, {0x00000001u, 0x80000000u, true},
-    {0x00000000u, 0xffffffffu, true}, {0x00000000u, 0xffffffffu, true}};
+    {0x7fc00000u, 0},          {0x7f800001u, 0x007fffffu}, {0xffc00000u, 0},
+    {0x7f800000u, 0},          {0xff800000u, 0},           {0x00000000u, 0},
+    {0x80000000u, 0},          {0x00000001u, 0x007fffffu}, {0x80000001u, 0x007fffffu},
+    {0x7f7fffffu, 0x80000000u}, {0x00800000u, 0x80000000u}, {0x00000001u, 0x80000000u},
+    {0x00000000u, 0xffffffffu}, {0x00000000u, 0xffffffffu}};
 constexpr int kSpecialCases = int(sizeof kSpecial / sizeof kSpecial[0]);
-// The pattern of case draw `pick` and the draw after it; whether that draw is used.
-inline float special_of(std::uint64_t pick, std::uint64_t next, bool& draws) {
-  const Special& s = kSpecial[Rng::range_of(pick, 0, kSpecialCases - 1)];
-  draws = s.draws;
-  return bits_float(s.base | (std::uint32_t(next >> 32) & s.mask));
-}
-float special_float(Rng& r) {
-  bool draws = false;
-  const float f = special_of(r.peek(0), r.peek(1), draws);
-  r.skip(draws ? 2 : 1);
-  return f;
+// One draw decides a float: its low 32 bits below 2^32/3 replace it (probability 1/3 - 2^-33),
+// the low 32 bits mod 14 pick the pattern (uniform within 1e-8 whether replaced or not), the
+// high 32 bits are b.
+constexpr std::uint32_t kHitBelow = 0x55555555u;
+inline float special_of(std::uint64_t draw) {
+  const Special& s = kSpecial[std::uint32_t(draw) % std::uint32_t(kSpecialCases)];
+  return bits_float(s.base | (std::uint32_t(draw >> 32) & s.mask));
 }
 // Replace each of n floats with a raw pattern with probability 1/3; at least one is replaced.
-// Without branches on the draws (they mispredicted about half the time): each float's coin, case
-// and pattern draws are read ahead and only those used are taken.
+// Without branches on the draws.
 void scramble(Rng& r, float* v, int n) {
   bool any = false;
   for (int k = 0; k < n; ++k) {
-    const bool hit = Rng::unit_of(r.peek(0)) < 1.0 / 3;  // r.coin(1.0 / 3)
-    bool draws = false;
-    const float f = special_of(r.peek(1), r.peek(2), draws);
-    v[k] = hit ? f : v[k];
-    any = any || hit;
-    r.skip(hit ? (draws ? 3 : 2) : 1);
+    const std::uint64_t draw = r.next();
+    const bool hit = std::uint32_t(draw) < kHitBelow;
+    v[k] = hit ? special_of(draw) : v[k];
+    any = any | hit;
   }
-  if (!any) v[r.range(0, n - 1)] = special_float(r);
+  if (!any) v[r.range(0, n - 1)] = special_of(r.next());
 }
 void scramble_ray(Rng& r, Ray<float>& ray, float* shape, int n_shape) {
   float v[8 + 12];
@@ -128,8 +130,8 @@ void tri_edge(Rng& r, TriangleCase& c) {
   const d3 e = glm::normalize(q - p);
   const d3 n1 = perpendicular(e), n2 = glm::cross(e, n1);
   const d3 mid = 0.5 * (p + q);
-  const double fold = r.uniform(-kPi / 3, kPi / 3);
-  const d3 side1 = n1, side2 = -(std::cos(fold) * n1 + std::sin(fold) * n2);
+  const double fold = r.uniform(-1.0 / 6, 1.0 / 6);  // turns
+  const d3 side1 = n1, side2 = -rotate(fold, n1, n2);
   const d3 r1 = mid + r.uniform(-0.4, 0.4) * (q - p) + r.uniform(0.1, 1.0) * side1;
   const d3 r2 = mid + r.uniform(-0.4, 0.4) * (q - p) + r.uniform(0.1, 1.0) * side2;
   // A quarter of the meshes sit far from the origin, where the rounding of the ray is coarser.
@@ -155,53 +157,62 @@ void tri_edge(Rng& r, TriangleCase& c) {
 }
 
 void tri_vertex(Rng& r, TriangleCase& c) {
-  // A closed fan of n triangles around v: ring angles with gaps below pi, heights off the plane.
+  // A closed fan of n triangles around v: ring angles with gaps below half a turn, heights off
+  // the plane.
   const int n = r.range(4, kMaxGroup);
   const d3 v = in_cube(r, 1), nrm = unit_vector(r);
   const d3 e1 = perpendicular(nrm), e2 = glm::cross(nrm, e1);
   double w[kMaxGroup], sum = 0;
   for (int k = 0; k < n; ++k) sum += (w[k] = r.uniform(0.5, 1.5));
   const d3 off = r.coin(0.25) ? r.log10_uniform(2, 5) * unit_vector(r) : d3(0);
-  d3 ring[kMaxGroup], rad_ang[kMaxGroup];
-  double ang = r.uniform(0, 2 * kPi);
-  for (int k = 0; k < n; ++k) {
-    rad_ang[k] = d3(r.uniform(0.2, 1.0), ang, r.uniform(-0.3, 0.3));
-    ang += 2 * kPi * w[k] / sum;
-  }
-  const d3 vf = D(f3(v + off));
-  c.count = n;
+  double radius[kMaxGroup], height[kMaxGroup];
   d3 radial[kMaxGroup];  // in the fan's plane, kept for a flattened rebuild
-  for (int k = 0; k < n; ++k) radial[k] = std::cos(rad_ang[k].y) * e1 + std::sin(rad_ang[k].y) * e2;
-  auto build = [&](double height) {
-    for (int k = 0; k < n; ++k) {
-      const d3 ra = rad_ang[k];
-      ring[k] = D(f3(v + off + ra.x * (radial[k] + height * ra.z * nrm)));
-    }
-    for (int k = 0; k < n; ++k) c.tri[k] = {f3(vf), f3(ring[k]), f3(ring[k + 1 == n ? 0 : k + 1])};
+  double ang = r.unit();  // turns
+  const double per_weight = 1 / sum;
+  for (int k = 0; k < n; ++k) {
+    radius[k] = r.uniform(0.2, 1.0);
+    radial[k] = rotate(ang, e1, e2);
+    height[k] = r.uniform(-0.3, 0.3);
+    ang += w[k] * per_weight;
+  }
+  const d3 centre = v + off;
+  const vec3<float> vf32 = f3(centre);
+  const d3 vf = D(vf32);
+  c.count = n;
+  vec3<float> ring[kMaxGroup];
+  auto build = [&](double lift) {
+    for (int k = 0; k < n; ++k) ring[k] = f3(centre + radius[k] * (radial[k] + lift * height[k] * nrm));
+    for (int k = 0; k < n; ++k) c.tri[k] = {vf32, ring[k], ring[k + 1 == n ? 0 : k + 1]};
   };
   build(1.0);
   // From above the fan (within 70 degrees of its normal), aimed at the vertex, and from a side
   // that sees every triangle with the same orientation: the fan then projects to a disc around
-  // the vertex instead of folding over itself.
+  // the vertex instead of folding over itself. A direction d sees triangle k when the cosine of
+  // d and its normal tn[k] is above 0.05: dot(d, tn) > 0.05 |tn| for a unit d, squared so no
+  // normal is normalised.
   d3 tn[kMaxGroup];
-  for (int k = 0; k < n; ++k) tn[k] = glm::normalize(glm::cross(D(c.tri[k].b) - vf, D(c.tri[k].c) - vf));
+  double lim[kMaxGroup];
+  for (int k = 0; k < n; ++k) {
+    tn[k] = glm::cross(D(ring[k]) - vf, D(ring[k + 1 == n ? 0 : k + 1]) - vf);
+    lim[k] = 0.0025 * glm::dot(tn[k], tn[k]);
+  }
   auto sees_all = [&](const d3& d) {
-    for (int k = 0; k < n; ++k)
-      if (!(glm::dot(d, tn[k]) > 0.05)) return false;
-    return true;
+    bool all = true;
+    for (int k = 0; k < n; ++k) {
+      const double dt = glm::dot(d, tn[k]);
+      all = all & (dt > 0) & (dt * dt > lim[k]);
+    }
+    return all;
   };
   d3 dir = nrm;
   bool found = false;
   for (int attempt = 0; attempt < 8 && !found; ++attempt) {
-    const double tilt = r.uniform(0, 70 * kPi / 180) * (attempt < 4 ? 1.0 : 0.3), az = r.uniform(0, 2 * kPi);
-    const d3 cand = std::cos(tilt) * nrm + std::sin(tilt) * (std::cos(az) * e1 + std::sin(az) * e2);
+    const double tilt = r.uniform(0, 70.0 / 360) * (attempt < 4 ? 1.0 : 0.3);  // turns
+    const d3 cand = rotate(tilt, nrm, rotate(r.unit(), e1, e2));
     if (sees_all(cand)) { dir = cand; found = true; }
   }
-  if (!found && !sees_all(nrm)) {
-    build(0.0);  // too wild to see unfolded from anywhere we tried: flatten the fan, view along its normal
-    for (int k = 0; k < n; ++k) tn[k] = glm::normalize(glm::cross(D(c.tri[k].b) - vf, D(c.tri[k].c) - vf));
-    dir = nrm;
-  }
+  // Too wild to see unfolded from anywhere we tried: flatten the fan, view along its normal.
+  if (!found && !sees_all(nrm)) build(0.0);
   c.ray = make_ray(vf + r.uniform(0.5, 4) * r.sign() * dir, vf);
 }
 
@@ -221,8 +232,8 @@ void tri_grazing(Rng& r, TriangleCase& c) {
   if (!(glm::length(n) > 0)) n = d3(0, 0, 1);
   n = glm::normalize(n);
   const d3 w = perpendicular(n), w2 = glm::cross(n, w);
-  const double phi = r.uniform(0, 2 * kPi), eps = std::ldexp(1.0, -r.range(4, 26));
-  const d3 dir = glm::normalize(std::cos(phi) * w + std::sin(phi) * w2 + r.sign() * eps * n);
+  const double phi = r.unit(), eps = std::ldexp(1.0, -r.range(4, 26));  // phi in turns
+  const d3 dir = glm::normalize(rotate(phi, w, w2) + r.sign() * eps * n);
   const d3 target = bary(c.tri[0], r.uniform(-0.05, 0.7), r.uniform(-0.05, 0.7));
   c.ray = make_ray(target - r.uniform(0.5, 3) * dir, target);
 }
@@ -401,7 +412,10 @@ void sphere_inside(Rng& r, SphereCase& c) {
   const d3 centre = in_cube(r, 1);
   const double rad = r.log10_uniform(-1, 2);
   c.sphere = {f3(centre), float(rad)};
-  const d3 o = D(c.sphere.c) + double(c.sphere.r) * std::cbrt(r.unit()) * 0.999 * unit_vector(r);
+  // Uniform in the ball: the radius has density 3 s^2 on [0, 1], that of the largest of three
+  // uniform draws (the cube root of one, without libm).
+  const double s = std::max({r.unit(), r.unit(), r.unit()});
+  const d3 o = D(c.sphere.c) + double(c.sphere.r) * s * 0.999 * unit_vector(r);
   c.ray = {f3(o), f3(unit_vector(r)), 0.f, kFltMax};
 }
 
@@ -410,9 +424,9 @@ void sphere_ground(Rng& r, SphereCase& c) {
   const double R = r.log10_uniform(3, 7);
   c.sphere = {f3(d3(0, -R, 0)), float(R)};
   const d3 o(r.uniform(-10, 10), r.log10_uniform(-3, 1), r.uniform(-10, 10));
-  const double az = r.uniform(0, 2 * kPi);
+  const SinCos az = sincos_turns(r.unit());
   const double elev = r.coin(0.8) ? -r.log10_uniform(-4, 0) : r.uniform(0, 0.5);  // mostly down
-  const d3 dir = glm::normalize(d3(std::cos(az), elev, std::sin(az)));
+  const d3 dir = glm::normalize(d3(az.cos, elev, az.sin));
   c.ray = {f3(o), f3(dir), 0.f, kFltMax};
 }
 
@@ -453,8 +467,9 @@ void patch_random(Rng& r, PatchCase& c) {
 void patch_grazing(Rng& r, PatchCase& c) {
   c.patch = random_cell(r, in_cube(r, 0.5), 1);
   const d3 target = on_patch(c.patch, r.uniform(0, 1), r.uniform(0, 1));
-  const double az = r.uniform(0, 2 * kPi), eps = r.sign() * std::ldexp(1.0, -r.range(4, 24));
-  const d3 dir = glm::normalize(d3(std::cos(az), std::sin(az), eps));
+  const SinCos az = sincos_turns(r.unit());
+  const double eps = r.sign() * std::ldexp(1.0, -r.range(4, 24));
+  const d3 dir = glm::normalize(d3(az.cos, az.sin, eps));
   c.ray = make_ray(target - r.uniform(0.5, 3) * dir, target);
 }
 

@@ -36,6 +36,21 @@ double line_line_distance(const d3& o, const d3& d, const d3& a, const d3& b) {
   return std::abs(glm::dot(a - o, n)) / len;
 }
 
+// The smallest cosine between the ray's direction and the normals of triangles 0..n-1 of a group,
+// the normals turned to the side of the first (negative when the group is not seen from one side:
+// some member is seen from the back).
+double one_side_cosine(const TriangleCase& c) {
+  const d3 d = glm::normalize(D(c.ray.d));
+  double worst = 2, side = 0;
+  for (int j = 0; j < c.count; ++j) {
+    const d3 a = D(c.tri[j].a), n = glm::normalize(glm::cross(D(c.tri[j].b) - a, D(c.tri[j].c) - a));
+    const double cs = glm::dot(d, n);
+    if (j == 0) side = cs < 0 ? -1 : 1;
+    worst = std::min(worst, side * cs);
+  }
+  return worst;
+}
+
 template <class Case> void fill_row(io::CaseRow& row, const Case& c);
 template <> void fill_row(io::CaseRow& row, const TriangleCase& c) { io::set_ray(row, c.ray); io::set_shape(row, c.tri[0]); }
 template <> void fill_row(io::CaseRow& row, const BoxCase& c) { io::set_ray(row, c.ray); io::set_shape(row, c.box); }
@@ -142,14 +157,14 @@ template <class Case> std::uint64_t digest(Primitive p, std::uint64_t n) {
 }
 
 // The generated cases define a campaign's output (its statistics and findings, and which rows a
-// resume or merge accepts), so they are pinned: a change to a generator, to Rng, or to the libm
-// the generators call (sin, cos, pow, cbrt on Debian bookworm's glibc) shows here. A deliberate
-// generator revision updates these digests and says so in fuzz/README.md.
+// resume or merge accepts), so they are pinned: a change to a generator, to Rng or to detmath
+// shows here (the generators call no libm routine but the correctly rounded sqrt). A deliberate
+// generator revision updates these digests and says so in fuzz/README.md (revision 2 now).
 TEST_CASE("fuzz::generate: the cases of every family are pinned bit for bit", "[fuzz]") {
-  CHECK(digest<TriangleCase>(Primitive::triangle, 2000) == 0xa3115842102a7aaaull);
-  CHECK(digest<BoxCase>(Primitive::box, 2000) == 0xcb1bf4d039833142ull);
-  CHECK(digest<SphereCase>(Primitive::sphere, 2000) == 0x6ca40e3024ad4376ull);
-  CHECK(digest<PatchCase>(Primitive::patch, 2000) == 0x8e9471b4ab33535bull);
+  CHECK(digest<TriangleCase>(Primitive::triangle, 2000) == 0x6b71d35143e739ebull);
+  CHECK(digest<BoxCase>(Primitive::box, 2000) == 0xd5f32d305b15e1b9ull);
+  CHECK(digest<SphereCase>(Primitive::sphere, 2000) == 0xf2037b531173d897ull);
+  CHECK(digest<PatchCase>(Primitive::patch, 2000) == 0x98c80d391fdc5466ull);
 }
 
 TEST_CASE("fuzz::generate: cases are deterministic and survive a hex round trip bit for bit", "[fuzz]") {
@@ -177,7 +192,7 @@ TEST_CASE("fuzz::family_names: the families of issue 4, bits last", "[fuzz]") {
 
 TEST_CASE("fuzz::generate: triangle edge rays pass within rounding of the shared edge, and the union is hit", "[fuzz]") {
   const int fam = family_index(Primitive::triangle, "edge");
-  int union_hit = 0;
+  int union_hit = 0, one_side = 0;
   for (std::uint64_t k = 0; k < 300; ++k) {
     TriangleCase c;
     generate(fam, 5, k, c);
@@ -193,14 +208,18 @@ TEST_CASE("fuzz::generate: triangle edge rays pass within rounding of the shared
     bool hit = false;
     for (int j = 0; j < 2; ++j) hit = hit || oracle::triangle(c.ray, c.tri[j]).hit();
     union_hit += hit;
+    one_side += one_side_cosine(c) > 0.02;
   }
+  // Seen from one side: the ray meets both triangles' fronts or both backs, at a cosine above
+  // 0.02 (aimed at above 0.05 before the rounding to float).
+  CHECK(one_side == 300);
   // Both triangles are seen with the same orientation, so the exact union is hit (nearly) always.
   REQUIRE(union_hit >= 297);
 }
 
 TEST_CASE("fuzz::generate: triangle vertex fans have 4..12 triangles around one vertex the ray aims at", "[fuzz]") {
   const int fam = family_index(Primitive::triangle, "vertex");
-  int union_hit = 0;
+  int union_hit = 0, one_side = 0;
   bool saw4 = false, saw12 = false;
   for (std::uint64_t k = 0; k < 300; ++k) {
     TriangleCase c;
@@ -220,7 +239,11 @@ TEST_CASE("fuzz::generate: triangle vertex fans have 4..12 triangles around one 
     bool hit = false;
     for (int j = 0; j < c.count; ++j) hit = hit || oracle::triangle(c.ray, c.tri[j]).hit();
     union_hit += hit;
+    one_side += one_side_cosine(c) > 0.02;
   }
+  // Seen from one side: every member's front (or every member's back) faces the ray, at a cosine
+  // above 0.02 (aimed at above 0.05 before the rounding to float; a flattened fan at 1).
+  CHECK(one_side == 300);
   REQUIRE(saw4);
   REQUIRE(saw12);
   REQUIRE(union_hit >= 297);

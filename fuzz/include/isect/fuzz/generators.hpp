@@ -29,6 +29,10 @@ bool is_group_family(Primitive p, int family);
 // `bits`: raw 32-bit patterns; cases with a non-finite input are checked for contracts only.
 bool is_bits_family(Primitive p, int family);
 
+// The generators' revision: every generated case changes from one to the next (fuzz/README.md,
+// "Families"); tests/fuzz/generators.cpp pins the cases of this one.
+constexpr int kGeneratorRevision = 2;
+
 constexpr int kMaxGroup = 12;  // a vertex fan has 4..12 triangles, an edge pair 2
 
 struct TriangleCase {

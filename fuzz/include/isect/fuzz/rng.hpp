@@ -6,8 +6,10 @@
 // OOPSLA 2014). No state is shared between cases, so case k can be generated on its own.
 #pragma once
 
-#include <cmath>
+#include <algorithm>
 #include <cstdint>
+
+#include "isect/fuzz/detmath.hpp"
 
 namespace isect::fuzz {
 
@@ -29,8 +31,8 @@ class Rng {
   constexpr std::uint64_t peek(std::uint64_t i) const { return splitmix64(key_ + (ctr_ + i) * 0x9e3779b97f4a7c15ull); }
   constexpr void skip(std::uint64_t n) { ctr_ += n; }
   constexpr std::uint32_t bits32() { return std::uint32_t(next() >> 32); }
-  // Uniform in [0, 1) with 53 random bits.
-  static double unit_of(std::uint64_t draw) { return double(draw >> 11) * 0x1p-53; }
+  // Uniform in [0, 1) with 53 random bits (through int64: one instruction, the same value).
+  static double unit_of(std::uint64_t draw) { return double(std::int64_t(draw >> 11)) * 0x1p-53; }
   double unit() { return unit_of(next()); }
   double uniform(double lo, double hi) { return lo + (hi - lo) * unit(); }
   // Uniform integer in [lo, hi] (inclusive). The modulo bias is below 2^-32 for small ranges.
@@ -38,8 +40,14 @@ class Rng {
   int range(int lo, int hi) { return range_of(next(), lo, hi); }
   bool coin(double p = 0.5) { return unit() < p; }
   double sign() { return (next() >> 63) ? -1.0 : 1.0; }
-  // 10^uniform(a, b): log-uniform magnitudes.
-  double log10_uniform(double a, double b) { return std::pow(10.0, uniform(a, b)); }
+  // 10^uniform(a, b) for -10 <= a < b <= 10: log-uniform magnitudes in [10^a, 10^b] (the
+  // detmath::ten_to values of the bounds, inclusive; the double nearest 10^a for an integer a).
+  // log10_of(u, a, b) is the value for unit draw u.
+  static double log10_of(double u, double a, double b) {
+    const double v = detmath::ten_to(a + (b - a) * u);
+    return std::min(std::max(v, detmath::ten_to(a)), detmath::ten_to(b));
+  }
+  double log10_uniform(double a, double b) { return log10_of(unit(), a, b); }
   std::uint64_t draws() const { return ctr_; }
 
  private:
