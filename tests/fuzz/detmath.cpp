@@ -166,11 +166,16 @@ TEST_CASE("fuzz::Rng::log10_uniform: log-uniform between its bounds, both inclus
     }
     CHECK(outside == 0);
     CHECK(std::abs(below_mid - 10000) < 400);  // half the draws below the geometric mid-point
-    for (int i = 0; i <= 64; ++i) {  // the last draws below 1 and the first above 0
+    // The last 2^16 draws below 1 and the first above 0 (the non-integer bound 0.3 of the
+    // saddle family holds by this walk, the integer ones by ten_to's construction too).
+    int over = 0, under = 0;
+    for (int i = 0; i <= (1 << 16); ++i) {
       const double u = top - std::ldexp(double(i), -53), u0 = std::ldexp(double(i), -53);
-      REQUIRE(Rng::log10_of(u, a, b) <= hi);
-      REQUIRE(Rng::log10_of(u0, a, b) >= lo);
+      over += Rng::log10_of(u, a, b) > hi;
+      under += Rng::log10_of(u0, a, b) < lo;
     }
+    CHECK(over == 0);
+    CHECK(under == 0);
   }
 }
 

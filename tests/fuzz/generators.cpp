@@ -393,6 +393,16 @@ TEST_CASE("fuzz::generate: box, sphere and patch families are what they say", "[
     REQUIRE(p.patch.p10.x > p.patch.p00.x);
     REQUIRE(p.patch.p01.y > p.patch.p00.y);
   }
+  // Sphere `inside` origins are uniform in the ball: an eighth of them (0.1254 with the 0.999
+  // shrink) within half the radius of the centre.
+  int inner = 0;
+  for (std::uint64_t k = 0; k < 4000; ++k) {
+    SphereCase s;
+    generate(family_index(Primitive::sphere, "inside"), 2, k, s);
+    inner += glm::length(D(s.ray.o) - D(s.sphere.c)) < 0.5 * double(s.sphere.r);
+  }
+  CHECK(inner > 430);  // 502 expected, sd 21
+  CHECK(inner < 575);
   // Patch `edge` has vertical rays too.
   int vertical = 0;
   for (std::uint64_t k = 0; k < 300; ++k) {

@@ -6,7 +6,6 @@
 // OOPSLA 2014). No state is shared between cases, so case k can be generated on its own.
 #pragma once
 
-#include <algorithm>
 #include <cstdint>
 
 #include "isect/fuzz/detmath.hpp"
@@ -40,13 +39,10 @@ class Rng {
   int range(int lo, int hi) { return range_of(next(), lo, hi); }
   bool coin(double p = 0.5) { return unit() < p; }
   double sign() { return (next() >> 63) ? -1.0 : 1.0; }
-  // 10^uniform(a, b) for -10 <= a < b <= 10: log-uniform magnitudes in [10^a, 10^b] (the
-  // detmath::ten_to values of the bounds, inclusive; the double nearest 10^a for an integer a).
-  // log10_of(u, a, b) is the value for unit draw u.
-  static double log10_of(double u, double a, double b) {
-    const double v = detmath::ten_to(a + (b - a) * u);
-    return std::min(std::max(v, detmath::ten_to(a)), detmath::ten_to(b));
-  }
+  // 10^uniform(a, b) for -10 <= a < b <= 10: log-uniform magnitudes in [10^a, 10^b], both
+  // inclusive (detmath::ten_to's values, the doubles nearest for integer a and b: ten_to is exact
+  // at integers and does not cross them). log10_of(u, a, b) is the value for unit draw u.
+  static double log10_of(double u, double a, double b) { return detmath::ten_to(a + (b - a) * u); }
   double log10_uniform(double a, double b) { return log10_of(unit(), a, b); }
   std::uint64_t draws() const { return ctr_; }
 
