@@ -37,7 +37,20 @@ d3 D(const vec3<float>& v) { return {double(v.x), double(v.y), double(v.z)}; }
   const SinCos sc = sincos_turns(turn);
   return sc.cos * a + sc.sin * b;
 }
+// Draws are taken in the order they are written: C++ leaves the order of a call's arguments and of
+// an operator's operands unspecified, so no expression below takes two draws from r but a braced
+// list (evaluated left to right).
 [[gnu::always_inline]] inline d3 in_cube(Rng& r, double h) { return {r.uniform(-h, h), r.uniform(-h, h), r.uniform(-h, h)}; }
+// A unit vector times a length uniform in [lo, hi) (the length drawn first).
+[[gnu::always_inline]] inline d3 scaled_unit(Rng& r, double lo, double hi) {
+  const double len = r.uniform(lo, hi);
+  return len * unit_vector(r);
+}
+// A unit vector times a length log-uniform in [10^a, 10^b] (the length drawn first).
+[[gnu::always_inline]] inline d3 log_scaled_unit(Rng& r, double a, double b) {
+  const double len = r.log10_uniform(a, b);
+  return len * unit_vector(r);
+}
 // Any unit vector perpendicular to n (n unit).
 [[gnu::always_inline]] inline d3 perpendicular(const d3& n) {
   const d3 a = std::abs(n.x) < 0.6 ? d3(1, 0, 0) : d3(0, 1, 0);
@@ -115,27 +128,39 @@ d3 bary(const Triangle<float>& t, double u, double v) {
   return (1 - u - v) * D(t.a) + u * D(t.b) + v * D(t.c);
 }
 Triangle<float> tri_of(const d3& a, const d3& b, const d3& c) { return {f3(a), f3(b), f3(c)}; }
+// Three vertices in the cube of half-side h around centre, a then b then c.
+Triangle<float> tri_in_cube(Rng& r, const d3& centre, double h) {
+  const d3 a = centre + in_cube(r, h), b = centre + in_cube(r, h), c = centre + in_cube(r, h);
+  return tri_of(a, b, c);
+}
+// The point of barycentric (u, v), u uniform in [ulo, uhi) drawn before v in [vlo, vhi).
+d3 bary_draw(Rng& r, const Triangle<float>& t, double ulo, double uhi, double vlo, double vhi) {
+  const double u = r.uniform(ulo, uhi), v = r.uniform(vlo, vhi);
+  return bary(t, u, v);
+}
 
 void tri_random(Rng& r, TriangleCase& c) {
-  c.tri[0] = tri_of(in_cube(r, 1), in_cube(r, 1), in_cube(r, 1));
+  c.tri[0] = tri_in_cube(r, d3(0), 1);
   const d3 o = 3.0 * unit_vector(r);
-  const d3 target = bary(c.tri[0], r.uniform(-0.2, 1.0), r.uniform(-0.2, 1.0));
+  const d3 target = bary_draw(r, c.tri[0], -0.2, 1.0, -0.2, 1.0);
   c.ray = make_ray(o, target);
   maybe_bound(r, c.ray, glm::length(target - o));
 }
 
 void tri_edge(Rng& r, TriangleCase& c) {
   // Two triangles on opposite sides of the shared edge p-q, folded by up to ±60 degrees.
-  const d3 p = in_cube(r, 1), q = p + r.uniform(0.2, 1.5) * unit_vector(r);
+  const d3 p = in_cube(r, 1), q = p + scaled_unit(r, 0.2, 1.5);
   const d3 e = glm::normalize(q - p);
   const d3 n1 = perpendicular(e), n2 = glm::cross(e, n1);
   const d3 mid = 0.5 * (p + q);
   const double fold = r.uniform(-1.0 / 6, 1.0 / 6);  // turns
   const d3 side1 = n1, side2 = -rotate(fold, n1, n2);
-  const d3 r1 = mid + r.uniform(-0.4, 0.4) * (q - p) + r.uniform(0.1, 1.0) * side1;
-  const d3 r2 = mid + r.uniform(-0.4, 0.4) * (q - p) + r.uniform(0.1, 1.0) * side2;
+  const double along1 = r.uniform(-0.4, 0.4), out1 = r.uniform(0.1, 1.0);
+  const double along2 = r.uniform(-0.4, 0.4), out2 = r.uniform(0.1, 1.0);
+  const d3 r1 = mid + along1 * (q - p) + out1 * side1;
+  const d3 r2 = mid + along2 * (q - p) + out2 * side2;
   // A quarter of the meshes sit far from the origin, where the rounding of the ray is coarser.
-  const d3 off = r.coin(0.25) ? r.log10_uniform(2, 5) * unit_vector(r) : d3(0);
+  const d3 off = r.coin(0.25) ? log_scaled_unit(r, 2, 5) : d3(0);
   const d3 pf = D(f3(p + off)), qf = D(f3(q + off));
   c.count = 2;
   c.tri[0] = {f3(pf), f3(qf), f3(r1 + off)};
@@ -149,7 +174,8 @@ void tri_edge(Rng& r, TriangleCase& c) {
   const d3 normal = glm::normalize(na + nb);
   d3 dir = normal;
   for (int attempt = 0; attempt < 8; ++attempt) {
-    const d3 cand = glm::normalize(normal + 0.8 * r.uniform(-1, 1) * n1 + 0.8 * r.uniform(-1, 1) * e);
+    const double across = r.uniform(-1, 1), along = r.uniform(-1, 1);
+    const d3 cand = glm::normalize(normal + 0.8 * across * n1 + 0.8 * along * e);
     if (glm::dot(cand, na) > 0.05 && glm::dot(cand, nb) > 0.05) { dir = cand; break; }
   }
   dir *= r.sign();
@@ -164,7 +190,7 @@ void tri_vertex(Rng& r, TriangleCase& c) {
   const d3 e1 = perpendicular(nrm), e2 = glm::cross(nrm, e1);
   double w[kMaxGroup], sum = 0;
   for (int k = 0; k < n; ++k) sum += (w[k] = r.uniform(0.5, 1.5));
-  const d3 off = r.coin(0.25) ? r.log10_uniform(2, 5) * unit_vector(r) : d3(0);
+  const d3 off = r.coin(0.25) ? log_scaled_unit(r, 2, 5) : d3(0);
   double radius[kMaxGroup], height[kMaxGroup];
   d3 radial[kMaxGroup];  // in the fan's plane, kept for a flattened rebuild
   double ang = r.unit();  // turns
@@ -213,20 +239,21 @@ void tri_vertex(Rng& r, TriangleCase& c) {
   }
   // Too wild to see unfolded from anywhere we tried: flatten the fan, view along its normal.
   if (!found && !sees_all(nrm)) build(0.0);
-  c.ray = make_ray(vf + r.uniform(0.5, 4) * r.sign() * dir, vf);
+  const double dist = r.uniform(0.5, 4), side = r.sign();
+  c.ray = make_ray(vf + dist * side * dir, vf);
 }
 
 void tri_far(Rng& r, TriangleCase& c) {
-  const d3 centre = r.log10_uniform(3, 7) * unit_vector(r);
+  const d3 centre = log_scaled_unit(r, 3, 7);
   const double size = far_size(r.log10_uniform(-2, 0), glm::length(centre));
-  c.tri[0] = tri_of(centre + in_cube(r, size), centre + in_cube(r, size), centre + in_cube(r, size));
+  c.tri[0] = tri_in_cube(r, centre, size);
   const d3 o = in_cube(r, 1);
-  const d3 target = bary(c.tri[0], r.uniform(-0.1, 1.0), r.uniform(-0.1, 1.0));
+  const d3 target = bary_draw(r, c.tri[0], -0.1, 1.0, -0.1, 1.0);
   c.ray = make_ray(o, target);
 }
 
 void tri_grazing(Rng& r, TriangleCase& c) {
-  c.tri[0] = tri_of(in_cube(r, 1), in_cube(r, 1), in_cube(r, 1));
+  c.tri[0] = tri_in_cube(r, d3(0), 1);
   const d3 a = D(c.tri[0].a), b = D(c.tri[0].b), cc = D(c.tri[0].c);
   d3 n = glm::cross(b - a, cc - a);
   if (!(glm::length(n) > 0)) n = d3(0, 0, 1);
@@ -234,13 +261,13 @@ void tri_grazing(Rng& r, TriangleCase& c) {
   const d3 w = perpendicular(n), w2 = glm::cross(n, w);
   const double phi = r.unit(), eps = std::ldexp(1.0, -r.range(4, 26));  // phi in turns
   const d3 dir = glm::normalize(rotate(phi, w, w2) + r.sign() * eps * n);
-  const d3 target = bary(c.tri[0], r.uniform(-0.05, 0.7), r.uniform(-0.05, 0.7));
+  const d3 target = bary_draw(r, c.tri[0], -0.05, 0.7, -0.05, 0.7);
   c.ray = make_ray(target - r.uniform(0.5, 3) * dir, target);
 }
 
 void tri_sliver(Rng& r, TriangleCase& c) {
   const d3 a = in_cube(r, 1);
-  const d3 b = a + r.uniform(0.5, 2) * unit_vector(r);
+  const d3 b = a + scaled_unit(r, 0.5, 2);
   const double tiny = std::ldexp(1.0, -r.range(8, 26));
   d3 cc;
   if (r.coin()) {
@@ -250,13 +277,13 @@ void tri_sliver(Rng& r, TriangleCase& c) {
     cc = a + r.uniform(0.1, 0.9) * (b - a) + tiny * perpendicular(e);  // cap: c almost on a-b
   }
   c.tri[0] = tri_of(a, b, cc);
-  const d3 target = bary(c.tri[0], r.uniform(0, 0.9), r.uniform(0, 0.1));
-  const d3 o = target + r.uniform(1, 3) * unit_vector(r);
+  const d3 target = bary_draw(r, c.tri[0], 0, 0.9, 0, 0.1);
+  const d3 o = target + scaled_unit(r, 1, 3);
   c.ray = make_ray(o, target);
 }
 
 void tri_selfhit(Rng& r, TriangleCase& c) {
-  c.tri[0] = tri_of(in_cube(r, 1), in_cube(r, 1), in_cube(r, 1));
+  c.tri[0] = tri_in_cube(r, d3(0), 1);
   const double u = r.uniform(0.02, 0.9), v = r.uniform(0.02, 0.98 - u);
   const d3 o = bary(c.tri[0], u, v);  // rounded: on, in front of or behind the plane
   const vec3<float> of = f3(o);
@@ -339,7 +366,7 @@ void box_edge(Rng& r, BoxCase& c) {
     const int k = (first + z) % 3;
     target[k] = r.coin() ? c.box.lo[k] : c.box.hi[k];
   }
-  const d3 o = target + r.uniform(1, 4) * unit_vector(r);
+  const d3 o = target + scaled_unit(r, 1, 4);
   c.ray = make_ray(o, target);
 }
 
@@ -352,7 +379,7 @@ void box_flat(Rng& r, BoxCase& c) {
 }
 
 void box_far(Rng& r, BoxCase& c) {
-  const d3 centre = r.log10_uniform(3, 7) * unit_vector(r);
+  const d3 centre = log_scaled_unit(r, 3, 7);
   c.box = box_random(r, centre, far_size(r.log10_uniform(-2, 0), glm::length(centre)));
   const d3 o = in_cube(r, 1), target = in_box(r, c.box, 1.3);
   c.ray = make_ray(o, target);
@@ -372,16 +399,17 @@ void sphere_random(Rng& r, SphereCase& c) {
   const d3 centre = in_cube(r, 1);
   const double rad = r.uniform(0.1, 1);
   c.sphere = {f3(centre), float(rad)};
-  const d3 o = centre + r.uniform(2, 4) * unit_vector(r), target = centre + in_cube(r, 1.2 * rad);
+  const d3 o = centre + scaled_unit(r, 2, 4), target = centre + in_cube(r, 1.2 * rad);
   c.ray = make_ray(o, target);
   maybe_bound(r, c.ray, glm::length(target - o));
 }
 
 void sphere_far(Rng& r, SphereCase& c) {
-  const d3 centre = r.log10_uniform(3, 7) * unit_vector(r);
+  const d3 centre = log_scaled_unit(r, 3, 7);
   const double rad = r.log10_uniform(-2, 0);
   c.sphere = {f3(centre), float(rad)};
-  c.ray = make_ray(in_cube(r, 1), D(c.sphere.c) + in_cube(r, 1.2 * rad));
+  const d3 o = in_cube(r, 1), target = D(c.sphere.c) + in_cube(r, 1.2 * rad);
+  c.ray = make_ray(o, target);
 }
 
 void sphere_grazing(Rng& r, SphereCase& c) {
@@ -390,7 +418,8 @@ void sphere_grazing(Rng& r, SphereCase& c) {
   c.sphere = {f3(centre), float(rad)};
   const d3 cf = D(c.sphere.c), dir = unit_vector(r), side = perpendicular(dir);
   // Aimed past the centre at distance r (1 ± 2^-k): just inside or just outside the tangent.
-  const double off = double(c.sphere.r) * (1 + r.sign() * std::ldexp(1.0, -r.range(4, 30)));
+  const double sgn = r.sign();
+  const double off = double(c.sphere.r) * (1 + sgn * std::ldexp(1.0, -r.range(4, 30)));
   const d3 target = cf + off * side;
   c.ray = make_ray(target - r.uniform(2, 5) * rad * dir, target);
 }
@@ -423,7 +452,7 @@ void sphere_ground(Rng& r, SphereCase& c) {
   // A huge sphere as a floor: centre (0, -R, 0), the camera just above its top.
   const double R = r.log10_uniform(3, 7);
   c.sphere = {f3(d3(0, -R, 0)), float(R)};
-  const d3 o(r.uniform(-10, 10), r.log10_uniform(-3, 1), r.uniform(-10, 10));
+  const d3 o{r.uniform(-10, 10), r.log10_uniform(-3, 1), r.uniform(-10, 10)};
   const SinCos az = sincos_turns(r.unit());
   const double elev = r.coin(0.8) ? -r.log10_uniform(-4, 0) : r.uniform(0, 0.5);  // mostly down
   const d3 dir = glm::normalize(d3(az.cos, elev, az.sin));
@@ -447,28 +476,33 @@ Patch<float> cell(double x0, double y0, double sx, double sy, double h00, double
 }
 Patch<float> random_cell(Rng& r, const d3& at, double size) {
   const double sx = size * r.uniform(0.3, 1), sy = size * r.uniform(0.3, 1);
-  return cell(at.x - sx / 2, at.y - sy / 2, sx, sy, at.z + size * r.uniform(-1, 1),
-              at.z + size * r.uniform(-1, 1), at.z + size * r.uniform(-1, 1),
-              at.z + size * r.uniform(-1, 1));
+  const double h00 = at.z + size * r.uniform(-1, 1), h10 = at.z + size * r.uniform(-1, 1);
+  const double h01 = at.z + size * r.uniform(-1, 1), h11 = at.z + size * r.uniform(-1, 1);
+  return cell(at.x - sx / 2, at.y - sy / 2, sx, sy, h00, h10, h01, h11);
 }
 d3 on_patch(const Patch<float>& p, double u, double v) {
   return (1 - u) * (1 - v) * D(p.p00) + u * (1 - v) * D(p.p10) + (1 - u) * v * D(p.p01) +
          u * v * D(p.p11);
 }
+// The point of (u, v) with u and then v uniform in [lo, hi).
+d3 on_patch_draw(Rng& r, const Patch<float>& p, double lo, double hi) {
+  const double u = r.uniform(lo, hi), v = r.uniform(lo, hi);
+  return on_patch(p, u, v);
+}
 
 void patch_random(Rng& r, PatchCase& c) {
   c.patch = random_cell(r, in_cube(r, 0.5), 1);
-  const d3 target = on_patch(c.patch, r.uniform(-0.2, 1.2), r.uniform(-0.2, 1.2));
-  const d3 o = target + r.uniform(2, 4) * unit_vector(r);
+  const d3 target = on_patch_draw(r, c.patch, -0.2, 1.2);
+  const d3 o = target + scaled_unit(r, 2, 4);
   c.ray = make_ray(o, target);
   maybe_bound(r, c.ray, glm::length(target - o));
 }
 
 void patch_grazing(Rng& r, PatchCase& c) {
   c.patch = random_cell(r, in_cube(r, 0.5), 1);
-  const d3 target = on_patch(c.patch, r.uniform(0, 1), r.uniform(0, 1));
+  const d3 target = on_patch_draw(r, c.patch, 0, 1);
   const SinCos az = sincos_turns(r.unit());
-  const double eps = r.sign() * std::ldexp(1.0, -r.range(4, 24));
+  const double sgn = r.sign(), eps = sgn * std::ldexp(1.0, -r.range(4, 24));
   const d3 dir = glm::normalize(d3(az.cos, az.sin, eps));
   c.ray = make_ray(target - r.uniform(0.5, 3) * dir, target);
 }
@@ -487,7 +521,7 @@ void patch_edge(Rng& r, PatchCase& c) {
     const vec3<float> o = f3(target + d3(0, 0, s * r.uniform(1, 3)));
     c.ray = {o, {0.f, 0.f, float(-s)}, 0.f, kFltMax};
   } else {
-    c.ray = make_ray(target + r.uniform(1, 3) * unit_vector(r), target);
+    c.ray = make_ray(target + scaled_unit(r, 1, 3), target);
   }
 }
 
@@ -503,14 +537,14 @@ void patch_planar(Rng& r, PatchCase& c) {
     const double h10 = q(), h01 = q();
     c.patch = cell(x0, y0, sx, sy, h00, h10, h01, h10 + h01 - h00);
   }
-  const d3 target = on_patch(c.patch, r.uniform(-0.2, 1.2), r.uniform(-0.2, 1.2));
-  c.ray = make_ray(target + r.uniform(1, 4) * unit_vector(r), target);
+  const d3 target = on_patch_draw(r, c.patch, -0.2, 1.2);
+  c.ray = make_ray(target + scaled_unit(r, 1, 4), target);
 }
 
 void patch_far(Rng& r, PatchCase& c) {
-  const d3 centre = r.log10_uniform(3, 7) * unit_vector(r);
+  const d3 centre = log_scaled_unit(r, 3, 7);
   c.patch = random_cell(r, centre, far_size(r.log10_uniform(-2, 0), glm::length(centre)));
-  const d3 target = on_patch(c.patch, r.uniform(-0.1, 1.1), r.uniform(-0.1, 1.1));
+  const d3 target = on_patch_draw(r, c.patch, -0.1, 1.1);
   c.ray = make_ray(in_cube(r, 1), target);
 }
 
@@ -518,9 +552,10 @@ void patch_saddle(Rng& r, PatchCase& c) {
   const double a = r.log10_uniform(-2, 0.3), z = r.uniform(-0.5, 0.5);
   const double x0 = r.uniform(-1, 0), y0 = r.uniform(-1, 0), sx = r.uniform(0.3, 1), sy = r.uniform(0.3, 1);
   auto j = [&] { return r.coin(0.5) ? 0.0 : a * r.uniform(-1e-3, 1e-3); };
-  c.patch = cell(x0, y0, sx, sy, z + a + j(), z - a + j(), z - a + j(), z + a + j());
-  const d3 target = on_patch(c.patch, r.uniform(-0.1, 1.1), r.uniform(-0.1, 1.1));
-  c.ray = make_ray(target + r.uniform(1, 4) * unit_vector(r), target);
+  const double j00 = j(), j10 = j(), j01 = j(), j11 = j();
+  c.patch = cell(x0, y0, sx, sy, z + a + j00, z - a + j10, z - a + j01, z + a + j11);
+  const d3 target = on_patch_draw(r, c.patch, -0.1, 1.1);
+  c.ray = make_ray(target + scaled_unit(r, 1, 4), target);
 }
 
 void patch_bits(Rng& r, PatchCase& c) {

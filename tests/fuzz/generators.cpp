@@ -161,10 +161,10 @@ template <class Case> std::uint64_t digest(Primitive p, std::uint64_t n) {
 // shows here (the generators call no libm routine but the correctly rounded sqrt). A deliberate
 // generator revision updates these digests and says so in fuzz/README.md (revision 2 now).
 TEST_CASE("fuzz::generate: the cases of every family are pinned bit for bit", "[fuzz]") {
-  CHECK(digest<TriangleCase>(Primitive::triangle, 2000) == 0x6b71d35143e739ebull);
-  CHECK(digest<BoxCase>(Primitive::box, 2000) == 0xd5f32d305b15e1b9ull);
-  CHECK(digest<SphereCase>(Primitive::sphere, 2000) == 0xf2037b531173d897ull);
-  CHECK(digest<PatchCase>(Primitive::patch, 2000) == 0x98c80d391fdc5466ull);
+  CHECK(digest<TriangleCase>(Primitive::triangle, 2000) == 0x0fcb5aa9ea4fdd47ull);
+  CHECK(digest<BoxCase>(Primitive::box, 2000) == 0x68b17ddfc55eee88ull);
+  CHECK(digest<SphereCase>(Primitive::sphere, 2000) == 0x4d90d734f3b5b341ull);
+  CHECK(digest<PatchCase>(Primitive::patch, 2000) == 0x8a14c778cd6cb500ull);
 }
 
 TEST_CASE("fuzz::generate: cases are deterministic and survive a hex round trip bit for bit", "[fuzz]") {
