@@ -53,7 +53,7 @@ void check_turn(double t, Worst& ws, Worst& wc) {
 
 }  // namespace
 
-TEST_CASE("detmath::sincos_turns: within 2 ULPs of sin and cos of 2 pi t on dense grids", "[fuzz][detmath]") {
+TEST_CASE("detmath::sincos_turns: within 1.7 ULPs of sin and cos of 2 pi t on dense grids", "[fuzz][detmath]") {
   Worst ws, wc;
   // Dense: every multiple of 2^-18 turn in [-1, 1] and its neighbours, which covers each octant
   // and quadrant boundary with 2^15 points.
@@ -72,8 +72,8 @@ TEST_CASE("detmath::sincos_turns: within 2 ULPs of sin and cos of 2 pi t on dens
     for (double sgn : {1.0, -1.0}) check_turn(sgn * t, ws, wc);
   INFO("worst sin " << ws.ulps << " ULPs at " << std::hexfloat << ws.at << ", cos " << std::defaultfloat
                     << wc.ulps << " at " << std::hexfloat << wc.at);
-  CHECK(ws.ulps <= 2.0);
-  CHECK(wc.ulps <= 2.0);
+  CHECK(ws.ulps <= 1.7);  // measured 1.59: a lost Taylor term (0.6 u) shows
+  CHECK(wc.ulps <= 1.7);
   CHECK(ws.bad == 0);
   CHECK(wc.bad == 0);
   // Exact at quarter turns, odd and even, and sin^2 + cos^2 = 1 to rounding.

@@ -18,7 +18,7 @@
 // five times: the two correctly rounded table entries, the two products, and p = 1 + g(...)
 // with |g| <= 1/64 (1.1 u: its terms after the first are below 0.04). Measured over dense grids
 // against long double: sin 1.59, cos 1.59, ten_to 2.96 ULPs at most (tests/fuzz/detmath.cpp
-// holds them to 2, 2 and 3 there).
+// holds them to 1.7, 1.7 and 3 there).
 #pragma once
 
 #include <algorithm>
