@@ -1197,6 +1197,7 @@ template <class G> class Runner {
     c.primitive = G::kP;
     c.seed = opt_.seed;
     c.version = ISECT_VERSION;
+    c.generator_revision = kGeneratorRevision;
     for (int f : fams_) c.families.push_back(family_names(G::kP)[std::size_t(f)]);
     for (auto* m : methods_) c.methods.push_back(m->info.name);
     c.cases_requested = opt_.seconds > 0 ? 0 : opt_.cases;
@@ -1712,6 +1713,16 @@ void collect(const std::string& dir, const Campaign& c, const std::vector<int>& 
   });
 }
 
+// Resuming and merging regenerate cases from (seed, index): only the generators' revision that
+// made a record's cases can continue or check it (another revision gives other cases).
+void require_this_revision(const Campaign& c, const std::string& what) {
+  if (c.generator_revision != kGeneratorRevision)
+    throw std::invalid_argument(what + ": its cases were made by generator revision " +
+                                std::to_string(c.generator_revision) + ", this isect generates revision " +
+                                std::to_string(kGeneratorRevision) + " (other cases for the same seed): run the "
+                                "campaign again with this isect, or use the isect that made it");
+}
+
 template <class G> Campaign run_with(const CampaignOptions& opt_in) {
   CampaignOptions opt = opt_in;
   OutputDir out(opt.out_dir, opt.out_mode, "--out");
@@ -1725,6 +1736,7 @@ template <class G> Campaign run_with(const CampaignOptions& opt_in) {
     if (base.cases_requested == 0)
       throw std::invalid_argument("--resume: a --time campaign has no fixed set of cases to complete");
     if (base.shards_done.size() != 1) throw std::invalid_argument("--resume: " + opt.out_dir + " is a merged record");
+    require_this_revision(base, "--resume: " + opt.out_dir);
     // The campaign is the record's: its seed, families, methods, cases, shard and findings mode.
     opt.seed = base.seed;
     opt.families = base.families;
@@ -1834,6 +1846,7 @@ Campaign merge_campaigns(const std::vector<std::string>& dirs, const std::string
   for (const auto& d : dirs) {
     require_complete_dir(d);
     in.push_back(read_campaign_json((fs::path(d) / "campaign.json").string()));
+    require_this_revision(in.back(), "merge: " + d);
   }
   for (const auto& d : dirs)
     if (fs::exists(out_dir) && fs::equivalent(d, out_dir))

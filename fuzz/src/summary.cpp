@@ -189,6 +189,7 @@ void write_campaign_json(const std::string& path, const Campaign& c) {
   j["primitive"] = primitive_name(c.primitive);
   j["seed"] = c.seed;
   j["version"] = c.version;
+  j["generator_revision"] = c.generator_revision;
   j["families"] = c.families;
   j["methods"] = c.methods;
   j["cases_requested"] = c.cases_requested;
@@ -255,6 +256,8 @@ Campaign read_campaign_json(const std::string& path) {
     c.primitive = *p;
     c.seed = j.at("seed").get<std::uint64_t>();
     c.version = j.at("version").get<std::string>();
+    // Records from before the field were all made by revision 1.
+    c.generator_revision = j.value("generator_revision", 1);
     c.families = j.at("families").get<std::vector<std::string>>();
     c.methods = j.at("methods").get<std::vector<std::string>>();
     c.cases_requested = j.at("cases_requested").get<std::uint64_t>();

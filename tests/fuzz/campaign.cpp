@@ -214,6 +214,59 @@ TEST_CASE("fuzz::merge_campaigns: shards merged equal the unsharded run exactly"
   }
 }
 
+TEST_CASE("fuzz: a record names its generator revision, and merge and resume refuse another", "[fuzz]") {
+  const fs::path root = scratch("revision");
+  auto a = small(Primitive::box, root / "a", 3000);
+  a.shards = 2;
+  const Campaign ca = run_campaign(a);
+  REQUIRE(ca.generator_revision == kGeneratorRevision);
+  REQUIRE(read_campaign_json((root / "a" / "campaign.json").string()).generator_revision == kGeneratorRevision);
+  auto b = a;
+  b.out_dir = (root / "b").string();
+  b.shard = 2;
+  run_campaign(b);
+  REQUIRE(merge_campaigns({a.out_dir, b.out_dir}, (root / "ab").string()).generator_revision == kGeneratorRevision);
+  // Shard 2 recorded as another revision's (a record without the field was made by revision 1).
+  const fs::path json = root / "b" / "campaign.json";
+  std::string text = slurp(json);
+  const std::string field = "\"generator_revision\": " + std::to_string(kGeneratorRevision) + ",\n";
+  const std::size_t at = text.find(field);
+  REQUIRE(at != std::string::npos);
+  text.erase(at, field.size());
+  std::ofstream(json, std::ios::binary | std::ios::trunc) << text;
+  REQUIRE(read_campaign_json(json.string()).generator_revision == 1);
+  try {
+    merge_campaigns({a.out_dir, b.out_dir}, (root / "ab2").string());
+    FAIL("merged shards of two generator revisions");
+  } catch (const std::invalid_argument& e) {
+    CHECK_THAT(e.what(), Catch::Contains(b.out_dir) && Catch::Contains("generator revision 1") &&
+                             Catch::Contains("revision " + std::to_string(kGeneratorRevision)));
+  }
+  CHECK(!fs::exists(root / "ab2" / "summary.csv"));
+  // An interrupted record of another revision is not resumed.
+  auto r = small(Primitive::box, root / "r", 3000);
+  r.cases = 2000000;
+  std::atomic<bool> stop{true};  // stops after the first chunks
+  r.stop = &stop;
+  const Campaign cr = run_campaign(r);
+  REQUIRE(cr.interrupted);
+  const fs::path rj = root / "r" / "campaign.json";
+  std::string rt = slurp(rj);
+  const std::size_t ra = rt.find(field);
+  REQUIRE(ra != std::string::npos);
+  rt.replace(ra, field.size(), "\"generator_revision\": 1,\n");
+  std::ofstream(rj, std::ios::binary | std::ios::trunc) << rt;
+  auto again = r;
+  again.stop = nullptr;
+  again.out_mode = OutMode::resume;
+  try {
+    run_campaign(again);
+    FAIL("resumed a record of another generator revision");
+  } catch (const std::invalid_argument& e) {
+    CHECK_THAT(e.what(), Catch::Contains("--resume") && Catch::Contains("generator revision 1"));
+  }
+}
+
 TEST_CASE("fuzz::run_campaign: reruns and thread counts give the same statistics and findings", "[fuzz]") {
   const fs::path root = scratch("rerun");
   auto a = small(Primitive::triangle, root / "a", 5000);

@@ -98,6 +98,7 @@ struct Campaign {
   Primitive primitive = Primitive::triangle;
   std::uint64_t seed = 1;
   std::string version;
+  int generator_revision = 0;         // kGeneratorRevision of the generators that made the cases
   std::vector<std::string> families, methods;
   std::uint64_t cases_requested = 0;  // 0 for a --time campaign
   double time_limit = 0;              // seconds, 0 for a --cases campaign
