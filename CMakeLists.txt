@@ -7,9 +7,9 @@ project(isect VERSION 0.1.0 LANGUAGES CXX
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_compile_options(-ffp-contract=off -fno-fast-math)
 endif()
-# GCC 12's SLP vectorizer (on at -O3) can drop the double->float rounding of a value stored in a
-# float and widened again (tests/fp/narrowing.cpp has the repro). Release builds use -O2 (see
-# CMakePresets.json) and the pass is off for any -O3 build too.
+# GCC 12's SLP vectorizer (on at -O2 since GCC 12, with its very-cheap cost model, and at -O3) can
+# drop the double->float rounding of a value stored in a float and widened again
+# (tests/fp/narrowing.cpp has the repro): the pass is off for every build.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-fno-tree-slp-vectorize)
 endif()

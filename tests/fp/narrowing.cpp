@@ -1,7 +1,7 @@
-// GCC 12.2 at -O3 (its SLP vectorizer) can drop the double->float rounding of a value that is
-// stored in a float and later widened back to double: the "float" then holds the unrounded double.
-// The project builds with -O2 and -fno-tree-slp-vectorize; this test would catch a build that
-// loses either. The shape below is the minimal repro found while writing the box/sphere tests.
+// GCC 12.2's SLP vectorizer (on at -O2 and -O3) can drop the double->float rounding of a value
+// that is stored in a float and later widened back to double: the "float" then holds the
+// unrounded double. The project builds with -fno-tree-slp-vectorize; this test would catch a
+// build that loses it. The shape below is the minimal repro found while writing the box/sphere tests.
 #include <catch2/catch.hpp>
 
 #include <cstdint>
