@@ -71,6 +71,7 @@ template <class T> Ray<double> widen(const Ray<T>& r) {
 vec3<double> W(const vec3<float>& v) { return vec3<double>(v); }
 
 struct Outcome { bool hit; double t; };
+constexpr int kClassCount = int(Class::invalid) + 1;  // oracle::Class's values are 0..kClassCount-1
 
 // Per-ray work a primitive's rows share: a glue's Prep is computed once per case (prepare) and
 // handed to the rows with a prepared twin (prepared_row(m) >= 0), which answer bit for bit as the
@@ -1125,13 +1126,23 @@ template <class G> class Runner {
   Runner(const CampaignOptions& opt, std::vector<int> fams, std::vector<const Method*> methods)
       : opt_(opt), fams_(std::move(fams)), methods_(std::move(methods)) {
     M_ = methods_.size();
-    for (auto* m : methods_) {
-      rows_.push_back(G::prepared_row(*m));
-      contract_.push_back(m->info.contract);
-      lanes_.push_back(G::lanes_f32(*m));
-      lanes64_.push_back(G::lanes_f64(*m));
+    if (M_ > kMaxMethods) throw std::logic_error("a campaign runs at most 32 methods");
+    for (std::size_t mi = 0; mi < M_; ++mi) {
+      const Method& m = *methods_[mi];
+      rows_.push_back(G::prepared_row(m));
+      contract_.push_back(m.info.contract);
+      lanes_.push_back(G::lanes_f32(m));
+      lanes64_.push_back(G::lanes_f64(m));
       any_lanes_ = any_lanes_ || lanes_.back() || lanes64_.back();
+      all_lanes_ = all_lanes_ && lanes_.back() && lanes64_.back();
+      const std::uint64_t slots = std::uint64_t(1) << mi | std::uint64_t(1) << (M_ + mi);  // float, double
+      for (int cls = 0; cls < kClassCount; ++cls)
+        for (bool hit : {false, true}) {
+          const Verdict v = verdict(hit, Class(cls), m.info.contract);
+          if (v != Verdict::right && v != Verdict::either) (hit ? hit_bad_ : miss_bad_)[cls] |= slots;
+        }
     }
+    for (int f : fams_) group_.push_back(is_group_family(G::kP, f));
     ncells_ = fams_.size() * M_ * 2;
     nf_ = first_share(opt_.findings_per_cell);
     ns_ = std::size_t(opt_.findings_per_cell) - nf_;
@@ -1450,85 +1461,145 @@ template <class G> class Runner {
     out.size = std::size_t(p - out.data.get());
   }
 
-  // The answers of the methods with a lanes twin (float, double) for every (case, member) pair of
-  // the batch cs[0..n): the pairs packed eight at a time in order (a group's members beside the
-  // other cases' shapes, so that no lane of a pack idles while a case remains), each twin writing
-  // its answers in place: [mi][pair], case i's member j being pair first[i] + j.
+  // The answers of every method (float, double) for every (case, member) pair of the batch
+  // cs[0..n): from the lanes twins, the pairs packed eight at a time in order (a group's members
+  // beside the other cases' shapes, so that no lane of a pack idles while a case remains), each
+  // twin writing its t in place; from the registry functions for the methods without one. Case
+  // i's member j is pair first[i] + j: t[mi][pair], t64[mi][pair], and hits[pair], the (method,
+  // precision) slots that hit it as one bit set (bit p * M + mi, p = 0 for float), so that a
+  // member's checks start from one word.
   static constexpr std::size_t kSlots = std::size_t(kLanes) * kMaxGroup;
+  static constexpr std::size_t kMaxMethods = 32;  // 2 M slot bits in a word
   struct Lanes {
     int first[kLanes];
-    bool hit[32][kSlots];
-    float t[32][kSlots];
-    bool hit64[32][kSlots];
-    double t64[32][kSlots];
+    std::uint64_t hits[kSlots];
+    float t[kMaxMethods][kSlots];
+    double t64[kMaxMethods][kSlots];
   };
   void answer_lanes(const Case* cs, int n, Lanes& out) const {
-    if (!any_lanes_) return;
-    int q = 0, at = 0;  // pairs in the pack; the pack's first pair
-    Pairs8<typename G::Shape> pairs;  // built once for every method's kernel
-    auto run = [&] {
-      end_pairs(pairs, q);
-      for (std::size_t mi = 0; mi < M_; ++mi) {
-        if (lanes_[mi]) lanes_[mi](pairs, q, &out.hit[mi][at], &out.t[mi][at]);
-        if (lanes64_[mi]) lanes64_[mi](pairs, q, &out.hit64[mi][at], &out.t64[mi][at]);
-      }
-      at += q;
-      q = 0;
-    };
+    int at = 0;
     for (int i = 0; i < n; ++i) {
-      out.first[i] = at + q;
-      for (int j = 0; j < G::count(cs[i]); ++j) {
-        set_pair(pairs, q, cs[i].ray, G::member(cs[i], j));
-        if (++q == kLanes) run();
+      out.first[i] = at;
+      at += G::count(cs[i]);
+    }
+    std::fill_n(out.hits, at, std::uint64_t(0));
+    if (any_lanes_) {
+      int q = 0;
+      at = 0;  // pairs in the pack; the pack's first pair
+      Pairs8<typename G::Shape> pairs;  // built once for every method's kernel
+      auto run = [&] {
+        end_pairs(pairs, q);
+        std::uint64_t h[kLanes] = {};  // the pack's hits, lane by lane
+        auto take = [&h](unsigned m, std::uint64_t bit) {  // a kernel's hit mask into the lanes' words
+          for (int i = 0; i < kLanes; ++i) h[i] |= (std::uint64_t(0) - ((m >> i) & 1u)) & bit;
+        };
+        for (std::size_t mi = 0; mi < M_; ++mi) {
+          unsigned m;
+          if (lanes_[mi]) {
+            lanes_[mi](pairs, q, m, &out.t[mi][at]);
+            take(m, std::uint64_t(1) << mi);
+          }
+          if (lanes64_[mi]) {
+            lanes64_[mi](pairs, q, m, &out.t64[mi][at]);
+            take(m, std::uint64_t(1) << (M_ + mi));
+          }
+        }
+        std::copy_n(h, q, out.hits + at);
+        at += q;
+        q = 0;
+      };
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < G::count(cs[i]); ++j) {
+          set_pair(pairs, q, cs[i].ray, G::member(cs[i], j));
+          if (++q == kLanes) run();
+        }
+      if (q > 0) run();
+    }
+    if (!all_lanes_) {
+      for (int i = 0; i < n; ++i) {
+        const Case& c = cs[i];
+        const Ray<double> r64 = widen(c.ray);
+        const typename G::Prep prep = G::prepare(c, r64);
+        for (int j = 0; j < G::count(c); ++j) {
+          const int ls = out.first[i] + j;
+          const typename G::Shape64 s64 = G::wide(c, j);
+          for (std::size_t mi = 0; mi < M_; ++mi) {
+            if (!lanes_[mi]) {
+              const Outcome o = G::f32(*methods_[mi], rows_[mi], prep, c, j);
+              out.t[mi][ls] = float(o.t);  // a float's t: exact
+              out.hits[ls] |= std::uint64_t(o.hit) << mi;
+            }
+            if (!lanes64_[mi]) {
+              const Outcome o = G::f64(*methods_[mi], rows_[mi], prep, s64, r64);
+              out.t64[mi][ls] = o.t;
+              out.hits[ls] |= std::uint64_t(o.hit) << (M_ + mi);
+            }
+          }
+        }
       }
     }
-    if (q > 0) run();
   }
 
   // One case index k of family index fi (generated into c; case `lane` of the batch's `lanes`):
-  // returns the number of (ray, shape) checks made.
+  // returns the number of (ray, shape) checks made. Member by member, its slots (float methods,
+  // then double ones) from one word of hits: the common outcomes are counted here (a right or
+  // admissible answer with nothing to record but, for an interior hit, a small ULP count that is
+  // no new maximum and no t_error); everything else (any finding, a new maximum, the histogram's
+  // tail) goes to check_rest, in the order of a loop over members and slots.
   int one_case(std::uint64_t k, std::size_t fi, const Case& c, Local& L, const Lanes& lanes, int lane) {
     const int fam = fams_[fi];
     const int n = G::count(c);
-    const bool group = is_group_family(G::kP, fam);
-    const Ray<double> r64 = widen(c.ray);
-    const typename G::Prep prep = G::prepare(c, r64);
+    const bool group = group_[fi];
     const std::size_t cell0 = fi * M_ * 2;
     FamilyTally& ft = L.counts->fams[fi];
-    std::uint32_t hit_mask[64];  // per (method, precision): which members it hit
-    std::fill_n(hit_mask, std::min<std::size_t>(64, M_ * 2), 0u);
-    Class cls[kMaxGroup];
+    Class cls[kMaxGroup];  // for all-findings leak rows
     bool union_hit = false;
+    std::uint64_t hit_any = 0;  // the slots that hit a member
     const TRange range{double(c.ray.tmin), double(c.ray.tmax)};
+    const int first = lanes.first[lane];
     ft.checks += std::uint64_t(n);
     for (int j = 0; j < n; ++j) {
       const Answer a = G::ask(c, j);
       cls[j] = a.cls;
       union_hit = union_hit || a.hit();
       if (a.cls == Class::boundary) ++ft.boundary;
-      const typename G::Shape64 s64 = G::wide(c, j);
-      const std::size_t ls = std::size_t(lanes.first[lane] + j);
-      const Checked x{&c, &a, range, fi, k, fam, group ? j : -1};
-      for (std::size_t mi = 0; mi < M_; ++mi) {  // float answers, then double ones
-        const Outcome o = lanes_[mi] ? Outcome{lanes.hit[mi][ls], double(lanes.t[mi][ls])}
-                                     : G::f32(*methods_[mi], rows_[mi], prep, c, j);
-        const std::size_t slot = mi * 2;
-        if (o.hit && slot < 64) hit_mask[slot] |= 1u << j;
-        check(x, L, slot, cell0 + slot, contract_[mi], o);
+      const int ls = first + j;
+      const std::uint64_t hits = lanes.hits[ls];
+      hit_any |= hits;
+      const std::uint64_t hit_bad = hits & hit_bad_[int(a.cls)];
+      std::uint64_t bad = hit_bad | (~hits & miss_bad_[int(a.cls)]);
+      for (std::uint64_t m = hits & ~hit_bad; m; m &= m - 1) {  // hits of a right or admissible verdict
+        const std::size_t b = std::size_t(std::countr_zero(m));
+        const std::size_t p = b >= M_ ? 1 : 0, mi = b - p * M_;
+        const double t = p == 0 ? double(lanes.t[mi][ls]) : lanes.t64[mi][ls];
+        if (!(t >= range.lo && t <= range.hi && std::isfinite(t))) {
+          bad |= std::uint64_t(1) << b;
+        } else if (a.cls == Class::interior) {
+          const std::uint64_t ulps = ulp_distance(float(t), a.t32);  // a double t rounded to float first
+          Tally& tl = L.counts->cells[cell0 + mi * 2 + p];
+          if (ulps < std::uint64_t(kLowBins) && ulps < tl.max_plus1 && ulps <= opt_.t_error_ulps) {
+            ++tl.n.compared;
+            ++tl.low[ulps];
+          } else {
+            bad |= std::uint64_t(1) << b;
+          }
+        }
       }
-      for (std::size_t mi = 0; mi < M_; ++mi) {
-        const Outcome o = lanes64_[mi] ? Outcome{lanes.hit64[mi][ls], lanes.t64[mi][ls]}
-                                       : G::f64(*methods_[mi], rows_[mi], prep, s64, r64);
-        const std::size_t slot = mi * 2 + 1;
-        if (o.hit && slot < 64) hit_mask[slot] |= 1u << j;
-        check(x, L, slot, cell0 + slot, contract_[mi], o);
+      if (bad == 0) continue;
+      const Checked x{&c, a.cls, a.t32, range, fi, k, fam, group ? j : -1};
+      for (; bad; bad &= bad - 1) {
+        const std::size_t b = std::size_t(std::countr_zero(bad));
+        const std::size_t p = b >= M_ ? 1 : 0, mi = b - p * M_, slot = mi * 2 + p;
+        const Outcome o{((hits >> b) & 1u) != 0, p == 0 ? double(lanes.t[mi][ls]) : lanes.t64[mi][ls]};
+        // the rule `isect report suites` and the fuzz targets use
+        check_rest(x, L, slot, cell0 + slot, verdict(o.hit, a.cls, contract_[mi]), o);
       }
     }
     if (group) {
       const GroupVerdict counted = group_verdict(union_hit, false);
       if (counted.counted) ++ft.groups;  // every method's cell counts the group
       for (std::size_t slot = 0; slot < M_ * 2; ++slot) {
-        const GroupVerdict gv = group_verdict(union_hit, hit_mask[slot] != 0);
+        const GroupVerdict gv = group_verdict(union_hit, ((hit_any >> (slot % 2 * M_ + slot / 2)) & 1u) != 0);
         if (!gv.counted) break;
         if (gv.leak) {
           ++L.counts->cells[cell0 + slot].n.leaks;
@@ -1547,41 +1618,20 @@ template <class G> class Runner {
   struct TRange { double lo, hi; };  // the ray's [tmin, tmax]
   struct Checked {
     const Case* c;
-    const Answer* a;
+    Class cls;  // the oracle's class and t of the member
+    float t32;
     TRange range;
     std::size_t fi;
     std::uint64_t k;
     int fam, member;
   };
 
-  // One method's answer o against the oracle's (x.a), counted into worker cell `cell` (slot
-  // mi * 2 + precision of family x.fi). The common outcomes inline: a right or admissible answer
-  // with nothing to record but, for an interior hit, a small ULP count that is no new maximum and
-  // no t_error. Everything else (any finding, a new maximum, the histogram's tail) in check_rest.
-  void check(const Checked& x, Local& L, std::size_t slot, std::size_t cell, unsigned contract, const Outcome& o) {
-    const Verdict v = verdict(o.hit, x.a->cls, contract);  // the rule `isect report suites` and the fuzz targets use
-    if (v == Verdict::right || v == Verdict::either) {
-      if (!o.hit) return;
-      if (o.t >= x.range.lo && o.t <= x.range.hi && std::isfinite(o.t)) {
-        if (x.a->cls != Class::interior) return;
-        const std::uint64_t ulps = ulp_distance(float(o.t), x.a->t32);  // a double t rounded to float first
-        Tally& tl = L.counts->cells[cell];
-        if (ulps < std::uint64_t(kLowBins) && ulps < tl.max_plus1 && ulps <= opt_.t_error_ulps) {
-          ++tl.n.compared;
-          ++tl.low[ulps];
-          return;
-        }
-      }
-    }
-    check_rest(x, L, slot, cell, v, o);
-  }
-
+  // A check that one_case did not count inline: findings, a new maximum, the histogram's tail.
   [[gnu::noinline]] void check_rest(const Checked& x, Local& L, std::size_t slot, std::size_t cell, Verdict v,
                                     const Outcome& o) {
     Tally& tl = L.counts->cells[cell];
     CellCounters& s = tl.n;
     const Case& c = *x.c;
-    const Answer& a = *x.a;
     const std::size_t fi = x.fi;
     const std::uint64_t k = x.k;
     const int fam = x.fam, member = x.member;
@@ -1590,32 +1640,32 @@ template <class G> class Runner {
     if (o.hit) {
       if (std::isnan(o.t)) {
         ++s.nan_t;
-        emit(L, fi, slot, c, fam, k, member, kNanT, a.cls, true, o.t, 0, f32);
+        emit(L, fi, slot, c, fam, k, member, kNanT, x.cls, true, o.t, 0, f32);
         t_ok = false;
       } else if (!(o.t >= x.range.lo && o.t <= x.range.hi) || !std::isfinite(o.t)) {
         // A hit's t must be finite and inside [tmin, tmax] (types.hpp).
         ++s.out_of_range;
-        emit(L, fi, slot, c, fam, k, member, kOutOfRange, a.cls, true, o.t, 0, f32);
+        emit(L, fi, slot, c, fam, k, member, kOutOfRange, x.cls, true, o.t, 0, f32);
         t_ok = false;
       }
     }
     switch (v) {
       case Verdict::false_miss:
         ++s.false_miss;
-        emit(L, fi, slot, c, fam, k, member, kFalseMiss, a.cls, false, o.t, 0, f32);
+        emit(L, fi, slot, c, fam, k, member, kFalseMiss, x.cls, false, o.t, 0, f32);
         break;
       case Verdict::false_hit:  // a miss hit, or invalid input hit by a kNoNaN method (class `invalid`)
         ++s.false_hit;
-        emit(L, fi, slot, c, fam, k, member, kFalseHit, a.cls, true, o.t, 0, f32);
+        emit(L, fi, slot, c, fam, k, member, kFalseHit, x.cls, true, o.t, 0, f32);
         break;
       case Verdict::boundary_miss:
         ++s.conservative_miss;
         break;
       case Verdict::right:
       case Verdict::either:
-        if (a.cls == Class::interior && o.hit && t_ok) {
+        if (x.cls == Class::interior && o.hit && t_ok) {
           const float t = float(o.t);  // a double t rounded to float first
-          const std::uint64_t ulps = ulp_distance(t, a.t32);
+          const std::uint64_t ulps = ulp_distance(t, x.t32);
           ++s.compared;
           L.counts->add_ulps(cell, ulps);
           if (ulps >= std::uint64_t(kLowBins)) s.bits_sum += bits_fixed(ulps);  // the low bins' at the merge
@@ -1623,13 +1673,13 @@ template <class G> class Runner {
             tl.max_plus1 = ulps + 1;
             if (!opt_.all_findings) {
               Rep r;
-              r.k = k; r.member = std::int8_t(member); r.cls = a.cls; r.hit = true; r.t = o.t; r.ulps = std::uint32_t(ulps);
+              r.k = k; r.member = std::int8_t(member); r.cls = x.cls; r.hit = true; r.t = o.t; r.ulps = std::uint32_t(ulps);
               L.found->at(fi, slot / 2, int(slot % 2)).offer_worst(r);
             }
           }
           if (ulps > opt_.t_error_ulps) {
             ++s.t_error;
-            emit(L, fi, slot, c, fam, k, member, kTError, a.cls, true, o.t, ulps, f32);
+            emit(L, fi, slot, c, fam, k, member, kTError, x.cls, true, o.t, ulps, f32);
           }
         }
         break;
@@ -1647,7 +1697,10 @@ template <class G> class Runner {
   std::vector<unsigned> contract_;     // per method: its contract flags
   std::vector<LanesFn<typename G::Shape>> lanes_;  // per method: its eight-case float twin, or nullptr
   std::vector<LanesFn64<typename G::Shape>> lanes64_;  // per method: its eight-case double twin, or nullptr
-  bool any_lanes_ = false;
+  // Per exact class: the slots (bit p * M + mi) where a hit, a miss, is a finding (verdict()).
+  std::uint64_t hit_bad_[kClassCount] = {}, miss_bad_[kClassCount] = {};
+  std::vector<char> group_;            // per family index: a group family
+  bool any_lanes_ = false, all_lanes_ = true;
   std::size_t M_ = 0, ncells_ = 0, nf_ = 0, ns_ = 0;
   std::uint64_t limit_ = 0;
   std::atomic<std::uint64_t> next_slot_{0}, slots_done_{0};

@@ -15,11 +15,9 @@
 namespace isect::fuzz {
 namespace {
 
-template <class Hits, class T> void answers(const Hits& h, int n, bool* hit, T* t) {
-  for (int i = 0; i < n; ++i) {
-    hit[i] = ((h.mask >> i) & 1u) != 0;
-    t[i] = h.t[i];
-  }
+template <class Hits, class T> void answers(const Hits& h, int n, unsigned& hits, T* t) {
+  hits = h.mask & ((1u << n) - 1u);
+  for (int i = 0; i < n; ++i) t[i] = h.t[i];
 }
 
 template <class Shape> using Shapes8Of =
@@ -46,9 +44,9 @@ template <class Shape> const Packed<Shape>& packed(const Pairs8<Shape>& p) {
 // A LanesFn (T = float) or LanesFn64 (T = double) calling the kernel `K` (K(r, s, p): a Rays8
 // overload, or one of the wrappers below).
 #define ISECT_LANES(Shape, T, K)                                   \
-  [](const Pairs8<Shape>& p, int n, bool* hit, T* t) {             \
+  [](const Pairs8<Shape>& p, int n, unsigned& hits, T* t) {       \
     const Packed<Shape>& q = packed(p);                            \
-    answers(K(q.r, q.s, p), n, hit, t);                            \
+    answers(K(q.r, q.s, p), n, hits, t);                           \
   }
 // A kernel of (Rays8, shapes) as one of (Rays8, shapes, pairs).
 #define ISECT_RS(K) [](const batch8::Rays8& r, const auto& s, const auto&) { return K(r, s); }

@@ -60,10 +60,11 @@ template <class Shape> inline void set_pairs(Pairs8<Shape>& p, const Ray<float>*
 
 // Answers of one float method for n <= 8 different (ray, shape) pairs at once (the (case, member)
 // pairs of a campaign's batch) through the library's eight-pair kernels (Rays8 layout), each bit-identical to its
-// scalar twin, the registry's float method of the same name: hit[i] and t[i]. LanesFn64: the same
-// for the registry's double method on the widened pairs (batch8_double.hpp, batch8_patch.hpp).
-template <class Shape> using LanesFn = void (*)(const Pairs8<Shape>& p, int n, bool* hit, float* t);
-template <class Shape> using LanesFn64 = void (*)(const Pairs8<Shape>& p, int n, bool* hit, double* t);
+// scalar twin, the registry's float method of the same name: bit i of hits (the kernel's mask; the
+// bits from n on are 0) and t[i]. LanesFn64: the same for the registry's double method on the
+// widened pairs (batch8_double.hpp, batch8_patch.hpp).
+template <class Shape> using LanesFn = void (*)(const Pairs8<Shape>& p, int n, unsigned& hits, float* t);
+template <class Shape> using LanesFn64 = void (*)(const Pairs8<Shape>& p, int n, unsigned& hits, double* t);
 
 // The lanes twin of the registry's float method `name` of each primitive, or nullptr.
 LanesFn<Triangle<float>> triangle_lanes_f32(std::string_view name);

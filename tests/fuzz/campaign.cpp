@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstring>
 #include <chrono>
 #include <filesystem>
@@ -17,15 +18,18 @@
 #include <set>
 #include <sstream>
 #include <thread>
+#include <tuple>
 #include <type_traits>
 
 #include "isect/box_slab_rcp.hpp"
 #include "isect/casefile.hpp"
 #include "isect/evaluate.hpp"
+#include "isect/fp.hpp"
 #include "isect/registry.hpp"
 #include "isect/fuzz/campaign.hpp"
 #include "isect/fuzz/generators.hpp"
 #include "isect/oracle.hpp"
+#include "isect/verdict.hpp"
 #include "child_process.hpp"
 #include "../../fuzz/src/lane_twins.hpp"  // the campaign's batch-kernel twins (private to isect_fuzz)
 
@@ -626,18 +630,19 @@ int check_lanes(Primitive p, const Methods& methods, LanesOf lanes_of, ShapeOf s
             shapes[i] = shape_of(c, j);
           }
         }
-        bool hit[8];
+        unsigned hits = ~0u;
         T t[8];
         Pairs8<std::remove_cv_t<std::remove_reference_t<decltype(shape_of(Case{}, 0))>>> pairs;
         set_pairs(pairs, rays, shapes, n);
-        lanes(pairs, n, hit, t);
+        lanes(pairs, n, hits, t);
+        REQUIRE((hits >> n) == 0u);  // only the n pairs' bits
         for (int i = 0; i < n; ++i) {
           const auto h = [&] {
             if constexpr (Double) return m.f64(widen_ray(rays[i]), widen_shape(shapes[i]));
             else return m.f32(rays[i], shapes[i]);
           }();
           INFO(m.info.name << (Double ? " f64 " : " f32 ") << family_names(p)[std::size_t(fam)] << " batch " << b << " lane " << i);
-          REQUIRE(hit[i] == h.hit);
+          REQUIRE(((hits >> i) & 1u) == unsigned(h.hit));
           REQUIRE(std::memcmp(&t[i], &h.t, sizeof(T)) == 0);
         }
       }
@@ -658,4 +663,134 @@ TEST_CASE("fuzz lanes: the batch kernels a campaign uses give the registry metho
                                [](const PatchCase& c, int) { return c.patch; }) == 4);
   CHECK(check_lanes<PatchCase, true>(Primitive::patch, patch_methods(), patch_lanes_f64,
                                      [](const PatchCase& c, int) { return c.patch; }) == 4);
+}
+
+// Every count of a campaign's summary, recounted here one (case, member, method, precision) at a
+// time with the registry's scalar functions, the oracle and oracle::verdict(), as the campaign
+// defines them (fuzz/README.md): the campaign's batched per-case path (lanes twins, hit words,
+// the inline counts and check_rest) must give exactly these numbers, every histogram bin included.
+namespace {
+using ::widen_shape;  // the triangle's and the patch's, above
+Box<double> widen_shape(const Box<float>& b) { return {vec3<double>(b.lo), vec3<double>(b.hi)}; }
+Sphere<double> widen_shape(const Sphere<float>& s) { return {vec3<double>(s.c), double(s.r)}; }
+int members_of(const TriangleCase& c) { return c.count; }
+template <class Case> int members_of(const Case&) { return 1; }
+const Triangle<float>& member_of(const TriangleCase& c, int j) { return c.tri[j]; }
+const Box<float>& member_of(const BoxCase& c, int) { return c.box; }
+const Sphere<float>& member_of(const SphereCase& c, int) { return c.sphere; }
+const Patch<float>& member_of(const PatchCase& c, int) { return c.patch; }
+oracle::Answer exact_of(const Ray<float>& r, const Triangle<float>& s) { return oracle::triangle(r, s, oracle::kT32); }
+oracle::Answer exact_of(const Ray<float>& r, const Box<float>& s) { return oracle::box(r, s, oracle::kT32); }
+oracle::Answer exact_of(const Ray<float>& r, const Sphere<float>& s) { return oracle::sphere(r, s, oracle::kT32); }
+oracle::Answer exact_of(const Ray<float>& r, const Patch<float>& s) { return oracle::patch(r, s, oracle::kT32); }
+
+template <class Case, class Methods>
+void recount(Primitive p, const Methods& methods, const std::vector<std::string>& fams, std::uint64_t seed,
+             std::uint64_t cases, const Campaign& c, std::uint64_t t_error_ulps) {
+  const auto& names = family_names(p);
+  std::map<std::tuple<std::string, int, std::string>, CellStats> want;  // (method, precision, family)
+  for (std::uint64_t k = 0; k < cases; ++k) {
+    const std::string& fam = fams[k % fams.size()];
+    const int f = int(std::find(names.begin(), names.end(), fam) - names.begin());
+    Case cs;
+    generate(f, seed, k, cs);
+    const int n = members_of(cs);
+    oracle::Answer a[kMaxGroup];
+    bool union_hit = false;
+    for (int j = 0; j < n; ++j) {
+      a[j] = exact_of(cs.ray, member_of(cs, j));
+      union_hit = union_hit || a[j].hit();
+    }
+    const Ray<double> r64{vec3<double>(cs.ray.o), vec3<double>(cs.ray.d), double(cs.ray.tmin), double(cs.ray.tmax)};
+    for (const auto& m : methods)
+      for (int prec = 0; prec < 2; ++prec) {
+        CellStats& s = want[{m.info.name, prec, fam}];
+        bool any = false;
+        for (int j = 0; j < n; ++j) {
+          bool hit;
+          double t;
+          if (prec == 0) {
+            const auto h = m.f32(cs.ray, member_of(cs, j));
+            hit = h.hit;
+            t = double(h.t);
+          } else {
+            const auto h = m.f64(r64, widen_shape(member_of(cs, j)));
+            hit = h.hit;
+            t = h.t;
+          }
+          any = any || hit;
+          ++s.cases;
+          if (a[j].cls == oracle::Class::boundary) ++s.boundary;
+          bool t_ok = true;
+          if (hit && std::isnan(t)) {
+            ++s.nan_t;
+            t_ok = false;
+          } else if (hit && !(t >= r64.tmin && t <= r64.tmax && std::isfinite(t))) {
+            ++s.out_of_range;
+            t_ok = false;
+          }
+          switch (oracle::verdict(hit, a[j].cls, m.info.contract)) {
+            case oracle::Verdict::false_miss: ++s.false_miss; break;
+            case oracle::Verdict::false_hit: ++s.false_hit; break;
+            case oracle::Verdict::boundary_miss: ++s.conservative_miss; break;
+            case oracle::Verdict::right:
+            case oracle::Verdict::either:
+              if (a[j].cls == oracle::Class::interior && hit && t_ok) {
+                const std::uint64_t u = ulp_distance(float(t), a[j].t32);
+                ++s.compared;
+                s.hist.add(u);
+                s.bits_sum += std::uint64_t(std::llround(std::log2(1.0 + double(u)) * (1 << kBitsFracBits)));
+                s.ulp_max = std::max(s.ulp_max, u);
+                if (u > t_error_ulps) ++s.t_error;
+              }
+              break;
+          }
+        }
+        if (is_group_family(p, f) && union_hit) {
+          ++s.groups;
+          if (!any) ++s.leaks;
+        }
+      }
+  }
+  std::size_t cells = 0;
+  for (const auto& [key, s] : want) {
+    const auto& [method, prec, fam] = key;
+    const SummaryCell* got = c.find(method, prec == 0 ? "f32" : "f64", fam);
+    REQUIRE(got);
+    INFO(primitive_name(p) << " " << method << (prec == 0 ? " f32 " : " f64 ") << fam);
+    CHECK(got->s.cases == s.cases);
+    CHECK(got->s.false_miss == s.false_miss);
+    CHECK(got->s.false_hit == s.false_hit);
+    CHECK(got->s.boundary == s.boundary);
+    CHECK(got->s.nan_t == s.nan_t);
+    CHECK(got->s.out_of_range == s.out_of_range);
+    CHECK(got->s.leaks == s.leaks);
+    CHECK(got->s.groups == s.groups);
+    CHECK(got->s.t_error == s.t_error);
+    CHECK(got->s.conservative_miss == s.conservative_miss);
+    CHECK(got->s.compared == s.compared);
+    CHECK(got->s.bits_sum == s.bits_sum);
+    CHECK(got->s.ulp_max == s.ulp_max);
+    CHECK(got->s.hist.bins == s.hist.bins);
+    ++cells;
+  }
+  CHECK(cells == c.cells.size());
+}
+}  // namespace
+
+TEST_CASE("fuzz::run_campaign: every count equals a scalar recount by the methods and the oracle", "[fuzz]") {
+  auto run = [](Primitive p, std::uint64_t cases, auto methods, auto tag) {
+    using Case = typename decltype(tag)::type;
+    INFO(primitive_name(p));
+    const fs::path dir = scratch(std::string("recount-") + primitive_name(p));
+    auto o = small(p, dir, cases);
+    o.t_error_ulps = 4;  // low: t_error counts in every family with ULP errors
+    const Campaign c = run_campaign(o);
+    REQUIRE(c.cases == cases);
+    recount<Case>(p, methods, family_names(p), o.seed, cases, c, o.t_error_ulps);
+  };
+  run(Primitive::triangle, 3000, triangle_methods(), std::type_identity<TriangleCase>{});
+  run(Primitive::box, 1500, box_methods(), std::type_identity<BoxCase>{});
+  run(Primitive::sphere, 1500, sphere_methods(), std::type_identity<SphereCase>{});
+  run(Primitive::patch, 1500, patch_methods(), std::type_identity<PatchCase>{});
 }
