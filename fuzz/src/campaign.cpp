@@ -213,6 +213,20 @@ struct PatchGlue {
   }
 };
 
+// The 8x8 bit matrix x (byte r, bit c: row r, column c) transposed: byte c, bit r (three
+// exchange steps of the off-diagonal blocks: 1x1 within 2x2, 2x2 within 4x4, 4x4 within 8x8).
+constexpr std::uint64_t transpose8x8(std::uint64_t x) {
+  std::uint64_t t = (x ^ (x >> 7)) & 0x00AA00AA00AA00AAull;
+  x = x ^ t ^ (t << 7);
+  t = (x ^ (x >> 14)) & 0x0000CCCC0000CCCCull;
+  x = x ^ t ^ (t << 14);
+  t = (x ^ (x >> 28)) & 0x00000000F0F0F0F0ull;
+  return x ^ t ^ (t << 28);
+}
+static_assert(transpose8x8(0x0000000000000002ull) == 0x0000000000000100ull, "row 0 column 1 -> row 1 column 0");
+static_assert(transpose8x8(0x8000000000000000ull) == 0x8000000000000000ull, "the diagonal stays");
+static_assert(transpose8x8(0x0100000000000000ull) == 0x0000000000000080ull, "row 7 column 0 -> row 0 column 7");
+
 // ---- findings: kinds, rows, selections ---------------------------------------------------------
 enum Kind : std::uint8_t { kFalseMiss, kFalseHit, kNanT, kOutOfRange, kTError, kLeak, kKinds, kWorstT = kKinds };
 const char* const kKindNames[] = {"false_miss", "false_hit", "nan_t", "out_of_range", "t_error", "leak", "worst_t"};
@@ -1490,19 +1504,27 @@ template <class G> class Runner {
       auto run = [&] {
         end_pairs(pairs, q);
         std::uint64_t h[kLanes] = {};  // the pack's hits, lane by lane
-        auto take = [&h](unsigned m, std::uint64_t bit) {  // a kernel's hit mask into the lanes' words
-          for (int i = 0; i < kLanes; ++i) h[i] |= (std::uint64_t(0) - ((m >> i) & 1u)) & bit;
+        // The kernels' hit masks of eight methods (byte r: method 8 g + r, bit i: lane i),
+        // transposed (byte i: lane i), into the lanes' words at bit `at0` + 8 g.
+        auto take = [&h](std::uint64_t rows, std::size_t at0) {
+          const std::uint64_t cols = transpose8x8(rows);
+          for (int i = 0; i < kLanes; ++i) h[i] |= (cols >> (8 * i) & 0xffu) << at0;
         };
-        for (std::size_t mi = 0; mi < M_; ++mi) {
-          unsigned m;
-          if (lanes_[mi]) {
-            lanes_[mi](pairs, q, m, &out.t[mi][at]);
-            take(m, std::uint64_t(1) << mi);
+        for (std::size_t g = 0; g < M_; g += 8) {
+          std::uint64_t rows32 = 0, rows64 = 0;
+          for (std::size_t mi = g; mi < std::min(M_, g + 8); ++mi) {
+            unsigned m;
+            if (lanes_[mi]) {
+              lanes_[mi](pairs, q, m, &out.t[mi][at]);
+              rows32 |= std::uint64_t(m) << (8 * (mi - g));
+            }
+            if (lanes64_[mi]) {
+              lanes64_[mi](pairs, q, m, &out.t64[mi][at]);
+              rows64 |= std::uint64_t(m) << (8 * (mi - g));
+            }
           }
-          if (lanes64_[mi]) {
-            lanes64_[mi](pairs, q, m, &out.t64[mi][at]);
-            take(m, std::uint64_t(1) << (M_ + mi));
-          }
+          take(rows32, g);
+          take(rows64, M_ + g);
         }
         std::copy_n(h, q, out.hits + at);
         at += q;
