@@ -340,8 +340,8 @@ ISECT_BATCH8_KERNEL unsigned moller_trumbore_fma(const Rays8& r, const Triangles
   return moller_trumbore_kernel<B, true>(EightRays<B>{r}, s, out);
 }
 
-// The lanes `sl` of a triangle pack answered by the twin itself (watertight's exact fallback, the
-// accurate rungs' double-word t), out of line: inlined, this code shared registers with the
+// The lanes `sl` of a triangle pack answered by the twin itself (the accurate rungs' double-word
+// t), out of line: inlined, this code shared registers with the
 // one-ray kernel's loop, which took ~2.0 ns per pair with it inline and ~1.5 without (a scratch
 // A/B); the 8-ray kernel timed the same.
 // Lanes with invalid input (NaN/Inf, a zero direction, an empty range: the twin's first test) are
@@ -349,7 +349,7 @@ ISECT_BATCH8_KERNEL unsigned moller_trumbore_fma(const Rays8& r, const Triangles
 // `bits` family) do not each cost a scalar call. rays: the one ray of a OneRay pack, or null for
 // the rays of r8.
 using TriangleTwin = TriangleHit<float> (*)(const Ray<float>&, const Triangle<float>&);
-template <class B, TriangleTwin Twin = &isect::triangle::watertight<float>>
+template <class B, TriangleTwin Twin>
 #if defined(__GNUC__)
 __attribute__((noinline, cold))
 #endif
@@ -373,7 +373,7 @@ template <class F> struct WtSheared8 { F x, y, z; };
 // Both watertight kernels from the sheared vertices on: the twin's edge functions, sign test,
 // det, T', reciprocal, t, u, v and range test. `probe(det, t)` is the value whose finiteness
 // decides, with g > 0, that the float path's answer is the twin's; the other lanes that are not
-// mixed go to the twin (their `sl` bits). Returns the hit mask.
+// mixed go to the exact lanes (their `sl` bits: watertight_exact). Returns the hit mask.
 template <class B, class Probe>
 ISECT_BATCH8_KERNEL unsigned watertight_tail(const WtSheared8<typename B::F>& A, const WtSheared8<typename B::F>& Bv,
                                              const WtSheared8<typename B::F>& C, typename B::F sz,
@@ -396,32 +396,21 @@ ISECT_BATCH8_KERNEL unsigned watertight_tail(const WtSheared8<typename B::F>& A,
   B::store(out.t, keep(hit, t));
   B::store(out.u, keep(hit, V * inv));
   B::store(out.v, keep(hit, W * inv));
-  sl = ~bits(mixed | fast) & 0xffu;  // the twin for these: its exact fallback
+  sl = ~bits(mixed | fast) & 0xffu;  // watertight_exact for these: the twin's exact fallback
   return bits(hit);
 }
 
-// Twin: triangle::watertight<float> (triangle_watertight.hpp), operation for operation on the
-// twin's float path: the axis choice is per lane (kz from two compares; kx, ky and kz select
-// with 1, 1 and 2 blends), the shear, the edge functions, the min/max sign test, det, T', the
-// reciprocal and t, u, v are the twin's. A lane the twin would send to its exact fallback (an edge
-// function exactly 0, or det or t not finite) is answered by the twin itself; the kernel's test
-// for those lanes (below) is stricter than the twin's, never looser.
-// Input checks: the twin tests its 17 inputs first. Here a non-finite vertex or origin makes that
-// vertex's sheared x or y non-finite, hence two edge functions +-inf or NaN: mixed signs (a miss,
-// as in the twin) or a non-finite det (the twin's answer: a miss). A zero, NaN or subnormal
-// direction makes Sx or Sy NaN or inf, with the same outcome. Only an infinite direction (Sz = 0,
-// then t = 0) and a non-finite tmin (-inf passes t >= tmin) need a test: such lanes go to the
-// twin (which misses); a NaN tmax and tmin > tmax fail the range test.
-template <class B>
-ISECT_BATCH8_KERNEL unsigned watertight(const Rays8& r, const Triangles8& s, TriangleHits8& out) {
+// The twin's axes, shear constants and sheared vertices of eight (ray, triangle) pairs, per lane
+// (kz from two compares; kx, ky and kz select with 1, 1 and 2 blends); dkz = d[kz].
+template <class F> struct WtPack8 { WtSheared8<F> a, b, c; F sz, dkz; };
+template <class B> ISECT_BATCH8_KERNEL WtPack8<typename B::F> wt_shear8(const Rays8& r, const Triangles8& s) {
   using F = typename B::F;
   using M = typename B::M;
   const F dx = B::load(r.dx), dy = B::load(r.dy), dz = B::load(r.dz);
-  const F tmin = B::load(r.tmin), tmax = B::load(r.tmax);
   const F adx = abs(dx), ady = abs(dy), adz = abs(dz);
   // The twin's kz (largest |d_k|, first on ties), from two compares: kz = 2 where
   // max(|dy|, |dx|) < |dz| (vmaxps(|dy|, |dx|) is |dx| on a tie), else 0 where |dx| >= |dy|, else
-  // 1. (A NaN direction may pick another kz than the twin; its lanes end as NaN, see above.)
+  // 1. (A NaN direction may pick another kz than the twin; its lanes end as NaN, see watertight.)
   const M xy = adx >= ady;
   const M k2 = max(ady, adx) < adz;  // kz = 2: kx = 0, ky = 1
   const M k0 = andnot(k2, xy);       // kz = 0: kx = 1, ky = 2; else kz = 1: kx = 0, ky = 2
@@ -438,17 +427,111 @@ ISECT_BATCH8_KERNEL unsigned watertight(const Rays8& r, const Triangles8& s, Tri
     const F qz = cz(X, Y, Z);
     return WtSheared8<F>{cx(X, Y) - sx * qz, cy(Y, Z) - sy * qz, qz};
   };
+  return {shear(s.ax, s.ay, s.az), shear(s.bx, s.by, s.bz), shear(s.cx, s.cy, s.cz), sz, dkz};
+}
+
+// The lanes `sl` of a watertight pack that the float path did not decide (an edge function
+// exactly 0 or NaN, det or t not finite, or a probe sum that overflowed), answered in vector form
+// with the twin's operations: where the twin's float path stands (g > 0, det and t finite), its
+// t, u, v and range test; elsewhere the twin's exact fallback (wt_fallback, float input): a miss
+// unless all nine sheared coordinates are finite, then U, V, W in double from the float sheared
+// coordinates (exact products, one rounding each), the sign test, det, T', 1/det, t, u and v in
+// double (wt_finish) and t, u, v rounded to float, a miss where det is 0 or not finite, or t or
+// its float not finite or out of [tmin, tmax]. Every operation is the twin's, in its order, so
+// the lanes are bit-identical to it (a miss has zeros, as the twin's {}). The pack p is the
+// caller's shear recomputed (the same operations: the same values), so that the usual path does
+// not keep it live across this call.
+template <class B>
+ISECT_BATCH8_KERNEL unsigned watertight_exact(const WtPack8<typename B::F>& p, typename B::F tmin, typename B::F tmax,
+                                              unsigned sl, unsigned mask, TriangleHits8& out) {
+  using F = typename B::F;
+  using M = typename B::M;
+  using D = typename B::D;
+  using MD = typename B::MD;
+  const WtSheared8<F>& A = p.a;
+  const WtSheared8<F>& Bv = p.b;
+  const WtSheared8<F>& C = p.c;
+  const F zero = B::splat(0.0f);
+  // The twin's float path (watertight_tail's operations).
+  const F U = C.x * Bv.y - C.y * Bv.x;
+  const F V = A.x * C.y - A.y * C.x;
+  const F W = Bv.x * A.y - Bv.y * A.x;
+  const F g = max(min(min(U, V), W), -max(max(U, V), W));
+  const F det = (U + V) + W;
+  const F tn = (U * A.z + V * Bv.z) + W * C.z;
+  const F inv = B::splat(1.0f) / det;
+  const F t = tn * (p.sz * inv);
+  const M float_path = (g > zero) & finite(det) & finite(t);
+  const M float_hit = float_path & (t >= tmin) & (t <= tmax);
+  // The exact fallback.
+  const M sheared_ok = finite(A.x) & finite(A.y) & finite(A.z) & finite(Bv.x) & finite(Bv.y) & finite(Bv.z) &
+                       finite(C.x) & finite(C.y) & finite(C.z);
+  const D ax = to_double(A.x), ay = to_double(A.y), bx = to_double(Bv.x), by = to_double(Bv.y);
+  const D cx = to_double(C.x), cy = to_double(C.y);
+  const D Ud = cx * by - cy * bx;
+  const D Vd = ax * cy - ay * cx;
+  const D Wd = bx * ay - by * ax;
+  const D zd = B::splatd(0.0);
+  const MD mixed = ((Ud < zd) | (Vd < zd) | (Wd < zd)) & ((Ud > zd) | (Vd > zd) | (Wd > zd));
+  const D detd = (Ud + Vd) + Wd;
+  const D tnd = (Ud * to_double(A.z) + Vd * to_double(Bv.z)) + Wd * to_double(C.z);
+  const D invd = B::splatd(1.0) / detd;
+  const D td = tnd * (to_double(p.sz) * invd);
+  const MD exact_d = andnot(mixed, (detd != zd) & finite(detd) & finite(td));
+  const F tt = to_float(td);
+  const M exact_hit = andnot(float_path, sheared_ok & to_float(exact_d) & finite(tt) & (tt >= tmin) & (tt <= tmax));
+  const F ue = to_float(Vd * invd), ve = to_float(Wd * invd);
+  const M hit = float_hit | exact_hit;
+  const M lanes = B::from_bits(sl);
+  // select(m, a, b) is b where m: the float path's or the fallback's values where they hit, zeros
+  // where they miss, in the lanes sl only.
+  B::store(out.t, select(lanes, B::load(out.t), keep(hit, select(float_path, tt, t))));
+  B::store(out.u, select(lanes, B::load(out.u), keep(hit, select(float_path, ue, V * inv))));
+  B::store(out.v, select(lanes, B::load(out.v), keep(hit, select(float_path, ve, W * inv))));
+  return (mask & ~sl) | (bits(hit) & sl);
+}
+
+// Out of line (see triangle_twin_lanes): the lanes with invalid input (the twin's first test) are
+// a miss already and dropped; the shear is recomputed for the rest.
+template <class B>
+#if defined(__GNUC__)
+__attribute__((noinline, cold))
+#endif
+unsigned watertight_exact_lanes(const Rays8& r, const Triangles8& s, unsigned sl, unsigned mask, TriangleHits8& out) {
+  const auto tri_ok = all_finite<B>(B::load(s.ax), B::load(s.ay), B::load(s.az), B::load(s.bx), B::load(s.by),
+                                    B::load(s.bz), B::load(s.cx), B::load(s.cy), B::load(s.cz));
+  sl &= bits(valid_rays<B>(r) & tri_ok);
+  if (!sl) return mask;
+  return watertight_exact<B>(wt_shear8<B>(r, s), B::load(r.tmin), B::load(r.tmax), sl, mask, out);
+}
+
+// Twin: triangle::watertight<float> (triangle_watertight.hpp), operation for operation on the
+// twin's float path: the axis choice is per lane (wt_shear8), the shear, the edge functions, the
+// min/max sign test, det, T', the reciprocal and t, u, v are the twin's. A lane the twin would
+// send to its exact fallback (an edge function exactly 0, or det or t not finite) is answered by
+// the twin's exact path in vector form (watertight_exact); the kernel's test for those lanes
+// (below) is stricter than the twin's, never looser.
+// Input checks: the twin tests its 17 inputs first. Here a non-finite vertex or origin makes that
+// vertex's sheared x or y non-finite, hence two edge functions +-inf or NaN: mixed signs (a miss,
+// as in the twin) or a non-finite det (the twin's answer: a miss). A zero, NaN or subnormal
+// direction makes Sx or Sy NaN or inf, with the same outcome. Only an infinite direction (Sz = 0,
+// then t = 0) and a non-finite tmin (-inf passes t >= tmin) need a test: such lanes go to the
+// exact lanes' validity test (a miss); a NaN tmax and tmin > tmax fail the range test.
+template <class B>
+ISECT_BATCH8_KERNEL unsigned watertight(const Rays8& r, const Triangles8& s, TriangleHits8& out) {
+  using F = typename B::F;
+  const F tmin = B::load(r.tmin), tmax = B::load(r.tmax);
+  const WtPack8<F> p = wt_shear8<B>(r, s);
   // g > 0 (not mixed, no 0), det, t and also d[kz] and tmin finite (an infinite direction has
   // d[kz] = +-inf, then Sz = 0 and t = 0; tmin = -inf would pass t >= tmin). A finite sum is the
-  // four finite values; an overflowing sum of finite ones only sends the lane to the twin. The
-  // ray's two are summed apart, off the critical path (one addition after t instead of three).
-  const F ray_terms = dkz + tmin;
+  // four finite values; an overflowing sum of finite ones only sends the lane to the exact lanes.
+  // The ray's two are summed apart, off the critical path (one addition after t instead of three).
+  const F ray_terms = p.dkz + tmin;
   unsigned sl = 0;
-  unsigned mask = watertight_tail<B>(
-      shear(s.ax, s.ay, s.az), shear(s.bx, s.by, s.bz), shear(s.cx, s.cy, s.cz), sz, tmin, tmax,
-      [ray_terms](F det, F t) { return (det + t) + ray_terms; }, out, sl);
-  // Invalid input is a miss already (never fast); the twin for the rest.
-  if (sl) mask = triangle_twin_lanes<B>(nullptr, &r, s, sl, mask, out);
+  unsigned mask = watertight_tail<B>(p.a, p.b, p.c, p.sz, tmin, tmax,
+                                     [ray_terms](F det, F t) { return (det + t) + ray_terms; }, out, sl);
+  // Invalid input is a miss already (never fast); the exact lanes for the rest.
+  if (sl) mask = watertight_exact_lanes<B>(r, s, sl, mask, out);
   return out.mask = mask;
 }
 
@@ -474,6 +557,33 @@ ISECT_BATCH8_KERNEL unsigned moller_trumbore_fma_1ray(const OneRay& r, const Tri
   return moller_trumbore_1ray_kernel<B, true>(r, s, out);
 }
 
+// The sheared vertices of one ray's eight pairs (WatertightOneRay: the twin's wt_shear, its axes
+// a choice of component arrays, its constants broadcast).
+template <class B>
+ISECT_BATCH8_KERNEL WtPack8<typename B::F> wt_shear1(const WatertightOneRay& r, const Triangles8& s) {
+  using F = typename B::F;
+  const F sx = B::splat(r.sx), sy = B::splat(r.sy);
+  const F ox = B::splat(r.ox), oy = B::splat(r.oy), oz = B::splat(r.oz);
+  auto shear = [&](const float* px) {  // the twin's wt_shear
+    const F qz = B::load(component_array(px, r.bz)) - oz;
+    return WtSheared8<F>{(B::load(component_array(px, r.bx)) - ox) - sx * qz,
+                         (B::load(component_array(px, r.by)) - oy) - sy * qz, qz};
+  };
+  return {shear(s.ax), shear(s.bx), shear(s.cx), B::splat(r.sz), B::splat(0.0f)};
+}
+// watertight_exact_lanes for a valid OneRay (its triangles' validity tested here).
+template <class B>
+#if defined(__GNUC__)
+__attribute__((noinline, cold))
+#endif
+unsigned watertight_exact_lanes1(const WatertightOneRay& r, const Triangles8& s, unsigned sl, unsigned mask,
+                                 TriangleHits8& out) {
+  sl &= bits(all_finite<B>(B::load(s.ax), B::load(s.ay), B::load(s.az), B::load(s.bx), B::load(s.by),
+                           B::load(s.bz), B::load(s.cx), B::load(s.cy), B::load(s.cz)));
+  if (!sl) return mask;
+  return watertight_exact<B>(wt_shear1<B>(r, s), B::splat(r.ray.tmin), B::splat(r.ray.tmax), sl, mask, out);
+}
+
 // One ray against eight triangles (WatertightOneRay): the 8-ray watertight kernel without its
 // per-lane axis choice. The axes are the ray's, so the permutation is a choice of component
 // arrays (no blends), and Sx, Sy, Sz and the permuted origin are the twin's values, broadcast.
@@ -486,17 +596,11 @@ ISECT_BATCH8_KERNEL unsigned watertight_1ray(const WatertightOneRay& r, const Tr
     B::store(out.t, zero); B::store(out.u, zero); B::store(out.v, zero);
     return out.mask = 0;
   }
-  const F sx = B::splat(r.sx), sy = B::splat(r.sy);
-  const F ox = B::splat(r.ox), oy = B::splat(r.oy), oz = B::splat(r.oz);
-  auto shear = [&](const float* px) {  // the twin's wt_shear
-    const F qz = B::load(component_array(px, r.bz)) - oz;
-    return WtSheared8<F>{(B::load(component_array(px, r.bx)) - ox) - sx * qz,
-                         (B::load(component_array(px, r.by)) - oy) - sy * qz, qz};
-  };
+  const WtPack8<F> p = wt_shear1<B>(r, s);
   unsigned sl = 0;
-  unsigned mask = watertight_tail<B>(shear(s.ax), shear(s.bx), shear(s.cx), B::splat(r.sz), B::splat(r.ray.tmin),
-                                     B::splat(r.ray.tmax), [](F det, F t) { return det + t; }, out, sl);
-  if (sl) mask = triangle_twin_lanes<B>(&r.ray, nullptr, s, sl, mask, out);
+  unsigned mask = watertight_tail<B>(p.a, p.b, p.c, p.sz, B::splat(r.ray.tmin), B::splat(r.ray.tmax),
+                                     [](F det, F t) { return det + t; }, out, sl);
+  if (sl) mask = watertight_exact_lanes1<B>(r, s, sl, mask, out);
   return out.mask = mask;
 }
 
