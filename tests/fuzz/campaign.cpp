@@ -758,19 +758,17 @@ void recount(Primitive p, const Methods& methods, const std::vector<std::string>
     const SummaryCell* got = c.find(method, prec == 0 ? "f32" : "f64", fam);
     REQUIRE(got);
     INFO(primitive_name(p) << " " << method << (prec == 0 ? " f32 " : " f64 ") << fam);
-    CHECK(got->s.cases == s.cases);
-    CHECK(got->s.false_miss == s.false_miss);
-    CHECK(got->s.false_hit == s.false_hit);
-    CHECK(got->s.boundary == s.boundary);
-    CHECK(got->s.nan_t == s.nan_t);
-    CHECK(got->s.out_of_range == s.out_of_range);
-    CHECK(got->s.leaks == s.leaks);
-    CHECK(got->s.groups == s.groups);
-    CHECK(got->s.t_error == s.t_error);
-    CHECK(got->s.conservative_miss == s.conservative_miss);
-    CHECK(got->s.compared == s.compared);
-    CHECK(got->s.bits_sum == s.bits_sum);
-    CHECK(got->s.ulp_max == s.ulp_max);
+    using C = CellCounters;
+    const std::pair<const char*, std::uint64_t C::*> counters[] = {
+        {"cases", &C::cases}, {"false_miss", &C::false_miss}, {"false_hit", &C::false_hit},
+        {"boundary", &C::boundary}, {"nan_t", &C::nan_t}, {"out_of_range", &C::out_of_range},
+        {"leaks", &C::leaks}, {"groups", &C::groups}, {"t_error", &C::t_error},
+        {"conservative_miss", &C::conservative_miss}, {"compared", &C::compared}, {"bits_sum", &C::bits_sum},
+        {"ulp_max", &C::ulp_max}};
+    for (const auto& [name, field] : counters) {
+      INFO(name);
+      CHECK(got->s.*field == s.*field);
+    }
     CHECK(got->s.hist.bins == s.hist.bins);
     ++cells;
   }
