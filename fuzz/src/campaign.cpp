@@ -38,6 +38,7 @@
 #include <type_traits>
 
 #include "lane_twins.hpp"
+#include "selection.hpp"
 #include "isect/box_slab_rcp.hpp"
 #include "isect/casefile.hpp"
 #include "isect/files.hpp"
@@ -54,6 +55,9 @@
 #endif
 
 namespace isect::fuzz {
+
+std::atomic<bool> shares_busy{false};
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -221,140 +225,6 @@ int kind_of(std::string_view name) {
     if (name == kKindNames[i]) return i;
   return -1;
 }
-
-// One representative: a case (and group member, -1 for a whole leak group) with what the method
-// answered; 24 bytes (the representatives are most of a campaign's memory). Its sample priority is
-// a hash of (seed, cell, kind, case, member), computed when needed (PrioKey), not stored.
-struct Rep {
-  std::uint64_t k = 0;
-  double t = 0;
-  std::uint32_t ulps = 0;  // a float32 ULP distance: below 2^32
-  std::int8_t member = -1;
-  Class cls = Class::miss;
-  bool hit = false;
-};
-static_assert(sizeof(Rep) == 24, "a compact record");
-inline bool key_less(const Rep& a, const Rep& b) { return a.k != b.k ? a.k < b.k : a.member < b.member; }
-
-struct PrioKey {  // the sample's hash of one (seed, cell, kind)
-  std::uint64_t seed = 0, cell = 0;
-  static std::uint64_t inner(const Rep& r) { return splitmix64(r.k * 64 + std::uint64_t(r.member + 1)); }  // the case's part
-  std::uint64_t of_inner(std::uint64_t h) const { return splitmix64(seed ^ splitmix64(cell ^ h)); }
-  std::uint64_t of(const Rep& r) const { return of_inner(inner(r)); }
-};
-
-// A selection's bounds (see Selection): bounds only tighten as a selection is offered more, so an
-// offer outside the bounds a selection had at some time can never be selected in it.
-struct SelectionBounds {
-  Rep first, sample;
-  std::uint64_t sample_prio = 0;
-  bool has_first = false, has_sample = false;
-  bool first_open(const Rep& r) const { return !(has_first && key_less(first, r)); }  // could be among the first nf
-  bool sample_open(const Rep& r, std::uint64_t prio) const {  // could be among the sample (prio its priority)
-    return !has_sample || prio < sample_prio || (prio == sample_prio && key_less(r, sample));
-  }
-};
-
-// The first `nf` representatives by case index, and the `ns` smallest priorities (ties by case)
-// among the rest. Offering the same set in any order (threads, shards, files read back) gives the
-// same selection once finalize()d. Each part is a buffer with a bound: once a part has held its
-// quota, the quota's largest key (priority) is a bound that every later member must beat, so
-// nearly every offer is one comparison; the buffer takes up to a quarter again the quota
-// before it is cut back to the quota (nth_element), so insertions cost O(1) amortized and touch
-// memory in order (a heap's sift touched ~10 scattered cache lines per replacement).
-struct Selection {
-  std::vector<Rep> first;   // unordered; the nf smallest keys once finalized
-  std::vector<Rep> sample;  // unordered; the ns smallest priorities once finalized
-  std::vector<std::uint64_t> sample_prio;  // sample[i]'s priority (a cut ranks them all)
-  Rep first_bound;          // valid when has_first_bound: no key above it is among the first nf
-  std::uint64_t sample_bound_prio = 0;
-  Rep sample_bound;
-  bool has_first_bound = false, has_sample_bound = false;
-
-  static std::size_t slack(std::size_t n) { return n / 4 + 1; }
-  template <class V> static void push(V& v, const typename V::value_type& r, std::size_t most) {
-    if (v.size() == v.capacity())  // the first reservation up to the bound, then doubling: no trail of outgrown buffers
-      v.reserve(std::min(most, v.capacity() == 0 ? std::size_t(1) << 16 : 2 * v.capacity()));
-    v.push_back(r);
-  }
-  SelectionBounds bounds() const { return {first_bound, sample_bound, sample_bound_prio, has_first_bound, has_sample_bound}; }
-
-  void offer(const Rep& r, std::size_t nf, std::size_t ns, const PrioKey& pk) {
-    if (nf > 0 && bounds().first_open(r)) {
-      push(first, r, nf + slack(nf));
-      if (!has_first_bound && first.size() == nf) {
-        first_bound = *std::max_element(first.begin(), first.end(), key_less);
-        has_first_bound = true;
-      } else if (first.size() >= nf + slack(nf)) {
-        cut_first(nf, ns, pk);
-      }
-      return;
-    }
-    offer_sample(r, pk.of(r), ns);
-  }
-  void offer_sample(const Rep& r, std::uint64_t prio, std::size_t ns) {
-    if (ns == 0 || !bounds().sample_open(r, prio)) return;
-    push(sample, r, ns + slack(ns));
-    push(sample_prio, prio, ns + slack(ns));
-    if (!has_sample_bound && sample.size() == ns) {
-      set_sample_bound();
-    } else if (sample.size() >= ns + slack(ns)) {
-      cut_sample(ns);
-    }
-  }
-  void finalize(std::size_t nf, std::size_t ns, const PrioKey& pk) {
-    if (first.size() > nf) cut_first(nf, ns, pk);
-    if (sample.size() > ns) cut_sample(ns);
-  }
-  std::size_t size() const { return first.size() + sample.size(); }
-
- private:
-  void cut_first(std::size_t nf, std::size_t ns, const PrioKey& pk) {
-    std::nth_element(first.begin(), first.begin() + std::ptrdiff_t(nf - 1), first.end(), key_less);
-    first_bound = first[nf - 1];
-    has_first_bound = true;
-    std::vector<Rep> out(first.begin() + std::ptrdiff_t(nf), first.end());
-    first.resize(nf);
-    for (const Rep& e : out) offer_sample(e, pk.of(e), ns);
-  }
-  struct Ranked { std::uint64_t prio; std::uint32_t i; };
-  std::vector<Ranked>& ranked() const {  // the thread's scratch, reused
-    static thread_local std::vector<Ranked> v;
-    v.resize(sample.size());
-    for (std::size_t i = 0; i < sample.size(); ++i) v[i] = {sample_prio[i], std::uint32_t(i)};
-    return v;
-  }
-  bool ranked_less(const Ranked& a, const Ranked& b) const {
-    return a.prio != b.prio ? a.prio < b.prio : key_less(sample[a.i], sample[b.i]);
-  }
-  void set_sample_bound() {
-    const auto& v = ranked();
-    const Ranked m = *std::max_element(v.begin(), v.end(), [&](const Ranked& a, const Ranked& b) { return ranked_less(a, b); });
-    sample_bound_prio = m.prio;
-    sample_bound = sample[m.i];
-    has_sample_bound = true;
-  }
-  void cut_sample(std::size_t ns) {
-    auto& v = ranked();
-    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(ns - 1), v.end(),
-                     [&](const Ranked& a, const Ranked& b) { return ranked_less(a, b); });
-    sample_bound_prio = v[ns - 1].prio;
-    sample_bound = sample[v[ns - 1].i];
-    has_sample_bound = true;
-    // In place (no new buffer per cut): the kept ones marked, then moved down in order.
-    static thread_local std::vector<char> keep;
-    keep.assign(sample.size(), 0);
-    for (std::size_t i = 0; i < ns; ++i) keep[v[i].i] = 1;
-    std::size_t j = 0;
-    for (std::size_t i = 0; i < sample.size(); ++i)
-      if (keep[i]) {
-        sample_prio[j] = sample_prio[i];
-        sample[j++] = sample[i];
-      }
-    sample.resize(ns);
-    sample_prio.resize(ns);
-  }
-};
 
 std::size_t first_share(std::uint64_t per_cell) { return std::size_t((per_cell + 1) / 2); }
 
@@ -541,7 +411,7 @@ struct FindingsSet {
   CellFindings& at(std::size_t fi, std::size_t mi, int p) { return cells[(fi * M + mi) * 2 + std::size_t(p)]; }
   // A worker's offer to selection sel (of priority key pk).
   void offer_pending(const Rep& r, std::size_t sel, std::size_t nf, std::size_t ns, const PrioKey& pk) {
-    if (bounds.empty()) bounds.resize(cells.size() * kKinds);
+    if (bounds.empty()) [[unlikely]] open_bounds();
     const SelectionBounds& b = bounds[sel];
     if (nf > 0 && b.first_open(r)) {
       pending.push_back({r, 0, std::uint32_t(sel), true});
@@ -556,6 +426,7 @@ struct FindingsSet {
     const std::uint64_t prio = pk.of_inner(inner_h);
     if (b.sample_open(r, prio)) pending.push_back({r, prio, std::uint32_t(sel), false});
   }
+  [[gnu::noinline]] void open_bounds() { bounds.resize(cells.size() * kKinds); }  // a worker's first offer
 };
 
 struct Priority {  // the sample's hash: (seed, cell, kind, case, member)
@@ -569,8 +440,9 @@ struct Priority {  // the sample's hash: (seed, cell, kind, case, member)
           for (int k = 0; k < kKinds; ++k) cell.push_back(hash_text(f + "/" + m + "/" + p + "/" + kKindNames[k]));
   }
   PrioKey key(std::size_t fi, std::size_t mi, int p, int kind) const {
-    return {seed, cell[((fi * M + mi) * 2 + std::size_t(p)) * kKinds + std::size_t(kind)]};
+    return key(((fi * M + mi) * 2 + std::size_t(p)) * kKinds + std::size_t(kind));
   }
+  PrioKey key(std::size_t sel) const { return {seed, cell[sel]}; }  // sel = cell * kKinds + kind
 };
 
 // Cuts every selection of the set to its quota and sorts its parts by case and member (before
@@ -583,7 +455,7 @@ void finalize_cell(FindingsSet& set, std::size_t i, std::size_t nf, std::size_t 
     s.finalize(nf, ns, prio.key(fi, mi, int(i % 2), kind));
     std::sort(s.first.begin(), s.first.end(), key_less);
     std::sort(s.sample.begin(), s.sample.end(), key_less);  // sample_prio no longer matches: written, not offered
-    std::vector<std::uint64_t>().swap(s.sample_prio);
+    decltype(s.sample_prio)().swap(s.sample_prio);
   }
 }
 void finalize(FindingsSet& set, std::uint64_t per_cell, const Priority& prio) {
@@ -618,7 +490,7 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
       for (std::size_t fi = 0; fi < c.families.size(); ++fi) {
         CellFindings& cf = fs_.cells[(fi * fs_.M + mi) * 2 + std::size_t(p)];
         for (int kind = 0; kind < kKinds; ++kind)
-          for (std::vector<Rep>* v : {&cf.kinds[kind].first, &cf.kinds[kind].sample}) {
+          for (RepVec* v : {&cf.kinds[kind].first, &cf.kinds[kind].sample}) {
             if (!std::is_sorted(v->begin(), v->end(), key_less)) std::sort(v->begin(), v->end(), key_less);  // finalize_cell sorts: checked, not assumed
             if (!v->empty())
               src.push_back({v->data(), v->data() + v->size(), std::uint32_t(kind) << 8 | file, std::uint16_t(fi)});
@@ -1228,6 +1100,7 @@ template <class G> class Runner {
       for (std::size_t i = 0; i < c.cells.size(); ++i) c.cells[i].s.merge(base_->cells[i].s);
     }
     if (!opt_.all_findings) {
+      for (FindingsSet& f : found) share(f, true);  // what the workers' last shares kept
       // Cut to the quotas cell by cell on T threads: the cells are independent.
       std::atomic<std::size_t> next{0};
       std::exception_ptr err;
@@ -1395,15 +1268,25 @@ template <class G> class Runner {
   // so memory does not grow with their number); the worker then takes the run's bounds of the
   // selections it offered to (and of all every kFullBounds shares), which keeps what it gathers
   // until the next share to the offers that could still be selected.
-  void share(FindingsSet& mine) {
+  // A worker does not wait for another's share: while the run's set is busy it keeps its offers
+  // for its next share (up to kMaxPending, then it waits); what a worker's last share kept is
+  // shared after the join (`joined`).
+  void share(FindingsSet& mine, bool joined = false) {
     if (opt_.all_findings) return;
     constexpr unsigned kFullBounds = 16;
-    std::lock_guard<std::mutex> lock(reps_mu_);
+    constexpr std::size_t kMaxPending = std::size_t(1) << 14;
+    std::unique_lock<std::mutex> lock(reps_mu_, std::defer_lock);
+    if (joined) {
+      lock.lock();
+    } else if (shares_busy.load(std::memory_order_relaxed) || !lock.try_lock()) {
+      if (mine.pending.size() < kMaxPending) return;
+      lock.lock();
+    }
     for (const PendingRep& e : mine.pending) {
       const std::size_t i = e.sel / kKinds;
       const int kind = int(e.sel % kKinds);
       Selection& s = reps_.cells[i].kinds[kind];
-      if (e.first) s.offer(e.r, nf_, ns_, prio_->key(i / (2 * M_), i / 2 % M_, int(i % 2), kind));
+      if (e.first) s.offer(e.r, nf_, ns_, prio_->key(e.sel));
       else s.offer_sample(e.r, e.prio, ns_);  // beyond the first then, so beyond them now
     }
     for (std::size_t i = 0; i < mine.cells.size(); ++i) {
@@ -1428,21 +1311,25 @@ template <class G> class Runner {
     L.findings = 0;
   }
 
-  void emit(Local& L, std::size_t fi, std::size_t slot, const Case& c, int fam, std::uint64_t k, int member,
-            int kind, Class cls, bool hit, double t, std::uint64_t ulps, bool f32) {
+  // Inlined where a finding is found (a campaign emits millions: a call spilled its 13
+  // arguments); the --all-findings rows are formatted out of line.
+  [[gnu::always_inline]] void emit(Local& L, std::size_t fi, std::size_t slot, const Case& c, int fam,
+                                   std::uint64_t k, int member, int kind, Class cls, bool hit, double t,
+                                   std::uint64_t ulps, bool f32) {
     ++L.findings;
-    if (!opt_.all_findings) {
-      Rep r;
-      r.k = k;
-      r.member = std::int8_t(member);
-      r.cls = cls;
-      r.hit = hit;
-      r.t = t;
-      r.ulps = std::uint32_t(ulps);
-      const std::size_t sel = (fi * M_ * 2 + slot) * kKinds + std::size_t(kind);
-      L.found->offer_pending(r, sel, nf_, ns_, prio_->key(fi, slot / 2, int(slot % 2), kind));
-      return;
-    }
+    if (opt_.all_findings) return emit_row(L, slot, c, fam, k, member, kind, cls, hit, t, ulps, f32);
+    Rep r;
+    r.k = k;
+    r.member = std::int8_t(member);
+    r.cls = cls;
+    r.hit = hit;
+    r.t = t;
+    r.ulps = std::uint32_t(ulps);
+    const std::size_t sel = (fi * M_ * 2 + slot) * kKinds + std::size_t(kind);
+    L.found->offer_pending(r, sel, nf_, ns_, prio_->key(sel));
+  }
+  [[gnu::noinline]] void emit_row(Local& L, std::size_t slot, const Case& c, int fam, std::uint64_t k, int member,
+                                  int kind, Class cls, bool hit, double t, std::uint64_t ulps, bool f32) {
     RowBuffer& out = L.buf[slot];
     if (out.size + kMaxRow + io::kHexScratch > kBufBytes) write_out(out, slot);
     char* p = out.data.get() + out.size;
