@@ -401,6 +401,7 @@ struct FindingsSet {
   std::vector<CellFindings> cells;  // (fi * M + mi) * 2 + prec
   std::vector<PendingRep> pending;      // a worker's
   std::vector<SelectionBounds> bounds;  // a worker's: per selection, the run's as of the last share
+  std::vector<std::uint32_t> bounds_share;  // a worker's: per selection, the share that last set its bounds
   std::uint64_t inner_k = ~std::uint64_t(0), inner_h = 0;  // PrioKey::inner of the last (case, member)
   std::int8_t inner_member = 0;
   void resize(std::size_t f, std::size_t m) {
@@ -453,8 +454,8 @@ void finalize_cell(FindingsSet& set, std::size_t i, std::size_t nf, std::size_t 
   for (int kind = 0; kind < kKinds; ++kind) {
     Selection& s = set.cells[i].kinds[kind];
     s.finalize(nf, ns, prio.key(fi, mi, int(i % 2), kind));
-    std::sort(s.first.begin(), s.first.end(), key_less);
-    std::sort(s.sample.begin(), s.sample.end(), key_less);  // sample_prio no longer matches: written, not offered
+    sort_by_case(s.first);
+    sort_by_case(s.sample);  // sample_prio no longer matches: written, not offered
     decltype(s.sample_prio)().swap(s.sample_prio);
   }
 }
@@ -1299,7 +1300,12 @@ template <class G> class Runner {
       if (++shares_ % kFullBounds == 0) {
         for (std::size_t sel = 0; sel < mine.bounds.size(); ++sel) mine.bounds[sel] = bounds_of(sel);
       } else {
-        for (const PendingRep& e : mine.pending) mine.bounds[e.sel] = bounds_of(e.sel);
+        mine.bounds_share.resize(mine.bounds.size(), 0);
+        for (const PendingRep& e : mine.pending)  // once per selection offered to (most are offered many)
+          if (mine.bounds_share[e.sel] != shares_) {
+            mine.bounds_share[e.sel] = shares_;
+            mine.bounds[e.sel] = bounds_of(e.sel);
+          }
       }
     }
     mine.pending.clear();

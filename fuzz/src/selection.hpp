@@ -236,4 +236,45 @@ struct Selection {
   }
 };
 
+// Sorts v by key_less (case, then member; equal keys keep their order): a selection's part
+// before it is written. A least-significant-digit radix sort of 8-bit digits over the case's
+// offset from the smallest and the member, each packed with the member's place (4 passes for the
+// cases of 1M), a comparison sort where they do not pack.
+inline void sort_by_case(RepVec& v) {
+  const std::size_t n = v.size();
+  if (n < 2) return;
+  std::uint64_t lo = v[0].k, hi = v[0].k;
+  for (const Rep& r : v) {
+    lo = std::min(lo, r.k);
+    hi = std::max(hi, r.k);
+  }
+  constexpr int kIndexBits = 16;
+  if (n > (std::size_t(1) << kIndexBits) || hi - lo >= (std::uint64_t(1) << 40)) {
+    std::stable_sort(v.begin(), v.end(), key_less);
+    return;
+  }
+  static thread_local std::vector<std::uint64_t> a, b;  // the thread's scratch, reused
+  static thread_local std::vector<Rep> out;
+  a.resize(n);
+  b.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    a[i] = (((v[i].k - lo) << 8 | std::uint64_t(std::uint8_t(v[i].member + 128))) << kIndexBits) | i;
+  const std::uint64_t top = ((hi - lo) << 8 | 255) << kIndexBits;
+  for (int shift = kIndexBits; shift < 64 && (top >> shift) != 0; shift += 8) {
+    std::uint32_t count[256] = {};
+    for (std::size_t i = 0; i < n; ++i) ++count[(a[i] >> shift) & 255];
+    std::uint32_t at = 0;
+    for (std::uint32_t& c : count) {
+      const std::uint32_t m = c;
+      c = at;
+      at += m;
+    }
+    for (std::size_t i = 0; i < n; ++i) b[count[(a[i] >> shift) & 255]++] = a[i];
+    a.swap(b);
+  }
+  out.resize(n);
+  for (std::size_t i = 0; i < n; ++i) out[i] = v[a[i] & ((std::uint64_t(1) << kIndexBits) - 1)];
+  std::copy(out.begin(), out.end(), v.begin());
+}
+
 }  // namespace isect::fuzz

@@ -230,3 +230,37 @@ TEST_CASE("fuzz::run_campaign: shares that meet a busy set keep their offers, th
   }
   fs::remove_all(root);
 }
+
+TEST_CASE("fuzz::sort_by_case: the order of key_less, members -1 and up, cases far apart", "[fuzz]") {
+  std::mt19937_64 g(9);
+  for (int shape = 0; shape < 5; ++shape)
+    for (std::size_t n : {std::size_t(0), std::size_t(1), std::size_t(2), std::size_t(300), std::size_t(5000)}) {
+      RepVec v(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::uint64_t base = shape == 3 ? ~std::uint64_t(0) - 5000 : 123456789;
+        // Cases within a few thousand, within 2^39 and beyond 2^40 apart (std::sort then), near 2^64.
+        v[i].k = shape == 0 ? base + g() % 3000
+               : shape == 1 ? base + (g() >> 25)
+               : shape == 2 ? g()
+               : shape == 3 ? base + g() % 5000
+               : base + g() % 4;  // many equal cases: the members order them
+        v[i].member = std::int8_t(int(g() % 14) - 1);
+        v[i].ulps = std::uint32_t(i);
+      }
+      std::vector<Rep> want(v.begin(), v.end());
+      std::stable_sort(want.begin(), want.end(), key_less);
+      sort_by_case(v);
+      INFO("shape " << shape << " n " << n);
+      REQUIRE(v.size() == want.size());
+      for (std::size_t i = 0; i < n; ++i) {
+        REQUIRE(v[i].k == want[i].k);
+        REQUIRE(v[i].member == want[i].member);
+        REQUIRE(v[i].ulps == want[i].ulps);  // the same records, equal keys in their order
+      }
+    }
+  // More than 2^16 records: the comparison sort.
+  RepVec big(70000);
+  for (std::size_t i = 0; i < big.size(); ++i) big[i].k = g() % 100000;
+  sort_by_case(big);
+  REQUIRE(std::is_sorted(big.begin(), big.end(), key_less));
+}
