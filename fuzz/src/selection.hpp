@@ -100,30 +100,30 @@ struct Selection {
   RepVec first;   // unordered; the nf smallest keys once finalized
   RepVec sample;  // unordered; the ns smallest priorities once finalized
   std::vector<std::uint64_t, ArenaAlloc<std::uint64_t>> sample_prio;  // sample[i]'s priority (a cut ranks them)
-  Rep first_bound;          // valid when has_first_bound: no key above it is among the first nf
-  std::uint64_t sample_bound_prio = 0;
-  Rep sample_bound;
-  bool has_first_bound = false, has_sample_bound = false;
+  // b.first (when b.has_first): no key above it is among the first nf; b.sample and
+  // b.sample_prio (when b.has_sample): no (priority, key) above them is among the sample.
+  SelectionBounds b;
 
   static std::size_t slack(std::size_t n) { return n / 4 + 1; }
   // A part's buffer: kSmall entries first (most selections of a campaign hold a few findings),
   // then its whole size `most` (or doubling from 2^16 for large quotas).
   static constexpr std::size_t kSmall = 256;
   template <class V> static void push(V& v, const typename V::value_type& r, std::size_t most) {
-    if (v.size() == v.capacity()) {
-      const std::size_t c = v.capacity();
-      v.reserve(std::min(most, c == 0 ? kSmall : c < (std::size_t(1) << 16) ? std::size_t(1) << 16 : 2 * c));
-    }
+    if (v.size() == v.capacity()) [[unlikely]] grow(v, most);
     v.push_back(r);
   }
-  SelectionBounds bounds() const { return {first_bound, sample_bound, sample_bound_prio, has_first_bound, has_sample_bound}; }
+  template <class V> [[gnu::noinline]] static void grow(V& v, std::size_t most) {
+    const std::size_t c = v.capacity();
+    v.reserve(std::min(most, c == 0 ? kSmall : c < (std::size_t(1) << 16) ? std::size_t(1) << 16 : 2 * c));
+  }
+  const SelectionBounds& bounds() const { return b; }
 
   void offer(const Rep& r, std::size_t nf, std::size_t ns, const PrioKey& pk) {
-    if (nf > 0 && bounds().first_open(r)) {
+    if (nf > 0 && b.first_open(r)) {
       push(first, r, nf + slack(nf));
-      if (!has_first_bound && first.size() == nf) {
-        first_bound = *std::max_element(first.begin(), first.end(), key_less);
-        has_first_bound = true;
+      if (!b.has_first && first.size() == nf) {
+        b.first = *std::max_element(first.begin(), first.end(), key_less);
+        b.has_first = true;
       } else if (first.size() >= nf + slack(nf)) {
         cut_first(nf, ns, pk);
       }
@@ -132,10 +132,10 @@ struct Selection {
     offer_sample(r, pk.of(r), ns);
   }
   void offer_sample(const Rep& r, std::uint64_t prio, std::size_t ns) {
-    if (ns == 0 || !bounds().sample_open(r, prio)) return;
+    if (ns == 0 || !b.sample_open(r, prio)) return;
     push(sample, r, ns + slack(ns));
     push(sample_prio, prio, ns + slack(ns));
-    if (!has_sample_bound && sample.size() == ns) {
+    if (!b.has_sample && sample.size() == ns) {
       set_sample_bound();
     } else if (sample.size() >= ns + slack(ns)) {
       cut_sample(ns);
@@ -150,8 +150,8 @@ struct Selection {
  private:
   void cut_first(std::size_t nf, std::size_t ns, const PrioKey& pk) {
     std::nth_element(first.begin(), first.begin() + std::ptrdiff_t(nf - 1), first.end(), key_less);
-    first_bound = first[nf - 1];
-    has_first_bound = true;
+    b.first = first[nf - 1];
+    b.has_first = true;
     static thread_local std::vector<Rep> out;  // the thread's scratch, reused
     out.assign(first.begin() + std::ptrdiff_t(nf), first.end());
     first.resize(nf);
@@ -161,9 +161,9 @@ struct Selection {
     std::size_t m = 0;
     for (std::size_t i = 1; i < sample.size(); ++i)
       if (sample_prio[i] > sample_prio[m] || (sample_prio[i] == sample_prio[m] && key_less(sample[m], sample[i]))) m = i;
-    sample_bound_prio = sample_prio[m];
-    sample_bound = sample[m];
-    has_sample_bound = true;
+    b.sample_prio = sample_prio[m];
+    b.sample = sample[m];
+    b.has_sample = true;
   }
   // Keeps the ns smallest (priority, key): the ns-th smallest priority P, found by a histogram
   // of the priorities' top 8 bits below their maximum's (no data-dependent branch: a quickselect
@@ -192,8 +192,8 @@ struct Selection {
       bool keep = q < P;
       if (q == P) {
         keep = all_at || !key_less(last, r);
-        if (keep && (!has_bound || key_less(sample_bound, r))) {
-          sample_bound = r;
+        if (keep && (!has_bound || key_less(b.sample, r))) {
+          b.sample = r;
           has_bound = true;
         }
       }
@@ -201,8 +201,8 @@ struct Selection {
       sample[j] = r;
       j += keep;
     }
-    sample_bound_prio = P;
-    has_sample_bound = true;
+    b.sample_prio = P;
+    b.has_sample = true;
     sample.resize(ns);
     sample_prio.resize(ns);
   }

@@ -79,10 +79,10 @@ TEST_CASE("fuzz::Selection: the ns smallest priorities in any order, ties broken
         }
         if (all.size() > ns) {
           // The bound is the ns-th (priority, key) as of the last cut: never below the answer's.
-          REQUIRE(s.has_sample_bound);
+          REQUIRE(s.b.has_sample);
           const Rep& last = all[order[ns - 1]];
-          const bool at_or_above = s.sample_bound_prio > prio[order[ns - 1]] ||
-                                   (s.sample_bound_prio == prio[order[ns - 1]] && !key_less(s.sample_bound, last));
+          const bool at_or_above = s.b.sample_prio > prio[order[ns - 1]] ||
+                                   (s.b.sample_prio == prio[order[ns - 1]] && !key_less(s.b.sample, last));
           REQUIRE(at_or_above);
         }
         s.finalize(0, ns, PrioKey{});
