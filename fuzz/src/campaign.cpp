@@ -456,7 +456,7 @@ void finalize_cell(FindingsSet& set, std::size_t i, std::size_t nf, std::size_t 
     s.finalize(nf, ns, prio.key(fi, mi, int(i % 2), kind));
     sort_by_case(s.first);
     sort_by_case(s.sample);  // sample_prio no longer matches: written, not offered
-    decltype(s.sample_prio)().swap(s.sample_prio);
+    std::vector<std::uint64_t>().swap(s.sample_prio);
   }
 }
 void finalize(FindingsSet& set, std::uint64_t per_cell, const Priority& prio) {
@@ -491,7 +491,7 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
       for (std::size_t fi = 0; fi < c.families.size(); ++fi) {
         CellFindings& cf = fs_.cells[(fi * fs_.M + mi) * 2 + std::size_t(p)];
         for (int kind = 0; kind < kKinds; ++kind)
-          for (RepVec* v : {&cf.kinds[kind].first, &cf.kinds[kind].sample}) {
+          for (std::vector<Rep>* v : {&cf.kinds[kind].first, &cf.kinds[kind].sample}) {
             if (!std::is_sorted(v->begin(), v->end(), key_less)) std::sort(v->begin(), v->end(), key_less);  // finalize_cell sorts: checked, not assumed
             if (!v->empty())
               src.push_back({v->data(), v->data() + v->size(), std::uint32_t(kind) << 8 | file, std::uint16_t(fi)});
@@ -1275,7 +1275,7 @@ template <class G> class Runner {
   void share(FindingsSet& mine, bool joined = false) {
     if (opt_.all_findings) return;
     constexpr unsigned kFullBounds = 16;
-    constexpr std::size_t kMaxPending = std::size_t(1) << 14;
+    constexpr std::size_t kMaxPending = std::size_t(1) << 11;
     std::unique_lock<std::mutex> lock(reps_mu_, std::defer_lock);
     if (joined) {
       lock.lock();

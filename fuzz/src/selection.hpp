@@ -1,13 +1,12 @@
 // selection.hpp — a campaign's representatives (Rep), their selection per (cell, kind)
-// (Selection: the first by case index and a sample of the smallest hash priorities) and the
-// memory the selections live in (SelectionArena). Private to isect_fuzz (and its tests).
+// (Selection: the first by case index and a sample of the smallest hash priorities). Private
+// to isect_fuzz (and its tests).
 #pragma once
 
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
-#include <mutex>
 #include <vector>
 
 #include "isect/fuzz/rng.hpp"
@@ -18,42 +17,6 @@ namespace isect::fuzz {
 // For tests: while true, a campaign worker's share finds the run's selections busy whenever it
 // could (as another worker's share makes it), so every offer takes the path of kept offers.
 extern std::atomic<bool> shares_busy;
-
-// The selections' memory: blocks of kBlock bytes, aligned to it and advised as transparent huge
-// pages (MADV_HUGEPAGE), from which buffers are cut in order. A selection's buffers are written
-// from their start as it fills, so 4 KB pages fault in one at a time (a fault costs ~10 us on a
-// VM); a huge page is one fault. A block is unmapped when the last buffer cut from it is freed;
-// a buffer of more than a quarter block is a mapping of its own. Thread-safe.
-class SelectionArena {
- public:
-  static constexpr std::size_t kBlock = std::size_t(2) << 20;
-  static SelectionArena& get();
-  void* allocate(std::size_t bytes);
-  void deallocate(void* p, std::size_t bytes);
-  std::size_t mapped_bytes() const;  // of blocks and own mappings now mapped
-  SelectionArena() = default;
-  SelectionArena(const SelectionArena&) = delete;
-  SelectionArena& operator=(const SelectionArena&) = delete;
-  ~SelectionArena();
-
- private:
-  struct Block { char* base; std::size_t live; };  // live: the bytes of its buffers not yet freed
-  mutable std::mutex mu_;
-  std::vector<Block> blocks_;
-  char* cur_ = nullptr;  // the block buffers are cut from (blocks_'s last), or none
-  std::size_t used_ = 0;  // of cur_
-  std::size_t own_ = 0;   // bytes in own mappings
-};
-
-template <class T> struct ArenaAlloc {
-  using value_type = T;
-  ArenaAlloc() = default;
-  template <class U> ArenaAlloc(const ArenaAlloc<U>&) {}
-  T* allocate(std::size_t n) { return static_cast<T*>(SelectionArena::get().allocate(n * sizeof(T))); }
-  void deallocate(T* p, std::size_t n) { SelectionArena::get().deallocate(p, n * sizeof(T)); }
-  friend bool operator==(ArenaAlloc, ArenaAlloc) { return true; }
-  friend bool operator!=(ArenaAlloc, ArenaAlloc) { return false; }
-};
 
 // One representative: a case (and group member, -1 for a whole leak group) with what the method
 // answered; 24 bytes (the representatives are most of a campaign's memory). Its sample priority is
@@ -68,7 +31,7 @@ struct Rep {
 };
 static_assert(sizeof(Rep) == 24, "a compact record");
 inline bool key_less(const Rep& a, const Rep& b) { return a.k != b.k ? a.k < b.k : a.member < b.member; }
-using RepVec = std::vector<Rep, ArenaAlloc<Rep>>;
+using RepVec = std::vector<Rep>;
 
 struct PrioKey {  // the sample's hash of one (seed, cell, kind)
   std::uint64_t seed = 0, cell = 0;
@@ -99,22 +62,19 @@ struct SelectionBounds {
 struct Selection {
   RepVec first;   // unordered; the nf smallest keys once finalized
   RepVec sample;  // unordered; the ns smallest priorities once finalized
-  std::vector<std::uint64_t, ArenaAlloc<std::uint64_t>> sample_prio;  // sample[i]'s priority (a cut ranks them)
+  std::vector<std::uint64_t> sample_prio;  // sample[i]'s priority (a cut ranks them)
   // b.first (when b.has_first): no key above it is among the first nf; b.sample and
   // b.sample_prio (when b.has_sample): no (priority, key) above them is among the sample.
   SelectionBounds b;
 
   static std::size_t slack(std::size_t n) { return n / 4 + 1; }
-  // A part's buffer: kSmall entries first (most selections of a campaign hold a few findings),
-  // then its whole size `most` (or doubling from 2^16 for large quotas).
-  static constexpr std::size_t kSmall = 256;
   template <class V> static void push(V& v, const typename V::value_type& r, std::size_t most) {
     if (v.size() == v.capacity()) [[unlikely]] grow(v, most);
     v.push_back(r);
   }
+  // The first reservation up to the bound, then doubling: no trail of outgrown buffers.
   template <class V> [[gnu::noinline]] static void grow(V& v, std::size_t most) {
-    const std::size_t c = v.capacity();
-    v.reserve(std::min(most, c == 0 ? kSmall : c < (std::size_t(1) << 16) ? std::size_t(1) << 16 : 2 * c));
+    v.reserve(std::min(most, v.capacity() == 0 ? std::size_t(1) << 16 : 2 * v.capacity()));
   }
   const SelectionBounds& bounds() const { return b; }
 

@@ -1,5 +1,5 @@
 // Tests of a campaign's selections (fuzz/src/selection.hpp): the same representatives in any
-// order of offers and cuts, ties of priority broken by case, and the arena they live in.
+// order of offers and cuts, ties of priority broken by case, sorted by case.
 #include <catch2/catch.hpp>
 
 #include <unistd.h>
@@ -155,38 +155,7 @@ TEST_CASE("fuzz::Selection::nth_priority: the i-th smallest with the counts belo
   }
 }
 
-TEST_CASE("fuzz::SelectionArena: buffers apart and aligned, blocks unmapped when their buffers are freed", "[fuzz]") {
-  SelectionArena a;
-  REQUIRE(a.mapped_bytes() == 0);
-  std::vector<std::pair<char*, std::size_t>> got;
-  std::mt19937_64 g(5);
-  std::size_t sum = 0;
-  while (sum < 3 * SelectionArena::kBlock) {  // past two blocks' worth
-    const std::size_t n = 1 + g() % 40000;
-    char* p = static_cast<char*>(a.allocate(n));
-    REQUIRE(reinterpret_cast<std::uintptr_t>(p) % 64 == 0);
-    std::fill(p, p + n, char(got.size()));
-    got.push_back({p, n});
-    sum += n;
-  }
-  REQUIRE(a.mapped_bytes() >= 2 * SelectionArena::kBlock);
-  for (std::size_t i = 0; i < got.size(); ++i) {  // nothing overwrote another's bytes
-    const auto [p, n] = got[i];
-    REQUIRE(std::count(p, p + n, char(i)) == std::ptrdiff_t(n));
-  }
-  // A buffer above a quarter block is a mapping of its own, unmapped when freed.
-  const std::size_t before = a.mapped_bytes(), big = SelectionArena::kBlock / 4 + 1;
-  void* b = a.allocate(big);
-  REQUIRE(a.mapped_bytes() == before + (big + 4095) / 4096 * 4096);
-  a.deallocate(b, big);
-  REQUIRE(a.mapped_bytes() == before);
-  // Freed in another order than allocated: every block unmapped once its last buffer is freed.
-  std::shuffle(got.begin(), got.end(), g);
-  for (const auto& [p, n] : got) a.deallocate(p, n);
-  REQUIRE(a.mapped_bytes() == 0);
-}
-
-TEST_CASE("fuzz::run_campaign: shares that meet a busy set keep their offers, the same rows, memory returned", "[fuzz]") {
+TEST_CASE("fuzz::run_campaign: shares that meet a busy set keep their offers, the same rows", "[fuzz]") {
   // A worker that finds the run's selections busy keeps its offers for a later share (waiting
   // once it holds kMaxPending) and what its last share kept is shared after the join. Here every
   // share of the workers finds the set busy (shares_busy), on 1 and 8 threads, at a cap the
@@ -214,7 +183,6 @@ TEST_CASE("fuzz::run_campaign: shares that meet a busy set keep their offers, th
         std::unique_ptr<Busy> busy(i > 0 ? new Busy : nullptr);  // run 0 shares as a campaign does
         run_campaign(o);
       }
-      REQUIRE(SelectionArena::get().mapped_bytes() == 0);  // every selection's memory returned with the set
       std::map<std::string, std::string> files;
       for (const auto& e : fs::directory_iterator(fs::path(o.out_dir) / "findings")) {
         std::ifstream in(e.path(), std::ios::binary);
