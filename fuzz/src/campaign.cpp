@@ -1275,7 +1275,7 @@ template <class G> class Runner {
   void share(FindingsSet& mine, bool joined = false) {
     if (opt_.all_findings) return;
     constexpr unsigned kFullBounds = 16;
-    constexpr std::size_t kMaxPending = std::size_t(1) << 11;
+    constexpr std::size_t kMaxPending = std::size_t(1) << 12;
     std::unique_lock<std::mutex> lock(reps_mu_, std::defer_lock);
     if (joined) {
       lock.lock();
