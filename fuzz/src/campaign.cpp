@@ -460,6 +460,30 @@ template <class G> struct RowFormatter {
   std::uint64_t ray_case = ~std::uint64_t(0);
   RowFormatter() { for (auto& k : prefix_case) k = ~std::uint64_t(0); }
 
+  // ",kind,class,hit," of every kind, class and hit, made once: a row copies its text whole
+  // (at most 30 characters, less than the scratch room a row has).
+  static constexpr int kClasses = int(Class::invalid) + 1;
+  struct Middle { char text[32]; std::size_t len; };
+  static const Middle& middle(int kind, Class cls, bool hit) {
+    struct Table {
+      Middle m[kWorstT + 1][kClasses][2];
+      Table() {
+        for (int k = 0; k <= kWorstT; ++k)
+          for (int c = 0; c < kClasses; ++c)
+            for (int h = 0; h < 2; ++h) {
+              const std::string t = std::string(",") + kKindNames[k] + "," + oracle::class_name(Class(c)) + (h ? ",1," : ",0,");
+              Middle& e = m[k][c][h];
+              if (t.size() > sizeof e.text) throw std::logic_error("a kind or class name too long for a findings row");
+              std::memset(e.text, 0, sizeof e.text);
+              std::memcpy(e.text, t.data(), t.size());
+              e.len = t.size();
+            }
+      }
+    };
+    static const Table t;
+    return t.m[kind][int(cls)][hit];
+  }
+
   // Writes one row at p (at most kMaxRow + kHexScratch bytes of room); returns the end.
   char* row(char* p, const Case& c, int fam, std::uint64_t k, int member, int kind, Class cls, bool hit, double t,
             std::uint64_t ulps, bool f32) {
@@ -493,17 +517,9 @@ template <class G> struct RowFormatter {
     }
     std::memcpy(p, pre, prefix_len[pm]);
     p += prefix_len[pm];
-    *p++ = ',';
-    const std::size_t nk = std::strlen(kKindNames[kind]);
-    std::memcpy(p, kKindNames[kind], nk);
-    p += nk;
-    *p++ = ',';
-    const char* cn = oracle::class_name(cls);
-    const std::size_t nc = std::strlen(cn);
-    std::memcpy(p, cn, nc);
-    p += nc;
-    std::memcpy(p, hit ? ",1," : ",0,", 3);
-    p += 3;
+    const Middle& m = middle(kind, cls, hit);
+    std::memcpy(p, m.text, sizeof m.text);
+    p += m.len;
     p = f32 ? io::format_hex(p, float(t)) : io::format_hex(p, t);
     *p++ = ',';
     if (kind == kTError || kind == kWorstT) {
@@ -591,16 +607,54 @@ void finalize(FindingsSet& set, std::uint64_t per_cell, const Priority& prio) {
   for (std::size_t i = 0; i < set.cells.size(); ++i) finalize_cell(set, i, nf, ns, prio);
 }
 
+// One representative's rows in a file: its case, then sub = (member + 1) << 16 | kind << 8 |
+// file (a leak, member -1, before its case's other rows), the family and the representative.
+struct RowItem { std::uint64_t k; std::uint32_t sub; std::uint16_t fi; const Rep* r; };
+inline bool item_less(const RowItem& x, const RowItem& y) { return x.k != y.k ? x.k < y.k : x.sub < y.sub; }
+
+// Sorts v by item_less, through tmp: a counting pass puts the items into at most 2 v.size()
+// buckets of equal spans of cases, then each bucket is sorted on its own, by insertion (mostly
+// one case's few rows) or, when many crowd into one, std::sort. O(n) when the cases are spread
+// (a range's usually are), O(n log n) at worst; `at` is the buckets' scratch.
+void sort_items(std::vector<RowItem>& v, std::vector<RowItem>& tmp, std::vector<std::uint32_t>& at) {
+  const std::size_t n = v.size();
+  if (n < 2) return;
+  std::uint64_t lo = v[0].k, hi = v[0].k;
+  for (const RowItem& x : v) {
+    lo = std::min(lo, x.k);
+    hi = std::max(hi, x.k);
+  }
+  const int shift = std::max(0, int(std::bit_width(hi - lo)) - int(std::bit_width(n)));
+  const std::size_t nb = std::size_t((hi - lo) >> shift) + 1;  // < 2^bit_width(n) <= 2n
+  at.assign(nb + 1, 0);
+  for (const RowItem& x : v) ++at[((x.k - lo) >> shift) + 1];
+  for (std::size_t b = 0; b < nb; ++b) at[b + 1] += at[b];
+  tmp.resize(n);
+  for (const RowItem& x : v) tmp[at[(x.k - lo) >> shift]++] = x;  // at[b] ends as bucket b's end
+  for (std::size_t b = 0, begin = 0; b < nb; begin = at[b++]) {
+    RowItem* const first = tmp.data() + begin;
+    RowItem* const last = tmp.data() + at[b];
+    if (last - first > 16) {
+      std::sort(first, last, item_less);
+      continue;
+    }
+    for (RowItem* i = first + 1; i < last; ++i)
+      for (RowItem* j = i; j > first && item_less(*j, j[-1]); --j) std::swap(*j, j[-1]);
+  }
+  v.swap(tmp);
+}
+
 // Writes the representatives, one file per (method, precision), rows sorted by case, member and
 // kind; each file beside its name, then renamed. The rows of all the files are cut into ranges of
 // cases of about kRange rows (from every kEvery-th key of the selections, sorted by case); each of
-// `threads` workers, started once, takes the next range, gathers its rows from every selection,
-// sorts them by case, member, kind and file, formats them into per-file text (a case regenerated,
+// `threads` workers, started once, takes the next range, gathers its rows from every selection
+// (reading each on from where its previous range ended), sorts them by case, member, kind and
+// file (sort_items), formats them into per-file text (a case regenerated,
 // its numbers formatted and, for a leak, its members' classes asked once for all the files that
 // hold it), waits for the range's turn and appends the text to the files: the same bytes whatever
 // the number of threads, and the text in memory is a range's per worker. Meanwhile a thread per
 // file flushes what is written (fdatasync), so the disk's work overlaps the formatting and the
-// final fsync waits for a few ranges, not the whole output. The set is consumed.
+// final fsync waits for the last MB of each file, not the whole output. The set is consumed.
 template <class G>
 void write_representatives(const std::string& dir, const Campaign& c, const std::vector<int>& fam_index,
                            FindingsSet& fs_, int threads) {
@@ -626,14 +680,19 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
         if (cf.has_worst) src.push_back({&cf.worst, &cf.worst + 1, std::uint32_t(kWorstT) << 8 | file, std::uint16_t(fi)});
       }
     }
-  // Range r is the cases [start[r], start[r + 1]) (the last to the end).
-  constexpr std::size_t kRange = 4096, kEvery = 64;
+  // Range r is the cases [start[r], start[r + 1]) (the last to the end), of about kRange rows: a
+  // leak stands for a row per member, counted as kMaxGroup (its members are known only once the
+  // case is regenerated), so a range's text is bounded by the rows, not the representatives.
+  constexpr std::size_t kRange = 4096;
+  constexpr std::size_t kEvery = 64;
   std::vector<std::uint64_t> start{0};
   {
     std::vector<std::pair<std::uint64_t, std::size_t>> keys;  // (case, the rows it stands for)
-    for (const Source& s : src)
-      for (std::size_t i = 0, n = std::size_t(s.end - s.begin); i < n; i += kEvery)
-        keys.push_back({s.begin[i].k, std::min(kEvery, n - i)});
+    for (const Source& s : src) {
+      const std::size_t w = (s.sub >> 8) == kLeak ? std::size_t(kMaxGroup) : 1, step = std::max<std::size_t>(1, kEvery / w);
+      for (std::size_t i = 0, n = std::size_t(s.end - s.begin); i < n; i += step)
+        keys.push_back({s.begin[i].k, std::min(step, n - i) * w});
+    }
     std::sort(keys.begin(), keys.end());
     std::size_t rows = 0;
     for (const auto& [k, n] : keys) {
@@ -676,29 +735,36 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
     if (!err) err = std::current_exception();
     failed.store(true);
   };
-  struct Text {  // a range's rows, of every file
-    std::unique_ptr<char[]> p;
-    std::size_t size = 0, cap = 0;
-    char* room(std::size_t n) {  // at least n bytes free at the returned end
-      if (cap - size < n) {
-        const std::size_t c2 = std::max(2 * cap, size + n);
-        std::unique_ptr<char[]> q(new char[c2]);
-        if (size) std::memcpy(q.get(), p.get(), size);
-        p = std::move(q);
-        cap = c2;
+  // A range's text, of every file, in blocks kept from range to range: no buffer outgrown and
+  // copied, and the memory touched again and again is the largest range's (in cache while the
+  // rows are appended to the files).
+  constexpr std::size_t kBlock = std::size_t(1) << 16;
+  struct Text {
+    std::vector<std::unique_ptr<char[]>> blocks;
+    std::size_t used = 0;  // blocks[used - 1] is the one being filled
+    char* end = nullptr;   // of that block's text
+    char* room(std::size_t n) {  // at least n (<= kBlock) bytes free at the returned end
+      if (used == 0 || std::size_t(blocks[used - 1].get() + kBlock - end) < n) {
+        if (used == blocks.size()) blocks.emplace_back(new char[kBlock]);
+        end = blocks[used++].get();
       }
-      return p.get() + size;
+      return end;
     }
+    void clear() { used = 0; end = nullptr; }
   };
-  struct Item { std::uint64_t k; std::uint32_t sub; std::uint16_t fi; const Rep* r; };
-  // The range's text is one buffer in case order; each file's rows are segments of it, appended
-  // to the file with writev. A worker holds a range's text once, not a buffer per file (the sum of
-  // each file's largest range, which grew with the campaign's length).
-  struct Segment { std::size_t off, len; std::uint32_t file; };
+  using Item = RowItem;
+  // The range's text is in case order; each file's rows are segments of it, appended to the file
+  // with writev. A worker holds a range's text once, not a buffer per file (the sum of each file's
+  // largest range, which grew with the campaign's length).
+  struct Segment { const char* p; std::size_t len; std::uint32_t file; };
   struct Worker {
+    std::vector<std::pair<std::uint32_t, std::size_t>> wrote;  // (file, bytes) appended in the turn
+    std::vector<std::uint32_t> wake;  // files with kSyncBytes appended since their last flush began
     RowFormatter<G> fmt;
     Case c;
-    std::vector<Item> items;
+    std::vector<const Rep*> at;  // per source: its first representative not in an earlier range
+    std::vector<Item> items, sorted;
+    std::vector<std::uint32_t> buckets;
     Text text;
     std::vector<Segment> segs;
     std::vector<std::uint32_t> order;  // segs by file, then text order
@@ -706,15 +772,20 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
   };
   auto format_range = [&](std::size_t r, Worker& w) {
     w.items.clear();
+    if (w.at.empty())
+      for (const Source& s : src) w.at.push_back(s.begin);
+    const std::uint64_t lo = start[r];
     const bool last = r + 1 == R;
+    const std::uint64_t hi = last ? 0 : start[r + 1];
     auto below = [](const Rep& x, std::uint64_t k) { return x.k < k; };
-    for (const Source& s : src) {
-      const Rep* a = r == 0 ? s.begin : std::lower_bound(s.begin, s.end, start[r], below);
-      const Rep* b = last ? s.end : std::lower_bound(a, s.end, start[r + 1], below);
-      for (const Rep* q = a; q != b; ++q) w.items.push_back({q->k, std::uint32_t(q->member + 1) << 16 | s.sub, s.fi, q});
+    for (std::size_t i = 0; i < src.size(); ++i) {  // a worker's ranges ascend: each source is read on from where it was
+      const Source& s = src[i];
+      const Rep* q = w.at[i];
+      if (q != s.end && q->k < lo) q = std::lower_bound(q, s.end, lo, below);
+      for (; q != s.end && (last || q->k < hi); ++q) w.items.push_back({q->k, std::uint32_t(q->member + 1) << 16 | s.sub, s.fi, q});
+      w.at[i] = q;
     }
-    std::sort(w.items.begin(), w.items.end(),
-              [](const Item& x, const Item& y) { return x.k != y.k ? x.k < y.k : x.sub < y.sub; });
+    sort_items(w.items, w.sorted, w.buckets);
     constexpr std::size_t kRoom = kMaxRow + io::kHexScratch;
     Class cls[kMaxGroup] = {};
     std::uint64_t have = ~std::uint64_t(0), have_cls = ~std::uint64_t(0);
@@ -724,29 +795,27 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
       const int fam = fam_index[it.fi], kind = int(it.sub >> 8 & 0xff);
       const bool f32 = file % 2 == 0;
       Text& text = w.text;
-      const std::size_t at = text.size;
       if (rep.k != have) {
         generate(fam, c.seed, rep.k, w.c);
         have = rep.k;
       }
+      const int n = kind == kLeak ? G::count(w.c) : 1;
+      char* const at = text.room(std::size_t(n) * kRoom);
+      char* p = at;
       if (kind == kLeak) {  // a row per member, each with its exact class
-        const int n = G::count(w.c);
         if (have_cls != rep.k) {
           for (int j = 0; j < n; ++j) cls[j] = G::ask(w.c, j).cls;
           have_cls = rep.k;
         }
-        char* p = text.room(std::size_t(n) * kRoom);
         for (int j = 0; j < n; ++j) p = w.fmt.row(p, w.c, fam, rep.k, j, kLeak, cls[j], false, 0, 0, f32);
-        text.size = std::size_t(p - text.p.get());
       } else {
-        char* p = text.room(kRoom);
         p = w.fmt.row(p, w.c, fam, rep.k, rep.member, kind, rep.cls, rep.hit, rep.t, rep.ulps, f32);
-        text.size = std::size_t(p - text.p.get());
       }
-      if (!w.segs.empty() && w.segs.back().file == file && w.segs.back().off + w.segs.back().len == at)
-        w.segs.back().len += text.size - at;
+      text.end = p;
+      if (!w.segs.empty() && w.segs.back().file == file && w.segs.back().p + w.segs.back().len == at)
+        w.segs.back().len += std::size_t(p - at);
       else
-        w.segs.push_back({at, text.size - at, std::uint32_t(file)});
+        w.segs.push_back({at, std::size_t(p - at), std::uint32_t(file)});
     }
     // Each file's segments in text order (a counting sort by file).
     std::vector<std::uint32_t> first(nfiles + 1, 0);
@@ -757,9 +826,13 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
   };
   std::vector<int> file_err(nfiles, 0), sync_err(nfiles, 0);
   std::mutex turn_mu;
-  std::condition_variable turn_cv, sync_cv;
+  std::condition_variable turn_cv;
+  std::unique_ptr<std::condition_variable[]> sync_cv(new std::condition_variable[nfiles]);
   std::size_t turn = 0;  // the range whose text is appended next
   bool formatted = false;
+  // Per file, under turn_mu: the bytes appended, and those appended when its last flush began.
+  std::vector<std::uint64_t> written(nfiles, head.size()), synced(nfiles, 0);
+  constexpr std::uint64_t kSyncBytes = std::uint64_t(1) << 20;
   std::atomic<std::size_t> next_range{0};
   auto work = [&] {
     try {
@@ -780,39 +853,49 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
         for (std::size_t i = 0; i < w->order.size();) {
           const std::uint32_t f = w->segs[w->order[i]].file;
           w->iov.clear();
+          std::size_t bytes = 0;
           for (; i < w->order.size() && w->segs[w->order[i]].file == f; ++i) {
             const Segment& g = w->segs[w->order[i]];
-            w->iov.push_back({w->text.p.get() + g.off, g.len});
+            w->iov.push_back({const_cast<char*>(g.p), g.len});
+            bytes += g.len;
           }
-          if (!failed.load() && !file_err[f]) file_err[f] = writev_all(fd[f], w->iov.data(), w->iov.size());
+          if (!failed.load() && !file_err[f]) {
+            file_err[f] = writev_all(fd[f], w->iov.data(), w->iov.size());
+            w->wrote.push_back({f, bytes});
+          }
         }
-        w->text.size = 0;
+        w->text.clear();
         w->segs.clear();
         w->order.clear();
         {
           std::lock_guard<std::mutex> lock(turn_mu);
           turn = r + 1;
+          for (const auto& [f, n] : w->wrote)
+            if ((written[f] += n) >= synced[f] + kSyncBytes) w->wake.push_back(f);
         }
         turn_cv.notify_all();
-        sync_cv.notify_all();
+        for (std::uint32_t f : w->wake) sync_cv[f].notify_one();
+        w->wrote.clear();
+        w->wake.clear();
       }
     } catch (...) {
       keep_error();  // only the Worker's allocation: before any range is claimed
     }
   };
-  // A thread per file flushes it every kSyncEvery ranges while the workers format, then fsyncs it
-  // once they are done: the flushes (mostly waits for the disk) overlap the formatting and each
-  // other, and the final fsync waits for a few ranges, not the whole file.
-  constexpr std::size_t kSyncEvery = 6;
+  // A thread per file flushes it (fdatasync) each time kSyncBytes more are appended while the
+  // workers format, then fsyncs it once they are done: the flushes (mostly waits for the disk)
+  // overlap the formatting and each other, and the final fsync waits for the last MB, not the
+  // whole file. Flushes, not only started writes (sync_file_range): a disk may make the data
+  // durable only at the flush, which then waited for the whole output at the end.
   std::vector<std::thread> syncers;
   for (std::size_t f = 0; f < nfiles; ++f)
     syncers.emplace_back([&, f] {
       {
         std::unique_lock<std::mutex> lock(turn_mu);
-        for (std::size_t synced = 0;;) {
-          sync_cv.wait(lock, [&] { return formatted || turn >= synced + kSyncEvery; });
+        for (;;) {
+          sync_cv[f].wait(lock, [&] { return formatted || written[f] >= synced[f] + kSyncBytes; });
           if (formatted) break;
-          synced = turn;
+          synced[f] = written[f];
           lock.unlock();
           if (!sync_err[f] && ::fdatasync(fd[f]) != 0) sync_err[f] = errno;
           lock.lock();
@@ -832,7 +915,7 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
     std::lock_guard<std::mutex> lock(turn_mu);
     formatted = true;
   }
-  sync_cv.notify_all();
+  for (std::size_t f = 0; f < nfiles; ++f) sync_cv[f].notify_one();
   std::vector<CellFindings>().swap(fs_.cells);  // consumed: every row is formatted
   for (auto& th : syncers) th.join();
   for (std::size_t f = 0; f < nfiles; ++f)  // a failed flush is reported once: kept

@@ -17,6 +17,7 @@
 #include <set>
 #include <sstream>
 #include <thread>
+#include <tuple>
 #include <type_traits>
 
 #include "isect/box_slab_rcp.hpp"
@@ -246,9 +247,39 @@ TEST_CASE("fuzz::run_campaign: reruns and thread counts give the same statistics
   check_counts_match_findings(root / "c", cc);
 }
 
+// Checks that a findings file's rows are in order: by case, then a leak group's rows (member by
+// member), then member and kind, each (case, member, kind) once.
+void check_rows_in_order(const fs::path& file) {
+  INFO(file.string());
+  const std::vector<std::string> kinds = {"false_miss", "false_hit", "nan_t", "out_of_range", "t_error", "leak", "worst_t"};
+  std::tuple<std::uint64_t, int, int, int> prev{0, -2, 0, 0};
+  std::string out_of_order;  // the first row out of order
+  std::size_t n = 0;
+  for (const std::string& row : lines(file)) {
+    if (n++ == 0) continue;  // the header
+    std::vector<std::string> col;
+    std::stringstream ss(row);
+    for (std::string x; std::getline(ss, x, ',');) col.push_back(x);
+    const std::string& id = col.at(0);
+    const std::size_t d = id.find_first_of("0123456789"), e = id.find_first_not_of("0123456789", d);
+    if (col.size() < 22 || d == std::string::npos) FAIL("row " << n << " is not a triangle finding: " << row);
+    const std::uint64_t k = std::stoull(id.substr(d, e - d));
+    const int member = e == std::string::npos ? -1 : id[e] - 'a';
+    const int kind = int(std::find(kinds.begin(), kinds.end(), col[18]) - kinds.begin());
+    if (kind == int(kinds.size())) FAIL("row " << n << ": kind " << col[18]);
+    const bool leak = col[18] == "leak";
+    const std::tuple<std::uint64_t, int, int, int> key{k, leak ? -1 : member, kind, leak ? member : 0};
+    if (n > 2 && !(prev < key) && out_of_order.empty()) out_of_order = "row " + std::to_string(n) + ": " + id + " " + col[18];
+    prev = key;
+  }
+  CHECK(out_of_order == "");
+  CHECK(n > 1);
+}
+
 TEST_CASE("fuzz::run_campaign: files of many ranges are the same bytes on 1, 2 and 5 threads", "[fuzz]") {
-  // write_representatives cuts the rows into ranges of about 4096 by case; its workers format
-  // ranges side by side and append them in turn. Enough rows here for several ranges per worker.
+  // write_representatives cuts the rows into ranges of about 4096 rows by case; its workers
+  // format ranges side by side and append them in turn. Enough rows here for several ranges per
+  // worker.
   const fs::path root = scratch("ranges");
   std::vector<std::string> dirs;
   Campaign one;
@@ -269,6 +300,7 @@ TEST_CASE("fuzz::run_campaign: files of many ranges are the same bytes on 1, 2 a
     const std::string text = slurp(e.path());
     rows += std::size_t(std::count(text.begin(), text.end(), '\n')) - 1;
     for (std::size_t i = 1; i < dirs.size(); ++i) REQUIRE(text == slurp(fs::path(dirs[i]) / "findings" / e.path().filename()));
+    if (text.size() > 100000) check_rows_in_order(e.path());  // the large files: rows of many ranges
   }
   INFO("rows " << rows);
   CHECK(rows > 5 * 4096);
