@@ -739,6 +739,7 @@ void write_representatives(const std::string& dir, const Campaign& c, const std:
   // copied, and the memory touched again and again is the largest range's (in cache while the
   // rows are appended to the files).
   constexpr std::size_t kBlock = std::size_t(1) << 16;
+  static_assert(kBlock >= kMaxGroup * (kMaxRow + io::kHexScratch), "a leak's rows fit in a block");
   struct Text {
     std::vector<std::unique_ptr<char[]>> blocks;
     std::size_t used = 0;  // blocks[used - 1] is the one being filled
